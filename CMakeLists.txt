@@ -1,0 +1,40 @@
+cmake_minimum_required(VERSION 3.25)
+project(gig VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(GIG_BUILD_TESTS "Build the test suite" ON)
+option(GIG_BUILD_BENCH "Build the benchmarks" ON)
+
+# Every dependency comes from Debian 12 packages (see .ci/install-deps).
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(Boost 1.74 REQUIRED COMPONENTS filesystem program_options)
+find_package(yaml-cpp REQUIRED)
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(Threads REQUIRED)
+
+# Where built plugins go, so that the registry finds them in the build tree.
+set(GIG_PLUGIN_OUTPUT_DIR ${CMAKE_BINARY_DIR}/lib/gig/plugins)
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+include(cmake/GigPlugin.cmake)
+
+add_subdirectory(framework)
+add_subdirectory(plugins)
+add_subdirectory(games)
+add_subdirectory(attackers)
+add_subdirectory(apps)
+
+if(GIG_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(GIG_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

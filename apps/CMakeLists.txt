@@ -1,0 +1,1 @@
+# The gig command-line program.

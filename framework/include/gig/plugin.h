@@ -1,0 +1,75 @@
+// What a plugin library exports: one manifest listing its plugins.
+//
+// A library defines its manifest with GIG_PLUGIN_MANIFEST (below); the macro
+// exports two C symbols. The registry reads `gig_plugin_abi` first and refuses
+// the library, without calling anything else in it, when the ABI differs.
+#pragma once
+
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "gig/params.h"
+#include "gig/plugin_object.h"
+
+// Bump whenever a type crossing the plugin boundary changes layout or meaning
+// (this header, the interfaces in framework/include/gig, Params, Schema).
+#ifndef GIG_FRAMEWORK_ABI_VERSION
+#define GIG_FRAMEWORK_ABI_VERSION 1
+#endif
+
+namespace gig {
+
+class Game;
+class Registry;
+
+// The kinds of plugins the framework composes. A kind is a string so that a
+// game family can add its own (the MAS game's "weight" functions).
+namespace kind {
+inline constexpr const char* kGame = "game";
+inline constexpr const char* kPlayer = "player";
+inline constexpr const char* kAttacker = "attacker";
+inline constexpr const char* kSolver = "solver";
+inline constexpr const char* kConcept = "concept";
+}  // namespace kind
+
+// What a factory receives: its validated parameters, the game it belongs to
+// (null for kinds that do not need one: solvers, concepts, games themselves),
+// and the registry, to create plugins it is composed of.
+struct CreateContext {
+  const Params& params;
+  std::shared_ptr<const Game> game;
+  const Registry* registry = nullptr;
+};
+
+using Factory = std::function<std::unique_ptr<PluginObject>(const CreateContext&)>;
+
+struct PluginSpec {
+  std::string name;     // unique in the process, e.g. "jamming-exact"
+  std::string kind;     // one of kind::*, or a family's own kind
+  std::string version;  // the plugin's version, e.g. "1.0.0"
+  std::string summary;  // one line, shown by `gig plugins`
+  Schema schema;        // every parameter the plugin accepts
+  Factory factory;
+};
+
+struct Manifest {
+  int abi_version = GIG_FRAMEWORK_ABI_VERSION;
+  std::string library;  // the library's own name, e.g. "gig-csdp"
+  std::vector<PluginSpec> plugins;
+};
+
+}  // namespace gig
+
+// Use once per plugin library, in a .cpp:
+//   GIG_PLUGIN_MANIFEST(BuildManifest)   where  gig::Manifest BuildManifest();
+#define GIG_PLUGIN_MANIFEST(builder)                                      \
+  extern "C" __attribute__((visibility("default"))) int gig_plugin_abi() { \
+    return GIG_FRAMEWORK_ABI_VERSION;                                     \
+  }                                                                       \
+  extern "C" __attribute__((visibility("default")))                       \
+  const ::gig::Manifest* gig_plugin_manifest() {                          \
+    static const ::gig::Manifest manifest = builder();                    \
+    return &manifest;                                                     \
+  }

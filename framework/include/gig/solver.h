@@ -1,0 +1,46 @@
+// The Solver interface: the optimum of a ConvexProgram. Implementations live in
+// plugins/solvers/<name>/ and are the only code that includes a solver header.
+#pragma once
+
+#include <Eigen/Dense>
+#include <string>
+
+#include "gig/convex_program.h"
+#include "gig/plugin_object.h"
+
+namespace gig {
+
+enum class SolveStatus {
+  kOptimal,          // solved to the requested tolerance
+  kReducedAccuracy,  // solver stopped near the optimum (e.g. CSDP code 3)
+  kInfeasible,       // the program has no feasible point
+  kUnbounded,        // the objective is unbounded
+  kIterationLimit,   // stopped at the iteration limit
+  kFailed,           // numerical failure or any other error
+};
+
+const char* ToString(SolveStatus status);
+
+// True when the solution may be used (optimal or reduced accuracy).
+inline bool IsUsable(SolveStatus s) {
+  return s == SolveStatus::kOptimal || s == SolveStatus::kReducedAccuracy;
+}
+
+struct SolveResult {
+  SolveStatus status = SolveStatus::kFailed;
+  int solver_code = -1;         // the solver's own return code
+  std::string solver_message;   // the solver's own words for that code
+  Eigen::VectorXd y;            // the variables (empty unless usable)
+  double objective = 0.0;       // cᵀy
+  double dual_objective = 0.0;  // the solver's dual bound, where it has one
+  int iterations = 0;
+  double seconds = 0.0;
+};
+
+class Solver : public PluginObject {
+ public:
+  // Must be safe to call from several threads of one process at once.
+  virtual SolveResult Solve(const ConvexProgram& program) = 0;
+};
+
+}  // namespace gig

@@ -1,0 +1,1 @@
+# MAS connectivity game.

@@ -1,0 +1,1 @@
+# CSDP solver plugin.

@@ -1,0 +1,32 @@
+# Test suites (GoogleTest, run by ctest). One executable per area, so a
+# failure points at its layer. Sources are picked up by folder.
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# gig_add_test_suite(<name> <folder> LIBS <targets...>)
+function(gig_add_test_suite name folder)
+  cmake_parse_arguments(T "" "" "LIBS" ${ARGN})
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*.cpp)
+  if(NOT sources)
+    return()
+  endif()
+  add_executable(${name} ${sources})
+  target_link_libraries(${name} PRIVATE gig::framework GTest::gtest_main ${T_LIBS})
+  target_compile_definitions(${name} PRIVATE
+    GIG_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    GIG_TEST_PLUGIN_DIR="${CMAKE_BINARY_DIR}/tests/plugins"
+    GIG_BINARY_DIR="${CMAKE_BINARY_DIR}")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60
+    PROPERTIES ENVIRONMENT "GIG_PLUGIN_PATH=")
+endfunction()
+
+add_subdirectory(plugins)
+
+gig_add_test_suite(gig_framework_tests unit/framework LIBS Boost::filesystem)
+if(TARGET gig_csdp_impl)
+  gig_add_test_suite(gig_solver_tests unit/solvers LIBS gig_csdp_impl)
+endif()
+if(TARGET gig_mas)
+  gig_add_test_suite(gig_mas_tests unit/mas LIBS gig_mas)
+  gig_add_test_suite(gig_integration_tests integration LIBS gig_mas gig_engine)
+endif()

@@ -1,0 +1,1 @@
+# Plugins built only for the tests (a wrong-ABI plugin, a throwing factory, ...).
