@@ -1,1 +1,1 @@
-# Attacker plugins.
+add_subdirectory(jamming)

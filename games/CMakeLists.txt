@@ -1,1 +1,1 @@
-# MAS connectivity game.
+add_subdirectory(mas_connectivity)

@@ -10,10 +10,14 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <charconv>
 #include <memory>
 #include <optional>
 #include <string>
+#include <type_traits>
 #include <vector>
+
+#include "gig/error.h"
 
 namespace gig {
 
@@ -35,6 +39,30 @@ enum class ParamType {
 const char* ToString(ParamType type);
 
 class Schema;
+
+namespace detail {
+// yaml-cpp writes doubles with max_digits10 (0.2 -> "0.20000000000000001");
+// defaults are written with the shortest text that reads back the same.
+inline std::string ShortestDouble(double value) {
+  char buffer[64];
+  auto result = std::to_chars(buffer, buffer + sizeof buffer, value);
+  return std::string(buffer, result.ptr);
+}
+template <typename T>
+YAML::Node EncodeDefault(const T& value) {
+  if constexpr (std::is_floating_point_v<T>) {
+    return YAML::Node(ShortestDouble(static_cast<double>(value)));
+  } else if constexpr (std::is_same_v<T, std::vector<double>> ||
+                       std::is_same_v<T, std::vector<float>>) {
+    YAML::Node list(YAML::NodeType::Sequence);
+    for (auto v : value) list.push_back(ShortestDouble(static_cast<double>(v)));
+    list.SetStyle(YAML::EmitterStyle::Flow);
+    return list;
+  } else {
+    return YAML::Node(value);
+  }
+}
+}  // namespace detail
 
 struct ParamSpec {
   std::string key;
@@ -62,7 +90,7 @@ class Schema {
     explicit Builder(ParamSpec* spec) : spec_(spec) {}
     template <typename T>
     Builder& Default(const T& value) {
-      spec_->default_value = YAML::Node(value);
+      spec_->default_value = detail::EncodeDefault(value);
       spec_->required = false;
       return *this;
     }
@@ -116,10 +144,12 @@ struct SourceInfo {
 // against `schema`. Returns a new node with every default filled in (deep:
 // nested objects and lists of objects too). Throws ConfigError on the first
 // problem, with path (e.g. "game.players[1].max_move") and line.
-//   unknown key:   "unknown key 'max_mvoe'; did you mean 'max_move'? (known keys: a, b, c)"
+//   unknown key:   "unknown key 'max_mvoe'; did you mean 'max_move'?"
+//                  "unknown key 'zzz'; known keys: a, b, c"
 //   wrong type:    "expected an integer ≥ 1, got \"two\""
 //   missing:       "missing required key 'plugin' (<doc>)"
 //   out of range:  "expected a number > 0, got -0.2"
+// A key present with no value (`max_move:`) counts as missing.
 YAML::Node Validate(const YAML::Node& node, const Schema& schema,
                     const std::string& path, const SourceInfo& source);
 
@@ -138,6 +168,13 @@ class Params {
  public:
   Params() = default;
   Params(YAML::Node node, std::string path, SourceInfo source);
+  Params(const Params&) = default;
+  Params(Params&&) = default;
+  // YAML::Node's own assignment rebinds the node it referred to (it would
+  // overwrite the previously viewed section of the document); these only
+  // rebind the view.
+  Params& operator=(const Params& other);
+  Params& operator=(Params&& other);
 
   // Typed access to a key that the schema declared; the value is present
   // because validation filled in its default. Throws ConfigError otherwise.

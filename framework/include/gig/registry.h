@@ -11,6 +11,7 @@
 
 #include <map>
 #include <memory>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -88,6 +89,8 @@ class Registry {
   std::map<std::string, std::shared_ptr<Entry>> entries_;
   std::vector<std::shared_ptr<void>> libraries_;
   std::vector<std::string> problems_;
+  std::vector<std::string> searched_;    // folders Discover looked in
+  std::set<std::string> loaded_paths_;   // libraries already registered
 };
 
 }  // namespace gig

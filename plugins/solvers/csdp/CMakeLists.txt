@@ -1,1 +1,35 @@
-# CSDP solver plugin.
+# CSDP solver plugin: gig_csdp_impl (the solver class, a static library that the
+# tests link directly) and the plugin module libgig-gig_csdp.so (the manifest).
+# CSDP (Debian: libsdp-dev) ships no CMake or pkg-config file.
+find_path(CSDP_INCLUDE_DIR csdp/declarations.h)
+find_library(CSDP_LIBRARY NAMES sdp)
+if(NOT CSDP_INCLUDE_DIR OR NOT CSDP_LIBRARY)
+  message(FATAL_ERROR
+    "CSDP, the default SDP solver, was not found (header csdp/declarations.h, "
+    "library libsdp). On Debian: apt-get install libsdp-dev")
+endif()
+
+# libsdp.so records its own BLAS/LAPACK dependencies; a static libsdp.a would
+# not, so link them too when CMake can find them.
+find_package(BLAS QUIET)
+find_package(LAPACK QUIET)
+
+add_library(gig_csdp_impl STATIC csdp_solver.cpp)
+target_include_directories(gig_csdp_impl
+  PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
+  PRIVATE ${CSDP_INCLUDE_DIR})
+target_link_libraries(gig_csdp_impl
+  PUBLIC gig::framework
+  PRIVATE ${CSDP_LIBRARY} ${CMAKE_DL_LIBS} Threads::Threads)
+if(LAPACK_FOUND)
+  target_link_libraries(gig_csdp_impl PRIVATE LAPACK::LAPACK)
+endif()
+if(BLAS_FOUND)
+  target_link_libraries(gig_csdp_impl PRIVATE BLAS::BLAS)
+endif()
+set_target_properties(gig_csdp_impl PROPERTIES
+  POSITION_INDEPENDENT_CODE ON
+  CXX_VISIBILITY_PRESET hidden
+  VISIBILITY_INLINES_HIDDEN ON)
+
+gig_add_plugin(NAME gig_csdp SOURCES csdp_plugin.cpp LIBS gig_csdp_impl)

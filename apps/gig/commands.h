@@ -1,0 +1,21 @@
+// The subcommands of the gig program. Each returns the process exit status:
+// 0 success, 2 bad input (config, arguments), 3 the run finished with solver
+// failures, 1 any other error.
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace gig::app {
+
+inline constexpr int kExitOk = 0;
+inline constexpr int kExitError = 1;
+inline constexpr int kExitBadInput = 2;
+inline constexpr int kExitSolverFailures = 3;
+
+extern const char* const kEmbeddedCase1;
+
+int RunCommand(const std::vector<std::string>& args);
+int PluginsCommand(const std::vector<std::string>& args);
+
+}  // namespace gig::app

@@ -1,0 +1,40 @@
+// gig: compose and solve games-in-games from YAML.
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include "commands.h"
+
+namespace {
+
+const char* kUsage = R"(gig — games-in-games: Nash and Stackelberg subgames composed from plugins
+
+Usage: gig <command> [options]
+
+Commands:
+  run [FILE]         run a composed game (default: the paper's case 1, embedded)
+  plugins [NAME]     list the plugins found, or show one plugin's parameters
+
+Run `gig <command> --help` for a command's options.
+Plugins are searched in the build tree, the install prefix, and GIG_PLUGIN_PATH.
+)";
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::vector<std::string> args(argv + 1, argv + argc);
+  if (args.empty() || args[0] == "--help" || args[0] == "-h" || args[0] == "help") {
+    std::cout << kUsage;
+    return args.empty() ? gig::app::kExitBadInput : gig::app::kExitOk;
+  }
+  if (args[0] == "--version") {
+    std::cout << "gig " << GIG_APP_VERSION << "\n";
+    return 0;
+  }
+  const std::string command = args[0];
+  args.erase(args.begin());
+  if (command == "run") return gig::app::RunCommand(args);
+  if (command == "plugins") return gig::app::PluginsCommand(args);
+  std::cerr << "gig: unknown command '" << command << "'\n\n" << kUsage;
+  return gig::app::kExitBadInput;
+}

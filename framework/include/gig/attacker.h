@@ -1,0 +1,27 @@
+// The Attacker interface: a follower whose best response a leader anticipates,
+// and an adversary whose best response to a state can be asked for.
+#pragma once
+
+#include <memory>
+#include <vector>
+
+#include "gig/game.h"
+
+namespace gig {
+
+struct AttackResponse {
+  std::shared_ptr<const Action> action;
+  double value = 0.0;    // the game's value after the action (λ₂ after the cut)
+  long evaluations = 0;  // how many candidate actions were evaluated
+};
+
+class Attacker : public PluginObject {
+ public:
+  // Every action the attacker may take in `state` (the follower's action set
+  // that a Stackelberg leader enumerates).
+  virtual std::vector<std::shared_ptr<const Action>> Actions(const State& state) const = 0;
+  // The attacker's best response to `state` (minimises the game's value).
+  virtual AttackResponse BestResponse(const State& state) const = 0;
+};
+
+}  // namespace gig

@@ -1,0 +1,60 @@
+// Solution concepts: how a (sub)game is solved.
+//  - a SubgameConcept gives one player's response in its subgame against the
+//    follower it anticipates (Stackelberg);
+//  - a DynamicsConcept runs the top game among players (Nash best-response
+//    dynamics), each player's response coming from its own subgame.
+#pragma once
+
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "gig/attacker.h"
+#include "gig/player.h"
+
+namespace gig {
+
+class SubgameConcept : public PluginObject {
+ public:
+  // `follower` may be null (the player anticipates nothing).
+  virtual Response Respond(Player& leader, const Attacker* follower, const State& state,
+                           Solver& solver) = 0;
+};
+
+// One player of the top game with its subgame.
+struct PlayerNode {
+  std::string name;
+  int period = 1;
+  std::shared_ptr<Player> player;
+  std::shared_ptr<SubgameConcept> subgame;  // how its response is computed
+  std::shared_ptr<Attacker> follower;       // null: anticipates nothing
+};
+
+// One player's update within a step, as recorded.
+struct MoveRecord {
+  std::string player;
+  Response response;
+  bool skipped = false;  // nothing changed since its last update: not solved
+};
+
+// Receives the run as it goes (the recorder, a progress display).
+class RunObserver {
+ public:
+  virtual ~RunObserver() = default;
+  virtual void OnStep(int step, const State& state, const std::vector<MoveRecord>& moves) = 0;
+};
+
+struct RunOutcome {
+  int steps = 0;             // steps taken
+  bool converged = false;    // stopped at a fixed point (not at max_steps)
+  int solver_failures = 0;   // updates whose solver status was not usable
+};
+
+class DynamicsConcept : public PluginObject {
+ public:
+  virtual RunOutcome Run(std::vector<PlayerNode>& players, State& state, Solver& solver,
+                         RunObserver& observer) = 0;
+};
+
+}  // namespace gig

@@ -1,0 +1,62 @@
+// Loading and editing a configuration document.
+//
+// A document is a YAML map of sections (model, game, solver, ...). It is
+// loaded from a file or from an embedded string, edited by command-line
+// overrides (`--set game.players[0].max_move=0.1`), then each section is
+// validated against the schema of the plugin that owns it (see params.h).
+// Every problem is a ConfigError naming the file, the line and the key path.
+#pragma once
+
+#include <yaml-cpp/yaml.h>
+
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "gig/error.h"
+#include "gig/params.h"
+
+namespace gig {
+
+struct Document {
+  YAML::Node root;    // a map
+  SourceInfo source;  // where it came from
+
+  // YAML::Node's assignment overwrites the node it referred to (so assigning
+  // a document would rewrite the tree it held before, and everything sharing
+  // it); this rebinds to the other document instead (moves use it too).
+  Document& operator=(const Document& other) {
+    if (this != &other) {
+      root.reset(other.root);
+      source = other.source;
+    }
+    return *this;
+  }
+};
+
+// Reads and parses a file. Throws ConfigError:
+//   "cannot read config file: <reason>"                 (file set, no line)
+//   "invalid YAML: <parser message>"                    (with the parser's line)
+//   "the document must be a map of sections (model, game, solver, ...)"
+Document LoadDocumentFile(const std::string& path);
+
+// The same for a document held in memory; `name` stands for the file in
+// messages, e.g. "<embedded case1>".
+Document LoadDocumentString(const std::string& text, const std::string& name);
+
+// Applies one `key.path=value` override: keys separated by dots, list items
+// by [i] (e.g. `game.players[0].max_move=0.1`, `model.layers[1].robots[0]=[0.5, 0]`).
+// The value is parsed as YAML (`[1, 2]`, `true`, `{a: 1}`); missing map keys
+// on the way are created. Throws ConfigError at path "--set <assignment>"
+// for a malformed assignment, an index out of range or an index into
+// something that is not a list. The values set carry no line (-1).
+void ApplyOverride(Document& doc, const std::string& assignment);
+
+// The node as block-style YAML (lists of scalars stay on one line: [3, 1]).
+std::string EmitYaml(const YAML::Node& node);
+
+// The node as JSON: plain scalars become numbers (int when integral text),
+// booleans (true/false) or null (null, ~, empty) where they read as such;
+// quoted scalars stay strings. Map key order is preserved.
+nlohmann::ordered_json ToJson(const YAML::Node& node);
+
+}  // namespace gig

@@ -1,0 +1,45 @@
+// The composition engine: reads the games-in-games tree from a document,
+// validates all of it before any plugin object is made, builds it from
+// plugins, and runs it.
+//
+//   model:  {game: <game plugin>, ...}                the game family's model
+//   game:   {concept: <dynamics concept>, ..., players: [...]}
+//     players[i]: {name, plugin: <player>, period, ...,
+//                  anticipates: none | {concept: <subgame concept>, ...,
+//                                       follower: {plugin: <attacker>, ...}}}
+//   solver: {plugin: <solver>, ...}                     (default csdp)
+//   events: []                                          (realised attacks)
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "gig/attacker.h"
+#include "gig/concept.h"
+#include "gig/config.h"
+#include "gig/game.h"
+#include "gig/registry.h"
+#include "gig/solver.h"
+
+namespace gig {
+
+struct Composition {
+  std::shared_ptr<Game> game;
+  std::shared_ptr<DynamicsConcept> dynamics;
+  std::vector<PlayerNode> players;
+  std::shared_ptr<Solver> solver;
+  // The attacker whose best response is recorded at every step (the first
+  // follower any player anticipates); null when nobody anticipates one.
+  std::shared_ptr<Attacker> assessor;
+  Json config;   // the document as run, every default filled in
+  Json plugins;  // name, kind, version and library of every plugin used
+};
+
+// Throws ConfigError (bad document) or PluginError (a plugin misbehaved).
+Composition Compose(const Registry& registry, const Document& document);
+
+// The schema of the document's top level (for docs and `gig config`).
+Schema TopLevelSchema();
+
+}  // namespace gig

@@ -1,0 +1,59 @@
+// The Game interface: a game family's model. It owns what is fixed during a
+// run (for the MAS game: layers, links, weight function) and makes the initial
+// State; States are mutable values that players' Moves change.
+#pragma once
+
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "gig/plugin_object.h"
+
+namespace gig {
+
+using Json = nlohmann::ordered_json;
+
+class State {
+ public:
+  virtual ~State() = default;
+  virtual std::unique_ptr<State> Clone() const = 0;
+  // Largest change of any coordinate between two states (∞-norm), used by
+  // solution concepts to detect a fixed point.
+  virtual double DistanceTo(const State& other) const = 0;
+};
+
+// A player's decision, applicable to any state (so that simultaneous updates
+// can be merged): it changes only what its player controls.
+class Move {
+ public:
+  virtual ~Move() = default;
+  virtual void ApplyTo(State& state) const = 0;
+  virtual double Size() const = 0;  // ∞-norm of the change
+  virtual Json ToJson() const = 0;
+};
+
+// A follower's (attacker's) action, e.g. a set of links to jam.
+class Action {
+ public:
+  virtual ~Action() = default;
+  virtual Json ToJson() const = 0;
+};
+
+class Game : public PluginObject {
+ public:
+  virtual std::unique_ptr<State> InitialState() const = 0;
+  // What is recorded of a state at every step (for the MAS game: positions of
+  // all robots and the true λ₂).
+  virtual Json Describe(const State& state) const = 0;
+  // The static part of the model, recorded once (robot ids, links, ...).
+  virtual Json DescribeModel() const = 0;
+  // Named numbers of a state for the step table (steps.csv), e.g. "uav.1.x".
+  virtual std::vector<std::pair<std::string, double>> Columns(const State& state) const = 0;
+  // The common objective's name and value (λ₂ for the MAS game).
+  virtual std::string ValueName() const = 0;
+  virtual double Value(const State& state) const = 0;
+};
+
+}  // namespace gig

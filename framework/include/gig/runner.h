@@ -1,0 +1,30 @@
+// Running a composed game from a document: compose, run the top game's
+// dynamics, record, write. What `gig run` does, callable from tests.
+#pragma once
+
+#include <functional>
+#include <string>
+
+#include "gig/config.h"
+#include "gig/recorder.h"
+#include "gig/registry.h"
+
+namespace gig {
+
+struct RunOptions {
+  std::string output_dir;  // "" = do not write files
+  std::function<void(const Json& step)> on_step;  // progress, may be empty
+};
+
+struct RunReport {
+  Json result;  // the run.json document
+  RunOutcome outcome;
+};
+
+// Throws ConfigError/PluginError before anything is written when the
+// document is bad. If the run itself throws, what was recorded so far is
+// written with status "aborted" and the exception is rethrown.
+RunReport RunDocument(const Registry& registry, const Document& document,
+                      const RunOptions& options);
+
+}  // namespace gig

@@ -1,0 +1,343 @@
+#include "gig/config.h"
+
+#include <cctype>
+#include <cerrno>
+#include <charconv>
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <optional>
+#include <sstream>
+#include <vector>
+
+namespace gig {
+namespace {
+
+const char* kNotAMap = "the document must be a map of sections (model, game, solver, ...)";
+
+Document Parse(const std::string& text, const std::string& file) {
+  std::vector<YAML::Node> documents;
+  try {
+    documents = YAML::LoadAll(text);
+  } catch (const YAML::ParserException& e) {
+    int line = e.mark.is_null() || e.mark.line < 0 ? -1 : e.mark.line + 1;
+    throw ConfigError("", "invalid YAML: " + e.msg, line, file);
+  } catch (const YAML::Exception& e) {
+    throw ConfigError("", std::string("invalid YAML: ") + e.what(), -1, file);
+  }
+  if (documents.size() > 1) {
+    throw ConfigError("", "invalid YAML: the file holds " + std::to_string(documents.size()) +
+                              " documents (separated by ---); expected one",
+                      LineOf(documents[1]), file);
+  }
+  Document doc;
+  doc.source.file = file;
+  if (documents.empty() || !documents[0].IsMap()) {
+    throw ConfigError("", kNotAMap, documents.empty() ? -1 : LineOf(documents[0]), file);
+  }
+  doc.root.reset(documents[0]);
+  return doc;
+}
+
+// A deep copy made of new nodes (so it carries no marks: line -1).
+YAML::Node Fresh(const YAML::Node& src) {
+  YAML::Node out;
+  switch (src.Type()) {
+    case YAML::NodeType::Scalar:
+      out = YAML::Node(src.Scalar());
+      if (!src.Tag().empty()) out.SetTag(src.Tag());
+      break;
+    case YAML::NodeType::Sequence:
+      out = YAML::Node(YAML::NodeType::Sequence);
+      for (const auto& item : src) out.push_back(Fresh(item));
+      out.SetStyle(src.Style());
+      break;
+    case YAML::NodeType::Map:
+      out = YAML::Node(YAML::NodeType::Map);
+      for (const auto& kv : src) out.force_insert(Fresh(kv.first), Fresh(kv.second));
+      out.SetStyle(src.Style());
+      break;
+    default:
+      out = YAML::Node(YAML::NodeType::Null);
+      break;
+  }
+  return out;
+}
+
+std::string Trim(const std::string& s) {
+  size_t begin = 0, end = s.size();
+  while (begin < end && std::isspace(static_cast<unsigned char>(s[begin]))) ++begin;
+  while (end > begin && std::isspace(static_cast<unsigned char>(s[end - 1]))) --end;
+  return s.substr(begin, end - begin);
+}
+
+struct Step {
+  bool is_index = false;
+  std::string key;
+  size_t index = 0;
+  std::string path;  // the path up to and including this step
+};
+
+const char* Kind(const YAML::Node& node) {
+  if (!node.IsDefined() || node.IsNull()) return "empty";
+  if (node.IsMap()) return "a map";
+  if (node.IsSequence()) return "a list";
+  return "a scalar";
+}
+
+// --- scalar reading for ToJson (YAML 1.2 core schema, decimal) ----------------
+
+bool IsNullText(const std::string& s) {
+  return s.empty() || s == "~" || s == "null" || s == "Null" || s == "NULL";
+}
+
+std::optional<long long> IntegerText(const std::string& s) {
+  size_t i = (!s.empty() && (s[0] == '+' || s[0] == '-')) ? 1 : 0;
+  if (i >= s.size()) return std::nullopt;
+  for (size_t j = i; j < s.size(); ++j)
+    if (!std::isdigit(static_cast<unsigned char>(s[j]))) return std::nullopt;
+  long long value = 0;
+  const char* begin = s.data() + (s[0] == '+' ? 1 : 0);
+  auto [ptr, ec] = std::from_chars(begin, s.data() + s.size(), value);
+  if (ec != std::errc() || ptr != s.data() + s.size()) return std::nullopt;
+  return value;
+}
+
+std::optional<double> NumberText(const std::string& s) {
+  if (s.empty()) return std::nullopt;
+  size_t i = (s[0] == '+' || s[0] == '-') ? 1 : 0;
+  size_t digits = 0, j = i;
+  while (j < s.size() && std::isdigit(static_cast<unsigned char>(s[j]))) ++j, ++digits;
+  if (j < s.size() && s[j] == '.') {
+    ++j;
+    while (j < s.size() && std::isdigit(static_cast<unsigned char>(s[j]))) ++j, ++digits;
+  }
+  if (digits == 0) return std::nullopt;
+  if (j < s.size() && (s[j] == 'e' || s[j] == 'E')) {
+    ++j;
+    if (j < s.size() && (s[j] == '+' || s[j] == '-')) ++j;
+    size_t exp_digits = 0;
+    while (j < s.size() && std::isdigit(static_cast<unsigned char>(s[j]))) ++j, ++exp_digits;
+    if (exp_digits == 0) return std::nullopt;
+  }
+  if (j != s.size()) return std::nullopt;
+  double value = 0;
+  const char* begin = s.data() + (s[0] == '+' ? 1 : 0);
+  auto [ptr, ec] = std::from_chars(begin, s.data() + s.size(), value);
+  if (ec != std::errc() || ptr != s.data() + s.size() || !std::isfinite(value)) return std::nullopt;
+  return value;
+}
+
+// Block style, except that a list holding only scalars stays on one line.
+YAML::Node Styled(const YAML::Node& src) {
+  if (!src.IsDefined()) return YAML::Node();
+  switch (src.Type()) {
+    case YAML::NodeType::Sequence: {
+      YAML::Node out(YAML::NodeType::Sequence);
+      bool flat = src.size() > 0;
+      for (const auto& item : src) {
+        if (!item.IsScalar() && !item.IsNull()) flat = false;
+        out.push_back(Styled(item));
+      }
+      out.SetStyle(flat ? YAML::EmitterStyle::Flow : YAML::EmitterStyle::Block);
+      return out;
+    }
+    case YAML::NodeType::Map: {
+      YAML::Node out(YAML::NodeType::Map);
+      for (const auto& kv : src) out.force_insert(Styled(kv.first), Styled(kv.second));
+      out.SetStyle(YAML::EmitterStyle::Block);
+      return out;
+    }
+    default:
+      return Fresh(src);
+  }
+}
+
+}  // namespace
+
+Document LoadDocumentFile(const std::string& path) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) {
+    throw ConfigError("", "cannot read config file: it is a directory", -1, path);
+  }
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    throw ConfigError("", std::string("cannot read config file: ") + std::strerror(errno), -1,
+                      path);
+  }
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (in.bad()) {
+    throw ConfigError("", std::string("cannot read config file: ") + std::strerror(errno), -1,
+                      path);
+  }
+  return Parse(text.str(), path);
+}
+
+Document LoadDocumentString(const std::string& text, const std::string& name) {
+  return Parse(text, name);
+}
+
+void ApplyOverride(Document& doc, const std::string& assignment) {
+  const std::string where = "--set " + assignment;
+  auto fail = [&](const std::string& message) -> void {
+    throw ConfigError(where, message, -1, "");
+  };
+  size_t eq = assignment.find('=');
+  if (eq == std::string::npos) fail("expected key.path=value (no '=' found)");
+  const std::string path_text = Trim(assignment.substr(0, eq));
+  const std::string value_text = assignment.substr(eq + 1);
+  if (path_text.empty()) fail("empty key path before '='");
+
+  // Parse the path into steps.
+  std::vector<Step> steps;
+  std::string so_far;
+  size_t i = 0;
+  bool expect_key = true;  // at the start and after a '.'
+  while (i < path_text.size()) {
+    char c = path_text[i];
+    if (c == '[') {
+      size_t close = path_text.find(']', i);
+      if (close == std::string::npos) fail("unclosed '[' in '" + path_text + "'");
+      std::string digits = Trim(path_text.substr(i + 1, close - i - 1));
+      if (digits.empty() || digits.find_first_not_of("0123456789") != std::string::npos) {
+        fail("bad index '[" + path_text.substr(i + 1, close - i - 1) + "]' in '" + path_text +
+             "' (expected [<non-negative integer>])");
+      }
+      if (steps.empty()) fail("'" + path_text + "' starts with an index; it must start with a key");
+      Step step;
+      step.is_index = true;
+      auto [ptr, ec] = std::from_chars(digits.data(), digits.data() + digits.size(), step.index);
+      if (ec != std::errc()) fail("index '" + digits + "' is too large");
+      so_far += "[" + digits + "]";
+      step.path = so_far;
+      steps.push_back(step);
+      i = close + 1;
+      expect_key = false;
+      if (i < path_text.size() && path_text[i] != '.' && path_text[i] != '[') {
+        fail("expected '.' or '[' after ']' in '" + path_text + "'");
+      }
+    } else if (c == ']') {
+      fail("unmatched ']' in '" + path_text + "'");
+    } else if (c == '.') {
+      if (expect_key) fail("empty key in '" + path_text + "'");
+      expect_key = true;
+      ++i;
+    } else {
+      if (!expect_key) fail("expected '.' before a key in '" + path_text + "'");
+      size_t end = path_text.find_first_of(".[]", i);
+      if (end == std::string::npos) end = path_text.size();
+      Step step;
+      step.key = Trim(path_text.substr(i, end - i));
+      if (step.key.empty()) fail("empty key in '" + path_text + "'");
+      so_far += (so_far.empty() ? "" : ".") + step.key;
+      step.path = so_far;
+      steps.push_back(step);
+      i = end;
+      expect_key = false;
+    }
+  }
+  if (expect_key) fail("empty key at the end of '" + path_text + "'");
+
+  // Parse the value.
+  YAML::Node value;
+  try {
+    value = Fresh(YAML::Load(value_text));
+  } catch (const YAML::Exception& e) {
+    fail("the value is not valid YAML: " + e.msg);
+  }
+
+  // Walk down, creating missing maps, then set.
+  if (!doc.root.IsDefined() || doc.root.IsNull()) doc.root.reset(YAML::Node(YAML::NodeType::Map));
+  YAML::Node cur;
+  cur.reset(doc.root);
+  std::string parent_path;
+  for (size_t s = 0; s < steps.size(); ++s) {
+    const Step& step = steps[s];
+    const bool last = s + 1 == steps.size();
+    if (step.is_index) {
+      if (!cur.IsSequence()) {
+        fail(parent_path + ": cannot take item [" + std::to_string(step.index) + "] of " +
+             Kind(cur) + " (not a list)");
+      }
+      if (step.index >= cur.size()) {
+        fail(step.path + ": index " + std::to_string(step.index) + " out of range (the list has " +
+             std::to_string(cur.size()) + (cur.size() == 1 ? " item)" : " items)"));
+      }
+      if (last) {
+        cur[step.index] = value;
+        return;
+      }
+      YAML::Node next = cur[step.index];
+      cur.reset(next);
+    } else {
+      if (cur.IsNull()) {
+        cur = YAML::Node(YAML::NodeType::Map);  // rewrites the empty value in place
+      } else if (!cur.IsMap()) {
+        fail((parent_path.empty() ? std::string("the document") : parent_path) + ": cannot set key '" +
+             step.key + "' in " + Kind(cur) + " (not a map)");
+      }
+      if (last) {
+        cur[step.key] = value;
+        return;
+      }
+      if (!cur[step.key].IsDefined()) cur[step.key] = YAML::Node(YAML::NodeType::Map);
+      YAML::Node next = cur[step.key];
+      cur.reset(next);
+    }
+    parent_path = step.path;
+  }
+}
+
+std::string EmitYaml(const YAML::Node& node) {
+  YAML::Emitter out;
+  out.SetMapFormat(YAML::Block);
+  out.SetSeqFormat(YAML::Block);
+  out << Styled(node);
+  std::string text = out.c_str();
+  if (!text.empty() && text.back() != '\n') text += '\n';
+  return text;
+}
+
+nlohmann::ordered_json ToJson(const YAML::Node& node) {
+  if (!node.IsDefined()) return nullptr;
+  switch (node.Type()) {
+    case YAML::NodeType::Null:
+    case YAML::NodeType::Undefined:
+      return nullptr;
+    case YAML::NodeType::Scalar: {
+      const std::string& s = node.Scalar();
+      if (node.Tag() == "!") return s;  // quoted or block scalar: a string
+      if (IsNullText(s)) return nullptr;
+      if (s == "true" || s == "True" || s == "TRUE") return true;
+      if (s == "false" || s == "False" || s == "FALSE") return false;
+      if (auto i = IntegerText(s)) return *i;
+      if (auto d = NumberText(s)) return *d;
+      return s;
+    }
+    case YAML::NodeType::Sequence: {
+      nlohmann::ordered_json out = nlohmann::ordered_json::array();
+      for (const auto& item : node) out.push_back(ToJson(item));
+      return out;
+    }
+    case YAML::NodeType::Map: {
+      nlohmann::ordered_json out = nlohmann::ordered_json::object();
+      for (const auto& kv : node) {
+        std::string key;
+        if (kv.first.IsScalar()) {
+          key = kv.first.Scalar();
+        } else {
+          YAML::Emitter e;
+          e << YAML::Flow << kv.first;
+          key = e.c_str();
+        }
+        out[key] = ToJson(kv.second);
+      }
+      return out;
+    }
+  }
+  return nullptr;
+}
+
+}  // namespace gig

@@ -1,0 +1,179 @@
+#include "gig/recorder.h"
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "gig/error.h"
+
+#ifndef GIG_VERSION
+#define GIG_VERSION "unknown"
+#endif
+
+namespace gig {
+
+namespace {
+
+std::string Number(double v) {
+  if (!std::isfinite(v)) return "";
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.10g", v);
+  return buf;
+}
+
+std::string CsvField(const std::string& s) {
+  if (s.find_first_of(",\"\n") == std::string::npos) return s;
+  std::string out = "\"";
+  for (char ch : s) out += ch == '"' ? std::string("\"\"") : std::string(1, ch);
+  return out + "\"";
+}
+
+}  // namespace
+
+void WriteFileAtomically(const std::string& path, const std::string& content) {
+  const std::string tmp = path + ".tmp";
+  {
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    if (!out) throw Error("cannot write " + tmp);
+    out << content;
+    out.flush();
+    if (!out) throw Error("cannot write " + tmp);
+  }
+  std::error_code ec;
+  std::filesystem::rename(tmp, path, ec);
+  if (ec) throw Error("cannot rename " + tmp + " to " + path + ": " + ec.message());
+}
+
+RunRecorder::RunRecorder(const Composition& composition) : composition_(composition) {}
+
+void RunRecorder::OnStep(int step, const State& state, const std::vector<MoveRecord>& moves) {
+  const Game& game = *composition_.game;
+  const std::string value_name = game.ValueName();
+  Json s = Json::object();
+  s["step"] = step;
+  Json described = game.Describe(state);
+  s[value_name] = described[value_name];
+  std::string attack_text;
+  double attacked = NAN;
+  if (composition_.assessor) {
+    AttackResponse worst = composition_.assessor->BestResponse(state);
+    attacked = worst.value;
+    s[value_name + "_attacked"] = worst.value;
+    s["worst_attack"] = worst.action ? worst.action->ToJson() : Json::array();
+    attack_text = s["worst_attack"].dump();
+  }
+  for (auto it = described.begin(); it != described.end(); ++it)
+    if (it.key() != value_name) s[it.key()] = it.value();
+
+  Json move_list = Json::array();
+  std::string moved;
+  for (const auto& m : moves) {
+    Json j = Json::object();
+    j["player"] = m.player;
+    if (m.skipped) {
+      j["skipped"] = true;
+      j["reason"] = "nothing moved since its last update";
+    } else {
+      const Response& r = m.response;
+      j["alpha"] = r.value;
+      j["status"] = ToString(r.solve.status);
+      j["solver_code"] = r.solve.solver_code;
+      j["solver_message"] = r.solve.solver_message;
+      j["iterations"] = r.solve.iterations;
+      j["seconds"] = r.solve.seconds;
+      j["move_size"] = r.move ? r.move->Size() : 0.0;
+      j["move"] = r.move ? r.move->ToJson() : Json::object();
+      j["details"] = r.details;
+      moved += (moved.empty() ? "" : "+") + m.player;
+    }
+    move_list.push_back(j);
+  }
+  s["moves"] = move_list;
+  steps_.push_back(s);
+
+  // The step table: fixed columns, then one group per player, then the game's.
+  std::vector<std::string> header{"step", value_name, value_name + "_attacked", "worst_attack",
+                                  "moved"};
+  std::vector<std::string> row{std::to_string(step), Number(game.Value(state)), Number(attacked),
+                               attack_text, moved};
+  for (const auto& p : composition_.players) {
+    header.insert(header.end(), {p.name + ".alpha", p.name + ".status", p.name + ".iterations",
+                                 p.name + ".seconds"});
+    const MoveRecord* mine = nullptr;
+    for (const auto& m : moves)
+      if (m.player == p.name && !m.skipped) mine = &m;
+    if (mine) {
+      row.insert(row.end(), {Number(mine->response.value), ToString(mine->response.solve.status),
+                             std::to_string(mine->response.solve.iterations),
+                             Number(mine->response.solve.seconds)});
+    } else {
+      row.insert(row.end(), {"", "", "", ""});
+    }
+  }
+  for (const auto& [name, v] : game.Columns(state)) {
+    header.push_back(name);
+    row.push_back(Number(v));
+  }
+  if (csv_header_.empty()) csv_header_ = header;
+  csv_rows_.push_back(row);
+  if (on_step) on_step(s);
+}
+
+Json RunRecorder::Result(const RunOutcome& outcome, double wall_seconds,
+                         const std::string& status) const {
+  const std::string value_name = composition_.game->ValueName();
+  Json r = Json::object();
+  r["format"] = "gig-run";
+  r["format_version"] = 1;
+  r["gig_version"] = GIG_VERSION;
+  r["status"] = status;
+  r["config"] = composition_.config;
+  r["plugins"] = composition_.plugins;
+  r["model"] = composition_.game->DescribeModel();
+  Json summary = Json::object();
+  summary["steps"] = outcome.steps;
+  summary["converged"] = outcome.converged;
+  summary["solver_failures"] = outcome.solver_failures;
+  if (!steps_.empty()) {
+    const Json& last = steps_.back();
+    summary[value_name] = last[value_name];
+    if (last.contains(value_name + "_attacked")) {
+      summary[value_name + "_attacked"] = last[value_name + "_attacked"];
+      summary["worst_attack"] = last["worst_attack"];
+    }
+  }
+  double solve_seconds = 0.0;
+  int solves = 0;
+  for (const auto& s : steps_)
+    for (const auto& m : s["moves"])
+      if (m.contains("seconds")) {
+        solve_seconds += m["seconds"].get<double>();
+        ++solves;
+      }
+  summary["solves"] = solves;
+  summary["solve_seconds"] = solve_seconds;
+  summary["wall_seconds"] = wall_seconds;
+  r["summary"] = summary;
+  r["steps"] = steps_;
+  return r;
+}
+
+void RunRecorder::Write(const std::string& dir, const Json& result) const {
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec) throw Error("cannot create output folder " + dir + ": " + ec.message());
+  WriteFileAtomically(dir + "/run.json", result.dump(1) + "\n");
+  std::ostringstream csv;
+  for (std::size_t i = 0; i < csv_header_.size(); ++i)
+    csv << (i ? "," : "") << CsvField(csv_header_[i]);
+  csv << "\n";
+  for (const auto& row : csv_rows_) {
+    for (std::size_t i = 0; i < row.size(); ++i) csv << (i ? "," : "") << CsvField(row[i]);
+    csv << "\n";
+  }
+  WriteFileAtomically(dir + "/steps.csv", csv.str());
+}
+
+}  // namespace gig

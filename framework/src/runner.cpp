@@ -1,0 +1,37 @@
+#include "gig/runner.h"
+
+#include <chrono>
+
+#include "gig/engine.h"
+
+namespace gig {
+
+RunReport RunDocument(const Registry& registry, const Document& document,
+                      const RunOptions& options) {
+  Composition composition = Compose(registry, document);
+  RunRecorder recorder(composition);
+  recorder.on_step = options.on_step;
+  std::unique_ptr<State> state = composition.game->InitialState();
+
+  const auto start = std::chrono::steady_clock::now();
+  auto elapsed = [&] {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  };
+  RunReport report;
+  try {
+    report.outcome = composition.dynamics->Run(composition.players, *state, *composition.solver,
+                                               recorder);
+  } catch (...) {
+    if (!options.output_dir.empty())
+      recorder.Write(options.output_dir, recorder.Result(report.outcome, elapsed(), "aborted"));
+    throw;
+  }
+  const std::string status = report.outcome.solver_failures > 0 ? "solver-failures"
+                             : report.outcome.converged         ? "converged"
+                                                                : "step-limit";
+  report.result = recorder.Result(report.outcome, elapsed(), status);
+  if (!options.output_dir.empty()) recorder.Write(options.output_dir, report.result);
+  return report;
+}
+
+}  // namespace gig

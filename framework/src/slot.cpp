@@ -1,0 +1,36 @@
+#include "gig/slot.h"
+
+namespace gig {
+
+SlotSection ValidateSlot(const Registry& registry, const std::string& kind, const YAML::Node& node,
+                         const std::string& path, const SourceInfo& source,
+                         const std::string& selector, const Schema* extra) {
+  if (node && node.IsScalar() && !node.IsNull()) {
+    // Shorthand: `solver: csdp` means `solver: {plugin: csdp}`.
+    YAML::Node expanded(YAML::NodeType::Map);
+    expanded[selector] = node.Scalar();
+    return ValidateSlot(registry, kind, expanded, path, source, selector, extra);
+  }
+  if (!node || node.IsNull() || !node.IsMap())
+    throw ConfigError(path, "expected a map with a '" + selector + "' key naming a " + kind +
+                                " plugin",
+                      LineOf(node), source.file);
+  const YAML::Node name = node[selector];
+  if (!name || !name.IsScalar())
+    throw ConfigError(path, "missing required key '" + selector + "' (the " + kind +
+                                " plugin to use)",
+                      LineOf(node), source.file);
+  const PluginSpec& spec =
+      registry.Require(name.Scalar(), kind, JoinPath(path, selector), LineOf(name));
+  Schema schema;
+  schema.String(selector, "the " + kind + " plugin").Required();
+  if (extra) schema.Merge(*extra);
+  schema.Merge(spec.schema);
+  SlotSection slot;
+  slot.spec = &spec;
+  slot.normalized = Validate(node, schema, path, source);
+  slot.params = Params(slot.normalized, path, source);
+  return slot;
+}
+
+}  // namespace gig

@@ -1,0 +1,16 @@
+# The MAS connectivity game: a shared library with the model (so that its
+# types are shared by the game, player and attacker plugins) and the plugin
+# library with the game, the weight functions and the operator player.
+find_package(Boost 1.74 REQUIRED)  # Boost.Graph is header-only
+add_library(gig_mas SHARED
+  src/model.cpp src/network.cpp src/topology.cpp src/state.cpp
+  src/mas_game.cpp src/operator_program.cpp)
+target_include_directories(gig_mas PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:include>)
+target_link_libraries(gig_mas PUBLIC gig::framework PRIVATE Boost::boost)
+set_target_properties(gig_mas PROPERTIES OUTPUT_NAME gig-mas)
+
+gig_add_plugin(NAME gig_mas_connectivity
+  SOURCES src/plugin_manifest.cpp src/exponential_decay.cpp src/operator_player.cpp
+  LIBS gig_mas)

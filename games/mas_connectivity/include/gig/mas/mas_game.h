@@ -1,0 +1,56 @@
+// The MAS connectivity game (plugin "mas-connectivity"): the model of
+// multi-layer robot networks and what is recorded of a configuration.
+//
+// Config (section `model`):
+//   weight:          {plugin: exponential-decay, ...} the link weight f
+//   layers:          list of {name, altitude, min_distance, links, robots}
+//                    robots: [[x, y], ...] (z is the layer's altitude);
+//                    robot ids are <layer>.<k>, k from 1
+//                    links: complete | none | [[a, b], ...] (a, b: k or id)
+//   cross_layer:     {links: complete | none | [[id, id], ...], min_distance}
+//   protected_links: [[id, id], ...] links no attacker may cut
+#pragma once
+
+#include <memory>
+
+#include "gig/game.h"
+#include "gig/mas/model.h"
+#include "gig/mas/state.h"
+#include "gig/params.h"
+#include "gig/plugin.h"
+
+namespace gig::mas {
+
+class MasGame : public Game {
+ public:
+  explicit MasGame(std::shared_ptr<const Model> model) : model_(std::move(model)) {}
+
+  std::unique_ptr<State> InitialState() const override;
+  Json Describe(const State& state) const override;
+  Json DescribeModel() const override;
+  std::vector<std::pair<std::string, double>> Columns(const State& state) const override;
+  std::string ValueName() const override { return "lambda2"; }
+  double Value(const State& state) const override;
+
+  const Model& model() const { return *model_; }
+  std::shared_ptr<const Model> shared_model() const { return model_; }
+
+  // Robot list of a `controls` entry: a layer name or robot ids.
+  // Throws ConfigError at `params.Error(key, ...)` for unknown names.
+  std::vector<int> ResolveRobots(const Params& params, const std::string& key) const;
+
+  // The JSON name of a link: ["ugv.3", "ugv.4"].
+  Json LinkName(int link) const;
+
+ private:
+  std::shared_ptr<const Model> model_;
+};
+
+// Casts with a clear error when a plugin is composed with another game.
+const MasGame& AsMasGame(const std::shared_ptr<const Game>& game, const std::string& plugin);
+
+// The schema of the `model` section and the factory that parses it.
+Schema MasGameSchema();
+std::unique_ptr<PluginObject> CreateMasGame(const CreateContext& ctx);
+
+}  // namespace gig::mas

@@ -1,0 +1,58 @@
+// The MAS game's state (robot positions) and moves (displacements of the
+// robots one player controls).
+#pragma once
+
+#include <Eigen/Dense>
+#include <vector>
+
+#include "gig/game.h"
+
+namespace gig::mas {
+
+class MasState : public State {
+ public:
+  explicit MasState(Eigen::MatrixXd positions) : positions_(std::move(positions)) {}
+  std::unique_ptr<State> Clone() const override { return std::make_unique<MasState>(*this); }
+  double DistanceTo(const State& other) const override;
+
+  const Eigen::MatrixXd& positions() const { return positions_; }  // n×3
+  Eigen::MatrixXd& positions() { return positions_; }
+
+ private:
+  Eigen::MatrixXd positions_;
+};
+
+// Casts with a clear error when a state of another game is handed over.
+const MasState& AsMas(const State& state);
+MasState& AsMas(State& state);
+
+class Displacement : public Move {
+ public:
+  Displacement(std::vector<int> robots, Eigen::MatrixXd deltas, std::vector<std::string> ids)
+      : robots_(std::move(robots)), deltas_(std::move(deltas)), ids_(std::move(ids)) {}
+  void ApplyTo(State& state) const override;
+  double Size() const override;
+  Json ToJson() const override;
+  const std::vector<int>& robots() const { return robots_; }
+  const Eigen::MatrixXd& deltas() const { return deltas_; }  // one row per robot, 3 columns
+
+ private:
+  std::vector<int> robots_;
+  Eigen::MatrixXd deltas_;
+  std::vector<std::string> ids_;
+};
+
+// A jamming action: the links (indices into Model::links()) that are cut.
+class LinkCut : public Action {
+ public:
+  LinkCut(std::vector<int> links, Json description)
+      : links_(std::move(links)), description_(std::move(description)) {}
+  const std::vector<int>& links() const { return links_; }
+  Json ToJson() const override { return description_; }
+
+ private:
+  std::vector<int> links_;
+  Json description_;
+};
+
+}  // namespace gig::mas

@@ -1,0 +1,34 @@
+// The layer operator (plugin "mas-operator"): moves the robots it controls to
+// maximise λ₂ robustly against the anticipated attacks, by solving the
+// paper's problem Q̄ᵧᵏ (eq. ap2) as the SDP of operator_program.h.
+//
+// Parameters: controls (layers or robot ids), max_move (dᵧ), formulation
+// (paper: with the EDM constraint, facially reduced; linearized: without).
+#pragma once
+
+#include "gig/mas/mas_game.h"
+#include "gig/mas/operator_program.h"
+#include "gig/player.h"
+
+namespace gig::mas {
+
+class OperatorPlayer : public Player {
+ public:
+  OperatorPlayer(std::shared_ptr<const Model> model, std::vector<int> controlled, double max_move,
+                 Formulation formulation);
+  Response BestResponse(const State& state,
+                        const std::vector<std::shared_ptr<const Action>>& anticipated,
+                        Solver& solver) override;
+
+  static Schema ParamSchema();
+  static std::unique_ptr<PluginObject> Create(const CreateContext& ctx);
+
+ private:
+  std::shared_ptr<const Model> model_;
+  std::vector<int> controlled_;
+  std::vector<std::string> ids_;
+  double max_move_;
+  Formulation formulation_;
+};
+
+}  // namespace gig::mas

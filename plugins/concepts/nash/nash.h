@@ -1,0 +1,33 @@
+// Nash best-response dynamics (plugin "nash", the paper's Algorithm 1).
+//
+// Steps k = 1, 2, ...: a player is due at step k when k is a multiple of its
+// period. A due player whose view has not changed since its last update
+// (no robot moved more than `tolerance` in the last `period` steps) keeps its
+// move; otherwise it computes its best response in its own subgame. Order
+// `sequential`: due players update one after another, in config order, each
+// seeing the previous one's move; `simultaneous`: all respond to the same
+// state and their moves are applied together. The run stops at a fixed
+// point (after max(period) steps, no robot moved more than `tolerance` over
+// any player's period) or at `max_steps`.
+#pragma once
+
+#include "gig/concept.h"
+#include "gig/plugin.h"
+
+namespace gig::concepts {
+
+class Nash : public DynamicsConcept {
+ public:
+  Nash(bool sequential, double tolerance, int max_steps)
+      : sequential_(sequential), tolerance_(tolerance), max_steps_(max_steps) {}
+  RunOutcome Run(std::vector<PlayerNode>& players, State& state, Solver& solver,
+                 RunObserver& observer) override;
+  static Schema ParamSchema();
+
+ private:
+  bool sequential_;
+  double tolerance_;
+  int max_steps_;
+};
+
+}  // namespace gig::concepts
