@@ -291,9 +291,7 @@ void ApplyOverride(Document& doc, const std::string& assignment) {
 }
 
 std::string EmitYaml(const YAML::Node& node) {
-  YAML::Emitter out;
-  out.SetMapFormat(YAML::Block);
-  out.SetSeqFormat(YAML::Block);
+  YAML::Emitter out;  // (a global Block format would override the node styles)
   out << Styled(node);
   std::string text = out.c_str();
   if (!text.empty() && text.back() != '\n') text += '\n';

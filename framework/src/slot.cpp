@@ -20,8 +20,13 @@ SlotSection ValidateSlot(const Registry& registry, const std::string& kind, cons
     throw ConfigError(path, "missing required key '" + selector + "' (the " + kind +
                                 " plugin to use)",
                       LineOf(node), source.file);
-  const PluginSpec& spec =
-      registry.Require(name.Scalar(), kind, JoinPath(path, selector), LineOf(name));
+  const PluginSpec* found = nullptr;
+  try {
+    found = &registry.Require(name.Scalar(), kind, JoinPath(path, selector), LineOf(name));
+  } catch (const ConfigError& e) {
+    throw ConfigError(e.path(), e.message(), e.line(), source.file);
+  }
+  const PluginSpec& spec = *found;
   Schema schema;
   schema.String(selector, "the " + kind + " plugin").Required();
   if (extra) schema.Merge(*extra);
@@ -29,6 +34,15 @@ SlotSection ValidateSlot(const Registry& registry, const std::string& kind, cons
   SlotSection slot;
   slot.spec = &spec;
   slot.normalized = Validate(node, schema, path, source);
+  // Nested plugin sections are validated against their own plugins' schemas,
+  // so that the whole tree is checked and echoed with its defaults.
+  for (const ParamSpec& p : spec.schema.specs()) {
+    if (p.slot_kind.empty()) continue;
+    const YAML::Node sub = slot.normalized[p.key];
+    if (!sub || sub.IsNull()) continue;
+    slot.normalized[p.key] =
+        ValidateSlot(registry, p.slot_kind, sub, JoinPath(path, p.key), source).normalized;
+  }
   slot.params = Params(slot.normalized, path, source);
   return slot;
 }

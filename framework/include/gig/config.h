@@ -11,6 +11,7 @@
 
 #include <nlohmann/json.hpp>
 #include <string>
+#include <utility>
 
 #include "gig/error.h"
 #include "gig/params.h"
@@ -21,9 +22,14 @@ struct Document {
   YAML::Node root;    // a map
   SourceInfo source;  // where it came from
 
+  Document() = default;
+  Document(YAML::Node root_node, SourceInfo source_info)
+      : root(root_node), source(std::move(source_info)) {}
+  Document(const Document&) = default;
+  Document(Document&&) = default;
   // YAML::Node's assignment overwrites the node it referred to (so assigning
   // a document would rewrite the tree it held before, and everything sharing
-  // it); this rebinds to the other document instead (moves use it too).
+  // it); these rebind to the other document instead.
   Document& operator=(const Document& other) {
     if (this != &other) {
       root.reset(other.root);
@@ -31,6 +37,7 @@ struct Document {
     }
     return *this;
   }
+  Document& operator=(Document&& other) { return *this = static_cast<const Document&>(other); }
 };
 
 // Reads and parses a file. Throws ConfigError:

@@ -76,6 +76,9 @@ struct ParamSpec {
   std::vector<std::string> choices;      // kEnum
   std::shared_ptr<const Schema> element;  // kObject / kList of objects
   std::optional<ParamType> element_type;  // kList of scalars
+  // kAny filled by a plugin of this kind ({plugin: <name>, ...}): the engine
+  // validates it against that plugin's schema (see slot.h).
+  std::string slot_kind;
 };
 
 // Fluent construction:
@@ -117,6 +120,12 @@ class Schema {
   Builder ListOfScalars(const std::string& key, ParamType element_type,
                         const std::string& doc);
   Builder Any(const std::string& key, const std::string& doc);
+  // A nested plugin section {plugin: <name>, ...} of plugins of `kind`.
+  Builder Slot(const std::string& key, const std::string& kind, const std::string& doc) {
+    Builder b = Any(key, doc);
+    specs_.back().slot_kind = kind;
+    return Builder(&specs_.back());
+  }
 
   // Keys matching none of the specs are errors unless allowed here.
   Schema& AllowUnknownKeys(bool allow = true);

@@ -120,7 +120,8 @@ Schema MasGameSchema() {
       .Default(0.0)
       .Min(0.0);
   Schema s;
-  s.Any("weight", "link weight function f of squared distance: {plugin: exponential-decay, ...}")
+  s.Slot("weight", kWeightKind,
+         "link weight function f of squared distance: {plugin: exponential-decay, ...}")
       .Required();
   s.ListOf("layers", layer, "the layers of robots").Required();
   s.Object("cross_layer", cross, "links and minimum distance between layers")

@@ -271,7 +271,7 @@ TEST(EmitYaml, BlockStyleRoundTrip) {
   Document doc = Case();
   std::string text = EmitYaml(doc.root);
   EXPECT_THAT(text, StartsWith("model:\n  layers:\n"));
-  EXPECT_THAT(text, HasSubstr("robots:\n      - [0, 0]\n"));
+  EXPECT_THAT(text, HasSubstr("    - robots:\n        - [0, 0]\n        - [1, 0]\n"));
   EXPECT_THAT(text, HasSubstr("game:\n  players:\n    - name: leader\n      max_move: 0.2\n"));
   EXPECT_EQ(text.back(), '\n');
   YAML::Node again = YAML::Load(text);

@@ -79,6 +79,8 @@ void ExpectSolvedFeasibly(const ConvexProgram& program, const SolveResult& r) {
   ASSERT_EQ(r.y.size(), program.num_variables());
   EXPECT_LE(program.MaxViolation(r.y), kTol);
   EXPECT_NEAR(r.objective, program.objective().dot(r.y), 1e-12);
+  // The dual bound closes the gap at an optimum.
+  EXPECT_NEAR(r.dual_objective, r.objective, kTol * (1.0 + std::abs(r.objective)));
 }
 
 TEST(CsdpSolverTest, MaximisedShiftEqualsMinimumEigenvalue) {

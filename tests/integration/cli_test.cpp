@@ -1,0 +1,179 @@
+// The gig program as a user runs it: outputs, overrides, plugin listing, and
+// bad input (clear error with key path and line, exit status 2, nothing
+// written).
+#include <gtest/gtest.h>
+#include <gmock/gmock.h>
+
+#include <filesystem>
+#include <fstream>
+#include <regex>
+
+#include "run_helpers.h"
+
+namespace gig::testing {
+namespace {
+
+using ::testing::HasSubstr;
+namespace fs = std::filesystem;
+
+std::string ReadFile(const std::string& path) {
+  std::ifstream in(path);
+  return std::string(std::istreambuf_iterator<char>(in), {});
+}
+
+std::string Case1Text() { return ReadFile(ExamplePath("paper/case1.yaml")); }
+
+// Writes case 1 with `from` replaced by `to` (which must occur) and returns
+// the file's path.
+std::string WriteVariant(const std::string& name, const std::string& from, const std::string& to) {
+  std::string text = Case1Text();
+  const auto at = text.find(from);
+  EXPECT_NE(at, std::string::npos) << "case1.yaml no longer contains: " << from;
+  if (at != std::string::npos) text.replace(at, from.size(), to);
+  const std::string path = TempDir("cfg-" + name) + "/" + name + ".yaml";
+  std::ofstream(path) << text;
+  return path;
+}
+
+int LineOf(const std::string& path, const std::string& needle) {
+  std::ifstream in(path);
+  std::string line;
+  for (int n = 1; std::getline(in, line); ++n)
+    if (line.find(needle) != std::string::npos) return n;
+  return -1;
+}
+
+struct BadInputCase {
+  std::string name;
+  std::string from, to;       // edit of case1.yaml
+  std::string line_marker;    // text on the line the error must name
+  std::string expected;       // part of the message
+};
+
+void PrintTo(const BadInputCase& c, std::ostream* os) { *os << c.name; }
+
+class BadInput : public ::testing::TestWithParam<BadInputCase> {};
+
+TEST_P(BadInput, FailsWithPathLineAndExitStatus2AndWritesNothing) {
+  const BadInputCase& c = GetParam();
+  const std::string cfg = WriteVariant(c.name, c.from, c.to);
+  const std::string out = TempDir("out-" + c.name) + "/result";
+  CommandResult r = RunGig("run " + cfg + " -o " + out);
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_THAT(r.output, HasSubstr(c.expected));
+  if (c.line_marker.empty()) {
+    // Where the parser noticed the problem: any line, but a line.
+    EXPECT_TRUE(std::regex_search(r.output, std::regex(cfg + ":[0-9]+: "))) << r.output;
+  } else {
+    const int line = LineOf(cfg, c.line_marker);
+    ASSERT_GT(line, 0);
+    EXPECT_THAT(r.output, HasSubstr(cfg + ":" + std::to_string(line) + ":")) << r.output;
+  }
+  EXPECT_FALSE(fs::exists(out)) << "output written despite the error";
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Case1Variants, BadInput,
+    ::testing::Values(
+        BadInputCase{"invalid_yaml", "cross_layer: {links: complete, min_distance: 1.2}",
+                     "cross_layer: {links: complete, min_distance: 1.2", "",
+                     "invalid YAML"},
+        BadInputCase{"unknown_key", "      max_move: 0.2\n      formulation: paper\n      anticipates:\n        concept: stackelberg\n        follower: {plugin: jamming-exact, budget: 1, targets: all}\n    - name: P2",
+                     "      max_mvoe: 0.2\n      formulation: paper\n      anticipates:\n        concept: stackelberg\n        follower: {plugin: jamming-exact, budget: 1, targets: all}\n    - name: P2",
+                     "max_mvoe", "game.players[0].max_mvoe: unknown key 'max_mvoe'; did you mean 'max_move'?"},
+        BadInputCase{"too_close", "robots: [[3, 1], [3, 2]]", "robots: [[3, 1], [3, 1.5]]",
+                     "[[3, 1], [3, 1.5]]", "model.layers[0].robots[1]: robot uav.2"},
+        BadInputCase{"missing_robot", "[5, 6], [3, 4]]", "[5, 6], [3, 7]]", "[3, 7]]",
+                     "model.layers[1].links[6][1]: no robot 7 in layer 'ugv'"},
+        BadInputCase{"period_zero", "      period: 2", "      period: 0", "period: 0",
+                     "game.players[0].period: expected an integer ≥ 1, got 0"},
+        BadInputCase{"negative_budget",
+                     "follower: {plugin: jamming-exact, budget: 1, targets: all}\n    - name: P2",
+                     "follower: {plugin: jamming-exact, budget: -1, targets: all}\n    - name: P2",
+                     "budget: -1", "game.players[0].anticipates.follower.budget: expected an integer ≥ 1, got -1"},
+        BadInputCase{"budget_too_large",
+                     "follower: {plugin: jamming-exact, budget: 1, targets: all}\n    - name: P2",
+                     "follower: {plugin: jamming-exact, budget: 13, targets: cross-layer}\n    - name: P2",
+                     "budget: 13", "game.players[0].anticipates.follower.budget: expected an integer ≤ 12"},
+        BadInputCase{"unknown_plugin", "plugin: jamming-exact, budget: 1", "plugin: jamming-exakt, budget: 1",
+                     "jamming-exakt", "did you mean 'jamming-exact'?"}),
+    [](const auto& info) { return info.param.name; });
+
+TEST(Cli, RunWithoutFileRunsEmbeddedCase1AndWritesResults) {
+  const std::string out = TempDir("embedded") + "/out";
+  CommandResult r = RunGig("run -o " + out + " --set game.schedule.max_steps=4");
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_THAT(r.output, HasSubstr("steps: 4"));
+  EXPECT_THAT(r.output, HasSubstr("final lambda2 under the worst anticipated attack"));
+  const Json run = Json::parse(ReadFile(out + "/run.json"));
+  EXPECT_EQ(run["format"], "gig-run");
+  EXPECT_EQ(run["steps"].size(), 5u);  // step 0 and steps 1..4
+  EXPECT_EQ(run["config"]["game"]["schedule"]["max_steps"], 4);
+  // Every default filled in: keys the file does not set appear in the echo.
+  EXPECT_EQ(run["config"]["model"]["weight"]["cap_below_c1"], false);
+  EXPECT_EQ(run["config"]["game"]["players"][0]["anticipates"]["anticipation"], "enumerate");
+  const Json& step4 = run["steps"][4];
+  for (const char* key : {"lambda2", "lambda2_attacked", "worst_attack", "positions", "moves"})
+    EXPECT_TRUE(step4.contains(key)) << key;
+  const Json& move = step4["moves"][0];
+  for (const char* key : {"player", "alpha", "status", "iterations", "seconds"})
+    EXPECT_TRUE(move.contains(key)) << key;
+  EXPECT_EQ(move["status"], "optimal");
+  EXPECT_GT(move["iterations"].get<int>(), 0);
+  const std::string csv = ReadFile(out + "/steps.csv");
+  EXPECT_THAT(csv, HasSubstr("step,lambda2,lambda2_attacked"));
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 6);  // header + 5 steps
+  EXPECT_FALSE(fs::exists(out + "/run.json.tmp"));
+}
+
+TEST(Cli, SetOverridesAPlayerParameter) {
+  const std::string out = TempDir("set") + "/out";
+  CommandResult r = RunGig("run " + ExamplePath("paper/case1.yaml") + " -o " + out +
+                           " --set game.schedule.max_steps=2 --set game.players[0].max_move=0.05");
+  ASSERT_EQ(r.status, 0) << r.output;
+  const Json run = Json::parse(ReadFile(out + "/run.json"));
+  EXPECT_EQ(run["config"]["game"]["players"][0]["max_move"], 0.05);
+  EXPECT_LE(run["steps"][2]["moves"][0]["move_size"].get<double>(), 0.05 + 1e-7);
+}
+
+TEST(Cli, BadOverrideIsABadInputError) {
+  CommandResult r = RunGig("run --set game.players[5].max_move=1 -o " + TempDir("badset"));
+  EXPECT_EQ(r.status, 2);
+  EXPECT_THAT(r.output, HasSubstr("out of range"));
+}
+
+TEST(Cli, PluginsListsEveryBuiltInPluginFromItsManifest) {
+  CommandResult r = RunGig("plugins");
+  ASSERT_EQ(r.status, 0) << r.output;
+  for (const char* name : {"csdp", "nash", "stackelberg", "mas-connectivity", "mas-operator",
+                           "exponential-decay", "jamming-exact"})
+    EXPECT_THAT(r.output, HasSubstr(name));
+}
+
+TEST(Cli, PluginsNameShowsParametersWithTypesAndDefaults) {
+  CommandResult r = RunGig("plugins jamming-exact");
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_THAT(r.output, HasSubstr("budget"));
+  EXPECT_THAT(r.output, HasSubstr("int"));
+  EXPECT_THAT(r.output, HasSubstr("default: 1"));
+  EXPECT_THAT(r.output, HasSubstr("targets"));
+  EXPECT_EQ(RunGig("plugins no-such-plugin").status, 2);
+}
+
+TEST(Cli, HelpDocumentsEachSubcommand) {
+  EXPECT_THAT(RunGig("--help").output, HasSubstr("run [FILE]"));
+  EXPECT_THAT(RunGig("run --help").output, HasSubstr("--set"));
+  EXPECT_THAT(RunGig("plugins --help").output, HasSubstr("parameters"));
+}
+
+TEST(Registry, BuiltInPluginsAreExactlyTheExpectedSet) {
+  std::set<std::string> names;
+  for (const auto& info : BuiltRegistry().List()) names.insert(info.name);
+  EXPECT_EQ(names, (std::set<std::string>{"csdp", "exponential-decay", "jamming-exact",
+                                          "mas-connectivity", "mas-operator", "nash",
+                                          "stackelberg"}));
+  EXPECT_TRUE(BuiltRegistry().problems().empty());
+}
+
+}  // namespace
+}  // namespace gig::testing
