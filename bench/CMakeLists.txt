@@ -1,1 +1,7 @@
-# Benchmarks.
+# Google Benchmark suites. Performance goals live here, never in timed tests.
+find_package(benchmark REQUIRED)
+add_executable(gig_bench bench_case1.cpp)
+target_link_libraries(gig_bench PRIVATE gig::framework gig_mas gig_jamming_impl
+  benchmark::benchmark benchmark::benchmark_main)
+target_compile_definitions(gig_bench PRIVATE GIG_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(gig_bench gig_csdp gig_concepts gig_mas_connectivity gig_jamming)

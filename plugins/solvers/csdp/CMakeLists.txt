@@ -1,5 +1,5 @@
 # CSDP solver plugin: gig_csdp_impl (the solver class, a static library that the
-# tests link directly) and the plugin module libgig-gig_csdp.so (the manifest).
+# tests link directly) and the plugin module libgig-csdp.so (the manifest).
 # CSDP (Debian: libsdp-dev) ships no CMake or pkg-config file.
 find_path(CSDP_INCLUDE_DIR csdp/declarations.h)
 find_library(CSDP_LIBRARY NAMES sdp)
