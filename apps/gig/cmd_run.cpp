@@ -74,14 +74,22 @@ int RunCommand(const std::vector<std::string>& args) {
     registry.Discover();
     RunOptions options;
     options.output_dir = output;
-    if (tty) {
-      options.on_step = [](const Json& step) {
-        std::printf("\rstep %d  lambda2 %.4f  attacked %.4f   ", step["step"].get<int>(),
-                    step["lambda2"].get<double>(),
-                    step.contains("lambda2_attacked") ? step["lambda2_attacked"].get<double>() : 0.0);
-        std::fflush(stdout);
-      };
-    }
+    options.on_step = [tty](const Json& step) {
+      for (const auto& m : step["moves"]) {
+        if (!m.contains("status")) continue;
+        const std::string status = m["status"];
+        if (status == "optimal" || status == "reduced-accuracy") continue;
+        std::fprintf(stderr, "%sgig run: warning: step %d: %s's solve failed (%s, code %d: %s); it stays\n",
+                     tty ? "\n" : "", step["step"].get<int>(), m["player"].get<std::string>().c_str(),
+                     status.c_str(), m["solver_code"].get<int>(),
+                     m["solver_message"].get<std::string>().c_str());
+      }
+      if (!tty) return;
+      std::printf("\rstep %d  lambda2 %.4f  attacked %.4f   ", step["step"].get<int>(),
+                  step["lambda2"].get<double>(),
+                  step.contains("lambda2_attacked") ? step["lambda2_attacked"].get<double>() : 0.0);
+      std::fflush(stdout);
+    };
     RunReport report = RunDocument(registry, doc, options);
     if (tty) std::printf("\r%60s\r", "");
     PrintSummary(report.result, output);

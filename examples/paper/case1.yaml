@@ -1,10 +1,10 @@
-# The paper's case study 1 (§6.A, Fig. 5): secure design of a two-layer MAS
-# network, 2 UAVs (operator P1) and 6 UGVs (operator P2), each operator
-# anticipating the worst single-link jamming attack (ψ = 1).
+# The paper's case study 1 (section "Case Studies", secure design, first figure):
+# secure design of a two-layer MAS network, 2 UAVs (operator P1) and 6 UGVs
+# (operator P2), each anticipating the worst single-link jamming attack (ψ = 1).
 #
 # Interpretation of what the paper leaves open or misprints (see docs/model.md):
 # - Weights: f(d) = δ^((c₁−d)/(c₁−c₂)) of SQUARED 3-D distance d, δ = 0.1,
-#   c₁ = 2, c₂ = 6 (the paper's Fig. 2), neither capped at 1 below c₁ nor cut
+#   c₁ = 2, c₂ = 6 (the paper's weight-function figure), neither capped at 1 below c₁ nor cut
 #   off beyond c₂.
 # - UAV layer at altitude 1.2, UGV layer at 0; ρ₁ = ρ₂ = 1; the cross-layer
 #   minimum distance ρ₁₂ is 1.2 (the layers' separation); d₁ = d₂ = 0.2.
@@ -20,8 +20,9 @@
 # - P1 (both UAVs) updates every 2 steps, P2 (all UGVs) every 4 (2c₁ = c₂);
 #   sequential order, P1 first when both are due; formulation `paper`
 #   (problem Q̄ᵧᵏ with the EDM constraint).
-# - 70 steps: robots keep creeping towards the cross-layer distance limit, so
-#   the κ = 1e-6 stop may not fire before.
+# - 70 steps: from about step 40 the worst cut alternates between two UGV
+#   links and the players answer with small repeating moves (λ₂ changes by
+#   less than 1e-4), so the κ = 1e-6 stop does not fire.
 model:
   game: mas-connectivity
   weight: {plugin: exponential-decay, delta: 0.1, c1: 2.0, c2: 6.0}

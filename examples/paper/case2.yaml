@@ -1,10 +1,10 @@
-# The paper's case study 2 (§6.A, Fig. 6): case 1 with other UAV starts and complete UGV links; its equilibrium differs from case 1's (non-uniqueness).
-# network, 2 UAVs (operator P1) and 6 UGVs (operator P2), each operator
-# anticipating the worst single-link jamming attack (ψ = 1).
+# The paper's case study 2 (section "Case Studies", the non-uniqueness figure):
+# case 1 with the other UAV start and complete UGV links; 2 UAVs (P1), 6 UGVs (P2),
+# each anticipating the worst single-link jamming attack (ψ = 1).
 #
 # Interpretation of what the paper leaves open or misprints (see docs/model.md):
 # - Weights: f(d) = δ^((c₁−d)/(c₁−c₂)) of SQUARED 3-D distance d, δ = 0.1,
-#   c₁ = 2, c₂ = 6 (the paper's Fig. 2), neither capped at 1 below c₁ nor cut
+#   c₁ = 2, c₂ = 6 (the paper's weight-function figure), neither capped at 1 below c₁ nor cut
 #   off beyond c₂.
 # - UAV layer at altitude 1.2, UGV layer at 0; ρ₁ = ρ₂ = 1; the cross-layer
 #   minimum distance ρ₁₂ is 1.2 (the layers' separation); d₁ = d₂ = 0.2.
@@ -20,7 +20,7 @@
 #   sequential order, P1 first when both are due; formulation `paper`
 #   (problem Q̄ᵧᵏ with the EDM constraint).
 # - 70 steps: robots keep creeping towards the cross-layer distance limit, so
-#   the κ = 1e-6 stop may not fire before.
+#   the κ = 1e-6 stop does not fire before.
 model:
   game: mas-connectivity
   weight: {plugin: exponential-decay, delta: 0.1, c1: 2.0, c2: 6.0}

@@ -136,6 +136,20 @@ TEST(Cli, SetOverridesAPlayerParameter) {
   EXPECT_LE(run["steps"][2]["moves"][0]["move_size"].get<double>(), 0.05 + 1e-7);
 }
 
+TEST(Cli, SolverFailuresAreRecordedWarnedAndGiveExitStatus3) {
+  // One interior-point iteration cannot reach the optimum: every solve stops
+  // at the iteration limit; each player then stays where it is.
+  const std::string out = TempDir("fail") + "/out";
+  CommandResult r = RunGig("run -o " + out + " --set game.schedule.max_steps=4 --set solver.maxiter=1");
+  EXPECT_EQ(r.status, 3) << r.output;
+  EXPECT_THAT(r.output, HasSubstr("warning: step 2: P1's solve failed (iteration-limit"));
+  const Json run = Json::parse(ReadFile(out + "/run.json"));
+  EXPECT_EQ(run["status"], "solver-failures");
+  EXPECT_EQ(run["summary"]["solver_failures"].get<int>(), 3);  // P1 at 2 and 4, P2 at 4
+  for (const auto& step : run["steps"])
+    EXPECT_EQ(step["positions"], run["steps"][0]["positions"]);
+}
+
 TEST(Cli, BadOverrideIsABadInputError) {
   CommandResult r = RunGig("run --set game.players[5].max_move=1 -o " + TempDir("badset"));
   EXPECT_EQ(r.status, 2);

@@ -12,7 +12,7 @@ gig::Manifest BuildManifest() {
   m.library = "gig-mas-connectivity";
 
   Schema weight;
-  weight.Double("delta", "δ: weight at squared distance c₂ (0 < δ < 1)").Default(0.1).Min(0.0, true).Max(1.0);
+  weight.Double("delta", "δ: weight at squared distance c₂ (0 < δ ≤ 1; 1 gives constant weights)").Default(0.1).Min(0.0, true).Max(1.0);
   weight.Double("c1", "c₁: squared distance of weight 1").Default(2.0);
   weight.Double("c2", "c₂: squared distance of weight δ (c₂ > c₁)").Default(6.0);
   weight.Bool("cap_below_c1", "cap the weight at 1 for squared distances below c₁").Default(false);

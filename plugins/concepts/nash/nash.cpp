@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <deque>
+#include <limits>
 
 namespace gig::concepts {
 
@@ -40,7 +41,10 @@ RunOutcome Nash::Run(std::vector<PlayerNode>& players, State& state, Solver& sol
       rec.response = players[p].subgame->Respond(*players[p].player, players[p].follower.get(),
                                                  view, solver);
       if (!IsUsable(rec.response.solve.status)) ++outcome.solver_failures;
-      last_move[p] = rec.response.move ? rec.response.move->Size() : 0.0;
+      // A failed solve proves nothing about a fixed point: solve again next time.
+      last_move[p] = !IsUsable(rec.response.solve.status)
+                         ? std::numeric_limits<double>::infinity()
+                         : (rec.response.move ? rec.response.move->Size() : 0.0);
       return rec;
     };
     if (sequential_) {

@@ -1,9 +1,10 @@
 // Nash best-response dynamics (plugin "nash", the paper's Algorithm 1).
 //
 // Steps k = 1, 2, ...: a player is due at step k when k is a multiple of its
-// period. A due player whose view has not changed since its last update
-// (no robot moved more than `tolerance` in the last `period` steps) keeps its
-// move; otherwise it computes its best response in its own subgame. Order
+// period. A due player whose last update moved nothing (≤ `tolerance`, and
+// its solve succeeded) and who finds the state as it left it (no coordinate
+// changed by more than `tolerance`) would solve the same problem again, so it
+// stays; otherwise it computes its best response in its own subgame. Order
 // `sequential`: due players update one after another, in config order, each
 // seeing the previous one's move; `simultaneous`: all respond to the same
 // state and their moves are applied together. The run stops at a fixed
