@@ -3,6 +3,7 @@
 // against quantities computed here from the positions alone.
 #include <gtest/gtest.h>
 
+#include <Eigen/SVD>
 #include <cmath>
 #include <limits>
 #include <random>
@@ -27,11 +28,11 @@ double Lambda2OnComplement(const Eigen::MatrixXd& l) {
   return MinEigenvalue(l + Eigen::MatrixXd::Constant(n, n, 1e3 / double(n)));
 }
 
-struct Setup {
+struct Case1Setup {
   std::shared_ptr<const Model> model = testing::MakeCase1Model();
   Eigen::MatrixXd x = model->initial_positions();
   std::vector<std::vector<int>> attacks;  // every single attackable link
-  Setup() {
+  Case1Setup() {
     for (int k = 0; k < static_cast<int>(model->links().size()); ++k)
       if (!model->links()[k].is_protected) attacks.push_back({k});
   }
@@ -65,7 +66,7 @@ Eigen::VectorXd RefLinearisedWeights(const Model& m, const Eigen::MatrixXd& x,
 }
 
 // min over attacks of λ₂ of the linearised Laplacian Lᵉ.
-double WorstLinearisedLambda2(const Setup& s, const Eigen::VectorXd& w, bool* all_psd = nullptr) {
+double WorstLinearisedLambda2(const Case1Setup& s, const Eigen::VectorXd& w, bool* all_psd = nullptr) {
   const int n = s.model->num_robots();
   double worst = std::numeric_limits<double>::infinity();
   for (const auto& attack : s.attacks) {
@@ -95,7 +96,7 @@ class OperatorSdp : public ::testing::TestWithParam<Param> {};
 
 TEST_P(OperatorSdp, SolutionIsTheRobustLinearisedOptimumAndKeepsTrueDistances) {
   const Param& param = GetParam();
-  const Setup s;
+  const Case1Setup s;
   const Model& model = *s.model;
   const int n = model.num_robots();
   const double max_move = 0.2;
@@ -145,13 +146,53 @@ TEST_P(OperatorSdp, SolutionIsTheRobustLinearisedOptimumAndKeepsTrueDistances) {
   std::mt19937 rng(99);
   std::normal_distribution<double> gauss;
   std::uniform_real_distribution<double> unif(0.0, 1.0);
+  // Linear inequalities (minimum distances) active at the optimum: some pairs
+  // start exactly at their minimum distance, so those constraints are
+  // homogeneous half-spaces that no shrinking relaxes.
+  const Eigen::MatrixXd& g = built.program.inequality_matrix();
+  const Eigen::VectorXd slack = built.program.inequality_rhs() - g * r.y;
+  Eigen::MatrixXd active(0, p);
+  for (Eigen::Index row = 0; row < g.rows(); ++row)
+    if (slack(row) < 1e-6) {
+      active.conservativeResize(active.rows() + 1, Eigen::NoChange);
+      active.bottomRows(1) = g.row(row).tail(p);
+    }
+  // The solver's t satisfies them only to its tolerance (≈1e-9), so a
+  // strictly feasible sample must step inwards: `inward` decreases every
+  // active row by the same amount; `along_faces` projects on null(active).
+  Eigen::MatrixXd along_faces = Eigen::MatrixXd::Identity(p, p);
+  Eigen::VectorXd inward = Eigen::VectorXd::Zero(p);
+  if (active.rows() > 0) {
+    Eigen::JacobiSVD<Eigen::MatrixXd> svd(active, Eigen::ComputeFullU | Eigen::ComputeFullV);
+    int rank = 0;
+    for (Eigen::Index k = 0; k < svd.singularValues().size(); ++k)
+      if (svd.singularValues()(k) > 1e-9 * svd.singularValues()(0)) ++rank;
+    const Eigen::MatrixXd nv = svd.matrixV().rightCols(p - rank);
+    along_faces = nv * nv.transpose();
+    inward = -svd.solve(Eigen::VectorXd::Ones(active.rows()));
+    inward /= inward.norm();
+  }
   int feasible = 0;
   for (int k = 0; k < 2000; ++k) {
     Eigen::VectorXd u(p);
     for (auto& v : u) v = gauss(rng);
+    if (k % 4 == 3) {  // a quarter slide along the active faces, slightly inwards
+      u = along_faces * u;
+      if (u.norm() > 1e-12) u.normalize();
+      u = (u + inward).eval();
+    }
+    if (u.norm() < 1e-12) continue;
     u.normalize();
-    const double eps = std::pow(10.0, -6.0 + 3.5 * unif(rng));
-    const double shrink = k % 2 == 0 ? 0.0 : 0.02 * unif(rng);
+    // Even samples: a pure perturbation of the optimum (at the boundary of the
+    // active constraints, so only some are feasible). Odd samples: pulled
+    // towards the feasible point t = 0 by a factor s first, then perturbed by
+    // less than the move-limit margin that this opens (in any direction, or
+    // along the active distance constraints).
+    double shrink = 0.0, eps = std::pow(10.0, -6.0 + 3.0 * unif(rng));
+    if (k % 2 == 1) {
+      shrink = std::pow(10.0, -5.0 + 3.5 * unif(rng));
+      eps = shrink * max_move * std::pow(10.0, -2.0 + 2.0 * unif(rng));
+    }
     Eigen::VectorXd y(1 + p);
     y(0) = -1e3;  // the attack LMIs then hold whatever t is
     y.tail(p) = (1.0 - shrink) * t + eps * u;
@@ -161,7 +202,7 @@ TEST_P(OperatorSdp, SolutionIsTheRobustLinearisedOptimumAndKeepsTrueDistances) {
     EXPECT_LE(WorstLinearisedLambda2(s, RefLinearisedWeights(model, s.x, dk)), alpha + 1e-7)
         << "perturbation " << k << " eps " << eps << " shrink " << shrink;
   }
-  EXPECT_GT(feasible, 200);
+  EXPECT_GT(feasible, 400);
 
   // (d) Move limits, altitudes, other robots fixed.
   const Eigen::MatrixXd deltas = DisplacementFromSolution(built, r.y);
