@@ -1,5 +1,7 @@
 #include "gig/config.h"
 
+#include "scalar_text.h"
+
 #include <cctype>
 #include <cerrno>
 #include <charconv>
@@ -92,42 +94,6 @@ bool IsNullText(const std::string& s) {
   return s.empty() || s == "~" || s == "null" || s == "Null" || s == "NULL";
 }
 
-std::optional<long long> IntegerText(const std::string& s) {
-  size_t i = (!s.empty() && (s[0] == '+' || s[0] == '-')) ? 1 : 0;
-  if (i >= s.size()) return std::nullopt;
-  for (size_t j = i; j < s.size(); ++j)
-    if (!std::isdigit(static_cast<unsigned char>(s[j]))) return std::nullopt;
-  long long value = 0;
-  const char* begin = s.data() + (s[0] == '+' ? 1 : 0);
-  auto [ptr, ec] = std::from_chars(begin, s.data() + s.size(), value);
-  if (ec != std::errc() || ptr != s.data() + s.size()) return std::nullopt;
-  return value;
-}
-
-std::optional<double> NumberText(const std::string& s) {
-  if (s.empty()) return std::nullopt;
-  size_t i = (s[0] == '+' || s[0] == '-') ? 1 : 0;
-  size_t digits = 0, j = i;
-  while (j < s.size() && std::isdigit(static_cast<unsigned char>(s[j]))) ++j, ++digits;
-  if (j < s.size() && s[j] == '.') {
-    ++j;
-    while (j < s.size() && std::isdigit(static_cast<unsigned char>(s[j]))) ++j, ++digits;
-  }
-  if (digits == 0) return std::nullopt;
-  if (j < s.size() && (s[j] == 'e' || s[j] == 'E')) {
-    ++j;
-    if (j < s.size() && (s[j] == '+' || s[j] == '-')) ++j;
-    size_t exp_digits = 0;
-    while (j < s.size() && std::isdigit(static_cast<unsigned char>(s[j]))) ++j, ++exp_digits;
-    if (exp_digits == 0) return std::nullopt;
-  }
-  if (j != s.size()) return std::nullopt;
-  double value = 0;
-  const char* begin = s.data() + (s[0] == '+' ? 1 : 0);
-  auto [ptr, ec] = std::from_chars(begin, s.data() + s.size(), value);
-  if (ec != std::errc() || ptr != s.data() + s.size() || !std::isfinite(value)) return std::nullopt;
-  return value;
-}
 
 // Block style, except that a list holding only scalars stays on one line.
 YAML::Node Styled(const YAML::Node& src) {
@@ -308,10 +274,9 @@ nlohmann::ordered_json ToJson(const YAML::Node& node) {
       const std::string& s = node.Scalar();
       if (node.Tag() == "!") return s;  // quoted or block scalar: a string
       if (IsNullText(s)) return nullptr;
-      if (s == "true" || s == "True" || s == "TRUE") return true;
-      if (s == "false" || s == "False" || s == "FALSE") return false;
-      if (auto i = IntegerText(s)) return *i;
-      if (auto d = NumberText(s)) return *d;
+      if (auto b = internal::ParseBool(s)) return *b;
+      if (auto i = internal::ParseInteger(s)) return *i;
+      if (auto d = internal::ParseNumber(s); d && std::isfinite(*d)) return *d;
       return s;
     }
     case YAML::NodeType::Sequence: {
