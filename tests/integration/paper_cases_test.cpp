@@ -71,6 +71,16 @@ TEST_F(PaperCases, Case1RobustConnectivityMatchesThePaper) {
   EXPECT_GT(s["lambda2"].get<double>(), attacked);
 }
 
+TEST_F(PaperCases, Case1NetworkStaysConnectedWithoutBridges) {
+  // The UGV triangles hang together by ugv.3–ugv.4 only within the UGV
+  // layer, but every UAV–UGV link bypasses it: the whole network has no
+  // bridge, which is why no single cut can disconnect it.
+  for (const auto& step : case1_->result["steps"]) {
+    EXPECT_EQ(step["components"].get<int>(), 1) << "step " << step["step"];
+    EXPECT_TRUE(step["bridges"].empty()) << "step " << step["step"];
+  }
+}
+
 TEST_F(PaperCases, Case1ConvergesWithinTwoPercentByStep40) {
   const Json& steps = case1_->result["steps"];
   const double final_value = steps.back()["lambda2_attacked"].get<double>();

@@ -6,6 +6,7 @@
 
 #include "gig/error.h"
 #include "gig/mas/network.h"
+#include "gig/mas/topology.h"
 #include "gig/registry.h"
 #include "gig/slot.h"
 
@@ -27,6 +28,13 @@ Json MasGame::Describe(const State& state) const {
   for (int i = 0; i < x.rows(); ++i) positions.push_back({x(i, 0), x(i, 1), x(i, 2)});
   Json j = Json::object();
   j["lambda2"] = Value(state);
+  // Connectivity from the graph (Boost.Graph), not from a float test on λ₂.
+  const Eigen::VectorXd w = LinkWeights(*model_, x);
+  const Topology topo = AnalyseTopology(model_->num_robots(), model_->links(), w);
+  j["components"] = topo.num_components;
+  Json bridges = Json::array();
+  for (int b : topo.bridges) bridges.push_back(LinkName(b));
+  j["bridges"] = bridges;
   j["positions"] = positions;
   return j;
 }
