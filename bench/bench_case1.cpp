@@ -36,10 +36,11 @@ std::shared_ptr<mas::MasGame> Case1Game() {
   return std::dynamic_pointer_cast<mas::MasGame>(CreateFromSlot<Game>(Plugins(), kind::kGame, model, nullptr));
 }
 
-void SolveFor(benchmark::State& st, const std::string& layer) {
-  auto game = Case1Game();
-  const mas::Model& model = game->model();
-  mas::ExactJammer jammer(game->shared_model(), 1, mas::TargetSet::kAll);
+// The first robust best response of `layer`'s player in case 1: formulation
+// paper, every single-link attack anticipated. `game` must outlive it.
+mas::OperatorProblem Case1Problem(const mas::MasGame& game, const std::string& layer) {
+  const mas::Model& model = game.model();
+  mas::ExactJammer jammer(game.shared_model(), 1, mas::TargetSet::kAll);
   mas::OperatorProblem pb;
   pb.model = &model;
   pb.positions = model.initial_positions();
@@ -48,6 +49,12 @@ void SolveFor(benchmark::State& st, const std::string& layer) {
   pb.formulation = mas::Formulation::kPaper;
   for (const auto& a : jammer.Actions(mas::MasState(pb.positions)))
     pb.attacks.push_back(dynamic_cast<const mas::LinkCut&>(*a).links());
+  return pb;
+}
+
+void SolveFor(benchmark::State& st, const std::string& layer) {
+  auto game = Case1Game();
+  const mas::OperatorProblem pb = Case1Problem(*game, layer);
   Document doc = LoadDocumentString("solver: {plugin: csdp}", "<bench>");
   SlotSection slot = ValidateSlot(Plugins(), kind::kSolver, doc.root["solver"], "solver", doc.source);
   auto solver = CreateFromSlot<Solver>(Plugins(), kind::kSolver, slot, nullptr);
@@ -63,14 +70,7 @@ void SolveFor(benchmark::State& st, const std::string& layer) {
 // Building the SDP alone (no solve), to separate modelling from solver time.
 void BM_Case1Build(benchmark::State& st) {
   auto game = Case1Game();
-  const mas::Model& model = game->model();
-  mas::ExactJammer jammer(game->shared_model(), 1, mas::TargetSet::kAll);
-  mas::OperatorProblem pb;
-  pb.model = &model;
-  pb.positions = model.initial_positions();
-  pb.controlled = model.layers()[model.FindLayer("ugv")].robots;
-  for (const auto& a : jammer.Actions(mas::MasState(pb.positions)))
-    pb.attacks.push_back(dynamic_cast<const mas::LinkCut&>(*a).links());
+  const mas::OperatorProblem pb = Case1Problem(*game, "ugv");
   for (auto _ : st) benchmark::DoNotOptimize(mas::BuildOperatorProgram(pb).attack_blocks);
 }
 BENCHMARK(BM_Case1Build)->Unit(benchmark::kMicrosecond);
