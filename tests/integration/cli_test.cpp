@@ -150,6 +150,26 @@ TEST(Cli, SolverFailuresAreRecordedWarnedAndGiveExitStatus3) {
     EXPECT_EQ(step["positions"], run["steps"][0]["positions"]);
 }
 
+TEST(Cli, SimultaneousOrderAppliesEveryDueMoveInOneStep) {
+  const std::string out = TempDir("simultaneous") + "/out";
+  CommandResult r = RunGig("run -o " + out +
+                           " --set game.schedule.order=simultaneous --set game.schedule.max_steps=4");
+  ASSERT_EQ(r.status, 0) << r.output;
+  const Json run = Json::parse(ReadFile(out + "/run.json"));
+  const Json& step4 = run["steps"][4];
+  ASSERT_EQ(step4["moves"].size(), 2u);
+  // Applied together, the two moves account for the whole change of step 4.
+  const Json& before = run["steps"][3]["positions"];
+  const Json& robots = run["model"]["robots"];
+  for (std::size_t i = 0; i < robots.size(); ++i) {
+    const std::string id = robots[i];
+    const Json& mover = step4["moves"][id.rfind("uav", 0) == 0 ? 0 : 1]["move"];
+    for (int c = 0; c < 2; ++c)
+      EXPECT_NEAR(step4["positions"][i][c].get<double>(),
+                  before[i][c].get<double>() + mover[id][c].get<double>(), 1e-12);
+  }
+}
+
 TEST(Cli, BadOverrideIsABadInputError) {
   CommandResult r = RunGig("run --set game.players[5].max_move=1 -o " + TempDir("badset"));
   EXPECT_EQ(r.status, 2);
