@@ -12,7 +12,10 @@ ExactJammer::ExactJammer(std::shared_ptr<const Model> model, int budget, TargetS
     : model_(std::move(model)), budget_(budget), targets_(targets) {}
 
 std::vector<int> ExactJammer::Targets(const Eigen::MatrixXd& positions) const {
-  const Eigen::VectorXd w = LinkWeights(*model_, positions);
+  return TargetsGiven(LinkWeights(*model_, positions));
+}
+
+std::vector<int> ExactJammer::TargetsGiven(const Eigen::VectorXd& w) const {
   std::vector<int> out;
   for (int k = 0; k < static_cast<int>(model_->links().size()); ++k) {
     const Link& l = model_->links()[k];
@@ -44,7 +47,7 @@ std::vector<std::shared_ptr<const Action>> ExactJammer::Actions(const State& sta
 AttackResponse ExactJammer::BestResponse(const State& state) const {
   const auto& x = AsMas(state).positions();
   const Eigen::VectorXd w = LinkWeights(*model_, x);
-  const std::vector<int> targets = Targets(x);
+  const std::vector<int> targets = TargetsGiven(w);
   const int n = model_->num_robots();
   const Eigen::MatrixXd full = Laplacian(n, model_->links(), w);
 

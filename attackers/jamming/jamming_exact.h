@@ -31,6 +31,7 @@ class ExactJammer : public Attacker {
   static std::unique_ptr<PluginObject> Create(const CreateContext& ctx);
 
  private:
+  std::vector<int> TargetsGiven(const Eigen::VectorXd& link_weights) const;
   std::shared_ptr<const LinkCut> MakeCut(const std::vector<int>& links) const;
   std::shared_ptr<const Model> model_;
   int budget_;

@@ -96,7 +96,7 @@ void RunRecorder::OnStep(int step, const State& state, const std::vector<MoveRec
   // The step table: fixed columns, then one group per player, then the game's.
   std::vector<std::string> header{"step", value_name, value_name + "_attacked", "worst_attack",
                                   "moved"};
-  std::vector<std::string> row{std::to_string(step), Number(game.Value(state)), Number(attacked),
+  std::vector<std::string> row{std::to_string(step), Number(s[value_name].get<double>()), Number(attacked),
                                attack_text, moved};
   for (const auto& p : composition_.players) {
     header.insert(header.end(), {p.name + ".alpha", p.name + ".status", p.name + ".iterations",

@@ -16,20 +16,24 @@ std::unique_ptr<State> MasGame::InitialState() const {
   return std::make_unique<MasState>(model_->initial_positions());
 }
 
+namespace {
+double Lambda2Of(const Model& model, const Eigen::VectorXd& weights) {
+  return AlgebraicConnectivity(Laplacian(model.num_robots(), model.links(), weights));
+}
+}  // namespace
+
 double MasGame::Value(const State& state) const {
-  const auto& x = AsMas(state).positions();
-  return AlgebraicConnectivity(
-      Laplacian(model_->num_robots(), model_->links(), LinkWeights(*model_, x)));
+  return Lambda2Of(*model_, LinkWeights(*model_, AsMas(state).positions()));
 }
 
 Json MasGame::Describe(const State& state) const {
   const auto& x = AsMas(state).positions();
   Json positions = Json::array();
   for (int i = 0; i < x.rows(); ++i) positions.push_back({x(i, 0), x(i, 1), x(i, 2)});
-  Json j = Json::object();
-  j["lambda2"] = Value(state);
-  // Connectivity from the graph (Boost.Graph), not from a float test on λ₂.
   const Eigen::VectorXd w = LinkWeights(*model_, x);
+  Json j = Json::object();
+  j["lambda2"] = Lambda2Of(*model_, w);
+  // Connectivity from the graph (Boost.Graph), not from a float test on λ₂.
   const Topology topo = AnalyseTopology(model_->num_robots(), model_->links(), w);
   j["components"] = topo.num_components;
   Json bridges = Json::array();

@@ -1,6 +1,8 @@
 // Loading documents, command-line overrides, YAML and JSON output.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+
+#include "catch_config_error.h"
 #include <yaml-cpp/yaml.h>
 
 #include <boost/filesystem.hpp>
@@ -19,15 +21,7 @@ namespace {
 using ::testing::HasSubstr;
 using ::testing::StartsWith;
 
-ConfigError Catch(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const ConfigError& e) {
-    return e;
-  }
-  ADD_FAILURE() << "no ConfigError thrown";
-  return ConfigError("<none>", "<none>");
-}
+using gig::testing::Catch;
 
 const char* kCase = R"(model:
   layers:

@@ -1,6 +1,8 @@
 // Schema validation and Params: every error message, its path and its line.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+
+#include "catch_config_error.h"
 #include <yaml-cpp/yaml.h>
 
 #include <functional>
@@ -17,16 +19,7 @@ using ::testing::HasSubstr;
 
 const SourceInfo kSource{"case.yaml"};
 
-// Runs `f`, which must throw a ConfigError, and returns it.
-ConfigError Catch(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const ConfigError& e) {
-    return e;
-  }
-  ADD_FAILURE() << "no ConfigError thrown";
-  return ConfigError("<none>", "<none>");
-}
+using gig::testing::Catch;
 
 ConfigError ValidateError(const std::string& text, const Schema& schema,
                           const std::string& section, const std::string& path) {

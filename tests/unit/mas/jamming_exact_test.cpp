@@ -23,18 +23,23 @@ struct Brute {
   long subsets = 0;
 };
 
+// λ₂ of the network without the links flagged in `cut`, computed independently.
+double RefLambda2Without(const Model& m, const std::vector<double>& w, const std::vector<bool>& cut) {
+  std::vector<std::pair<int, int>> edges;
+  std::vector<double> ew;
+  for (size_t l = 0; l < m.links().size(); ++l)
+    if (!cut[l]) {
+      edges.emplace_back(m.links()[l].i, m.links()[l].j);
+      ew.push_back(w[l]);
+    }
+  return RefLambda2(RefLaplacian(m.num_robots(), edges, ew));
+}
+
 // Every k-subset of `items` by include/exclude recursion; λ₂ of what remains.
 void Recurse(const Model& m, const std::vector<double>& w, const std::vector<int>& items,
              size_t next, int k, std::vector<bool>& cut, Brute& out) {
   if (k == 0) {
-    std::vector<std::pair<int, int>> edges;
-    std::vector<double> ew;
-    for (size_t l = 0; l < m.links().size(); ++l)
-      if (!cut[l]) {
-        edges.emplace_back(m.links()[l].i, m.links()[l].j);
-        ew.push_back(w[l]);
-      }
-    out.value = std::min(out.value, RefLambda2(RefLaplacian(m.num_robots(), edges, ew)));
+    out.value = std::min(out.value, RefLambda2Without(m, w, cut));
     ++out.subsets;
     return;
   }
@@ -71,14 +76,7 @@ std::vector<int> RefTargets(const Model& m, const std::vector<double>& w, Target
 double RefLambda2After(const Model& m, const std::vector<double>& w, const std::vector<int>& links) {
   std::vector<bool> cut(m.links().size(), false);
   for (int l : links) cut[l] = true;
-  std::vector<std::pair<int, int>> edges;
-  std::vector<double> ew;
-  for (size_t l = 0; l < m.links().size(); ++l)
-    if (!cut[l]) {
-      edges.emplace_back(m.links()[l].i, m.links()[l].j);
-      ew.push_back(w[l]);
-    }
-  return RefLambda2(RefLaplacian(m.num_robots(), edges, ew));
+  return RefLambda2Without(m, w, cut);
 }
 
 void CheckAgainstBruteForce(const std::shared_ptr<const Model>& model, bool cutoff,
