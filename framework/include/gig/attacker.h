@@ -15,8 +15,9 @@ struct AttackResponse {
   long evaluations = 0;  // how many candidate actions were evaluated
 };
 
-class Attacker : public PluginObject {
+class GIG_API Attacker : public PluginObject {
  public:
+  ~Attacker() override;
   // Every action the attacker may take in `state` (the follower's action set
   // that a Stackelberg leader enumerates).
   virtual std::vector<std::shared_ptr<const Action>> Actions(const State& state) const = 0;

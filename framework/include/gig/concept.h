@@ -15,8 +15,9 @@
 
 namespace gig {
 
-class SubgameConcept : public PluginObject {
+class GIG_API SubgameConcept : public PluginObject {
  public:
+  ~SubgameConcept() override;
   // `follower` may be null (the player anticipates nothing).
   virtual Response Respond(Player& leader, const Attacker* follower, const State& state,
                            Solver& solver) = 0;
@@ -39,9 +40,9 @@ struct MoveRecord {
 };
 
 // Receives the run as it goes (the recorder, a progress display).
-class RunObserver {
+class GIG_API RunObserver {
  public:
-  virtual ~RunObserver() = default;
+  virtual ~RunObserver();
   virtual void OnStep(int step, const State& state, const std::vector<MoveRecord>& moves) = 0;
 };
 
@@ -51,8 +52,9 @@ struct RunOutcome {
   int solver_failures = 0;   // updates whose solver status was not usable
 };
 
-class DynamicsConcept : public PluginObject {
+class GIG_API DynamicsConcept : public PluginObject {
  public:
+  ~DynamicsConcept() override;
   virtual RunOutcome Run(std::vector<PlayerNode>& players, State& state, Solver& solver,
                          RunObserver& observer) = 0;
 };

@@ -6,19 +6,23 @@
 #include <stdexcept>
 #include <string>
 
+#include "gig/plugin_object.h"
+
 namespace gig {
 
-class Error : public std::runtime_error {
+class GIG_API Error : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
+  ~Error() override;
 };
 
 // Bad input in a configuration document. what() reads
 // "<file>:<line>: <path>: <message>" (file and line omitted when unknown).
-class ConfigError : public Error {
+class GIG_API ConfigError : public Error {
  public:
   ConfigError(std::string path, std::string message, int line = -1,
               std::string file = "");
+  ~ConfigError() override;
   const std::string& path() const { return path_; }
   const std::string& message() const { return message_; }
   int line() const { return line_; }  // 1-based; -1 when unknown
@@ -34,15 +38,17 @@ class ConfigError : public Error {
 };
 
 // A plugin could not be found, loaded, or did not honour its manifest.
-class PluginError : public Error {
+class GIG_API PluginError : public Error {
  public:
   using Error::Error;
+  ~PluginError() override;
 };
 
 // A solver failed in a way that is not a recordable status (bad program).
-class SolverError : public Error {
+class GIG_API SolverError : public Error {
  public:
   using Error::Error;
+  ~SolverError() override;
 };
 
 }  // namespace gig

@@ -15,9 +15,9 @@ namespace gig {
 
 using Json = nlohmann::ordered_json;
 
-class State {
+class GIG_API State {
  public:
-  virtual ~State() = default;
+  virtual ~State();
   virtual std::unique_ptr<State> Clone() const = 0;
   // Largest change of any coordinate between two states (∞-norm), used by
   // solution concepts to detect a fixed point.
@@ -26,23 +26,24 @@ class State {
 
 // A player's decision, applicable to any state (so that simultaneous updates
 // can be merged): it changes only what its player controls.
-class Move {
+class GIG_API Move {
  public:
-  virtual ~Move() = default;
+  virtual ~Move();
   virtual void ApplyTo(State& state) const = 0;
   virtual double Size() const = 0;  // ∞-norm of the change
   virtual Json ToJson() const = 0;
 };
 
 // A follower's (attacker's) action, e.g. a set of links to jam.
-class Action {
+class GIG_API Action {
  public:
-  virtual ~Action() = default;
+  virtual ~Action();
   virtual Json ToJson() const = 0;
 };
 
-class Game : public PluginObject {
+class GIG_API Game : public PluginObject {
  public:
+  ~Game() override;
   virtual std::unique_ptr<State> InitialState() const = 0;
   // What is recorded of a state at every step (for the MAS game: positions of
   // all robots and the true λ₂).

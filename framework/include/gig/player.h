@@ -18,8 +18,9 @@ struct Response {
   Json details = Json::object();     // player-specific facts worth recording
 };
 
-class Player : public PluginObject {
+class GIG_API Player : public PluginObject {
  public:
+  ~Player() override;
   // The best response to `state`, robust against every action in
   // `anticipated` (empty: no anticipation). A solver failure is not thrown:
   // the response is "stay" and `solve.status` says why.

@@ -37,8 +37,9 @@ struct SolveResult {
   double seconds = 0.0;
 };
 
-class Solver : public PluginObject {
+class GIG_API Solver : public PluginObject {
  public:
+  ~Solver() override;
   // Must be safe to call from several threads of one process at once.
   virtual SolveResult Solve(const ConvexProgram& program) = 0;
 };

@@ -4,6 +4,8 @@
 
 namespace gig::mas {
 
+WeightFunction::~WeightFunction() = default;
+
 Model::Model(std::vector<Layer> layers, std::vector<std::string> robot_ids,
              Eigen::MatrixXd initial_positions, std::vector<Link> links,
              double cross_layer_min_distance, std::shared_ptr<const WeightFunction> weight)

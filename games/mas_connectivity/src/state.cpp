@@ -22,6 +22,8 @@ MasState& AsMas(State& state) {
   return *s;
 }
 
+LinkCut::~LinkCut() = default;
+
 void Displacement::ApplyTo(State& state) const {
   auto& x = AsMas(state).positions();
   for (size_t k = 0; k < robots_.size(); ++k) x.row(robots_[k]) += deltas_.row(k);

@@ -21,7 +21,7 @@
 
 namespace gig::mas {
 
-class MasGame : public Game {
+class GIG_API MasGame : public Game {
  public:
   explicit MasGame(std::shared_ptr<const Model> model) : model_(std::move(model)) {}
 

@@ -9,7 +9,7 @@
 
 namespace gig::mas {
 
-class MasState : public State {
+class GIG_API MasState : public State {
  public:
   explicit MasState(Eigen::MatrixXd positions) : positions_(std::move(positions)) {}
   std::unique_ptr<State> Clone() const override { return std::make_unique<MasState>(*this); }
@@ -26,7 +26,7 @@ class MasState : public State {
 const MasState& AsMas(const State& state);
 MasState& AsMas(State& state);
 
-class Displacement : public Move {
+class GIG_API Displacement : public Move {
  public:
   Displacement(std::vector<int> robots, Eigen::MatrixXd deltas, std::vector<std::string> ids)
       : robots_(std::move(robots)), deltas_(std::move(deltas)), ids_(std::move(ids)) {}
@@ -43,8 +43,9 @@ class Displacement : public Move {
 };
 
 // A jamming action: the links (indices into Model::links()) that are cut.
-class LinkCut : public Action {
+class GIG_API LinkCut : public Action {
  public:
+  ~LinkCut() override;
   LinkCut(std::vector<int> links, Json description)
       : links_(std::move(links)), description_(std::move(description)) {}
   const std::vector<int>& links() const { return links_; }

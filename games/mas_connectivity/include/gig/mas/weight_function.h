@@ -8,8 +8,9 @@ namespace gig::mas {
 
 inline constexpr const char* kWeightKind = "weight";
 
-class WeightFunction : public PluginObject {
+class GIG_API WeightFunction : public PluginObject {
  public:
+  ~WeightFunction() override;
   // f(d) for squared distance d ≥ 0; never negative.
   virtual double Value(double squared_distance) const = 0;
   // f′(d), the derivative with respect to squared distance (paper eq. weight).

@@ -1,0 +1,29 @@
+// Out-of-line destructors: the key functions that make the framework library
+// the one home of each interface's vtable and type_info (see plugin_object.h).
+#include "gig/attacker.h"
+#include "gig/concept.h"
+#include "gig/error.h"
+#include "gig/game.h"
+#include "gig/player.h"
+#include "gig/plugin_object.h"
+#include "gig/solver.h"
+
+namespace gig {
+
+PluginObject::~PluginObject() = default;
+Error::~Error() = default;
+ConfigError::~ConfigError() = default;
+PluginError::~PluginError() = default;
+SolverError::~SolverError() = default;
+State::~State() = default;
+Move::~Move() = default;
+Action::~Action() = default;
+Game::~Game() = default;
+Attacker::~Attacker() = default;
+Player::~Player() = default;
+Solver::~Solver() = default;
+SubgameConcept::~SubgameConcept() = default;
+RunObserver::~RunObserver() = default;
+DynamicsConcept::~DynamicsConcept() = default;
+
+}  // namespace gig
