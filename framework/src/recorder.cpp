@@ -87,6 +87,7 @@ void RunRecorder::OnStep(int step, const State& state, const std::vector<MoveRec
       j["move"] = r.move ? r.move->ToJson() : Json::object();
       j["details"] = r.details;
       moved += (moved.empty() ? "" : "+") + m.player;
+      if (!IsUsable(r.solve.status)) ++solver_failures_;
     }
     move_list.push_back(j);
   }
@@ -133,9 +134,11 @@ Json RunRecorder::Result(const RunOutcome& outcome, double wall_seconds,
   r["plugins"] = composition_.plugins;
   r["model"] = composition_.game->DescribeModel();
   Json summary = Json::object();
-  summary["steps"] = outcome.steps;
+  // The last step recorded (equal to outcome.steps, and still right for a run
+  // that was aborted before its dynamics returned).
+  summary["steps"] = steps_.empty() ? 0 : steps_.back()["step"].get<int>();
   summary["converged"] = outcome.converged;
-  summary["solver_failures"] = outcome.solver_failures;
+  summary["solver_failures"] = solver_failures_;
   if (!steps_.empty()) {
     const Json& last = steps_.back();
     summary[value_name] = last[value_name];

@@ -3,6 +3,7 @@
 #include <chrono>
 
 #include "gig/engine.h"
+#include "gig/error.h"
 
 namespace gig {
 
@@ -21,10 +22,12 @@ RunReport RunDocument(const Registry& registry, const Document& document,
   try {
     report.outcome = composition.dynamics->Run(composition.players, *state, *composition.solver,
                                                recorder);
-  } catch (...) {
-    if (!options.output_dir.empty())
-      recorder.Write(options.output_dir, recorder.Result(report.outcome, elapsed(), "aborted"));
-    throw;
+  } catch (const std::exception& e) {
+    if (options.output_dir.empty()) throw;
+    recorder.Write(options.output_dir, recorder.Result(report.outcome, elapsed(), "aborted"));
+    throw Error(std::string(e.what()) + " (the " + std::to_string(recorder.steps().size()) +
+                " steps recorded so far are in " + options.output_dir +
+                "/run.json, status \"aborted\")");
   }
   const std::string status = report.outcome.solver_failures > 0 ? "solver-failures"
                              : report.outcome.converged         ? "converged"

@@ -30,6 +30,7 @@ gig_add_test_plugin(test-wrong-abi wrong_abi.cpp
 gig_add_test_plugin(test-throwing throwing.cpp)          # factories that fail
 gig_add_test_plugin(test-wrong-kind wrong_kind.cpp)      # says solver, makes none
 gig_add_test_plugin(test-not-a-plugin not_a_plugin.cpp)  # exports nothing
+gig_add_test_plugin(test-failing-player failing_player.cpp)  # throws mid-run
 
 # For suites defined after this folder (tests/CMakeLists.txt adds it first).
 set(GIG_TEST_PLUGIN_TARGETS ${GIG_TEST_PLUGIN_TARGETS} PARENT_SCOPE)
@@ -37,9 +38,11 @@ set(GIG_TEST_PLUGIN_TARGETS ${GIG_TEST_PLUGIN_TARGETS} PARENT_SCOPE)
 # The framework suite loads these at run time: build them with it. Deferred to
 # the end of tests/, where the suite exists.
 function(gig_test_plugins_add_dependencies)
-  if(TARGET gig_framework_tests)
-    add_dependencies(gig_framework_tests ${ARGN})
-  endif()
+  foreach(suite gig_framework_tests gig_integration_tests)
+    if(TARGET ${suite})
+      add_dependencies(${suite} ${ARGN})
+    endif()
+  endforeach()
 endfunction()
 cmake_language(EVAL CODE "
   cmake_language(DEFER DIRECTORY [[${CMAKE_CURRENT_SOURCE_DIR}/..]]

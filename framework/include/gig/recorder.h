@@ -28,6 +28,7 @@ class RunRecorder : public RunObserver {
  private:
   const Composition& composition_;
   Json steps_ = Json::array();
+  int solver_failures_ = 0;  // updates whose solve was not usable
   std::vector<std::string> csv_header_;
   std::vector<std::vector<std::string>> csv_rows_;
 };

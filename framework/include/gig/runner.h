@@ -23,7 +23,8 @@ struct RunReport {
 
 // Throws ConfigError/PluginError before anything is written when the
 // document is bad. If the run itself throws, what was recorded so far is
-// written with status "aborted" and the exception is rethrown.
+// written with status "aborted" and an Error saying so (with the original
+// message) is thrown; without an output folder the exception passes as is.
 RunReport RunDocument(const Registry& registry, const Document& document,
                       const RunOptions& options);
 
