@@ -23,6 +23,7 @@ endfunction()
 add_subdirectory(plugins)
 
 gig_add_test_suite(gig_framework_tests unit/framework LIBS Boost::filesystem)
+add_dependencies(gig_framework_tests gig_concepts)  # the nash dynamics test loads it
 if(TARGET gig_csdp_impl)
   gig_add_test_suite(gig_solver_tests unit/solvers LIBS gig_csdp_impl)
 endif()
