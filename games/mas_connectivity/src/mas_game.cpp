@@ -40,6 +40,8 @@ Json MasGame::Describe(const State& state) const {
   for (int b : topo.bridges) bridges.push_back(LinkName(b));
   j["bridges"] = bridges;
   j["positions"] = positions;
+  // One weight per link, in the order of the model's "links" (for plots).
+  j["weights"] = std::vector<double>(w.data(), w.data() + w.size());
   return j;
 }
 
