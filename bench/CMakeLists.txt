@@ -5,3 +5,7 @@ target_link_libraries(gig_bench PRIVATE gig::framework gig_mas gig_jamming_impl
   benchmark::benchmark benchmark::benchmark_main)
 target_compile_definitions(gig_bench PRIVATE GIG_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(gig_bench gig_csdp gig_concepts gig_mas_connectivity gig_jamming)
+
+add_executable(gig_bench_scale bench_scale.cpp)
+target_link_libraries(gig_bench_scale PRIVATE gig::framework benchmark::benchmark benchmark::benchmark_main)
+add_dependencies(gig_bench_scale gig_csdp gig_concepts gig_mas_connectivity gig_jamming)

@@ -38,15 +38,14 @@ std::shared_ptr<const LinkCut> ExactJammer::MakeCut(const std::vector<int>& link
 
 std::vector<std::shared_ptr<const Action>> ExactJammer::Actions(const State& state) const {
   std::vector<std::shared_ptr<const Action>> out;
-  const std::vector<int> targets = Targets(AsMas(state).positions());
+  const std::vector<int> targets = TargetsGiven(StateLinkWeights(*model_, AsMas(state)));
   ForEachSubset(targets, std::min<int>(budget_, targets.size()),
                 [&](const std::vector<int>& s) { out.push_back(MakeCut(s)); });
   return out;
 }
 
 AttackResponse ExactJammer::BestResponse(const State& state) const {
-  const auto& x = AsMas(state).positions();
-  const Eigen::VectorXd w = LinkWeights(*model_, x);
+  const Eigen::VectorXd w = StateLinkWeights(*model_, AsMas(state));
   const std::vector<int> targets = TargetsGiven(w);
   const int n = model_->num_robots();
   const Eigen::MatrixXd full = Laplacian(n, model_->links(), w);
@@ -73,6 +72,15 @@ AttackResponse ExactJammer::BestResponse(const State& state) const {
   if (best_set.empty() && best.evaluations == 0) best.value = AlgebraicConnectivity(full);
   best.action = MakeCut(best_set);
   return best;
+}
+
+double ExactJammer::ValueAfter(const State& state, const Action& action) const {
+  auto* cut = dynamic_cast<const LinkCut*>(&action);
+  if (!cut) throw Error("jamming-exact can evaluate only link cuts");
+  const Eigen::VectorXd w = StateLinkWeights(*model_, AsMas(state));
+  std::vector<bool> removed(model_->links().size(), false);
+  for (int k : cut->links()) removed[k] = true;
+  return AlgebraicConnectivity(Laplacian(model_->num_robots(), model_->links(), w, removed));
 }
 
 Schema ExactJammer::ParamSchema() {

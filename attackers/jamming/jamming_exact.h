@@ -21,6 +21,7 @@ class ExactJammer : public Attacker {
 
   std::vector<std::shared_ptr<const Action>> Actions(const State& state) const override;
   AttackResponse BestResponse(const State& state) const override;
+  double ValueAfter(const State& state, const Action& action) const override;
 
   // The links this attacker may cut at `positions` (weight > 0, not
   // protected, in the target set), ascending.

@@ -1,5 +1,7 @@
 #include "gig/engine.h"
 
+#include <optional>
+
 #include "gig/error.h"
 #include "gig/slot.h"
 
@@ -44,6 +46,10 @@ Schema TopLevelSchema() {
   s.Any("game", "the top game: {concept: nash, schedule: {...}, players: [...]}").Required();
   s.Any("solver", "the convex solver: {plugin: csdp, ...}").DefaultNode(YAML::Load("{plugin: csdp}"));
   s.Any("events", "attacks that really happen during the run").DefaultNode(YAML::Load("[]"));
+  s.Any("assess",
+        "the attacker whose best response is recorded at every step: {plugin: <attacker>, ...}; "
+        "default: the first follower a player anticipates")
+      .DefaultNode(YAML::Load("~"));
   return s;
 }
 
@@ -59,6 +65,9 @@ Composition Compose(const Registry& registry, const Document& document) {
   SlotSection dynamics =
       ValidateSlot(registry, kind::kConcept, top["game"], "game", src, "concept", &dyn_keys);
   SlotSection solver = ValidateSlot(registry, kind::kSolver, top["solver"], "solver", src);
+  std::optional<SlotSection> assess;
+  if (top["assess"] && !top["assess"].IsNull())
+    assess = ValidateSlot(registry, kind::kAttacker, top["assess"], "assess", src);
 
   const YAML::Node events = top["events"];
   if (!events.IsSequence())
@@ -147,6 +156,12 @@ Composition Compose(const Registry& registry, const Document& document) {
     }
     c.players.push_back(std::move(node));
   }
+  if (assess) {
+    // An attacker of its own, e.g. to see how a design that anticipates
+    // nothing fares under attack.
+    c.assessor = CreateFromSlot<Attacker>(registry, kind::kAttacker, *assess, c.game);
+    plugins.push_back(PluginRecord(registry, *assess->spec));
+  }
   c.solver = CreateFromSlot<Solver>(registry, kind::kSolver, solver, nullptr);
   plugins.push_back(PluginRecord(registry, *solver.spec));
 
@@ -163,6 +178,7 @@ Composition Compose(const Registry& registry, const Document& document) {
   echo["model"] = model.normalized;
   echo["game"] = dynamics.normalized;
   echo["solver"] = solver.normalized;
+  if (assess) echo["assess"] = assess->normalized;
   c.config = ToJson(echo);
   return c;
 }

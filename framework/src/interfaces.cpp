@@ -10,6 +10,17 @@
 
 namespace gig {
 
+std::unique_ptr<State> Player::AnticipatedState(const State& state,
+                                                const Response& response) const {
+  std::unique_ptr<State> next = state.Clone();
+  if (response.move) response.move->ApplyTo(*next);
+  return next;
+}
+
+double Attacker::ValueAfter(const State&, const Action&) const {
+  throw Error("this attacker cannot evaluate a given action (ValueAfter)");
+}
+
 PluginObject::~PluginObject() = default;
 Error::~Error() = default;
 ConfigError::~ConfigError() = default;

@@ -111,7 +111,7 @@ TEST(Cli, RunWithoutFileRunsEmbeddedCase1AndWritesResults) {
   EXPECT_EQ(run["config"]["game"]["schedule"]["max_steps"], 4);
   // Every default filled in: keys the file does not set appear in the echo.
   EXPECT_EQ(run["config"]["model"]["weight"]["cap_below_c1"], false);
-  EXPECT_EQ(run["config"]["game"]["players"][0]["anticipates"]["anticipation"], "enumerate");
+  EXPECT_EQ(run["config"]["game"]["players"][0]["anticipates"]["anticipation"], "scenarios");
   const Json& step4 = run["steps"][4];
   for (const char* key : {"lambda2", "lambda2_attacked", "worst_attack", "positions", "moves"})
     EXPECT_TRUE(step4.contains(key)) << key;

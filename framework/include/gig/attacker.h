@@ -23,6 +23,11 @@ class GIG_API Attacker : public PluginObject {
   virtual std::vector<std::shared_ptr<const Action>> Actions(const State& state) const = 0;
   // The attacker's best response to `state` (minimises the game's value).
   virtual AttackResponse BestResponse(const State& state) const = 0;
+  // The game's value in `state` after `action` (λ₂ after that cut). Used to
+  // keep only the attacks that bind at a leader's optimum as next step's warm
+  // start. The default throws Error: an attacker that cannot evaluate a given
+  // action gets no warm start beyond its best response.
+  virtual double ValueAfter(const State& state, const Action& action) const;
 };
 
 }  // namespace gig

@@ -9,6 +9,7 @@
 //                                       follower: {plugin: <attacker>, ...}}}
 //   solver: {plugin: <solver>, ...}                     (default csdp)
 //   events: []                                          (realised attacks)
+//   assess: {plugin: <attacker>, ...}   (optional) the attack recorded per step
 #pragma once
 
 #include <memory>
@@ -29,8 +30,9 @@ struct Composition {
   std::shared_ptr<DynamicsConcept> dynamics;
   std::vector<PlayerNode> players;
   std::shared_ptr<Solver> solver;
-  // The attacker whose best response is recorded at every step (the first
-  // follower any player anticipates); null when nobody anticipates one.
+  // The attacker whose best response is recorded at every step: `assess`
+  // when given, else the first follower any player anticipates; null when
+  // there is neither.
   std::shared_ptr<Attacker> assessor;
   Json config;   // the document as run, every default filled in
   Json plugins;  // name, kind, version and library of every plugin used

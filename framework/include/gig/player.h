@@ -27,6 +27,13 @@ class GIG_API Player : public PluginObject {
   virtual Response BestResponse(const State& state,
                                 const std::vector<std::shared_ptr<const Action>>& anticipated,
                                 Solver& solver) = 0;
+  // The state as this player's program sees it once `response` is applied:
+  // what an anticipated follower is asked about when the leader's worst case
+  // is checked (Stackelberg scenario generation). The default is the true
+  // state after the move; a player whose program is an approximation (the
+  // MAS operator's linearised weights) returns that approximation.
+  virtual std::unique_ptr<State> AnticipatedState(const State& state,
+                                                  const Response& response) const;
 };
 
 }  // namespace gig

@@ -19,6 +19,11 @@ Eigen::VectorXd LinkWeights(const Model& model, const Eigen::MatrixXd& positions
   return d;
 }
 
+Eigen::VectorXd StateLinkWeights(const Model& model, const MasState& state) {
+  if (state.weights_override()) return *state.weights_override();
+  return LinkWeights(model, state.positions());
+}
+
 Eigen::MatrixXd Laplacian(int n, const std::vector<Link>& links, const Eigen::VectorXd& weights,
                           const std::vector<bool>& removed) {
   Eigen::MatrixXd L = Eigen::MatrixXd::Zero(n, n);

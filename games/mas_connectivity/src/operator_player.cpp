@@ -43,6 +43,20 @@ Response OperatorPlayer::BestResponse(const State& state,
   return response;
 }
 
+std::unique_ptr<State> OperatorPlayer::AnticipatedState(const State& state,
+                                                        const Response& response) const {
+  const MasState& now = AsMas(state);
+  auto next = std::make_unique<MasState>(now);
+  auto* move = dynamic_cast<const Displacement*>(response.move.get());
+  if (!move) return next;
+  Eigen::MatrixXd full = Eigen::MatrixXd::Zero(now.positions().rows(), 3);
+  for (size_t k = 0; k < move->robots().size(); ++k)
+    full.row(move->robots()[k]) = move->deltas().row(static_cast<Eigen::Index>(k));
+  next->set_weights_override(LinearisedWeights(*model_, now.positions(), full));
+  move->ApplyTo(*next);
+  return next;
+}
+
 Schema OperatorPlayer::ParamSchema() {
   Schema s;
   s.ListOfScalars("controls", ParamType::kString,

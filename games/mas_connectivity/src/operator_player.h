@@ -19,6 +19,9 @@ class OperatorPlayer : public Player {
   Response BestResponse(const State& state,
                         const std::vector<std::shared_ptr<const Action>>& anticipated,
                         Solver& solver) override;
+  // The positions after the move with the linearised weights its SDP uses.
+  std::unique_ptr<State> AnticipatedState(const State& state,
+                                          const Response& response) const override;
 
   static Schema ParamSchema();
   static std::unique_ptr<PluginObject> Create(const CreateContext& ctx);

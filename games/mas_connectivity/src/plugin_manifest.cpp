@@ -17,6 +17,10 @@ gig::Manifest BuildManifest() {
   weight.Double("c2", "c₂: squared distance of weight δ (c₂ > c₁)").Default(6.0);
   weight.Bool("cap_below_c1", "cap the weight at 1 for squared distances below c₁").Default(false);
   weight.Bool("cutoff_beyond_c2", "weight 0 for squared distances beyond c₂").Default(false);
+  weight.Enum("of", {"squared-distance", "distance"},
+              "the argument d of f: the squared distance (the paper's reading) or the "
+              "distance (a variant; c₁, c₂ are then distances)")
+      .Default("squared-distance");
   m.plugins.push_back(PluginSpec{
       "exponential-decay", mas::kWeightKind, "1.0.0",
       "the paper's f(d) = δ^((c₁−d)/(c₁−c₂)) of squared distance d", weight,
@@ -25,7 +29,8 @@ gig::Manifest BuildManifest() {
         if (!(c2 > c1)) throw ctx.params.Error("c2", "expected c2 > c1 (" + std::to_string(c1) + ")");
         return std::make_unique<mas::ExponentialDecay>(ctx.params.GetDouble("delta"), c1, c2,
                                                        ctx.params.GetBool("cap_below_c1"),
-                                                       ctx.params.GetBool("cutoff_beyond_c2"));
+                                                       ctx.params.GetBool("cutoff_beyond_c2"),
+                                                       ctx.params.GetString("of") == "distance");
       }});
 
   m.plugins.push_back(PluginSpec{"mas-connectivity", kind::kGame, "1.0.0",

@@ -1,22 +1,137 @@
 #include "stackelberg/stackelberg.h"
 
+#include <algorithm>
+#include <cmath>
+#include <set>
+#include <string>
+
+#include "gig/error.h"
+
 namespace gig::concepts {
+namespace {
+
+// A working set of follower actions, without repeats (actions are compared
+// by their JSON description, which names what they do).
+class WorkingSet {
+ public:
+  bool Add(const std::shared_ptr<const Action>& a) {
+    if (!a || !keys_.insert(a->ToJson().dump()).second) return false;
+    actions_.push_back(a);
+    return true;
+  }
+  bool Contains(const Action& a) const { return keys_.count(a.ToJson().dump()) > 0; }
+  const std::vector<std::shared_ptr<const Action>>& actions() const { return actions_; }
+
+ private:
+  std::set<std::string> keys_;
+  std::vector<std::shared_ptr<const Action>> actions_;
+};
+
+}  // namespace
 
 Response Stackelberg::Respond(Player& leader, const Attacker* follower, const State& state,
                               Solver& solver) {
-  std::vector<std::shared_ptr<const Action>> anticipated;
-  if (follower) anticipated = follower->Actions(state);
+  if (!follower) return leader.BestResponse(state, {}, solver);
+  return anticipation_ == Anticipation::kEnumerate
+             ? Enumerate(leader, *follower, state, solver)
+             : GenerateScenarios(leader, *follower, state, solver);
+}
+
+Response Stackelberg::Enumerate(Player& leader, const Attacker& follower, const State& state,
+                                Solver& solver) {
+  const std::vector<std::shared_ptr<const Action>> anticipated = follower.Actions(state);
   Response r = leader.BestResponse(state, anticipated, solver);
   r.details["anticipated_actions"] = anticipated.size();
   return r;
 }
 
+Response Stackelberg::GenerateScenarios(Player& leader, const Attacker& follower,
+                                        const State& state, Solver& solver) {
+  WorkingSet working;
+  const AttackResponse now = follower.BestResponse(state);
+  long evaluations = now.evaluations;
+  working.Add(now.action);
+  int warm = 0;
+  for (const auto& a : binding_) warm += working.Add(a) ? 1 : 0;
+
+  Response r;
+  int rounds = 0;
+  bool settled = false;
+  double worst = 0.0;  // the follower's value at the last candidate
+  double seconds = 0.0;
+  long iterations = 0;
+  while (rounds < max_rounds_) {
+    ++rounds;
+    r = leader.BestResponse(state, working.actions(), solver);
+    seconds += r.solve.seconds;
+    iterations += r.solve.iterations;
+    if (!IsUsable(r.solve.status)) break;
+    const std::unique_ptr<State> anticipated = leader.AnticipatedState(state, r);
+    const AttackResponse reply = follower.BestResponse(*anticipated);
+    evaluations += reply.evaluations;
+    worst = reply.value;
+    const double slack = tolerance_ * std::max(1.0, std::abs(r.value));
+    if (reply.value >= r.value - slack) {
+      settled = true;
+      break;
+    }
+    // The reply beats the leader's value, yet it is in the working set: the
+    // solver's optimum is not accurate enough to separate them. Stop rather
+    // than loop; the gap is recorded.
+    if (!working.Add(reply.action)) break;
+  }
+  r.solve.seconds = seconds;
+  r.solve.iterations = iterations;
+  if (IsUsable(r.solve.status) && !settled) {
+    r.solve.status = SolveStatus::kIterationLimit;
+    r.solve.solver_message = "scenario generation did not settle in " + std::to_string(rounds) +
+                             " rounds: the follower's best reply (" + std::to_string(worst) +
+                             ") is below the leader's value (" + std::to_string(r.value) + ")";
+  }
+
+  // Keep the actions that bind at this optimum as the next call's warm start.
+  binding_.clear();
+  if (IsUsable(r.solve.status)) {
+    const std::unique_ptr<State> anticipated = leader.AnticipatedState(state, r);
+    const double near = 1e-6 * std::max(1.0, std::abs(r.value));
+    try {
+      for (const auto& a : working.actions())
+        if (follower.ValueAfter(*anticipated, *a) <= r.value + near) binding_.push_back(a);
+    } catch (const Error&) {
+      binding_.clear();  // the follower cannot evaluate given actions: no warm start
+    }
+  }
+  r.details["anticipated_actions"] = working.actions().size();
+  r.details["scenario_rounds"] = rounds;
+  r.details["scenario_warm_start"] = warm;
+  r.details["follower_evaluations"] = evaluations;
+  r.details["follower_value"] = worst;
+  return r;
+}
+
 Schema Stackelberg::ParamSchema() {
   Schema s;
-  s.Enum("anticipation", {"enumerate"},
-         "how the follower's actions are anticipated: enumerate = all of them")
-      .Default("enumerate");
+  s.Enum("anticipation", {"scenarios", "enumerate"},
+         "how the follower's actions are anticipated: scenarios = cutting-set scenario "
+         "generation; enumerate = all of them at once")
+      .Default("scenarios");
+  s.Double("tolerance",
+           "scenarios: stop when the follower's best reply is within this (relative to "
+           "max(1, |value|)) of the leader's value")
+      .Default(1e-7)
+      .Min(0.0, true);
+  s.Int("max_rounds", "scenarios: the most solves per response; more is a recorded failure")
+      .Default(50)
+      .Min(1);
   return s;
+}
+
+std::unique_ptr<PluginObject> Stackelberg::Create(const CreateContext& ctx) {
+  const Anticipation a = ctx.params.GetString("anticipation") == "enumerate"
+                             ? Anticipation::kEnumerate
+                             : Anticipation::kScenarios;
+  return std::make_unique<Stackelberg>(a, ctx.params.GetDouble("tolerance"),
+                                       ctx.params.GetInt("max_rounds"));
 }
 
 }  // namespace gig::concepts

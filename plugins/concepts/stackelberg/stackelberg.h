@@ -1,8 +1,21 @@
 // Stackelberg subgame (plugin "stackelberg"): the leader's robust best
-// response against the follower it anticipates. The leader is handed every
-// action of the follower's action set (anticipation: enumerate), i.e. it
-// maximises its worst case over all of them (paper Theorem 1).
+// response against the follower it anticipates, i.e. the leader maximises its
+// worst case over the follower's actions (paper Theorem 1).
+//
+//   anticipation: enumerate  — the leader is handed every follower action;
+//   anticipation: scenarios  — cutting-set scenario generation (Mutapcic &
+//     Boyd 2009): solve with a working set of actions; at the candidate, ask
+//     the follower for its best response in the state the leader's program
+//     anticipates (Player::AnticipatedState: for the MAS operator the same
+//     linearised weights its SDP uses); add that action and solve again while
+//     it is worse than the leader's value by more than `tolerance`.
+// The working set starts from the follower's best response now and the
+// actions that bound the leader's previous optimum (one object per player,
+// so this warm start is the player's own).
 #pragma once
+
+#include <memory>
+#include <vector>
 
 #include "gig/concept.h"
 #include "gig/plugin.h"
@@ -11,9 +24,25 @@ namespace gig::concepts {
 
 class Stackelberg : public SubgameConcept {
  public:
+  enum class Anticipation { kEnumerate, kScenarios };
+  Stackelberg(Anticipation anticipation, double tolerance, int max_rounds)
+      : anticipation_(anticipation), tolerance_(tolerance), max_rounds_(max_rounds) {}
+
   Response Respond(Player& leader, const Attacker* follower, const State& state,
                    Solver& solver) override;
   static Schema ParamSchema();
+  static std::unique_ptr<PluginObject> Create(const CreateContext& ctx);
+
+ private:
+  Response Enumerate(Player& leader, const Attacker& follower, const State& state,
+                     Solver& solver);
+  Response GenerateScenarios(Player& leader, const Attacker& follower, const State& state,
+                             Solver& solver);
+
+  Anticipation anticipation_;
+  double tolerance_;
+  int max_rounds_;
+  std::vector<std::shared_ptr<const Action>> binding_;  // warm start for the next call
 };
 
 }  // namespace gig::concepts

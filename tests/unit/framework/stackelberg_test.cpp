@@ -1,6 +1,12 @@
-// The stackelberg plugin hands the leader every action of the follower's
-// action set (anticipation: enumerate), and nothing when there is no follower.
+// The stackelberg plugin: with anticipation: enumerate it hands the leader
+// every action of the follower's action set; with anticipation: scenarios it
+// grows a working set until the follower's best reply to the leader's
+// candidate is no better than the leader's value (checked against the
+// enumerated optimum on a toy matrix game); nothing when there is no follower.
 #include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstdlib>
 
 #include "gig/concept.h"
 #include "gig/config.h"
@@ -42,13 +48,13 @@ struct NoSolver : Solver {
   SolveResult Solve(const ConvexProgram&) override { return {}; }
 };
 
-std::shared_ptr<SubgameConcept> MakeStackelberg() {
+std::shared_ptr<SubgameConcept> MakeStackelberg(const std::string& params = "anticipation: enumerate") {
   static Registry* registry = [] {
     auto* r = new Registry();
     r->Discover();
     return r;
   }();
-  Document doc = LoadDocumentString("a: {concept: stackelberg}", "<test>");
+  Document doc = LoadDocumentString("a: {concept: stackelberg, " + params + "}", "<test>");
   SlotSection slot =
       ValidateSlot(*registry, kind::kConcept, doc.root["a"], "a", doc.source, "concept");
   return std::dynamic_pointer_cast<SubgameConcept>(
@@ -73,6 +79,134 @@ TEST(Stackelberg, WithoutFollowerTheLeaderAnticipatesNothing) {
   NoSolver solver;
   concept_->Respond(leader, nullptr, Point{}, solver);
   EXPECT_TRUE(leader.seen.empty());
+}
+
+// A toy matrix game: the leader picks a row, the follower a column, the
+// payoff is the leader's; the leader maximises its worst case over the
+// columns it anticipates, the follower minimises the payoff of the row.
+struct Row : State {
+  explicit Row(int r) : row(r) {}
+  std::unique_ptr<State> Clone() const override { return std::make_unique<Row>(*this); }
+  double DistanceTo(const State&) const override { return 0; }
+  int row;
+};
+
+struct PickRow : Move {
+  explicit PickRow(int r) : row(r) {}
+  void ApplyTo(State& s) const override { dynamic_cast<Row&>(s).row = row; }
+  double Size() const override { return 0; }
+  Json ToJson() const override { return row; }
+  int row;
+};
+
+using Matrix = std::vector<std::vector<double>>;
+
+struct RowPlayer : Player {
+  explicit RowPlayer(Matrix m) : payoff(std::move(m)) {}
+  Response BestResponse(const State&, const std::vector<std::shared_ptr<const Action>>& a,
+                        Solver&) override {
+    ++solves;
+    last_set.clear();
+    for (const auto& x : a) last_set.push_back(dynamic_cast<const Token&>(*x).id);
+    Response r;
+    r.value = -1e300;
+    int best = 0;
+    for (int i = 0; i < static_cast<int>(payoff.size()); ++i) {
+      double worst = 1e300;
+      for (int c : last_set) worst = std::min(worst, payoff[i][c]);
+      if (worst > r.value) r.value = worst, best = i;
+    }
+    r.move = std::make_shared<PickRow>(best);
+    r.solve.status = SolveStatus::kOptimal;
+    return r;
+  }
+  Matrix payoff;
+  int solves = 0;
+  std::vector<int> last_set;
+};
+
+struct ColumnPlayer : Attacker {
+  explicit ColumnPlayer(const Matrix& m) : payoff(m) {}
+  std::vector<std::shared_ptr<const Action>> Actions(const State&) const override {
+    std::vector<std::shared_ptr<const Action>> out;
+    for (int c = 0; c < static_cast<int>(payoff[0].size()); ++c)
+      out.push_back(std::make_shared<Token>(c));
+    return out;
+  }
+  AttackResponse BestResponse(const State& s) const override {
+    const int row = dynamic_cast<const Row&>(s).row;
+    AttackResponse r;
+    r.value = 1e300;
+    for (int c = 0; c < static_cast<int>(payoff[row].size()); ++c, ++r.evaluations)
+      if (payoff[row][c] < r.value) r.value = payoff[row][c], r.action = std::make_shared<Token>(c);
+    return r;
+  }
+  double ValueAfter(const State& s, const Action& a) const override {
+    return payoff[dynamic_cast<const Row&>(s).row][dynamic_cast<const Token&>(a).id];
+  }
+  const Matrix& payoff;
+};
+
+// The leader's robust value by brute force: max over rows of the row's minimum.
+double MaxMin(const Matrix& m) {
+  double best = -1e300;
+  for (const auto& row : m) best = std::max(best, *std::min_element(row.begin(), row.end()));
+  return best;
+}
+
+TEST(StackelbergScenarios, ReachesTheEnumeratedOptimumOnRandomMatrixGames) {
+  std::srand(7);
+  for (int trial = 0; trial < 50; ++trial) {
+    const int rows = 2 + trial % 5, cols = 2 + (trial * 3) % 9;
+    Matrix m(rows, std::vector<double>(cols));
+    for (auto& row : m)
+      for (double& v : row) v = std::rand() % 1000 / 100.0;
+    auto scenarios = MakeStackelberg("anticipation: scenarios");
+    RowPlayer leader(m);
+    ColumnPlayer follower(m);
+    NoSolver solver;
+    Response r = scenarios->Respond(leader, &follower, Row{0}, solver);
+    EXPECT_TRUE(IsUsable(r.solve.status)) << r.solve.solver_message;
+    EXPECT_DOUBLE_EQ(r.value, MaxMin(m)) << "trial " << trial;
+    // Each round adds a new column, so it can never take more than cols solves.
+    EXPECT_LE(leader.solves, cols);
+    EXPECT_EQ(r.details["scenario_rounds"], leader.solves);
+  }
+}
+
+TEST(StackelbergScenarios, StartsTheNextResponseFromTheBindingActions) {
+  // From row 0 the first round anticipates column 1 only, picks row 2 and
+  // learns column 0; row 0 is then robust (5), bound by column 1.
+  const Matrix m = {{7, 5, 5}, {9, 1, 8}, {2, 9, 9}};
+  auto scenarios = MakeStackelberg("anticipation: scenarios");
+  RowPlayer leader(m);
+  ColumnPlayer follower(m);
+  NoSolver solver;
+  Response first = scenarios->Respond(leader, &follower, Row{0}, solver);
+  ASSERT_DOUBLE_EQ(first.value, 5);
+  EXPECT_EQ(leader.solves, 2);
+  // From row 2 the follower's reply now is column 0; the warm start adds the
+  // binding column 1, so one solve settles it.
+  leader.solves = 0;
+  Response second = scenarios->Respond(leader, &follower, Row{2}, solver);
+  EXPECT_DOUBLE_EQ(second.value, 5);
+  EXPECT_EQ(leader.solves, 1);
+  EXPECT_EQ(second.details["scenario_warm_start"], 1);
+  std::vector<int> set = leader.last_set;
+  std::sort(set.begin(), set.end());
+  EXPECT_EQ(set, (std::vector<int>{0, 1}));
+}
+
+TEST(StackelbergScenarios, TooFewRoundsIsARecordedFailureNotASilentAnswer) {
+  const Matrix m = {{1, 9, 9, 9}, {9, 1, 9, 9}, {9, 9, 1, 9}, {9, 9, 9, 1}, {2, 2, 2, 2}};
+  auto scenarios = MakeStackelberg("anticipation: scenarios, max_rounds: 2");
+  RowPlayer leader(m);
+  ColumnPlayer follower(m);
+  NoSolver solver;
+  Response r = scenarios->Respond(leader, &follower, Row{0}, solver);
+  EXPECT_EQ(r.solve.status, SolveStatus::kIterationLimit);
+  EXPECT_NE(r.solve.solver_message.find("did not settle in 2 rounds"), std::string::npos)
+      << r.solve.solver_message;
 }
 
 }  // namespace

@@ -85,3 +85,28 @@ TEST(ExponentialDecay, CapHoldsOneBelowC1AndCutoffZeroBeyondC2) {
 
 }  // namespace
 }  // namespace gig::mas
+
+namespace gig::mas {
+namespace {
+
+// The variant `of: distance`: f applied to ‖xᵢ − xⱼ‖, the game still passing
+// squared distances z, so Value(z) = f(√z) and Derivative(z) = f′(√z)/(2√z).
+TEST(ExponentialDecayOfDistance, IsThePaperFormulaOfTheDistance) {
+  const ExponentialDecay f(0.1, 1.0, 1.2, false, false, /*of_distance=*/true);
+  const testing::PaperWeight ref{0.1, 1.0, 1.2};
+  for (double d = 0.1; d <= 4.0; d += 0.1)
+    EXPECT_NEAR(f.Value(d * d), ref.Value(d), 1e-13 * std::max(1.0, ref.Value(d))) << "d = " << d;
+  EXPECT_NEAR(f.Value(1.2 * 1.2), 0.1, 1e-14);  // a UAV 1.2 above a UGV: weight δ
+}
+
+TEST(ExponentialDecayOfDistance, DerivativeMatchesCentralFiniteDifferenceInZ) {
+  const ExponentialDecay f(0.1, 1.0, 1.2, false, false, true);
+  for (double z = 0.3; z < 5.0; z += 0.37) {
+    const double h = 1e-6;
+    const double fd = (f.Value(z + h) - f.Value(z - h)) / (2 * h);
+    EXPECT_NEAR(f.Derivative(z), fd, 1e-6 * std::max(1.0, std::abs(fd))) << "z = " << z;
+  }
+}
+
+}  // namespace
+}  // namespace gig::mas

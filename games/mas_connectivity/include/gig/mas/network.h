@@ -6,12 +6,16 @@
 #include <vector>
 
 #include "gig/mas/model.h"
+#include "gig/mas/state.h"
 
 namespace gig::mas {
 
 // Squared distances and weights of every link of `model` at `positions`.
 Eigen::VectorXd LinkSquaredDistances(const Model& model, const Eigen::MatrixXd& positions);
 Eigen::VectorXd LinkWeights(const Model& model, const Eigen::MatrixXd& positions);
+// The weights a state stands for: its override when it has one, else those
+// of its positions. Every attacker evaluates states through this.
+Eigen::VectorXd StateLinkWeights(const Model& model, const MasState& state);
 
 // Laplacian of n nodes from links and their weights; links flagged in
 // `removed` (same length as links, may be empty) are left out.

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <Eigen/Dense>
+#include <optional>
 #include <vector>
 
 #include "gig/game.h"
@@ -18,8 +19,15 @@ class GIG_API MasState : public State {
   const Eigen::MatrixXd& positions() const { return positions_; }  // n×3
   Eigen::MatrixXd& positions() { return positions_; }
 
+  // Link weights that replace those of the positions: set only on the state
+  // a player anticipates (its linearised model, see Player::AnticipatedState),
+  // never on the true state of a run.
+  const std::optional<Eigen::VectorXd>& weights_override() const { return weights_override_; }
+  void set_weights_override(Eigen::VectorXd w) { weights_override_ = std::move(w); }
+
  private:
   Eigen::MatrixXd positions_;
+  std::optional<Eigen::VectorXd> weights_override_;
 };
 
 // Casts with a clear error when a state of another game is handed over.
