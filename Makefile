@@ -21,7 +21,7 @@ build: deps
 	cmake --build $(BUILD) -j $(JOBS)
 
 bench: build
-	$(BUILD)/bench/gig_bench
+	set -e; for b in $(BUILD)/bin/gig_bench*; do echo "== $$b"; $$b; done
 
 clean:
 	rm -rf $(BUILD)
