@@ -6,6 +6,7 @@
 #include "gig/game.h"
 #include "gig/player.h"
 #include "gig/plugin_object.h"
+#include "gig/reaction.h"
 #include "gig/solver.h"
 
 namespace gig {
@@ -25,5 +26,6 @@ Solver::~Solver() = default;
 SubgameConcept::~SubgameConcept() = default;
 RunObserver::~RunObserver() = default;
 DynamicsConcept::~DynamicsConcept() = default;
+ReactiveFollower::~ReactiveFollower() = default;
 
 }  // namespace gig

@@ -1,5 +1,7 @@
 #include "gig/solver.h"
 
+#include "gig/error.h"
+
 namespace gig {
 
 const char* ToString(SolveStatus status) {
@@ -12,6 +14,12 @@ const char* ToString(SolveStatus status) {
     case SolveStatus::kFailed: return "failed";
   }
   return "unknown";
+}
+
+NonlinearResult Solver::SolveNonlinear(const NonlinearProgram&) {
+  throw SolverError(
+      "the configured solver does not solve nonlinear programs (choose one that does, e.g. "
+      "solver: {plugin: ipopt})");
 }
 
 }  // namespace gig

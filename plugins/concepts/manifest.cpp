@@ -20,8 +20,8 @@ gig::Manifest BuildManifest() {
       "stackelberg", kind::kConcept, "1.0.0",
       "leader's robust best response against the follower it anticipates",
       concepts::Stackelberg::ParamSchema(),
-      [](const CreateContext&) -> std::unique_ptr<PluginObject> {
-        return std::make_unique<concepts::Stackelberg>();
+      [](const CreateContext& ctx) -> std::unique_ptr<PluginObject> {
+        return std::make_unique<concepts::Stackelberg>(ctx.params.GetString("anticipation"));
       }});
   return m;
 }

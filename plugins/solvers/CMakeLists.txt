@@ -1,1 +1,2 @@
 add_subdirectory(csdp)
+add_subdirectory(ipopt)

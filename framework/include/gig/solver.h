@@ -1,4 +1,5 @@
-// The Solver interface: the optimum of a ConvexProgram. Implementations live in
+// The Solver interface: the optimum of a ConvexProgram and, for solvers that
+// handle them, of a NonlinearProgram (a local optimum). Implementations live in
 // plugins/solvers/<name>/ and are the only code that includes a solver header.
 #pragma once
 
@@ -6,6 +7,7 @@
 #include <string>
 
 #include "gig/convex_program.h"
+#include "gig/nonlinear_program.h"
 #include "gig/plugin_object.h"
 
 namespace gig {
@@ -37,11 +39,22 @@ struct SolveResult {
   double seconds = 0.0;
 };
 
+// A nonlinear solve: y holds x, objective f(x); `multipliers` the constraint
+// multipliers λ of L = f + Σⱼ λⱼ gⱼ (see NonlinearProgram::KktResidual), and
+// `max_violation` the largest bound or constraint violation at x.
+struct NonlinearResult : SolveResult {
+  Eigen::VectorXd multipliers;
+  double max_violation = 0.0;
+};
+
 class GIG_API Solver : public PluginObject {
  public:
   ~Solver() override;
   // Must be safe to call from several threads of one process at once.
   virtual SolveResult Solve(const ConvexProgram& program) = 0;
+  // A local optimum of `program`. Same thread-safety. The default throws
+  // SolverError: a solver that does not solve nonlinear programs says so.
+  virtual NonlinearResult SolveNonlinear(const NonlinearProgram& program);
 };
 
 }  // namespace gig
