@@ -1,1 +1,2 @@
 add_subdirectory(mas_connectivity)
+add_subdirectory(markets)

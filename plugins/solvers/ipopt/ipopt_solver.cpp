@@ -226,6 +226,10 @@ MappedStatus Map(Ipopt::ApplicationReturnStatus s) {
 
 }  // namespace
 
+struct IpoptSolver::Application {
+  Ipopt::SmartPtr<Ipopt::IpoptApplication> app;
+};
+
 IpoptSolver::IpoptSolver(const IpoptOptions& options) : options_(options) {
   if (!(options_.tol > 0) || !(options_.acceptable_tol > 0) || !(options_.constr_viol_tol > 0))
     throw SolverError("ipopt: tolerances must be positive");
@@ -235,6 +239,7 @@ IpoptSolver::IpoptSolver(const IpoptOptions& options) : options_(options) {
     throw SolverError("ipopt: hessian must be auto, exact or limited-memory");
   if (!(options_.feasibility_check > 0))
     throw SolverError("ipopt: feasibility_check must be positive");
+  app_ = std::make_shared<Application>();
 }
 
 SolveResult IpoptSolver::Solve(const ConvexProgram&) {
@@ -256,22 +261,24 @@ NonlinearResult IpoptSolver::SolveNonlinear(const NonlinearProgram& program) {
   int iterations = 0;
   {
     std::lock_guard<std::mutex> lock(IpoptMutex());
-    // Console output off; no options file: an empty stream instead of ipopt.opt.
-    Ipopt::SmartPtr<Ipopt::IpoptApplication> app = new Ipopt::IpoptApplication(false);
-    app->Options()->SetIntegerValue("print_level", 0);
-    app->Options()->SetStringValue("sb", "yes");
-    app->Options()->SetNumericValue("tol", options_.tol);
-    app->Options()->SetNumericValue("acceptable_tol", options_.acceptable_tol);
-    app->Options()->SetNumericValue("constr_viol_tol", options_.constr_viol_tol);
-    app->Options()->SetIntegerValue("max_iter", options_.max_iter);
-    app->Options()->SetStringValue("hessian_approximation",
-                                   exact ? "exact" : "limited-memory");
-    std::istringstream no_options;
-    status = app->Initialize(no_options);
-    if (status == Ipopt::Solve_Succeeded) {
-      status = app->OptimizeTNLP(Ipopt::SmartPtr<Ipopt::TNLP>(GetRawPtr(tnlp)));
-      if (IsValid(app->Statistics())) iterations = app->Statistics()->IterationCount();
+    if (IsNull(app_->app)) {
+      // Console output off; no options file: an empty stream instead of ipopt.opt.
+      Ipopt::SmartPtr<Ipopt::IpoptApplication> app = new Ipopt::IpoptApplication(false);
+      app->Options()->SetIntegerValue("print_level", 0);
+      app->Options()->SetStringValue("sb", "yes");
+      app->Options()->SetNumericValue("tol", options_.tol);
+      app->Options()->SetNumericValue("acceptable_tol", options_.acceptable_tol);
+      app->Options()->SetNumericValue("constr_viol_tol", options_.constr_viol_tol);
+      app->Options()->SetIntegerValue("max_iter", options_.max_iter);
+      std::istringstream no_options;
+      if (app->Initialize(no_options) != Ipopt::Solve_Succeeded)
+        throw SolverError("ipopt: the application failed to initialise");
+      app_->app = app;
     }
+    Ipopt::SmartPtr<Ipopt::IpoptApplication> app = app_->app;
+    app->Options()->SetStringValue("hessian_approximation", exact ? "exact" : "limited-memory");
+    status = app->OptimizeTNLP(Ipopt::SmartPtr<Ipopt::TNLP>(GetRawPtr(tnlp)));
+    if (IsValid(app->Statistics())) iterations = app->Statistics()->IterationCount();
   }
   result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   result.iterations = iterations;

@@ -17,6 +17,7 @@
 // MUMPS a failed factorisation can look like success).
 #pragma once
 
+#include <memory>
 #include <string>
 
 #include "gig/solver.h"
@@ -45,6 +46,10 @@ class IpoptSolver : public Solver {
 
  private:
   IpoptOptions options_;
+  // Ipopt's application (options registry, journals), made once: making one
+  // costs more than solving a small program. Used under the process-wide lock.
+  struct Application;
+  std::shared_ptr<Application> app_;
 };
 
 }  // namespace gig

@@ -1,0 +1,63 @@
+// The market game (plugin "market"): the model of gig/markets/market.h read
+// from the document's `model` section:
+//
+//   model: {game: market, a: 10, b: 1,
+//           firms: [{name: L, cost: 1}, {name: F, cost: 2, quantity: 0}]}
+//
+// Every firm must be able to sell at a positive margin (cost < a), or it has
+// no positive output whatever the others do. The firms' players and the
+// followers anticipated by leaders note themselves with the game when they are
+// made; InitialState then checks the composition as a whole (each firm has at
+// most one player; each anticipated follower is a firm some player controls,
+// so that the reaction a leader anticipates is actually played; no firm is its
+// own follower) and throws ConfigError naming the key path and line if not.
+#pragma once
+
+#include <mutex>
+#include <string>
+#include <vector>
+
+#include "gig/game.h"
+#include "gig/markets/market.h"
+#include "gig/params.h"
+#include "gig/plugin.h"
+
+namespace gig::markets {
+
+class MarketGame : public Game {
+ public:
+  explicit MarketGame(MarketModel model) : model_(std::move(model)) {}
+  const MarketModel& model() const { return model_; }
+
+  std::unique_ptr<State> InitialState() const override;
+  Json Describe(const State& state) const override;
+  Json DescribeModel() const override;
+  std::vector<std::pair<std::string, double>> Columns(const State& state) const override;
+  std::string ValueName() const override { return "price"; }
+  double Value(const State& state) const override;
+
+  // Where in the document a firm's player or an anticipated follower was made
+  // (`where` is the plugin's section; `key` the key naming the firm).
+  void NoteController(int firm, const Params& where, const std::string& key) const;
+  void NoteFollower(int firm, const Params& where, const std::string& key) const;
+
+ private:
+  struct Note {
+    int firm;
+    ConfigError at;  // the error to throw if this note is wrong
+    std::string section;
+  };
+  MarketModel model_;
+  mutable std::mutex notes_mutex_;
+  mutable std::vector<Note> controllers_;
+  mutable std::vector<Note> followers_;
+};
+
+Schema MarketGameSchema();
+std::unique_ptr<PluginObject> CreateMarketGame(const CreateContext& ctx);
+
+// The market game a plugin was made for; throws ConfigError at `where` if the
+// model is of another game family.
+const MarketGame& RequireMarket(const CreateContext& ctx);
+
+}  // namespace gig::markets

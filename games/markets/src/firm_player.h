@@ -1,0 +1,37 @@
+// The firm player (plugin "market-firm"): controls one firm's quantity. Its
+// best response is the firm's profit-maximising quantity, the others' held
+// fixed, from the nonlinear program of firm_program.h solved by the
+// configured NLP solver. Anticipating a follower (stackelberg with
+// anticipation: reaction, follower: {plugin: market-follower, firm: F}), it
+// is a Stackelberg leader: it maximises its profit with F's best response
+// embedded, both of its branches (F produces; F is kept out) solved and the
+// better taken. A failed solve of either is recorded and the firm stays.
+//
+//   {name: L, plugin: market-firm, firm: L}     (firm defaults to the player's name)
+#pragma once
+
+#include <memory>
+#include <string>
+
+#include "gig/markets/market_game.h"
+#include "gig/player.h"
+
+namespace gig::markets {
+
+class FirmPlayer : public Player {
+ public:
+  FirmPlayer(std::shared_ptr<const MarketGame> game, int firm)
+      : game_(std::move(game)), firm_(firm) {}
+  Response BestResponse(const State& state,
+                        const std::vector<std::shared_ptr<const Action>>& anticipated,
+                        Solver& solver) override;
+
+  static Schema ParamSchema();
+  static std::unique_ptr<PluginObject> Create(const CreateContext& ctx);
+
+ private:
+  std::shared_ptr<const MarketGame> game_;
+  int firm_;
+};
+
+}  // namespace gig::markets

@@ -1,0 +1,30 @@
+// The markets plugin library: the market game, the firm player and the
+// market follower.
+#include "firm_player.h"
+#include "gig/markets/market_game.h"
+#include "market_follower.h"
+
+namespace {
+
+gig::Manifest BuildManifest() {
+  using namespace gig;
+  Manifest m;
+  m.library = "gig-markets";
+  m.plugins.push_back(PluginSpec{"market", kind::kGame, "1.0.0",
+                                 "quantity competition with linear demand P = a − bQ (Cournot, "
+                                 "Stackelberg, leaders with followers)",
+                                 markets::MarketGameSchema(), markets::CreateMarketGame});
+  m.plugins.push_back(PluginSpec{"market-firm", kind::kPlayer, "1.0.0",
+                                 "a firm choosing its quantity: profit-maximising best response "
+                                 "by an NLP (a Stackelberg leader when it anticipates a follower)",
+                                 markets::FirmPlayer::ParamSchema(), markets::FirmPlayer::Create});
+  m.plugins.push_back(PluginSpec{"market-follower", kind::kAttacker, "1.0.0",
+                                 "a follower firm, anticipated by its reaction to its leader",
+                                 markets::MarketFollower::ParamSchema(),
+                                 markets::MarketFollower::Create});
+  return m;
+}
+
+}  // namespace
+
+GIG_PLUGIN_MANIFEST(BuildManifest)
