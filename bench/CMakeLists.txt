@@ -5,3 +5,12 @@ target_link_libraries(gig_bench PRIVATE gig::framework gig_mas gig_jamming_impl
   benchmark::benchmark benchmark::benchmark_main)
 target_compile_definitions(gig_bench PRIVATE GIG_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(gig_bench gig_csdp gig_concepts gig_mas_connectivity gig_jamming)
+
+# Nonlinear programs (Ipopt): markets best responses, MAS restoration.
+if(TARGET gig_ipopt_impl AND TARGET gig_markets_impl)
+  add_executable(gig_nlp_bench bench_nlp.cpp)
+  target_link_libraries(gig_nlp_bench PRIVATE gig::framework gig_mas gig_markets_impl
+    gig_ipopt_impl benchmark::benchmark benchmark::benchmark_main)
+  target_compile_definitions(gig_nlp_bench PRIVATE GIG_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  add_dependencies(gig_nlp_bench gig_ipopt gig_concepts gig_markets)
+endif()

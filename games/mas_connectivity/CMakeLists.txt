@@ -4,7 +4,7 @@
 find_package(Boost 1.74 REQUIRED)  # Boost.Graph is header-only
 add_library(gig_mas SHARED
   src/model.cpp src/network.cpp src/topology.cpp src/state.cpp
-  src/mas_game.cpp src/operator_program.cpp)
+  src/mas_game.cpp src/operator_program.cpp src/restoration.cpp)
 target_include_directories(gig_mas PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:include>)

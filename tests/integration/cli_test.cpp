@@ -205,7 +205,8 @@ TEST(Registry, BuiltInPluginsAreExactlyTheExpectedSet) {
   for (const auto& info : BuiltRegistry().List()) names.insert(info.name);
   EXPECT_EQ(names, (std::set<std::string>{"csdp", "exponential-decay", "jamming-exact",
                                           "mas-connectivity", "mas-operator", "nash",
-                                          "stackelberg"}));
+                                          "stackelberg",
+                                          "ipopt", "market", "market-firm", "market-follower"}));
   EXPECT_TRUE(BuiltRegistry().problems().empty());
 }
 

@@ -1,21 +1,36 @@
 #include "operator_player.h"
 
 #include "gig/error.h"
+#include "gig/slot.h"
 
 namespace gig::mas {
 
+namespace {
+// A pair closer than ρ by more than this triggers restoration (the restored
+// positions are ρ·(1 + kRestorationMargin)^½ apart, comfortably above).
+constexpr double kRestorationTrigger = 1e-9;
+}  // namespace
+
 OperatorPlayer::OperatorPlayer(std::shared_ptr<const Model> model, std::vector<int> controlled,
-                               double max_move, Formulation formulation)
+                               double max_move, Formulation formulation,
+                               std::shared_ptr<Solver> restore_solver)
     : model_(std::move(model)),
       controlled_(std::move(controlled)),
       max_move_(max_move),
-      formulation_(formulation) {
+      formulation_(formulation),
+      restore_solver_(std::move(restore_solver)) {
   for (int r : controlled_) ids_.push_back(model_->robot_ids()[r]);
 }
 
 Response OperatorPlayer::BestResponse(const State& state,
                                       const std::vector<std::shared_ptr<const Action>>& anticipated,
                                       Solver& solver) {
+  // A violated minimum distance is restored first (recovery: restore).
+  if (restore_solver_) {
+    const Eigen::MatrixXd& x = AsMas(state).positions();
+    const double shortfall = MinDistanceShortfall(*model_, x, controlled_);
+    if (shortfall > kRestorationTrigger) return RestorationResponse(x, shortfall);
+  }
   OperatorProblem problem;
   problem.model = model_.get();
   problem.positions = AsMas(state).positions();
@@ -43,6 +58,18 @@ Response OperatorPlayer::BestResponse(const State& state,
   return response;
 }
 
+Response OperatorPlayer::RestorationResponse(const Eigen::MatrixXd& positions, double shortfall) {
+  RestorationProblem problem{model_.get(), positions, controlled_, max_move_};
+  const Restoration r = Restore(problem, *restore_solver_);
+  Response response;
+  response.solve = r.solve;
+  response.value = IsUsable(r.solve.status) ? r.solve.objective : 0.0;  // Σ‖δ‖²
+  response.details["recovery"] = "restore";
+  response.details["shortfall"] = shortfall;  // the worst ρ − ‖xᵢ − xⱼ‖ before
+  response.move = std::make_shared<Displacement>(controlled_, r.displacement, ids_);
+  return response;
+}
+
 Schema OperatorPlayer::ParamSchema() {
   Schema s;
   s.ListOfScalars("controls", ParamType::kString,
@@ -52,6 +79,13 @@ Schema OperatorPlayer::ParamSchema() {
   s.Enum("formulation", {"paper", "linearized"},
          "paper: Q̄ᵧᵏ with the EDM constraint (facially reduced); linearized: without it")
       .Default("paper");
+  s.Enum("recovery", {"relax", "restore"},
+         "when its robots violate a minimum distance: relax = the SDP as usual; restore = "
+         "first the least exact move that restores every distance (an NLP)")
+      .Default("relax");
+  // Not a Slot: validated (and its plugin required) only with recovery: restore.
+  s.Any("restore_solver", "the NLP solver of recovery: restore, {plugin: ipopt, ...}")
+      .DefaultNode(YAML::Load("{plugin: ipopt}"));
   return s;
 }
 
@@ -61,8 +95,17 @@ std::unique_ptr<PluginObject> OperatorPlayer::Create(const CreateContext& ctx) {
   if (robots.empty()) throw ctx.params.Error("controls", "a player must control at least one robot");
   const Formulation f = ctx.params.GetString("formulation") == "paper" ? Formulation::kPaper
                                                                        : Formulation::kLinearized;
+  std::shared_ptr<Solver> restore_solver;
+  if (ctx.params.GetString("recovery") == "restore") {
+    if (!ctx.registry) throw PluginError("mas-operator needs the registry to create its solver");
+    const std::string path = JoinPath(ctx.params.path(), "restore_solver");
+    SlotSection slot = ValidateSlot(*ctx.registry, kind::kSolver, ctx.params.Raw("restore_solver"),
+                                    path, ctx.params.source());
+    restore_solver = CreateFromSlot<Solver>(*ctx.registry, kind::kSolver, slot, nullptr);
+  }
   return std::make_unique<OperatorPlayer>(game.shared_model(), robots,
-                                          ctx.params.GetDouble("max_move"), f);
+                                          ctx.params.GetDouble("max_move"), f,
+                                          std::move(restore_solver));
 }
 
 }  // namespace gig::mas

@@ -3,11 +3,15 @@
 // paper's problem Q̄ᵧᵏ (eq. ap2) as the SDP of operator_program.h.
 //
 // Parameters: controls (layers or robot ids), max_move (dᵧ), formulation
-// (paper: with the EDM constraint, facially reduced; linearized: without).
+// (paper: with the EDM constraint, facially reduced; linearized: without),
+// recovery (what to do when the current positions violate a minimum distance
+// involving its robots: relax, or restore = the exact restoration move of
+// restoration.h, solved by restore_solver).
 #pragma once
 
 #include "gig/mas/mas_game.h"
 #include "gig/mas/operator_program.h"
+#include "gig/mas/restoration.h"
 #include "gig/player.h"
 
 namespace gig::mas {
@@ -15,7 +19,7 @@ namespace gig::mas {
 class OperatorPlayer : public Player {
  public:
   OperatorPlayer(std::shared_ptr<const Model> model, std::vector<int> controlled, double max_move,
-                 Formulation formulation);
+                 Formulation formulation, std::shared_ptr<Solver> restore_solver = nullptr);
   Response BestResponse(const State& state,
                         const std::vector<std::shared_ptr<const Action>>& anticipated,
                         Solver& solver) override;
@@ -29,6 +33,9 @@ class OperatorPlayer : public Player {
   std::vector<std::string> ids_;
   double max_move_;
   Formulation formulation_;
+  std::shared_ptr<Solver> restore_solver_;  // null: recovery relax
+
+  Response RestorationResponse(const Eigen::MatrixXd& positions, double shortfall);
 };
 
 }  // namespace gig::mas
