@@ -17,15 +17,26 @@ namespace gig::app {
 
 namespace {
 
+// The game's value (λ₂ for the MAS game, the price for a market): the recorder
+// writes every step as {step, <value name>: ..., ...}.
+std::string ValueName(const Json& step) {
+  for (auto it = step.begin(); it != step.end(); ++it)
+    if (it.key() != "step") return it.key();
+  return "value";
+}
+
 void PrintSummary(const Json& result, const std::string& dir) {
   const Json& s = result["summary"];
-  auto num = [&](const char* key) {
+  const std::string value =
+      result["steps"].empty() ? "lambda2" : ValueName(result["steps"].front());
+  auto num = [&](const std::string& key) {
     return s.contains(key) && s[key].is_number() ? std::to_string(s[key].get<double>()) : "-";
   };
   std::cout << "steps: " << s["steps"].get<int>()
             << (s["converged"].get<bool>() ? " (converged)" : " (step limit)") << "\n"
-            << "final lambda2: " << num("lambda2") << "\n"
-            << "final lambda2 under the worst anticipated attack: " << num("lambda2_attacked");
+            << "final " << value << ": " << num(value) << "\n"
+            << "final " << value << " under the worst anticipated attack: "
+            << num(value + "_attacked");
   if (s.contains("worst_attack")) std::cout << "  cut " << s["worst_attack"].dump();
   std::cout << "\n"
             << "solves: " << s["solves"].get<int>() << " in " << num("solve_seconds") << " s"
@@ -85,9 +96,10 @@ int RunCommand(const std::vector<std::string>& args) {
                      m["solver_message"].get<std::string>().c_str());
       }
       if (!tty) return;
-      std::printf("\rstep %d  lambda2 %.4f  attacked %.4f   ", step["step"].get<int>(),
-                  step["lambda2"].get<double>(),
-                  step.contains("lambda2_attacked") ? step["lambda2_attacked"].get<double>() : 0.0);
+      const std::string value = ValueName(step);
+      std::printf("\rstep %d  %s %.4f  attacked %.4f   ", step["step"].get<int>(), value.c_str(),
+                  step[value].get<double>(),
+                  step.contains(value + "_attacked") ? step[value + "_attacked"].get<double>() : 0.0);
       std::fflush(stdout);
     };
     RunReport report = RunDocument(registry, doc, options);
