@@ -20,9 +20,10 @@ struct Crowded {
   std::unique_ptr<mas::MasState> state;
 };
 
-Crowded CrowdedCase1(const std::string& recovery) {
+Crowded CrowdedCase1(const std::string& recovery, double max_move = 0.2) {
   Document doc = LoadDocumentFile(ExamplePath("paper/case1.yaml"));
   ApplyOverride(doc, "game.players[1].recovery=" + recovery);
+  ApplyOverride(doc, "game.players[1].max_move=" + std::to_string(max_move));
   Crowded c{Compose(BuiltRegistry(), doc), nullptr};
   Eigen::MatrixXd x = mas::AsMas(*c.composition.game->InitialState()).positions();
   x.row(3) << 0.0, 0.7, 0.0;  // ugv.2 (robot 3) 0.7 from ugv.1 at the origin; ρ = 1
@@ -50,6 +51,17 @@ TEST(MasRestore, RestoreMoveRecoversEveryExactMinimumDistance) {
   // Restored, the operator is back to its SDP.
   const Response next = p2.player->BestResponse(*c.state, {}, *c.composition.solver);
   EXPECT_FALSE(next.details.contains("recovery"));
+}
+
+// 0.3 short, and the two UGVs may close it by 2 × 0.05 at most.
+TEST(MasRestore, UnreachableRestorationIsRecordedInfeasibleAndTheRobotsStay) {
+  Crowded c = CrowdedCase1("restore", 0.05);
+  const Response r =
+      c.composition.players[1].player->BestResponse(*c.state, {}, *c.composition.solver);
+  EXPECT_EQ(r.solve.status, SolveStatus::kInfeasible) << r.solve.solver_message;
+  EXPECT_NE(r.solve.solver_message.find("Infeasible"), std::string::npos);
+  EXPECT_EQ(r.details["recovery"], "restore");
+  EXPECT_EQ(r.move->Size(), 0.0);
 }
 
 TEST(MasRestore, DefaultRecoveryDoesNotRestore) {

@@ -242,6 +242,31 @@ TEST(IpoptSolver, ConcurrentSolvesAreSerialisedAndCorrect) {
   }
 }
 
+// One solver object keeps its Ipopt application between solves: the Hessian
+// mode must follow each program, and a failed solve must not spoil the next.
+TEST(IpoptSolver, OneSolverSolvesProgramsOfEitherHessianModeInTurn) {
+  IpoptSolver solver;
+  NonlinearProgram exact(2);
+  exact.SetObjective(Rosenbrock());
+  exact.SetStart(Eigen::Vector2d(-1.2, 1.0));
+  NonlinearProgram approximate(2);
+  approximate.SetObjective(Differentiate([](const auto& x) -> std::decay_t<decltype(x[0])> {
+    return (x[0] - 0.5) * (x[0] - 0.5) + (x[1] + 2) * (x[1] + 2);
+  }));
+  NonlinearProgram infeasible(1);
+  infeasible.AddConstraint(SquaredNorm("x² ≤ −1"), -kInfinity, -1.0);
+  for (int round = 0; round < 2; ++round) {
+    const NonlinearResult a = solver.SolveNonlinear(exact);
+    ASSERT_EQ(a.status, SolveStatus::kOptimal) << a.solver_message;
+    EXPECT_NEAR(a.y[0], 1.0, 1e-6);
+    EXPECT_FALSE(IsUsable(solver.SolveNonlinear(infeasible).status));
+    const NonlinearResult b = solver.SolveNonlinear(approximate);
+    ASSERT_TRUE(IsUsable(b.status)) << b.solver_message;
+    EXPECT_NEAR(b.y[0], 0.5, 1e-6);
+    EXPECT_NEAR(b.y[1], -2.0, 1e-6);
+  }
+}
+
 TEST(IpoptSolver, RefusesConvexConicPrograms) {
   IpoptSolver solver;
   EXPECT_THROW(solver.Solve(ConvexProgram(1)), SolverError);
