@@ -59,6 +59,34 @@ TEST(Markets, CournotEquilibriumMatchesClosedForm) {
   }
 }
 
+// The same example with N = 1 (monopoly) to 6 firms: its firms and players
+// lists replaced whole.
+TEST(Markets, CournotWithNFirmsMatchesClosedForm) {
+  for (int n : {1, 2, 4, 6}) {
+    SCOPED_TRACE("N = " + std::to_string(n));
+    Document doc = LoadDocumentFile(ExamplePath("markets/cournot.yaml"));
+    std::string firms = "[", players = "[";
+    std::vector<double> costs;
+    for (int i = 1; i <= n; ++i) {
+      costs.push_back(2.0 + 1.5 * i);
+      const std::string name = "G" + std::to_string(i);
+      firms += (i > 1 ? ", " : "") + std::string("{name: ") + name +
+               ", cost: " + std::to_string(costs.back()) + "}";
+      players += (i > 1 ? ", " : "") + std::string("{name: ") + name + ", plugin: market-firm}";
+    }
+    ApplyOverride(doc, "model.firms=" + firms + "]");
+    ApplyOverride(doc, "game.players=" + players + "]");
+    const RunReport r = RunDocument(BuiltRegistry(), doc, RunOptions{});
+    ExpectConverged(r);
+    const double a = 100, b = 2;  // the example's demand
+    double sum = 0;
+    for (double c : costs) sum += c;
+    const double price = (a + sum) / (n + 1);
+    for (int i = 1; i <= n; ++i)
+      EXPECT_NEAR(Quantity(r, "G" + std::to_string(i)), (price - costs[i - 1]) / b, kTolerance);
+  }
+}
+
 // Stackelberg duopoly: q_L = (a − 2c_L + c_F)/(2b), q_F = (a − c_F − b q_L)/(2b).
 TEST(Markets, StackelbergDuopolyMatchesClosedForm) {
   const std::vector<Market> sets{{20, 1, {2, 4}}, {100, 2, {10, 10}}, {9, 0.25, {1, 2}}};
