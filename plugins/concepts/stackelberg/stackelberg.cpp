@@ -6,6 +6,7 @@
 #include <string>
 
 #include "gig/error.h"
+#include "stackelberg/reaction.h"
 
 namespace gig::concepts {
 namespace {
@@ -31,6 +32,12 @@ class WorkingSet {
 
 Response Stackelberg::Respond(Player& leader, const Attacker* follower, const State& state,
                               Solver& solver) {
+  if (anticipation_ == Anticipation::kReaction) {
+    const auto reaction = AnticipateReaction(follower, state);
+    Response r = leader.BestResponse(state, reaction, solver);
+    r.details["anticipated_actions"] = reaction.size();
+    return r;
+  }
   if (!follower) return leader.BestResponse(state, {}, solver);
   return anticipation_ == Anticipation::kEnumerate
              ? Enumerate(leader, *follower, state, solver)
@@ -66,6 +73,10 @@ Response Stackelberg::GenerateScenarios(Player& leader, const Attacker& follower
     seconds += r.solve.seconds;
     iterations += r.solve.iterations;
     if (!IsUsable(r.solve.status)) break;
+    if (!r.robust) {  // e.g. a recovery move: no worst case to check
+      settled = true;
+      break;
+    }
     const std::unique_ptr<State> anticipated = leader.AnticipatedState(state, r);
     const AttackResponse reply = follower.BestResponse(*anticipated);
     evaluations += reply.evaluations;
@@ -91,7 +102,7 @@ Response Stackelberg::GenerateScenarios(Player& leader, const Attacker& follower
 
   // Keep the actions that bind at this optimum as the next call's warm start.
   binding_.clear();
-  if (IsUsable(r.solve.status)) {
+  if (IsUsable(r.solve.status) && r.robust) {
     const std::unique_ptr<State> anticipated = leader.AnticipatedState(state, r);
     const double near = 1e-6 * std::max(1.0, std::abs(r.value));
     try {
@@ -111,9 +122,10 @@ Response Stackelberg::GenerateScenarios(Player& leader, const Attacker& follower
 
 Schema Stackelberg::ParamSchema() {
   Schema s;
-  s.Enum("anticipation", {"scenarios", "enumerate"},
+  s.Enum("anticipation", {"scenarios", "enumerate", "reaction"},
          "how the follower's actions are anticipated: scenarios = cutting-set scenario "
-         "generation; enumerate = all of them at once")
+         "generation; enumerate = all of them at once; reaction = its best response as a "
+         "function of the leader's (continuous followers)")
       .Default("scenarios");
   s.Double("tolerance",
            "scenarios: stop when the follower's best reply is within this (relative to "
@@ -127,9 +139,10 @@ Schema Stackelberg::ParamSchema() {
 }
 
 std::unique_ptr<PluginObject> Stackelberg::Create(const CreateContext& ctx) {
-  const Anticipation a = ctx.params.GetString("anticipation") == "enumerate"
-                             ? Anticipation::kEnumerate
-                             : Anticipation::kScenarios;
+  const std::string mode = ctx.params.GetString("anticipation");
+  const Anticipation a = mode == "enumerate" ? Anticipation::kEnumerate
+                         : mode == "reaction" ? Anticipation::kReaction
+                                              : Anticipation::kScenarios;
   return std::make_unique<Stackelberg>(a, ctx.params.GetDouble("tolerance"),
                                        ctx.params.GetInt("max_rounds"));
 }

@@ -9,6 +9,8 @@
 //     anticipates (Player::AnticipatedState: for the MAS operator the same
 //     linearised weights its SDP uses); add that action and solve again while
 //     it is worse than the leader's value by more than `tolerance`.
+//   anticipation: reaction   — for a follower with a continuous action set
+//     (gig/reaction.h): the leader is handed the follower's reaction.
 // The working set starts from the follower's best response now and the
 // actions that bound the leader's previous optimum (one object per player,
 // so this warm start is the player's own).
@@ -24,7 +26,7 @@ namespace gig::concepts {
 
 class Stackelberg : public SubgameConcept {
  public:
-  enum class Anticipation { kEnumerate, kScenarios };
+  enum class Anticipation { kEnumerate, kScenarios, kReaction };
   Stackelberg(Anticipation anticipation, double tolerance, int max_rounds)
       : anticipation_(anticipation), tolerance_(tolerance), max_rounds_(max_rounds) {}
 
