@@ -11,4 +11,4 @@ target_include_directories(gig PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/gig)
 target_link_libraries(gig PRIVATE gig::framework Boost::program_options)
 target_compile_definitions(gig PRIVATE GIG_APP_VERSION="${PROJECT_VERSION}")
 # The plugins are loaded at run time, but `gig run` needs them built.
-add_dependencies(gig gig_csdp gig_concepts gig_mas_connectivity gig_jamming)
+add_dependencies(gig gig_csdp gig_sdpa gig_auto gig_concepts gig_mas_connectivity gig_jamming)

@@ -25,11 +25,14 @@ add_subdirectory(plugins)
 gig_add_test_suite(gig_framework_tests unit/framework LIBS Boost::filesystem)
 add_dependencies(gig_framework_tests gig_concepts)  # the nash dynamics test loads it
 if(TARGET gig_csdp_impl)
-  gig_add_test_suite(gig_solver_tests unit/solvers LIBS gig_csdp_impl)
+  gig_add_test_suite(gig_solver_tests unit/solvers LIBS gig_csdp_impl gig_sdpa_impl gig_auto_impl)
+  # The auto solver's tests load the csdp and sdpa plugins.
+  add_dependencies(gig_solver_tests gig_csdp gig_sdpa gig_auto)
 endif()
 if(TARGET gig_mas)
-  gig_add_test_suite(gig_mas_tests unit/mas LIBS gig_mas gig_csdp_impl gig_jamming_impl)
+  gig_add_test_suite(gig_mas_tests unit/mas LIBS gig_mas gig_csdp_impl gig_sdpa_impl gig_jamming_impl)
+  target_include_directories(gig_mas_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/unit/solvers)
   gig_add_test_suite(gig_integration_tests integration LIBS gig_mas)
   # The integration tests run the gig program and load the real plugins.
-  add_dependencies(gig_integration_tests gig gig_csdp gig_concepts gig_mas_connectivity gig_jamming)
+  add_dependencies(gig_integration_tests gig gig_csdp gig_sdpa gig_auto gig_concepts gig_mas_connectivity gig_jamming)
 endif()

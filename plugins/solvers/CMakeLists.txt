@@ -1,1 +1,4 @@
 add_subdirectory(csdp)
+add_subdirectory(block_form)
+add_subdirectory(sdpa)
+add_subdirectory(auto)

@@ -1,0 +1,65 @@
+// The manifest of the solver-selection plugin library (libgig-auto.so): one
+// solver, "auto", which solves each program with `small` or `large` by the
+// size of its largest matrix block (size_switch_solver.h).
+// Example:  solver: {plugin: auto, threshold: 40, large: {plugin: sdpa, epsilonStar: 1e-8}}
+#include <memory>
+#include <string>
+
+#include "gig/error.h"
+#include "gig/plugin.h"
+#include "gig/registry.h"
+#include "gig/slot.h"
+#include "size_switch_solver.h"
+
+namespace {
+
+// The crossover measured by bench/bench_solvers (docs/performance.md).
+constexpr int kDefaultThreshold = 40;
+
+gig::Schema AutoSchema() {
+  gig::Schema s;
+  s.Int("threshold", "largest matrix block side from which `large` solves the program")
+      .Default(kDefaultThreshold).Min(1);
+  s.Slot("small", gig::kind::kSolver, "the solver for programs whose largest block is below threshold")
+      .DefaultNode(YAML::Load("{plugin: csdp}"));
+  s.Slot("large", gig::kind::kSolver, "the solver for programs whose largest block is at least threshold")
+      .DefaultNode(YAML::Load("{plugin: sdpa}"));
+  return s;
+}
+
+std::shared_ptr<gig::Solver> MakeSolver(const gig::CreateContext& ctx, const std::string& key,
+                                        std::string* name) {
+  const gig::Params& p = ctx.params;
+  gig::SlotSection slot = gig::ValidateSlot(*ctx.registry, gig::kind::kSolver, p.Raw(key),
+                                            gig::JoinPath(p.path(), key), p.source());
+  if (slot.spec->name == "auto")
+    throw p.Error(key, "must name a solver other than 'auto'");
+  *name = slot.spec->name;
+  return gig::CreateFromSlot<gig::Solver>(*ctx.registry, gig::kind::kSolver, slot, nullptr);
+}
+
+gig::Manifest BuildManifest() {
+  gig::Manifest manifest;
+  manifest.library = "gig-auto";
+
+  gig::PluginSpec spec;
+  spec.name = "auto";
+  spec.kind = gig::kind::kSolver;
+  spec.version = "1.0.0";
+  spec.summary = "picks a solver per program by block size (CSDP below the threshold, SDPA from it)";
+  spec.schema = AutoSchema();
+  spec.factory = [](const gig::CreateContext& ctx) -> std::unique_ptr<gig::PluginObject> {
+    if (ctx.registry == nullptr) throw gig::PluginError("auto needs the registry to create its solvers");
+    std::string small_name, large_name;
+    auto small = MakeSolver(ctx, "small", &small_name);
+    auto large = MakeSolver(ctx, "large", &large_name);
+    return std::make_unique<gig::SizeSwitchSolver>(std::move(small), small_name, std::move(large),
+                                                   large_name, ctx.params.GetInt("threshold"));
+  };
+  manifest.plugins.push_back(std::move(spec));
+  return manifest;
+}
+
+}  // namespace
+
+GIG_PLUGIN_MANIFEST(BuildManifest)

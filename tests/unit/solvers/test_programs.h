@@ -1,0 +1,62 @@
+// Small programs with known optima shared by the solver tests.
+#pragma once
+
+#include <Eigen/Eigenvalues>
+#include <initializer_list>
+#include <random>
+
+#include "gig/convex_program.h"
+
+namespace gig {
+
+inline Eigen::MatrixXd RandomSymmetric(int n, std::mt19937& rng) {
+  std::normal_distribution<double> normal;
+  Eigen::MatrixXd a(n, n);
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j) a(i, j) = normal(rng);
+  return 0.5 * (a + a.transpose());
+}
+
+inline double MinEigenvalue(const Eigen::MatrixXd& m) {
+  return Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(m).eigenvalues().minCoeff();
+}
+
+// The LMI block  M − t·I ⪰ 0  in a program whose variable `t_index` is t.
+inline LmiBlock ShiftedBlock(const Eigen::MatrixXd& m, int num_variables, int t_index) {
+  LmiBlock block;
+  block.constant = m;
+  block.coefficients.assign(num_variables, Eigen::MatrixXd::Zero(m.rows(), m.cols()));
+  block.coefficients[t_index] = -Eigen::MatrixXd::Identity(m.rows(), m.cols());
+  return block;
+}
+
+// max t  s.t.  M − tI ⪰ 0: the optimum is λ_min(M).
+inline ConvexProgram MinEigenvalueProgram(const Eigen::MatrixXd& m) {
+  ConvexProgram program(1);
+  program.objective()(0) = 1.0;
+  program.AddLmi(ShiftedBlock(m, 1, 0));
+  return program;
+}
+
+inline Eigen::RowVectorXd Row(std::initializer_list<double> values) {
+  Eigen::RowVectorXd r(static_cast<int>(values.size()));
+  int i = 0;
+  for (double v : values) r(i++) = v;
+  return r;
+}
+
+// max 3x + 2y  s.t.  x + y ≤ 4,  x + 3y ≤ 6,  x ≤ 3.5,  x, y ≥ 0.
+// Vertices (0,0) (3.5,0) (3.5,0.5) (3,1) (0,2) with values 0, 10.5, 11.5, 11, 4:
+// the optimum is the vertex (3.5, 0.5), value 11.5.
+inline ConvexProgram SmallLp() {
+  ConvexProgram program(2);
+  program.objective() << 3.0, 2.0;
+  program.AddInequality(Row({1, 1}), 4.0);
+  program.AddInequality(Row({1, 3}), 6.0);
+  program.AddInequality(Row({1, 0}), 3.5);
+  program.AddInequality(Row({-1, 0}), 0.0);
+  program.AddInequality(Row({0, -1}), 0.0);
+  return program;
+}
+
+}  // namespace gig
