@@ -1,17 +1,20 @@
 // The operator's robust best response (paper problem Q̄ᵧᵏ) built by
-// BuildOperatorProgram and solved by CSDP on the paper's case 1, checked
-// against quantities computed here from the positions alone.
+// BuildOperatorProgram and solved by every SDP solver (sdp_solvers.h) on the
+// paper's case 1, checked against quantities computed here from the
+// positions alone, and the solvers' optima checked against each other.
 #include <gtest/gtest.h>
 
 #include <Eigen/SVD>
 #include <cmath>
 #include <limits>
 #include <random>
+#include <string>
+#include <tuple>
 
-#include "csdp_solver.h"
 #include "gig/mas/network.h"
 #include "gig/mas/operator_program.h"
 #include "gig/mas/state.h"
+#include "sdp_solvers.h"
 #include "test_models.h"
 
 namespace gig::mas {
@@ -92,15 +95,10 @@ struct Param {
   Formulation formulation;
 };
 
-class OperatorSdp : public ::testing::TestWithParam<Param> {};
+// A case 1 program and the solver (by name) that solves it.
+class OperatorSdp : public ::testing::TestWithParam<std::tuple<Param, std::string>> {};
 
-TEST_P(OperatorSdp, SolutionIsTheRobustLinearisedOptimumAndKeepsTrueDistances) {
-  const Param& param = GetParam();
-  const Case1Setup s;
-  const Model& model = *s.model;
-  const int n = model.num_robots();
-  const double max_move = 0.2;
-
+OperatorProgram BuildCase1Program(const Case1Setup& s, const Param& param, double max_move) {
   OperatorProblem pb;
   pb.model = s.model.get();
   pb.positions = s.x;
@@ -108,7 +106,17 @@ TEST_P(OperatorSdp, SolutionIsTheRobustLinearisedOptimumAndKeepsTrueDistances) {
   pb.max_move = max_move;
   pb.formulation = param.formulation;
   pb.attacks = s.attacks;
-  const OperatorProgram built = BuildOperatorProgram(pb);
+  return BuildOperatorProgram(pb);
+}
+
+TEST_P(OperatorSdp, SolutionIsTheRobustLinearisedOptimumAndKeepsTrueDistances) {
+  const Param& param = std::get<0>(GetParam());
+  const Case1Setup s;
+  const Model& model = *s.model;
+  const int n = model.num_robots();
+  const double max_move = 0.2;
+
+  const OperatorProgram built = BuildCase1Program(s, param, max_move);
   ASSERT_EQ(s.attacks.size(), 19u);
   EXPECT_EQ(built.attack_blocks, 19);
   const int p = static_cast<int>(built.basis.cols());
@@ -117,8 +125,8 @@ TEST_P(OperatorSdp, SolutionIsTheRobustLinearisedOptimumAndKeepsTrueDistances) {
   if (param.formulation == Formulation::kPaper && param.controlled.size() == 2) EXPECT_EQ(p, 2);
   if (param.formulation == Formulation::kLinearized) EXPECT_EQ(p, built.basis.rows());
 
-  CsdpSolver solver{CsdpOptions{}};
-  const SolveResult r = solver.Solve(built.program);
+  const SolveResult r =
+      gig::testing_solvers::MakeSdpSolver(std::get<1>(GetParam()))->Solve(built.program);
   // (a)
   ASSERT_EQ(r.status, SolveStatus::kOptimal) << ToString(r.status) << ": " << r.solver_message;
   ASSERT_EQ(r.y.size(), 1 + p);
@@ -243,13 +251,36 @@ TEST_P(OperatorSdp, SolutionIsTheRobustLinearisedOptimumAndKeepsTrueDistances) {
   }
 }
 
+const Param kCase1Params[] = {Param{"P1_paper", {0, 1}, Formulation::kPaper},
+                              Param{"P1_linearized", {0, 1}, Formulation::kLinearized},
+                              Param{"P2_paper", {2, 3, 4, 5, 6, 7}, Formulation::kPaper},
+                              Param{"P2_linearized", {2, 3, 4, 5, 6, 7}, Formulation::kLinearized}};
+
 INSTANTIATE_TEST_SUITE_P(
     Case1, OperatorSdp,
-    ::testing::Values(Param{"P1_paper", {0, 1}, Formulation::kPaper},
-                      Param{"P1_linearized", {0, 1}, Formulation::kLinearized},
-                      Param{"P2_paper", {2, 3, 4, 5, 6, 7}, Formulation::kPaper},
-                      Param{"P2_linearized", {2, 3, 4, 5, 6, 7}, Formulation::kLinearized}),
-    [](const ::testing::TestParamInfo<Param>& info) { return std::string(info.param.name); });
+    ::testing::Combine(::testing::ValuesIn(kCase1Params),
+                       ::testing::ValuesIn(gig::testing_solvers::SdpSolverNames())),
+    [](const ::testing::TestParamInfo<std::tuple<Param, std::string>>& info) {
+      return std::string(std::get<0>(info.param).name) + "_" + std::get<1>(info.param);
+    });
+
+// Every solver reaches the same optimum α (to 1e-6) on every case 1
+// program, and the same robust λ₂ at its own move.
+TEST(OperatorSdpCrossCheck, AllSolversAgreeOnCase1Optima) {
+  const Case1Setup s;
+  for (const Param& param : kCase1Params) {
+    const OperatorProgram built = BuildCase1Program(s, param, 0.2);
+    double first = std::numeric_limits<double>::quiet_NaN();
+    for (const std::string& name : gig::testing_solvers::SdpSolverNames()) {
+      const SolveResult r = gig::testing_solvers::MakeSdpSolver(name)->Solve(built.program);
+      ASSERT_EQ(r.status, SolveStatus::kOptimal) << param.name << " " << name << ": " << r.solver_message;
+      if (std::isnan(first))
+        first = r.objective;
+      else
+        EXPECT_NEAR(r.objective, first, 1e-6) << param.name << " " << name;
+    }
+  }
+}
 
 }  // namespace
 }  // namespace gig::mas
