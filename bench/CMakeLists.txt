@@ -5,3 +5,9 @@ target_link_libraries(gig_bench PRIVATE gig::framework gig_mas gig_jamming_impl
   benchmark::benchmark benchmark::benchmark_main)
 target_compile_definitions(gig_bench PRIVATE GIG_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(gig_bench gig_csdp gig_concepts gig_mas_connectivity gig_jamming)
+
+# CSDP against SDPA on scaled N-layer operator programs (docs/performance.md).
+add_executable(gig_bench_solvers bench_solvers.cpp)
+target_link_libraries(gig_bench_solvers PRIVATE gig::framework gig_mas gig_jamming_impl
+  benchmark::benchmark benchmark::benchmark_main)
+add_dependencies(gig_bench_solvers gig_csdp gig_sdpa gig_auto gig_concepts gig_mas_connectivity gig_jamming)
