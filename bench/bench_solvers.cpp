@@ -7,10 +7,13 @@
 //                             jamming-exact with budget 1 hands the player):
 //                             C(3k, 2) LMI blocks of side 3k − 1
 //  BM_OneBlock/<solver>/k     no attack anticipated: one LMI block of side
-//                             3k − 1, to see the block size alone
+//                             3k − 1, to see the block size alone (also with
+//                             "auto", to check that it follows the faster one)
 // Counters: block (largest LMI side), blocks, vars, iters, and max_diff, the
 // largest difference between this solver's optimum α and the other solvers'
-// (solved once each outside the timing).
+// (solved once each outside the timing). CPU time is the process's (SDPA
+// computes in a worker thread even when told to use one thread); on a shared
+// machine it is the fair measure, wall time is not.
 // The robots sit on a jittered square grid (spacing 1.2) so that the weights
 // stay away from zero (c2 = 30): these are timing instances, not the paper's.
 #include <benchmark/benchmark.h>
@@ -140,10 +143,10 @@ void Solve(benchmark::State& st, const std::string& solver_name, bool all_attack
 void BM_AllAttacks(benchmark::State& st, const char* solver) { Solve(st, solver, true); }
 void BM_OneBlock(benchmark::State& st, const char* solver) { Solve(st, solver, false); }
 
-BENCHMARK_CAPTURE(BM_AllAttacks, csdp, "csdp")->DenseRange(3, 10)->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_AllAttacks, sdpa, "sdpa")->DenseRange(3, 10)->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_AllAttacks, auto, "auto")->DenseRange(3, 10)->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_OneBlock, csdp, "csdp")->DenseRange(3, 33, 3)->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_OneBlock, sdpa, "sdpa")->DenseRange(3, 33, 3)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_AllAttacks, csdp, "csdp")->DenseRange(3, 10)->MeasureProcessCPUTime()->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_AllAttacks, sdpa, "sdpa")->DenseRange(3, 10)->MeasureProcessCPUTime()->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_OneBlock, csdp, "csdp")->DenseRange(3, 33, 3)->MeasureProcessCPUTime()->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_OneBlock, sdpa, "sdpa")->DenseRange(3, 33, 3)->MeasureProcessCPUTime()->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_OneBlock, auto, "auto")->DenseRange(3, 33, 3)->MeasureProcessCPUTime()->Unit(benchmark::kMillisecond);
 
 }  // namespace

@@ -203,8 +203,8 @@ TEST(Cli, HelpDocumentsEachSubcommand) {
 TEST(Registry, BuiltInPluginsAreExactlyTheExpectedSet) {
   std::set<std::string> names;
   for (const auto& info : BuiltRegistry().List()) names.insert(info.name);
-  EXPECT_EQ(names, (std::set<std::string>{"csdp", "exponential-decay", "jamming-exact",
-                                          "mas-connectivity", "mas-operator", "nash",
+  EXPECT_EQ(names, (std::set<std::string>{"auto", "csdp", "exponential-decay", "jamming-exact",
+                                          "mas-connectivity", "mas-operator", "nash", "sdpa",
                                           "stackelberg"}));
   EXPECT_TRUE(BuiltRegistry().problems().empty());
 }
