@@ -7,8 +7,8 @@
 //                             jamming-exact with budget 1 hands the player):
 //                             C(3k, 2) LMI blocks of side 3k − 1
 //  BM_OneBlock/<solver>/k     no attack anticipated: one LMI block of side
-//                             3k − 1, to see the block size alone (also with
-//                             "auto", to check that it follows the faster one)
+//                             3k − 1, to see the block size alone
+// Both also run with "auto", to check that it follows the faster solver.
 // Counters: block (largest LMI side), blocks, vars, iters, and max_diff, the
 // largest difference between this solver's optimum α and the other solvers'
 // (solved once each outside the timing). CPU time is the process's (SDPA
@@ -20,8 +20,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
 #include <map>
 #include <memory>
 #include <sstream>
@@ -126,9 +124,6 @@ void Solve(benchmark::State& st, const std::string& solver_name, bool all_attack
     st.SkipWithError((solver_name + ": " + ToString(r.status) + " " + r.solver_message).c_str());
     return;
   }
-  if (std::getenv("GIG_BENCH_DEBUG"))
-    std::fprintf(stderr, "%s k=%d obj=%.10g ref csdp=%.10g sdpa=%.10g %s\n", solver_name.c_str(), k,
-                 r.objective, in.optimum.at("csdp"), in.optimum.at("sdpa"), r.solver_message.c_str());
   double diff = 0.0;
   for (const auto& [name, alpha] : in.optimum) diff = std::max(diff, std::abs(alpha - r.objective));
   int largest = 0;
@@ -145,8 +140,9 @@ void BM_OneBlock(benchmark::State& st, const char* solver) { Solve(st, solver, f
 
 BENCHMARK_CAPTURE(BM_AllAttacks, csdp, "csdp")->DenseRange(3, 10)->MeasureProcessCPUTime()->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_AllAttacks, sdpa, "sdpa")->DenseRange(3, 10)->MeasureProcessCPUTime()->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_OneBlock, csdp, "csdp")->DenseRange(3, 33, 3)->MeasureProcessCPUTime()->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_OneBlock, sdpa, "sdpa")->DenseRange(3, 33, 3)->MeasureProcessCPUTime()->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_OneBlock, auto, "auto")->DenseRange(3, 33, 3)->MeasureProcessCPUTime()->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_AllAttacks, auto, "auto")->DenseRange(3, 7)->MeasureProcessCPUTime()->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_OneBlock, csdp, "csdp")->DenseRange(3, 33, 3)->Arg(4)->Arg(5)->Arg(7)->Arg(8)->MeasureProcessCPUTime()->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_OneBlock, sdpa, "sdpa")->DenseRange(3, 33, 3)->Arg(4)->Arg(5)->Arg(7)->Arg(8)->MeasureProcessCPUTime()->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_OneBlock, auto, "auto")->DenseRange(3, 33, 3)->Arg(4)->Arg(5)->Arg(7)->Arg(8)->MeasureProcessCPUTime()->Unit(benchmark::kMillisecond);
 
 }  // namespace

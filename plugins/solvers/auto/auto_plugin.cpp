@@ -1,7 +1,7 @@
 // The manifest of the solver-selection plugin library (libgig-auto.so): one
 // solver, "auto", which solves each program with `small` or `large` by the
 // size of its largest matrix block (size_switch_solver.h).
-// Example:  solver: {plugin: auto, threshold: 40, large: {plugin: sdpa, epsilonStar: 1e-8}}
+// Example:  solver: {plugin: auto, threshold: 20, large: {plugin: sdpa, epsilonStar: 1e-8}}
 #include <memory>
 #include <string>
 
@@ -14,7 +14,7 @@
 namespace {
 
 // The crossover measured by bench/bench_solvers (docs/performance.md).
-constexpr int kDefaultThreshold = 40;
+constexpr int kDefaultThreshold = 14;
 
 gig::Schema AutoSchema() {
   gig::Schema s;
