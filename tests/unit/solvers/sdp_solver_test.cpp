@@ -351,6 +351,23 @@ TEST_P(SdpSolverTest, MixedBlocksOfDifferentSizesBindAtTheSmallestEigenvalue) {
   EXPECT_NEAR(r.y(1), 1.0, kTol);
 }
 
+TEST_P(SdpSolverTest, AllZeroConstantTerm) {
+  // max −y1 − y2 s.t. [[y1, y3], [y3, y2]] ⪰ 0: F0 = 0 (an empty constant
+  // matrix for the solver), optimum 0 at y = 0.
+  ConvexProgram program(3);
+  program.objective() << -1.0, -1.0, 0.0;
+  LmiBlock block;
+  block.constant = Eigen::MatrixXd::Zero(2, 2);
+  block.coefficients = {(Eigen::MatrixXd(2, 2) << 1, 0, 0, 0).finished(),
+                        (Eigen::MatrixXd(2, 2) << 0, 0, 0, 1).finished(),
+                        (Eigen::MatrixXd(2, 2) << 0, 1, 1, 0).finished()};
+  program.AddLmi(block);
+  const SolveResult r = Solve(program);
+  ASSERT_TRUE(IsUsable(r.status)) << r.solver_message;
+  EXPECT_LE(program.MaxViolation(r.y), kTol);
+  EXPECT_NEAR(r.objective, 0.0, kTol);
+}
+
 INSTANTIATE_TEST_SUITE_P(AllSdpSolvers, SdpSolverTest,
                          ::testing::ValuesIn(testing_solvers::SdpSolverNames()),
                          testing_solvers::SolverName());

@@ -115,12 +115,22 @@ TEST(SdpaSolverTest, IterationLimitIsReportedWithTheLimit) {
 }
 
 TEST(SdpaSolverTest, SdpaMessagesGoToTheResultNotToStdout) {
+  // SDPA writes its unboundedness diagnosis ("... criteria") on std::cout.
+  ConvexProgram unbounded(2);
+  unbounded.objective() << 1.0, 1.0;
+  unbounded.AddLmi({Eigen::MatrixXd::Identity(2, 2),
+                    {Eigen::MatrixXd::Identity(2, 2), (Eigen::MatrixXd(2, 2) << 0, 1, 1, 0).finished()},
+                    "unbounded"});
   testing::internal::CaptureStdout();
-  const SolveResult r = SdpaSolver().Solve(SmallLp());
+  const SolveResult lp = SdpaSolver().Solve(SmallLp());
+  const SolveResult u = SdpaSolver().Solve(unbounded);
   std::fflush(stdout);
   EXPECT_EQ(testing::internal::GetCapturedStdout(), "");
+  EXPECT_TRUE(Contains(u.solver_message, "(SDPA said: ")) << u.solver_message;
+  EXPECT_TRUE(Contains(u.solver_message, "criteria")) << u.solver_message;
   // Whatever SDPA said is kept, on one line.
-  EXPECT_EQ(r.solver_message.find('\n'), std::string::npos) << r.solver_message;
+  EXPECT_EQ(lp.solver_message.find('\n'), std::string::npos) << lp.solver_message;
+  EXPECT_EQ(u.solver_message.find('\n'), std::string::npos) << u.solver_message;
 }
 
 TEST(SdpaSolverTest, InvalidOptionsAreRejected) {
