@@ -20,7 +20,7 @@ target_include_directories(gig_csdp_impl
   PRIVATE ${CSDP_INCLUDE_DIR})
 target_link_libraries(gig_csdp_impl
   PUBLIC gig::framework
-  PRIVATE ${CSDP_LIBRARY} ${CMAKE_DL_LIBS} Threads::Threads)
+  PRIVATE gig_block_form ${CSDP_LIBRARY} ${CMAKE_DL_LIBS} Threads::Threads)
 if(LAPACK_FOUND)
   target_link_libraries(gig_csdp_impl PRIVATE LAPACK::LAPACK)
 endif()

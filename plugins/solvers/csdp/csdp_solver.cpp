@@ -1,13 +1,9 @@
-// gig::CsdpSolver: translation of a gig::ConvexProgram into CSDP's block
-// format, our own driver around CSDP's sdp() (in place of easy_sdp, which reads
+// gig::CsdpSolver: the block form of a gig::ConvexProgram (block_form.h) in
+// CSDP's data structures, our own driver around CSDP's sdp() (in place of easy_sdp, which reads
 // param.csdp from the working directory and prints), and the mapping of CSDP's
 // answer back. See csdp_solver.h for the formulation.
 #include "csdp_solver.h"
 
-#include <dlfcn.h>
-
-#include <Eigen/Eigenvalues>
-#include <Eigen/SVD>
 #include <algorithm>
 #include <atomic>
 #include <chrono>
@@ -18,7 +14,9 @@
 #include <string>
 #include <vector>
 
+#include "block_form.h"
 #include "gig/error.h"
+#include "single_threaded_blas.h"
 
 extern "C" {
 #include <csdp/declarations.h>
@@ -55,247 +53,12 @@ extern "C" __attribute__((visibility("default"))) int user_exit(
 namespace gig {
 namespace {
 
-// Rank decisions on the (row-normalised) equality matrix: singular values
-// below this fraction of the largest count as zero.
-constexpr double kRankTolerance = 1e-10;
-// E y0 = f is accepted when every (normalised) row residual is below this
-// times (1 + |fᵢ| + ‖y0‖).
-constexpr double kConsistencyTolerance = 1e-9;
-// After the change of variables y = y0 + N z, coefficients below this fraction
-// of the block's largest coefficient are round-off and set to exactly zero.
-constexpr double kRoundoffTolerance = 1e-13;
-// A block that no variable enters must satisfy λ_min(F0) ≥ −tol · (1 + max|F0|).
-constexpr double kConstantTolerance = 1e-9;
-
 // The solves of all CsdpSolver objects in the process share CSDP's static
 // state, so they share one lock. (One copy of this library per process is
 // assumed: a binary that links gig_csdp_impl and also loads the plugin has two.)
 std::mutex& CsdpMutex() {
   static std::mutex mutex;
   return mutex;
-}
-
-// ----- OpenBLAS threads ----------------------------------------------------
-
-struct OpenBlasControl {
-  void (*set_num_threads)(int) = nullptr;
-  int (*get_num_threads)() = nullptr;
-};
-
-// Looked up once. RTLD_DEFAULT sees the global scope only; when this code is in
-// a plugin opened with RTLD_LOCAL, OpenBLAS is in the plugin's own dependency
-// tree, so also ask through a handle on the object that contains this code.
-const OpenBlasControl& FindOpenBlas() {
-  static const OpenBlasControl control = [] {
-    OpenBlasControl c;
-    auto lookup = [&c](void* handle) {
-      c.set_num_threads =
-          reinterpret_cast<void (*)(int)>(dlsym(handle, "openblas_set_num_threads"));
-      c.get_num_threads =
-          reinterpret_cast<int (*)()>(dlsym(handle, "openblas_get_num_threads"));
-      if (c.set_num_threads == nullptr || c.get_num_threads == nullptr) c = {};
-    };
-    lookup(RTLD_DEFAULT);
-    if (c.set_num_threads == nullptr) {
-      Dl_info info;
-      if (dladdr(reinterpret_cast<void*>(&FindOpenBlas), &info) != 0 &&
-          info.dli_fname != nullptr) {
-        void* self = dlopen(info.dli_fname, RTLD_LAZY | RTLD_NOLOAD);
-        if (self != nullptr) {
-          lookup(self);
-          dlclose(self);
-        }
-      }
-    }
-    return c;
-  }();
-  return control;
-}
-
-// Runs OpenBLAS single-threaded for its lifetime (a no-op with another BLAS).
-class SingleThreadedBlas {
- public:
-  SingleThreadedBlas() : control_(FindOpenBlas()) {
-    if (control_.set_num_threads == nullptr) return;
-    previous_ = control_.get_num_threads();
-    if (previous_ != 1) control_.set_num_threads(1);
-  }
-  ~SingleThreadedBlas() {
-    if (control_.set_num_threads != nullptr && previous_ > 1)
-      control_.set_num_threads(previous_);
-  }
-  SingleThreadedBlas(const SingleThreadedBlas&) = delete;
-  SingleThreadedBlas& operator=(const SingleThreadedBlas&) = delete;
-
- private:
-  const OpenBlasControl& control_;
-  int previous_ = 1;
-};
-
-// ----- the program in CSDP's terms ------------------------------------------
-
-// One block: value(z) = constant + Σⱼ zⱼ coefficients[j] ⪰ 0. A MATRIX block
-// stores s×s matrices; the DIAG block stores its diagonal as s×1 columns.
-struct Block {
-  bool diagonal = false;
-  Eigen::MatrixXd constant;
-  std::vector<Eigen::MatrixXd> coefficients;
-};
-
-// y = y0 + N z; `identity` when there are no equalities (y = z, N = I).
-struct Parametrisation {
-  bool identity = true;
-  Eigen::VectorXd y0;
-  Eigen::MatrixXd n;
-  std::string error;  // nonempty: the equalities are inconsistent
-};
-
-Parametrisation EliminateEqualities(const ConvexProgram& program) {
-  const int nv = program.num_variables();
-  Parametrisation p;
-  p.y0 = Eigen::VectorXd::Zero(nv);
-  const Eigen::MatrixXd& e_raw = program.equality_matrix();
-  const Eigen::VectorXd& f_raw = program.equality_rhs();
-  if (e_raw.rows() == 0) return p;
-  p.identity = false;
-
-  // Normalise the rows so that the tolerances below are relative.
-  std::vector<int> kept;
-  for (int r = 0; r < e_raw.rows(); ++r) {
-    const double norm = e_raw.row(r).norm();
-    if (norm > 0.0) {
-      kept.push_back(r);
-    } else if (std::abs(f_raw(r)) > kConsistencyTolerance) {
-      p.error = "equality " + std::to_string(r) + " reads 0 = " + std::to_string(f_raw(r));
-      return p;
-    }
-  }
-  Eigen::MatrixXd e(static_cast<int>(kept.size()), nv);
-  Eigen::VectorXd f(static_cast<int>(kept.size()));
-  for (int i = 0; i < static_cast<int>(kept.size()); ++i) {
-    const double norm = e_raw.row(kept[i]).norm();
-    e.row(i) = e_raw.row(kept[i]) / norm;
-    f(i) = f_raw(kept[i]) / norm;
-  }
-  if (e.rows() == 0) {
-    p.identity = true;  // only 0 = 0 rows
-    return p;
-  }
-
-  Eigen::JacobiSVD<Eigen::MatrixXd> svd(e, Eigen::ComputeFullU | Eigen::ComputeFullV);
-  svd.setThreshold(kRankTolerance);
-  const int rank = static_cast<int>(svd.rank());
-  p.y0 = svd.solve(f);
-  const Eigen::VectorXd residual = e * p.y0 - f;
-  for (int i = 0; i < residual.size(); ++i) {
-    const double tol = kConsistencyTolerance * (1.0 + std::abs(f(i)) + p.y0.norm());
-    if (std::abs(residual(i)) > tol) {
-      p.error = "the equalities E y = f are inconsistent (rank " + std::to_string(rank) +
-                ", normalised residual " + std::to_string(residual.cwiseAbs().maxCoeff()) + ")";
-      return p;
-    }
-  }
-  p.n = svd.matrixV().rightCols(nv - rank);
-  return p;
-}
-
-// The blocks in terms of y (the program's own variables).
-std::vector<Block> BuildBlocks(const ConvexProgram& program) {
-  const int nv = program.num_variables();
-  std::vector<Block> blocks;
-  // DIAG entries, collected as rows: value = d0 + D y ≥ 0.
-  std::vector<double> d0;
-  std::vector<Eigen::RowVectorXd> d;
-
-  for (const auto& lmi : program.lmis()) {
-    const auto s = lmi.constant.rows();
-    if (s == 1) {
-      Eigen::RowVectorXd row(nv);
-      for (int i = 0; i < nv; ++i) row(i) = lmi.coefficients[i](0, 0);
-      d0.push_back(lmi.constant(0, 0));
-      d.push_back(row);
-      continue;
-    }
-    Block b;
-    b.constant = lmi.constant;
-    b.coefficients = lmi.coefficients;
-    blocks.push_back(std::move(b));
-  }
-
-  for (const auto& cone : program.cones()) {
-    const auto m = cone.a.rows();
-    if (m == 0) {  // 0 ≤ gᵀy + h
-      d0.push_back(cone.h);
-      d.push_back(cone.g.transpose());
-      continue;
-    }
-    // Arrow: [[t I, u], [uᵀ, t]] ⪰ 0  ⇔  t ≥ ‖u‖, with t = gᵀy + h, u = A y + b.
-    Block b;
-    b.constant = Eigen::MatrixXd::Zero(m + 1, m + 1);
-    b.constant.diagonal().setConstant(cone.h);
-    b.constant.block(0, m, m, 1) = cone.b;
-    b.constant.block(m, 0, 1, m) = cone.b.transpose();
-    b.coefficients.resize(nv);
-    for (int i = 0; i < nv; ++i) {
-      Eigen::MatrixXd& c = b.coefficients[i];
-      c = Eigen::MatrixXd::Zero(m + 1, m + 1);
-      c.diagonal().setConstant(cone.g(i));
-      c.block(0, m, m, 1) = cone.a.col(i);
-      c.block(m, 0, 1, m) = cone.a.col(i).transpose();
-    }
-    blocks.push_back(std::move(b));
-  }
-
-  const Eigen::MatrixXd& g = program.inequality_matrix();
-  const Eigen::VectorXd& h = program.inequality_rhs();
-  for (int r = 0; r < g.rows(); ++r) {  // h − G y ≥ 0
-    d0.push_back(h(r));
-    d.push_back(-g.row(r));
-  }
-
-  if (!d0.empty()) {
-    const int rows = static_cast<int>(d0.size());
-    Block b;
-    b.diagonal = true;
-    b.constant.resize(rows, 1);
-    b.coefficients.assign(nv, Eigen::MatrixXd(rows, 1));
-    for (int r = 0; r < rows; ++r) {
-      b.constant(r, 0) = d0[r];
-      for (int i = 0; i < nv; ++i) b.coefficients[i](r, 0) = d[r](i);
-    }
-    blocks.push_back(std::move(b));
-  }
-  return blocks;
-}
-
-// Rewrites the blocks in terms of z (y = y0 + N z).
-void ChangeVariables(const Parametrisation& p, std::vector<Block>& blocks) {
-  if (p.identity) return;
-  const int nv = static_cast<int>(p.n.rows());
-  const int nz = static_cast<int>(p.n.cols());
-  for (Block& b : blocks) {
-    double scale = 0.0;
-    for (const auto& c : b.coefficients) scale = std::max(scale, c.cwiseAbs().maxCoeff());
-    for (int i = 0; i < nv; ++i)
-      if (p.y0(i) != 0.0) b.constant += p.y0(i) * b.coefficients[i];
-    std::vector<Eigen::MatrixXd> z_coefficients(
-        nz, Eigen::MatrixXd::Zero(b.constant.rows(), b.constant.cols()));
-    for (int j = 0; j < nz; ++j) {
-      for (int i = 0; i < nv; ++i)
-        if (p.n(i, j) != 0.0) z_coefficients[j] += p.n(i, j) * b.coefficients[i];
-      const double cut = kRoundoffTolerance * scale;
-      z_coefficients[j] = z_coefficients[j].unaryExpr(
-          [cut](double v) { return std::abs(v) <= cut ? 0.0 : v; });
-    }
-    b.coefficients = std::move(z_coefficients);
-  }
-}
-
-bool ConstantIsFeasible(const Block& b) {
-  const double tol = kConstantTolerance * (1.0 + b.constant.cwiseAbs().maxCoeff());
-  if (b.diagonal) return b.constant.minCoeff() >= -tol;
-  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(b.constant, Eigen::EigenvaluesOnly);
-  return eig.eigenvalues().minCoeff() >= -tol;
 }
 
 // ----- the CSDP driver ------------------------------------------------------
@@ -381,7 +144,7 @@ struct CsdpRun {
 // Solves  min aᵀz  s.t.  Σⱼ zⱼ Aⱼ − C ⪰ 0  with Aⱼ = blocks' coefficients[j]
 // and C = −constant. Every variable must have a nonzero entry in some block.
 // Must be called with CsdpMutex() held.
-CsdpRun RunCsdp(const std::vector<Block>& blocks, const Eigen::VectorXd& a_vector,
+CsdpRun RunCsdp(const std::vector<sdp::Block>& blocks, const Eigen::VectorXd& a_vector,
                 const CsdpOptions& options) {
   CsdpWorkspace ws;
   const int nb = static_cast<int>(blocks.size());
@@ -393,7 +156,7 @@ CsdpRun RunCsdp(const std::vector<Block>& blocks, const Eigen::VectorXd& a_vecto
   ws.C.blocks = Allocate<blockrec>(nb + 1);
   int n = 0;
   for (int b = 0; b < nb; ++b) {
-    const Block& blk = blocks[b];
+    const sdp::Block& blk = blocks[b];
     const int s = static_cast<int>(blk.constant.rows());
     blockrec& rec = ws.C.blocks[b + 1];
     rec.blocksize = s;
@@ -425,7 +188,7 @@ CsdpRun RunCsdp(const std::vector<Block>& blocks, const Eigen::VectorXd& a_vecto
   for (int j = 1; j <= k; ++j) {
     sparseblock** tail = &ws.constraints[j].blocks;
     for (int b = 0; b < nb; ++b) {
-      const Block& blk = blocks[b];
+      const sdp::Block& blk = blocks[b];
       const Eigen::MatrixXd& m = blk.coefficients[j - 1];
       const int s = static_cast<int>(blk.constant.rows());
       int count = 0;
@@ -534,7 +297,7 @@ CsdpRun RunCsdp(const std::vector<Block>& blocks, const Eigen::VectorXd& a_vecto
   run.z.resize(k);
   g_iteration_calls.store(0, std::memory_order_relaxed);
   g_tracked_y.store(ws.y, std::memory_order_relaxed);
-  run.code = sdp(n, k, ws.C, ws.a, /*constant_offset=*/0.0, ws.constraints, ws.byblocks,
+  run.code = ::sdp(n, k, ws.C, ws.a, /*constant_offset=*/0.0, ws.constraints, ws.byblocks,
                  ws.fill, ws.X, ws.y, ws.Z, ws.cholxinv, ws.cholzinv, &run.pobj, &run.dobj,
                  ws.work1, ws.work2, ws.work3, ws.workvec[0], ws.workvec[1], ws.workvec[2],
                  ws.workvec[3], ws.workvec[4], ws.workvec[5], ws.workvec[6], ws.workvec[7],
@@ -626,129 +389,40 @@ SolveResult CsdpSolver::Solve(const ConvexProgram& program) {
     return std::move(r);
   };
 
-  const int nv = program.num_variables();
-  const Eigen::VectorXd& c = program.objective();
-
-  // 1. Equalities: y = y0 + N z.
-  const Parametrisation param = EliminateEqualities(program);
-  if (!param.error.empty()) {
-    result.status = SolveStatus::kInfeasible;
-    result.solver_message = "not sent to CSDP: " + param.error;
-    result.iterations = 0;
-    return finish(result);
-  }
-  const int nz = param.identity ? nv : static_cast<int>(param.n.cols());
-  Eigen::VectorXd c_z = param.identity ? c : Eigen::VectorXd(param.n.transpose() * c);
-  if (!param.identity) {
-    const double cut = kRoundoffTolerance * c.cwiseAbs().maxCoeff();
-    for (int j = 0; j < nz; ++j)
-      if (std::abs(c_z(j)) <= cut) c_z(j) = 0.0;
-  }
-
-  // 2. Blocks in terms of z.
-  std::vector<Block> blocks = BuildBlocks(program);
-  ChangeVariables(param, blocks);
-
-  // 3. Variables that appear in no block are fixed at 0 (CSDP exits on an
-  //    empty constraint); with a nonzero objective the program is unbounded.
-  std::vector<int> active;
-  bool free_direction = false;
-  for (int j = 0; j < nz; ++j) {
-    bool appears = false;
-    for (const Block& b : blocks)
-      if ((b.coefficients[j].array() != 0.0).any()) {
-        appears = true;
-        break;
-      }
-    if (appears)
-      active.push_back(j);
-    else if (c_z(j) != 0.0)
-      free_direction = true;
-  }
-
-  // 4. Keep only the active variables; blocks (DIAG rows) that none of them
-  //    enters are constant conditions, checked here and dropped.
-  std::vector<Block> csdp_blocks;
-  for (Block& b : blocks) {
-    auto enters = [&](int r, int col) {
-      for (int j : active)
-        if (b.coefficients[j](r, col) != 0.0) return true;
-      return false;
-    };
-    Block kept;
-    kept.diagonal = b.diagonal;
-    if (b.diagonal) {
-      std::vector<int> rows;
-      for (int r = 0; r < b.constant.rows(); ++r) {
-        if (enters(r, 0)) {
-          rows.push_back(r);
-        } else if (b.constant(r, 0) <
-                   -kConstantTolerance * (1.0 + std::abs(b.constant(r, 0)))) {
-          result.status = SolveStatus::kInfeasible;
-          result.solver_message = "not sent to CSDP: a linear constraint that no free variable enters is violated";
-          result.iterations = 0;
-          return finish(result);
-        }
-      }
-      if (rows.empty()) continue;
-      const int s = static_cast<int>(rows.size());
-      kept.constant.resize(s, 1);
-      for (int i = 0; i < s; ++i) kept.constant(i, 0) = b.constant(rows[i], 0);
-      for (int j : active) {
-        Eigen::MatrixXd col(s, 1);
-        for (int i = 0; i < s; ++i) col(i, 0) = b.coefficients[j](rows[i], 0);
-        kept.coefficients.push_back(std::move(col));
-      }
-    } else {
-      bool any = false;
-      for (int j : active) any = any || (b.coefficients[j].array() != 0.0).any();
-      if (!any) {
-        if (!ConstantIsFeasible(b)) {
-          result.status = SolveStatus::kInfeasible;
-          result.solver_message = "not sent to CSDP: an LMI or cone that no free variable enters is violated";
-          result.iterations = 0;
-          return finish(result);
-        }
-        continue;
-      }
-      kept.constant = std::move(b.constant);
-      for (int j : active) kept.coefficients.push_back(std::move(b.coefficients[j]));
-    }
-    csdp_blocks.push_back(std::move(kept));
-  }
-
-  auto to_y = [&](const Eigen::VectorXd& z) -> Eigen::VectorXd {
-    return param.identity ? z : Eigen::VectorXd(param.y0 + param.n * z);
-  };
-
-  // 5. Nothing left for CSDP (it needs k ≥ 1): the point y0 is feasible.
-  if (active.empty()) {
-    result.iterations = 0;
-    if (free_direction) {
-      result.status = SolveStatus::kUnbounded;
-      result.solver_message = "not sent to CSDP: a variable that appears in no constraint has a nonzero objective";
+  // 1. The block form: equalities eliminated, cones as arrow blocks, linear
+  //    rows in one DIAG block, unused variables and constant blocks dropped.
+  const sdp::BlockForm form = sdp::ReduceToBlocks(program);
+  switch (form.outcome) {
+    case sdp::BlockForm::Outcome::kInfeasible:
+    case sdp::BlockForm::Outcome::kUnbounded:
+      result.status = form.outcome == sdp::BlockForm::Outcome::kInfeasible
+                          ? SolveStatus::kInfeasible
+                          : SolveStatus::kUnbounded;
+      result.solver_message = "not sent to CSDP: " + form.reason;
+      result.iterations = 0;
       return finish(result);
-    }
-    result.status = SolveStatus::kOptimal;
-    result.solver_message = "not sent to CSDP: no variable appears in any constraint";
-    result.y = to_y(Eigen::VectorXd::Zero(nz));
-    result.objective = c.dot(result.y);
-    result.dual_objective = result.objective;
-    return finish(result);
+    case sdp::BlockForm::Outcome::kSolvedAtBase:
+      // Nothing left for CSDP (it needs k ≥ 1): the point y0 is feasible.
+      result.status = SolveStatus::kOptimal;
+      result.solver_message = "not sent to CSDP: " + form.reason;
+      result.iterations = 0;
+      result.y = form.ToY(Eigen::VectorXd::Zero(0));
+      result.objective = program.objective().dot(result.y);
+      result.dual_objective = result.objective;
+      return finish(result);
+    case sdp::BlockForm::Outcome::kSolve:
+      break;
   }
 
-  // 6. CSDP: a = −c (CSDP minimises aᵀz), Aⱼ = Fⱼ, C = −F0.
-  const int k = static_cast<int>(active.size());
-  Eigen::VectorXd a(k);
-  for (int j = 0; j < k; ++j) a(j) = -c_z(active[j]);
-
+  // 2. CSDP: a = −c (CSDP minimises aᵀz), Aⱼ = Fⱼ, C = −F0.
+  const Eigen::VectorXd a = -form.objective;
   CsdpRun run;
   {
     const auto before_lock = Clock::now();
     std::lock_guard<std::mutex> lock(CsdpMutex());
     waited = Clock::now() - before_lock;
-    SingleThreadedBlas single_thread;
-    run = RunCsdp(csdp_blocks, a, options_);
+    sdp::SingleThreadedBlas single_thread;
+    run = RunCsdp(form.blocks, a, options_);
   }
 
   result.solver_code = run.code;
@@ -756,7 +430,7 @@ SolveResult CsdpSolver::Solve(const ConvexProgram& program) {
   result.status = StatusOf(run.code);
   result.iterations = IterationsFromHook(run.iteration_calls, run.code);
 
-  if (free_direction) {
+  if (form.free_direction) {
     // The rest decides feasibility; a feasible point with a free improving
     // direction means unbounded.
     if (IsUsable(result.status) || result.status == SolveStatus::kUnbounded) {
@@ -767,13 +441,11 @@ SolveResult CsdpSolver::Solve(const ConvexProgram& program) {
   }
   if (!IsUsable(result.status)) return finish(result);
 
-  Eigen::VectorXd z = Eigen::VectorXd::Zero(nz);
-  for (int j = 0; j < k; ++j) z(active[j]) = run.z(j);
-  result.y = to_y(z);
-  result.objective = c.dot(result.y);
+  result.y = form.ToY(run.z);
+  result.objective = program.objective().dot(result.y);
   // CSDP's primal value bounds its dual from below: tr(CX) ≤ aᵀz = −c_zᵀz,
   // so −pobj (+ cᵀy0) bounds our maximum from above.
-  result.dual_objective = (param.identity ? 0.0 : c.dot(param.y0)) - run.pobj;
+  result.dual_objective = form.objective_offset - run.pobj;
   return finish(result);
 }
 
