@@ -2,7 +2,8 @@
 // interior-point solver for semidefinite programs (B. Borchers, "CSDP, a C
 // library for semidefinite programming", Optim. Methods Softw. 11, 1999).
 //
-// Translation of the neutral program (see gig/convex_program.h)
+// Translation of the neutral program (see gig/convex_program.h; the reduction
+// to blocks is shared with the SDPA plugin, plugins/solvers/block_form)
 //
 //   maximise cᵀy  s.t.  F0ₖ + Σᵢ yᵢFᵢₖ ⪰ 0,  ‖Aₖy + bₖ‖ ≤ gₖᵀy + hₖ,  Gy ≤ h,  Ey = f
 //
