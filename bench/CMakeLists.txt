@@ -1,6 +1,6 @@
 # Google Benchmark suites. Performance goals live here, never in timed tests.
 find_package(benchmark REQUIRED)
-add_executable(gig_bench bench_case1.cpp)
+add_executable(gig_bench bench_case1.cpp bench_attack.cpp)
 target_link_libraries(gig_bench PRIVATE gig::framework gig_mas gig_jamming_impl
   benchmark::benchmark benchmark::benchmark_main)
 target_compile_definitions(gig_bench PRIVATE GIG_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -1,103 +1,46 @@
 #include "jamming_exact.h"
 
-#include <cmath>
-#include <limits>
-
-#include "gig/error.h"
-#include "gig/mas/network.h"
-
 namespace gig::mas {
 
-ExactJammer::ExactJammer(std::shared_ptr<const Model> model, int budget, TargetSet targets)
-    : model_(std::move(model)), budget_(budget), targets_(targets) {}
-
-std::vector<int> ExactJammer::Targets(const Eigen::MatrixXd& positions) const {
-  return TargetsGiven(LinkWeights(*model_, positions));
+const char* ToString(CutSearch search) {
+  return search == CutSearch::kEnumerate ? "enumerate" : "branch-and-bound";
 }
 
-std::vector<int> ExactJammer::TargetsGiven(const Eigen::VectorXd& w) const {
-  std::vector<int> out;
-  for (int k = 0; k < static_cast<int>(model_->links().size()); ++k) {
-    const Link& l = model_->links()[k];
-    if (l.is_protected || !(w(k) > 0.0)) continue;
-    if (targets_ == TargetSet::kCrossLayer && l.kind != LinkKind::kCrossLayer) continue;
-    if (targets_ == TargetSet::kInLayer && l.kind != LinkKind::kInLayer) continue;
-    out.push_back(k);
+ExactJammer::ExactJammer(std::shared_ptr<const Model> model, int budget, TargetSpec targets,
+                         CutSearch search)
+    : JammingAttacker(std::move(model), budget, std::move(targets)), search_(search) {}
+
+CutResult ExactJammer::Solve(const Eigen::VectorXd& w) const {
+  return ExactCut(GraphGiven(w), budget(), search_);
+}
+
+AttackResponse ExactJammer::BestResponseGiven(const Eigen::VectorXd& w) const {
+  const CutResult cut = Solve(w);
+  AttackResponse r = Respond(cut, std::string("exact, ") + ToString(search_));
+  r.details["subsets"] = cut.subsets;
+  r.details["subsets_evaluated"] = cut.subsets_evaluated;
+  if (search_ == CutSearch::kBranchAndBound) {
+    r.details["subsets_pruned"] = cut.subsets_pruned;
+    r.details["bound_evaluations"] = cut.bound_evaluations;
   }
-  return out;
-}
-
-std::shared_ptr<const LinkCut> ExactJammer::MakeCut(const std::vector<int>& links) const {
-  Json names = Json::array();
-  for (int k : links) {
-    const Link& l = model_->links()[k];
-    names.push_back({model_->robot_ids()[l.i], model_->robot_ids()[l.j]});
-  }
-  return std::make_shared<LinkCut>(links, names);
-}
-
-std::vector<std::shared_ptr<const Action>> ExactJammer::Actions(const State& state) const {
-  std::vector<std::shared_ptr<const Action>> out;
-  const std::vector<int> targets = Targets(AsMas(state).positions());
-  ForEachSubset(targets, std::min<int>(budget_, targets.size()),
-                [&](const std::vector<int>& s) { out.push_back(MakeCut(s)); });
-  return out;
-}
-
-AttackResponse ExactJammer::BestResponse(const State& state) const {
-  const auto& x = AsMas(state).positions();
-  const Eigen::VectorXd w = LinkWeights(*model_, x);
-  const std::vector<int> targets = TargetsGiven(w);
-  const int n = model_->num_robots();
-  const Eigen::MatrixXd full = Laplacian(n, model_->links(), w);
-
-  AttackResponse best;
-  best.value = std::numeric_limits<double>::infinity();
-  std::vector<int> best_set;
-  ForEachSubset(targets, std::min<int>(budget_, targets.size()), [&](const std::vector<int>& s) {
-    Eigen::MatrixXd l = full;
-    for (int k : s) {
-      const Link& link = model_->links()[k];
-      l(link.i, link.i) -= w(k);
-      l(link.j, link.j) -= w(k);
-      l(link.i, link.j) += w(k);
-      l(link.j, link.i) += w(k);
-    }
-    const double v = AlgebraicConnectivity(l);
-    ++best.evaluations;
-    if (v < best.value - 1e-12 * std::max(1.0, std::abs(v))) {
-      best.value = v;
-      best_set = s;
-    }
-  });
-  if (best_set.empty() && best.evaluations == 0) best.value = AlgebraicConnectivity(full);
-  best.action = MakeCut(best_set);
-  return best;
+  return r;
 }
 
 Schema ExactJammer::ParamSchema() {
   Schema s;
-  s.Int("budget", "ψ: how many links the attacker cuts").Default(1).Min(1);
-  s.Enum("targets", {"all", "cross-layer", "in-layer"},
-         "which links it may cut (protected links never)")
-      .Default("all");
+  AddJammingParams(s);
+  s.Enum("search", {"branch-and-bound", "enumerate"},
+         "how the best cut is found: branch and bound with spectral bounds, or every ψ-subset")
+      .Default("branch-and-bound");
   return s;
 }
 
 std::unique_ptr<PluginObject> ExactJammer::Create(const CreateContext& ctx) {
   const MasGame& game = AsMasGame(ctx.game, "jamming-exact");
-  const std::string t = ctx.params.GetString("targets");
-  const TargetSet targets = t == "all"           ? TargetSet::kAll
-                            : t == "cross-layer" ? TargetSet::kCrossLayer
-                                                 : TargetSet::kInLayer;
-  const int budget = ctx.params.GetInt("budget");
-  auto jammer = std::make_unique<ExactJammer>(game.shared_model(), budget, targets);
-  const int available = static_cast<int>(jammer->Targets(game.model().initial_positions()).size());
-  if (budget > available)
-    throw ctx.params.Error("budget", "expected an integer ≤ " + std::to_string(available) +
-                                         " (the links of target set '" + t +
-                                         "' that are not protected), got " + std::to_string(budget));
-  return jammer;
+  JammingParams p = ParseJammingParams(ctx, game);
+  const CutSearch search = ctx.params.GetString("search") == "enumerate" ? CutSearch::kEnumerate
+                                                                         : CutSearch::kBranchAndBound;
+  return std::make_unique<ExactJammer>(game.shared_model(), p.budget, std::move(p.targets), search);
 }
 
 }  // namespace gig::mas

@@ -63,6 +63,7 @@ void RunRecorder::OnStep(int step, const State& state, const std::vector<MoveRec
     s[value_name + "_attacked"] = worst.value;
     s["worst_attack"] = worst.action ? worst.action->ToJson() : Json::array();
     attack_text = s["worst_attack"].dump();
+    if (!worst.details.is_null()) s["attack_details"] = worst.details;
   }
   for (auto it = described.begin(); it != described.end(); ++it)
     if (it.key() != value_name) s[it.key()] = it.value();

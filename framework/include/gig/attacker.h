@@ -13,6 +13,7 @@ struct AttackResponse {
   std::shared_ptr<const Action> action;
   double value = 0.0;    // the game's value after the action (λ₂ after the cut)
   long evaluations = 0;  // how many candidate actions were evaluated
+  Json details;          // attacker-specific figures, recorded per step (null: none)
 };
 
 class GIG_API Attacker : public PluginObject {

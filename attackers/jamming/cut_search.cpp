@@ -1,0 +1,273 @@
+#include "cut_search.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numeric>
+#include <queue>
+#include <utility>
+
+#include "gig/mas/network.h"
+#include "spectral_bounds.h"
+
+namespace gig::mas {
+
+namespace {
+
+Eigen::MatrixXd FullLaplacian(const CutGraph& g) {
+  return Laplacian(g.num_robots, *g.links, g.weights);
+}
+
+// L without the links of `cut`, subtracted from the full L in the order given.
+Eigen::MatrixXd Without(const CutGraph& g, Eigen::MatrixXd l, const std::vector<int>& cut) {
+  for (int k : cut) {
+    const Link& link = (*g.links)[k];
+    const double w = g.weights(k);
+    l(link.i, link.i) -= w;
+    l(link.j, link.j) -= w;
+    l(link.i, link.j) += w;
+    l(link.j, link.i) += w;
+  }
+  return l;
+}
+
+// Keeps every evaluated subset that ties with the least value so far; the
+// winner is the lexicographically first of those tying with the final least.
+class TieKeeper {
+ public:
+  void Offer(const std::vector<int>& subset, double value) {
+    if (value < best_) {
+      best_ = value;
+      std::erase_if(near_, [&](const auto& e) { return !WithinTieTolerance(e.second, best_); });
+    }
+    if (WithinTieTolerance(value, best_)) near_.emplace_back(subset, value);
+  }
+  double best() const { return best_; }
+  bool empty() const { return near_.empty(); }
+  const std::pair<std::vector<int>, double>& Winner() const {
+    return *std::min_element(near_.begin(), near_.end(),
+                             [](const auto& x, const auto& y) { return x.first < y.first; });
+  }
+
+ private:
+  double best_ = std::numeric_limits<double>::infinity();
+  std::vector<std::pair<std::vector<int>, double>> near_;
+};
+
+CutResult Finish(CutResult r, const TieKeeper& keep) {
+  const auto& [links, value] = keep.Winner();
+  r.links = links;
+  r.value = value;
+  return r;
+}
+
+// The candidates in the order the greedy heuristic ranks them: largest
+// w(u_a − u_b)² first, ties by link index.
+std::vector<int> RankByRayleighDrop(const CutGraph& g, const ProjectedSpectrum& s,
+                                    const std::vector<int>& among) {
+  std::vector<std::pair<double, int>> scored;
+  for (int k : among) {
+    const Link& l = (*g.links)[k];
+    scored.emplace_back(RayleighDrop(s, l.i, l.j, g.weights(k)), k);
+  }
+  std::stable_sort(scored.begin(), scored.end(), [](const auto& x, const auto& y) {
+    return x.first > y.first || (x.first == y.first && x.second < y.second);
+  });
+  std::vector<int> out;
+  for (const auto& [score, k] : scored) out.push_back(k);
+  return out;
+}
+
+// Depth-first branch and bound over subsets of candidate positions taken in
+// ascending order (each subset visited once). A node is a partial cut P; its
+// spectrum on 1⊥ bounds every completion (docs/model.md §1a):
+//   last link:   λ₂(L_P − w bbᵀ) exactly, from the secular equation;
+//   r ≥ 2 links: λ₂(L_P − Σ_{f∈Q} w_f b_f b_fᵀ) ≥ (1/r) Σ_{f∈Q} λ_min(L_P − r w_f b_f b_fᵀ)
+//                (λ_min is concave), separable, so the best completion is a sort.
+class BranchAndBound {
+ public:
+  BranchAndBound(const CutGraph& g, int k) : g_(g), k_(k), full_(FullLaplacian(g)) {
+    const double scale = std::max(1.0, 2.0 * full_.diagonal().maxCoeff());  // ≥ λ_max
+    margin_ = 1e-9 * scale;
+    resolution_ = 1e-10 * scale;
+  }
+
+  CutResult Run(CutResult r) {
+    const ProjectedSpectrum root = SpectrumOnOnesComplement(full_);
+    ++r.eigen_solves;
+    ++r.nodes;
+    std::vector<int> warm = RankByRayleighDrop(g_, root, g_.candidates);
+    warm.resize(k_);
+    std::sort(warm.begin(), warm.end());
+    Evaluate(warm, r);
+    warm_ = warm;
+    std::vector<int> partial;
+    Expand(root, partial, 0, r);
+    return Finish(r, keep_);
+  }
+
+ private:
+  double Threshold() const {
+    const double b = keep_.best();
+    return b + 1e-12 * std::max(1.0, std::abs(b)) + margin_;
+  }
+
+  void Evaluate(const std::vector<int>& subset, CutResult& r) {
+    std::vector<int> sorted = subset;
+    std::sort(sorted.begin(), sorted.end());
+    keep_.Offer(sorted, AlgebraicConnectivity(Without(g_, full_, sorted)));
+    ++r.eigen_solves;
+  }
+
+  // Children of `partial` (|partial| = k − r): one more candidate at position ≥ first.
+  void Expand(const ProjectedSpectrum& s, std::vector<int>& partial, int first, CutResult& r) {
+    const int m = static_cast<int>(g_.candidates.size());
+    const int rem = k_ - static_cast<int>(partial.size());
+    if (rem == 1) {
+      // Leaves, most promising (by the Rayleigh bound) first.
+      std::vector<std::pair<double, int>> order;
+      for (int p = first; p < m; ++p) {
+        const int f = g_.candidates[p];
+        const Link& l = (*g_.links)[f];
+        order.emplace_back(s.lambda2() - RayleighDrop(s, l.i, l.j, g_.weights(f)), p);
+      }
+      std::sort(order.begin(), order.end());
+      for (const auto& [ub, p] : order) {
+        const int f = g_.candidates[p];
+        const Link& l = (*g_.links)[f];
+        ++r.bound_evaluations;
+        if (DowndatedMinEigenvalueAbove(s, l.i, l.j, g_.weights(f), Threshold())) {
+          ++r.subsets_pruned;
+          continue;
+        }
+        partial.push_back(f);
+        ++r.subsets_evaluated;
+        std::vector<int> sorted = partial;
+        std::sort(sorted.begin(), sorted.end());
+        if (sorted != warm_) Evaluate(sorted, r);  // the warm start is known
+        partial.pop_back();
+      }
+      return;
+    }
+    // h[p] = λ_min(L_P − rem·w bbᵀ) for the candidate at position p.
+    std::vector<double> h(m, 0.0);
+    for (int p = first; p < m; ++p) {
+      const int f = g_.candidates[p];
+      const Link& l = (*g_.links)[f];
+      h[p] = DowndatedMinEigenvalue(s, l.i, l.j, rem * g_.weights(f), resolution_);
+      ++r.bound_evaluations;
+    }
+    // rest[p]: the sum of the rem − 1 smallest h beyond position p.
+    std::vector<double> rest(m, std::numeric_limits<double>::infinity());
+    std::priority_queue<double> smallest;  // max-heap of the rem − 1 smallest seen
+    double sum = 0.0;
+    for (int p = m - 1; p >= first; --p) {
+      if (static_cast<int>(smallest.size()) == rem - 1) rest[p] = sum;
+      smallest.push(h[p]);
+      sum += h[p];
+      if (static_cast<int>(smallest.size()) > rem - 1) {
+        sum -= smallest.top();
+        smallest.pop();
+      }
+    }
+    std::vector<std::pair<double, int>> children;
+    for (int p = first; p < m; ++p)
+      if (std::isfinite(rest[p])) children.emplace_back((h[p] + rest[p]) / rem, p);
+    std::sort(children.begin(), children.end());
+    for (const auto& [bound, p] : children) {
+      if (bound > Threshold()) {
+        r.subsets_pruned += Binomial(m - p - 1, rem - 1);
+        continue;
+      }
+      partial.push_back(g_.candidates[p]);
+      std::vector<int> sorted = partial;
+      std::sort(sorted.begin(), sorted.end());
+      const ProjectedSpectrum child = SpectrumOnOnesComplement(Without(g_, full_, sorted));
+      ++r.eigen_solves;
+      ++r.nodes;
+      Expand(child, partial, p + 1, r);
+      partial.pop_back();
+    }
+  }
+
+  const CutGraph& g_;
+  const int k_;
+  const Eigen::MatrixXd full_;
+  double margin_ = 0.0;      // numerical safety of every pruning test
+  double resolution_ = 0.0;  // of the bisection for the multi-link bound
+  TieKeeper keep_;
+  std::vector<int> warm_;  // the greedy warm start, evaluated first
+};
+
+CutResult Start(const CutGraph& g, int budget) {
+  CutResult r;
+  r.budget = budget;
+  r.candidates = static_cast<int>(g.candidates.size());
+  r.cut_size = std::min<int>(budget, static_cast<int>(g.candidates.size()));
+  r.subsets = Binomial(static_cast<long>(g.candidates.size()), r.cut_size);
+  return r;
+}
+
+}  // namespace
+
+long Binomial(long n, long k) {
+  if (k < 0 || k > n) return 0;
+  long c = 1;
+  for (long i = 1; i <= k; ++i) c = c * (n - k + i) / i;
+  return c;
+}
+
+double Lambda2After(const CutGraph& g, const std::vector<int>& cut) {
+  return AlgebraicConnectivity(Without(g, FullLaplacian(g), cut));
+}
+
+CutResult ExactCut(const CutGraph& g, int budget, CutSearch search) {
+  CutResult r = Start(g, budget);
+  if (r.cut_size <= 0) {
+    r.value = Lambda2After(g, {});
+    r.eigen_solves = 1;
+    r.subsets_evaluated = 1;  // the empty cut
+    return r;
+  }
+  if (search == CutSearch::kBranchAndBound) return BranchAndBound(g, r.cut_size).Run(r);
+  const Eigen::MatrixXd full = FullLaplacian(g);
+  TieKeeper keep;
+  ForEachSubset(g.candidates, r.cut_size, [&](const std::vector<int>& s) {
+    keep.Offer(s, AlgebraicConnectivity(Without(g, full, s)));
+    ++r.eigen_solves;
+    ++r.subsets_evaluated;
+  });
+  return Finish(r, keep);
+}
+
+CutResult GreedyCut(const CutGraph& g, int budget) {
+  CutResult r = Start(g, budget);
+  const ProjectedSpectrum s = SpectrumOnOnesComplement(FullLaplacian(g));
+  std::vector<int> top = RankByRayleighDrop(g, s, g.candidates);
+  top.resize(r.cut_size);
+  std::sort(top.begin(), top.end());
+  r.links = top;
+  r.value = Lambda2After(g, top);
+  r.eigen_solves = 2;
+  return r;
+}
+
+CutResult IterativeGreedyCut(const CutGraph& g, int budget) {
+  CutResult r = Start(g, budget);
+  const Eigen::MatrixXd full = FullLaplacian(g);
+  std::vector<int> cut, left = g.candidates;
+  for (int round = 0; round < r.cut_size; ++round) {
+    const ProjectedSpectrum s = SpectrumOnOnesComplement(Without(g, full, cut));
+    ++r.eigen_solves;
+    const int pick = RankByRayleighDrop(g, s, left).front();
+    cut.push_back(pick);
+    left.erase(std::find(left.begin(), left.end(), pick));
+  }
+  std::sort(cut.begin(), cut.end());
+  r.links = cut;
+  r.value = AlgebraicConnectivity(Without(g, full, cut));
+  ++r.eigen_solves;
+  return r;
+}
+
+}  // namespace gig::mas

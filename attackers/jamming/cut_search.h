@@ -1,0 +1,85 @@
+// The jamming attacker's optimisation (paper problem Q_Aᵏ) on a weighted
+// graph: cut at most ψ links of a candidate set so that λ₂ of what remains is
+// smallest. Independent of how the weights came about (positions, realised
+// events): every routine takes the link weights and the candidate links.
+//
+//   ExactCut     the optimum, by branch and bound (default) or by enumerating
+//                every ψ-subset; both return the same subset (see the tie
+//                rule below). The bounds are derived in docs/model.md §1a.
+//   GreedyCut    the paper's heuristic (§6.A): the ψ links with the largest
+//                wᵢⱼ(uᵢ − uⱼ)² for one Fiedler vector u of the intact graph.
+//   IterativeGreedyCut  one link at a time, recomputing u after each cut.
+//
+// Ties: among subsets whose λ₂ is within 1e-12 relative (to max(1, |λ₂*|)) of
+// the least λ₂* found, the lexicographically first subset of link indices
+// (ascending within a subset) wins, whatever the search order.
+#pragma once
+
+#include <Eigen/Dense>
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include "gig/mas/model.h"
+
+namespace gig::mas {
+
+struct CutGraph {
+  int num_robots = 0;
+  const std::vector<Link>* links = nullptr;  // the network's links
+  Eigen::VectorXd weights;                   // one per link
+  std::vector<int> candidates;               // link indices the attacker may cut, ascending
+};
+
+enum class CutSearch { kBranchAndBound, kEnumerate };
+
+struct CutResult {
+  std::vector<int> links;         // the cut, ascending link indices
+  double value = 0.0;             // λ₂ after the cut
+  int budget = 0;                 // ψ asked for
+  int candidates = 0;             // |candidates|
+  int cut_size = 0;               // links cut: min(ψ, candidates)
+  long eigen_solves = 0;          // dense n×n symmetric eigen-solves
+  long bound_evaluations = 0;     // closed-form / secular bounds (no eigen-solve)
+  long nodes = 0;                 // search nodes whose spectrum was computed
+  long subsets = 0;               // C(candidates, cut_size)
+  long subsets_evaluated = 0;     // whose λ₂ was computed (each once)
+  long subsets_pruned = 0;        // never evaluated: a bound excluded them
+};
+
+CutResult ExactCut(const CutGraph& g, int budget, CutSearch search = CutSearch::kBranchAndBound);
+CutResult GreedyCut(const CutGraph& g, int budget);
+CutResult IterativeGreedyCut(const CutGraph& g, int budget);
+
+// λ₂ of the graph without the links in `cut`; the one evaluation every
+// routine above uses, so equal subsets give bit-equal values.
+double Lambda2After(const CutGraph& g, const std::vector<int>& cut);
+
+// Whether value a is a tie with (or better than) b under the tie rule.
+inline bool WithinTieTolerance(double a, double best) {
+  return a <= best + 1e-12 * std::max(1.0, std::abs(best));
+}
+
+// Calls visit(subset) for every k-subset of `items`, in lexicographic order.
+template <typename Visit>
+void ForEachSubset(const std::vector<int>& items, int k, Visit visit) {
+  const int n = static_cast<int>(items.size());
+  if (k > n || k < 0) return;
+  std::vector<int> idx(k);
+  for (int i = 0; i < k; ++i) idx[i] = i;
+  std::vector<int> subset(k);
+  while (true) {
+    for (int i = 0; i < k; ++i) subset[i] = items[idx[i]];
+    visit(subset);
+    int i = k - 1;
+    while (i >= 0 && idx[i] == n - k + i) --i;
+    if (i < 0) return;
+    ++idx[i];
+    for (int j = i + 1; j < k; ++j) idx[j] = idx[j - 1] + 1;
+  }
+}
+
+// C(n, k), 0 outside 0 ≤ k ≤ n.
+long Binomial(long n, long k);
+
+}  // namespace gig::mas

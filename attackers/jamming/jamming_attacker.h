@@ -1,0 +1,62 @@
+// What the jamming attackers share: a budget ψ, a target set 𝒜 (target_set.h),
+// the action set a Stackelberg leader anticipates (every ψ-subset of the
+// candidates, enumerated), and the recording of a best response.
+//
+// When fewer candidates than ψ have weight > 0 (links at weight 0 under
+// `cutoff_beyond_c2`), every attacker cuts all of them; the response's details
+// then say so ("budget_lowered": true, with "budget", "cut" and "candidates").
+#pragma once
+
+#include <memory>
+#include <string>
+
+#include "cut_search.h"
+#include "gig/attacker.h"
+#include "gig/mas/mas_game.h"
+#include "gig/plugin.h"
+#include "target_set.h"
+
+namespace gig::mas {
+
+class JammingAttacker : public Attacker {
+ public:
+  JammingAttacker(std::shared_ptr<const Model> model, int budget, TargetSpec targets);
+
+  // Every ψ-subset of the candidates at `state`, in lexicographic order
+  // (ψ lowered to the number of candidates when fewer).
+  std::vector<std::shared_ptr<const Action>> Actions(const State& state) const override;
+  AttackResponse BestResponse(const State& state) const override;
+  // The best response when the links have these weights (one per model link).
+  virtual AttackResponse BestResponseGiven(const Eigen::VectorXd& link_weights) const = 0;
+
+  // The links this attacker may cut at `positions` (weight > 0, not
+  // protected, in the target set), ascending.
+  std::vector<int> Targets(const Eigen::MatrixXd& positions) const;
+  std::vector<int> TargetsGiven(const Eigen::VectorXd& link_weights) const;
+  int budget() const { return budget_; }
+  const TargetSpec& targets() const { return targets_; }
+  const Model& model() const { return *model_; }
+
+ protected:
+  CutGraph GraphGiven(const Eigen::VectorXd& link_weights) const;
+  std::shared_ptr<const LinkCut> MakeCut(const std::vector<int>& links) const;
+  // The response for `cut`, its details holding the search figures.
+  AttackResponse Respond(const CutResult& cut, const std::string& method) const;
+
+ private:
+  std::shared_ptr<const Model> model_;
+  int budget_;
+  TargetSpec targets_;
+};
+
+// The shared keys (budget, targets) and their semantic checks at creation:
+// targets parsed against the model, budget ≤ the candidates at the initial
+// positions (error at `budget` otherwise).
+void AddJammingParams(Schema& schema);
+struct JammingParams {
+  int budget = 1;
+  TargetSpec targets;
+};
+JammingParams ParseJammingParams(const CreateContext& ctx, const MasGame& game);
+
+}  // namespace gig::mas

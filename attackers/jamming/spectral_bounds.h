@@ -1,0 +1,47 @@
+// Spectral facts about removing links from a weighted graph, used by the
+// exact attacker to prune and by the greedy attackers to choose
+// (derivations in docs/model.md §1a).
+//
+// Every Laplacian maps 1 to 0, so everything here lives on 1⊥: the spectrum
+// of L on 1⊥ is μ₁ = λ₂ ≤ μ₂ = λ₃ ≤ … ≤ μₙ₋₁, with unit eigenvectors qᵢ ⊥ 1.
+// Removing link (a, b) of weight w subtracts w bbᵀ, b = e_a − e_b ⊥ 1.
+#pragma once
+
+#include <Eigen/Dense>
+
+namespace gig::mas {
+
+struct ProjectedSpectrum {
+  Eigen::VectorXd values;   // μ₁ ≤ … ≤ μₙ₋₁, the eigenvalues of L on 1⊥
+  Eigen::MatrixXd vectors;  // n × (n−1), column i the unit eigenvector of values(i), ⊥ 1
+  double lambda2() const { return values(0); }
+  // u = q₁, a unit Fiedler vector.
+  Eigen::VectorXd fiedler() const { return vectors.col(0); }
+};
+
+// The spectrum of a symmetric matrix L with L1 = 0, on 1⊥ (one dense
+// eigen-solve of size n − 1, of VᵀLV with V an orthonormal basis of 1⊥; exact
+// also when L is disconnected and 0 is repeated).
+ProjectedSpectrum SpectrumOnOnesComplement(const Eigen::MatrixXd& laplacian);
+
+// The Rayleigh upper bound: λ₂(L − w bbᵀ) ≤ uᵀ(L − w bbᵀ)u = λ₂ − w(u_a − u_b)²
+// (and additively for several links); the drop w(u_a − u_b)² is the greedy score.
+inline double RayleighDrop(const ProjectedSpectrum& s, int a, int b, double w) {
+  const double d = s.vectors(a, 0) - s.vectors(b, 0);
+  return w * d * d;
+}
+
+// The least eigenvalue on 1⊥ of L − σ bbᵀ, b = e_a − e_b, σ ≥ 0, from L's
+// spectrum (rank-one downdate, secular equation 1 = σ Σᵢ cᵢ²/(μᵢ − t),
+// cᵢ = qᵢᵀb, solved by bisection). Returns a value ≤ the exact one in exact
+// arithmetic and within `resolution` of it; σ may exceed the link's weight (the
+// multi-link bound uses σ = r w).
+double DowndatedMinEigenvalue(const ProjectedSpectrum& s, int a, int b, double sigma,
+                              double resolution);
+
+// Whether the least eigenvalue on 1⊥ of L − σ bbᵀ is certainly above θ:
+// θ < μ₁ and 1 > σ Σᵢ cᵢ²/(μᵢ − θ) (the secular function is increasing below μ₁).
+bool DowndatedMinEigenvalueAbove(const ProjectedSpectrum& s, int a, int b, double sigma,
+                                 double theta);
+
+}  // namespace gig::mas
