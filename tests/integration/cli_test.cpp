@@ -204,6 +204,7 @@ TEST(Registry, BuiltInPluginsAreExactlyTheExpectedSet) {
   std::set<std::string> names;
   for (const auto& info : BuiltRegistry().List()) names.insert(info.name);
   EXPECT_EQ(names, (std::set<std::string>{"csdp", "exponential-decay", "jamming-exact",
+                                          "jamming-greedy", "jamming-greedy-iterative",
                                           "mas-connectivity", "mas-operator", "nash",
                                           "stackelberg"}));
   EXPECT_TRUE(BuiltRegistry().problems().empty());
