@@ -76,6 +76,8 @@ void BM_ScaledExactAttack(benchmark::State& st) {
   st.counters["lambda2"] = mas::AlgebraicConnectivity(mas::Laplacian(
       game->model().num_robots(), game->model().links(), w));
   std::ostringstream cut;
+  cut.precision(12);
+  cut << "value " << r.value << " cut ";
   for (int k : r.links) {
     const auto& l = game->model().links()[k];
     cut << game->model().robot_ids()[l.i] << "-" << game->model().robot_ids()[l.j] << " ";
@@ -98,6 +100,10 @@ void BM_ScaledGreedyAttack(benchmark::State& st) {
   st.counters["eigen_solves"] = static_cast<double>(r.evaluations);
   st.counters["lambda2_after"] = r.value;
   st.counters["gap"] = g.details["gap"].get<double>();
+  std::ostringstream label;
+  label.precision(12);
+  label << "value " << r.value << " exact " << g.details["exact_value"].get<double>();
+  st.SetLabel(label.str());
 }
 
 BENCHMARK(BM_ScaledExactAttack)
