@@ -50,7 +50,8 @@ std::string ScaledModelYaml() {
 std::shared_ptr<mas::MasGame> ScaledGame() {
   static std::shared_ptr<mas::MasGame> game = [] {
     Document doc = LoadDocumentString(ScaledModelYaml(), "<scaled>");
-    SlotSection model = ValidateSlot(Plugins(), kind::kGame, doc.root["model"], "model", doc.source, "game");
+    SlotSection model =
+        ValidateSlot(Plugins(), kind::kGame, doc.root["model"], "model", doc.source, "game");
     return std::dynamic_pointer_cast<mas::MasGame>(
         CreateFromSlot<Game>(Plugins(), kind::kGame, model, nullptr));
   }();
@@ -60,7 +61,8 @@ std::shared_ptr<mas::MasGame> ScaledGame() {
 void BM_ScaledExactAttack(benchmark::State& st) {
   auto game = ScaledGame();
   const int psi = static_cast<int>(st.range(0));
-  const auto search = st.range(1) == 0 ? mas::CutSearch::kBranchAndBound : mas::CutSearch::kEnumerate;
+  const auto search =
+      st.range(1) == 0 ? mas::CutSearch::kBranchAndBound : mas::CutSearch::kEnumerate;
   const mas::ExactJammer jammer(game->shared_model(), psi, mas::TargetSet::kAll, search);
   const Eigen::VectorXd w = mas::LinkWeights(game->model(), game->model().initial_positions());
   mas::CutResult r;
@@ -73,8 +75,8 @@ void BM_ScaledExactAttack(benchmark::State& st) {
   st.counters["subsets"] = static_cast<double>(r.subsets);
   st.counters["bound_evals"] = static_cast<double>(r.bound_evaluations);
   st.counters["lambda2_after"] = r.value;
-  st.counters["lambda2"] = mas::AlgebraicConnectivity(mas::Laplacian(
-      game->model().num_robots(), game->model().links(), w));
+  st.counters["lambda2"] = mas::AlgebraicConnectivity(
+      mas::Laplacian(game->model().num_robots(), game->model().links(), w));
   std::ostringstream cut;
   cut.precision(12);
   cut << "value " << r.value << " cut ";
@@ -88,8 +90,10 @@ void BM_ScaledExactAttack(benchmark::State& st) {
 void BM_ScaledGreedyAttack(benchmark::State& st) {
   auto game = ScaledGame();
   const int psi = static_cast<int>(st.range(0));
-  const mas::GreedyJammer greedy(game->shared_model(), psi, mas::TargetSet::kAll, st.range(1) == 1, false);
-  const mas::GreedyJammer with_gap(game->shared_model(), psi, mas::TargetSet::kAll, st.range(1) == 1, true);
+  const mas::GreedyJammer greedy(game->shared_model(), psi, mas::TargetSet::kAll, st.range(1) == 1,
+                                 false);
+  const mas::GreedyJammer with_gap(game->shared_model(), psi, mas::TargetSet::kAll,
+                                   st.range(1) == 1, true);
   const Eigen::VectorXd w = mas::LinkWeights(game->model(), game->model().initial_positions());
   AttackResponse r;
   for (auto _ : st) {
@@ -107,10 +111,18 @@ void BM_ScaledGreedyAttack(benchmark::State& st) {
 }
 
 BENCHMARK(BM_ScaledExactAttack)
-    ->Args({1, 0})->Args({1, 1})->Args({2, 0})->Args({2, 1})->Args({3, 0})
+    ->Args({1, 0})
+    ->Args({1, 1})
+    ->Args({2, 0})
+    ->Args({2, 1})
+    ->Args({3, 0})
     ->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ScaledGreedyAttack)
-    ->Args({1, 0})->Args({2, 0})->Args({3, 0})->Args({2, 1})->Args({3, 1})
+    ->Args({1, 0})
+    ->Args({2, 0})
+    ->Args({3, 0})
+    ->Args({2, 1})
+    ->Args({3, 1})
     ->Unit(benchmark::kMicrosecond);
 
 }  // namespace

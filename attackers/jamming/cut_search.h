@@ -34,17 +34,17 @@ struct CutGraph {
 enum class CutSearch { kBranchAndBound, kEnumerate };
 
 struct CutResult {
-  std::vector<int> links;         // the cut, ascending link indices
-  double value = 0.0;             // λ₂ after the cut
-  int budget = 0;                 // ψ asked for
-  int candidates = 0;             // |candidates|
-  int cut_size = 0;               // links cut: min(ψ, candidates)
-  long eigen_solves = 0;          // dense n×n symmetric eigen-solves
-  long bound_evaluations = 0;     // closed-form / secular bounds (no eigen-solve)
-  long nodes = 0;                 // search nodes whose spectrum was computed
-  long subsets = 0;               // C(candidates, cut_size)
-  long subsets_evaluated = 0;     // whose λ₂ was computed (each once)
-  long subsets_pruned = 0;        // never evaluated: a bound excluded them
+  std::vector<int> links;      // the cut, ascending link indices
+  double value = 0.0;          // λ₂ after the cut
+  int budget = 0;              // ψ asked for
+  int candidates = 0;          // |candidates|
+  int cut_size = 0;            // links cut: min(ψ, candidates)
+  long eigen_solves = 0;       // dense n×n symmetric eigen-solves
+  long bound_evaluations = 0;  // closed-form / secular bounds (no eigen-solve)
+  long nodes = 0;              // search nodes whose spectrum was computed
+  long subsets = 0;            // C(candidates, cut_size)
+  long subsets_evaluated = 0;  // whose λ₂ was computed (each once)
+  long subsets_pruned = 0;     // never evaluated: a bound excluded them
 };
 
 CutResult ExactCut(const CutGraph& g, int budget, CutSearch search = CutSearch::kBranchAndBound);

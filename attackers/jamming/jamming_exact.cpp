@@ -38,8 +38,9 @@ Schema ExactJammer::ParamSchema() {
 std::unique_ptr<PluginObject> ExactJammer::Create(const CreateContext& ctx) {
   const MasGame& game = AsMasGame(ctx.game, "jamming-exact");
   JammingParams p = ParseJammingParams(ctx, game);
-  const CutSearch search = ctx.params.GetString("search") == "enumerate" ? CutSearch::kEnumerate
-                                                                         : CutSearch::kBranchAndBound;
+  const CutSearch search = ctx.params.GetString("search") == "enumerate"
+                               ? CutSearch::kEnumerate
+                               : CutSearch::kBranchAndBound;
   return std::make_unique<ExactJammer>(game.shared_model(), p.budget, std::move(p.targets), search);
 }
 

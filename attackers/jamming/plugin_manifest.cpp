@@ -9,10 +9,10 @@ gig::Manifest BuildManifest() {
   using gig::mas::GreedyJammer;
   gig::Manifest m;
   m.library = "gig-jamming";
-  m.plugins.push_back(gig::PluginSpec{
-      "jamming-exact", gig::kind::kAttacker, "1.1.0",
-      "jams the ψ links whose loss minimises λ₂ (branch and bound, or enumeration)",
-      ExactJammer::ParamSchema(), ExactJammer::Create});
+  m.plugins.push_back(
+      gig::PluginSpec{"jamming-exact", gig::kind::kAttacker, "1.1.0",
+                      "jams the ψ links whose loss minimises λ₂ (branch and bound, or enumeration)",
+                      ExactJammer::ParamSchema(), ExactJammer::Create});
   m.plugins.push_back(gig::PluginSpec{
       "jamming-greedy", gig::kind::kAttacker, "1.0.0",
       "jams the ψ links with the largest w(u_i - u_j)^2 for the Fiedler vector u (paper §6.A)",

@@ -31,10 +31,14 @@ std::vector<int> TargetSpec::Candidates(const Model& model, const Eigen::VectorX
 
 std::string TargetSpec::Describe() const {
   switch (set) {
-    case TargetSet::kAll: return "all";
-    case TargetSet::kCrossLayer: return "cross-layer";
-    case TargetSet::kInLayer: return "in-layer";
-    case TargetSet::kList: return "the " + std::to_string(links.size()) + " listed links";
+    case TargetSet::kAll:
+      return "all";
+    case TargetSet::kCrossLayer:
+      return "cross-layer";
+    case TargetSet::kInLayer:
+      return "in-layer";
+    case TargetSet::kList:
+      return "the " + std::to_string(links.size()) + " listed links";
   }
   return "";
 }
@@ -49,7 +53,8 @@ void AddTargetsParam(Schema& schema) {
 
 TargetSpec ParseTargets(const Params& params, const std::string& key, const Model& model) {
   const YAML::Node node = params.Raw(key);
-  const std::string expected = "expected all, cross-layer, in-layer or a list of links [[id, id], ...]";
+  const std::string expected =
+      "expected all, cross-layer, in-layer or a list of links [[id, id], ...]";
   if (node.IsScalar()) {
     const std::string word = node.Scalar();
     if (word == "all") return TargetSpec(TargetSet::kAll);
@@ -77,10 +82,12 @@ TargetSpec ParseTargets(const Params& params, const std::string& key, const Mode
     }
     const int link = ends[0] == ends[1] ? -1 : model.FindLink(ends[0], ends[1]);
     if (link < 0)
-      throw params.ErrorAt(sub, pair, "there is no link between " + ids[ends[0]] + " and " + ids[ends[1]]);
+      throw params.ErrorAt(sub, pair,
+                           "there is no link between " + ids[ends[0]] + " and " + ids[ends[1]]);
     if (model.links()[link].is_protected)
-      throw params.ErrorAt(sub, pair, "the link " + ids[ends[0]] + "–" + ids[ends[1]] +
-                                          " is protected (model.protected_links): no attacker may cut it");
+      throw params.ErrorAt(sub, pair,
+                           "the link " + ids[ends[0]] + "–" + ids[ends[1]] +
+                               " is protected (model.protected_links): no attacker may cut it");
     links.push_back(link);
   }
   return TargetSpec::List(std::move(links));

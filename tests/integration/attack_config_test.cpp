@@ -3,8 +3,8 @@
 // written); a greedy attacker with report_gap records, at every step, a gap
 // that is its value minus the exact one, the exact one checked against a
 // brute force over the recorded link weights.
-#include <gtest/gtest.h>
 #include <gmock/gmock.h>
+#include <gtest/gtest.h>
 
 #include <Eigen/Dense>
 #include <Eigen/Eigenvalues>
@@ -78,7 +78,8 @@ INSTANTIATE_TEST_SUITE_P(
     ::testing::Values(
         BadAttacker{"unknown_id", "follower: {plugin: jamming-exact, targets: [[uav.1, ugv.9]]}",
                     kAt + "targets[0][1]: no robot 'ugv.9'"},
-        BadAttacker{"not_a_link", "follower: {plugin: jamming-exact, targets: [[uav.1, ugv.2], [ugv.1, ugv.5]]}",
+        BadAttacker{"not_a_link",
+                    "follower: {plugin: jamming-exact, targets: [[uav.1, ugv.2], [ugv.1, ugv.5]]}",
                     kAt + "targets[1]: there is no link between ugv.1 and ugv.5"},
         BadAttacker{"protected", "follower: {plugin: jamming-greedy, targets: [[ugv.4, ugv.3]]}",
                     kAt + "targets[0]: the link ugv.4–ugv.3 is protected"},
@@ -87,7 +88,8 @@ INSTANTIATE_TEST_SUITE_P(
         BadAttacker{"empty_list", "follower: {plugin: jamming-exact, targets: []}",
                     kAt + "targets: expected at least one link"},
         BadAttacker{"budget_over_list",
-                    "follower: {plugin: jamming-exact, budget: 3, targets: [[uav.1, ugv.1], [uav.2, ugv.2]]}",
+                    "follower: {plugin: jamming-exact, budget: 3, targets: [[uav.1, ugv.1], "
+                    "[uav.2, ugv.2]]}",
                     kAt + "budget: expected an integer ≤ 2 (the links listed in 'targets'"},
         BadAttacker{"greedy_budget_over_set",
                     "follower: {plugin: jamming-greedy-iterative, budget: 8, targets: in-layer}",
@@ -115,13 +117,18 @@ double Lambda2Without(const Json& run, const Json& weights, const std::vector<in
 }
 
 TEST(AttackRecording, GreedyWithReportGapRecordsTheGapToTheBruteForceOptimum) {
-  const std::vector<std::pair<std::string, std::string>> listed = {
-      {"uav.1", "ugv.1"}, {"uav.1", "ugv.5"}, {"uav.2", "ugv.2"}, {"ugv.1", "ugv.2"}, {"ugv.5", "ugv.6"}};
+  const std::vector<std::pair<std::string, std::string>> listed = {{"uav.1", "ugv.1"},
+                                                                   {"uav.1", "ugv.5"},
+                                                                   {"uav.2", "ugv.2"},
+                                                                   {"ugv.1", "ugv.2"},
+                                                                   {"ugv.5", "ugv.6"}};
   std::string list = "[";
   for (const auto& [a, b] : listed) list += (list.size() > 1 ? ", [" : "[") + a + ", " + b + "]";
   list += "]";
   const std::string cfg = WriteCase1With(
-      "greedy_gap", "follower: {plugin: jamming-greedy, budget: 2, report_gap: true, targets: " + list + "}", "6");
+      "greedy_gap",
+      "follower: {plugin: jamming-greedy, budget: 2, report_gap: true, targets: " + list + "}",
+      "6");
   const std::string out = TempDir("attack-greedy-gap") + "/out";
   CommandResult r = RunGig("run " + cfg + " -o " + out);
   ASSERT_EQ(r.status, 0) << r.output;
@@ -147,14 +154,15 @@ TEST(AttackRecording, GreedyWithReportGapRecordsTheGapToTheBruteForceOptimum) {
       for (size_t j = i + 1; j < targets.size(); ++j)
         optimum = std::min(optimum, Lambda2Without(run, step["weights"], {targets[i], targets[j]}));
     EXPECT_NEAR(d["exact_value"].get<double>(), optimum, 1e-9);
-    EXPECT_NEAR(d["gap"].get<double>(), step["lambda2_attacked"].get<double>() - d["exact_value"].get<double>(),
-                1e-12);
+    EXPECT_NEAR(d["gap"].get<double>(),
+                step["lambda2_attacked"].get<double>() - d["exact_value"].get<double>(), 1e-12);
     EXPECT_GE(d["gap"].get<double>(), 0.0);
     // The recorded worst attack is two of the listed links.
     ASSERT_EQ(step["worst_attack"].size(), 2u);
     for (const auto& pair : step["worst_attack"]) {
       const bool listed_link = std::any_of(listed.begin(), listed.end(), [&](const auto& p) {
-        return (pair[0] == p.first && pair[1] == p.second) || (pair[0] == p.second && pair[1] == p.first);
+        return (pair[0] == p.first && pair[1] == p.second) ||
+               (pair[0] == p.second && pair[1] == p.first);
       });
       EXPECT_TRUE(listed_link) << pair.dump();
     }

@@ -12,7 +12,7 @@ namespace gig {
 struct AttackResponse {
   std::shared_ptr<const Action> action;
   double value = 0.0;    // the game's value after the action (λ₂ after the cut)
-  long evaluations = 0;  // how many candidate actions were evaluated
+  long evaluations = 0;  // work done: candidate actions evaluated (jamming: dense eigen-solves)
   Json details;          // attacker-specific figures, recorded per step (null: none)
 };
 

@@ -2,6 +2,8 @@
 // enumeration, against an own brute force: own subset recursion, own
 // Laplacian, own λ₂ with Eigen, own tie rule (the lexicographically first
 // subset among those within 1e-12 relative of the least λ₂).
+#include "jamming_exact.h"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -11,7 +13,6 @@
 #include <set>
 
 #include "gig/mas/state.h"
-#include "jamming_exact.h"
 #include "jamming_greedy.h"
 #include "target_set.h"
 #include "test_models.h"
@@ -36,7 +37,8 @@ struct Brute {
 };
 
 // λ₂ of the network without the links flagged in `cut`, computed independently.
-double RefLambda2Without(const Model& m, const std::vector<double>& w, const std::vector<bool>& cut) {
+double RefLambda2Without(const Model& m, const std::vector<double>& w,
+                         const std::vector<bool>& cut) {
   std::vector<std::pair<int, int>> edges;
   std::vector<double> ew;
   for (size_t l = 0; l < m.links().size(); ++l)
@@ -90,7 +92,8 @@ std::vector<int> RefTargets(const Model& m, const std::vector<double>& w, Target
 }
 
 // λ₂ after cutting `links`, computed independently.
-double RefLambda2After(const Model& m, const std::vector<double>& w, const std::vector<int>& links) {
+double RefLambda2After(const Model& m, const std::vector<double>& w,
+                       const std::vector<int>& links) {
   std::vector<bool> cut(m.links().size(), false);
   for (int l : links) cut[l] = true;
   return RefLambda2Without(m, w, cut);
@@ -198,8 +201,9 @@ TEST(ExactJammer, Case1MatchesBruteForceAndNeverCutsTheProtectedLink) {
   ASSERT_GE(prot, 0);
   EXPECT_TRUE(model->links()[prot].is_protected);
   EXPECT_TRUE(std::find(targets.begin(), targets.end(), prot) == targets.end());
-  EXPECT_EQ(ExactJammer(model, 2, TargetSet::kCrossLayer).Targets(model->initial_positions()).size(),
-            12u);
+  EXPECT_EQ(
+      ExactJammer(model, 2, TargetSet::kCrossLayer).Targets(model->initial_positions()).size(),
+      12u);
   EXPECT_EQ(ExactJammer(model, 2, TargetSet::kInLayer).Targets(model->initial_positions()).size(),
             7u);
 }
@@ -215,9 +219,9 @@ TEST(ExactJammer, ProtectedBridgeIsNeverCutEvenWhenItWouldDisconnect) {
                              {0, 1, LinkKind::kInLayer, false},
                              {0, 2, LinkKind::kInLayer, false},
                              {1, 2, LinkKind::kInLayer, false}};
-  auto model = std::make_shared<Model>(
-      layers, std::vector<std::string>{"a.1", "a.2", "a.3", "a.4"}, x, links, 0.1,
-      std::make_shared<ExponentialDecay>(0.1, 2, 6, false, false));
+  auto model = std::make_shared<Model>(layers, std::vector<std::string>{"a.1", "a.2", "a.3", "a.4"},
+                                       x, links, 0.1,
+                                       std::make_shared<ExponentialDecay>(0.1, 2, 6, false, false));
   const std::vector<double> w = RefWeights(*model, x, false);
   ASSERT_NEAR(RefLambda2After(*model, w, {0}), 0.0, 1e-12);  // the cut that would win
   double best = std::numeric_limits<double>::infinity();
@@ -230,7 +234,9 @@ TEST(ExactJammer, ProtectedBridgeIsNeverCutEvenWhenItWouldDisconnect) {
   ASSERT_EQ(cut->links().size(), 1u);
   EXPECT_NE(cut->links()[0], 0);
   EXPECT_NEAR(r.value, best, 1e-12);
-  EXPECT_EQ(ExactJammer(model, 1, TargetSet::kAll, CutSearch::kEnumerate).BestResponse(MasState(x)).evaluations,
+  EXPECT_EQ(ExactJammer(model, 1, TargetSet::kAll, CutSearch::kEnumerate)
+                .BestResponse(MasState(x))
+                .evaluations,
             3);
 }
 
@@ -284,7 +290,8 @@ TEST(ExactJammer, BranchAndBoundMatchesBruteForceAndPrunesOnDenserGraphs) {
       std::vector<bool> cut(model->links().size(), false);
       Recurse(*model, w, targets, 0, budget, cut, brute);
       CheckExact(model, MasState(x), w, TargetSet::kAll, budget, CutSearch::kBranchAndBound, brute);
-      const AttackResponse r = ExactJammer(model, budget, TargetSet::kAll).BestResponse(MasState(x));
+      const AttackResponse r =
+          ExactJammer(model, budget, TargetSet::kAll).BestResponse(MasState(x));
       solves += r.evaluations;
       subsets += brute.subsets;
     }
@@ -305,12 +312,16 @@ TEST(ExactJammer, FewerCandidatesThanTheBudgetLowersItExplicitly) {
   const double expected = RefLambda2After(*model, w, {cross[0], cross[1]});
   std::vector<std::unique_ptr<JammingAttacker>> attackers;
   attackers.push_back(std::make_unique<ExactJammer>(model, 3, TargetSet::kCrossLayer));
-  attackers.push_back(std::make_unique<ExactJammer>(model, 3, TargetSet::kCrossLayer, CutSearch::kEnumerate));
-  attackers.push_back(std::make_unique<GreedyJammer>(model, 3, TargetSet::kCrossLayer, false, true));
-  attackers.push_back(std::make_unique<GreedyJammer>(model, 3, TargetSet::kCrossLayer, true, false));
+  attackers.push_back(
+      std::make_unique<ExactJammer>(model, 3, TargetSet::kCrossLayer, CutSearch::kEnumerate));
+  attackers.push_back(
+      std::make_unique<GreedyJammer>(model, 3, TargetSet::kCrossLayer, false, true));
+  attackers.push_back(
+      std::make_unique<GreedyJammer>(model, 3, TargetSet::kCrossLayer, true, false));
   for (const auto& a : attackers) {
     const AttackResponse r = a->BestResponseGiven(wv);
-    EXPECT_EQ(dynamic_cast<const LinkCut&>(*r.action).links(), (std::vector<int>{cross[0], cross[1]}));
+    EXPECT_EQ(dynamic_cast<const LinkCut&>(*r.action).links(),
+              (std::vector<int>{cross[0], cross[1]}));
     EXPECT_NEAR(r.value, expected, 1e-12);
     EXPECT_EQ(r.details["budget"], 3);
     EXPECT_EQ(r.details["cut"], 2);

@@ -2,6 +2,8 @@
 // (own Laplacian, own Fiedler vector with Eigen) and against the brute-force
 // optimum: greedy is never better than exact, and the gap it reports is the
 // difference of the two values.
+#include "jamming_greedy.h"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -9,7 +11,6 @@
 
 #include "gig/mas/state.h"
 #include "jamming_exact.h"
-#include "jamming_greedy.h"
 #include "test_models.h"
 
 namespace gig::mas {
@@ -61,7 +62,8 @@ bool RefRank(const Model& m, const std::vector<double>& w, const Eigen::MatrixXd
 double RefOptimum(const Model& m, const std::vector<double>& w, const std::vector<int>& targets,
                   size_t next, int k, std::vector<int>& cut) {
   if (k == 0) return testing::RefLambda2(RefLaplacianWithout(m, w, cut));
-  if (targets.size() - next < static_cast<size_t>(k)) return std::numeric_limits<double>::infinity();
+  if (targets.size() - next < static_cast<size_t>(k))
+    return std::numeric_limits<double>::infinity();
   cut.push_back(targets[next]);
   const double with = RefOptimum(m, w, targets, next + 1, k - 1, cut);
   cut.pop_back();
@@ -91,7 +93,8 @@ TEST(GreedyJammer, FollowsTheRuleNeverBeatsExactAndReportsTheGap) {
           EXPECT_NEAR(r.value, testing::RefLambda2(RefLaplacianWithout(*model, w, cut)), 1e-9);
           EXPECT_GE(r.value, optimum - 1e-9);  // never better than the exact attack
           EXPECT_NEAR(r.details["exact_value"].get<double>(), optimum, 1e-9);
-          EXPECT_EQ(r.details["gap"].get<double>(), r.value - r.details["exact_value"].get<double>());
+          EXPECT_EQ(r.details["gap"].get<double>(),
+                    r.value - r.details["exact_value"].get<double>());
           EXPECT_GE(r.details["gap"].get<double>(), 0.0);
           EXPECT_EQ(r.evaluations, iterative ? budget + 1 : 2);
           total_gap += r.details["gap"].get<double>();
@@ -99,7 +102,8 @@ TEST(GreedyJammer, FollowsTheRuleNeverBeatsExactAndReportsTheGap) {
           std::vector<int> expected, left = targets, removed;
           bool decided = true;
           if (!iterative) {
-            decided = RefRank(*model, w, RefLaplacianWithout(*model, w, {}), targets, budget, expected);
+            decided =
+                RefRank(*model, w, RefLaplacianWithout(*model, w, {}), targets, budget, expected);
           } else {
             for (int round = 0; round < budget && decided; ++round) {
               std::vector<int> pick;

@@ -2,11 +2,12 @@
 // eigen-solves of the cut Laplacians (docs/model.md §1a): the spectrum on 1⊥,
 // the rank-one downdate (secular equation), the multi-link bound from the
 // concavity of λ_min and the Rayleigh upper bound.
+#include "spectral_bounds.h"
+
 #include <gtest/gtest.h>
 
 #include <random>
 
-#include "spectral_bounds.h"
 #include "test_models.h"
 
 namespace gig::mas {
@@ -49,7 +50,8 @@ TEST(SpectralBounds, SpectrumOnOnesComplementIsTheLaplaciansWithoutTheOnesDirect
   std::mt19937 rng(5);
   for (int trial = 0; trial < 10; ++trial) {
     Graph g = RandomGraph(rng, 4 + trial, 0.4);
-    if (trial % 3 == 0) g.edges.erase(g.edges.begin() + 1), g.w.erase(g.w.begin() + 1);  // maybe disconnected
+    if (trial % 3 == 0)
+      g.edges.erase(g.edges.begin() + 1), g.w.erase(g.w.begin() + 1);  // maybe disconnected
     const Eigen::MatrixXd l = RefLaplacian(g.n, g.edges, g.w);
     const ProjectedSpectrum s = SpectrumOnOnesComplement(l);
     Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(l, Eigen::EigenvaluesOnly);
