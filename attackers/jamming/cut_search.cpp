@@ -212,9 +212,13 @@ CutResult Start(const CutGraph& g, int budget) {
 
 long Binomial(long n, long k) {
   if (k < 0 || k > n) return 0;
-  long c = 1;
-  for (long i = 1; i <= k; ++i) c = c * (n - k + i) / i;
-  return c;
+  const auto cap = static_cast<unsigned __int128>(std::numeric_limits<long>::max());
+  unsigned __int128 c = 1;  // c·(n − k + i) stays exact below the cap
+  for (long i = 1; i <= k; ++i) {
+    c = c * static_cast<unsigned __int128>(n - k + i) / static_cast<unsigned __int128>(i);
+    if (c > cap) return std::numeric_limits<long>::max();  // saturates: a count, not used to index
+  }
+  return static_cast<long>(c);
 }
 
 double Lambda2After(const CutGraph& g, const std::vector<int>& cut) {

@@ -79,7 +79,7 @@ void ForEachSubset(const std::vector<int>& items, int k, Visit visit) {
   }
 }
 
-// C(n, k), 0 outside 0 ≤ k ≤ n.
+// C(n, k), 0 outside 0 ≤ k ≤ n, saturating at the largest long.
 long Binomial(long n, long k);
 
 }  // namespace gig::mas

@@ -332,5 +332,12 @@ TEST(ExactJammer, FewerCandidatesThanTheBudgetLowersItExplicitly) {
   EXPECT_FALSE(full.details.contains("budget_lowered"));
 }
 
+TEST(ExactJammer, SubsetCountsAreBinomialsAndSaturateInsteadOfOverflowing) {
+  for (int n = 0; n <= 40; ++n)
+    for (int k = 0; k <= 5; ++k) EXPECT_EQ(Binomial(n, k), testing::Binomial(n, k)) << n << " " << k;
+  EXPECT_EQ(Binomial(435, 3), 13624345);
+  EXPECT_EQ(Binomial(5000, 10), std::numeric_limits<long>::max());
+}
+
 }  // namespace
 }  // namespace gig::mas
