@@ -206,7 +206,8 @@ TEST(Registry, BuiltInPluginsAreExactlyTheExpectedSet) {
   EXPECT_EQ(names, (std::set<std::string>{"auto", "csdp", "exponential-decay", "jamming-exact",
                                           "mas-connectivity", "mas-operator", "nash", "sdpa",
                                           "stackelberg", "ipopt", "market", "market-firm",
-                                          "market-follower"}));
+                                          "market-follower", "jamming-greedy",
+                                          "jamming-greedy-iterative"}));
   EXPECT_TRUE(BuiltRegistry().problems().empty());
 }
 
