@@ -29,6 +29,7 @@ add_subdirectory(framework)
 add_subdirectory(plugins)
 add_subdirectory(games)
 add_subdirectory(attackers)
+add_subdirectory(events)
 add_subdirectory(apps)
 
 if(GIG_BUILD_TESTS)

@@ -32,4 +32,5 @@ if(TARGET gig_mas)
   gig_add_test_suite(gig_integration_tests integration LIBS gig_mas)
   # The integration tests run the gig program and load the real plugins.
   add_dependencies(gig_integration_tests gig gig_csdp gig_concepts gig_mas_connectivity gig_jamming)
+  add_dependencies(gig_integration_tests gig_events)
 endif()

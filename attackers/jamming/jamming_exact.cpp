@@ -38,15 +38,17 @@ std::shared_ptr<const LinkCut> ExactJammer::MakeCut(const std::vector<int>& link
 
 std::vector<std::shared_ptr<const Action>> ExactJammer::Actions(const State& state) const {
   std::vector<std::shared_ptr<const Action>> out;
-  const std::vector<int> targets = Targets(AsMas(state).positions());
+  const std::vector<int> targets = TargetsGiven(LinkWeights(*model_, AsMas(state)));
   ForEachSubset(targets, std::min<int>(budget_, targets.size()),
                 [&](const std::vector<int>& s) { out.push_back(MakeCut(s)); });
   return out;
 }
 
 AttackResponse ExactJammer::BestResponse(const State& state) const {
-  const auto& x = AsMas(state).positions();
-  const Eigen::VectorXd w = LinkWeights(*model_, x);
+  // The state's network: jammed links and lost robots' links are gone
+  // (weight 0, so no target), and λ₂ is that of the robots still there.
+  const Eigen::VectorXd w = LinkWeights(*model_, AsMas(state));
+  const std::vector<int> alive = AliveRobots(*model_, AsMas(state));
   const std::vector<int> targets = TargetsGiven(w);
   const int n = model_->num_robots();
   const Eigen::MatrixXd full = Laplacian(n, model_->links(), w);
@@ -63,14 +65,14 @@ AttackResponse ExactJammer::BestResponse(const State& state) const {
       l(link.i, link.j) += w(k);
       l(link.j, link.i) += w(k);
     }
-    const double v = AlgebraicConnectivity(l);
+    const double v = AlgebraicConnectivity(l, alive);
     ++best.evaluations;
     if (v < best.value - 1e-12 * std::max(1.0, std::abs(v))) {
       best.value = v;
       best_set = s;
     }
   });
-  if (best_set.empty() && best.evaluations == 0) best.value = AlgebraicConnectivity(full);
+  if (best_set.empty() && best.evaluations == 0) best.value = AlgebraicConnectivity(full, alive);
   best.action = MakeCut(best_set);
   return best;
 }

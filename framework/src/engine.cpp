@@ -1,5 +1,7 @@
 #include "gig/engine.h"
 
+#include <algorithm>
+
 #include "gig/error.h"
 #include "gig/slot.h"
 
@@ -28,12 +30,53 @@ Schema DynamicsKeys() {
   return s;
 }
 
+Schema EventKeys() {
+  Schema s;
+  s.String("name", "the event's name, as recorded (default <plugin>-<position in the list>)")
+      .Default("");
+  s.Int("start", "the first step at which the event acts").Required().Min(1);
+  s.Int("duration", "how many steps it lasts (absent: for good)").Min(1);
+  return s;
+}
+
 Json PluginRecord(const Registry& registry, const PluginSpec& spec) {
   const PluginInfo* info = registry.Find(spec.name);
   return Json{{"name", spec.name},
               {"kind", spec.kind},
               {"version", spec.version},
               {"library", info ? info->library_path : ""}};
+}
+
+// Makes the events, checks them against the step limit and against each
+// other (in start order, on a scratch state), and hands them to the dynamics.
+void BuildEvents(const Registry& registry, const std::vector<SlotSection>& slots, Composition& c,
+                 Json& plugins) {
+  for (std::size_t i = 0; i < slots.size(); ++i) {
+    const Params& p = slots[i].params;
+    ScheduledEvent e;
+    e.plugin = slots[i].spec->name;
+    e.name = p.GetString("name").empty() ? e.plugin + "-" + std::to_string(i + 1)
+                                         : p.GetString("name");
+    for (const auto& other : c.events)
+      if (other.name == e.name)
+        throw p.Error("name", "two events are named '" + e.name + "' (give each its own name)");
+    e.window = WindowOf(p);
+    const int limit = c.dynamics->StepLimit();
+    if (limit >= 0 && e.window.start > limit)
+      throw p.Error("start", "the event starts at step " + std::to_string(e.window.start) +
+                                 ", after the run's last step (max_steps = " +
+                                 std::to_string(limit) + ")");
+    e.event = CreateFromSlot<Event>(registry, kind::kEvent, slots[i], c.game);
+    plugins.push_back(PluginRecord(registry, *slots[i].spec));
+    c.events.push_back(std::move(e));
+  }
+  std::vector<const ScheduledEvent*> by_start;
+  for (const auto& e : c.events) by_start.push_back(&e);
+  std::stable_sort(by_start.begin(), by_start.end(),
+                   [](auto* a, auto* b) { return a->window.start < b->window.start; });
+  std::unique_ptr<State> scratch = c.game->InitialState();
+  for (const auto* e : by_start) e->event->Preflight(*scratch);
+  c.dynamics->SetEvents(c.events);
 }
 
 }  // namespace
@@ -63,9 +106,12 @@ Composition Compose(const Registry& registry, const Document& document) {
   const YAML::Node events = top["events"];
   if (!events.IsSequence())
     throw ConfigError("events", "expected a list of events", LineOf(events), src.file);
-  if (events.size() > 0)
-    throw ConfigError("events[0]", "realised events are not supported by this version of gig yet",
-                      LineOf(events[0]), src.file);
+  std::vector<SlotSection> event_slots;
+  const Schema event_keys = EventKeys();
+  for (std::size_t i = 0; i < events.size(); ++i)
+    event_slots.push_back(ValidateSlot(registry, kind::kEvent, events[i],
+                                       JoinPath("events", static_cast<int>(i)), src, "plugin",
+                                       &event_keys));
 
   const YAML::Node players = dynamics.normalized["players"];
   if (!players.IsSequence() || players.size() == 0)
@@ -149,6 +195,7 @@ Composition Compose(const Registry& registry, const Document& document) {
   }
   c.solver = CreateFromSlot<Solver>(registry, kind::kSolver, solver, nullptr);
   plugins.push_back(PluginRecord(registry, *solver.spec));
+  BuildEvents(registry, event_slots, c, plugins);
 
   // Deduplicate plugin records (several players may use the same plugin).
   Json unique = Json::array();
@@ -163,6 +210,13 @@ Composition Compose(const Registry& registry, const Document& document) {
   echo["model"] = model.normalized;
   echo["game"] = dynamics.normalized;
   echo["solver"] = solver.normalized;
+  YAML::Node echoed_events(YAML::NodeType::Sequence);
+  for (std::size_t i = 0; i < event_slots.size(); ++i) {
+    YAML::Node e = event_slots[i].normalized;
+    e["name"] = c.events[i].name;
+    echoed_events.push_back(e);
+  }
+  echo["events"] = echoed_events;
   c.config = ToJson(echo);
   return c;
 }

@@ -3,6 +3,7 @@
 #include "gig/attacker.h"
 #include "gig/concept.h"
 #include "gig/error.h"
+#include "gig/event.h"
 #include "gig/game.h"
 #include "gig/player.h"
 #include "gig/plugin_object.h"
@@ -25,5 +26,6 @@ Solver::~Solver() = default;
 SubgameConcept::~SubgameConcept() = default;
 RunObserver::~RunObserver() = default;
 DynamicsConcept::~DynamicsConcept() = default;
+Event::~Event() = default;
 
 }  // namespace gig

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "gig/error.h"
+#include "gig/resilience.h"
 
 #ifndef GIG_VERSION
 #define GIG_VERSION "unknown"
@@ -21,6 +22,25 @@ std::string Number(double v) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.10g", v);
   return buf;
+}
+
+Json OrNull(const std::optional<double>& v) { return v ? Json(*v) : Json(nullptr); }
+
+// The resilience figures of an event on the per-step series `key`.
+Json ResilienceOf(const Json& steps, const std::string& key, const std::string& value_name,
+                  const EventWindow& window) {
+  std::vector<double> values;
+  for (const auto& s : steps) {
+    if (!s.contains(key) || !s[key].is_number()) return nullptr;
+    values.push_back(s[key].get<double>());
+  }
+  const Resilience r = MeasureResilience(values, window);
+  Json j = Json::object();
+  j[value_name + "_before"] = OrNull(r.before);
+  j[value_name + "_min"] = OrNull(r.minimum);
+  j["steps_to_recover"] = r.steps_to_recover ? Json(*r.steps_to_recover) : Json(nullptr);
+  j["deficit"] = r.deficit;
+  return j;
 }
 
 std::string CsvField(const std::string& s) {
@@ -66,6 +86,12 @@ void RunRecorder::OnStep(int step, const State& state, const std::vector<MoveRec
   }
   for (auto it = described.begin(); it != described.end(); ++it)
     if (it.key() != value_name) s[it.key()] = it.value();
+  if (!composition_.events.empty()) {
+    Json active = Json::array();
+    for (const auto& e : composition_.events)
+      if (e.window.Active(step)) active.push_back(e.name);
+    s["active_events"] = active;
+  }
 
   Json move_list = Json::array();
   std::string moved;
@@ -159,6 +185,25 @@ Json RunRecorder::Result(const RunOutcome& outcome, double wall_seconds,
   summary["solve_seconds"] = solve_seconds;
   summary["wall_seconds"] = wall_seconds;
   r["summary"] = summary;
+  if (!composition_.events.empty()) {
+    Json events = Json::array();
+    for (const auto& e : composition_.events) {
+      Json j = Json::object();
+      j["name"] = e.name;
+      j["plugin"] = e.plugin;
+      j["start"] = e.window.start;
+      j["end"] = e.window.end < 0 ? Json(nullptr) : Json(e.window.end);
+      const Json targets = e.event->Targets();
+      for (auto it = targets.begin(); it != targets.end(); ++it) j[it.key()] = it.value();
+      j["resilience"] = ResilienceOf(steps_, value_name, value_name, e.window);
+      // The same figures for the value under the worst anticipated attack.
+      if (composition_.assessor)
+        j["resilience_attacked"] =
+            ResilienceOf(steps_, value_name + "_attacked", value_name, e.window);
+      events.push_back(j);
+    }
+    r["events"] = events;
+  }
   r["steps"] = steps_;
   return r;
 }

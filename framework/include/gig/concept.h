@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "gig/attacker.h"
+#include "gig/event.h"
 #include "gig/player.h"
 
 namespace gig {
@@ -57,6 +58,23 @@ class GIG_API DynamicsConcept : public PluginObject {
   ~DynamicsConcept() override;
   virtual RunOutcome Run(std::vector<PlayerNode>& players, State& state, Solver& solver,
                          RunObserver& observer) = 0;
+  // The most steps a run takes (−1: no fixed limit); events starting later
+  // are config errors.
+  virtual int StepLimit() const { return -1; }
+  // The realised events; a dynamics applies them with ApplyEvents at every
+  // step and does not stop at a fixed point while EventsPending.
+  void SetEvents(std::vector<ScheduledEvent> events) { events_ = std::move(events); }
+
+ protected:
+  void ApplyEvents(int step, EventPhase phase, State& state) const {
+    for (const auto& e : events_) e.event->Apply(step, phase, state);
+  }
+  bool EventsPending(int step) const {
+    for (const auto& e : events_)
+      if (e.window.PendingAfter(step)) return true;
+    return false;
+  }
+  std::vector<ScheduledEvent> events_;
 };
 
 }  // namespace gig

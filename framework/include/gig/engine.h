@@ -8,7 +8,7 @@
 //                  anticipates: none | {concept: <subgame concept>, ...,
 //                                       follower: {plugin: <attacker>, ...}}}
 //   solver: {plugin: <solver>, ...}                     (default csdp)
-//   events: []                                          (realised attacks)
+//   events: [{plugin: <event>, name, start, duration, ...}, ...]   (realised attacks)
 #pragma once
 
 #include <memory>
@@ -18,6 +18,7 @@
 #include "gig/attacker.h"
 #include "gig/concept.h"
 #include "gig/config.h"
+#include "gig/event.h"
 #include "gig/game.h"
 #include "gig/registry.h"
 #include "gig/solver.h"
@@ -32,6 +33,8 @@ struct Composition {
   // The attacker whose best response is recorded at every step (the first
   // follower any player anticipates); null when nobody anticipates one.
   std::shared_ptr<Attacker> assessor;
+  // The realised events, in config order (the dynamics holds them too).
+  std::vector<ScheduledEvent> events;
   Json config;   // the document as run, every default filled in
   Json plugins;  // name, kind, version and library of every plugin used
 };

@@ -16,7 +16,7 @@
 // Bump whenever a type crossing the plugin boundary changes layout or meaning
 // (this header, the interfaces in framework/include/gig, Params, Schema).
 #ifndef GIG_FRAMEWORK_ABI_VERSION
-#define GIG_FRAMEWORK_ABI_VERSION 1
+#define GIG_FRAMEWORK_ABI_VERSION 2
 #endif
 
 namespace gig {
@@ -32,6 +32,7 @@ inline constexpr const char* kPlayer = "player";
 inline constexpr const char* kAttacker = "attacker";
 inline constexpr const char* kSolver = "solver";
 inline constexpr const char* kConcept = "concept";
+inline constexpr const char* kEvent = "event";
 }  // namespace kind
 
 // What a factory receives: its validated parameters, the game it belongs to

@@ -16,32 +16,35 @@ std::unique_ptr<State> MasGame::InitialState() const {
   return std::make_unique<MasState>(model_->initial_positions());
 }
 
-namespace {
-double Lambda2Of(const Model& model, const Eigen::VectorXd& weights) {
-  return AlgebraicConnectivity(Laplacian(model.num_robots(), model.links(), weights));
-}
-}  // namespace
-
-double MasGame::Value(const State& state) const {
-  return Lambda2Of(*model_, LinkWeights(*model_, AsMas(state).positions()));
-}
+double MasGame::Value(const State& state) const { return Lambda2(*model_, AsMas(state)); }
 
 Json MasGame::Describe(const State& state) const {
-  const auto& x = AsMas(state).positions();
+  const MasState& ms = AsMas(state);
+  const auto& x = ms.positions();
   Json positions = Json::array();
   for (int i = 0; i < x.rows(); ++i) positions.push_back({x(i, 0), x(i, 1), x(i, 2)});
-  const Eigen::VectorXd w = LinkWeights(*model_, x);
+  const NetworkOf net = StateNetwork(*model_, ms);
+  const Eigen::VectorXd& w = net.weights;
   Json j = Json::object();
-  j["lambda2"] = Lambda2Of(*model_, w);
-  // Connectivity from the graph (Boost.Graph), not from a float test on λ₂.
-  const Topology topo = AnalyseTopology(model_->num_robots(), model_->links(), w);
-  j["components"] = topo.num_components;
+  j["lambda2"] = Lambda2(*model_, ms);
+  // Connectivity from the graph (Boost.Graph), not from a float test on λ₂;
+  // a lost robot (isolated, all its links gone) is not a component.
+  const Topology topo = AnalyseTopology(model_->num_robots(), model_->links(), w, net.removed);
+  j["components"] = topo.num_components - static_cast<int>(ms.failed().size());
   Json bridges = Json::array();
   for (int b : topo.bridges) bridges.push_back(LinkName(b));
   j["bridges"] = bridges;
   j["positions"] = positions;
   // One weight per link, in the order of the model's "links" (for plots).
   j["weights"] = std::vector<double>(w.data(), w.data() + w.size());
+  // What realised attacks did (empty lists when nothing happened).
+  Json spoofed = Json::array(), jammed = Json::array(), failed = Json::array();
+  for (int r : ms.pinned()) spoofed.push_back(model_->robot_ids()[r]);
+  for (int k : ms.jammed()) jammed.push_back(LinkName(k));
+  for (int r : ms.failed()) failed.push_back(model_->robot_ids()[r]);
+  j["spoofed"] = spoofed;
+  j["jammed"] = jammed;
+  j["failed"] = failed;
   return j;
 }
 

@@ -19,6 +19,67 @@ Eigen::VectorXd LinkWeights(const Model& model, const Eigen::MatrixXd& positions
   return d;
 }
 
+NetworkOf StateNetwork(const Model& model, const MasState& state) {
+  NetworkOf net;
+  net.weights = LinkWeights(model, state.positions());
+  net.removed.assign(model.links().size(), false);
+  for (size_t k = 0; k < model.links().size(); ++k) {
+    const Link& l = model.links()[k];
+    if (state.jammed().count(static_cast<int>(k)) || state.failed().count(l.i) ||
+        state.failed().count(l.j)) {
+      net.removed[k] = true;
+      net.weights(static_cast<Eigen::Index>(k)) = 0.0;
+    }
+  }
+  for (int i = 0; i < model.num_robots(); ++i)
+    if (!state.failed().count(i)) net.alive.push_back(i);
+  return net;
+}
+
+Eigen::VectorXd LinkWeights(const Model& model, const MasState& state) {
+  return StateNetwork(model, state).weights;
+}
+
+std::vector<int> AliveRobots(const Model& model, const MasState& state) {
+  std::vector<int> alive;
+  for (int i = 0; i < model.num_robots(); ++i)
+    if (!state.failed().count(i)) alive.push_back(i);
+  return alive;
+}
+
+double Lambda2(const Model& model, const MasState& state) {
+  const NetworkOf net = StateNetwork(model, state);
+  return AlgebraicConnectivity(Laplacian(model.num_robots(), model.links(), net.weights),
+                               net.alive);
+}
+
+namespace {
+Eigen::MatrixXd Restricted(const Eigen::MatrixXd& l, const std::vector<int>& alive) {
+  const auto a = static_cast<Eigen::Index>(alive.size());
+  Eigen::MatrixXd r(a, a);
+  for (Eigen::Index p = 0; p < a; ++p)
+    for (Eigen::Index q = 0; q < a; ++q) r(p, q) = l(alive[p], alive[q]);
+  return r;
+}
+}  // namespace
+
+double AlgebraicConnectivity(const Eigen::MatrixXd& laplacian, const std::vector<int>& alive) {
+  if (static_cast<Eigen::Index>(alive.size()) == laplacian.rows())
+    return AlgebraicConnectivity(laplacian);
+  return AlgebraicConnectivity(Restricted(laplacian, alive));
+}
+
+Spectrum FiedlerSpectrum(const Eigen::MatrixXd& laplacian, const std::vector<int>& alive) {
+  if (static_cast<Eigen::Index>(alive.size()) == laplacian.rows())
+    return FiedlerSpectrum(laplacian);
+  Spectrum s = FiedlerSpectrum(Restricted(laplacian, alive));
+  Eigen::VectorXd full = Eigen::VectorXd::Zero(laplacian.rows());
+  for (size_t p = 0; p < alive.size() && s.fiedler.size() > 0; ++p)
+    full(alive[p]) = s.fiedler(static_cast<Eigen::Index>(p));
+  s.fiedler = full;
+  return s;
+}
+
 Eigen::MatrixXd Laplacian(int n, const std::vector<Link>& links, const Eigen::VectorXd& weights,
                           const std::vector<bool>& removed) {
   Eigen::MatrixXd L = Eigen::MatrixXd::Zero(n, n);

@@ -1,6 +1,7 @@
 #include "operator_player.h"
 
 #include "gig/error.h"
+#include "gig/mas/network.h"
 
 namespace gig::mas {
 
@@ -16,10 +17,22 @@ OperatorPlayer::OperatorPlayer(std::shared_ptr<const Model> model, std::vector<i
 Response OperatorPlayer::BestResponse(const State& state,
                                       const std::vector<std::shared_ptr<const Action>>& anticipated,
                                       Solver& solver) {
+  // Robots pinned by an attack or lost are not the operator's to move.
+  const MasState& ms = AsMas(state);
+  std::vector<int> movable;
+  std::vector<std::string> ids;
+  for (size_t q = 0; q < controlled_.size(); ++q)
+    if (ms.Movable(controlled_[q])) {
+      movable.push_back(controlled_[q]);
+      ids.push_back(ids_[q]);
+    }
+  const NetworkOf net = StateNetwork(*model_, ms);
   OperatorProblem problem;
   problem.model = model_.get();
-  problem.positions = AsMas(state).positions();
-  problem.controlled = controlled_;
+  problem.positions = ms.positions();
+  problem.controlled = movable;
+  problem.removed_links = net.removed;
+  problem.alive = net.alive;
   problem.max_move = max_move_;
   problem.formulation = formulation_;
   for (const auto& action : anticipated) {
@@ -34,12 +47,13 @@ Response OperatorPlayer::BestResponse(const State& state,
   response.details["formulation"] = formulation_ == Formulation::kPaper ? "paper" : "linearized";
   response.details["free_dimensions"] = built.basis.cols();
   response.details["attack_blocks"] = built.attack_blocks;
-  Eigen::MatrixXd deltas = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(controlled_.size()), 3);
+  if (movable.size() < controlled_.size()) response.details["held"] = controlled_.size() - movable.size();
+  Eigen::MatrixXd deltas = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(movable.size()), 3);
   if (IsUsable(response.solve.status)) {
     response.value = response.solve.y(0);
     deltas = DisplacementFromSolution(built, response.solve.y);
   }
-  response.move = std::make_shared<Displacement>(controlled_, deltas, ids_);
+  response.move = std::make_shared<Displacement>(movable, deltas, ids);
   return response;
 }
 

@@ -1,6 +1,7 @@
 #include "gig/mas/operator_program.h"
 
 #include <Eigen/SVD>
+#include <algorithm>
 #include <cmath>
 
 #include "gig/error.h"
@@ -107,10 +108,28 @@ OperatorProgram BuildOperatorProgram(const OperatorProblem& pb) {
   const int m = static_cast<int>(pb.controlled.size());
   const Eigen::MatrixXd& x = pb.positions;
 
+  std::vector<int> alive = pb.alive;
+  if (alive.empty())
+    for (int i = 0; i < n; ++i) alive.push_back(i);
+  std::vector<bool> is_alive(n, false);
+  for (int r : alive) is_alive[r] = true;
+  auto removed = [&](int k) { return !pb.removed_links.empty() && pb.removed_links[k]; };
+
   OperatorProgram out;
   EdmReduction edm;
-  if (pb.formulation == Formulation::kPaper) {
-    edm = ReduceEdm(x, pb.controlled);
+  if (m == 0) {
+    out.basis = Eigen::MatrixXd(0, 0);
+  } else if (pb.formulation == Formulation::kPaper) {
+    // The EDM of the robots still in the network.
+    std::vector<int> index_in_alive(n, -1);
+    Eigen::MatrixXd xa(static_cast<Eigen::Index>(alive.size()), 3);
+    for (size_t a = 0; a < alive.size(); ++a) {
+      index_in_alive[alive[a]] = static_cast<int>(a);
+      xa.row(static_cast<Eigen::Index>(a)) = x.row(alive[a]);
+    }
+    std::vector<int> controlled_in_alive;
+    for (int r : pb.controlled) controlled_in_alive.push_back(index_in_alive[r]);
+    edm = ReduceEdm(xa, controlled_in_alive);
     out.basis = edm.basis;
   } else {
     out.basis = Eigen::MatrixXd::Identity(2 * m, 2 * m);
@@ -132,15 +151,21 @@ OperatorProgram BuildOperatorProgram(const OperatorProblem& pb) {
 
   // Attack LMIs: Vᵀ L(δ) V − α I, built once for all links and then, per
   // attack, with the cut links' contributions subtracted.
-  const Eigen::MatrixXd v = OrthogonalComplementOfOnes(n);
+  // V: orthonormal basis of 1⊥ over the robots still there (rows of lost
+  // robots are 0).
+  const int na = static_cast<int>(alive.size());
+  const Eigen::MatrixXd va = OrthogonalComplementOfOnes(na);
+  Eigen::MatrixXd v = Eigen::MatrixXd::Zero(n, na - 1);
+  for (int a = 0; a < na; ++a) v.row(alive[a]) = va.row(a);
   const auto& links = model.links();
   const int nl = static_cast<int>(links.size());
-  std::vector<Eigen::MatrixXd> link_outer(nl);
-  Eigen::VectorXd weight(nl);
-  std::vector<Eigen::RowVectorXd> weight_gradient(nl);
-  Eigen::MatrixXd full_constant = Eigen::MatrixXd::Zero(n - 1, n - 1);
-  std::vector<Eigen::MatrixXd> full_terms(p, Eigen::MatrixXd::Zero(n - 1, n - 1));
+  std::vector<Eigen::MatrixXd> link_outer(nl, Eigen::MatrixXd::Zero(na - 1, na - 1));
+  Eigen::VectorXd weight = Eigen::VectorXd::Zero(nl);
+  std::vector<Eigen::RowVectorXd> weight_gradient(nl, Eigen::RowVectorXd::Zero(p));
+  Eigen::MatrixXd full_constant = Eigen::MatrixXd::Zero(na - 1, na - 1);
+  std::vector<Eigen::MatrixXd> full_terms(p, Eigen::MatrixXd::Zero(na - 1, na - 1));
   for (int k = 0; k < nl; ++k) {
+    if (removed(k)) continue;
     const Eigen::VectorXd b = v.row(links[k].i) - v.row(links[k].j);
     link_outer[k] = b * b.transpose();
     const double z = (x.row(links[k].i) - x.row(links[k].j)).squaredNorm();
@@ -155,7 +180,7 @@ OperatorProgram BuildOperatorProgram(const OperatorProblem& pb) {
     LmiBlock block;
     block.constant = full_constant;
     block.coefficients.assign(nv, Eigen::MatrixXd());
-    block.coefficients[0] = -Eigen::MatrixXd::Identity(n - 1, n - 1);
+    block.coefficients[0] = -Eigen::MatrixXd::Identity(na - 1, na - 1);
     for (int t = 0; t < p; ++t) block.coefficients[1 + t] = full_terms[t];
     for (int k : attack) {
       block.constant -= weight(k) * link_outer[k];
@@ -184,13 +209,16 @@ OperatorProgram BuildOperatorProgram(const OperatorProblem& pb) {
   for (int i = 0; i < n; ++i)
     for (int j = i + 1; j < n; ++j) {
       if (!is_controlled[i] && !is_controlled[j]) continue;
+      if (!is_alive[i] || !is_alive[j]) continue;
       const Eigen::RowVectorXd grad = distance_gradient(i, j);
       if (grad.cwiseAbs().maxCoeff() < 1e-14) continue;  // this move cannot change it
       const double rho = model.MinDistance(i, j);
       const double z = (x.row(i) - x.row(j)).squaredNorm();
+      // Z′ ≥ min(ρ², Z): a pair already too close may not get closer.
+      const double bound = std::min(rho * rho, z);
       Eigen::RowVectorXd row = Eigen::RowVectorXd::Zero(nv);
       row.tail(p) = -grad;
-      out.program.AddInequality(row, z - rho * rho);
+      out.program.AddInequality(row, z - bound);
     }
 
   // Move limits ‖δᵢ‖ ≤ dᵧ.

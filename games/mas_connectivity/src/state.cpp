@@ -1,12 +1,18 @@
 #include "gig/mas/state.h"
 
+#include <limits>
+
 #include "gig/error.h"
 
 namespace gig::mas {
 
 double MasState::DistanceTo(const State& other) const {
-  const auto& o = AsMas(other).positions();
-  if (o.rows() != positions_.rows()) return std::numeric_limits<double>::infinity();
+  const MasState& m = AsMas(other);
+  const auto& o = m.positions();
+  // A changed network is a different state however close the positions are.
+  if (o.rows() != positions_.rows() || m.jammed_ != jammed_ || m.failed_ != failed_ ||
+      m.pinned_ != pinned_)
+    return std::numeric_limits<double>::infinity();
   return (o - positions_).cwiseAbs().maxCoeff();
 }
 
@@ -25,8 +31,10 @@ MasState& AsMas(State& state) {
 LinkCut::~LinkCut() = default;
 
 void Displacement::ApplyTo(State& state) const {
-  auto& x = AsMas(state).positions();
-  for (size_t k = 0; k < robots_.size(); ++k) x.row(robots_[k]) += deltas_.row(k);
+  MasState& s = AsMas(state);
+  auto& x = s.positions();
+  for (size_t k = 0; k < robots_.size(); ++k)
+    if (s.Movable(robots_[k])) x.row(robots_[k]) += deltas_.row(k);
 }
 
 double Displacement::Size() const {

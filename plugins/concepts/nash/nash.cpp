@@ -26,6 +26,7 @@ RunOutcome Nash::Run(std::vector<PlayerNode>& players, State& state, Solver& sol
   observer.OnStep(0, state, {});
 
   for (int k = 1; k <= max_steps_; ++k) {
+    ApplyEvents(k, EventPhase::kBeforeUpdates, state);
     std::vector<MoveRecord> moves;
     std::vector<size_t> due;
     for (size_t p = 0; p < players.size(); ++p)
@@ -62,12 +63,13 @@ RunOutcome Nash::Run(std::vector<PlayerNode>& players, State& state, Solver& sol
       for (size_t q = 0; q < due.size(); ++q)
         if (!moves[q].skipped) left_behind[due[q]] = state.Clone();
     }
+    ApplyEvents(k, EventPhase::kAfterUpdates, state);
     history.push_front(state.Clone());
     if (static_cast<int>(history.size()) > longest + 1) history.pop_back();
     outcome.steps = k;
     observer.OnStep(k, state, moves);
 
-    bool fixed = k > longest;
+    bool fixed = k > longest && !EventsPending(k);
     for (const auto& p : players) fixed = fixed && unchanged_over(p.period);
     if (fixed) {
       outcome.converged = true;

@@ -9,7 +9,9 @@
 // seeing the previous one's move; `simultaneous`: all respond to the same
 // state and their moves are applied together. The run stops at a fixed
 // point (after max(period) steps, no robot moved more than `tolerance` over
-// any player's period) or at `max_steps`.
+// any player's period) or at `max_steps`. Realised events act at the start
+// of their steps (before the updates) and, where they need to, after them;
+// the run does not stop at a fixed point while an event is still to come.
 #pragma once
 
 #include "gig/concept.h"
@@ -23,6 +25,7 @@ class Nash : public DynamicsConcept {
       : sequential_(sequential), tolerance_(tolerance), max_steps_(max_steps) {}
   RunOutcome Run(std::vector<PlayerNode>& players, State& state, Solver& solver,
                  RunObserver& observer) override;
+  int StepLimit() const override { return max_steps_; }
   static Schema ParamSchema();
 
  private:

@@ -6,12 +6,26 @@
 #include <vector>
 
 #include "gig/mas/model.h"
+#include "gig/mas/state.h"
 
 namespace gig::mas {
 
 // Squared distances and weights of every link of `model` at `positions`.
 Eigen::VectorXd LinkSquaredDistances(const Model& model, const Eigen::MatrixXd& positions);
 Eigen::VectorXd LinkWeights(const Model& model, const Eigen::MatrixXd& positions);
+
+// The network a state leaves (the one function everybody uses for it: game,
+// operators, attackers): links cut by realised jamming and the links of lost
+// robots are removed (weight 0); λ₂ is that of the robots still there.
+struct NetworkOf {
+  Eigen::VectorXd weights;    // per model link, 0 when removed
+  std::vector<bool> removed;  // per model link
+  std::vector<int> alive;     // robots not lost, ascending
+};
+NetworkOf StateNetwork(const Model& model, const MasState& state);
+Eigen::VectorXd LinkWeights(const Model& model, const MasState& state);
+std::vector<int> AliveRobots(const Model& model, const MasState& state);
+double Lambda2(const Model& model, const MasState& state);
 
 // Laplacian of n nodes from links and their weights; links flagged in
 // `removed` (same length as links, may be empty) are left out.
@@ -28,5 +42,10 @@ struct Spectrum {
 // eigenvalues are sorted, so the second one is λ₂ whatever its multiplicity.
 double AlgebraicConnectivity(const Eigen::MatrixXd& laplacian);
 Spectrum FiedlerSpectrum(const Eigen::MatrixXd& laplacian);
+// λ₂ of the network of the robots `alive` only (the principal submatrix of
+// the Laplacian): a lost robot is not an isolated vertex. The Fiedler vector
+// is of full length, 0 at lost robots. All robots when `alive` lists them all.
+double AlgebraicConnectivity(const Eigen::MatrixXd& laplacian, const std::vector<int>& alive);
+Spectrum FiedlerSpectrum(const Eigen::MatrixXd& laplacian, const std::vector<int>& alive);
 
 }  // namespace gig::mas

@@ -15,8 +15,13 @@
 //     of 1⊥, so the LMI is not singular along 1), Lᵉ with linearised weights
 //     w′ = w + f′(Z)(Z′ − Z), Z′ᵢⱼ = Zᵢⱼ + 2(δᵢ − δⱼ)ᵀ(xᵢ − xⱼ);
 //   Z′ᵢⱼ ≥ ρ² for every pair with a controlled robot (ρ_γ within a layer,
-//     ρ₁₂ across layers);
+//     ρ₁₂ across layers); a pair already closer than ρ (a realised attack
+//     pushed it there) gets Z′ᵢⱼ ≥ Zᵢⱼ instead, "no closer than now", so that
+//     staying is always feasible; the usual bound returns once it holds;
 //   ‖δᵢ‖ ≤ dᵧ for every controlled robot (a second-order cone).
+// The network is the state's (network.h): removed links (jammed, or of a lost
+// robot) contribute nothing, and lost robots are left out of the LMIs (V spans
+// 1⊥ over the robots still there), of the EDM constraint and of the distances.
 #pragma once
 
 #include <Eigen/Dense>
@@ -36,6 +41,8 @@ struct OperatorProblem {
   double max_move = 0.2;                   // dᵧ
   Formulation formulation = Formulation::kPaper;
   std::vector<std::vector<int>> attacks;   // link sets anticipated; {} = none
+  std::vector<bool> removed_links;         // per model link; empty = none removed
+  std::vector<int> alive;                  // robots in the network; empty = all
 };
 
 // The feasible move space of the paper formulation and its reduced EDM LMI.

@@ -1,8 +1,12 @@
-// The MAS game's state (robot positions) and moves (displacements of the
-// robots one player controls).
+// The MAS game's state and moves (displacements of the robots one player
+// controls). Besides the positions, a state holds what realised attacks did
+// to the network: links cut by jamming, robots lost, and robots pinned (their
+// operator cannot move them: a spoofed GPS); network.h turns it into weights
+// and λ₂ for everyone (game, operators, attackers).
 #pragma once
 
 #include <Eigen/Dense>
+#include <set>
 #include <vector>
 
 #include "gig/game.h"
@@ -18,8 +22,22 @@ class GIG_API MasState : public State {
   const Eigen::MatrixXd& positions() const { return positions_; }  // n×3
   Eigen::MatrixXd& positions() { return positions_; }
 
+  // Link indices (into Model::links()) cut by a realised jamming attack.
+  const std::set<int>& jammed() const { return jammed_; }
+  std::set<int>& jammed() { return jammed_; }
+  // Robots lost: their links are gone and the network is the others'.
+  const std::set<int>& failed() const { return failed_; }
+  std::set<int>& failed() { return failed_; }
+  // Robots no operator may move (their position is forced by an attacker).
+  const std::set<int>& pinned() const { return pinned_; }
+  std::set<int>& pinned() { return pinned_; }
+  bool Movable(int robot) const { return !pinned_.count(robot) && !failed_.count(robot); }
+
  private:
   Eigen::MatrixXd positions_;
+  std::set<int> jammed_;
+  std::set<int> failed_;
+  std::set<int> pinned_;
 };
 
 // Casts with a clear error when a state of another game is handed over.

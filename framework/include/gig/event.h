@@ -1,0 +1,60 @@
+// Realised attacks and other disruptions that happen during a run ("events"):
+// plugins of kind "event", listed under the document's top-level `events`:
+//   events:
+//     - {plugin: gps-spoofing, name: spoof, start: 9, duration: 6, ...}
+// The framework owns `name`, `start` and `duration` (absent: for good); the
+// dynamics calls Apply at every step, before and after the players' updates,
+// and the plugin changes the state in its own game's terms.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "gig/game.h"
+#include "gig/params.h"
+
+namespace gig {
+
+enum class EventPhase { kBeforeUpdates, kAfterUpdates };
+
+// The steps an event is active: start … end (end −1: to the end of the run).
+struct EventWindow {
+  int start = 1;
+  int end = -1;
+  bool Active(int step) const { return step >= start && (end < 0 || step <= end); }
+  // Whether the event still has something to do after `step` (it starts
+  // later, or it ends and is undone at end + 1).
+  bool PendingAfter(int step) const { return start > step || (end >= 0 && end + 1 > step); }
+};
+
+// The window of an event section (its framework keys start and duration).
+inline EventWindow WindowOf(const Params& p) {
+  EventWindow w;
+  w.start = p.GetInt("start");
+  w.end = p.Has("duration") ? w.start + p.GetInt("duration") - 1 : -1;
+  return w;
+}
+
+class GIG_API Event : public PluginObject {
+ public:
+  ~Event() override;
+  // Called at every step and phase; acts only when due (it knows its window).
+  virtual void Apply(int step, EventPhase phase, State& state) = 0;
+  // Checks the event against `state`, which holds the initial state with the
+  // foreseeable effects of every earlier event; may record them in `state`.
+  // Throws ConfigError when the event cannot happen (e.g. no robot to choose).
+  virtual void Preflight(State& state) const { (void)state; }
+  // What it hit so far, for the record (for the MAS game {robots, links}).
+  virtual Json Targets() const = 0;
+};
+
+// An event as composed: its name, plugin and window.
+struct ScheduledEvent {
+  std::string name;
+  std::string plugin;
+  EventWindow window;
+  std::shared_ptr<Event> event;
+};
+
+}  // namespace gig
