@@ -28,7 +28,8 @@ if(TARGET gig_csdp_impl)
   gig_add_test_suite(gig_solver_tests unit/solvers LIBS gig_csdp_impl)
 endif()
 if(TARGET gig_mas)
-  gig_add_test_suite(gig_mas_tests unit/mas LIBS gig_mas gig_csdp_impl gig_jamming_impl)
+  gig_add_test_suite(gig_mas_tests unit/mas LIBS gig_mas gig_csdp_impl gig_jamming_impl
+    gig_events_impl)
   gig_add_test_suite(gig_integration_tests integration LIBS gig_mas)
   # The integration tests run the gig program and load the real plugins.
   add_dependencies(gig_integration_tests gig gig_csdp gig_concepts gig_mas_connectivity gig_jamming)

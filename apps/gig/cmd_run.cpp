@@ -17,6 +17,32 @@ namespace gig::app {
 
 namespace {
 
+// One line per realised event: what it hit and its resilience figures.
+void PrintEvents(const Json& events) {
+  auto num = [](const Json& j, const char* key) {
+    return j.contains(key) && j[key].is_number() ? std::to_string(j[key].get<double>()) : "-";
+  };
+  for (const auto& e : events) {
+    std::cout << "event " << e["name"].get<std::string>() << " (" << e["plugin"].get<std::string>()
+              << ", steps " << e["start"].get<int>() << "–"
+              << (e["end"].is_null() ? std::string("end") : std::to_string(e["end"].get<int>()));
+    for (const char* key : {"robots", "links"})
+      if (e.contains(key) && !e[key].empty()) std::cout << ", " << key << " " << e[key].dump();
+    std::cout << ")\n";
+    for (const char* key : {"resilience", "resilience_attacked"}) {
+      if (!e.contains(key) || !e[key].is_object()) continue;
+      const Json& r = e[key];
+      std::cout << "  " << (std::string(key) == "resilience" ? "lambda2" : "lambda2 under attack")
+                << ": before " << num(r, "lambda2_before") << ", min " << num(r, "lambda2_min")
+                << ", back within 5 % after "
+                << (r["steps_to_recover"].is_null() ? std::string("never")
+                                                    : std::to_string(r["steps_to_recover"].get<int>()) +
+                                                          " steps")
+                << ", deficit " << num(r, "deficit") << "\n";
+    }
+  }
+}
+
 void PrintSummary(const Json& result, const std::string& dir) {
   const Json& s = result["summary"];
   auto num = [&](const char* key) {
@@ -31,6 +57,7 @@ void PrintSummary(const Json& result, const std::string& dir) {
             << "solves: " << s["solves"].get<int>() << " in " << num("solve_seconds") << " s"
             << ", solver failures: " << s["solver_failures"].get<int>() << "\n"
             << "time: " << num("wall_seconds") << " s\n";
+  if (result.contains("events")) PrintEvents(result["events"]);
   if (!dir.empty()) std::cout << "results: " << dir << "/run.json, " << dir << "/steps.csv\n";
 }
 

@@ -96,7 +96,25 @@ INSTANTIATE_TEST_SUITE_P(
                      "follower: {plugin: jamming-exact, budget: 13, targets: cross-layer}\n    - name: P2",
                      "budget: 13", "game.players[0].anticipates.follower.budget: expected an integer ≤ 12"},
         BadInputCase{"unknown_plugin", "plugin: jamming-exact, budget: 1", "plugin: jamming-exakt, budget: 1",
-                     "jamming-exakt", "did you mean 'jamming-exact'?"}),
+                     "jamming-exakt", "did you mean 'jamming-exact'?"},
+        BadInputCase{"event_unknown_robot", "solver: {plugin: csdp}",
+                     "solver: {plugin: csdp}\nevents:\n  - plugin: gps-spoofing\n    start: 9\n    duration: 6\n"
+                     "    robot: ugv.9\n    offset: {upper: [0.2, 0, 0]}\n",
+                     "robot: ugv.9", "events[0].robot: no robot 'ugv.9'"},
+        BadInputCase{"event_after_max_steps", "solver: {plugin: csdp}",
+                     "solver: {plugin: csdp}\nevents:\n  - plugin: gps-spoofing\n    start: 80\n    duration: 6\n"
+                     "    robot: max-degree\n    offset: {upper: [0.2, 0, 0]}\n",
+                     "start: 80", "events[0].start: the event starts at step 80, after the run's last step (max_steps = 70)"},
+        BadInputCase{"event_max_degree_on_empty_layer", "solver: {plugin: csdp}",
+                     "solver: {plugin: csdp}\nevents:\n  - {plugin: robot-failure, start: 2, robot: uav.1}\n"
+                     "  - {plugin: robot-failure, start: 3, robot: uav.2}\n  - plugin: gps-spoofing\n"
+                     "    start: 9\n    duration: 6\n    robot: max-degree\n    layer: uav\n"
+                     "    offset: {upper: [0.2, 0, 0]}\n",
+                     "layer: uav", "events[2].layer: max-degree on an empty layer: no robot of layer 'uav'"},
+        BadInputCase{"event_lower_above_upper", "solver: {plugin: csdp}",
+                     "solver: {plugin: csdp}\nevents:\n  - plugin: gps-spoofing\n    start: 9\n    duration: 6\n"
+                     "    robot: max-degree\n    offset: {lower: [0.3, 0, 0], upper: [0.2, 0, 0]}\n",
+                     "offset:", "events[0].offset.lower: lower > upper for coordinate x: 0.3 > 0.2"}),
     [](const auto& info) { return info.param.name; });
 
 TEST(Cli, RunWithoutFileRunsEmbeddedCase1AndWritesResults) {
@@ -203,8 +221,9 @@ TEST(Cli, HelpDocumentsEachSubcommand) {
 TEST(Registry, BuiltInPluginsAreExactlyTheExpectedSet) {
   std::set<std::string> names;
   for (const auto& info : BuiltRegistry().List()) names.insert(info.name);
-  EXPECT_EQ(names, (std::set<std::string>{"csdp", "exponential-decay", "jamming-exact",
-                                          "mas-connectivity", "mas-operator", "nash",
+  EXPECT_EQ(names, (std::set<std::string>{"csdp", "exponential-decay", "gps-spoofing",
+                                          "jamming", "jamming-exact", "mas-connectivity",
+                                          "mas-operator", "nash", "robot-failure",
                                           "stackelberg"}));
   EXPECT_TRUE(BuiltRegistry().problems().empty());
 }
