@@ -125,6 +125,12 @@ void RunRecorder::OnStep(int step, const State& state, const std::vector<MoveRec
                                   "moved"};
   std::vector<std::string> row{std::to_string(step), Number(s[value_name].get<double>()), Number(attacked),
                                attack_text, moved};
+  if (!composition_.events.empty()) {
+    header.push_back("active_events");
+    std::string active;
+    for (const auto& name : s["active_events"]) active += (active.empty() ? "" : "+") + name.get<std::string>();
+    row.push_back(active);
+  }
   for (const auto& p : composition_.players) {
     header.insert(header.end(), {p.name + ".alpha", p.name + ".status", p.name + ".iterations",
                                  p.name + ".seconds"});

@@ -5,6 +5,7 @@
 #include <Eigen/Dense>
 #include <Eigen/Eigenvalues>
 #include <cmath>
+#include <map>
 #include <set>
 
 #include "run_helpers.h"
@@ -16,6 +17,14 @@ RunReport RunWith(const std::string& example, const std::vector<std::string>& ov
   Document doc = LoadDocumentFile(ExamplePath(example));
   for (const auto& o : overrides) ApplyOverride(doc, o);
   return RunDocument(BuiltRegistry(), doc, RunOptions{});
+}
+
+// Each example is run once for the whole suite.
+const RunReport& Cached(const std::string& example) {
+  static std::map<std::string, RunReport>* runs = new std::map<std::string, RunReport>();
+  auto it = runs->find(example);
+  if (it == runs->end()) it = runs->emplace(example, RunExample(example)).first;
+  return it->second;
 }
 
 double At(const Json& result, int step, const std::string& key) {
@@ -41,14 +50,13 @@ const char* kCurve = "lambda2_attacked";
 class Case4 : public ::testing::TestWithParam<const char*> {
  protected:
   static const RunReport& Case1() {
-    static RunReport* r = new RunReport(RunExample("paper/case1.yaml"));
-    return *r;
+    return Cached("paper/case1.yaml");
   }
 };
 
 TEST_P(Case4, ConnectivityDropsWhenTheSpoofingStartsAndRisesAtTheOtherPlayersFirstUpdate) {
-  const RunReport run = RunExample(GetParam());
-  const Json& r = run.result;
+  const Json& r = Cached(GetParam()).result;
+  EXPECT_EQ(r["summary"]["solver_failures"].get<int>(), 0);
   ASSERT_EQ(r["events"].size(), 1u);
   const Json& e = r["events"][0];
   const int start = e["start"].get<int>(), end = e["end"].get<int>();
@@ -86,8 +94,7 @@ TEST_P(Case4, ConnectivityDropsWhenTheSpoofingStartsAndRisesAtTheOtherPlayersFir
 }
 
 TEST_P(Case4, RunReportsTheResilienceFiguresFromItsOwnSteps) {
-  const RunReport run = RunExample(GetParam());
-  const Json& r = run.result;
+  const Json& r = Cached(GetParam()).result;
   const Json& e = r["events"][0];
   const int start = e["start"].get<int>(), end = e["end"].get<int>();
   const Json& res = e["resilience"];
@@ -131,8 +138,7 @@ INSTANTIATE_TEST_SUITE_P(PaperCase4, Case4,
                          });
 
 TEST(Case4Uav, SpoofsTheUavThePaperCallsAgent7AndTheOtherPlayerUpdatesAtStep12) {
-  const RunReport run = RunExample("paper/case4_uav.yaml");
-  const Json& r = run.result;
+  const Json& r = Cached("paper/case4_uav.yaml").result;
   EXPECT_EQ(r["events"][0]["robots"][0], "uav.1");
   EXPECT_GT(At(r, 12, kCurve), At(r, 11, kCurve));
 }
