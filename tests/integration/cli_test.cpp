@@ -114,7 +114,11 @@ INSTANTIATE_TEST_SUITE_P(
         BadInputCase{"event_lower_above_upper", "solver: {plugin: csdp}",
                      "solver: {plugin: csdp}\nevents:\n  - plugin: gps-spoofing\n    start: 9\n    duration: 6\n"
                      "    robot: max-degree\n    offset: {lower: [0.3, 0, 0], upper: [0.2, 0, 0]}\n",
-                     "offset:", "events[0].offset.lower: lower > upper for coordinate x: 0.3 > 0.2"}),
+                     "offset:", "events[0].offset.lower: lower > upper for coordinate x: 0.3 > 0.2"},
+        BadInputCase{"event_budget_too_large", "solver: {plugin: csdp}",
+                     "solver: {plugin: csdp}\nevents:\n  - plugin: jamming\n    start: 3\n"
+                     "    attacker: {plugin: jamming-exact, budget: 13, targets: cross-layer}\n",
+                     "budget: 13", "events[0].attacker.budget: expected an integer ≤ 12"}),
     [](const auto& info) { return info.param.name; });
 
 TEST(Cli, RunWithoutFileRunsEmbeddedCase1AndWritesResults) {

@@ -118,6 +118,27 @@ TEST(RealisedAttacks, OperatorDoesNotMovePinnedOrLostRobots) {
   EXPECT_GT(Lambda2(*model, after), Lambda2(*model, s));
 }
 
+TEST(RealisedAttacks, OperatorProgramIsOverTheRobotsStillThere) {
+  auto model = testing::MakeCase1Model();
+  MasState s(model->initial_positions());
+  s.failed().insert(7);
+  const NetworkOf net = StateNetwork(*model, s);
+  OperatorProblem pb;
+  pb.model = model.get();
+  pb.positions = s.positions();
+  pb.controlled = {0, 1};
+  pb.formulation = Formulation::kLinearized;
+  pb.removed_links = net.removed;
+  pb.alive = net.alive;
+  OperatorProgram built = BuildOperatorProgram(pb);
+  // Vᵀ L V − α I over 1⊥ of the 7 robots left: 6 × 6; at t = 0 its largest
+  // α is λ₂ of the reduced network (computed here from scratch).
+  const LmiBlock& lmi = built.program.lmis()[0];
+  ASSERT_EQ(lmi.constant.rows(), 6);
+  EXPECT_NEAR(testing::MinEigenvalue(lmi.constant), RefReducedLambda2(*model, s.positions(), {}, 7),
+              1e-10);
+}
+
 // Two robots of ugv pushed to 0.5 apart (ρ = 1): staying must be feasible,
 // and the solution may not bring them closer (linearised distance).
 TEST(RealisedAttacks, PairCloserThanMinimumDistanceMayNotGetCloserButStaysFeasible) {
