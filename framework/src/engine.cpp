@@ -68,6 +68,13 @@ void BuildEvents(const Registry& registry, const std::vector<SlotSection>& slots
                                  std::to_string(limit) + ")");
     e.event = CreateFromSlot<Event>(registry, kind::kEvent, slots[i], c.game);
     plugins.push_back(PluginRecord(registry, *slots[i].spec));
+    // Plugins the event is made of (e.g. a jamming event's attacker).
+    for (const ParamSpec& key : slots[i].spec->schema.specs()) {
+      const YAML::Node sub = slots[i].normalized[key.key];
+      if (key.slot_kind.empty() || !sub.IsMap() || !sub["plugin"]) continue;
+      plugins.push_back(PluginRecord(
+          registry, registry.Require(sub["plugin"].Scalar(), key.slot_kind, JoinPath(p.path(), key.key))));
+    }
     c.events.push_back(std::move(e));
   }
   std::vector<const ScheduledEvent*> by_start;

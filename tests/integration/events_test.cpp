@@ -228,6 +228,25 @@ TEST(Jamming, CutsTheAttackersBestResponseForItsDuration) {
   EXPECT_TRUE(steps[5]["active_events"].empty());
 }
 
+TEST(Jamming, ForGoodKeepsTheLinksCutAndTheAttackerLooksElsewhere) {
+  const RunReport run = RunWith(
+      "paper/case1.yaml", {"game.schedule.max_steps=6",
+                           "events=[{plugin: jamming, start: 3, "
+                           "attacker: {plugin: jamming-exact, budget: 1}}]"});
+  const Json& r = run.result;
+  EXPECT_TRUE(r["events"][0]["end"].is_null());
+  const Json cut = r["steps"][2]["worst_attack"];
+  for (int k = 3; k <= 6; ++k) {
+    const Json& s = r["steps"][k];
+    EXPECT_EQ(s["jammed"], cut) << "step " << k;
+    // A jammed link is gone: no attacker cuts it again.
+    EXPECT_NE(s["worst_attack"], cut) << "step " << k;
+  }
+  bool recorded = false;
+  for (const auto& p : r["plugins"]) recorded = recorded || p["name"] == "jamming";
+  EXPECT_TRUE(recorded);
+}
+
 TEST(Events, DynamicsDoesNotStopAtAFixedPointBeforeAnEventIsDone) {
   // Case 1 with a tolerance so loose that it is a fixed point at once; the
   // spoofing at step 20 must still happen and be undone.
