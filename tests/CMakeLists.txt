@@ -33,11 +33,13 @@ if(TARGET gig_ipopt_impl)
   gig_add_test_suite(gig_ipopt_tests unit/ipopt LIBS gig_ipopt_impl)
 endif()
 if(TARGET gig_mas)
-  gig_add_test_suite(gig_mas_tests unit/mas LIBS gig_mas gig_csdp_impl gig_sdpa_impl gig_jamming_impl)
+  gig_add_test_suite(gig_mas_tests unit/mas LIBS gig_mas gig_csdp_impl gig_sdpa_impl gig_jamming_impl
+    gig_events_impl)
   target_include_directories(gig_mas_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/unit/solvers)
   gig_add_test_suite(gig_integration_tests integration LIBS gig_mas)
   # The integration tests run the gig program and load the real plugins.
   add_dependencies(gig_integration_tests gig gig_csdp gig_sdpa gig_auto gig_concepts gig_mas_connectivity gig_jamming)
+  add_dependencies(gig_integration_tests gig_events)
 endif()
 if(TARGET gig_integration_tests AND TARGET gig_markets)
   # The markets integration tests load the markets and Ipopt plugins.

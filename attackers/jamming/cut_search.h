@@ -18,6 +18,7 @@
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <vector>
 
 #include "gig/mas/model.h"
@@ -29,6 +30,11 @@ struct CutGraph {
   const std::vector<Link>* links = nullptr;  // the network's links
   Eigen::VectorXd weights;                   // one per link
   std::vector<int> candidates;               // link indices the attacker may cut, ascending
+  // When the graph is the network of the robots left after some were lost,
+  // it owns its renumbered links, and model_link maps each of its link
+  // indices back to the model's (empty: the indices are the model's).
+  std::shared_ptr<const std::vector<Link>> own_links;
+  std::vector<int> model_link;
 };
 
 enum class CutSearch { kBranchAndBound, kEnumerate };

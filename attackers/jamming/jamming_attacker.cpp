@@ -37,28 +37,73 @@ std::shared_ptr<const LinkCut> JammingAttacker::MakeCut(const std::vector<int>& 
 
 std::vector<std::shared_ptr<const Action>> JammingAttacker::Actions(const State& state) const {
   std::vector<std::shared_ptr<const Action>> out;
-  const std::vector<int> targets = TargetsGiven(StateLinkWeights(*model_, AsMas(state)));
+  const std::vector<int> targets = TargetsGiven(LinkWeights(*model_, AsMas(state)));
   ForEachSubset(targets, std::min<int>(budget_, targets.size()),
                 [&](const std::vector<int>& s) { out.push_back(MakeCut(s)); });
   return out;
 }
 
 AttackResponse JammingAttacker::BestResponse(const State& state) const {
-  return BestResponseGiven(StateLinkWeights(*model_, AsMas(state)));
+  return BestResponseOn(GraphOf(AsMas(state)));
+}
+
+AttackResponse JammingAttacker::BestResponseGiven(const Eigen::VectorXd& w) const {
+  return BestResponseOn(GraphGiven(w));
+}
+
+CutGraph JammingAttacker::GraphOf(const MasState& state) const {
+  const NetworkOf net = StateNetwork(*model_, state);
+  CutGraph full = GraphGiven(net.weights);
+  if (static_cast<int>(net.alive.size()) == model_->num_robots()) return full;
+  // Lost robots: the network of the others, so that λ₂ is theirs and not the
+  // 0 of an isolated vertex.
+  std::vector<int> index(model_->num_robots(), -1);
+  for (size_t p = 0; p < net.alive.size(); ++p) index[net.alive[p]] = static_cast<int>(p);
+  auto links = std::make_shared<std::vector<Link>>();
+  CutGraph g;
+  g.num_robots = static_cast<int>(net.alive.size());
+  std::vector<int> reduced(model_->links().size(), -1);
+  std::vector<double> w;
+  for (size_t k = 0; k < model_->links().size(); ++k) {
+    const Link& l = model_->links()[k];
+    if (index[l.i] < 0 || index[l.j] < 0) continue;
+    Link r = l;
+    r.i = index[l.i];
+    r.j = index[l.j];
+    reduced[k] = static_cast<int>(links->size());
+    links->push_back(r);
+    g.model_link.push_back(static_cast<int>(k));
+    w.push_back(net.weights(static_cast<Eigen::Index>(k)));
+  }
+  g.weights = Eigen::Map<const Eigen::VectorXd>(w.data(), static_cast<Eigen::Index>(w.size()));
+  for (int k : full.candidates)
+    if (reduced[k] >= 0) g.candidates.push_back(reduced[k]);
+  g.own_links = links;
+  g.links = links.get();
+  return g;
+}
+
+std::vector<int> JammingAttacker::ModelLinks(const CutGraph& g, const std::vector<int>& links) {
+  if (g.model_link.empty()) return links;
+  std::vector<int> out;
+  for (int k : links) out.push_back(g.model_link[k]);
+  return out;
 }
 
 double JammingAttacker::ValueAfter(const State& state, const Action& action) const {
   auto* cut = dynamic_cast<const LinkCut*>(&action);
   if (!cut) throw Error("a jamming attacker can evaluate only link cuts");
-  const Eigen::VectorXd w = StateLinkWeights(*model_, AsMas(state));
-  std::vector<bool> removed(model_->links().size(), false);
+  const NetworkOf net = StateNetwork(*model_, AsMas(state));
+  std::vector<bool> removed = net.removed;
   for (int k : cut->links()) removed[k] = true;
-  return AlgebraicConnectivity(Laplacian(model_->num_robots(), model_->links(), w, removed));
+  return AlgebraicConnectivity(Laplacian(model_->num_robots(), model_->links(), net.weights, removed),
+                               net.alive);
 }
 
-AttackResponse JammingAttacker::Respond(const CutResult& cut, const std::string& method) const {
+AttackResponse JammingAttacker::Respond(const CutGraph& graph, const CutResult& cut,
+                                        const std::string& method) const {
   AttackResponse r;
-  r.action = MakeCut(cut.links);
+  r.action = MakeCut(ModelLinks(graph, cut.links));
   r.value = cut.value;
   r.evaluations = cut.eigen_solves;
   r.details = Json::object();

@@ -25,12 +25,16 @@ class JammingAttacker : public Attacker {
   // Every ψ-subset of the candidates at `state`, in lexicographic order
   // (ψ lowered to the number of candidates when fewer).
   std::vector<std::shared_ptr<const Action>> Actions(const State& state) const override;
-  // Both evaluate the state's weights (StateLinkWeights): a leader's
-  // anticipated state is judged with the weights its program uses.
+  // Both see the state's network (StateNetwork): realised cuts and lost
+  // robots removed, and a leader's anticipated state judged with the weights
+  // its program uses.
   AttackResponse BestResponse(const State& state) const override;
   double ValueAfter(const State& state, const Action& action) const override;
   // The best response when the links have these weights (one per model link).
-  virtual AttackResponse BestResponseGiven(const Eigen::VectorXd& link_weights) const = 0;
+  AttackResponse BestResponseGiven(const Eigen::VectorXd& link_weights) const;
+  // The best response on a cut graph (GraphGiven / GraphOf): what each
+  // jamming attacker implements.
+  virtual AttackResponse BestResponseOn(const CutGraph& graph) const = 0;
 
   // The links this attacker may cut at `positions` (weight > 0, not
   // protected, in the target set), ascending.
@@ -42,9 +46,14 @@ class JammingAttacker : public Attacker {
 
  protected:
   CutGraph GraphGiven(const Eigen::VectorXd& link_weights) const;
+  // The network of `state`; with lost robots, that of the others, renumbered.
+  CutGraph GraphOf(const MasState& state) const;
   std::shared_ptr<const LinkCut> MakeCut(const std::vector<int>& links) const;
-  // The response for `cut`, its details holding the search figures.
-  AttackResponse Respond(const CutResult& cut, const std::string& method) const;
+  // The model's link indices of a cut found on `graph`.
+  static std::vector<int> ModelLinks(const CutGraph& graph, const std::vector<int>& links);
+  // The response for `cut` on `graph`, its details holding the search figures.
+  AttackResponse Respond(const CutGraph& graph, const CutResult& cut,
+                         const std::string& method) const;
 
  private:
   std::shared_ptr<const Model> model_;

@@ -14,9 +14,9 @@ CutResult ExactJammer::Solve(const Eigen::VectorXd& w) const {
   return ExactCut(GraphGiven(w), budget(), search_);
 }
 
-AttackResponse ExactJammer::BestResponseGiven(const Eigen::VectorXd& w) const {
-  const CutResult cut = Solve(w);
-  AttackResponse r = Respond(cut, std::string("exact, ") + ToString(search_));
+AttackResponse ExactJammer::BestResponseOn(const CutGraph& g) const {
+  const CutResult cut = ExactCut(g, budget(), search_);
+  AttackResponse r = Respond(g, cut, std::string("exact, ") + ToString(search_));
   r.details["subsets"] = cut.subsets;
   r.details["subsets_evaluated"] = cut.subsets_evaluated;
   if (search_ == CutSearch::kBranchAndBound) {

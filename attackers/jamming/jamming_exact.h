@@ -18,7 +18,7 @@ class ExactJammer : public JammingAttacker {
   ExactJammer(std::shared_ptr<const Model> model, int budget, TargetSpec targets,
               CutSearch search = CutSearch::kBranchAndBound);
 
-  AttackResponse BestResponseGiven(const Eigen::VectorXd& link_weights) const override;
+  AttackResponse BestResponseOn(const CutGraph& graph) const override;
   CutResult Solve(const Eigen::VectorXd& link_weights) const;
   CutSearch search() const { return search_; }
 

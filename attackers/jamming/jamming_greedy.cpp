@@ -8,14 +8,13 @@ GreedyJammer::GreedyJammer(std::shared_ptr<const Model> model, int budget, Targe
       iterative_(iterative),
       report_gap_(report_gap) {}
 
-AttackResponse GreedyJammer::BestResponseGiven(const Eigen::VectorXd& w) const {
-  const CutGraph g = GraphGiven(w);
+AttackResponse GreedyJammer::BestResponseOn(const CutGraph& g) const {
   const CutResult cut = iterative_ ? IterativeGreedyCut(g, budget()) : GreedyCut(g, budget());
-  AttackResponse r = Respond(cut, iterative_ ? "greedy, iterative" : "greedy");
+  AttackResponse r = Respond(g, cut, iterative_ ? "greedy, iterative" : "greedy");
   if (report_gap_) {
     const CutResult exact = ExactCut(g, budget(), CutSearch::kBranchAndBound);
     r.details["exact_value"] = exact.value;
-    r.details["exact_cut"] = MakeCut(exact.links)->ToJson();
+    r.details["exact_cut"] = MakeCut(ModelLinks(g, exact.links))->ToJson();
     r.details["exact_eigen_solves"] = exact.eigen_solves;
     r.details["gap"] = cut.value - exact.value;
   }

@@ -20,7 +20,7 @@ class GreedyJammer : public JammingAttacker {
   GreedyJammer(std::shared_ptr<const Model> model, int budget, TargetSpec targets, bool iterative,
                bool report_gap);
 
-  AttackResponse BestResponseGiven(const Eigen::VectorXd& link_weights) const override;
+  AttackResponse BestResponseOn(const CutGraph& graph) const override;
 
   static Schema ParamSchema();
   static std::unique_ptr<PluginObject> CreateOneShot(const CreateContext& ctx);

@@ -3,6 +3,7 @@
 #include "gig/attacker.h"
 #include "gig/concept.h"
 #include "gig/error.h"
+#include "gig/event.h"
 #include "gig/game.h"
 #include "gig/player.h"
 #include "gig/plugin_object.h"
@@ -38,5 +39,6 @@ SubgameConcept::~SubgameConcept() = default;
 RunObserver::~RunObserver() = default;
 DynamicsConcept::~DynamicsConcept() = default;
 ReactiveFollower::~ReactiveFollower() = default;
+Event::~Event() = default;
 
 }  // namespace gig

@@ -8,7 +8,7 @@
 //                  anticipates: none | {concept: <subgame concept>, ...,
 //                                       follower: {plugin: <attacker>, ...}}}
 //   solver: {plugin: <solver>, ...}                     (default csdp)
-//   events: []                                          (realised attacks)
+//   events: [{plugin: <event>, name, start, duration, ...}, ...]   (realised attacks)
 //   assess: {plugin: <attacker>, ...}   (optional) the attack recorded per step
 #pragma once
 
@@ -19,6 +19,7 @@
 #include "gig/attacker.h"
 #include "gig/concept.h"
 #include "gig/config.h"
+#include "gig/event.h"
 #include "gig/game.h"
 #include "gig/registry.h"
 #include "gig/solver.h"
@@ -34,6 +35,8 @@ struct Composition {
   // when given, else the first follower any player anticipates; null when
   // there is neither.
   std::shared_ptr<Attacker> assessor;
+  // The realised events, in config order (the dynamics holds them too).
+  std::vector<ScheduledEvent> events;
   Json config;   // the document as run, every default filled in
   Json plugins;  // name, kind, version and library of every plugin used
 };

@@ -32,6 +32,7 @@ inline constexpr const char* kPlayer = "player";
 inline constexpr const char* kAttacker = "attacker";
 inline constexpr const char* kSolver = "solver";
 inline constexpr const char* kConcept = "concept";
+inline constexpr const char* kEvent = "event";
 }  // namespace kind
 
 // What a factory receives: its validated parameters, the game it belongs to

@@ -1,6 +1,7 @@
 #include "operator_player.h"
 
 #include "gig/error.h"
+#include "gig/mas/network.h"
 #include "gig/slot.h"
 
 namespace gig::mas {
@@ -25,16 +26,29 @@ OperatorPlayer::OperatorPlayer(std::shared_ptr<const Model> model, std::vector<i
 Response OperatorPlayer::BestResponse(const State& state,
                                       const std::vector<std::shared_ptr<const Action>>& anticipated,
                                       Solver& solver) {
-  // A violated minimum distance is restored first (recovery: restore).
+  // Robots pinned by an attack or lost are not the operator's to move.
+  const MasState& ms = AsMas(state);
+  std::vector<int> movable;
+  std::vector<std::string> ids;
+  for (size_t q = 0; q < controlled_.size(); ++q)
+    if (ms.Movable(controlled_[q])) {
+      movable.push_back(controlled_[q]);
+      ids.push_back(ids_[q]);
+    }
+  const NetworkOf net = StateNetwork(*model_, ms);
+  // A violated minimum distance is restored first (recovery: restore), by
+  // the robots the operator may move.
   if (restore_solver_) {
-    const Eigen::MatrixXd& x = AsMas(state).positions();
-    const double shortfall = MinDistanceShortfall(*model_, x, controlled_);
-    if (shortfall > kRestorationTrigger) return RestorationResponse(x, shortfall);
+    const double shortfall = MinDistanceShortfall(*model_, ms.positions(), movable);
+    if (shortfall > kRestorationTrigger)
+      return RestorationResponse(ms.positions(), shortfall, movable, ids);
   }
   OperatorProblem problem;
   problem.model = model_.get();
-  problem.positions = AsMas(state).positions();
-  problem.controlled = controlled_;
+  problem.positions = ms.positions();
+  problem.controlled = movable;
+  problem.removed_links = net.removed;
+  problem.alive = net.alive;
   problem.max_move = max_move_;
   problem.formulation = formulation_;
   for (const auto& action : anticipated) {
@@ -49,12 +63,13 @@ Response OperatorPlayer::BestResponse(const State& state,
   response.details["formulation"] = formulation_ == Formulation::kPaper ? "paper" : "linearized";
   response.details["free_dimensions"] = built.basis.cols();
   response.details["attack_blocks"] = built.attack_blocks;
-  Eigen::MatrixXd deltas = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(controlled_.size()), 3);
+  if (movable.size() < controlled_.size()) response.details["held"] = controlled_.size() - movable.size();
+  Eigen::MatrixXd deltas = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(movable.size()), 3);
   if (IsUsable(response.solve.status)) {
     response.value = response.solve.y(0);
     deltas = DisplacementFromSolution(built, response.solve.y);
   }
-  response.move = std::make_shared<Displacement>(controlled_, deltas, ids_);
+  response.move = std::make_shared<Displacement>(movable, deltas, ids);
   return response;
 }
 
@@ -72,8 +87,10 @@ std::unique_ptr<State> OperatorPlayer::AnticipatedState(const State& state,
   return next;
 }
 
-Response OperatorPlayer::RestorationResponse(const Eigen::MatrixXd& positions, double shortfall) {
-  RestorationProblem problem{model_.get(), positions, controlled_, max_move_};
+Response OperatorPlayer::RestorationResponse(const Eigen::MatrixXd& positions, double shortfall,
+                                             const std::vector<int>& movable,
+                                             const std::vector<std::string>& ids) {
+  RestorationProblem problem{model_.get(), positions, movable, max_move_};
   const Restoration r = Restore(problem, *restore_solver_);
   Response response;
   response.solve = r.solve;
@@ -81,7 +98,7 @@ Response OperatorPlayer::RestorationResponse(const Eigen::MatrixXd& positions, d
   response.details["recovery"] = "restore";
   response.robust = false;
   response.details["shortfall"] = shortfall;  // the worst ρ − ‖xᵢ − xⱼ‖ before
-  response.move = std::make_shared<Displacement>(controlled_, r.displacement, ids_);
+  response.move = std::make_shared<Displacement>(movable, r.displacement, ids);
   return response;
 }
 

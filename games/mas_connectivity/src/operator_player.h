@@ -38,7 +38,9 @@ class OperatorPlayer : public Player {
   Formulation formulation_;
   std::shared_ptr<Solver> restore_solver_;  // null: recovery relax
 
-  Response RestorationResponse(const Eigen::MatrixXd& positions, double shortfall);
+  Response RestorationResponse(const Eigen::MatrixXd& positions, double shortfall,
+                               const std::vector<int>& movable,
+                               const std::vector<std::string>& ids);
 };
 
 }  // namespace gig::mas
