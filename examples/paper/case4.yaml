@@ -18,9 +18,13 @@
 # - While spoofed the robot is pinned: its operator treats it as fixed and
 #   optimises the others (P1's other UAV still moves); other operators see
 #   it where it is.
-# - "reboot the compromised agent for it returning to the normal state":
-#   recover: reboot, the robot is back under its operator's control from
-#   where the attack left it (recover: restore would move it back first).
+# - "reboot the compromised agent for it returning to the normal state", and
+#   "the final configuration is the same as" case 1's: recover: restore, the
+#   robot is put back at its pre-attack position on detection, then its
+#   operator controls it again. With recover: reboot (back under control
+#   from where the attack left it) the run settles at another equilibrium,
+#   15–36 % below case 1 under attack, because under the `paper` formulation
+#   a layer can only move by affine maps of its shape (docs/model.md §10).
 # - Everything else as case 1, including 70 steps.
 model:
   game: mas-connectivity
@@ -71,4 +75,4 @@ events:
     duration: 6
     robot: max-degree
     offset: {distribution: uniform, lower: [0, 0, 0], upper: [0.2, 0, 0], seed: 7}
-    recover: reboot
+    recover: restore

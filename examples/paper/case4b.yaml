@@ -11,7 +11,7 @@
 # - The offsets and the robot as in case4.yaml: x offset U[0, 0.2], y and z 0,
 #   seed 7; the max-degree robot (weighted degree) at step 35.
 # - While spoofed the robot is pinned (its operator does not move it); on
-#   detection recover: reboot.
+#   detection recover: restore, as in case4.yaml (why: see there).
 # - Everything else as case 1, including 70 steps (30 steps after detection
 #   to recover).
 model:
@@ -63,4 +63,4 @@ events:
     duration: 6
     robot: max-degree
     offset: {distribution: uniform, lower: [0, 0, 0], upper: [0.2, 0, 0], seed: 7}
-    recover: reboot
+    recover: restore

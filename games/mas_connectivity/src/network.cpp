@@ -80,6 +80,7 @@ Spectrum FiedlerSpectrum(const Eigen::MatrixXd& laplacian, const std::vector<int
     full(alive[p]) = s.fiedler(static_cast<Eigen::Index>(p));
   s.fiedler = full;
   return s;
+}
 
 Eigen::MatrixXd Laplacian(int n, const std::vector<Link>& links, const Eigen::VectorXd& weights,
                           const std::vector<bool>& removed) {
