@@ -14,6 +14,8 @@ Usage: gig <command> [options]
 Commands:
   run [FILE]         run a composed game (default: the paper's case 1, embedded)
   plugins [NAME]     list the plugins found, or show one plugin's parameters
+  plot RUN.json      draw a run's figures (SVG, PNG, GIF) with gnuplot
+  report RUN.json    write a run's self-contained HTML report
 
 Run `gig <command> --help` for a command's options.
 Plugins are searched in the build tree, the install prefix, and GIG_PLUGIN_PATH.
@@ -35,6 +37,8 @@ int main(int argc, char** argv) {
   args.erase(args.begin());
   if (command == "run") return gig::app::RunCommand(args);
   if (command == "plugins") return gig::app::PluginsCommand(args);
+  if (command == "plot") return gig::app::PlotCommand(args);
+  if (command == "report") return gig::app::ReportCommand(args);
   std::cerr << "gig: unknown command '" << command << "'\n\n" << kUsage;
   return gig::app::kExitBadInput;
 }

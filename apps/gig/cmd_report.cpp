@@ -1,0 +1,80 @@
+// `gig report RUN.json [-o report.html]`: one self-contained HTML page of a
+// run (summary, events, figures, config as run).
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+
+#include "commands.h"
+#include "plot/gnuplot.h"
+#include "plot/render.h"
+#include "plot/report_html.h"
+#include "plot/run_data.h"
+#include "plot_options.h"
+
+namespace po = boost::program_options;
+
+namespace gig::app {
+
+int ReportCommand(const std::vector<std::string>& args) {
+  po::options_description opts(
+      "gig report RUN.json [options]\n\nWrites one self-contained HTML page of a run result: the summary, the "
+      "events and\ntheir resilience, the figures of `gig plot` embedded, the config as run.\nNeeds gnuplot "
+      "(Debian package gnuplot-nox).\n\nOptions");
+  PlotArgs a;
+  std::string figures, size, gif_size;
+  opts.add_options()("help,h", "show this help")(
+      "output,o", po::value<std::string>(&a.output), "the HTML file (default: report.html next to RUN.json)")(
+      "run", po::value<std::string>(&a.run), "the run result (also the first positional argument)");
+  AddFigureOptions(opts, figures, size, gif_size, a);
+  po::positional_options_description pos;
+  pos.add("run", 1);
+  po::variables_map vm;
+  try {
+    po::store(po::command_line_parser(args).options(opts).positional(pos).run(), vm);
+    po::notify(vm);
+    if (vm.count("help")) {
+      std::cout << opts << "\n";
+      return kExitOk;
+    }
+    if (a.run.empty()) throw po::error("no RUN.json given");
+    ReadFigureOptions(figures, size, gif_size, a);
+  } catch (const po::error& e) {
+    std::cerr << "gig report: " << e.what() << "\n\n" << opts << "\n";
+    return kExitBadInput;
+  }
+  if (a.output.empty()) a.output = (std::filesystem::path(a.run).parent_path() / "report.html").string();
+  const auto start = std::chrono::steady_clock::now();
+  try {
+    const plot::RunData run = plot::LoadRun(a.run);
+    const auto scripts = plot::BuildFigures(run, a.figures, a.figure);
+    plot::Staging staging(a.output);
+    const auto drawn = plot::DrawFigures(scripts, staging.path(), a.figure);
+    const std::string html = plot::ReportHtml(run, drawn, staging.path());
+    {
+      std::ofstream out(std::filesystem::path(staging.path()) / "report.html", std::ios::binary);
+      out << html;
+      out.flush();
+      if (!out) throw plot::PlotError("cannot write the report into " + staging.path());
+    }
+    staging.CommitAs("report.html", a.output);
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    std::cout << "report: " << a.output << " (" << html.size() / 1024 << " KiB, " << drawn.size() << " figures, "
+              << seconds << " s)\n";
+    return kExitOk;
+  } catch (const plot::RunFileError& e) {
+    std::cerr << "gig report: error: " << e.what() << "\n";
+    return kExitBadInput;
+  } catch (const plot::FigureNameError& e) {
+    std::cerr << "gig report: error: " << e.what() << "\n";
+    return kExitBadInput;
+  } catch (const plot::PlotError& e) {
+    std::cerr << "gig report: error: " << e.what() << "\n";
+    return kExitError;
+  } catch (const std::exception& e) {
+    std::cerr << "gig report: error: " << e.what() << "\n";
+    return kExitError;
+  }
+}
+
+}  // namespace gig::app

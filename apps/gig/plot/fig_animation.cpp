@@ -1,0 +1,34 @@
+// Figure `animation`: one GIF frame per recorded step, the top view of that
+// step (attacked links and spoofed robots highlighted where they occur).
+#include "figure.h"
+#include "style.h"
+#include "top_view.h"
+
+namespace gig::plot {
+
+FigureScript AnimationFigure(const RunData& run, const FigureOptions& opt) {
+  FigureScript fig;
+  fig.name = "animation";
+  fig.title = "The run, one frame per step";
+  fig.animation = true;
+  const Bounds bounds = PlaneBounds(run, 0, run.steps.size() - 1);
+  fig.body = TopViewAxes(bounds, opt);
+  const int last = run.steps.back().step;
+  for (std::size_t i = 0; i < run.steps.size(); ++i) {
+    const StepData& s = run.steps[i];
+    ScriptBuilder b;
+    const std::string tag = "_" + std::to_string(i);
+    AddTopView(run, i, tag, fig.data, b);
+    std::string title = "step " + std::to_string(s.step) + " / " + std::to_string(last) + "   λ₂ = " + Num(s.lambda2);
+    if (s.lambda2_attacked) title += ", under attack " + Num(*s.lambda2_attacked);
+    if (!s.active_events.empty()) {
+      title += "\\nevents:";
+      for (const auto& e : s.active_events) title += " " + e;
+    }
+    // Double quotes so that \n breaks the line.
+    fig.body += "set title \"" + title + "\" font ',11'\n" + b.Command("plot");
+  }
+  return fig;
+}
+
+}  // namespace gig::plot

@@ -1,0 +1,70 @@
+// Figure `configuration`: every robot's trajectory in 3-D, layers in their
+// colours at their altitudes, start (open) and end (filled) marked — the
+// paper's Fig. 5(a).
+#include <algorithm>
+
+#include "figure.h"
+#include "style.h"
+
+namespace gig::plot {
+
+FigureScript ConfigurationFigure(const RunData& run, const FigureOptions& opt) {
+  FigureScript fig;
+  fig.name = "configuration";
+  fig.title = "Trajectories of the robots (start: open marker, end: filled marker)";
+  ScriptBuilder b;
+  const std::size_t robots = run.robots.size();
+  std::vector<bool> layer_titled(run.layers.size(), false);
+  for (std::size_t r = 0; r < robots; ++r) {
+    std::vector<std::string> rows;
+    for (const auto& s : run.steps)
+      rows.push_back(Num(s.positions[r].x) + " " + Num(s.positions[r].y) + " " + Num(s.positions[r].z));
+    fig.data += b.Block("traj" + std::to_string(r), rows);
+    const int layer = run.robot_layer[r];
+    std::string title = "notitle";
+    if (!layer_titled[layer]) {
+      layer_titled[layer] = true;
+      title = "title " + GpString(run.layers[layer].name + " (z = " + Num(run.layers[layer].altitude) + " " +
+                                  opt.length_unit + ")");
+    }
+    b.Element("$traj" + std::to_string(r) + " using 1:2:3 with lines lw 1.5 lc rgb '" + LayerColour(layer) +
+                  "' " + title,
+              "trajectory " + run.robots[r]);
+  }
+  std::vector<std::string> start, end, names;
+  for (std::size_t r = 0; r < robots; ++r) {
+    const Point3& a = run.steps.front().positions[r];
+    const Point3& z = run.steps.back().positions[r];
+    const std::string colour = "0x" + LayerColour(run.robot_layer[r]).substr(1);
+    start.push_back(Num(a.x) + " " + Num(a.y) + " " + Num(a.z));
+    end.push_back(Num(z.x) + " " + Num(z.y) + " " + Num(z.z) + " " + colour);
+    names.push_back(Num(z.x) + " " + Num(z.y) + " " + Num(z.z) + " " + DataText(run.robots[r]));
+  }
+  fig.data += b.Block("start", start) + b.Block("end", end) + b.Block("names", names);
+  b.Element("$start using 1:2:3 with points pt 6 ps 1.6 lc rgb '#444444' title 'start'", "start markers");
+  b.Element("$end using 1:2:3:4 with points pt 7 ps 1.6 lc rgb variable notitle", "end markers");
+  b.Element("keyentry with points pt 7 ps 1.6 lc rgb '#444444' title 'end'", "key end");
+  // Robot ids at the end points, while they stay readable.
+  if (robots <= 16)
+    b.Element("$names using 1:2:3:4 with labels offset char 0.8,0.6 font ',9' tc rgb '#333333' notitle",
+              "robot ids");
+
+  double zmax = 0, zmin = 0;
+  for (const auto& s : run.steps)
+    for (const auto& p : s.positions) zmax = std::max(zmax, p.z), zmin = std::min(zmin, p.z);
+  const std::string unit = " (" + opt.length_unit + ")";
+  fig.body = CommonSettings() +
+             "set view 62, 35, 1, 1\nset lmargin 9\n"
+             "set xyplane at " + Num(zmin) + "\n"
+             "set zrange [" + Num(zmin) + ":" + Num(zmax + 0.15 * std::max(1.0, zmax - zmin)) + "]\n"
+             "set xlabel " + GpString("x" + unit) + " offset 0,-0.5\n"
+             "set ylabel " + GpString("y" + unit) + " offset 0,-0.5\n"
+             "set zlabel " + GpString("z" + unit) + " rotate parallel offset 1,0\n"
+             "set key top left horizontal maxrows 2 width -2\n"
+             "set ztics 0.5\n" +
+             b.Command("splot");
+  fig.labels = b.labels();
+  return fig;
+}
+
+}  // namespace gig::plot

@@ -1,0 +1,71 @@
+// Figure `resilience-<event>`: λ₂ around one realised event's window, the
+// level before it, the lowest point reached and the step it recovered.
+#include <algorithm>
+
+#include "figure.h"
+#include "style.h"
+
+namespace gig::plot {
+
+FigureScript ResilienceFigure(const RunData& run, const EventInfo& ev, const FigureOptions&) {
+  FigureScript fig;
+  std::string safe;
+  for (char c : ev.name) safe += std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_' ? c : '_';
+  fig.name = "resilience-" + safe;
+  fig.title = "Resilience to event " + ev.name + (ev.plugin.empty() ? "" : " (" + ev.plugin + ")");
+  const int last = run.steps.back().step;
+  const int end = std::min(ev.end.value_or(last), last);
+  // steps_to_recover counts from the event's first step.
+  const int recovered = ev.steps_to_recover ? std::min(last, ev.start + *ev.steps_to_recover) : last;
+  const int x0 = std::max(run.steps.front().step, ev.start - 5);
+  const int x1 = std::min(last, std::max(recovered, end) + 5);
+  ScriptBuilder b;
+  std::vector<std::string> rows;
+  double ymax = ev.lambda2_before.value_or(0);
+  for (const auto& s : run.steps) {
+    if (s.step < x0 || s.step > x1) continue;
+    rows.push_back(std::to_string(s.step) + " " + Num(s.lambda2));
+    ymax = std::max(ymax, s.lambda2);
+  }
+  ymax = ymax > 0 ? ymax * 1.25 : 1.0;
+  fig.data += b.Block("win", {Num(ev.start - 0.5) + " " + Num(ymax), Num(end + 0.5) + " " + Num(ymax)});
+  b.Element("$win using 1:2 with filledcurves y1=0 fs transparent solid 0.22 noborder lc rgb '" +
+                std::string(kEventFill) + "' title " + GpString("event " + ev.name),
+            "event " + ev.name);
+  fig.data += b.Block("l", rows);
+  b.Element("$l using 1:2 with linespoints lw 2 pt 7 ps 0.6 lc rgb '#0072b2' title 'λ₂'", "lambda2");
+  std::string extra;
+  if (ev.lambda2_before)
+    b.Element(Num(*ev.lambda2_before) + " with lines dt (4,3) lw 1.5 lc rgb '#555555' title " +
+                  GpString("λ₂ before = " + Num(*ev.lambda2_before)),
+              "lambda2 before");
+  if (ev.lambda2_min) {
+    // The lowest point, at the first step inside the window where it is reached.
+    int at = ev.start;
+    for (const auto& s : run.steps)
+      if (s.step >= ev.start && s.step <= recovered && std::abs(s.lambda2 - *ev.lambda2_min) < 1e-9) {
+        at = s.step;
+        break;
+      }
+    fig.data += b.Block("min", {std::to_string(at) + " " + Num(*ev.lambda2_min)});
+    b.Element("$min using 1:2 with points pt 9 ps 1.8 lc rgb '" + std::string(kAttackColour) + "' title " +
+                  GpString("lowest λ₂ = " + Num(*ev.lambda2_min)),
+              "lambda2 min");
+  }
+  std::string recovery = ev.steps_to_recover ? "back within 5 % of λ₂ before " + std::to_string(*ev.steps_to_recover) +
+                                                   " steps after the start"
+                                             : "not recovered by the end of the run";
+  if (ev.deficit) recovery += ", deficit " + Num(*ev.deficit);
+  fig.body = CommonSettings() + "set xrange [" + std::to_string(x0) + ":" + std::to_string(x1) + "]\n" +
+             "set yrange [0:" + Num(ymax) + "]\n" + "set title " + GpString(recovery) + " font ',9'\n" +
+             (ev.steps_to_recover
+                  ? "set arrow from " + std::to_string(recovered) + ", graph 0 to " + std::to_string(recovered) +
+                        ", graph 1 nohead dt (2,2) lc rgb '#009e73' lw 1.5\n"
+                  : std::string()) +
+             "set xlabel 'step'\nset ylabel 'algebraic connectivity λ₂'\nset key bottom right\n" +
+             b.Command("plot");
+  fig.labels = b.labels();
+  return fig;
+}
+
+}  // namespace gig::plot

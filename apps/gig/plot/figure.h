@@ -1,0 +1,61 @@
+// A figure as gnuplot input: data blocks, the commands that draw it, and a
+// label for each plot element (written into the SVG as the element's title,
+// so a reader or a test can tell the trajectories, markers and links apart).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "run_data.h"
+
+namespace gig::plot {
+
+struct FigureOptions {
+  int png_width = 1050, png_height = 788;   // 3.5 in × 2.6 in at 300 dpi: a paper column
+  int gif_width = 800, gif_height = 600;
+  int frame_delay_ms = 150;                 // per animation frame
+  std::string length_unit = "m";            // axis labels
+};
+
+struct FigureScript {
+  std::string name;    // file stem: configuration, network, ...
+  std::string title;   // one line, for the report
+  std::string data;    // data block definitions ($name << EOD ... EOD)
+  std::string body;    // settings and plot commands, drawn after `reset`
+  std::vector<std::string> labels;  // one per plot element, in drawing order
+  bool animation = false;           // a GIF of many frames, no SVG/PNG
+};
+
+// Builds a data block and the plot elements that draw from it.
+class ScriptBuilder {
+ public:
+  // Starts "$name << EOD"; rows are added with Row(), closed by Block()'s end.
+  std::string Block(const std::string& name, const std::vector<std::string>& rows) const;
+  // One plot element; `spec` is gnuplot's text after the data ("using ... with ...").
+  void Element(const std::string& spec, const std::string& label);
+  // "plot a, b, c" (or splot), one element per line.
+  std::string Command(const std::string& verb) const;
+  const std::vector<std::string>& labels() const { return labels_; }
+  bool empty() const { return specs_.empty(); }
+
+ private:
+  std::vector<std::string> specs_, labels_;
+};
+
+// Text for gnuplot inside single quotes ('' is a quote).
+std::string GpString(const std::string& text);
+// Text as a field of a data block ("..." with no inner quote).
+std::string DataText(const std::string& text);
+// A number with enough digits for a plot.
+std::string Num(double v);
+
+// The figures, one builder each (fig_*.cpp).
+FigureScript ConfigurationFigure(const RunData& run, const FigureOptions& opt);
+FigureScript NetworkFigure(const RunData& run, const FigureOptions& opt);
+FigureScript ConnectivityFigure(const RunData& run, const FigureOptions& opt);
+FigureScript AnimationFigure(const RunData& run, const FigureOptions& opt);
+// The resilience of one event: λ₂ around its window, with the level before
+// it, the lowest point and the recovery.
+FigureScript ResilienceFigure(const RunData& run, const EventInfo& event, const FigureOptions& opt);
+
+}  // namespace gig::plot

@@ -1,0 +1,142 @@
+#include "render.h"
+
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "gnuplot.h"
+#include "style.h"
+#include "svg_text.h"
+
+namespace gig::plot {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string ReadText(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+void WriteText(const fs::path& p, const std::string& text) {
+  std::ofstream out(p, std::ios::binary | std::ios::trunc);
+  out << text;
+  if (!out) throw PlotError("cannot write " + p.string());
+}
+
+std::string Joined(const std::vector<std::string>& names) {
+  std::string out;
+  for (const auto& n : names) out += (out.empty() ? "" : ", ") + n;
+  return out;
+}
+
+}  // namespace
+
+const std::vector<std::string>& FigureNames() {
+  static const std::vector<std::string> kNames{"configuration", "network", "connectivity", "animation",
+                                               "resilience"};
+  return kNames;
+}
+
+std::vector<FigureScript> BuildFigures(const RunData& run, const std::vector<std::string>& names,
+                                       const FigureOptions& opt) {
+  for (const auto& n : names) {
+    bool known = false;
+    for (const auto& k : FigureNames()) known |= n == k;
+    if (!known) throw FigureNameError("unknown figure '" + n + "'; the figures are " + Joined(FigureNames()));
+  }
+  auto wanted = [&](const std::string& n) {
+    if (names.empty()) return true;
+    for (const auto& w : names)
+      if (w == n) return true;
+    return false;
+  };
+  std::vector<FigureScript> out;
+  if (wanted("configuration")) out.push_back(ConfigurationFigure(run, opt));
+  if (wanted("network")) out.push_back(NetworkFigure(run, opt));
+  if (wanted("connectivity")) out.push_back(ConnectivityFigure(run, opt));
+  if (wanted("animation")) out.push_back(AnimationFigure(run, opt));
+  if (wanted("resilience"))
+    for (const auto& ev : run.events) out.push_back(ResilienceFigure(run, ev, opt));
+  return out;
+}
+
+std::vector<DrawnFigure> DrawFigures(const std::vector<FigureScript>& figures, const std::string& folder,
+                                     const FigureOptions& opt) {
+  const std::string gnuplot = FindGnuplot();
+  std::string script = "set encoding utf8\n";
+  std::vector<DrawnFigure> drawn;
+  for (const auto& f : figures) {
+    script += "# ---- " + f.name + "\n" + f.data;
+    DrawnFigure d{f.name, f.title, {}};
+    if (f.animation) {
+      d.files = {f.name + ".gif"};
+      script += GifTerminal(f.name + ".gif", opt) + "reset\n" + f.body + "unset output\n";
+    } else {
+      d.files = {f.name + ".svg", f.name + ".png"};
+      script += SvgTerminal(f.name + ".svg") + "reset\n" + f.body + "unset output\n";
+      script += PngTerminal(f.name + ".png", opt) + "reset\n" + f.body + "unset output\n";
+    }
+    drawn.push_back(std::move(d));
+  }
+  const fs::path script_path = fs::path(folder) / "figures.gp";
+  WriteText(script_path, script);
+  RunGnuplot(gnuplot, "figures.gp", folder);
+  for (std::size_t i = 0; i < figures.size(); ++i) {
+    for (const auto& file : drawn[i].files) {
+      const fs::path p = fs::path(folder) / file;
+      if (!fs::exists(p) || fs::file_size(p) == 0) throw PlotError("gnuplot wrote no " + file);
+    }
+    if (!figures[i].animation) {
+      const fs::path svg = fs::path(folder) / (figures[i].name + ".svg");
+      WriteText(svg, LabelPlotElements(ReadText(svg), figures[i].labels, figures[i].name));
+    }
+  }
+  return drawn;
+}
+
+Staging::Staging(const std::string& destination) {
+  fs::path dest = fs::absolute(destination).lexically_normal();
+  if (!dest.has_filename()) dest = dest.parent_path();
+  const fs::path parent = dest.parent_path();
+  std::error_code ec;
+  fs::create_directories(parent, ec);
+  if (ec) throw PlotError("cannot create " + parent.string() + ": " + ec.message());
+  const std::string base = "." + dest.filename().string() + ".tmp-" + std::to_string(::getpid());
+  fs::path p = parent / base;
+  for (int n = 1; fs::exists(p); ++n) p = parent / (base + "-" + std::to_string(n));
+  fs::create_directory(p, ec);
+  if (ec) throw PlotError("cannot create " + p.string() + ": " + ec.message());
+  path_ = p.string();
+}
+
+Staging::~Staging() {
+  // GIG_PLOT_KEEP_STAGING=1 keeps the scripts and data for a look at gnuplot's input.
+  if (const char* keep = std::getenv("GIG_PLOT_KEEP_STAGING"); keep && *keep == '1') return;
+  std::error_code ec;
+  fs::remove_all(path_, ec);
+}
+
+void Staging::CommitInto(const std::vector<std::string>& files, const std::string& folder) {
+  std::error_code ec;
+  fs::create_directories(folder, ec);
+  if (ec) throw PlotError("cannot create " + folder + ": " + ec.message());
+  for (const auto& f : files) {
+    fs::rename(fs::path(path_) / f, fs::path(folder) / f, ec);
+    if (ec) throw PlotError("cannot move " + f + " into " + folder + ": " + ec.message());
+  }
+}
+
+void Staging::CommitAs(const std::string& file, const std::string& destination) {
+  std::error_code ec;
+  fs::rename(fs::path(path_) / file, destination, ec);
+  if (ec) throw PlotError("cannot write " + destination + ": " + ec.message());
+}
+
+}  // namespace gig::plot

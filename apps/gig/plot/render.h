@@ -1,0 +1,57 @@
+// Drawing figures: builds the scripts, runs gnuplot once into a staging
+// folder, labels the SVGs. Nothing reaches the destination until every
+// figure is drawn (see Staging).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "figure.h"
+#include "gnuplot.h"
+
+namespace gig::plot {
+
+// A figure name that is none of FigureNames().
+class FigureNameError : public PlotError {
+ public:
+  using PlotError::PlotError;
+};
+
+// The figures `gig plot` knows, in their drawing order.
+const std::vector<std::string>& FigureNames();
+
+// Scripts for the figures named (all when empty). `resilience` stands for
+// one figure per event. Throws FigureNameError for an unknown name.
+std::vector<FigureScript> BuildFigures(const RunData& run, const std::vector<std::string>& names,
+                                       const FigureOptions& opt);
+
+struct DrawnFigure {
+  std::string name, title;
+  std::vector<std::string> files;  // file names inside the folder drawn into
+};
+
+// Draws into `folder` (which exists): NAME.svg and NAME.png, or NAME.gif for
+// the animation. Throws PlotError.
+std::vector<DrawnFigure> DrawFigures(const std::vector<FigureScript>& figures, const std::string& folder,
+                                     const FigureOptions& opt);
+
+// A temporary folder next to a destination; removed unless committed.
+class Staging {
+ public:
+  // For a destination path (folder or file): a fresh hidden sibling folder.
+  explicit Staging(const std::string& destination);
+  ~Staging();
+  Staging(const Staging&) = delete;
+  Staging& operator=(const Staging&) = delete;
+  const std::string& path() const { return path_; }
+  // Moves `files` (names inside the staging folder) into `folder`, creating
+  // it when missing; each file replaces any old one by a rename.
+  void CommitInto(const std::vector<std::string>& files, const std::string& folder);
+  // Moves one staged file to `destination`.
+  void CommitAs(const std::string& file, const std::string& destination);
+
+ private:
+  std::string path_;
+};
+
+}  // namespace gig::plot

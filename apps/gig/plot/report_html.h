@@ -1,0 +1,17 @@
+// The report page: one self-contained HTML file (no network access needed)
+// with the summary, the events and their resilience, every figure (SVG
+// inline, the animation as an embedded GIF) and the config as run.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "render.h"
+#include "run_data.h"
+
+namespace gig::plot {
+
+// `folder` holds the drawn figures' files.
+std::string ReportHtml(const RunData& run, const std::vector<DrawnFigure>& figures, const std::string& folder);
+
+}  // namespace gig::plot

@@ -1,0 +1,59 @@
+#include "style.h"
+
+#include <algorithm>
+#include <cstdio>
+
+namespace gig::plot {
+
+namespace {
+
+// The logical canvas of every SVG: shown at a paper column's width (3.5 in),
+// its 11 pt text reads at about 7 pt.
+constexpr int kSvgWidth = 400, kSvgHeight = 300;
+
+}  // namespace
+
+std::string LayerColour(int index) {
+  static const char* kColours[] = {"#0072b2", "#e69f00", "#009e73", "#cc79a7",
+                                   "#56b4e9", "#8c564b", "#f0e442", "#000000"};
+  return kColours[index % 8];
+}
+
+int LayerPointType(int index) {
+  static const int kTypes[] = {7, 5, 9, 13, 11, 15};
+  return kTypes[index % 6];
+}
+
+std::string CommonSettings() {
+  return "set grid lc rgb '#dddddd' lw 1\n"
+         "set border lw 1\n"
+         "set key box samplen 2 spacing 1.1 font ',10'\n"
+         "set tics out nomirror\n";
+}
+
+std::string SvgTerminal(const std::string& file) {
+  return "set terminal svg size " + std::to_string(kSvgWidth) + "," + std::to_string(kSvgHeight) +
+         " dynamic noenhanced font 'DejaVu Sans,11' linewidth 1 background '#ffffff'\n"
+         "set output " + GpString(file) + "\n";
+}
+
+std::string PngTerminal(const std::string& file, const FigureOptions& opt) {
+  // Same layout as the SVG, scaled: fonts and lines grow with the width.
+  const double scale = std::max(0.5, static_cast<double>(opt.png_width) / kSvgWidth);
+  char buf[256];
+  std::snprintf(buf, sizeof buf,
+                "set terminal pngcairo size %d,%d noenhanced font 'DejaVu Sans,11' fontscale %.3f "
+                "linewidth %.3f background '#ffffff'\n",
+                opt.png_width, opt.png_height, scale * 0.8, scale * 0.8);
+  return buf + std::string("set output ") + GpString(file) + "\n";
+}
+
+std::string GifTerminal(const std::string& file, const FigureOptions& opt) {
+  const int delay_cs = std::max(1, opt.frame_delay_ms / 10);
+  return "set terminal gif animate delay " + std::to_string(delay_cs) + " loop 0 size " +
+         std::to_string(opt.gif_width) + "," + std::to_string(opt.gif_height) +
+         " noenhanced font 'DejaVu Sans,11' background '#ffffff'\n"
+         "set output " + GpString(file) + "\n";
+}
+
+}  // namespace gig::plot

@@ -1,0 +1,28 @@
+// The look shared by every figure: colours, fonts, terminals.
+#pragma once
+
+#include <string>
+
+#include "figure.h"
+
+namespace gig::plot {
+
+// Colour of layer `index` (colour-blind safe; red is kept for attacks).
+std::string LayerColour(int index);
+inline constexpr const char* kAttackColour = "#d62728";
+inline constexpr const char* kCrossLinkColour = "#8c8c8c";
+inline constexpr const char* kProtectedColour = "#000000";
+inline constexpr const char* kEventFill = "#f2b134";
+
+// Point type of layer `index` (circle, square, triangle, diamond, ...).
+int LayerPointType(int index);
+
+// Settings every 2-D figure starts with (grid, key box, border).
+std::string CommonSettings();
+
+// Terminal lines for each output.
+std::string SvgTerminal(const std::string& file);
+std::string PngTerminal(const std::string& file, const FigureOptions& opt);
+std::string GifTerminal(const std::string& file, const FigureOptions& opt);
+
+}  // namespace gig::plot

@@ -1,0 +1,108 @@
+#include "top_view.h"
+
+#include <algorithm>
+#include <cmath>
+#include <set>
+
+#include "style.h"
+
+namespace gig::plot {
+
+namespace {
+
+bool Contains(const std::vector<LinkEnds>& list, const RunData& run, int link) {
+  for (const auto& ends : list)
+    if (run.FindLink(ends) == link) return true;
+  return false;
+}
+
+}  // namespace
+
+Bounds PlaneBounds(const RunData& run, std::size_t first, std::size_t last) {
+  Bounds b{INFINITY, -INFINITY, INFINITY, -INFINITY};
+  for (std::size_t s = first; s <= last && s < run.steps.size(); ++s)
+    for (const auto& p : run.steps[s].positions) {
+      b.x0 = std::min(b.x0, p.x), b.x1 = std::max(b.x1, p.x);
+      b.y0 = std::min(b.y0, p.y), b.y1 = std::max(b.y1, p.y);
+    }
+  const double margin = 0.12 * std::max({b.x1 - b.x0, b.y1 - b.y0, 1.0});
+  return {b.x0 - margin, b.x1 + margin, b.y0 - margin, b.y1 + margin};
+}
+
+void AddTopView(const RunData& run, std::size_t step_index, const std::string& tag, std::string& data,
+                ScriptBuilder& b) {
+  const StepData& step = run.steps[step_index];
+  const auto& x = step.positions;
+  double wmax = 0;
+  for (double w : step.weights) wmax = std::max(wmax, w);
+
+  std::vector<std::string> link_rows;
+  for (const auto& link : run.links) {
+    const Point3& a = x[link.robots.first];
+    const Point3& c = x[link.robots.second];
+    link_rows.push_back(Num(a.x) + " " + Num(a.y) + " " + Num(c.x - a.x) + " " + Num(c.y - a.y));
+  }
+  data += b.Block("links" + tag, link_rows);
+  std::set<std::string> titled;
+  auto title_once = [&](const std::string& t) {
+    return titled.insert(t).second ? "title " + GpString(t) : std::string("notitle");
+  };
+  for (std::size_t k = 0; k < run.links.size(); ++k) {
+    const LinkInfo& link = run.links[k];
+    const double w = step.weights.empty() || wmax <= 0 ? 0.5 : step.weights[k] / wmax;
+    const double lw = 0.4 + 3.6 * w;
+    std::string style, title;
+    if (Contains(step.jammed, run, static_cast<int>(k))) {
+      style = "lc rgb '" + std::string(kAttackColour) + "' dt 1 lw " + Num(std::max(lw, 2.5));
+      title = title_once("jammed");
+    } else if (Contains(step.worst_attack, run, static_cast<int>(k))) {
+      style = "lc rgb '" + std::string(kAttackColour) + "' dt (6,4) lw " + Num(std::max(lw, 2.0));
+      title = title_once("worst cut");
+    } else if (link.is_protected) {
+      style = "lc rgb '" + std::string(kProtectedColour) + "' dt 1 lw " + Num(lw);
+      title = title_once("protected");
+    } else if (link.cross_layer) {
+      style = "lc rgb '" + std::string(kCrossLinkColour) + "' dt (2,3) lw " + Num(lw);
+      title = title_once("cross-layer");
+    } else {
+      const int layer = run.robot_layer[link.robots.first];
+      style = "lc rgb '" + LayerColour(layer) + "' dt 1 lw " + Num(lw);
+      title = title_once("in-layer");
+    }
+    b.Element("$links" + tag + " using 1:2:3:4 every ::" + std::to_string(k) + "::" + std::to_string(k) +
+                  " with vectors nohead " + style + " " + title,
+              "link " + run.robots[link.robots.first] + "-" + run.robots[link.robots.second]);
+  }
+  for (std::size_t l = 0; l < run.layers.size(); ++l) {
+    std::vector<std::string> rows;
+    for (int r : run.layers[l].robots) rows.push_back(Num(x[r].x) + " " + Num(x[r].y) + " " + DataText(run.robots[r]));
+    const std::string name = "layer" + std::to_string(l) + tag;
+    data += b.Block(name, rows);
+    b.Element("$" + name + " using 1:2 with points pt " + std::to_string(LayerPointType(static_cast<int>(l))) +
+                  " ps 1.8 lc rgb '" + LayerColour(static_cast<int>(l)) + "' title " + GpString(run.layers[l].name),
+              "robots " + run.layers[l].name);
+    if (run.robots.size() <= 16)
+      b.Element("$" + name + " using 1:2:3 with labels offset char 0.9,0.7 font ',9' tc rgb '#333333' notitle",
+                "robot ids " + run.layers[l].name);
+  }
+  auto ring = [&](const std::vector<int>& robots, const std::string& what, int pt) {
+    if (robots.empty()) return;
+    std::vector<std::string> rows;
+    for (int r : robots) rows.push_back(Num(x[r].x) + " " + Num(x[r].y));
+    data += b.Block(what + tag, rows);
+    b.Element("$" + what + tag + " using 1:2 with points pt " + std::to_string(pt) + " ps 2.6 lw 2 lc rgb '" +
+                  std::string(kAttackColour) + "' title " + GpString(what),
+              what + " robots");
+  };
+  ring(step.spoofed, "spoofed", 6);
+  ring(step.failed, "failed", 2);
+}
+
+std::string TopViewAxes(const Bounds& bounds, const FigureOptions& opt) {
+  const std::string unit = " (" + opt.length_unit + ")";
+  return CommonSettings() + "set size ratio -1\n" + "set xrange [" + Num(bounds.x0) + ":" + Num(bounds.x1) + "]\n" +
+         "set yrange [" + Num(bounds.y0) + ":" + Num(bounds.y1) + "]\n" + "set xlabel " + GpString("x" + unit) +
+         "\nset ylabel " + GpString("y" + unit) + "\nset key outside right top vertical Left reverse samplen 1.5 title 'width ∝ weight' font ',10'\n";
+}
+
+}  // namespace gig::plot
