@@ -49,19 +49,23 @@ FigureScript ConfigurationFigure(const RunData& run, const FigureOptions& opt) {
     b.Element("$names using 1:2:3:4 with labels offset char 0.8,0.6 font ',9' tc rgb '#333333' notitle",
               "robot ids");
 
-  double zmax = 0, zmin = 0;
+  double zmax = 0, zmin = 0, x0 = 1e300, x1 = -1e300, y0 = 1e300, y1 = -1e300;
   for (const auto& s : run.steps)
-    for (const auto& p : s.positions) zmax = std::max(zmax, p.z), zmin = std::min(zmin, p.z);
+    for (const auto& p : s.positions) {
+      zmax = std::max(zmax, p.z), zmin = std::min(zmin, p.z);
+      x0 = std::min(x0, p.x), x1 = std::max(x1, p.x), y0 = std::min(y0, p.y), y1 = std::max(y1, p.y);
+    }
   const std::string unit = " (" + opt.length_unit + ")";
   fig.body = CommonSettings() +
-             "set view 62, 35, 1, 1\nset lmargin 9\n"
+             "set view 62, 35, 0.95, 0.9\nset lmargin 9\n"
              "set xyplane at " + Num(zmin) + "\n"
              "set zrange [" + Num(zmin) + ":" + Num(zmax + 0.15 * std::max(1.0, zmax - zmin)) + "]\n"
              "set xlabel " + GpString("x" + unit) + " offset 0,-0.5\n"
              "set ylabel " + GpString("y" + unit) + " offset 0,-0.5\n"
              "set zlabel " + GpString("z" + unit) + " rotate parallel offset 1,0\n"
-             "set key top left horizontal maxrows 2 width -2\n"
-             "set ztics 0.5\n" +
+             "set key at screen 0.01, 0.99 left top vertical Left reverse samplen 1.5\n"
+             "set xtics " + Num(NiceStep(x1 - x0, 5)) + "\nset ytics " + Num(NiceStep(y1 - y0, 5)) +
+             "\nset ztics " + Num(NiceStep(zmax - zmin, 4)) + "\n" +
              b.Command("splot");
   fig.labels = b.labels();
   return fig;

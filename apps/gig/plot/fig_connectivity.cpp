@@ -37,7 +37,7 @@ FigureScript ConnectivityFigure(const RunData& run, const FigureOptions&) {
                   std::string(kEventFill) + "' " + (e == 0 ? "title 'event window'" : "notitle"),
               "event " + ev.name);
     labels += "set label " + std::to_string(e + 1) + " " + GpString(ev.name) + " at " + Num(ev.start - 0.3) +
-              ", graph " + Num(0.96 - 0.06 * static_cast<double>(e % 3)) + " left font ',9' front\n";
+              ", graph " + Num(0.05 + 0.07 * static_cast<double>(e % 3)) + " left font ',9' front\n";
   }
   fig.data += b.Block("lambda", rows);
   b.Element("$lambda using 1:2 with lines lw 2 lc rgb '#0072b2' title 'λ₂, no attack'", "lambda2");
@@ -51,7 +51,7 @@ FigureScript ConnectivityFigure(const RunData& run, const FigureOptions&) {
   fig.body = CommonSettings() + labels + "set xrange [" + std::to_string(first) + ":" + std::to_string(last) + "]\n" +
              "set yrange [0:" + Num(ymax) + "]\n" +
              "set xlabel 'step'\nset ylabel 'algebraic connectivity λ₂'\n"
-             "set key top right\n" +
+             "set key outside top center horizontal\n" +
              b.Command("plot");
   fig.labels = b.labels();
   return fig;

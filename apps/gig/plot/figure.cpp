@@ -34,6 +34,15 @@ std::string DataText(const std::string& text) {
   return out + "\"";
 }
 
+double NiceStep(double range, int max_ticks) {
+  if (!(range > 0)) return 1.0;
+  const double raw = range / max_ticks;
+  const double base = std::pow(10.0, std::floor(std::log10(raw)));
+  for (double m : {1.0, 2.0, 5.0, 10.0})
+    if (m * base >= raw) return m * base;
+  return 10.0 * base;
+}
+
 std::string Num(double v) {
   if (!std::isfinite(v)) return "NaN";
   char buf[32];

@@ -46,6 +46,8 @@ class ScriptBuilder {
 std::string GpString(const std::string& text);
 // Text as a field of a data block ("..." with no inner quote).
 std::string DataText(const std::string& text);
+// A tick step of 1, 2 or 5 × 10^k giving at most `max_ticks` ticks over `range`.
+double NiceStep(double range, int max_ticks);
 // A number with enough digits for a plot.
 std::string Num(double v);
 

@@ -29,8 +29,8 @@ Bounds PlaneBounds(const RunData& run, std::size_t first, std::size_t last) {
   return {b.x0 - margin, b.x1 + margin, b.y0 - margin, b.y1 + margin};
 }
 
-void AddTopView(const RunData& run, std::size_t step_index, const std::string& tag, std::string& data,
-                ScriptBuilder& b) {
+void AddTopView(const RunData& run, std::size_t step_index, const std::string& tag, bool run_legend,
+                std::string& data, ScriptBuilder& b) {
   const StepData& step = run.steps[step_index];
   const auto& x = step.positions;
   double wmax = 0;
@@ -43,34 +43,45 @@ void AddTopView(const RunData& run, std::size_t step_index, const std::string& t
     link_rows.push_back(Num(a.x) + " " + Num(a.y) + " " + Num(c.x - a.x) + " " + Num(c.y - a.y));
   }
   data += b.Block("links" + tag, link_rows);
-  std::set<std::string> titled;
-  auto title_once = [&](const std::string& t) {
-    return titled.insert(t).second ? "title " + GpString(t) : std::string("notitle");
+  // The legend: each kind of link of this step, or of the whole run (the
+  // same legend in every frame of an animation).
+  bool cross = false, prot = false, cut = false, jam = false;
+  for (const auto& l : run.links) cross |= l.cross_layer, prot |= l.is_protected;
+  for (std::size_t i = 0; i < run.steps.size(); ++i)
+    if (run_legend || i == step_index)
+      cut |= !run.steps[i].worst_attack.empty(), jam |= !run.steps[i].jammed.empty();
+  auto key = [&](const std::string& style, const std::string& title) {
+    b.Element("keyentry with lines " + style + " title " + GpString(title), "key " + title);
   };
+  key("lc rgb '#555555' lw 3", "in-layer");
+  if (cross) key("lc rgb '" + std::string(kCrossLinkColour) + "' dt (2,3) lw 2", "cross-layer");
+  if (prot) key("lc rgb '" + std::string(kProtectedColour) + "' lw 3", "protected");
+  if (cut) key("lc rgb '" + std::string(kAttackColour) + "' dt (6,4) lw 3", "worst cut");
+  if (jam) key("lc rgb '" + std::string(kAttackColour) + "' lw 4", "jammed");
   for (std::size_t k = 0; k < run.links.size(); ++k) {
     const LinkInfo& link = run.links[k];
     const double w = step.weights.empty() || wmax <= 0 ? 0.5 : step.weights[k] / wmax;
     const double lw = 0.4 + 3.6 * w;
-    std::string style, title;
+    std::string style;
     if (Contains(step.jammed, run, static_cast<int>(k))) {
-      style = "lc rgb '" + std::string(kAttackColour) + "' dt 1 lw " + Num(std::max(lw, 2.5));
-      title = title_once("jammed");
+      style = "lc rgb '" + std::string(kAttackColour) + "' dt 1 lw " + Num(std::max(lw, 3.0));
+      
     } else if (Contains(step.worst_attack, run, static_cast<int>(k))) {
       style = "lc rgb '" + std::string(kAttackColour) + "' dt (6,4) lw " + Num(std::max(lw, 2.0));
-      title = title_once("worst cut");
+      
     } else if (link.is_protected) {
       style = "lc rgb '" + std::string(kProtectedColour) + "' dt 1 lw " + Num(lw);
-      title = title_once("protected");
+      
     } else if (link.cross_layer) {
       style = "lc rgb '" + std::string(kCrossLinkColour) + "' dt (2,3) lw " + Num(lw);
-      title = title_once("cross-layer");
+      
     } else {
       const int layer = run.robot_layer[link.robots.first];
       style = "lc rgb '" + LayerColour(layer) + "' dt 1 lw " + Num(lw);
-      title = title_once("in-layer");
+      
     }
     b.Element("$links" + tag + " using 1:2:3:4 every ::" + std::to_string(k) + "::" + std::to_string(k) +
-                  " with vectors nohead " + style + " " + title,
+                  " with vectors nohead " + style + " notitle",
               "link " + run.robots[link.robots.first] + "-" + run.robots[link.robots.second]);
   }
   for (std::size_t l = 0; l < run.layers.size(); ++l) {
@@ -102,7 +113,8 @@ std::string TopViewAxes(const Bounds& bounds, const FigureOptions& opt) {
   const std::string unit = " (" + opt.length_unit + ")";
   return CommonSettings() + "set size ratio -1\n" + "set xrange [" + Num(bounds.x0) + ":" + Num(bounds.x1) + "]\n" +
          "set yrange [" + Num(bounds.y0) + ":" + Num(bounds.y1) + "]\n" + "set xlabel " + GpString("x" + unit) +
-         "\nset ylabel " + GpString("y" + unit) + "\nset key outside right top vertical Left reverse samplen 1.5 title 'width ∝ weight' font ',10'\n";
+         "\nset ylabel " + GpString("y" + unit) + "\nset xtics " + Num(NiceStep(bounds.x1 - bounds.x0, 6)) +
+         "\nset ytics " + Num(NiceStep(bounds.y1 - bounds.y0, 6)) + "\nset key outside right top vertical Left reverse samplen 1 spacing 1 width -1 title 'width ∝ weight' font ',9'\n";
 }
 
 }  // namespace gig::plot

@@ -17,9 +17,10 @@ struct Bounds {
 // x-y bounds of the robots over the steps [first, last], with a margin.
 Bounds PlaneBounds(const RunData& run, std::size_t first, std::size_t last);
 
-// Adds the data blocks (named with `tag`) to `data` and the elements to `b`.
-void AddTopView(const RunData& run, std::size_t step_index, const std::string& tag, std::string& data,
-                ScriptBuilder& b);
+// Adds the data blocks (named with `tag`) to `data` and the elements to `b`;
+// the legend lists the kinds of links of this step or, with `run_legend`, of the run.
+void AddTopView(const RunData& run, std::size_t step_index, const std::string& tag, bool run_legend,
+                std::string& data, ScriptBuilder& b);
 
 // Axis settings for a top view within `bounds`.
 std::string TopViewAxes(const Bounds& bounds, const FigureOptions& opt);
