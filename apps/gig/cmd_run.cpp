@@ -1,4 +1,4 @@
-// `gig run [FILE] [-o DIR] [--set key=value]... [--quiet]`
+// `gig run [FILE] [-o DIR] [--set key=value]... [--quiet] [--log-level L]`
 #include <boost/program_options.hpp>
 #include <chrono>
 #include <cstdio>
@@ -6,6 +6,8 @@
 #include <unistd.h>
 
 #include "commands.h"
+#include "gig/engine.h"
+#include "progress.h"
 #include "gig/config.h"
 #include "gig/error.h"
 #include "gig/registry.h"
@@ -47,7 +49,10 @@ int RunCommand(const std::vector<std::string>& args) {
       "folder for run.json and steps.csv")(
       "set", po::value<std::vector<std::string>>(&overrides)->composing(),
       "override a config value: --set game.players[0].max_move=0.1 (repeatable)")(
-      "quiet,q", "print nothing but errors and the final summary")(
+      "quiet,q", "no progress display; print nothing but errors and the final summary")(
+      "log-level", po::value<std::string>(),
+      "messages on stderr: error, warning (solver failures; the default), info (every update), debug "
+      "(every step)")(
       "config", po::value<std::string>(), "the config file (also the first positional argument)");
   po::positional_options_description pos;
   pos.add("config", 1);
@@ -64,34 +69,33 @@ int RunCommand(const std::vector<std::string>& args) {
     return kExitOk;
   }
   const bool quiet = vm.count("quiet") > 0;
+  // The progress line only on a terminal: piped or redirected output gets the summary alone.
   const bool tty = isatty(STDOUT_FILENO) && !quiet;
+  LogLevel level = quiet ? LogLevel::kError : LogLevel::kWarning;
+  if (vm.count("log-level") && !ParseLogLevel(vm["log-level"].as<std::string>(), level)) {
+    std::cerr << "gig run: --log-level: expected error, warning, info or debug, got '"
+              << vm["log-level"].as<std::string>() << "'\n";
+    return kExitBadInput;
+  }
 
+  Progress progress(tty, 0, level);
   try {
     Document doc = vm.count("config") ? LoadDocumentFile(vm["config"].as<std::string>())
                                       : LoadDocumentString(kEmbeddedCase1, "<embedded case1>");
     for (const auto& o : overrides) ApplyOverride(doc, o);
     Registry registry;
     registry.Discover();
+    if (tty) {
+      // The step limit as run (defaults filled in), for "step k/max" and the estimate.
+      const Json config = Compose(registry, doc).config;
+      const Json limit = config.value("game", Json::object()).value("schedule", Json::object()).value("max_steps", Json());
+      if (limit.is_number_integer()) progress.set_max_steps(limit.get<int>());
+    }
     RunOptions options;
     options.output_dir = output;
-    options.on_step = [tty](const Json& step) {
-      for (const auto& m : step["moves"]) {
-        if (!m.contains("status")) continue;
-        const std::string status = m["status"];
-        if (status == "optimal" || status == "reduced-accuracy") continue;
-        std::fprintf(stderr, "%sgig run: warning: step %d: %s's solve failed (%s, code %d: %s); it stays\n",
-                     tty ? "\n" : "", step["step"].get<int>(), m["player"].get<std::string>().c_str(),
-                     status.c_str(), m["solver_code"].get<int>(),
-                     m["solver_message"].get<std::string>().c_str());
-      }
-      if (!tty) return;
-      std::printf("\rstep %d  lambda2 %.4f  attacked %.4f   ", step["step"].get<int>(),
-                  step["lambda2"].get<double>(),
-                  step.contains("lambda2_attacked") ? step["lambda2_attacked"].get<double>() : 0.0);
-      std::fflush(stdout);
-    };
+    options.on_step = [&progress](const Json& step) { progress.OnStep(step); };
     RunReport report = RunDocument(registry, doc, options);
-    if (tty) std::printf("\r%60s\r", "");
+    progress.Finish();
     PrintSummary(report.result, output);
     if (report.outcome.solver_failures > 0) {
       std::cerr << "gig run: warning: " << report.outcome.solver_failures
@@ -100,12 +104,15 @@ int RunCommand(const std::vector<std::string>& args) {
     }
     return kExitOk;
   } catch (const ConfigError& e) {
+    progress.Finish();
     std::cerr << "gig run: error: " << e.what() << "\n";
     return kExitBadInput;
   } catch (const PluginError& e) {
+    progress.Finish();
     std::cerr << "gig run: plugin error: " << e.what() << "\n";
     return kExitBadInput;
   } catch (const std::exception& e) {
+    progress.Finish();
     std::cerr << "gig run: error: " << e.what() << "\n";
     return kExitError;
   }

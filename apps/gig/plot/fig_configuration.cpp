@@ -41,9 +41,9 @@ FigureScript ConfigurationFigure(const RunData& run, const FigureOptions& opt) {
     names.push_back(Num(z.x) + " " + Num(z.y) + " " + Num(z.z) + " " + DataText(run.robots[r]));
   }
   fig.data += b.Block("start", start) + b.Block("end", end) + b.Block("names", names);
-  b.Element("$start using 1:2:3 with points pt 6 ps 1.6 lc rgb '#444444' title 'start'", "start markers");
-  b.Element("$end using 1:2:3:4 with points pt 7 ps 1.6 lc rgb variable notitle", "end markers");
-  b.Element("keyentry with points pt 7 ps 1.6 lc rgb '#444444' title 'end'", "key end");
+  b.Element("$start using 1:2:3 with points pt 6 ps 1.6*psc lc rgb '#444444' title 'start'", "start markers");
+  b.Element("$end using 1:2:3:4 with points pt 7 ps 1.6*psc lc rgb variable notitle", "end markers");
+  b.Element("keyentry with points pt 7 ps 1.6*psc lc rgb '#444444' title 'end'", "key end");
   // Robot ids at the end points, while they stay readable.
   if (robots <= 16)
     b.Element("$names using 1:2:3:4 with labels offset char 0.8,0.6 font ',9' tc rgb '#333333' notitle",

@@ -33,7 +33,7 @@ FigureScript ResilienceFigure(const RunData& run, const EventInfo& ev, const Fig
                 std::string(kEventFill) + "' title " + GpString("event " + ev.name),
             "event " + ev.name);
   fig.data += b.Block("l", rows);
-  b.Element("$l using 1:2 with linespoints lw 2 pt 7 ps 0.6 lc rgb '#0072b2' title 'λ₂'", "lambda2");
+  b.Element("$l using 1:2 with linespoints lw 2 pt 7 ps 0.6*psc lc rgb '#0072b2' title 'λ₂'", "lambda2");
   std::string extra;
   if (ev.lambda2_before)
     b.Element(Num(*ev.lambda2_before) + " with lines dt (4,3) lw 1.5 lc rgb '#555555' title " +
@@ -48,7 +48,7 @@ FigureScript ResilienceFigure(const RunData& run, const EventInfo& ev, const Fig
         break;
       }
     fig.data += b.Block("min", {std::to_string(at) + " " + Num(*ev.lambda2_min)});
-    b.Element("$min using 1:2 with points pt 9 ps 1.8 lc rgb '" + std::string(kAttackColour) + "' title " +
+    b.Element("$min using 1:2 with points pt 9 ps 1.8*psc lc rgb '" + std::string(kAttackColour) + "' title " +
                   GpString("lowest λ₂ = " + Num(*ev.lambda2_min)),
               "lambda2 min");
   }
@@ -62,7 +62,7 @@ FigureScript ResilienceFigure(const RunData& run, const EventInfo& ev, const Fig
                   ? "set arrow from " + std::to_string(recovered) + ", graph 0 to " + std::to_string(recovered) +
                         ", graph 1 nohead dt (2,2) lc rgb '#009e73' lw 1.5\n"
                   : std::string()) +
-             "set xlabel 'step'\nset ylabel 'algebraic connectivity λ₂'\nset key bottom right\n" +
+             "set xlabel 'step'\nset ylabel 'algebraic connectivity λ₂'\nset key outside top center vertical maxrows 2\n" +
              b.Command("plot");
   fig.labels = b.labels();
   return fig;

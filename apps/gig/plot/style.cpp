@@ -34,6 +34,8 @@ std::string CommonSettings() {
 std::string SvgTerminal(const std::string& file) {
   return "set terminal svg size " + std::to_string(kSvgWidth) + "," + std::to_string(kSvgHeight) +
          " dynamic noenhanced font 'DejaVu Sans,11' linewidth 1 background '#ffffff'\n"
+         // gnuplot's SVG points are larger for the same size than cairo's.
+         "psc = 0.55\n"
          "set output " + GpString(file) + "\n";
 }
 
@@ -45,7 +47,7 @@ std::string PngTerminal(const std::string& file, const FigureOptions& opt) {
                 "set terminal pngcairo size %d,%d noenhanced font 'DejaVu Sans,11' fontscale %.3f "
                 "linewidth %.3f background '#ffffff'\n",
                 opt.png_width, opt.png_height, scale * 0.8, scale * 0.8);
-  return buf + std::string("set output ") + GpString(file) + "\n";
+  return buf + std::string("psc = 1\nset output ") + GpString(file) + "\n";
 }
 
 std::string GifTerminal(const std::string& file, const FigureOptions& opt) {
@@ -53,6 +55,7 @@ std::string GifTerminal(const std::string& file, const FigureOptions& opt) {
   return "set terminal gif animate delay " + std::to_string(delay_cs) + " loop 0 size " +
          std::to_string(opt.gif_width) + "," + std::to_string(opt.gif_height) +
          " noenhanced font 'DejaVu Sans,11' background '#ffffff'\n"
+         "psc = 1\n"
          "set output " + GpString(file) + "\n";
 }
 
