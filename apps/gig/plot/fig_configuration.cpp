@@ -14,23 +14,21 @@ FigureScript ConfigurationFigure(const RunData& run, const FigureOptions& opt) {
   fig.title = "Trajectories of the robots (start: open marker, end: filled marker)";
   ScriptBuilder b;
   const std::size_t robots = run.robots.size();
-  std::vector<bool> layer_titled(run.layers.size(), false);
   for (std::size_t r = 0; r < robots; ++r) {
     std::vector<std::string> rows;
     for (const auto& s : run.steps)
       rows.push_back(Num(s.positions[r].x) + " " + Num(s.positions[r].y) + " " + Num(s.positions[r].z));
     fig.data += b.Block("traj" + std::to_string(r), rows);
     const int layer = run.robot_layer[r];
-    std::string title = "notitle";
-    if (!layer_titled[layer]) {
-      layer_titled[layer] = true;
-      title = "title " + GpString(run.layers[layer].name + " (z = " + Num(run.layers[layer].altitude) + " " +
-                                  opt.length_unit + ")");
-    }
     b.Element("$traj" + std::to_string(r) + " using 1:2:3 with lines lw 1.5 lc rgb '" + LayerColour(layer) +
-                  "' " + title,
+                  "' notitle",
               "trajectory " + run.robots[r]);
   }
+  // The legend apart from the data, so that every data element holds data only.
+  for (std::size_t l = 0; l < run.layers.size(); ++l)
+    b.Element("keyentry with lines lw 1.5 lc rgb '" + LayerColour(static_cast<int>(l)) + "' title " +
+                  GpString(run.layers[l].name + " (z = " + Num(run.layers[l].altitude) + " " + opt.length_unit + ")"),
+              "key " + run.layers[l].name);
   std::vector<std::string> start, end, names;
   for (std::size_t r = 0; r < robots; ++r) {
     const Point3& a = run.steps.front().positions[r];
@@ -41,7 +39,8 @@ FigureScript ConfigurationFigure(const RunData& run, const FigureOptions& opt) {
     names.push_back(Num(z.x) + " " + Num(z.y) + " " + Num(z.z) + " " + DataText(run.robots[r]));
   }
   fig.data += b.Block("start", start) + b.Block("end", end) + b.Block("names", names);
-  b.Element("$start using 1:2:3 with points pt 6 ps 1.6*psc lc rgb '#444444' title 'start'", "start markers");
+  b.Element("$start using 1:2:3 with points pt 6 ps 1.6*psc lc rgb '#444444' notitle", "start markers");
+  b.Element("keyentry with points pt 6 ps 1.6*psc lc rgb '#444444' title 'start'", "key start");
   b.Element("$end using 1:2:3:4 with points pt 7 ps 1.6*psc lc rgb variable notitle", "end markers");
   b.Element("keyentry with points pt 7 ps 1.6*psc lc rgb '#444444' title 'end'", "key end");
   // Robot ids at the end points, while they stay readable.

@@ -34,8 +34,12 @@ FigureScript ConnectivityFigure(const RunData& run, const FigureOptions&) {
     const std::string block = "event" + std::to_string(e);
     fig.data += b.Block(block, {Num(ev.start - 0.5) + " " + Num(ymax), Num(end + 0.5) + " " + Num(ymax)});
     b.Element("$" + block + " using 1:2 with filledcurves y1=0 fs transparent solid 0.22 noborder lc rgb '" +
-                  std::string(kEventFill) + "' " + (e == 0 ? "title 'event window'" : "notitle"),
+                  std::string(kEventFill) + "' notitle",
               "event " + ev.name);
+    if (e == 0)
+      b.Element("keyentry with filledcurves fs transparent solid 0.22 noborder lc rgb '" + std::string(kEventFill) +
+                    "' title 'event window'",
+                "key event window");
     labels += "set label " + std::to_string(e + 1) + " " + GpString(ev.name) + " at " + Num(ev.start - 0.3) +
               ", graph " + Num(0.05 + 0.07 * static_cast<double>(e % 3)) + " left font ',9' front\n";
   }

@@ -30,8 +30,11 @@ FigureScript ResilienceFigure(const RunData& run, const EventInfo& ev, const Fig
   ymax = ymax > 0 ? ymax * 1.25 : 1.0;
   fig.data += b.Block("win", {Num(ev.start - 0.5) + " " + Num(ymax), Num(end + 0.5) + " " + Num(ymax)});
   b.Element("$win using 1:2 with filledcurves y1=0 fs transparent solid 0.22 noborder lc rgb '" +
-                std::string(kEventFill) + "' title " + GpString("event " + ev.name),
+                std::string(kEventFill) + "' notitle",
             "event " + ev.name);
+  b.Element("keyentry with filledcurves fs transparent solid 0.22 noborder lc rgb '" + std::string(kEventFill) +
+                "' title " + GpString("event " + ev.name),
+            "key event");
   fig.data += b.Block("l", rows);
   b.Element("$l using 1:2 with linespoints lw 2 pt 7 ps 0.6*psc lc rgb '#0072b2' title 'λ₂'", "lambda2");
   std::string extra;

@@ -280,7 +280,9 @@ RunData ParseRun(const std::string& text, const std::string& name) {
                            (doc.is_object() && doc.contains("format") ? ", got \"format\": " + doc["format"].dump()
                                                                        : std::string()));
   if (!doc.contains("format_version") || doc["format_version"] != kRunFormatVersion) {
-    const std::string version = doc.contains("gig_version") ? doc["gig_version"].dump() : "an unknown version";
+    const std::string version = !doc.contains("gig_version") ? "an unknown version"
+                                : doc["gig_version"].is_string() ? doc["gig_version"].get<std::string>()
+                                                                 : doc["gig_version"].dump();
     const std::string format = doc.contains("format_version") ? doc["format_version"].dump() : "none";
     throw RunFileError(Kind::kOtherVersion,
                        name + ": a result of another gig version: written by gig " + version + " with format_version " +

@@ -90,8 +90,11 @@ void AddTopView(const RunData& run, std::size_t step_index, const std::string& t
     const std::string name = "layer" + std::to_string(l) + tag;
     data += b.Block(name, rows);
     b.Element("$" + name + " using 1:2 with points pt " + std::to_string(LayerPointType(static_cast<int>(l))) +
-                  "  ps 1.8*psc lc rgb '" + LayerColour(static_cast<int>(l)) + "' title " + GpString(run.layers[l].name),
+                  " ps 1.8*psc lc rgb '" + LayerColour(static_cast<int>(l)) + "' notitle",
               "robots " + run.layers[l].name);
+    b.Element("keyentry with points pt " + std::to_string(LayerPointType(static_cast<int>(l))) + " ps 1.8*psc lc rgb '" +
+                  LayerColour(static_cast<int>(l)) + "' title " + GpString(run.layers[l].name),
+              "key " + run.layers[l].name);
     if (run.robots.size() <= 16)
       b.Element("$" + name + " using 1:2:3 with labels offset char 0.9,0.7 font ',9' tc rgb '#333333' notitle",
                 "robot ids " + run.layers[l].name);
@@ -101,9 +104,12 @@ void AddTopView(const RunData& run, std::size_t step_index, const std::string& t
     std::vector<std::string> rows;
     for (int r : robots) rows.push_back(Num(x[r].x) + " " + Num(x[r].y));
     data += b.Block(what + tag, rows);
-    b.Element("$" + what + tag + " using 1:2 with points pt " + std::to_string(pt) + "  ps 2.6*psc lw 2 lc rgb '" +
-                  std::string(kAttackColour) + "' title " + GpString(what),
+    b.Element("$" + what + tag + " using 1:2 with points pt " + std::to_string(pt) + " ps 2.6*psc lw 2 lc rgb '" +
+                  std::string(kAttackColour) + "' notitle",
               what + " robots");
+    b.Element("keyentry with points pt " + std::to_string(pt) + " ps 2.6*psc lw 2 lc rgb '" + std::string(kAttackColour) +
+                  "' title " + GpString(what),
+              "key " + what);
   };
   ring(step.spoofed, "spoofed", 6);
   ring(step.failed, "failed", 2);

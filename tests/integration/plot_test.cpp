@@ -1,0 +1,268 @@
+// `gig plot` as a user runs it. The figures are checked as data: each SVG
+// parses as XML and holds one path per trajectory and per link and one
+// marker per robot (counted against the run's own model), the PNGs are
+// complete images of the requested size, the GIF has one frame per step.
+// Bad input: a clear error saying which, exit status 2, nothing written.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <set>
+
+#include "figure_checks.h"
+#include "run_helpers.h"
+
+namespace gig::testing {
+namespace {
+
+using ::testing::HasSubstr;
+namespace fs = std::filesystem;
+using Json = nlohmann::json;
+
+std::string DataPath(const std::string& name) { return std::string(GIG_SOURCE_DIR) + "/tests/integration/data/" + name; }
+
+// The run with 3 layers, 3 players and 2 events (a fixture: see make_events_fixture.py).
+const std::string kEventsRun = "three_layers_events.run.json";
+
+Json ReadJson(const std::string& path) { return Json::parse(ReadBinary(path)); }
+
+std::set<std::string> FilesIn(const std::string& dir) {
+  std::set<std::string> out;
+  for (const auto& e : fs::directory_iterator(dir)) out.insert(e.path().filename().string());
+  return out;
+}
+
+// Each test draws the figures it checks (ctest runs every test in a process of its own).
+class PlotOfEventsRun : public ::testing::Test {
+ protected:
+  void Draw(const std::string& figures) {
+    dir_ = TempDir("plot-events") + "/figures";
+    const CommandResult r = RunGig("plot " + DataPath(kEventsRun) + " -o " + dir_ + " --size 700x500 --gif-size 320x240" +
+                                   (figures.empty() ? "" : " --figures " + figures));
+    ASSERT_EQ(r.status, 0) << r.output;
+    run_ = ReadJson(DataPath(kEventsRun));
+  }
+  std::string dir_;
+  Json run_;
+};
+
+TEST_F(PlotOfEventsRun, WritesEveryFigureAndNothingElse) {
+  ASSERT_NO_FATAL_FAILURE(Draw(""));
+  std::set<std::string> expected{"configuration.svg", "configuration.png", "network.svg", "network.png",
+                                 "connectivity.svg",  "connectivity.png",  "animation.gif"};
+  for (const auto& e : run_["events"]) {
+    expected.insert("resilience-" + e["name"].get<std::string>() + ".svg");
+    expected.insert("resilience-" + e["name"].get<std::string>() + ".png");
+  }
+  EXPECT_EQ(FilesIn(dir_), expected);
+  // No staging folder left next to the output.
+  for (const auto& e : fs::directory_iterator(fs::path(dir_).parent_path()))
+    EXPECT_EQ(e.path().filename().string(), "figures");
+}
+
+TEST_F(PlotOfEventsRun, ConfigurationHasOnePathPerTrajectoryAndOneStartAndEndMarkerPerRobot) {
+  ASSERT_NO_FATAL_FAILURE(Draw("configuration"));
+  const auto elements = ByLabel(SvgElements(dir_ + "/configuration.svg"));
+  const auto& robots = run_["model"]["robots"];
+  for (const auto& id : robots) {
+    const std::string label = "trajectory " + id.get<std::string>();
+    ASSERT_TRUE(elements.count(label)) << label;
+    EXPECT_EQ(elements.at(label).paths, 1) << label;
+  }
+  ASSERT_TRUE(elements.count("start markers"));
+  ASSERT_TRUE(elements.count("end markers"));
+  EXPECT_EQ(elements.at("start markers").markers, static_cast<int>(robots.size()));
+  EXPECT_EQ(elements.at("end markers").markers, static_cast<int>(robots.size()));
+}
+
+TEST_F(PlotOfEventsRun, NetworkHasOnePathPerLinkAndOneMarkerPerRobotOfEachLayer) {
+  ASSERT_NO_FATAL_FAILURE(Draw("network"));
+  const auto elements = ByLabel(SvgElements(dir_ + "/network.svg"));
+  for (const auto& link : run_["model"]["links"]) {
+    const std::string label = "link " + link["robots"][0].get<std::string>() + "-" + link["robots"][1].get<std::string>();
+    ASSERT_TRUE(elements.count(label)) << label;
+    EXPECT_EQ(elements.at(label).paths, 1) << label;
+  }
+  for (const auto& layer : run_["model"]["layers"]) {
+    const std::string label = "robots " + layer["name"].get<std::string>();
+    ASSERT_TRUE(elements.count(label)) << label;
+    EXPECT_EQ(elements.at(label).markers, static_cast<int>(layer["robots"].size())) << label;
+  }
+  // The last step has a spoofed robot: ringed once.
+  const auto& spoofed = run_["steps"].back()["spoofed"];
+  ASSERT_FALSE(spoofed.empty());
+  ASSERT_TRUE(elements.count("spoofed robots"));
+  EXPECT_EQ(elements.at("spoofed robots").markers, static_cast<int>(spoofed.size()));
+}
+
+TEST_F(PlotOfEventsRun, ConnectivityHasBothCurvesAndOneShadedWindowPerEvent) {
+  ASSERT_NO_FATAL_FAILURE(Draw("connectivity"));
+  const auto elements = ByLabel(SvgElements(dir_ + "/connectivity.svg"));
+  ASSERT_TRUE(elements.count("lambda2"));
+  ASSERT_TRUE(elements.count("lambda2 attacked"));
+  EXPECT_EQ(elements.at("lambda2").paths, 1);
+  EXPECT_EQ(elements.at("lambda2 attacked").paths, 1);
+  EXPECT_FALSE(elements.count("lambda2 greedy")) << "no greedy attack recorded in this run";
+  ASSERT_EQ(run_["events"].size(), 2u);
+  for (const auto& e : run_["events"]) {
+    const std::string label = "event " + e["name"].get<std::string>();
+    ASSERT_TRUE(elements.count(label)) << label;
+    EXPECT_EQ(elements.at(label).polygons, 1) << label;
+  }
+}
+
+TEST_F(PlotOfEventsRun, EachEventHasAResilienceFigure) {
+  ASSERT_NO_FATAL_FAILURE(Draw("resilience"));
+  for (const auto& e : run_["events"]) {
+    const auto elements = ByLabel(SvgElements(dir_ + "/resilience-" + e["name"].get<std::string>() + ".svg"));
+    EXPECT_TRUE(elements.count("event " + e["name"].get<std::string>()));
+    EXPECT_TRUE(elements.count("lambda2"));
+    EXPECT_TRUE(elements.count("lambda2 before"));
+  }
+}
+
+TEST_F(PlotOfEventsRun, PngsAreCompleteImagesOfTheRequestedSize) {
+  ASSERT_NO_FATAL_FAILURE(Draw("configuration,network,connectivity,resilience"));
+  ASSERT_EQ(FilesIn(dir_).size(), 2 * (3 + run_["events"].size()));
+  for (const auto& f : FilesIn(dir_)) {
+    if (fs::path(f).extension() != ".png") continue;
+    const ImageSize size = PngSize(dir_ + "/" + f);
+    EXPECT_EQ(size.width, 700) << f;
+    EXPECT_EQ(size.height, 500) << f;
+  }
+}
+
+TEST_F(PlotOfEventsRun, AnimationHasOneFramePerStep) {
+  ASSERT_NO_FATAL_FAILURE(Draw("animation"));
+  const GifInfo gif = ReadGif(dir_ + "/animation.gif");
+  EXPECT_EQ(gif.frames, static_cast<int>(run_["steps"].size()));
+  EXPECT_EQ(gif.screen.width, 320);
+  EXPECT_EQ(gif.screen.height, 240);
+}
+
+TEST(Plot, RealThreeLayerRunOfThreePlayersNeedsNoOptions) {
+  const std::string dir = TempDir("plot-three");
+  const CommandResult run = RunGig("run " + DataPath("three_layers.yaml") + " -o " + dir + " --set game.schedule.max_steps=4");
+  ASSERT_EQ(run.status, 0) << run.output;
+  const CommandResult plot = RunGig("plot " + dir + "/run.json");
+  ASSERT_EQ(plot.status, 0) << plot.output;
+  const Json result = ReadJson(dir + "/run.json");
+  ASSERT_EQ(result["model"]["layers"].size(), 3u);
+  // Default folder: figures/ next to run.json; no events, so no resilience figures.
+  EXPECT_EQ(FilesIn(dir + "/figures"),
+            (std::set<std::string>{"configuration.svg", "configuration.png", "network.svg", "network.png",
+                                   "connectivity.svg", "connectivity.png", "animation.gif"}));
+  const auto config = ByLabel(SvgElements(dir + "/figures/configuration.svg"));
+  EXPECT_EQ(config.at("end markers").markers, static_cast<int>(result["model"]["robots"].size()));
+  EXPECT_EQ(ReadGif(dir + "/figures/animation.gif").frames, static_cast<int>(result["steps"].size()));
+  const ImageSize size = PngSize(dir + "/figures/network.png");
+  EXPECT_EQ(size.width, 1050);  // the default: a paper column at 300 dpi
+  EXPECT_EQ(size.height, 788);
+}
+
+TEST(Plot, FiguresOptionPicksASubset) {
+  const std::string dir = TempDir("plot-subset");
+  ASSERT_EQ(RunGig("run -o " + dir + " --set game.schedule.max_steps=3").status, 0);
+  const CommandResult r = RunGig("plot " + dir + "/run.json -o " + dir + "/f --figures connectivity,network");
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_EQ(FilesIn(dir + "/f"),
+            (std::set<std::string>{"network.svg", "network.png", "connectivity.svg", "connectivity.png"}));
+}
+
+TEST(Plot, UnknownFigureIsBadInputAndWritesNothing) {
+  const std::string dir = TempDir("plot-unknown") + "/f";
+  const CommandResult r = RunGig("plot " + DataPath(kEventsRun) + " -o " + dir + " --figures network,netwrok");
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_THAT(r.output, HasSubstr("unknown figure 'netwrok'"));
+  EXPECT_THAT(r.output, HasSubstr("configuration, network, connectivity, animation, resilience"));
+  EXPECT_FALSE(fs::exists(dir));
+}
+
+TEST(Plot, WithoutGnuplotSaysWhichPackageToInstall) {
+  const std::string dir = TempDir("plot-nognuplot") + "/f";
+  const CommandResult r = RunGig("plot " + DataPath(kEventsRun) + " -o " + dir, "PATH=/nonexistent");
+  EXPECT_EQ(r.status, 1) << r.output;
+  EXPECT_THAT(r.output, HasSubstr("gnuplot not found"));
+  EXPECT_THAT(r.output, HasSubstr("gnuplot-nox"));
+  EXPECT_FALSE(fs::exists(dir));
+}
+
+// A run.json made bad in one way; the error must say which.
+struct BadRun {
+  std::string name;
+  std::string expected;  // part of the message
+};
+void PrintTo(const BadRun& c, std::ostream* os) { *os << c.name; }
+
+std::string WriteBadRun(const std::string& name, const std::string& dir) {
+  const std::string good = ReadBinary(DataPath(kEventsRun));
+  std::string text;
+  if (name == "truncated") {
+    text = good.substr(0, good.size() / 2);
+  } else if (name == "other_version") {
+    Json j = Json::parse(good);
+    j["format_version"] = 2;
+    j["gig_version"] = "9.0.0";
+    text = j.dump();
+  } else if (name == "not_a_result") {
+    text = R"({"model": {}, "steps": []})";
+  } else if (name == "not_json") {
+    text = "step,lambda2\n0,0.49\n";
+  } else if (name == "empty") {
+    text = "";
+  } else if (name == "wrong_positions") {
+    Json j = Json::parse(good);
+    j["steps"][3]["positions"].erase(0);
+    text = j.dump();
+  } else if (name == "unknown_robot_in_event") {
+    Json j = Json::parse(good);
+    j["events"][1]["robots"][0] = "ugv.9";
+    text = j.dump();
+  }
+  const std::string path = dir + "/run.json";
+  std::ofstream(path, std::ios::binary) << text;
+  return path;
+}
+
+class PlotBadInput : public ::testing::TestWithParam<BadRun> {};
+
+TEST_P(PlotBadInput, SaysWhichExitsWith2AndWritesNothing) {
+  const BadRun& c = GetParam();
+  const std::string dir = TempDir("plot-bad-" + c.name);
+  const std::string path = WriteBadRun(c.name, dir);
+  for (const std::string command : {"plot", "report"}) {
+    const std::string out = dir + (command == "plot" ? "/figures" : "/report.html");
+    const CommandResult r = RunGig(command + " " + path + " -o " + out);
+    EXPECT_EQ(r.status, 2) << command << ": " << r.output;
+    EXPECT_THAT(r.output, HasSubstr(path + ": " + c.expected)) << command;
+    EXPECT_FALSE(fs::exists(out)) << command;
+    EXPECT_EQ(FilesIn(dir), std::set<std::string>{"run.json"}) << command << ": something half-written";
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Runs, PlotBadInput,
+    ::testing::Values(BadRun{"truncated", "truncated: the JSON ends early"},
+                      BadRun{"other_version", "a result of another gig version: written by gig 9.0.0 with "
+                                              "format_version 2; this gig reads format_version 1"},
+                      BadRun{"not_a_result", "not a gig run result: expected a JSON object with \"format\": \"gig-run\""},
+                      BadRun{"not_json", "not a gig run result: not valid JSON"},
+                      BadRun{"empty", "the file is empty (truncated?)"},
+                      BadRun{"wrong_positions", "steps[3].positions: expected 9 positions (one per robot), got 8"},
+                      BadRun{"unknown_robot_in_event", "events[1].robots[0]: no robot ugv.9 in model.robots"}),
+    [](const auto& info) { return info.param.name; });
+
+TEST(Plot, BadInputLeavesEarlierFiguresAsTheyWere) {
+  const std::string dir = TempDir("plot-keep");
+  ASSERT_EQ(RunGig("plot " + DataPath(kEventsRun) + " -o " + dir + "/f --figures network").status, 0);
+  const std::string before = ReadBinary(dir + "/f/network.svg");
+  const std::string bad = WriteBadRun("truncated", dir);
+  EXPECT_EQ(RunGig("plot " + bad + " -o " + dir + "/f --figures network").status, 2);
+  EXPECT_EQ(ReadBinary(dir + "/f/network.svg"), before);
+  EXPECT_EQ(FilesIn(dir + "/f"), (std::set<std::string>{"network.svg", "network.png"}));
+}
+
+}  // namespace
+}  // namespace gig::testing

@@ -1,0 +1,165 @@
+// `gig report`: one self-contained HTML page, checked as text and in a real
+// browser: headless Chromium (Debian package chromium) renders it, takes a
+// screenshot, and the page must show every figure with no console message.
+// Where Chromium is not installed or cannot start, the browser test is
+// skipped, saying why.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <regex>
+
+#include "figure_checks.h"
+#include "run_helpers.h"
+
+namespace gig::testing {
+namespace {
+
+using ::testing::HasSubstr;
+namespace fs = std::filesystem;
+using Json = nlohmann::json;
+
+const std::string kEventsRun = std::string(GIG_SOURCE_DIR) + "/tests/integration/data/three_layers_events.run.json";
+
+int Count(const std::string& text, const std::string& needle) {
+  int n = 0;
+  for (std::size_t at = text.find(needle); at != std::string::npos; at = text.find(needle, at + 1)) ++n;
+  return n;
+}
+
+class Report : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    dir_ = TempDir("report");
+    result_ = RunGig("report " + kEventsRun + " -o " + dir_ + "/report.html");
+    run_ = Json::parse(ReadBinary(kEventsRun));
+  }
+  void SetUp() override {
+    ASSERT_EQ(result_.status, 0) << result_.output;
+    html_ = ReadBinary(dir_ + "/report.html");
+  }
+  // Figures: configuration, network, connectivity, animation, one resilience per event.
+  static int ExpectedFigures() { return 4 + static_cast<int>(run_["events"].size()); }
+
+  static std::string dir_;
+  static CommandResult result_;
+  static Json run_;
+  std::string html_;
+};
+std::string Report::dir_;
+CommandResult Report::result_;
+Json Report::run_;
+
+TEST_F(Report, IsOneSelfContainedFileWithEveryFigure) {
+  EXPECT_EQ(Count(html_, "<figure class=\"gig-figure\""), ExpectedFigures());
+  // Nothing fetched: no external script, style, image or link.
+  EXPECT_FALSE(std::regex_search(html_, std::regex(R"((src|href)\s*=\s*["']?(https?:|//))"))) << "external resource";
+  EXPECT_EQ(Count(html_, "<link"), 0);
+  EXPECT_EQ(Count(html_, "data:image/gif;base64,"), 1);  // the animation
+  // Every inline SVG is well-formed XML on its own.
+  const std::regex svg(R"(<svg[\s\S]*?</svg>)");
+  int svgs = 0;
+  for (std::sregex_iterator it(html_.begin(), html_.end(), svg), end; it != end; ++it, ++svgs) {
+    boost::property_tree::ptree tree;
+    std::istringstream in(it->str());
+    EXPECT_NO_THROW(boost::property_tree::read_xml(in, tree)) << "figure " << svgs;
+  }
+  EXPECT_EQ(svgs, ExpectedFigures() - 1);
+  // No id twice: several figures share one page.
+  std::set<std::string> ids;
+  const std::regex id(R"(\bid=['"]([^'"]+)['"])");
+  for (std::sregex_iterator it(html_.begin(), html_.end(), id), end; it != end; ++it)
+    EXPECT_TRUE(ids.insert((*it)[1].str()).second) << "duplicate id " << (*it)[1].str();
+}
+
+TEST_F(Report, HoldsTheSummaryTheEventsAndTheConfigAsRun) {
+  EXPECT_THAT(html_, HasSubstr("<tr><th>steps</th><td>" + std::to_string(run_["summary"]["steps"].get<int>())));
+  EXPECT_THAT(html_, HasSubstr("<tr><th>solver failures</th><td>" +
+                               std::to_string(run_["summary"]["solver_failures"].get<int>()) + "</td>"));
+  for (const auto& e : run_["events"]) EXPECT_THAT(html_, HasSubstr("<td>" + e["name"].get<std::string>() + "</td>"));
+  // The config as run, defaults included, as JSON.
+  EXPECT_THAT(html_, HasSubstr("&quot;max_steps&quot;: " +
+                               std::to_string(run_["config"]["game"]["schedule"]["max_steps"].get<int>())));
+  EXPECT_THAT(html_, HasSubstr("&quot;anticipation&quot;: &quot;enumerate&quot;"));
+}
+
+std::string FindChromium() {
+  for (const char* name : {"chromium", "chromium-browser", "google-chrome"}) {
+    const CommandResult r = [&] {
+      CommandResult c;
+      std::unique_ptr<FILE, int (*)(FILE*)> pipe(popen((std::string("command -v ") + name + " 2>/dev/null").c_str(), "r"),
+                                                 pclose);
+      std::array<char, 512> buf;
+      while (pipe && std::fgets(buf.data(), buf.size(), pipe.get())) c.output += buf.data();
+      return c;
+    }();
+    std::string path = r.output.substr(0, r.output.find('\n'));
+    if (!path.empty()) return path;
+  }
+  return "";
+}
+
+struct BrowserRun {
+  int status = -1;
+  std::string out, log;  // stdout; stderr (the browser's log, with console messages)
+};
+
+BrowserRun RunChromium(const std::string& chromium, const std::string& args, const std::string& dir) {
+  const std::string log = dir + "/chromium.log";
+  // A fresh profile; no sandbox (tests may run as root in a container); the
+  // virtual time budget lets the page's load handler run before the dump.
+  const std::string cmd = chromium + " --headless --no-sandbox --disable-gpu --no-first-run --user-data-dir=" + dir +
+                          "/profile --enable-logging=stderr --v=0 --virtual-time-budget=5000 " + args + " 2>" + log;
+  BrowserRun r;
+  std::unique_ptr<FILE, int (*)(FILE*)> pipe(popen(cmd.c_str(), "r"), pclose);
+  std::array<char, 4096> buf;
+  while (pipe && std::fgets(buf.data(), buf.size(), pipe.get())) r.out += buf.data();
+  const int raw = pclose(pipe.release());
+  r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+  r.log = ReadBinary(log);
+  return r;
+}
+
+// Console messages as Chromium logs them: `...:CONSOLE:<line>] "<message>", source: ...`.
+std::vector<std::string> ConsoleMessages(const std::string& log) {
+  std::vector<std::string> out;
+  std::istringstream in(log);
+  for (std::string line; std::getline(in, line);)
+    if (line.find(":CONSOLE") != std::string::npos) out.push_back(line);
+  return out;
+}
+
+TEST_F(Report, OpensInHeadlessChromiumShowingEveryFigureWithoutConsoleErrors) {
+  const std::string chromium = FindChromium();
+  if (chromium.empty())
+    GTEST_SKIP() << "chromium not found on PATH: the browser test needs the Debian package chromium "
+                    "(.ci/install-deps installs it); the report itself was checked above";
+  const std::string work = TempDir("report-browser");
+  // The way console messages are caught must catch one: a page that logs an error.
+  const std::string control = work + "/control.html";
+  std::ofstream(control) << "<!DOCTYPE html><html><body><script>console.error('control message');</script></body></html>";
+  const BrowserRun c = RunChromium(chromium, "--dump-dom file://" + control, work);
+  if (c.status != 0 || c.out.find("<body>") == std::string::npos)
+    GTEST_SKIP() << "chromium is installed but cannot render here (exit status " << c.status << "):\n" << c.log;
+  ASSERT_EQ(ConsoleMessages(c.log).size(), 1u) << "the console control page's error was not seen:\n" << c.log;
+
+  const std::string page = "file://" + fs::absolute(dir_ + "/report.html").string();
+  const BrowserRun dom = RunChromium(chromium, "--dump-dom " + page, work);
+  ASSERT_EQ(dom.status, 0) << dom.log;
+  EXPECT_EQ(ConsoleMessages(dom.log), std::vector<std::string>{});
+  // Set by the page once loaded: figures with a rendered box / decoded image.
+  const std::string shown = std::to_string(ExpectedFigures()) + "/" + std::to_string(ExpectedFigures());
+  EXPECT_THAT(dom.out, HasSubstr("data-figures-shown=\"" + shown + "\"")) << "figures not shown";
+
+  const std::string shot = work + "/report.png";
+  const BrowserRun s = RunChromium(chromium, "--window-size=1280,2400 --screenshot=" + shot + " " + page, work);
+  ASSERT_EQ(s.status, 0) << s.log;
+  EXPECT_EQ(ConsoleMessages(s.log), std::vector<std::string>{});
+  const ImageSize size = PngSize(shot);
+  EXPECT_EQ(size.width, 1280);
+  EXPECT_EQ(size.height, 2400);
+}
+
+}  // namespace
+}  // namespace gig::testing
