@@ -46,6 +46,7 @@ int ReportCommand(const std::vector<std::string>& args) {
   if (a.output.empty()) a.output = (std::filesystem::path(a.run).parent_path() / "report.html").string();
   const auto start = std::chrono::steady_clock::now();
   try {
+    a.figure.png = false;  // the page embeds the SVGs
     const plot::RunData run = plot::LoadRun(a.run);
     const auto scripts = plot::BuildFigures(run, a.figures, a.figure);
     plot::Staging staging(a.output);

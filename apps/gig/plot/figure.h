@@ -15,6 +15,7 @@ struct FigureOptions {
   int gif_width = 800, gif_height = 600;
   int frame_delay_ms = 150;                 // per animation frame
   std::string length_unit = "m";            // axis labels
+  bool png = true;                          // also PNG next to each SVG (the report needs none)
 };
 
 struct FigureScript {

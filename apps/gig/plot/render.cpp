@@ -79,9 +79,12 @@ std::vector<DrawnFigure> DrawFigures(const std::vector<FigureScript>& figures, c
       d.files = {f.name + ".gif"};
       script += GifTerminal(f.name + ".gif", opt) + "reset\n" + f.body + "unset output\n";
     } else {
-      d.files = {f.name + ".svg", f.name + ".png"};
+      d.files = {f.name + ".svg"};
       script += SvgTerminal(f.name + ".svg") + "reset\n" + f.body + "unset output\n";
-      script += PngTerminal(f.name + ".png", opt) + "reset\n" + f.body + "unset output\n";
+      if (opt.png) {
+        d.files.push_back(f.name + ".png");
+        script += PngTerminal(f.name + ".png", opt) + "reset\n" + f.body + "unset output\n";
+      }
     }
     drawn.push_back(std::move(d));
   }

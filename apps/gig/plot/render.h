@@ -30,7 +30,7 @@ struct DrawnFigure {
   std::vector<std::string> files;  // file names inside the folder drawn into
 };
 
-// Draws into `folder` (which exists): NAME.svg and NAME.png, or NAME.gif for
+// Draws into `folder` (which exists): NAME.svg and (with opt.png) NAME.png, or NAME.gif for
 // the animation. Throws PlotError.
 std::vector<DrawnFigure> DrawFigures(const std::vector<FigureScript>& figures, const std::string& folder,
                                      const FigureOptions& opt);
