@@ -18,7 +18,7 @@ FigureScript AnimationFigure(const RunData& run, const FigureOptions& opt) {
     const StepData& s = run.steps[i];
     ScriptBuilder b;
     const std::string tag = "_" + std::to_string(i);
-    AddTopView(run, i, tag, true, fig.data, b);
+    AddTopView(run, i, tag, true, false, fig.data, b);
     std::string title = "step " + std::to_string(s.step) + " / " + std::to_string(last) + "   λ₂ = " + Num(s.lambda2);
     if (s.lambda2_attacked) title += ", under attack " + Num(*s.lambda2_attacked);
     if (!s.active_events.empty()) {

@@ -12,7 +12,7 @@ FigureScript NetworkFigure(const RunData& run, const FigureOptions& opt) {
   fig.title = "Final network (step " + std::to_string(run.steps[last].step) +
               ") seen from above; link width proportional to its weight";
   ScriptBuilder b;
-  AddTopView(run, last, "", false, fig.data, b);
+  AddTopView(run, last, "", false, true, fig.data, b);
   fig.body = TopViewAxes(PlaneBounds(run, last, last), opt) +
              "set title " + GpString("step " + std::to_string(run.steps[last].step) + ", λ₂ = " +
                                      Num(run.steps[last].lambda2)) + " font ',10'\n" +

@@ -47,7 +47,8 @@ std::string PngTerminal(const std::string& file, const FigureOptions& opt) {
                 "set terminal pngcairo size %d,%d noenhanced font 'DejaVu Sans,11' fontscale %.3f "
                 "linewidth %.3f background '#ffffff'\n",
                 opt.png_width, opt.png_height, scale * 0.8, scale * 0.8);
-  return buf + std::string("psc = 1\nset output ") + GpString(file) + "\n";
+  // Markers grow with the picture, as the lines and text do.
+  return buf + std::string("psc = ") + std::to_string(0.6 * scale) + "\nset output " + GpString(file) + "\n";
 }
 
 std::string GifTerminal(const std::string& file, const FigureOptions& opt) {

@@ -11,6 +11,7 @@ namespace gig::plot {
 std::string LayerColour(int index);
 inline constexpr const char* kAttackColour = "#d62728";
 inline constexpr const char* kCrossLinkColour = "#8c8c8c";
+inline constexpr const char* kCutColourSolid = "#9b30c8";  // the anticipated cut where lines cannot be dashed
 inline constexpr const char* kProtectedColour = "#000000";
 inline constexpr const char* kEventFill = "#f2b134";
 

@@ -29,8 +29,14 @@ Bounds PlaneBounds(const RunData& run, std::size_t first, std::size_t last) {
   return {b.x0 - margin, b.x1 + margin, b.y0 - margin, b.y1 + margin};
 }
 
-void AddTopView(const RunData& run, std::size_t step_index, const std::string& tag, bool run_legend,
+void AddTopView(const RunData& run, std::size_t step_index, const std::string& tag, bool run_legend, bool dashes,
                 std::string& data, ScriptBuilder& b) {
+  // Without dash patterns (gnuplot's GIF terminal draws every line solid) the
+  // anticipated cut takes its own colour and cross-layer links a lighter grey.
+  const std::string cut_style = dashes ? "lc rgb '" + std::string(kAttackColour) + "' dt (6,4)"
+                                       : "lc rgb '" + std::string(kCutColourSolid) + "'";
+  const std::string cross_style = dashes ? "lc rgb '" + std::string(kCrossLinkColour) + "' dt (2,3)"
+                                         : "lc rgb '#c8c8c8'";
   const StepData& step = run.steps[step_index];
   const auto& x = step.positions;
   double wmax = 0;
@@ -54,9 +60,9 @@ void AddTopView(const RunData& run, std::size_t step_index, const std::string& t
     b.Element("keyentry with lines " + style + " title " + GpString(title), "key " + title);
   };
   key("lc rgb '#555555' lw 3", "in-layer");
-  if (cross) key("lc rgb '" + std::string(kCrossLinkColour) + "' dt (2,3) lw 2", "cross-layer");
+  if (cross) key(cross_style + " lw 2", "cross-layer");
   if (prot) key("lc rgb '" + std::string(kProtectedColour) + "' lw 3", "protected");
-  if (cut) key("lc rgb '" + std::string(kAttackColour) + "' dt (6,4) lw 3", "worst cut");
+  if (cut) key(cut_style + " lw 3", "worst cut");
   if (jam) key("lc rgb '" + std::string(kAttackColour) + "' lw 4", "jammed");
   for (std::size_t k = 0; k < run.links.size(); ++k) {
     const LinkInfo& link = run.links[k];
@@ -67,13 +73,13 @@ void AddTopView(const RunData& run, std::size_t step_index, const std::string& t
       style = "lc rgb '" + std::string(kAttackColour) + "' dt 1 lw " + Num(std::max(lw, 3.0));
       
     } else if (Contains(step.worst_attack, run, static_cast<int>(k))) {
-      style = "lc rgb '" + std::string(kAttackColour) + "' dt (6,4) lw " + Num(std::max(lw, 2.0));
+      style = cut_style + " lw " + Num(std::max(lw, 2.0));
       
     } else if (link.is_protected) {
       style = "lc rgb '" + std::string(kProtectedColour) + "' dt 1 lw " + Num(lw);
       
     } else if (link.cross_layer) {
-      style = "lc rgb '" + std::string(kCrossLinkColour) + "' dt (2,3) lw " + Num(lw);
+      style = cross_style + " lw " + Num(lw);
       
     } else {
       const int layer = run.robot_layer[link.robots.first];

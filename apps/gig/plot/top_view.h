@@ -19,7 +19,8 @@ Bounds PlaneBounds(const RunData& run, std::size_t first, std::size_t last);
 
 // Adds the data blocks (named with `tag`) to `data` and the elements to `b`;
 // the legend lists the kinds of links of this step or, with `run_legend`, of the run.
-void AddTopView(const RunData& run, std::size_t step_index, const std::string& tag, bool run_legend,
+// `dashes`: the terminal draws dash patterns (not GIF).
+void AddTopView(const RunData& run, std::size_t step_index, const std::string& tag, bool run_legend, bool dashes,
                 std::string& data, ScriptBuilder& b);
 
 // Axis settings for a top view within `bounds`.
