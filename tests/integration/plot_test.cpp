@@ -142,6 +142,18 @@ TEST_F(PlotOfEventsRun, AnimationHasOneFramePerStep) {
   EXPECT_EQ(gif.screen.height, 240);
 }
 
+TEST(Plot, ConnectivityDrawsTheGreedyAttackWhenRecorded) {
+  const std::string dir = TempDir("plot-greedy");
+  Json run = ReadJson(DataPath(kEventsRun));
+  for (auto& step : run["steps"]) step["lambda2_greedy"] = step["lambda2_attacked"].get<double>() * 1.1;
+  std::ofstream(dir + "/run.json") << run.dump();
+  const CommandResult r = RunGig("plot " + dir + "/run.json -o " + dir + "/f --figures connectivity");
+  ASSERT_EQ(r.status, 0) << r.output;
+  const auto elements = ByLabel(SvgElements(dir + "/f/connectivity.svg"));
+  ASSERT_TRUE(elements.count("lambda2 greedy"));
+  EXPECT_EQ(elements.at("lambda2 greedy").paths, 1);
+}
+
 TEST(Plot, RealThreeLayerRunOfThreePlayersNeedsNoOptions) {
   const std::string dir = TempDir("plot-three");
   const CommandResult run = RunGig("run " + DataPath("three_layers.yaml") + " -o " + dir + " --set game.schedule.max_steps=4");
