@@ -192,6 +192,15 @@ TEST(Plot, UnknownFigureIsBadInputAndWritesNothing) {
   EXPECT_FALSE(fs::exists(dir));
 }
 
+TEST(Plot, ResilienceOfARunWithoutEventsIsBadInput) {
+  const std::string dir = TempDir("plot-noevents");
+  ASSERT_EQ(RunGig("run -o " + dir + " --set game.schedule.max_steps=2").status, 0);
+  const CommandResult r = RunGig("plot " + dir + "/run.json -o " + dir + "/f --figures resilience");
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_THAT(r.output, HasSubstr("nothing to draw: the run has no events"));
+  EXPECT_FALSE(fs::exists(dir + "/f"));
+}
+
 TEST(Plot, WithoutGnuplotSaysWhichPackageToInstall) {
   const std::string dir = TempDir("plot-nognuplot") + "/f";
   const CommandResult r = RunGig("plot " + DataPath(kEventsRun) + " -o " + dir, "PATH=/nonexistent");

@@ -64,6 +64,8 @@ std::vector<FigureScript> BuildFigures(const RunData& run, const std::vector<std
   if (wanted("animation")) out.push_back(AnimationFigure(run, opt));
   if (wanted("resilience"))
     for (const auto& ev : run.events) out.push_back(ResilienceFigure(run, ev, opt));
+  if (out.empty())
+    throw FigureNameError("nothing to draw: the run has no events, so no resilience figure (" + run.path + ")");
   return out;
 }
 

@@ -11,7 +11,7 @@
 
 namespace gig::plot {
 
-// A figure name that is none of FigureNames().
+// A figure name that is none of FigureNames(), or a choice that draws nothing.
 class FigureNameError : public PlotError {
  public:
   using PlotError::PlotError;
