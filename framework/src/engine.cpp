@@ -1,5 +1,8 @@
 #include "gig/engine.h"
 
+#include <map>
+#include <optional>
+
 #include "gig/error.h"
 #include "gig/slot.h"
 
@@ -26,6 +29,49 @@ Schema DynamicsKeys() {
   Schema s;
   s.Any("players", "the players of the top game").Required();
   return s;
+}
+
+struct PlayerSlots {
+  SlotSection player;
+  std::optional<SlotSection> subgame;
+  std::optional<SlotSection> follower;
+};
+
+// No part of the state may have two players (named by both, at the second
+// one's `controls` key when it has one); the game's notes on what nobody
+// controls.
+std::vector<std::string> CheckControl(const Game& game, const std::vector<PlayerNode>& players,
+                                      const std::vector<PlayerSlots>& slots,
+                                      const SourceInfo& src) {
+  std::map<std::string, std::size_t> owner;
+  std::vector<std::string> controlled;
+  for (std::size_t i = 0; i < players.size(); ++i) {
+    for (const std::string& part : players[i].player->Controls()) {
+      auto [it, fresh] = owner.emplace(part, i);
+      if (fresh) {
+        controlled.push_back(part);
+        continue;
+      }
+      const auto path_of = [&](std::size_t k) {
+        const YAML::Node node = slots[k].player.normalized;
+        const std::string path = JoinPath("game.players", static_cast<int>(k));
+        return node["controls"] ? path + ".controls" : path;
+      };
+      const auto line_of = [&](std::size_t k) {
+        const YAML::Node node = slots[k].player.normalized;
+        return LineOf(node["controls"] ? node["controls"] : node);
+      };
+      const std::size_t first = it->second;
+      std::string where = path_of(first);
+      if (line_of(first) > 0) where += ", line " + std::to_string(line_of(first));
+      throw ConfigError(path_of(i),
+                        "'" + part + "' is controlled by two players, '" + players[first].name +
+                            "' (" + where + ") and '" + players[i].name +
+                            "': each robot (part of the state) must have at most one player",
+                        line_of(i), src.file);
+    }
+  }
+  return game.UncontrolledNotes(controlled);
 }
 
 Json PluginRecord(const Registry& registry, const PluginSpec& spec) {
@@ -71,11 +117,6 @@ Composition Compose(const Registry& registry, const Document& document) {
   if (!players.IsSequence() || players.size() == 0)
     throw ConfigError("game.players", "expected a non-empty list of players", LineOf(players),
                       src.file);
-  struct PlayerSlots {
-    SlotSection player;
-    std::optional<SlotSection> subgame;
-    std::optional<SlotSection> follower;
-  };
   std::vector<PlayerSlots> player_slots;
   const Schema player_keys = PlayerKeys();
   const Schema anticipation_keys = AnticipationKeys();
@@ -110,7 +151,7 @@ Composition Compose(const Registry& registry, const Document& document) {
   c.game = CreateFromSlot<Game>(registry, kind::kGame, model, nullptr);
   plugins.push_back(PluginRecord(registry, *model.spec));
   c.dynamics = std::dynamic_pointer_cast<DynamicsConcept>(
-      CreateFromSlot<PluginObject>(registry, kind::kConcept, dynamics, nullptr));
+      CreateFromSlot<PluginObject>(registry, kind::kConcept, dynamics, c.game));
   if (!c.dynamics)
     throw ConfigError("game.concept",
                       "'" + dynamics.spec->name +
@@ -147,6 +188,7 @@ Composition Compose(const Registry& registry, const Document& document) {
     }
     c.players.push_back(std::move(node));
   }
+  c.notes = CheckControl(*c.game, c.players, player_slots, src);
   c.solver = CreateFromSlot<Solver>(registry, kind::kSolver, solver, nullptr);
   plugins.push_back(PluginRecord(registry, *solver.spec));
 

@@ -26,4 +26,10 @@ SubgameConcept::~SubgameConcept() = default;
 RunObserver::~RunObserver() = default;
 DynamicsConcept::~DynamicsConcept() = default;
 
+std::vector<std::string> Player::Controls() const { return {}; }
+std::shared_ptr<const Move> Move::Scaled(double) const { return nullptr; }
+std::vector<std::string> Game::UncontrolledNotes(const std::vector<std::string>&) const {
+  return {};
+}
+
 }  // namespace gig

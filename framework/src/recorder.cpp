@@ -86,6 +86,7 @@ void RunRecorder::OnStep(int step, const State& state, const std::vector<MoveRec
       j["move_size"] = r.move ? r.move->Size() : 0.0;
       j["move"] = r.move ? r.move->ToJson() : Json::object();
       j["details"] = r.details;
+      if (!m.safeguard.is_null()) j["safeguard"] = m.safeguard;
       moved += (moved.empty() ? "" : "+") + m.player;
       if (!IsUsable(r.solve.status)) ++solver_failures_;
     }
@@ -133,6 +134,7 @@ Json RunRecorder::Result(const RunOutcome& outcome, double wall_seconds,
   r["config"] = composition_.config;
   r["plugins"] = composition_.plugins;
   r["model"] = composition_.game->DescribeModel();
+  r["notes"] = composition_.notes;
   Json summary = Json::object();
   // The last step recorded (equal to outcome.steps, and still right for a run
   // that was aborted before its dynamics returned).
@@ -156,6 +158,17 @@ Json RunRecorder::Result(const RunOutcome& outcome, double wall_seconds,
         ++solves;
       }
   summary["solves"] = solves;
+  // How the step safeguard decided, over the moves it guarded.
+  Json guard{{"guarded", 0}, {"accepted", 0}, {"shrunk", 0}, {"rejected", 0}, {"halvings", 0}};
+  for (const auto& s : steps_)
+    for (const auto& m : s["moves"])
+      if (m.contains("safeguard")) {
+        guard["guarded"] = guard["guarded"].get<int>() + 1;
+        const std::string outcome = m["safeguard"]["outcome"];
+        guard[outcome] = guard[outcome].get<int>() + 1;
+        guard["halvings"] = guard["halvings"].get<int>() + m["safeguard"]["halvings"].get<int>();
+      }
+  if (guard["guarded"].get<int>() > 0) summary["safeguard"] = guard;
   summary["solve_seconds"] = solve_seconds;
   summary["wall_seconds"] = wall_seconds;
   r["summary"] = summary;

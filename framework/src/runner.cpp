@@ -1,6 +1,7 @@
 #include "gig/runner.h"
 
 #include <chrono>
+#include <iostream>
 
 #include "gig/engine.h"
 #include "gig/error.h"
@@ -13,6 +14,12 @@ RunReport RunDocument(const Registry& registry, const Document& document,
   RunRecorder recorder(composition);
   recorder.on_step = options.on_step;
   std::unique_ptr<State> state = composition.game->InitialState();
+  for (const std::string& note : composition.notes) {
+    if (options.on_note)
+      options.on_note(note);
+    else
+      std::cerr << "gig: note: " << note << "\n";
+  }
 
   const auto start = std::chrono::steady_clock::now();
   auto elapsed = [&] {

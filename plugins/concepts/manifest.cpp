@@ -13,8 +13,12 @@ gig::Manifest BuildManifest() {
       "best-response dynamics among players at their own periods (paper Algorithm 1)",
       concepts::Nash::ParamSchema(), [](const CreateContext& ctx) -> std::unique_ptr<PluginObject> {
         Params s = ctx.params.Child("schedule");
+        concepts::SafeguardOptions guard{s.GetBool("safeguard"), s.GetInt("safeguard_halvings")};
+        if (guard.enabled && !ctx.game)
+          throw s.Error("safeguard", "the safeguard needs the game (create nash with a game)");
         return std::make_unique<concepts::Nash>(s.GetString("order") == "sequential",
-                                                s.GetDouble("tolerance"), s.GetInt("max_steps"));
+                                                s.GetDouble("tolerance"), s.GetInt("max_steps"),
+                                                guard, ctx.game);
       }});
   m.plugins.push_back(PluginSpec{
       "stackelberg", kind::kConcept, "1.0.0",

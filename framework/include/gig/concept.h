@@ -37,6 +37,9 @@ struct MoveRecord {
   std::string player;
   Response response;
   bool skipped = false;  // nothing changed since its last update: not solved
+  // What a step safeguard decided about the move (null: no safeguard ran),
+  // e.g. {robust_before, robust_after, halvings, outcome}.
+  Json safeguard;
 };
 
 // Receives the run as it goes (the recorder, a progress display).

@@ -32,11 +32,15 @@ struct Composition {
   // The attacker whose best response is recorded at every step (the first
   // follower any player anticipates); null when nobody anticipates one.
   std::shared_ptr<Attacker> assessor;
+  // Said once at the start of a run (stderr and run.json "notes"), e.g. parts
+  // of the state that no player controls.
+  std::vector<std::string> notes;
   Json config;   // the document as run, every default filled in
   Json plugins;  // name, kind, version and library of every plugin used
 };
 
-// Throws ConfigError (bad document) or PluginError (a plugin misbehaved).
+// Throws ConfigError (bad document, e.g. two players controlling the same
+// part of the state) or PluginError (a plugin misbehaved).
 Composition Compose(const Registry& registry, const Document& document);
 
 // The schema of the document's top level (for docs and `gig config`).

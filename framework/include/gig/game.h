@@ -32,6 +32,10 @@ class GIG_API Move {
   virtual void ApplyTo(State& state) const = 0;
   virtual double Size() const = 0;  // ∞-norm of the change
   virtual Json ToJson() const = 0;
+  // The same move scaled by `factor` in (0, 1] (a shorter step in the same
+  // direction), or null when the move cannot be scaled. Used by the step
+  // safeguard of the dynamics.
+  virtual std::shared_ptr<const Move> Scaled(double factor) const;
 };
 
 // A follower's (attacker's) action, e.g. a set of links to jam.
@@ -55,6 +59,11 @@ class GIG_API Game : public PluginObject {
   // The common objective's name and value (λ₂ for the MAS game).
   virtual std::string ValueName() const = 0;
   virtual double Value(const State& state) const = 0;
+  // Notes about the parts of the state no player controls, given the ids
+  // every player declared (Player::Controls), e.g. "layer relay: no player
+  // controls it; its 4 robots stay fixed". Said once at the start of a run.
+  virtual std::vector<std::string> UncontrolledNotes(
+      const std::vector<std::string>& controlled) const;
 };
 
 }  // namespace gig

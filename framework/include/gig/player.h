@@ -27,6 +27,10 @@ class GIG_API Player : public PluginObject {
   virtual Response BestResponse(const State& state,
                                 const std::vector<std::shared_ptr<const Action>>& anticipated,
                                 Solver& solver) = 0;
+  // The ids of the parts of the state this player may change (for the MAS
+  // game: robot ids). The engine refuses two players that share a part and
+  // tells the game which parts nobody controls. Empty: not declared.
+  virtual std::vector<std::string> Controls() const;
 };
 
 }  // namespace gig

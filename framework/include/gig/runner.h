@@ -14,6 +14,9 @@ namespace gig {
 struct RunOptions {
   std::string output_dir;  // "" = do not write files
   std::function<void(const Json& step)> on_step;  // progress, may be empty
+  // Receives each of the composition's notes once, before the run starts;
+  // empty: they go to stderr as "gig: note: ...".
+  std::function<void(const std::string& note)> on_note;
 };
 
 struct RunReport {

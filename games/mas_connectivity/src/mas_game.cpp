@@ -26,6 +26,26 @@ double MasGame::Value(const State& state) const {
   return Lambda2Of(*model_, LinkWeights(*model_, AsMas(state).positions()));
 }
 
+std::vector<std::string> MasGame::UncontrolledNotes(
+    const std::vector<std::string>& controlled) const {
+  const std::set<std::string> owned(controlled.begin(), controlled.end());
+  std::vector<std::string> notes;
+  for (const Layer& layer : model_->layers()) {
+    std::vector<std::string> fixed;
+    for (int r : layer.robots)
+      if (!owned.count(model_->robot_ids()[r])) fixed.push_back(model_->robot_ids()[r]);
+    if (fixed.empty()) continue;
+    std::string list;
+    for (const auto& id : fixed) list += (list.empty() ? "" : ", ") + id;
+    notes.push_back(fixed.size() == layer.robots.size()
+                        ? "layer " + layer.name + ": no player controls it; its " +
+                              std::to_string(fixed.size()) + " robots (" + list + ") stay fixed"
+                        : "layer " + layer.name + ": no player controls " + list +
+                              "; they stay fixed");
+  }
+  return notes;
+}
+
 Json MasGame::Describe(const State& state) const {
   const auto& x = AsMas(state).positions();
   Json positions = Json::array();

@@ -19,6 +19,7 @@ class OperatorPlayer : public Player {
   Response BestResponse(const State& state,
                         const std::vector<std::shared_ptr<const Action>>& anticipated,
                         Solver& solver) override;
+  std::vector<std::string> Controls() const override { return ids_; }
 
   static Schema ParamSchema();
   static std::unique_ptr<PluginObject> Create(const CreateContext& ctx);

@@ -33,6 +33,10 @@ double Displacement::Size() const {
   return deltas_.size() == 0 ? 0.0 : deltas_.cwiseAbs().maxCoeff();
 }
 
+std::shared_ptr<const Move> Displacement::Scaled(double factor) const {
+  return std::make_shared<Displacement>(robots_, deltas_ * factor, ids_);
+}
+
 Json Displacement::ToJson() const {
   Json j = Json::object();
   for (size_t k = 0; k < robots_.size(); ++k)

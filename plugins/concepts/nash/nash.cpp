@@ -41,6 +41,8 @@ RunOutcome Nash::Run(std::vector<PlayerNode>& players, State& state, Solver& sol
       rec.response = players[p].subgame->Respond(*players[p].player, players[p].follower.get(),
                                                  view, solver);
       if (!IsUsable(rec.response.solve.status)) ++outcome.solver_failures;
+      if (safeguard_.enabled && sequential_)
+        GuardMoves(*game_, {&rec}, {players[p].follower.get()}, view, safeguard_.max_halvings);
       // A failed solve proves nothing about a fixed point: solve again next time.
       last_move[p] = !IsUsable(rec.response.solve.status)
                          ? std::numeric_limits<double>::infinity()
@@ -57,6 +59,18 @@ RunOutcome Nash::Run(std::vector<PlayerNode>& players, State& state, Solver& sol
     } else {
       const std::unique_ptr<State> view = state.Clone();
       for (size_t p : due) moves.push_back(respond(p, *view));
+      if (safeguard_.enabled) {
+        std::vector<MoveRecord*> recs;
+        std::vector<const Attacker*> followers;
+        for (size_t q = 0; q < due.size(); ++q) {
+          recs.push_back(&moves[q]);
+          followers.push_back(players[due[q]].follower.get());
+        }
+        GuardMoves(*game_, recs, followers, *view, safeguard_.max_halvings);
+        for (size_t q = 0; q < due.size(); ++q)
+          if (!moves[q].skipped && IsUsable(moves[q].response.solve.status))
+            last_move[due[q]] = moves[q].response.move ? moves[q].response.move->Size() : 0.0;
+      }
       for (const auto& rec : moves)
         if (rec.response.move) rec.response.move->ApplyTo(state);
       for (size_t q = 0; q < due.size(); ++q)
@@ -84,6 +98,12 @@ Schema Nash::ParamSchema() {
       .Default("sequential");
   schedule->Double("tolerance", "κ: a fixed point when no robot moves more than this").Default(1e-6).Min(0.0);
   schedule->Int("max_steps", "the most steps to run").Default(70).Min(1);
+  schedule->Bool("safeguard",
+                 "accept a step only if no mover's true robust value (the game's value under "
+                 "its anticipated follower's best response) decreases; else shrink it")
+      .Default(false);
+  schedule->Int("safeguard_halvings", "how many times the safeguard halves a step before the "
+                                      "movers stay").Default(4).Min(0);
   Schema s;
   s.Object("schedule", schedule, "when players update and when the run stops")
       .DefaultNode(YAML::Load("{}"));

@@ -9,18 +9,27 @@
 // seeing the previous one's move; `simultaneous`: all respond to the same
 // state and their moves are applied together. The run stops at a fixed
 // point (after max(period) steps, no robot moved more than `tolerance` over
-// any player's period) or at `max_steps`.
+// any player's period) or at `max_steps`. With `safeguard: true` every step
+// passes the monotone safeguard (safeguard.h) before it is applied: in
+// sequential order each player's move alone, in simultaneous order the moves
+// of the step together.
 #pragma once
 
 #include "gig/concept.h"
 #include "gig/plugin.h"
+#include "nash/safeguard.h"
 
 namespace gig::concepts {
 
 class Nash : public DynamicsConcept {
  public:
-  Nash(bool sequential, double tolerance, int max_steps)
-      : sequential_(sequential), tolerance_(tolerance), max_steps_(max_steps) {}
+  Nash(bool sequential, double tolerance, int max_steps, SafeguardOptions safeguard = {},
+       std::shared_ptr<const Game> game = nullptr)
+      : sequential_(sequential),
+        tolerance_(tolerance),
+        max_steps_(max_steps),
+        safeguard_(safeguard),
+        game_(std::move(game)) {}
   RunOutcome Run(std::vector<PlayerNode>& players, State& state, Solver& solver,
                  RunObserver& observer) override;
   static Schema ParamSchema();
@@ -29,6 +38,8 @@ class Nash : public DynamicsConcept {
   bool sequential_;
   double tolerance_;
   int max_steps_;
+  SafeguardOptions safeguard_;
+  std::shared_ptr<const Game> game_;  // for the safeguard's values
 };
 
 }  // namespace gig::concepts

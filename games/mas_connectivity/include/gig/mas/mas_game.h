@@ -31,6 +31,9 @@ class GIG_API MasGame : public Game {
   std::vector<std::pair<std::string, double>> Columns(const State& state) const override;
   std::string ValueName() const override { return "lambda2"; }
   double Value(const State& state) const override;
+  // One note per layer with robots no player controls (they stay fixed).
+  std::vector<std::string> UncontrolledNotes(
+      const std::vector<std::string>& controlled) const override;
 
   const Model& model() const { return *model_; }
   std::shared_ptr<const Model> shared_model() const { return model_; }

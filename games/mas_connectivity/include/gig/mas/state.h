@@ -33,6 +33,7 @@ class GIG_API Displacement : public Move {
   void ApplyTo(State& state) const override;
   double Size() const override;
   Json ToJson() const override;
+  std::shared_ptr<const Move> Scaled(double factor) const override;
   const std::vector<int>& robots() const { return robots_; }
   const Eigen::MatrixXd& deltas() const { return deltas_; }  // one row per robot, 3 columns
 
