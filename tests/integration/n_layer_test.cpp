@@ -219,7 +219,9 @@ TEST_P(NLayer, AltitudesStayFixedAndTrueMinimumDistancesHold) {
       EXPECT_EQ(Position(s, i)(2), altitude[i]) << "robot " << i << " step " << s["step"];
       for (std::size_t j = i + 1; j < index.size(); ++j) {
         const double rho = layer[i] == layer[j] ? rho_in[i] : rho_cross;
-        EXPECT_GE((Position(s, i) - Position(s, j)).norm(), rho - 1e-9)
+        // The SDP keeps Z′ ≥ ρ² to CSDP's feasibility tolerance (1e-8
+        // relative): robots moved in parallel end up within ~1e-8 of ρ.
+        EXPECT_GE((Position(s, i) - Position(s, j)).norm(), rho - 1e-7)
             << i << "–" << j << " step " << s["step"];
       }
     }
@@ -264,7 +266,7 @@ TEST(NLayerUncontrolled, TheNoteReachesTheObserverOnceBeforeTheRun) {
 
 TEST(NLayerUncontrolled, GigRunSaysSoOnStderr) {
   const std::string out = TempDir("n-layer-note");
-  const CommandResult c = RunGig(ExamplePath("n_layer/four_layers_split.yaml") +
+  const CommandResult c = RunGig("run " + ExamplePath("n_layer/four_layers_split.yaml") +
                                  " --set game.schedule.max_steps=1 -q -o " + out);
   EXPECT_EQ(c.status, 0) << c.output;
   const std::string expected = "gig: note: layer relay: no player controls it";
@@ -311,7 +313,7 @@ TEST(NLayerBadInput, TwoPlayersControllingOneRobotIsAnErrorBeforeAnySolve) {
 
 TEST(NLayerBadInput, GigRunRefusesAPlayerClaimingAnotherPlayersLayer) {
   const std::string out = TempDir("n-layer-dup");
-  const CommandResult c = RunGig(ExamplePath("n_layer/three_layers.yaml") +
+  const CommandResult c = RunGig("run " + ExamplePath("n_layer/three_layers.yaml") +
                                  " --set 'game.players[2].controls=[ugv, uav.2]' -o " + out);
   EXPECT_EQ(c.status, 2) << c.output;
   EXPECT_NE(c.output.find("game.players[2].controls: 'uav.2' is controlled by two players, 'UAVs'"),
