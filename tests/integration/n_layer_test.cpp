@@ -23,17 +23,6 @@ namespace {
 const std::vector<std::string> kExamples = {"n_layer/three_layers.yaml",
                                             "n_layer/four_layers_split.yaml"};
 
-std::map<std::string, RunReport>& Runs() {
-  static auto* runs = new std::map<std::string, RunReport>;
-  return *runs;
-}
-
-const Json& Result(const std::string& example) {
-  auto& runs = Runs();
-  if (!runs.count(example)) runs.emplace(example, RunExample(example));
-  return runs.at(example).result;
-}
-
 Eigen::Vector3d Position(const Json& step, std::size_t i) {
   const Json& p = step["positions"][i];
   return {p[0].get<double>(), p[1].get<double>(), p[2].get<double>()};
@@ -104,10 +93,7 @@ Json WithoutTimings(Json steps) {
   return steps;
 }
 
-class NLayer : public ::testing::TestWithParam<std::string> {};
-
-TEST_P(NLayer, HasTwentyOrMoreRobotsAndRunsWithoutSolverFailures) {
-  const Json& r = Result(GetParam());
+void CheckSizeAndSetUp(const Json& r) {
   EXPECT_GE(r["model"]["robots"].size(), 20u);
   EXPECT_GE(r["model"]["layers"].size(), 3u);
   EXPECT_EQ(r["summary"]["solver_failures"].get<int>(), 0);
@@ -116,8 +102,7 @@ TEST_P(NLayer, HasTwentyOrMoreRobotsAndRunsWithoutSolverFailures) {
   EXPECT_TRUE(r["config"]["game"]["schedule"]["safeguard"].get<bool>());
 }
 
-TEST_P(NLayer, SafeguardKeepsTheTrueRobustLambda2FromDecreasing) {
-  const Json& r = Result(GetParam());
+void CheckRobustLambda2NeverDecreases(const Json& r) {
   const Json& steps = r["steps"];
   double before = RobustLambda2(r, steps[0]);
   EXPECT_GT(before, 0.0);
@@ -137,8 +122,7 @@ TEST_P(NLayer, SafeguardKeepsTheTrueRobustLambda2FromDecreasing) {
             steps[0]["lambda2_attacked"].get<double>());
 }
 
-TEST_P(NLayer, SafeguardRecordsEveryGuardedMoveAndCountsThem) {
-  const Json& r = Result(GetParam());
+void CheckSafeguardRecords(const Json& r) {
   std::map<std::string, int> counted;
   int halvings = 0;
   for (const auto& s : r["steps"])
@@ -175,8 +159,7 @@ TEST_P(NLayer, SafeguardRecordsEveryGuardedMoveAndCountsThem) {
   EXPECT_EQ(sum["halvings"].get<int>(), halvings);
 }
 
-TEST_P(NLayer, EveryPlayerMovesOnlyItsOwnRobots) {
-  const Json& r = Result(GetParam());
+void CheckPlayersMoveOnlyTheirOwnRobots(const Json& r) {
   const auto owners = Owners(r);
   const auto index = RobotIndex(r);
   const Json& steps = r["steps"];
@@ -202,8 +185,7 @@ TEST_P(NLayer, EveryPlayerMovesOnlyItsOwnRobots) {
   for (const auto& [player, robots] : owners) EXPECT_GT(moved_robots[player], 0) << player;
 }
 
-TEST_P(NLayer, AltitudesStayFixedAndTrueMinimumDistancesHold) {
-  const Json& r = Result(GetParam());
+void CheckAltitudesAndTrueMinimumDistances(const Json& r) {
   const auto index = RobotIndex(r);
   std::vector<double> altitude(index.size()), rho_in(index.size());
   std::vector<std::string> layer(index.size());
@@ -227,28 +209,72 @@ TEST_P(NLayer, AltitudesStayFixedAndTrueMinimumDistancesHold) {
     }
 }
 
-TEST_P(NLayer, TwoRunsOfTheSameConfigGiveIdenticalSteps) {
-  const Json& first = Result(GetParam());
-  const RunReport second = RunExample(GetParam());
-  EXPECT_EQ(WithoutTimings(first["steps"]).dump(), WithoutTimings(second.result["steps"]).dump());
-  EXPECT_EQ(first["model"].dump(), second.result["model"].dump());
-  EXPECT_EQ(first["notes"].dump(), second.result["notes"].dump());
-}
-
-TEST(NLayerUncontrolled, ALayerNobodyControlsStaysFixedAndIsNotedOnce) {
-  const Json& r = Result("n_layer/four_layers_split.yaml");
-  ASSERT_EQ(r["notes"].size(), 1u);
-  const std::string note = r["notes"][0];
-  EXPECT_NE(note.find("layer relay"), std::string::npos) << note;
-  EXPECT_NE(note.find("stay fixed"), std::string::npos) << note;
+// Robots that no player controls never move, and the run noted each layer
+// that has such robots, once.
+void CheckUncontrolledRobotsStayFixed(const Json& r) {
+  std::set<std::string> owned;
+  for (const auto& [player, robots] : Owners(r)) owned.insert(robots.begin(), robots.end());
   const auto index = RobotIndex(r);
-  for (const auto& id : {"relay.1", "relay.2", "relay.3"})
-    for (const auto& s : r["steps"])
-      EXPECT_EQ(Position(s, index.at(id)), Position(r["steps"][0], index.at(id))) << id;
-  EXPECT_TRUE(Result("n_layer/three_layers.yaml")["notes"].empty());
+  std::size_t layers_with_fixed = 0;
+  for (const auto& l : r["model"]["layers"]) {
+    bool any = false;
+    for (const auto& id : l["robots"]) {
+      if (owned.count(id)) continue;
+      any = true;
+      for (const auto& s : r["steps"])
+        EXPECT_EQ(Position(s, index.at(id)), Position(r["steps"][0], index.at(id))) << id;
+    }
+    layers_with_fixed += any;
+  }
+  EXPECT_EQ(r["notes"].size(), layers_with_fixed);
 }
 
-TEST(NLayerUncontrolled, TheNoteReachesTheObserverOnceBeforeTheRun) {
+// Steps and model of two runs of the same config, timings aside, are the
+// same bytes.
+void CheckIdentical(const Json& first, const Json& second) {
+  EXPECT_EQ(WithoutTimings(first["steps"]).dump(), WithoutTimings(second["steps"]).dump());
+  EXPECT_EQ(first["model"].dump(), second["model"].dump());
+  EXPECT_EQ(first["notes"].dump(), second["notes"].dump());
+  EXPECT_EQ(first["config"].dump(), second["config"].dump());
+}
+
+class NLayer : public ::testing::TestWithParam<std::string> {};
+
+// One test per example, so that each is run only twice: the checks above on
+// the first run, and the second run compared with it.
+TEST_P(NLayer, SafeguardedRunKeepsEveryInvariantAndRepeatsExactly) {
+  const Json first = RunExample(GetParam()).result;
+  {
+    SCOPED_TRACE("20 or more robots, linearized, safeguard on, no solver failure");
+    CheckSizeAndSetUp(first);
+  }
+  {
+    SCOPED_TRACE("the true robust λ₂ never decreases");
+    CheckRobustLambda2NeverDecreases(first);
+  }
+  {
+    SCOPED_TRACE("every guarded move is recorded and counted");
+    CheckSafeguardRecords(first);
+  }
+  {
+    SCOPED_TRACE("every player moves only its own robots");
+    CheckPlayersMoveOnlyTheirOwnRobots(first);
+  }
+  {
+    SCOPED_TRACE("robots nobody controls stay fixed");
+    CheckUncontrolledRobotsStayFixed(first);
+  }
+  {
+    SCOPED_TRACE("altitudes fixed, true minimum distances hold");
+    CheckAltitudesAndTrueMinimumDistances(first);
+  }
+  {
+    SCOPED_TRACE("a second run gives the same steps");
+    CheckIdentical(first, RunExample(GetParam()).result);
+  }
+}
+
+TEST(NLayerUncontrolled, ALayerNobodyControlsIsNotedOnceBeforeTheRun) {
   Document doc = LoadDocumentFile(ExamplePath("n_layer/four_layers_split.yaml"));
   ApplyOverride(doc, "game.schedule.max_steps=2");
   std::vector<std::string> notes;
@@ -259,9 +285,24 @@ TEST(NLayerUncontrolled, TheNoteReachesTheObserverOnceBeforeTheRun) {
     notes.push_back(n);
     steps_seen_at_note = steps;
   };
-  RunDocument(BuiltRegistry(), doc, options);
+  const Json r = RunDocument(BuiltRegistry(), doc, options).result;
   ASSERT_EQ(notes.size(), 1u);
   EXPECT_EQ(steps_seen_at_note, 0);
+  EXPECT_EQ(notes[0],
+            "layer relay: no player controls it; its 3 robots (relay.1, relay.2, relay.3) stay "
+            "fixed");
+  EXPECT_EQ(r["notes"], Json::array({notes[0]}));
+}
+
+TEST(NLayerUncontrolled, RobotsOfAControlledLayerLeftOutAreNotedToo) {
+  Document doc = LoadDocumentFile(ExamplePath("n_layer/four_layers_split.yaml"));
+  ApplyOverride(doc, "game.players[3].controls=[ugv.4, ugv.5]");
+  ApplyOverride(doc, "game.schedule.max_steps=1");
+  RunOptions options;
+  options.on_note = [](const std::string&) {};
+  const Json r = RunDocument(BuiltRegistry(), doc, options).result;
+  ASSERT_EQ(r["notes"].size(), 2u);
+  EXPECT_EQ(r["notes"][1], "layer ugv: no player controls ugv.8, ugv.9, ugv.10; they stay fixed");
 }
 
 TEST(NLayerUncontrolled, GigRunSaysSoOnStderr) {
@@ -330,7 +371,7 @@ TEST(NLayerBadInput, GigRunRefusesAPlayerClaimingAnotherPlayersLayer) {
 // sees the other group's robots and the UAVs above as fixed.
 TEST_P(NLayer, UnderPaperEveryPlayerWhoseFixedRobotsSpan3DIsFrozen) {
   Document doc = LoadDocumentFile(ExamplePath(GetParam()));
-  const std::size_t players = Result(GetParam())["config"]["game"]["players"].size();
+  const std::size_t players = doc.root["game"]["players"].size();
   for (std::size_t p = 0; p < players; ++p)
     ApplyOverride(doc, "game.players[" + std::to_string(p) + "].formulation=paper");
   ApplyOverride(doc, "game.schedule.max_steps=4");
