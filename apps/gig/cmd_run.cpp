@@ -31,6 +31,12 @@ void PrintSummary(const Json& result, const std::string& dir) {
             << "solves: " << s["solves"].get<int>() << " in " << num("solve_seconds") << " s"
             << ", solver failures: " << s["solver_failures"].get<int>() << "\n"
             << "time: " << num("wall_seconds") << " s\n";
+  if (s.contains("safeguard")) {
+    const Json& g = s["safeguard"];
+    std::cout << "safeguard: " << g["guarded"].get<int>() << " moves checked, "
+              << g["shrunk"].get<int>() << " shrunk, " << g["rejected"].get<int>()
+              << " refused (the player stayed)\n";
+  }
   if (!dir.empty()) std::cout << "results: " << dir << "/run.json, " << dir << "/steps.csv\n";
 }
 
