@@ -163,6 +163,8 @@ void CheckPlayersMoveOnlyTheirOwnRobots(const Json& r) {
   const auto owners = Owners(r);
   const auto index = RobotIndex(r);
   const Json& steps = r["steps"];
+  std::map<std::string, double> max_move;
+  for (const auto& p : r["config"]["game"]["players"]) max_move[p["name"]] = p["max_move"];
   std::map<std::string, int> moved_robots;
   for (std::size_t k = 1; k < steps.size(); ++k) {
     // Expected displacement of every robot: the sum of this step's moves.
@@ -173,7 +175,9 @@ void CheckPlayersMoveOnlyTheirOwnRobots(const Json& r) {
       for (auto it = m["move"].begin(); it != m["move"].end(); ++it) {
         EXPECT_TRUE(mine.count(it.key())) << m["player"] << " moved " << it.key() << " at step " << k;
         const Json& d = it.value();
-        expected[index.at(it.key())] += Eigen::Vector3d(d[0], d[1], d[2]);
+        const Eigen::Vector3d delta(d[0], d[1], d[2]);
+        EXPECT_LE(delta.norm(), max_move.at(m["player"]) + 1e-7) << it.key() << " step " << k;
+        expected[index.at(it.key())] += delta;
         if (d[0] != 0.0 || d[1] != 0.0) ++moved_robots[m["player"]];
       }
     }
@@ -257,7 +261,7 @@ TEST_P(NLayer, SafeguardedRunKeepsEveryInvariantAndRepeatsExactly) {
     CheckSafeguardRecords(first);
   }
   {
-    SCOPED_TRACE("every player moves only its own robots");
+    SCOPED_TRACE("every player moves only its own robots, each by at most max_move");
     CheckPlayersMoveOnlyTheirOwnRobots(first);
   }
   {
