@@ -32,9 +32,9 @@ class GIG_API Move {
   virtual void ApplyTo(State& state) const = 0;
   virtual double Size() const = 0;  // ∞-norm of the change
   virtual Json ToJson() const = 0;
-  // The same move scaled by `factor` in (0, 1] (a shorter step in the same
-  // direction), or null when the move cannot be scaled. Used by the step
-  // safeguard of the dynamics.
+  // The same move scaled by `factor` in [0, 1] (a shorter step in the same
+  // direction; 0: stay), or null when the move cannot be scaled (the
+  // default). Used by the step safeguard of the dynamics.
   virtual std::shared_ptr<const Move> Scaled(double factor) const;
 };
 

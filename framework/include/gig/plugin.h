@@ -35,7 +35,8 @@ inline constexpr const char* kConcept = "concept";
 }  // namespace kind
 
 // What a factory receives: its validated parameters, the game it belongs to
-// (null for kinds that do not need one: solvers, concepts, games themselves),
+// (null for kinds that do not need one: solvers, subgame concepts, games
+// themselves; the top game's concept gets it, e.g. for its step safeguard),
 // and the registry, to create plugins it is composed of.
 struct CreateContext {
   const Params& params;

@@ -28,7 +28,8 @@ double RobustValue(const Game& game, const Attacker* follower, const State& stat
 // Guards the moves of `records` (taken together from `state`; one record in
 // sequential order), `followers[i]` being what record i's player anticipates.
 // Records that were skipped or whose move is empty are left alone. Each
-// guarded record's move is replaced by the accepted one (scaled, or a stay)
+// guarded record's move is replaced by the accepted one (scaled, or a stay:
+// Scaled(0), null for a move that cannot be scaled)
 // and its `safeguard` is set to {robust_before, full_step_after,
 // robust_after, halvings, factor, outcome: accepted | shrunk | rejected}.
 void GuardMoves(const Game& game, const std::vector<MoveRecord*>& records,
