@@ -97,8 +97,15 @@ void CheckSizeAndSetUp(const Json& r) {
   EXPECT_GE(r["model"]["robots"].size(), 20u);
   EXPECT_GE(r["model"]["layers"].size(), 3u);
   EXPECT_EQ(r["summary"]["solver_failures"].get<int>(), 0);
-  for (const auto& p : r["config"]["game"]["players"])
+  for (const auto& p : r["config"]["game"]["players"]) {
     EXPECT_EQ(p["formulation"], "linearized") << p["name"];
+    // What RobustLambda2 assumes of the attack and the weights.
+    EXPECT_EQ(p["anticipates"]["follower"]["budget"], 1) << p["name"];
+    EXPECT_EQ(p["anticipates"]["follower"]["targets"], "all") << p["name"];
+  }
+  const Json& w = r["config"]["model"]["weight"];
+  EXPECT_FALSE(w["cap_below_c1"].get<bool>());
+  EXPECT_FALSE(w["cutoff_beyond_c2"].get<bool>());
   EXPECT_TRUE(r["config"]["game"]["schedule"]["safeguard"].get<bool>());
 }
 
