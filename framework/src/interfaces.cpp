@@ -41,4 +41,10 @@ DynamicsConcept::~DynamicsConcept() = default;
 ReactiveFollower::~ReactiveFollower() = default;
 Event::~Event() = default;
 
+std::vector<std::string> Player::Controls() const { return {}; }
+std::shared_ptr<const Move> Move::Scaled(double) const { return nullptr; }
+std::vector<std::string> Game::UncontrolledNotes(const std::vector<std::string>&) const {
+  return {};
+}
+
 }  // namespace gig

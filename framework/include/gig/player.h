@@ -37,6 +37,10 @@ class GIG_API Player : public PluginObject {
   // MAS operator's linearised weights) returns that approximation.
   virtual std::unique_ptr<State> AnticipatedState(const State& state,
                                                   const Response& response) const;
+  // The ids of the parts of the state this player may change (for the MAS
+  // game: robot ids). The engine refuses two players that share a part and
+  // tells the game which parts nobody controls. Empty: not declared.
+  virtual std::vector<std::string> Controls() const;
 };
 
 }  // namespace gig

@@ -68,6 +68,12 @@ Response OperatorPlayer::BestResponse(const State& state,
   if (IsUsable(response.solve.status)) {
     response.value = response.solve.y(0);
     deltas = DisplacementFromSolution(built, response.solve.y);
+    // The solver keeps ‖δᵢ‖ ≤ dᵧ only to its tolerance (about 1e-7 over);
+    // scaling such a row back onto the ball makes the move limit exact.
+    for (Eigen::Index q = 0; q < deltas.rows(); ++q) {
+      const double norm = deltas.row(q).norm();
+      if (norm > max_move_) deltas.row(q) *= max_move_ / norm;
+    }
   }
   response.move = std::make_shared<Displacement>(movable, deltas, ids);
   return response;

@@ -26,6 +26,7 @@ class OperatorPlayer : public Player {
   // The positions after the move with the linearised weights its SDP uses.
   std::unique_ptr<State> AnticipatedState(const State& state,
                                           const Response& response) const override;
+  std::vector<std::string> Controls() const override { return ids_; }
 
   static Schema ParamSchema();
   static std::unique_ptr<PluginObject> Create(const CreateContext& ctx);

@@ -12,17 +12,27 @@
 // any player's period) or at `max_steps`. Realised events act at the start
 // of their steps (before the updates) and, where they need to, after them;
 // the run does not stop at a fixed point while an event is still to come.
+// With `safeguard: true` every step
+// passes the monotone safeguard (safeguard.h) before it is applied: in
+// sequential order each player's move alone, in simultaneous order the moves
+// of the step together.
 #pragma once
 
 #include "gig/concept.h"
 #include "gig/plugin.h"
+#include "nash/safeguard.h"
 
 namespace gig::concepts {
 
 class Nash : public DynamicsConcept {
  public:
-  Nash(bool sequential, double tolerance, int max_steps)
-      : sequential_(sequential), tolerance_(tolerance), max_steps_(max_steps) {}
+  Nash(bool sequential, double tolerance, int max_steps, SafeguardOptions safeguard = {},
+       std::shared_ptr<const Game> game = nullptr)
+      : sequential_(sequential),
+        tolerance_(tolerance),
+        max_steps_(max_steps),
+        safeguard_(safeguard),
+        game_(std::move(game)) {}
   RunOutcome Run(std::vector<PlayerNode>& players, State& state, Solver& solver,
                  RunObserver& observer) override;
   int StepLimit() const override { return max_steps_; }
@@ -32,6 +42,8 @@ class Nash : public DynamicsConcept {
   bool sequential_;
   double tolerance_;
   int max_steps_;
+  SafeguardOptions safeguard_;
+  std::shared_ptr<const Game> game_;  // for the safeguard's values
 };
 
 }  // namespace gig::concepts

@@ -86,14 +86,21 @@ Response Stackelberg::GenerateScenarios(Player& leader, const Attacker& follower
       settled = true;
       break;
     }
-    // The reply beats the leader's value, yet it is in the working set: the
-    // solver's optimum is not accurate enough to separate them. Stop rather
-    // than loop; the gap is recorded.
-    if (!working.Add(reply.action)) break;
+    // The reply beats the leader's value, yet it is already in the working
+    // set: the value exceeds that action's own constraint by the solver's
+    // inaccuracy, and a new round would solve the same program. Settled to
+    // solver accuracy; the gap is recorded.
+    if (!working.Add(reply.action)) {
+      settled = true;
+      r.details["scenario_solver_gap"] = r.value - reply.value;
+      break;
+    }
   }
   r.solve.seconds = seconds;
   r.solve.iterations = iterations;
   if (IsUsable(r.solve.status) && !settled) {
+    // Not robust against every action: a failure, and the leader stays.
+    r.move = r.move ? r.move->Scaled(0.0) : nullptr;
     r.solve.status = SolveStatus::kIterationLimit;
     r.solve.solver_message = "scenario generation did not settle in " + std::to_string(rounds) +
                              " rounds: the follower's best reply (" + std::to_string(worst) +

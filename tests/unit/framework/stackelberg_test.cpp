@@ -209,5 +209,41 @@ TEST(StackelbergScenarios, TooFewRoundsIsARecordedFailureNotASilentAnswer) {
       << r.solve.solver_message;
 }
 
+// A leader whose value overstates its own worst case a little, as an
+// interior-point solver's does: the follower's reply is then "better" than
+// the value yet already anticipated, and a new round would change nothing.
+struct OverstatingRowPlayer : RowPlayer {
+  using RowPlayer::RowPlayer;
+  Response BestResponse(const State& s, const std::vector<std::shared_ptr<const Action>>& a,
+                        Solver& solver) override {
+    Response r = RowPlayer::BestResponse(s, a, solver);
+    r.value += 1e-5;
+    return r;
+  }
+};
+
+TEST(StackelbergScenarios, AReplyAlreadyAnticipatedSettlesToSolverAccuracy) {
+  const Matrix m = {{7, 5, 5}, {9, 1, 8}, {2, 9, 9}};
+  auto scenarios = MakeStackelberg("anticipation: scenarios");
+  OverstatingRowPlayer leader(m);
+  ColumnPlayer follower(m);
+  NoSolver solver;
+  Response r = scenarios->Respond(leader, &follower, Row{0}, solver);
+  EXPECT_TRUE(IsUsable(r.solve.status)) << r.solve.solver_message;
+  EXPECT_NEAR(r.value, 5, 1e-4);
+  EXPECT_NEAR(r.details["scenario_solver_gap"].get<double>(), 1e-5, 1e-9);
+}
+
+TEST(StackelbergScenarios, AnUnsettledResponseIsAFailureAndTheLeaderStays) {
+  const Matrix m = {{1, 9, 9, 9}, {9, 1, 9, 9}, {9, 9, 1, 9}, {9, 9, 9, 1}, {2, 2, 2, 2}};
+  auto scenarios = MakeStackelberg("anticipation: scenarios, max_rounds: 2");
+  RowPlayer leader(m);
+  ColumnPlayer follower(m);
+  NoSolver solver;
+  Response r = scenarios->Respond(leader, &follower, Row{0}, solver);
+  EXPECT_FALSE(IsUsable(r.solve.status));
+  EXPECT_EQ(r.move, nullptr);  // PickRow cannot scale: no move at all
+}
+
 }  // namespace
 }  // namespace gig
