@@ -30,6 +30,8 @@ add_subdirectory(plugins)
 add_subdirectory(games)
 add_subdirectory(attackers)
 add_subdirectory(apps)
+add_subdirectory(testing)
+include(cmake/GigInstall.cmake)
 
 if(GIG_BUILD_TESTS)
   enable_testing()

@@ -5,7 +5,7 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${GIG_EMBEDDED_CA
 file(READ ${GIG_EMBEDDED_CASE1} GIG_CASE1_TEXT)
 configure_file(gig/embedded_case1.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/embedded_case1.cpp @ONLY)
 
-add_executable(gig gig/main.cpp gig/cmd_run.cpp gig/cmd_plugins.cpp
+add_executable(gig gig/main.cpp gig/cmd_run.cpp gig/cmd_plugins.cpp gig/config_snippet.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/embedded_case1.cpp)
 target_include_directories(gig PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/gig)
 target_link_libraries(gig PRIVATE gig::framework Boost::program_options)

@@ -11,7 +11,6 @@ target_link_libraries(gig_framework
   PUBLIC Eigen3::Eigen yaml-cpp nlohmann_json::nlohmann_json
   PRIVATE Boost::filesystem ${CMAKE_DL_LIBS} Threads::Threads)
 target_compile_definitions(gig_framework PRIVATE
-  GIG_BUILD_PLUGIN_DIR="${GIG_PLUGIN_OUTPUT_DIR}"
-  GIG_INSTALL_PLUGIN_SUBDIR="lib/gig/plugins"
+  GIG_INSTALL_PLUGIN_SUBDIR="${GIG_PLUGIN_INSTALL_DIR}"
   GIG_VERSION="${PROJECT_VERSION}")
 set_target_properties(gig_framework PROPERTIES OUTPUT_NAME gig)

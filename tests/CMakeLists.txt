@@ -32,4 +32,8 @@ if(TARGET gig_mas)
   gig_add_test_suite(gig_integration_tests integration LIBS gig_mas)
   # The integration tests run the gig program and load the real plugins.
   add_dependencies(gig_integration_tests gig gig_csdp gig_concepts gig_mas_connectivity gig_jamming)
+  # The built-in plugins against the conformance kits (gig/testing), by name.
+  gig_add_test_suite(gig_conformance_tests conformance LIBS gig_testing)
+  add_dependencies(gig_conformance_tests gig_csdp gig_mas_connectivity gig_jamming)
 endif()
+add_subdirectory(install)

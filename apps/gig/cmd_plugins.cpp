@@ -3,8 +3,10 @@
 #include <boost/program_options.hpp>
 #include <iomanip>
 #include <iostream>
+#include <sstream>
 
 #include "commands.h"
+#include "config_snippet.h"
 #include "gig/config.h"
 #include "gig/error.h"
 #include "gig/registry.h"
@@ -53,7 +55,7 @@ void PrintSchema(const Schema& schema, const std::string& indent) {
 int PluginsCommand(const std::vector<std::string>& args) {
   po::options_description opts(
       "gig plugins [NAME]\n\nLists every plugin found (kind, version, summary), or the "
-      "parameters of plugin NAME.\n\nOptions");
+      "parameters of plugin NAME and an example config section for it.\n\nOptions");
   opts.add_options()("help,h", "show this help")("name", po::value<std::string>(), "a plugin name");
   po::positional_options_description pos;
   pos.add("name", 1);
@@ -92,6 +94,9 @@ int PluginsCommand(const std::vector<std::string>& args) {
     PrintSchema(*info->schema, "  ");
   else
     std::cout << "  (none)\n";
+  std::cout << "\nExample (every key at its default, generated from the schema):\n\n";
+  std::istringstream snippet(ConfigSnippet(registry, *info));
+  for (std::string line; std::getline(snippet, line);) std::cout << "    " << line << "\n";
   return kExitOk;
 }
 

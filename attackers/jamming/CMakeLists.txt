@@ -1,4 +1,4 @@
 add_library(gig_jamming_impl STATIC jamming_exact.cpp)
 target_include_directories(gig_jamming_impl PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(gig_jamming_impl PUBLIC gig_mas)
-gig_add_plugin(NAME gig_jamming SOURCES plugin_manifest.cpp LIBS gig_jamming_impl)
+gig_add_plugin(NAME gig_jamming KIND attacker SOURCES plugin_manifest.cpp LIBS gig_jamming_impl)

@@ -69,6 +69,39 @@ std::string WithArticle(const std::string& word) {
   return (vowel ? "an " : "a ") + word;
 }
 
+// The file of the library this code is in (libgig.so), "" if unknown. A
+// function of this file, not an inline one, so that the address is ours.
+std::string ThisLibraryPath() {
+  Dl_info info;
+  if (dladdr(reinterpret_cast<void*>(&ThisLibraryPath), &info) == 0 ||
+      info.dli_fname == nullptr) {
+    return "";
+  }
+  return Canonical(info.dli_fname);
+}
+
+// A library built with gig_add_plugin(KIND ...) says which kinds it makes
+// (gig_plugin_kinds, comma-separated); every plugin of its manifest must be
+// of one of them. Libraries without that symbol are not checked.
+void CheckDeclaredKinds(const boost::dll::shared_library& library,
+                        const Manifest& manifest, const std::string& path) {
+  if (!library.has("gig_plugin_kinds")) return;
+  const char* text = library.get<const char*()>("gig_plugin_kinds")();
+  std::vector<std::string> kinds;
+  std::stringstream stream(text ? text : "");
+  for (std::string kind; std::getline(stream, kind, ',');) {
+    if (!kind.empty()) kinds.push_back(kind);
+  }
+  for (const PluginSpec& spec : manifest.plugins) {
+    if (std::find(kinds.begin(), kinds.end(), spec.kind) != kinds.end()) continue;
+    throw PluginError(path + ": plugin '" + spec.name + "' is " +
+                      WithArticle(spec.kind) +
+                      " plugin, but the library was built with gig_add_plugin(KIND " +
+                      Join(kinds) + "): make the KIND of its CMakeLists.txt and the "
+                      "kind in its manifest agree");
+  }
+}
+
 // The loaded library and the manifest inside it.
 struct LoadedLibrary {
   boost::dll::shared_library library;
@@ -82,17 +115,21 @@ Registry::~Registry() = default;
 
 std::vector<std::string> Registry::DefaultSearchPath() {
   std::vector<std::string> candidates;
-#ifdef GIG_BUILD_PLUGIN_DIR
-  {
-    boost::system::error_code ec;
-    if (fs::is_directory(GIG_BUILD_PLUGIN_DIR, ec)) {
-      candidates.push_back(GIG_BUILD_PLUGIN_DIR);
-    }
-  }
-#endif
 #ifndef GIG_INSTALL_PLUGIN_SUBDIR
 #define GIG_INSTALL_PLUGIN_SUBDIR "lib/gig/plugins"
 #endif
+  // Beside this library (libgig.so): <libdir>/gig/plugins. In the build
+  // tree that is the build's plugin folder, in a prefix the installed one;
+  // it also serves programs that link libgig.so but live elsewhere (a
+  // plugin's own tests). An installed gig never looks into a build tree.
+  {
+    const std::string library = ThisLibraryPath();
+    if (!library.empty()) {
+      candidates.push_back(
+          (fs::path(library).parent_path() / "gig" / "plugins").string());
+    }
+  }
+  // Beside the program: <exe>/../<libdir>/gig/plugins.
   {
     boost::system::error_code ec;
     fs::path program = boost::dll::program_location(ec);
@@ -213,6 +250,8 @@ void Registry::LoadLibrary(const std::string& path) {
                       ", this gig has ABI " + std::to_string(ours) +
                       ": rebuild the plugin against this gig");
   }
+
+  CheckDeclaredKinds(loaded->library, *manifest, canonical);
 
   std::shared_ptr<void> holder = loaded;
   libraries_.push_back(holder);

@@ -10,7 +10,8 @@ target_include_directories(gig_mas PUBLIC
   $<INSTALL_INTERFACE:include>)
 target_link_libraries(gig_mas PUBLIC gig::framework PRIVATE Boost::boost)
 set_target_properties(gig_mas PROPERTIES OUTPUT_NAME gig-mas)
+add_library(gig::mas ALIAS gig_mas)  # the name plugins link, in the tree and installed
 
-gig_add_plugin(NAME gig_mas_connectivity
+gig_add_plugin(NAME gig_mas_connectivity KIND game player weight
   SOURCES src/plugin_manifest.cpp src/exponential_decay.cpp src/operator_player.cpp
   LIBS gig_mas)

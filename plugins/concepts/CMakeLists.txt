@@ -1,2 +1,2 @@
-gig_add_plugin(NAME gig_concepts SOURCES nash/nash.cpp stackelberg/stackelberg.cpp manifest.cpp)
+gig_add_plugin(NAME gig_concepts KIND concept SOURCES nash/nash.cpp stackelberg/stackelberg.cpp manifest.cpp)
 target_include_directories(gig_concepts PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

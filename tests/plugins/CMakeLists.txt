@@ -4,13 +4,18 @@
 # see them; they are not installed.
 set(GIG_TEST_PLUGIN_OUTPUT_DIR ${CMAKE_BINARY_DIR}/tests/plugins)
 
-# gig_add_test_plugin(<file-name> <source> [DEFINITIONS <defs...>])
+# gig_add_test_plugin(<file-name> <source> [KIND <kinds...>] [DEFINITIONS <defs...>])
 # builds libgig-<file-name>.so from <source>.
 set(GIG_TEST_PLUGIN_TARGETS "")
 function(gig_add_test_plugin file_name source)
-  cmake_parse_arguments(T "" "" "DEFINITIONS" ${ARGN})
+  cmake_parse_arguments(T "" "" "KIND;DEFINITIONS" ${ARGN})
   string(REPLACE "-" "_" target "gig_${file_name}_plugin")
-  gig_add_plugin(NAME ${target} SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/${source})
+  set(kind_args "")
+  if(T_KIND)
+    set(kind_args KIND ${T_KIND})
+  endif()
+  gig_add_plugin(NAME ${target} ${kind_args} NO_INSTALL
+    SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/${source})
   set_target_properties(${target} PROPERTIES
     OUTPUT_NAME ${file_name}
     LIBRARY_OUTPUT_DIRECTORY ${GIG_TEST_PLUGIN_OUTPUT_DIR})
@@ -31,6 +36,8 @@ gig_add_test_plugin(test-throwing throwing.cpp)          # factories that fail
 gig_add_test_plugin(test-wrong-kind wrong_kind.cpp)      # says solver, makes none
 gig_add_test_plugin(test-not-a-plugin not_a_plugin.cpp)  # exports nothing
 gig_add_test_plugin(test-failing-player failing_player.cpp)  # throws mid-run
+gig_add_test_plugin(test-kind-mismatch kind_mismatch.cpp
+  KIND attacker)                                         # built as attacker, manifest says solver
 
 # For suites defined after this folder (tests/CMakeLists.txt adds it first).
 set(GIG_TEST_PLUGIN_TARGETS ${GIG_TEST_PLUGIN_TARGETS} PARENT_SCOPE)

@@ -64,10 +64,26 @@ struct Manifest {
 
 // Use once per plugin library, in a .cpp:
 //   GIG_PLUGIN_MANIFEST(BuildManifest)   where  gig::Manifest BuildManifest();
+//
+// When the library is built with gig_add_plugin(... KIND <kinds>) (see
+// cmake/GigPlugin.cmake), GIG_PLUGIN_KINDS holds those kinds ("attacker",
+// "player,solver") and the library also exports gig_plugin_kinds: the
+// registry then refuses, at load, a manifest with a plugin of another kind.
+#ifdef GIG_PLUGIN_KINDS
+#define GIG_PLUGIN_DETAIL_KINDS                                              \
+  extern "C" __attribute__((visibility("default"))) const char*             \
+  gig_plugin_kinds() {                                                       \
+    return GIG_PLUGIN_KINDS;                                                 \
+  }
+#else
+#define GIG_PLUGIN_DETAIL_KINDS
+#endif
+
 #define GIG_PLUGIN_MANIFEST(builder)                                      \
   extern "C" __attribute__((visibility("default"))) int gig_plugin_abi() { \
     return GIG_FRAMEWORK_ABI_VERSION;                                     \
   }                                                                       \
+  GIG_PLUGIN_DETAIL_KINDS                                                 \
   extern "C" __attribute__((visibility("default")))                       \
   const ::gig::Manifest* gig_plugin_manifest() {                          \
     static const ::gig::Manifest manifest = builder();                    \

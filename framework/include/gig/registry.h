@@ -1,8 +1,9 @@
 // The plugin registry: finds plugin libraries, checks their ABI, reads their
 // manifests and makes objects from them.
 //
-// Search order: the build tree's plugin folder, the install prefix's plugin
-// folder (both relative to the running executable), then every folder in
+// Search order: <libdir>/gig/plugins beside the libgig.so in use (the build
+// tree's plugin folder, or the install prefix's), the same folder relative to
+// the running executable (<exe>/../lib/gig/plugins), then every folder in
 // GIG_PLUGIN_PATH (colon-separated), then folders added explicitly. The first
 // plugin of a name wins; a later one of the same name is reported as shadowed.
 // Every object created holds a reference to its library, so a library stays

@@ -32,4 +32,4 @@ set_target_properties(gig_csdp_impl PROPERTIES
   CXX_VISIBILITY_PRESET hidden
   VISIBILITY_INLINES_HIDDEN ON)
 
-gig_add_plugin(NAME gig_csdp SOURCES csdp_plugin.cpp LIBS gig_csdp_impl)
+gig_add_plugin(NAME gig_csdp KIND solver SOURCES csdp_plugin.cpp LIBS gig_csdp_impl)

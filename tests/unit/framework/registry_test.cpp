@@ -176,6 +176,32 @@ TEST(RegistryTest, WrongAbiLibraryIsRefusedNamingFileAndBothVersions) {
   dlclose(handle);
 }
 
+TEST(RegistryTest, ManifestKindOtherThanTheBuiltKindIsRefusedAtLoad) {
+  Registry registry;
+  try {
+    registry.LoadLibrary(Lib("test-kind-mismatch"));
+    ADD_FAILURE() << "a library whose manifest contradicts its KIND was accepted";
+  } catch (const PluginError& e) {
+    EXPECT_EQ(std::string(e.what()),
+              Lib("test-kind-mismatch") +
+                  ": plugin 'test-kind-mismatch' is a solver plugin, but the "
+                  "library was built with gig_add_plugin(KIND attacker): make "
+                  "the KIND of its CMakeLists.txt and the kind in its manifest "
+                  "agree");
+  }
+  EXPECT_TRUE(registry.List().empty());
+}
+
+TEST(RegistryTest, BuiltInLibrariesDeclareTheKindsTheyMake) {
+  // Every built-in library is built with KIND; loading them all passes the
+  // check, so each manifest agrees with its CMakeLists.txt.
+  Registry registry;
+  registry.Discover({fs::canonical(std::string(GIG_BINARY_DIR) + "/lib/gig/plugins").string()});
+  EXPECT_TRUE(registry.problems().empty())
+      << ::testing::PrintToString(registry.problems());
+  EXPECT_NE(registry.Find("nash"), nullptr);
+}
+
 TEST(RegistryTest, LibraryWithoutManifestIsRefusedAsNotAPlugin) {
   Registry registry;
   try {
@@ -227,13 +253,17 @@ TEST(RegistryTest, DiscoverRecordsBadFilesAndRegistersGoodOnes) {
   }
   EXPECT_EQ(registry.Find("test-wrong-abi-solver"), nullptr);
 
+  EXPECT_EQ(registry.Find("test-kind-mismatch"), nullptr);
+
   const std::vector<std::string>& problems = registry.problems();
-  ASSERT_EQ(problems.size(), 2u) << ::testing::PrintToString(problems);
-  // Files are visited in name order: not-a-plugin before wrong-abi.
-  EXPECT_TRUE(Contains(problems[0], Lib("test-not-a-plugin"))) << problems[0];
-  EXPECT_TRUE(Contains(problems[0], "not a gig plugin")) << problems[0];
-  EXPECT_TRUE(Contains(problems[1], Lib("test-wrong-abi"))) << problems[1];
-  EXPECT_TRUE(Contains(problems[1], "ABI 999")) << problems[1];
+  ASSERT_EQ(problems.size(), 3u) << ::testing::PrintToString(problems);
+  // Files are visited in name order: kind-mismatch, not-a-plugin, wrong-abi.
+  EXPECT_TRUE(Contains(problems[0], Lib("test-kind-mismatch"))) << problems[0];
+  EXPECT_TRUE(Contains(problems[0], "KIND attacker")) << problems[0];
+  EXPECT_TRUE(Contains(problems[1], Lib("test-not-a-plugin"))) << problems[1];
+  EXPECT_TRUE(Contains(problems[1], "not a gig plugin")) << problems[1];
+  EXPECT_TRUE(Contains(problems[2], Lib("test-wrong-abi"))) << problems[2];
+  EXPECT_TRUE(Contains(problems[2], "ABI 999")) << problems[2];
 }
 
 TEST(RegistryTest, DiscoverSkipsMissingFoldersAndFilesNotNamedLikePlugins) {

@@ -1,0 +1,123 @@
+#include "config_snippet.h"
+
+#include <sstream>
+
+#include "gig/config.h"
+#include "gig/params.h"
+#include "gig/plugin.h"
+
+namespace gig::app {
+
+namespace {
+
+// One line of YAML: a default (flow style) or a placeholder for a required key.
+std::string ValueText(const ParamSpec& p) {
+  if (p.default_value) {
+    YAML::Emitter out;
+    out << YAML::Flow << *p.default_value;
+    return out.c_str();
+  }
+  switch (p.type) {
+    case ParamType::kBool: return "false";
+    case ParamType::kInt: return "<integer>";
+    case ParamType::kDouble: return "<number>";
+    case ParamType::kEnum: return p.choices.empty() ? "<choice>" : p.choices.front();
+    case ParamType::kNumberList: return "[<number>, <number>]";
+    case ParamType::kList:
+      if (p.element_type) return "[<" + std::string(ToString(*p.element_type)) + ">]";
+      return "[]";
+    default: return "<" + std::string(ToString(p.type)) + ">";
+  }
+}
+
+std::string Comment(const ParamSpec& p) {
+  std::string text = "  # ";
+  if (p.required) text += "required: ";
+  text += p.doc;
+  if (p.type == ParamType::kEnum) {
+    text += " (";
+    for (std::size_t i = 0; i < p.choices.size(); ++i) text += (i ? " | " : "") + p.choices[i];
+    text += ")";
+  }
+  return text;
+}
+
+void WriteKeys(std::ostringstream& out, const Registry& registry, const Schema& schema,
+               const std::string& indent, std::string first_prefix);
+
+// `key: value` or a nested block for one parameter.
+void WriteKey(std::ostringstream& out, const Registry& registry, const ParamSpec& p,
+              const std::string& indent, const std::string& prefix) {
+  if (!p.slot_kind.empty()) {
+    // A nested plugin: its own keys at their defaults.
+    std::vector<PluginInfo> candidates = registry.List(p.slot_kind);
+    if (!candidates.empty() && candidates.front().schema) {
+      out << prefix << p.key << ":" << Comment(p) << "\n";
+      out << indent << "  plugin: " << candidates.front().name << "\n";
+      WriteKeys(out, registry, *candidates.front().schema, indent + "  ", indent + "  ");
+      return;
+    }
+  }
+  if (p.element && p.type == ParamType::kObject && !p.default_value) {
+    out << prefix << p.key << ":" << Comment(p) << "\n";
+    WriteKeys(out, registry, *p.element, indent + "  ", indent + "  ");
+    return;
+  }
+  if (p.element && p.type == ParamType::kList && p.required) {
+    out << prefix << p.key << ":" << Comment(p) << "\n";
+    WriteKeys(out, registry, *p.element, indent + "    ", indent + "  - ");
+    return;
+  }
+  out << prefix << p.key << ": " << ValueText(p) << Comment(p) << "\n";
+}
+
+// Every key of `schema`; the first line starts with `first_prefix` (a list
+// item's "- "), the others with `indent`.
+void WriteKeys(std::ostringstream& out, const Registry& registry, const Schema& schema,
+               const std::string& indent, std::string first_prefix) {
+  for (const ParamSpec& p : schema.specs()) {
+    WriteKey(out, registry, p, indent, first_prefix);
+    first_prefix = indent;
+  }
+}
+
+}  // namespace
+
+std::string ConfigSnippet(const Registry& registry, const PluginInfo& info) {
+  static const Schema kNone;
+  const Schema& schema = info.schema ? *info.schema : kNone;
+  std::ostringstream out;
+  if (info.kind == kind::kGame) {
+    out << "model:\n  game: " << info.name << "\n";
+    WriteKeys(out, registry, schema, "  ", "  ");
+  } else if (info.kind == kind::kPlayer) {
+    out << "game:\n  players:\n    - name: P1\n      plugin: " << info.name << "\n";
+    WriteKeys(out, registry, schema, "      ", "      ");
+  } else if (info.kind == kind::kAttacker) {
+    out << "game:\n  players:\n    - name: P1\n      # ... the player's own keys\n"
+        << "      anticipates:\n        concept: stackelberg\n        follower:\n"
+        << "          plugin: " << info.name << "\n";
+    WriteKeys(out, registry, schema, "          ", "          ");
+  } else if (info.kind == kind::kSolver) {
+    out << "solver:\n  plugin: " << info.name << "\n";
+    WriteKeys(out, registry, schema, "  ", "  ");
+  } else if (info.kind == kind::kConcept) {
+    // A dynamics concept solves the top game (game.concept), a subgame
+    // concept a player's subgame (anticipates.concept); both take these keys.
+    out << "# the top game (game.concept) or a player's subgame (anticipates.concept)\n"
+        << "game:\n  concept: " << info.name << "\n";
+    WriteKeys(out, registry, schema, "  ", "  ");
+  } else {
+    // A family's own kind: the key of whichever schema has a slot of it.
+    std::string key = info.kind;
+    for (const PluginInfo& other : registry.List())
+      if (other.schema)
+        for (const ParamSpec& p : other.schema->specs())
+          if (p.slot_kind == info.kind) key = p.key;
+    out << key << ":\n  plugin: " << info.name << "\n";
+    WriteKeys(out, registry, schema, "  ", "  ");
+  }
+  return out.str();
+}
+
+}  // namespace gig::app

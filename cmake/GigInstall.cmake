@@ -1,0 +1,54 @@
+# `cmake --install`: the gig program, libgig (gig::framework), the MAS game
+# library (gig::mas, which MAS plugins link), the conformance kits
+# (gig::testing), the headers, the built-in plugins (gig_add_plugin installs
+# each into <libdir>/gig/plugins) and the CMake package config, so that out
+# of tree
+#   find_package(gig REQUIRED)
+#   gig_add_plugin(NAME my-attacker KIND attacker SOURCES my_attacker.cpp LIBS gig::mas)
+# builds a plugin. Installed binaries find their libraries through RPATHs
+# relative to themselves, so a prefix can be moved.
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+
+set(GIG_CMAKE_INSTALL_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/gig)
+
+set_target_properties(gig_framework PROPERTIES
+  EXPORT_NAME framework
+  INSTALL_RPATH "$ORIGIN")
+set_target_properties(gig_mas PROPERTIES
+  EXPORT_NAME mas
+  INSTALL_RPATH "$ORIGIN")
+set_target_properties(gig PROPERTIES
+  EXPORT_NAME gig
+  INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
+
+install(TARGETS gig gig_framework gig_mas gig_testing EXPORT gigTargets
+  RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(DIRECTORY
+    ${PROJECT_SOURCE_DIR}/framework/include/gig
+    ${PROJECT_SOURCE_DIR}/games/mas_connectivity/include/gig
+    ${PROJECT_SOURCE_DIR}/testing/include/gig
+  DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}
+  FILES_MATCHING PATTERN "*.h")
+install(EXPORT gigTargets NAMESPACE gig:: DESTINATION ${GIG_CMAKE_INSTALL_DIR})
+
+# The ABI the installed headers stamp on plugins, for the package's users.
+file(STRINGS ${PROJECT_SOURCE_DIR}/framework/include/gig/plugin.h abi_line
+  REGEX "^#define GIG_FRAMEWORK_ABI_VERSION [0-9]+")
+string(REGEX REPLACE ".* ([0-9]+)$" "\\1" GIG_FRAMEWORK_ABI_VERSION "${abi_line}")
+
+configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/gigConfig.cmake.in
+  ${PROJECT_BINARY_DIR}/cmake/gigConfig.cmake
+  INSTALL_DESTINATION ${GIG_CMAKE_INSTALL_DIR}
+  PATH_VARS GIG_PLUGIN_INSTALL_DIR CMAKE_INSTALL_BINDIR)
+# 0.x: a minor version may break plugins (the ABI check says so at load).
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/cmake/gigConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion)
+install(FILES
+    ${PROJECT_BINARY_DIR}/cmake/gigConfig.cmake
+    ${PROJECT_BINARY_DIR}/cmake/gigConfigVersion.cmake
+    ${PROJECT_SOURCE_DIR}/cmake/GigPlugin.cmake
+  DESTINATION ${GIG_CMAKE_INSTALL_DIR})

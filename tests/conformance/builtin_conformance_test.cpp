@@ -1,0 +1,10 @@
+// The built-in plugins against the conformance kits (gig/testing/*.h), the
+// same checks an out-of-tree plugin runs. A new plugin adds one line here.
+#include "gig/testing/gtest.h"
+
+GIG_ATTACKER_CONFORMANCE(JammingExactBudget1, "jamming-exact", "{budget: 1}")
+GIG_ATTACKER_CONFORMANCE(JammingExactBudget2, "jamming-exact", "{budget: 2}")
+GIG_PLAYER_CONFORMANCE(MasOperatorPaper, "mas-operator", "{controls: [ugv]}")
+GIG_PLAYER_CONFORMANCE(MasOperatorLinearized, "mas-operator",
+                       "{controls: [uav, ugv.1], formulation: linearized, max_move: 0.3}")
+GIG_SOLVER_CONFORMANCE(Csdp, "csdp", "{}")

@@ -1,0 +1,55 @@
+#!/usr/bin/env bash
+# gig as a user gets it: install into a temporary prefix, build
+# examples/out_of_tree_plugin against it with a separate CMake invocation,
+# run its conformance tests, then move the prefix (the installed files find
+# each other relatively) and run its config with the installed gig, the
+# example's plugins found through GIG_PLUGIN_PATH.
+#
+# Usage: out_of_tree_test.sh <gig build dir> <gig source dir> <run checker>
+#        [<C++ compiler> [<compiler launcher>]]
+# Works in <gig build dir>/tests/install/out-of-tree, emptied first: a fixed
+# folder, so that a compiler cache sees the same paths every time.
+set -euo pipefail
+build=$1 source=$2 checker=$3 cxx=${4:-} launcher=${5:-}
+
+work=$build/tests/install/out-of-tree
+rm -rf "$work"
+mkdir -p "$work"
+step() { echo "== $*"; }
+
+step "install gig into $work/prefix"
+cmake --install "$build" --prefix "$work/prefix" > "$work/install.log"
+echo "installed $(wc -l < "$work/install.log") files ($SECONDS s)"
+
+step "build the example against it"
+args=(-S "$source/examples/out_of_tree_plugin" -B "$work/example"
+      -DCMAKE_BUILD_TYPE=Release -DCMAKE_PREFIX_PATH="$work/prefix")
+[ -n "$cxx" ] && args+=(-DCMAKE_CXX_COMPILER="$cxx")
+[ -n "$launcher" ] && args+=(-DCMAKE_CXX_COMPILER_LAUNCHER="$launcher")
+cmake "${args[@]}" > "$work/configure.log" || { cat "$work/configure.log"; exit 1; }
+cmake --build "$work/example" -j 2 > "$work/build.log" || { cat "$work/build.log"; exit 1; }
+echo "configured and built ($SECONDS s)"
+plugins=$work/example/lib/gig/plugins
+for f in libgig-random-jammer.so libgig-huddle.so; do
+  [ -f "$plugins/$f" ] || { echo "missing $plugins/$f"; exit 1; }
+done
+
+step "the example's conformance tests"
+ctest --test-dir "$work/example" --output-on-failure
+
+step "move the prefix; the installed gig finds its libraries and plugins"
+mv "$work/prefix" "$work/moved"
+prefix=$work/moved
+gig=$prefix/bin/gig
+listing=$(GIG_PLUGIN_PATH="$plugins" "$gig" plugins 2>&1)
+echo "$listing"
+for name in random-jammer huddle csdp mas-connectivity jamming-exact nash; do
+  grep -q "^$name " <<< "$listing" || { echo "gig plugins does not list $name"; exit 1; }
+done
+if grep -q "warning" <<< "$listing"; then echo "gig plugins warned"; exit 1; fi
+GIG_PLUGIN_PATH="$plugins" "$gig" plugins random-jammer
+
+step "run the example's config with the installed gig"
+GIG_PLUGIN_PATH="$plugins" "$gig" run "$source/examples/out_of_tree_plugin/config.yaml" \
+  -o "$work/out"
+"$checker" "$work/out/run.json" "$plugins" "$prefix"
