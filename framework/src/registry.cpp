@@ -344,8 +344,15 @@ const PluginSpec& Registry::Require(const std::string& name,
       }
     }
     if (!suggestion.empty()) message += "; did you mean '" + suggestion + "'?";
-    throw ConfigError(path, message + (suggestion.empty() ? "; " : " ") + listing,
-                      line);
+    message += (suggestion.empty() ? "; " : " ") + listing;
+    // The plugin may be in a library that was refused (another ABI, ...):
+    // say so, with the library's file and what to do.
+    if (!problems_.empty()) {
+      message += "; plugin files that could not be used: ";
+      for (std::size_t i = 0; i < problems_.size(); ++i)
+        message += (i ? "; " : "") + problems_[i];
+    }
+    throw ConfigError(path, message, line);
   }
   const Entry& entry = *found->second;
   if (!kind.empty() && entry.info.kind != kind) {
@@ -391,9 +398,12 @@ std::shared_ptr<PluginObject> Registry::CreateObject(
   } catch (const ConfigError& e) {
     throw ConfigError(e.path(), e.message(), e.line(), e.file());
   } catch (const std::exception& e) {
-    throw PluginError(who + " failed to create: " + std::string(e.what()));
+    throw PluginError(who + " failed to create: " + std::string(e.what()) +
+                      " (its factory threw; `gig plugins " + name +
+                      "` shows the parameters it takes)");
   } catch (...) {
-    throw PluginError(who + " failed to create: unknown exception");
+    throw PluginError(who + " failed to create: unknown exception (its factory threw; `gig plugins " +
+                      name + "` shows the parameters it takes)");
   }
   if (!made) throw PluginError(who + " returned nothing");
 

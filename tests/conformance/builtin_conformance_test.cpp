@@ -8,3 +8,5 @@ GIG_PLAYER_CONFORMANCE(MasOperatorPaper, "mas-operator", "{controls: [ugv]}")
 GIG_PLAYER_CONFORMANCE(MasOperatorLinearized, "mas-operator",
                        "{controls: [uav, ugv.1], formulation: linearized, max_move: 0.3}")
 GIG_SOLVER_CONFORMANCE(Csdp, "csdp", "{}")
+GIG_ATTACKER_CONFORMANCE(JammingExactCrossLayer, "jamming-exact",
+                         "{budget: 2, targets: cross-layer}", {.greedy_over_actions = true})

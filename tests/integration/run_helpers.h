@@ -40,8 +40,10 @@ struct CommandResult {
 };
 
 // Runs `gig <args>` from the build tree; returns its exit status and output.
-inline CommandResult RunGig(const std::string& args) {
-  const std::string cmd = std::string(GIG_BINARY_DIR) + "/bin/gig " + args + " 2>&1";
+// `env` ("NAME=value ...") is set for that command only.
+inline CommandResult RunGig(const std::string& args, const std::string& env = "") {
+  const std::string cmd =
+      (env.empty() ? "" : env + " ") + std::string(GIG_BINARY_DIR) + "/bin/gig " + args + " 2>&1";
   CommandResult r;
   std::unique_ptr<FILE, int (*)(FILE*)> pipe(popen(cmd.c_str(), "r"), pclose);
   if (!pipe) return r;

@@ -4,18 +4,19 @@
 # see them; they are not installed.
 set(GIG_TEST_PLUGIN_OUTPUT_DIR ${CMAKE_BINARY_DIR}/tests/plugins)
 
-# gig_add_test_plugin(<file-name> <source> [KIND <kinds...>] [DEFINITIONS <defs...>])
+# gig_add_test_plugin(<file-name> <source> [KIND <kinds...>] [DEFINITIONS <defs...>]
+#                     [LIBS <targets...>])
 # builds libgig-<file-name>.so from <source>.
 set(GIG_TEST_PLUGIN_TARGETS "")
 function(gig_add_test_plugin file_name source)
-  cmake_parse_arguments(T "" "" "KIND;DEFINITIONS" ${ARGN})
+  cmake_parse_arguments(T "" "" "KIND;DEFINITIONS;LIBS" ${ARGN})
   string(REPLACE "-" "_" target "gig_${file_name}_plugin")
   set(kind_args "")
   if(T_KIND)
     set(kind_args KIND ${T_KIND})
   endif()
   gig_add_plugin(NAME ${target} ${kind_args} NO_INSTALL
-    SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/${source})
+    SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/${source} LIBS ${T_LIBS})
   set_target_properties(${target} PROPERTIES
     OUTPUT_NAME ${file_name}
     LIBRARY_OUTPUT_DIRECTORY ${GIG_TEST_PLUGIN_OUTPUT_DIR})
@@ -36,6 +37,10 @@ gig_add_test_plugin(test-throwing throwing.cpp)          # factories that fail
 gig_add_test_plugin(test-wrong-kind wrong_kind.cpp)      # says solver, makes none
 gig_add_test_plugin(test-not-a-plugin not_a_plugin.cpp)  # exports nothing
 gig_add_test_plugin(test-failing-player failing_player.cpp)  # throws mid-run
+if(TARGET gig_mas)
+  gig_add_test_plugin(test-misbehaving misbehaving.cpp KIND attacker player
+    LIBS gig_mas)                                        # break the conformance rules
+endif()
 gig_add_test_plugin(test-kind-mismatch kind_mismatch.cpp
   KIND attacker)                                         # built as attacker, manifest says solver
 
@@ -45,7 +50,7 @@ set(GIG_TEST_PLUGIN_TARGETS ${GIG_TEST_PLUGIN_TARGETS} PARENT_SCOPE)
 # The framework suite loads these at run time: build them with it. Deferred to
 # the end of tests/, where the suite exists.
 function(gig_test_plugins_add_dependencies)
-  foreach(suite gig_framework_tests gig_integration_tests)
+  foreach(suite gig_framework_tests gig_integration_tests gig_conformance_tests)
     if(TARGET ${suite})
       add_dependencies(${suite} ${ARGN})
     endif()

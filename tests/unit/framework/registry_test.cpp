@@ -331,7 +331,26 @@ TEST(RegistryTest, KindWithoutPluginsSaysWhereItSearched) {
     EXPECT_EQ(e.message(),
               "unknown game plugin 'mas-connectivity'; available game "
               "plugins: none found (searched: " +
-                  kPluginDir + ", " + dir.str() + "/missing)");
+                  kPluginDir + ", " + dir.str() +
+                  "/missing); plugin files that could not be used: " +
+                  registry.problems()[0] + "; " + registry.problems()[1] + "; " +
+                  registry.problems()[2]);
+  }
+}
+
+TEST(RegistryTest, UnknownNameFromARefusedLibrarySaysWhyTheLibraryWasRefused) {
+  Registry registry;
+  registry.Discover({kPluginDir});
+  try {
+    registry.Require("test-wrong-abi-solver", kind::kSolver, "solver.plugin", 3);
+    ADD_FAILURE();
+  } catch (const ConfigError& e) {
+    EXPECT_TRUE(Contains(e.message(), "unknown solver plugin 'test-wrong-abi-solver'"))
+        << e.message();
+    EXPECT_TRUE(Contains(e.message(), Lib("test-wrong-abi") +
+                                          " was built for gig framework ABI 999"))
+        << e.message();
+    EXPECT_TRUE(Contains(e.message(), "rebuild the plugin against this gig")) << e.message();
   }
 }
 
@@ -401,7 +420,9 @@ TEST(RegistryTest, ThrowingFactoryBecomesPluginErrorNamingPluginAndLibrary) {
   } catch (const PluginError& e) {
     EXPECT_EQ(std::string(e.what()), "plugin 'test-throwing' (" +
                                          Lib("test-throwing") +
-                                         ") failed to create: boom");
+                                         ") failed to create: boom (its factory "
+                                         "threw; `gig plugins test-throwing` "
+                                         "shows the parameters it takes)");
   }
 }
 

@@ -7,8 +7,10 @@
 //     one of them;
 //   - the same state gives the same response (seeded attackers included);
 //   - when the attacker claims to best-respond (options.claims_best_response),
-//     its λ₂ is no higher than greedy's (cutting, one at a time, the link of
-//     its action set whose loss lowers λ₂ most).
+//     its λ₂ is no higher than greedy's: cutting, one at a time, the link
+//     whose loss lowers λ₂ most, among every unprotected link (or, with
+//     options.greedy_over_actions, among the links of its Actions(), for an
+//     attacker whose parameters restrict what it may cut).
 //
 //   gig::testing::Failures f = gig::testing::CheckAttacker("jamming-exact", "{budget: 2}");
 #pragma once
@@ -30,6 +32,7 @@ struct AttackerKitOptions {
   int uavs = 3, ugvs = 3;             // robots per layer
   int protected_links = 2;
   bool claims_best_response = true;   // compare against greedy
+  bool greedy_over_actions = false;   // greedy among its Actions()' links only
   const Registry* registry = nullptr;  // null: DefaultRegistry()
 };
 
@@ -144,8 +147,13 @@ inline Failures CheckAttacker(const std::string& name, const std::string& params
         fail("the best response's cut is not one of Actions()");
 
       if (options.claims_best_response) {
-        const double greedy = detail::GreedyAttackValue(
-            model, x, std::vector<int>(action_links.begin(), action_links.end()), budget);
+        std::vector<int> candidates(action_links.begin(), action_links.end());
+        if (!options.greedy_over_actions) {
+          candidates.clear();
+          for (int k = 0; k < static_cast<int>(model.links().size()); ++k)
+            if (!model.links()[k].is_protected) candidates.push_back(k);
+        }
+        const double greedy = detail::GreedyAttackValue(model, x, candidates, budget);
         if (truth > greedy + 1e-9 * std::max(1.0, std::abs(greedy)))
           fail("its best response leaves λ₂ " + std::to_string(truth) +
                ", greedy over the same links leaves " + std::to_string(greedy));

@@ -1,0 +1,75 @@
+// The conformance kits catch what they promise to: each misbehaving test
+// plugin (tests/plugins/misbehaving.cpp, the echo solver of good.cpp) fails
+// with the rule it breaks named, and conforming plugins pass.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "gig/testing/attacker_kit.h"
+#include "gig/testing/player_kit.h"
+#include "gig/testing/solver_kit.h"
+
+namespace gig::testing {
+namespace {
+
+using ::testing::HasSubstr;
+
+// The built-in plugins and the test-only ones.
+const Registry& BuiltAndTestPlugins() {
+  static Registry* registry = [] {
+    auto* r = new Registry();
+    r->Discover();
+    r->Discover({std::filesystem::canonical(GIG_TEST_PLUGIN_DIR).string()});
+    return r;
+  }();
+  return *registry;
+}
+
+std::string All(const Failures& failures) { return ::testing::PrintToString(failures); }
+
+TEST(ConformanceKits, AttackerCuttingAProtectedLinkFails) {
+  AttackerKitOptions options{.registry = &BuiltAndTestPlugins()};
+  const Failures f = CheckAttacker("test-protected-cutter", "{budget: 2}", options);
+  ASSERT_EQ(f.size(), static_cast<std::size_t>(options.instances)) << All(f);
+  EXPECT_THAT(f[0], HasSubstr("cuts protected link"));
+}
+
+TEST(ConformanceKits, AttackerUnderItsBudgetFails) {
+  const Failures f = CheckAttacker("test-short-cutter", "{budget: 2}",
+                                   {.registry = &BuiltAndTestPlugins()});
+  ASSERT_FALSE(f.empty());
+  EXPECT_THAT(f[0], HasSubstr("it cuts 1 links, the budget is 2"));
+}
+
+TEST(ConformanceKits, AttackerWorseThanGreedyFailsOnlyWhenItClaimsBestResponse) {
+  const Failures claimed = CheckAttacker("test-last-cutter", "{budget: 2}",
+                                         {.instances = 6, .registry = &BuiltAndTestPlugins()});
+  ASSERT_FALSE(claimed.empty());
+  for (const std::string& failure : claimed) EXPECT_THAT(failure, HasSubstr("greedy")) << failure;
+  EXPECT_TRUE(CheckAttacker("test-last-cutter", "{budget: 2}",
+                            {.instances = 6, .claims_best_response = false,
+                             .registry = &BuiltAndTestPlugins()})
+                  .empty());
+}
+
+TEST(ConformanceKits, PlayerMovingOthersUpAndTooFarFails) {
+  const Failures f = CheckPlayer("test-wanderer", "{controls: [ugv], max_move: 0.2}",
+                                 {.instances = 1, .registry = &BuiltAndTestPlugins()});
+  const std::string all = All(f);
+  EXPECT_THAT(all, HasSubstr("which it does not control"));
+  EXPECT_THAT(all, HasSubstr("changed altitude"));
+  EXPECT_THAT(all, HasSubstr("> max_move"));
+}
+
+TEST(ConformanceKits, SolverIgnoringTheConstraintsFails) {
+  const Failures f = CheckSolver("test-echo-solver", "{scale: 3.0}",
+                                 {.instances = 1, .registry = &BuiltAndTestPlugins()});
+  const std::string all = All(f);
+  EXPECT_THAT(all, HasSubstr("violates a constraint"));
+  EXPECT_THAT(all, HasSubstr("the optimum is"));
+  EXPECT_THAT(all, HasSubstr("on an infeasible program: reported optimal"));
+}
+
+}  // namespace
+}  // namespace gig::testing

@@ -1,0 +1,120 @@
+// Plugins of the MAS game that break the conformance rules on purpose, so
+// that the kits (gig/testing) are seen to catch each violation:
+//   test-protected-cutter  cuts the first `budget` links, protected ones
+//                          included, and reports λ₂ = 0 whatever it cut;
+//   test-short-cutter      cuts one link less than its budget;
+//   test-last-cutter       cuts a valid but poor set (the last links), and
+//                          claims it is its best response;
+//   test-wanderer          moves every robot (not only those it controls)
+//                          by twice its max_move, straight up.
+#include <memory>
+
+#include "gig/attacker.h"
+#include "gig/mas/mas_game.h"
+#include "gig/mas/network.h"
+#include "gig/mas/state.h"
+#include "gig/player.h"
+#include "gig/plugin.h"
+
+namespace {
+
+using namespace gig;
+
+enum class Fault { kProtected, kShort, kLast };
+
+class BadCutter : public Attacker {
+ public:
+  BadCutter(std::shared_ptr<const mas::Model> model, int budget, Fault fault)
+      : model_(std::move(model)), budget_(budget), fault_(fault) {}
+  std::vector<std::shared_ptr<const Action>> Actions(const State& state) const override {
+    return {BestResponse(state).action};
+  }
+  AttackResponse BestResponse(const State& state) const override {
+    std::vector<int> links;
+    const int n = static_cast<int>(model_->links().size());
+    if (fault_ == Fault::kProtected) {
+      for (int k = 0; k < budget_; ++k) links.push_back(k);
+      // The first protected link, so the cut surely has one.
+      for (int k = 0; k < n; ++k)
+        if (model_->links()[k].is_protected) links.back() = k;
+    } else {
+      for (int k = n - 1; k >= 0 && static_cast<int>(links.size()) < budget_; --k)
+        if (!model_->links()[k].is_protected) links.push_back(k);
+      if (fault_ == Fault::kShort) links.pop_back();
+    }
+    AttackResponse r;
+    std::vector<bool> removed(n, false);
+    for (int k : links) removed[k] = true;
+    const auto& x = mas::AsMas(state).positions();
+    r.value = fault_ == Fault::kProtected
+                  ? 0.0
+                  : mas::AlgebraicConnectivity(mas::Laplacian(
+                        model_->num_robots(), model_->links(), mas::LinkWeights(*model_, x), removed));
+    r.action = std::make_shared<mas::LinkCut>(links, Json::array());
+    return r;
+  }
+
+ private:
+  std::shared_ptr<const mas::Model> model_;
+  int budget_;
+  Fault fault_;
+};
+
+class Wanderer : public Player {
+ public:
+  Wanderer(std::shared_ptr<const mas::Model> model, double max_move)
+      : model_(std::move(model)), max_move_(max_move) {}
+  Response BestResponse(const State&, const std::vector<std::shared_ptr<const Action>>&,
+                        Solver&) override {
+    std::vector<int> all;
+    std::vector<std::string> ids;
+    for (int r = 0; r < model_->num_robots(); ++r) all.push_back(r), ids.push_back(model_->robot_ids()[r]);
+    Eigen::MatrixXd deltas = Eigen::MatrixXd::Zero(model_->num_robots(), 3);
+    deltas.col(2).setConstant(2 * max_move_);
+    Response r;
+    r.move = std::make_shared<mas::Displacement>(all, deltas, ids);
+    r.solve.status = SolveStatus::kOptimal;
+    return r;
+  }
+
+ private:
+  std::shared_ptr<const mas::Model> model_;
+  double max_move_;
+};
+
+PluginSpec Cutter(const char* name, Fault fault) {
+  PluginSpec spec;
+  spec.name = name;
+  spec.kind = kind::kAttacker;
+  spec.version = "1.0.0";
+  spec.schema.Int("budget", "links to cut").Default(1).Min(1);
+  spec.factory = [fault](const CreateContext& ctx) -> std::unique_ptr<PluginObject> {
+    return std::make_unique<BadCutter>(mas::AsMasGame(ctx.game, "test").shared_model(),
+                                       ctx.params.GetInt("budget"), fault);
+  };
+  return spec;
+}
+
+Manifest BuildManifest() {
+  Manifest m;
+  m.library = "gig-test-misbehaving";
+  m.plugins.push_back(Cutter("test-protected-cutter", Fault::kProtected));
+  m.plugins.push_back(Cutter("test-short-cutter", Fault::kShort));
+  m.plugins.push_back(Cutter("test-last-cutter", Fault::kLast));
+  PluginSpec wanderer;
+  wanderer.name = "test-wanderer";
+  wanderer.kind = kind::kPlayer;
+  wanderer.version = "1.0.0";
+  wanderer.schema.ListOfScalars("controls", ParamType::kString, "robots").Required();
+  wanderer.schema.Double("max_move", "largest move").Default(0.2);
+  wanderer.factory = [](const CreateContext& ctx) -> std::unique_ptr<PluginObject> {
+    return std::make_unique<Wanderer>(mas::AsMasGame(ctx.game, "test").shared_model(),
+                                      ctx.params.GetDouble("max_move"));
+  };
+  m.plugins.push_back(std::move(wanderer));
+  return m;
+}
+
+}  // namespace
+
+GIG_PLUGIN_MANIFEST(BuildManifest)
