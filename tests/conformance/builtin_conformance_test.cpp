@@ -10,3 +10,6 @@ GIG_PLAYER_CONFORMANCE(MasOperatorLinearized, "mas-operator",
 GIG_SOLVER_CONFORMANCE(Csdp, "csdp", "{}")
 GIG_ATTACKER_CONFORMANCE(JammingExactCrossLayer, "jamming-exact",
                          "{budget: 2, targets: cross-layer}", {.greedy_over_actions = true})
+GIG_CONCEPT_CONFORMANCE(Stackelberg, "stackelberg", "{}")
+GIG_CONCEPT_CONFORMANCE(NashSequential, "nash", "{schedule: {max_steps: 4}}")
+GIG_CONCEPT_CONFORMANCE(NashSimultaneous, "nash", "{schedule: {order: simultaneous, max_steps: 4}}")

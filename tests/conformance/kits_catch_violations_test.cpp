@@ -7,6 +7,7 @@
 #include <filesystem>
 
 #include "gig/testing/attacker_kit.h"
+#include "gig/testing/concept_kit.h"
 #include "gig/testing/player_kit.h"
 #include "gig/testing/solver_kit.h"
 
@@ -69,6 +70,16 @@ TEST(ConformanceKits, SolverIgnoringTheConstraintsFails) {
   EXPECT_THAT(all, HasSubstr("violates a constraint"));
   EXPECT_THAT(all, HasSubstr("the optimum is"));
   EXPECT_THAT(all, HasSubstr("on an infeasible program: reported optimal"));
+}
+
+TEST(ConformanceKits, DynamicsSkippingAStepAndMovingUnreportedFails) {
+  const Failures f = CheckConcept("test-leaky-dynamics", "{}",
+                                  {.instances = 1, .registry = &BuiltAndTestPlugins()});
+  const std::string all = All(f);
+  EXPECT_THAT(all, HasSubstr("it returned 3 steps and reported 2"));
+  EXPECT_THAT(all, HasSubstr("step 2: expected step 1"));
+  EXPECT_THAT(all, HasSubstr("the state is not the previous one changed by the reported moves"));
+  EXPECT_THAT(all, HasSubstr("step 3: Pugv moved, its period is 2")) << all;
 }
 
 }  // namespace

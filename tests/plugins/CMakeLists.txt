@@ -38,7 +38,7 @@ gig_add_test_plugin(test-wrong-kind wrong_kind.cpp)      # says solver, makes no
 gig_add_test_plugin(test-not-a-plugin not_a_plugin.cpp)  # exports nothing
 gig_add_test_plugin(test-failing-player failing_player.cpp)  # throws mid-run
 if(TARGET gig_mas)
-  gig_add_test_plugin(test-misbehaving misbehaving.cpp KIND attacker player
+  gig_add_test_plugin(test-misbehaving misbehaving.cpp KIND attacker player concept
     LIBS gig_mas)                                        # break the conformance rules
 endif()
 gig_add_test_plugin(test-kind-mismatch kind_mismatch.cpp

@@ -6,10 +6,13 @@
 //   test-last-cutter       cuts a valid but poor set (the last links), and
 //                          claims it is its best response;
 //   test-wanderer          moves every robot (not only those it controls)
-//                          by twice its max_move, straight up.
+//                          by twice its max_move, straight up;
+//   test-leaky-dynamics    a dynamics concept that skips step 1 (reports 0,
+//                          2, 3) and nudges robot 0 without reporting a move.
 #include <memory>
 
 #include "gig/attacker.h"
+#include "gig/concept.h"
 #include "gig/mas/mas_game.h"
 #include "gig/mas/network.h"
 #include "gig/mas/state.h"
@@ -82,6 +85,27 @@ class Wanderer : public Player {
   double max_move_;
 };
 
+class LeakyDynamics : public DynamicsConcept {
+ public:
+  RunOutcome Run(std::vector<PlayerNode>& players, State& state, Solver& solver,
+                 RunObserver& observer) override {
+    observer.OnStep(0, state, {});
+    RunOutcome outcome;
+    for (int k = 2; k <= 3; ++k) {
+      std::vector<MoveRecord> moves;
+      for (PlayerNode& p : players) {
+        MoveRecord m{p.name, p.subgame->Respond(*p.player, p.follower.get(), state, solver)};
+        m.response.move->ApplyTo(state);
+        moves.push_back(std::move(m));
+      }
+      mas::AsMas(state).positions()(0, 0) += 0.01;  // the leak
+      outcome.steps = k;
+      observer.OnStep(k, state, moves);
+    }
+    return outcome;
+  }
+};
+
 PluginSpec Cutter(const char* name, Fault fault) {
   PluginSpec spec;
   spec.name = name;
@@ -112,6 +136,14 @@ Manifest BuildManifest() {
                                       ctx.params.GetDouble("max_move"));
   };
   m.plugins.push_back(std::move(wanderer));
+  PluginSpec leaky;
+  leaky.name = "test-leaky-dynamics";
+  leaky.kind = kind::kConcept;
+  leaky.version = "1.0.0";
+  leaky.factory = [](const CreateContext&) -> std::unique_ptr<PluginObject> {
+    return std::make_unique<LeakyDynamics>();
+  };
+  m.plugins.push_back(std::move(leaky));
   return m;
 }
 

@@ -6,6 +6,7 @@
 //                            {.claims_best_response = false});
 //   GIG_PLAYER_CONFORMANCE(MasOperator, "mas-operator", "{controls: [ugv]}");
 //   GIG_SOLVER_CONFORMANCE(Csdp, "csdp", "{}");
+//   GIG_CONCEPT_CONFORMANCE(Nash, "nash", "{schedule: {max_steps: 4}}");
 //
 // The first argument names the test (AttackerConformance.JammingExact, ...);
 // the optional last one is the kit's options (designated initializers).
@@ -16,6 +17,7 @@
 #include <gtest/gtest.h>
 
 #include "gig/testing/attacker_kit.h"
+#include "gig/testing/concept_kit.h"
 #include "gig/testing/player_kit.h"
 #include "gig/testing/solver_kit.h"
 
@@ -23,6 +25,7 @@ namespace gig::testing::detail {
 inline AttackerKitOptions AttackerOptions(AttackerKitOptions options = {}) { return options; }
 inline PlayerKitOptions PlayerOptions(PlayerKitOptions options = {}) { return options; }
 inline SolverKitOptions SolverOptions(SolverKitOptions options = {}) { return options; }
+inline ConceptKitOptions ConceptOptions(ConceptKitOptions options = {}) { return options; }
 inline void Report(const Failures& failures) {
   for (const std::string& failure : failures) ADD_FAILURE() << failure;
 }
@@ -42,4 +45,9 @@ inline void Report(const Failures& failures) {
   TEST(SolverConformance, test) {                                                \
     ::gig::testing::detail::Report(::gig::testing::CheckSolver(                  \
         plugin, params, ::gig::testing::detail::SolverOptions(__VA_ARGS__)));    \
+  }
+#define GIG_CONCEPT_CONFORMANCE(test, plugin, params, ...)                       \
+  TEST(ConceptConformance, test) {                                               \
+    ::gig::testing::detail::Report(::gig::testing::CheckConcept(                 \
+        plugin, params, ::gig::testing::detail::ConceptOptions(__VA_ARGS__)));   \
   }
