@@ -22,8 +22,10 @@ cmake --install "$build" --prefix "$work/prefix" > "$work/install.log"
 echo "installed $(wc -l < "$work/install.log") files ($SECONDS s)"
 
 step "build the example against it"
+# Unoptimised: compiling is most of this test's time (-O0 compiles about 20%
+# faster than Release here), and what it runs is small.
 args=(-S "$source/examples/out_of_tree_plugin" -B "$work/example"
-      -DCMAKE_BUILD_TYPE=Release -DCMAKE_PREFIX_PATH="$work/prefix")
+      -DCMAKE_BUILD_TYPE=None -DCMAKE_CXX_FLAGS=-O0 -DCMAKE_PREFIX_PATH="$work/prefix")
 [ -n "$cxx" ] && args+=(-DCMAKE_CXX_COMPILER="$cxx")
 [ -n "$launcher" ] && args+=(-DCMAKE_CXX_COMPILER_LAUNCHER="$launcher")
 cmake "${args[@]}" > "$work/configure.log" || { cat "$work/configure.log"; exit 1; }
