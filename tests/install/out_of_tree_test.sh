@@ -34,6 +34,11 @@ echo "configured and built ($SECONDS s)"
 plugins=$work/example/lib/gig/plugins
 for f in libgig-random-jammer.so libgig-huddle.so; do
   [ -f "$plugins/$f" ] || { echo "missing $plugins/$f"; exit 1; }
+  # Hidden visibility: the manifest symbols are its only exported functions
+  # of its own (the standard library's templates are default-visible anyway).
+  exported=$(nm -D --defined-only "$plugins/$f" | awk '$2 == "T" {print $3}' | sort | tr '\n' ' ')
+  [ "$exported" = "gig_plugin_abi gig_plugin_kinds gig_plugin_manifest " ] ||
+    { echo "$f exports: $exported"; exit 1; }
 done
 
 step "the example's conformance tests"
