@@ -1,6 +1,9 @@
 # The two out-of-tree plugins in a game: the UGV operator "huddle" (this
 # folder) and the UAV operator "mas-operator" (built in) play Nash; both
 # anticipate the seeded "random-jammer" (this folder), which cuts 2 links.
+# A random jammer's BestResponse is not its worst cut, so the players are
+# robust against every cut it may make (anticipation: enumerate) rather than
+# against the cuts its best responses generate (scenarios).
 # Run with GIG_PLUGIN_PATH pointing at this folder's build (see README.md).
 model:
   game: mas-connectivity
@@ -25,6 +28,7 @@ game:
       max_move: 0.2
       anticipates:
         concept: stackelberg
+        anticipation: enumerate
         follower: {plugin: random-jammer, budget: 2, seed: 7}
     - name: air
       plugin: mas-operator
@@ -33,6 +37,7 @@ game:
       formulation: linearized
       anticipates:
         concept: stackelberg
+        anticipation: enumerate
         follower: {plugin: random-jammer, budget: 2, seed: 7}
 
 solver: {plugin: csdp}

@@ -6,6 +6,8 @@
 //   - every action of Actions() is such a cut, and the best response's cut is
 //     one of them;
 //   - the same state gives the same response (seeded attackers included);
+//   - ValueAfter(state, cut), where the attacker implements it, is λ₂
+//     without that cut;
 //   - when the attacker claims to best-respond (options.claims_best_response),
 //     its λ₂ is no higher than greedy's: cutting, one at a time, the link
 //     whose loss lowers λ₂ most, among every unprotected link (or, with
@@ -125,6 +127,15 @@ inline Failures CheckAttacker(const std::string& name, const std::string& params
       if (!Near(response.value, truth))
         fail("BestResponse reports λ₂ " + std::to_string(response.value) +
              " but λ₂ without its links is " + std::to_string(truth));
+
+      try {
+        const double after = attacker->ValueAfter(*state, *response.action);
+        if (!Near(after, truth))
+          fail("ValueAfter of its own cut is " + std::to_string(after) + ", λ₂ without it is " +
+               std::to_string(truth));
+      } catch (const Error&) {
+        // Not implemented (the default throws): nothing to check.
+      }
 
       const auto again = attacker->BestResponse(*state);
       if (detail::SortedLinks(again.action.get()) != links)
