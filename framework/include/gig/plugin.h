@@ -16,7 +16,7 @@
 // Bump whenever a type crossing the plugin boundary changes layout or meaning
 // (this header, the interfaces in framework/include/gig, Params, Schema).
 #ifndef GIG_FRAMEWORK_ABI_VERSION
-#define GIG_FRAMEWORK_ABI_VERSION 1
+#define GIG_FRAMEWORK_ABI_VERSION 2
 #endif
 
 namespace gig {
