@@ -1,1 +1,5 @@
+add_subdirectory(block_form)
 add_subdirectory(csdp)
+add_subdirectory(ipopt)
+add_subdirectory(sdpa)
+add_subdirectory(auto)

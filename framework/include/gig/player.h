@@ -16,6 +16,9 @@ struct Response {
   double value = 0.0;                // the player's optimal value (the SDP's α)
   SolveResult solve;                 // solver statistics (status, iterations, time)
   Json details = Json::object();     // player-specific facts worth recording
+  // False when the response does not rest on the anticipated actions (e.g. a
+  // recovery move): its value is no robust value and nothing is checked.
+  bool robust = true;
 };
 
 class GIG_API Player : public PluginObject {
