@@ -1,6 +1,8 @@
 #include "config_snippet.h"
 
+#include <algorithm>
 #include <sstream>
+#include <vector>
 
 #include "gig/config.h"
 #include "gig/params.h"
@@ -42,30 +44,50 @@ std::string Comment(const ParamSpec& p) {
   return text;
 }
 
+// The plugins whose sections are being written, outermost first: a nested
+// slot never reopens one of them (the auto solver's slots are solvers).
+using Open = std::vector<std::string>;
+
 void WriteKeys(std::ostringstream& out, const Registry& registry, const Schema& schema,
-               const std::string& indent, std::string first_prefix);
+               const std::string& indent, std::string first_prefix, Open& open);
+
+// The plugin to show in a nested slot: the default's, else the first of its
+// kind that is not open; null if none.
+const PluginInfo* SlotPlugin(const Registry& registry, const ParamSpec& p, const Open& open) {
+  auto is_open = [&](const std::string& name) {
+    return std::find(open.begin(), open.end(), name) != open.end();
+  };
+  if (p.default_value && p.default_value->IsMap() && (*p.default_value)["plugin"]) {
+    const PluginInfo* info = registry.Find((*p.default_value)["plugin"].Scalar());
+    if (info && info->schema && !is_open(info->name)) return info;
+  }
+  for (const PluginInfo& candidate : registry.List(p.slot_kind))
+    if (candidate.schema && !is_open(candidate.name)) return registry.Find(candidate.name);
+  return nullptr;
+}
 
 // `key: value` or a nested block for one parameter.
 void WriteKey(std::ostringstream& out, const Registry& registry, const ParamSpec& p,
-              const std::string& indent, const std::string& prefix) {
+              const std::string& indent, const std::string& prefix, Open& open) {
   if (!p.slot_kind.empty()) {
     // A nested plugin: its own keys at their defaults.
-    std::vector<PluginInfo> candidates = registry.List(p.slot_kind);
-    if (!candidates.empty() && candidates.front().schema) {
+    if (const PluginInfo* nested = SlotPlugin(registry, p, open)) {
       out << prefix << p.key << ":" << Comment(p) << "\n";
-      out << indent << "  plugin: " << candidates.front().name << "\n";
-      WriteKeys(out, registry, *candidates.front().schema, indent + "  ", indent + "  ");
+      out << indent << "  plugin: " << nested->name << "\n";
+      open.push_back(nested->name);
+      WriteKeys(out, registry, *nested->schema, indent + "  ", indent + "  ", open);
+      open.pop_back();
       return;
     }
   }
   if (p.element && p.type == ParamType::kObject && !p.default_value) {
     out << prefix << p.key << ":" << Comment(p) << "\n";
-    WriteKeys(out, registry, *p.element, indent + "  ", indent + "  ");
+    WriteKeys(out, registry, *p.element, indent + "  ", indent + "  ", open);
     return;
   }
   if (p.element && p.type == ParamType::kList && p.required) {
     out << prefix << p.key << ":" << Comment(p) << "\n";
-    WriteKeys(out, registry, *p.element, indent + "    ", indent + "  - ");
+    WriteKeys(out, registry, *p.element, indent + "    ", indent + "  - ", open);
     return;
   }
   out << prefix << p.key << ": " << ValueText(p) << Comment(p) << "\n";
@@ -74,9 +96,9 @@ void WriteKey(std::ostringstream& out, const Registry& registry, const ParamSpec
 // Every key of `schema`; the first line starts with `first_prefix` (a list
 // item's "- "), the others with `indent`.
 void WriteKeys(std::ostringstream& out, const Registry& registry, const Schema& schema,
-               const std::string& indent, std::string first_prefix) {
+               const std::string& indent, std::string first_prefix, Open& open) {
   for (const ParamSpec& p : schema.specs()) {
-    WriteKey(out, registry, p, indent, first_prefix);
+    WriteKey(out, registry, p, indent, first_prefix, open);
     first_prefix = indent;
   }
 }
@@ -87,26 +109,27 @@ std::string ConfigSnippet(const Registry& registry, const PluginInfo& info) {
   static const Schema kNone;
   const Schema& schema = info.schema ? *info.schema : kNone;
   std::ostringstream out;
+  Open open{info.name};
   if (info.kind == kind::kGame) {
     out << "model:\n  game: " << info.name << "\n";
-    WriteKeys(out, registry, schema, "  ", "  ");
+    WriteKeys(out, registry, schema, "  ", "  ", open);
   } else if (info.kind == kind::kPlayer) {
     out << "game:\n  players:\n    - name: P1\n      plugin: " << info.name << "\n";
-    WriteKeys(out, registry, schema, "      ", "      ");
+    WriteKeys(out, registry, schema, "      ", "      ", open);
   } else if (info.kind == kind::kAttacker) {
     out << "game:\n  players:\n    - name: P1\n      # ... the player's own keys\n"
         << "      anticipates:\n        concept: stackelberg\n        follower:\n"
         << "          plugin: " << info.name << "\n";
-    WriteKeys(out, registry, schema, "          ", "          ");
+    WriteKeys(out, registry, schema, "          ", "          ", open);
   } else if (info.kind == kind::kSolver) {
     out << "solver:\n  plugin: " << info.name << "\n";
-    WriteKeys(out, registry, schema, "  ", "  ");
+    WriteKeys(out, registry, schema, "  ", "  ", open);
   } else if (info.kind == kind::kConcept) {
     // A dynamics concept solves the top game (game.concept), a subgame
     // concept a player's subgame (anticipates.concept); both take these keys.
     out << "# the top game (game.concept) or a player's subgame (anticipates.concept)\n"
         << "game:\n  concept: " << info.name << "\n";
-    WriteKeys(out, registry, schema, "  ", "  ");
+    WriteKeys(out, registry, schema, "  ", "  ", open);
   } else {
     // A family's own kind: the key of whichever schema has a slot of it.
     std::string key = info.kind;
@@ -115,7 +138,7 @@ std::string ConfigSnippet(const Registry& registry, const PluginInfo& info) {
         for (const ParamSpec& p : other.schema->specs())
           if (p.slot_kind == info.kind) key = p.key;
     out << key << ":\n  plugin: " << info.name << "\n";
-    WriteKeys(out, registry, schema, "  ", "  ");
+    WriteKeys(out, registry, schema, "  ", "  ", open);
   }
   return out.str();
 }

@@ -13,3 +13,12 @@ GIG_ATTACKER_CONFORMANCE(JammingExactCrossLayer, "jamming-exact",
 GIG_CONCEPT_CONFORMANCE(Stackelberg, "stackelberg", "{}")
 GIG_CONCEPT_CONFORMANCE(NashSequential, "nash", "{schedule: {max_steps: 4}}")
 GIG_CONCEPT_CONFORMANCE(NashSimultaneous, "nash", "{schedule: {order: simultaneous, max_steps: 4}}")
+GIG_ATTACKER_CONFORMANCE(JammingExactEnumerate, "jamming-exact", "{budget: 2, search: enumerate}")
+// The greedy attackers rank links by the Fiedler vector: heuristics, so no
+// comparison with the λ₂-greedy cut.
+GIG_ATTACKER_CONFORMANCE(JammingGreedy, "jamming-greedy", "{budget: 2}",
+                         {.claims_best_response = false})
+GIG_ATTACKER_CONFORMANCE(JammingGreedyIterative, "jamming-greedy-iterative", "{budget: 2}",
+                         {.claims_best_response = false})
+GIG_SOLVER_CONFORMANCE(Sdpa, "sdpa", "{}")
+GIG_SOLVER_CONFORMANCE(Auto, "auto", "{}")
