@@ -40,6 +40,9 @@ if(TARGET gig_mas)
   # The integration tests run the gig program and load the real plugins.
   add_dependencies(gig_integration_tests gig gig_csdp gig_sdpa gig_auto gig_concepts gig_mas_connectivity gig_jamming)
   add_dependencies(gig_integration_tests gig_events)
+  # The built-in plugins against the conformance kits (gig/testing), by name.
+  gig_add_test_suite(gig_conformance_tests conformance LIBS gig_testing)
+  add_dependencies(gig_conformance_tests gig_csdp gig_sdpa gig_auto gig_mas_connectivity gig_jamming)
 endif()
 if(TARGET gig_integration_tests AND TARGET gig_markets)
   # The markets integration tests load the markets and Ipopt plugins.
@@ -51,3 +54,4 @@ endif()
 if(TARGET gig_markets_impl AND TARGET gig_ipopt_impl)
   gig_add_test_suite(gig_markets_tests unit/markets LIBS gig_markets_impl gig_ipopt_impl)
 endif()
+add_subdirectory(install)

@@ -1,0 +1,24 @@
+// The built-in plugins against the conformance kits (gig/testing/*.h), the
+// same checks an out-of-tree plugin runs. A new plugin adds one line here.
+#include "gig/testing/gtest.h"
+
+GIG_ATTACKER_CONFORMANCE(JammingExactBudget1, "jamming-exact", "{budget: 1}")
+GIG_ATTACKER_CONFORMANCE(JammingExactBudget2, "jamming-exact", "{budget: 2}")
+GIG_PLAYER_CONFORMANCE(MasOperatorPaper, "mas-operator", "{controls: [ugv]}")
+GIG_PLAYER_CONFORMANCE(MasOperatorLinearized, "mas-operator",
+                       "{controls: [uav, ugv.1], formulation: linearized, max_move: 0.3}")
+GIG_SOLVER_CONFORMANCE(Csdp, "csdp", "{}")
+GIG_ATTACKER_CONFORMANCE(JammingExactCrossLayer, "jamming-exact",
+                         "{budget: 2, targets: cross-layer}", {.greedy_over_actions = true})
+GIG_CONCEPT_CONFORMANCE(Stackelberg, "stackelberg", "{}")
+GIG_CONCEPT_CONFORMANCE(NashSequential, "nash", "{schedule: {max_steps: 4}}")
+GIG_CONCEPT_CONFORMANCE(NashSimultaneous, "nash", "{schedule: {order: simultaneous, max_steps: 4}}")
+GIG_ATTACKER_CONFORMANCE(JammingExactEnumerate, "jamming-exact", "{budget: 2, search: enumerate}")
+// The greedy attackers rank links by the Fiedler vector: heuristics, so no
+// comparison with the λ₂-greedy cut.
+GIG_ATTACKER_CONFORMANCE(JammingGreedy, "jamming-greedy", "{budget: 2}",
+                         {.claims_best_response = false})
+GIG_ATTACKER_CONFORMANCE(JammingGreedyIterative, "jamming-greedy-iterative", "{budget: 2}",
+                         {.claims_best_response = false})
+GIG_SOLVER_CONFORMANCE(Sdpa, "sdpa", "{}")
+GIG_SOLVER_CONFORMANCE(Auto, "auto", "{}")
