@@ -18,19 +18,13 @@
 #include "gig/slot.h"
 #include "jamming_exact.h"
 #include "jamming_greedy.h"
+#include "bench_registry.h"
 
 namespace {
 
 using namespace gig;
 
-const Registry& Plugins() {
-  static Registry* r = [] {
-    auto* reg = new Registry();
-    reg->Discover();
-    return reg;
-  }();
-  return *r;
-}
+using bench::Plugins;
 
 std::string ScaledModelYaml() {
   std::ostringstream y;

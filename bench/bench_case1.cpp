@@ -14,19 +14,13 @@
 #include "gig/runner.h"
 #include "gig/slot.h"
 #include "jamming_exact.h"
+#include "bench_registry.h"
 
 namespace {
 
 using namespace gig;
 
-const Registry& Plugins() {
-  static Registry* r = [] {
-    auto* reg = new Registry();
-    reg->Discover();
-    return reg;
-  }();
-  return *r;
-}
+using bench::Plugins;
 
 Document Case1() { return LoadDocumentFile(std::string(GIG_SOURCE_DIR) + "/examples/paper/case1.yaml"); }
 

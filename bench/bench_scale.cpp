@@ -15,19 +15,13 @@
 #include "gig/config.h"
 #include "gig/engine.h"
 #include "gig/registry.h"
+#include "bench_registry.h"
 
 namespace {
 
 using namespace gig;
 
-const Registry& Plugins() {
-  static Registry* r = [] {
-    auto* reg = new Registry();
-    reg->Discover();
-    return reg;
-  }();
-  return *r;
-}
+using bench::Plugins;
 
 // Seeded positions in a 4 × 3 box, at least 0.6 apart within a layer.
 std::string LayerRobots(std::mt19937& rng) {

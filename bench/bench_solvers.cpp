@@ -33,19 +33,13 @@
 #include "gig/slot.h"
 #include "gig/solver.h"
 #include "jamming_exact.h"
+#include "bench_registry.h"
 
 namespace {
 
 using namespace gig;
 
-const Registry& Plugins() {
-  static Registry* r = [] {
-    auto* reg = new Registry();
-    reg->Discover();
-    return reg;
-  }();
-  return *r;
-}
+using bench::Plugins;
 
 std::shared_ptr<Solver> MakeSolver(const std::string& name) {
   Document doc = LoadDocumentString("solver: {plugin: " + name + "}", "<bench>");

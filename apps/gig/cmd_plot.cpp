@@ -10,38 +10,16 @@
 #include "plot/run_data.h"
 #include "plot_options.h"
 
-namespace po = boost::program_options;
-
 namespace gig::app {
 
 int PlotCommand(const std::vector<std::string>& args) {
-  po::options_description opts(
+  PlotArgs a;
+  if (const auto done = ParsePlotCommandLine(args, "plot",
       "gig plot RUN.json [options]\n\nDraws the figures of a run result (run.json) with gnuplot: configuration, "
       "network,\nconnectivity (SVG and PNG), animation (GIF), resilience-<event> (SVG and PNG, one per\nevent). "
-      "Needs gnuplot (Debian package gnuplot-nox).\n\nOptions");
-  PlotArgs a;
-  std::string figures, size, gif_size;
-  opts.add_options()("help,h", "show this help")(
-      "output,o", po::value<std::string>(&a.output), "folder for the figures (default: figures/ next to RUN.json)")(
-      "run", po::value<std::string>(&a.run), "the run result (also the first positional argument)");
-  AddFigureOptions(opts, figures, size, gif_size, a);
-  po::positional_options_description pos;
-  pos.add("run", 1);
-  po::variables_map vm;
-  try {
-    po::store(po::command_line_parser(args).options(opts).positional(pos).run(), vm);
-    po::notify(vm);
-    if (vm.count("help")) {
-      std::cout << opts << "\n";
-      return kExitOk;
-    }
-    if (a.run.empty()) throw po::error("no RUN.json given");
-    ReadFigureOptions(figures, size, gif_size, a);
-  } catch (const po::error& e) {
-    std::cerr << "gig plot: " << e.what() << "\n\n" << opts << "\n";
-    return kExitBadInput;
-  }
-  if (a.output.empty()) a.output = (std::filesystem::path(a.run).parent_path() / "figures").string();
+      "Needs gnuplot (Debian package gnuplot-nox).\n\nOptions",
+                                             "folder for the figures (default: figures/ next to RUN.json)", "figures", a))
+    return *done;
   const auto start = std::chrono::steady_clock::now();
   try {
     const plot::RunData run = plot::LoadRun(a.run);

@@ -12,38 +12,16 @@
 #include "plot/run_data.h"
 #include "plot_options.h"
 
-namespace po = boost::program_options;
-
 namespace gig::app {
 
 int ReportCommand(const std::vector<std::string>& args) {
-  po::options_description opts(
+  PlotArgs a;
+  if (const auto done = ParsePlotCommandLine(args, "report",
       "gig report RUN.json [options]\n\nWrites one self-contained HTML page of a run result: the summary, the "
       "events and\ntheir resilience, the figures of `gig plot` embedded, the config as run.\nNeeds gnuplot "
-      "(Debian package gnuplot-nox).\n\nOptions");
-  PlotArgs a;
-  std::string figures, size, gif_size;
-  opts.add_options()("help,h", "show this help")(
-      "output,o", po::value<std::string>(&a.output), "the HTML file (default: report.html next to RUN.json)")(
-      "run", po::value<std::string>(&a.run), "the run result (also the first positional argument)");
-  AddFigureOptions(opts, figures, size, gif_size, a);
-  po::positional_options_description pos;
-  pos.add("run", 1);
-  po::variables_map vm;
-  try {
-    po::store(po::command_line_parser(args).options(opts).positional(pos).run(), vm);
-    po::notify(vm);
-    if (vm.count("help")) {
-      std::cout << opts << "\n";
-      return kExitOk;
-    }
-    if (a.run.empty()) throw po::error("no RUN.json given");
-    ReadFigureOptions(figures, size, gif_size, a);
-  } catch (const po::error& e) {
-    std::cerr << "gig report: " << e.what() << "\n\n" << opts << "\n";
-    return kExitBadInput;
-  }
-  if (a.output.empty()) a.output = (std::filesystem::path(a.run).parent_path() / "report.html").string();
+      "(Debian package gnuplot-nox).\n\nOptions",
+                                             "the HTML file (default: report.html next to RUN.json)", "report.html", a))
+    return *done;
   const auto start = std::chrono::steady_clock::now();
   try {
     a.figure.png = false;  // the page embeds the SVGs

@@ -1,6 +1,10 @@
 #include "plot_options.h"
 
+#include <filesystem>
+#include <iostream>
 #include <sstream>
+
+#include "commands.h"
 
 namespace po = boost::program_options;
 
@@ -42,6 +46,38 @@ void ReadFigureOptions(const std::string& figures, const std::string& size, cons
   ParseSize(size, "size", args.figure.png_width, args.figure.png_height);
   ParseSize(gif_size, "gif-size", args.figure.gif_width, args.figure.gif_height);
   if (args.figure.frame_delay_ms < 10) throw po::error("--frame-ms: expected at least 10");
+}
+
+std::optional<int> ParsePlotCommandLine(const std::vector<std::string>& command_line,
+                                        const std::string& command, const std::string& usage,
+                                        const std::string& output_help,
+                                        const std::string& default_output, PlotArgs& a) {
+  namespace po = boost::program_options;
+  po::options_description opts(usage);
+  std::string figures, size, gif_size;
+  opts.add_options()("help,h", "show this help")(
+      "output,o", po::value<std::string>(&a.output), output_help.c_str())(
+      "run", po::value<std::string>(&a.run), "the run result (also the first positional argument)");
+  AddFigureOptions(opts, figures, size, gif_size, a);
+  po::positional_options_description pos;
+  pos.add("run", 1);
+  po::variables_map vm;
+  try {
+    po::store(po::command_line_parser(command_line).options(opts).positional(pos).run(), vm);
+    po::notify(vm);
+    if (vm.count("help")) {
+      std::cout << opts << "\n";
+      return kExitOk;
+    }
+    if (a.run.empty()) throw po::error("no RUN.json given");
+    ReadFigureOptions(figures, size, gif_size, a);
+  } catch (const po::error& e) {
+    std::cerr << "gig " << command << ": " << e.what() << "\n\n" << opts << "\n";
+    return kExitBadInput;
+  }
+  if (a.output.empty())
+    a.output = (std::filesystem::path(a.run).parent_path() / default_output).string();
+  return std::nullopt;
 }
 
 }  // namespace gig::app

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <boost/program_options.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -24,5 +25,14 @@ void AddFigureOptions(boost::program_options::options_description& opts, std::st
 // boost::program_options::error with a message naming the option.
 void ReadFigureOptions(const std::string& figures, const std::string& size, const std::string& gif_size,
                        PlotArgs& args);
+
+// The whole command line of `gig plot` / `gig report` (`command`): RUN.json,
+// -o (described by `output_help`, defaulting to `default_output` next to
+// RUN.json) and the figure options. Returns an exit status when the command
+// is done (help shown: 0; bad arguments, reported: 2), nothing otherwise.
+std::optional<int> ParsePlotCommandLine(const std::vector<std::string>& command_line,
+                                        const std::string& command, const std::string& usage,
+                                        const std::string& output_help,
+                                        const std::string& default_output, PlotArgs& args);
 
 }  // namespace gig::app
