@@ -1,6 +1,7 @@
 // `gig plugins [NAME]`: what the registry finds, generated from the plugins'
 // own manifests.
 #include <boost/program_options.hpp>
+#include <algorithm>
 #include <iomanip>
 #include <iostream>
 #include <sstream>
@@ -75,9 +76,11 @@ int PluginsCommand(const std::vector<std::string>& args) {
   registry.Discover();
   for (const auto& problem : registry.problems()) std::cerr << "gig plugins: warning: " << problem << "\n";
   if (!vm.count("name")) {
+    std::size_t width = 0;  // the longest name, plus two spaces
+    for (const auto& info : registry.List()) width = std::max(width, info.name.size() + 2);
     for (const auto& info : registry.List())
-      std::cout << std::left << std::setw(20) << info.name << std::setw(10) << info.kind
-                << std::setw(8) << info.version << info.summary << "\n";
+      std::cout << std::left << std::setw(static_cast<int>(width)) << info.name << std::setw(10)
+                << info.kind << std::setw(8) << info.version << info.summary << "\n";
     return kExitOk;
   }
   const std::string name = vm["name"].as<std::string>();

@@ -8,4 +8,4 @@ set_target_properties(gig_auto_impl PROPERTIES
   CXX_VISIBILITY_PRESET hidden
   VISIBILITY_INLINES_HIDDEN ON)
 
-gig_add_plugin(NAME gig_auto SOURCES auto_plugin.cpp LIBS gig_auto_impl)
+gig_add_plugin(NAME gig_auto KIND solver SOURCES auto_plugin.cpp LIBS gig_auto_impl)

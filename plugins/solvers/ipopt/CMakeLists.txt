@@ -14,4 +14,4 @@ set_target_properties(gig_ipopt_impl PROPERTIES
   CXX_VISIBILITY_PRESET hidden
   VISIBILITY_INLINES_HIDDEN ON)
 
-gig_add_plugin(NAME gig_ipopt SOURCES ipopt_plugin.cpp LIBS gig_ipopt_impl)
+gig_add_plugin(NAME gig_ipopt KIND solver SOURCES ipopt_plugin.cpp LIBS gig_ipopt_impl)

@@ -32,4 +32,4 @@ set_target_properties(gig_sdpa_impl PROPERTIES
   CXX_VISIBILITY_PRESET hidden
   VISIBILITY_INLINES_HIDDEN ON)
 
-gig_add_plugin(NAME gig_sdpa SOURCES sdpa_plugin.cpp LIBS gig_sdpa_impl)
+gig_add_plugin(NAME gig_sdpa KIND solver SOURCES sdpa_plugin.cpp LIBS gig_sdpa_impl)
