@@ -58,12 +58,16 @@ TEST_F(Report, IsOneSelfContainedFileWithEveryFigure) {
   EXPECT_EQ(Count(html_, "<link"), 0);
   EXPECT_EQ(Count(html_, "data:image/gif;base64,"), 1);  // the animation
   // Every inline SVG is well-formed XML on its own.
-  const std::regex svg(R"(<svg[\s\S]*?</svg>)");
+  // (Found by plain search: std::regex recurses per character and would
+  // overflow the stack on figures of a megabyte.)
   int svgs = 0;
-  for (std::sregex_iterator it(html_.begin(), html_.end(), svg), end; it != end; ++it, ++svgs) {
+  for (std::size_t at = html_.find("<svg"); at != std::string::npos; at = html_.find("<svg", at), ++svgs) {
+    const std::size_t close = html_.find("</svg>", at);
+    ASSERT_NE(close, std::string::npos) << "figure " << svgs << " is not closed";
     boost::property_tree::ptree tree;
-    std::istringstream in(it->str());
+    std::istringstream in(html_.substr(at, close + 6 - at));
     EXPECT_NO_THROW(boost::property_tree::read_xml(in, tree)) << "figure " << svgs;
+    at = close + 6;
   }
   EXPECT_EQ(svgs, ExpectedFigures() - 1);
   // No id twice: several figures share one page.
