@@ -1,8 +1,10 @@
 #include "gig/engine.h"
 
 #include <algorithm>
+#include <cctype>
 #include <map>
 #include <optional>
+#include <set>
 
 #include "gig/error.h"
 #include "gig/slot.h"
@@ -29,6 +31,13 @@ Schema AnticipationKeys() {
 Schema DynamicsKeys() {
   Schema s;
   s.Any("players", "the players of the top game").Required();
+  return s;
+}
+
+// The key the framework owns in each `compare` attacker slot.
+Schema CompareKeys() {
+  Schema s;
+  s.String("name", "recorded as <value>_<name> and <name>_attack, e.g. greedy").Required();
   return s;
 }
 
@@ -139,6 +148,10 @@ Schema TopLevelSchema() {
   s.Any("game", "the top game: {concept: nash, schedule: {...}, players: [...]}").Required();
   s.Any("solver", "the convex solver: {plugin: csdp, ...}").DefaultNode(YAML::Load("{plugin: csdp}"));
   s.Any("events", "attacks that really happen during the run").DefaultNode(YAML::Load("[]"));
+  s.Any("compare",
+        "more attackers recorded at every step beside the assessed one, each "
+        "{name: <name>, plugin: <attacker>, ...}: <value>_<name> and <name>_attack")
+      .DefaultNode(YAML::Load("[]"));
   s.Any("assess",
         "the attacker whose best response is recorded at every step: {plugin: <attacker>, ...}; "
         "default: the first follower a player anticipates")
@@ -161,6 +174,29 @@ Composition Compose(const Registry& registry, const Document& document) {
   std::optional<SlotSection> assess;
   if (top["assess"] && !top["assess"].IsNull())
     assess = ValidateSlot(registry, kind::kAttacker, top["assess"], "assess", src);
+
+  const YAML::Node compare = top["compare"];
+  if (!compare.IsSequence())
+    throw ConfigError("compare", "expected a list of attackers, [{name: ..., plugin: ...}, ...]",
+                      LineOf(compare), src.file);
+  std::vector<SlotSection> compare_slots;
+  const Schema compare_keys = CompareKeys();
+  std::set<std::string> compare_names;
+  for (std::size_t i = 0; i < compare.size(); ++i) {
+    const std::string path = JoinPath("compare", static_cast<int>(i));
+    compare_slots.push_back(
+        ValidateSlot(registry, kind::kAttacker, compare[i], path, src, "plugin", &compare_keys));
+    const std::string name = compare_slots.back().params.GetString("name");
+    const bool word = !name.empty() && std::all_of(name.begin(), name.end(), [](unsigned char ch) {
+      return std::isalnum(ch) || ch == '_';
+    });
+    if (!word || name == "attacked")
+      throw compare_slots.back().params.Error(
+          "name", "expected a name of letters, digits and '_' other than 'attacked', got '" +
+                      name + "'");
+    if (!compare_names.insert(name).second)
+      throw compare_slots.back().params.Error("name", "'" + name + "' is used twice in compare");
+  }
 
   const YAML::Node events = top["events"];
   if (!events.IsSequence())
@@ -254,6 +290,11 @@ Composition Compose(const Registry& registry, const Document& document) {
     plugins.push_back(PluginRecord(registry, *assess->spec));
   }
   c.notes = CheckControl(*c.game, c.players, player_slots, src);
+  for (const auto& slot : compare_slots) {
+    c.compared.push_back(
+        {slot.params.GetString("name"), CreateFromSlot<Attacker>(registry, kind::kAttacker, slot, c.game)});
+    plugins.push_back(PluginRecord(registry, *slot.spec));
+  }
   c.solver = CreateFromSlot<Solver>(registry, kind::kSolver, solver, nullptr);
   plugins.push_back(PluginRecord(registry, *solver.spec));
   BuildEvents(registry, event_slots, c, plugins);
@@ -279,6 +320,9 @@ Composition Compose(const Registry& registry, const Document& document) {
   }
   echo["events"] = echoed_events;
   if (assess) echo["assess"] = assess->normalized;
+  YAML::Node echoed_compare(YAML::NodeType::Sequence);
+  for (const auto& slot : compare_slots) echoed_compare.push_back(slot.normalized);
+  echo["compare"] = echoed_compare;
   c.config = ToJson(echo);
   return c;
 }

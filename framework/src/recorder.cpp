@@ -85,6 +85,11 @@ void RunRecorder::OnStep(int step, const State& state, const std::vector<MoveRec
     attack_text = s["worst_attack"].dump();
     if (!worst.details.is_null()) s["attack_details"] = worst.details;
   }
+  for (const auto& c : composition_.compared) {
+    const AttackResponse r = c.attacker->BestResponse(state);
+    s[value_name + "_" + c.name] = r.value;
+    s[c.name + "_attack"] = r.action ? r.action->ToJson() : Json::array();
+  }
   for (auto it = described.begin(); it != described.end(); ++it)
     if (it.key() != value_name) s[it.key()] = it.value();
   if (!composition_.events.empty()) {

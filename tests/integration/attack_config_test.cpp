@@ -13,6 +13,8 @@
 #include <limits>
 #include <map>
 
+#include "gig/engine.h"
+#include "gig/error.h"
 #include "gig/game.h"
 #include "run_helpers.h"
 
@@ -166,6 +168,43 @@ TEST(AttackRecording, GreedyWithReportGapRecordsTheGapToTheBruteForceOptimum) {
       });
       EXPECT_TRUE(listed_link) << pair.dump();
     }
+  }
+}
+
+}  // namespace
+}  // namespace gig::testing
+
+namespace gig::testing {
+namespace {
+
+// `compare` records further attackers at every step: the greedy heuristic's
+// λ₂ can never be below the exact worst attack's (the exact one is the
+// minimum over the same links), and its cut has budget-many links.
+TEST(CompareAttackers, GreedyIsRecordedBesideTheExactAttackAndNeverBelowIt) {
+  Document doc = LoadDocumentFile(ExamplePath("paper/case1.yaml"));
+  ApplyOverride(doc, "game.schedule.max_steps=12");
+  doc.root["compare"] = YAML::Load("[{name: greedy, plugin: jamming-greedy, budget: 1}]");
+  const RunReport run = RunDocument(BuiltRegistry(), doc, RunOptions{});
+  ASSERT_EQ(run.result["steps"].size(), 13u);
+  for (const Json& step : run.result["steps"]) {
+    ASSERT_TRUE(step.contains("lambda2_greedy")) << step["step"];
+    EXPECT_GE(step["lambda2_greedy"].get<double>(), step["lambda2_attacked"].get<double>() - 1e-12);
+    EXPECT_LE(step["lambda2_greedy"].get<double>(), step["lambda2"].get<double>() + 1e-12);
+    EXPECT_EQ(step["greedy_attack"].size(), 1u);
+  }
+  EXPECT_EQ(run.result["config"]["compare"][0]["name"], "greedy");
+}
+
+TEST(CompareAttackers, ANameUsedTwiceIsAnErrorAtItsKey) {
+  Document doc = LoadDocumentFile(ExamplePath("paper/case1.yaml"));
+  doc.root["compare"] = YAML::Load(
+      "[{name: g, plugin: jamming-greedy}, {name: g, plugin: jamming-greedy-iterative}]");
+  try {
+    Compose(BuiltRegistry(), doc);
+    FAIL() << "expected a ConfigError";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("compare[1].name"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("used twice"), std::string::npos) << e.what();
   }
 }
 

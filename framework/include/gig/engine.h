@@ -10,6 +10,7 @@
 //   solver: {plugin: <solver>, ...}                     (default csdp)
 //   events: [{plugin: <event>, name, start, duration, ...}, ...]   (realised attacks)
 //   assess: {plugin: <attacker>, ...}   (optional) the attack recorded per step
+//   compare: [{name, plugin: <attacker>, ...}, ...]   more attacks recorded per step
 #pragma once
 
 #include <memory>
@@ -35,6 +36,13 @@ struct Composition {
   // when given, else the first follower any player anticipates; null when
   // there is neither.
   std::shared_ptr<Attacker> assessor;
+  // Further attackers recorded at every step under their own names (e.g. a
+  // greedy heuristic beside the exact assessor); they never act on the run.
+  struct Compared {
+    std::string name;
+    std::shared_ptr<Attacker> attacker;
+  };
+  std::vector<Compared> compared;
   // The realised events, in config order (the dynamics holds them too).
   std::vector<ScheduledEvent> events;
   // Said once at the start of a run (stderr and run.json "notes"), e.g. parts
