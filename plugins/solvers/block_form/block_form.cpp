@@ -304,4 +304,26 @@ BlockForm ReduceToBlocks(const ConvexProgram& program) {
   return form;
 }
 
+std::optional<SolveResult> DecidedWithoutSolver(const BlockForm& form, const ConvexProgram& program,
+                                                const std::string& solver) {
+  if (form.outcome == BlockForm::Outcome::kSolve) return std::nullopt;
+  SolveResult r;
+  r.solver_message = "not sent to " + solver + ": " + form.reason;
+  r.iterations = 0;
+  switch (form.outcome) {
+    case BlockForm::Outcome::kInfeasible:
+      r.status = SolveStatus::kInfeasible;
+      break;
+    case BlockForm::Outcome::kUnbounded:
+      r.status = SolveStatus::kUnbounded;
+      break;
+    default:  // kSolvedAtBase: nothing left to solve, the point y0 is feasible
+      r.status = SolveStatus::kOptimal;
+      r.y = form.ToY(Eigen::VectorXd::Zero(0));
+      r.objective = program.objective().dot(r.y);
+      r.dual_objective = r.objective;
+  }
+  return r;
+}
+
 }  // namespace gig::sdp

@@ -17,10 +17,12 @@
 #pragma once
 
 #include <Eigen/Dense>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "gig/convex_program.h"
+#include "gig/solver.h"
 
 namespace gig::sdp {
 
@@ -67,5 +69,11 @@ struct BlockForm {
 };
 
 BlockForm ReduceToBlocks(const ConvexProgram& program);
+
+// The result of a program that `form` decided without a solver (infeasible,
+// unbounded, or solved at y0), its message naming `solver` as not called;
+// nothing when the blocks are to be solved.
+std::optional<SolveResult> DecidedWithoutSolver(const BlockForm& form, const ConvexProgram& program,
+                                                const std::string& solver);
 
 }  // namespace gig::sdp

@@ -391,28 +391,10 @@ SolveResult CsdpSolver::Solve(const ConvexProgram& program) {
 
   // 1. The block form: equalities eliminated, cones as arrow blocks, linear
   //    rows in one DIAG block, unused variables and constant blocks dropped.
+  //    (CSDP needs at least one variable, so a program with none left is
+  //    decided here.)
   const sdp::BlockForm form = sdp::ReduceToBlocks(program);
-  switch (form.outcome) {
-    case sdp::BlockForm::Outcome::kInfeasible:
-    case sdp::BlockForm::Outcome::kUnbounded:
-      result.status = form.outcome == sdp::BlockForm::Outcome::kInfeasible
-                          ? SolveStatus::kInfeasible
-                          : SolveStatus::kUnbounded;
-      result.solver_message = "not sent to CSDP: " + form.reason;
-      result.iterations = 0;
-      return finish(result);
-    case sdp::BlockForm::Outcome::kSolvedAtBase:
-      // Nothing left for CSDP (it needs k ≥ 1): the point y0 is feasible.
-      result.status = SolveStatus::kOptimal;
-      result.solver_message = "not sent to CSDP: " + form.reason;
-      result.iterations = 0;
-      result.y = form.ToY(Eigen::VectorXd::Zero(0));
-      result.objective = program.objective().dot(result.y);
-      result.dual_objective = result.objective;
-      return finish(result);
-    case sdp::BlockForm::Outcome::kSolve:
-      break;
-  }
+  if (auto decided = sdp::DecidedWithoutSolver(form, program, "CSDP")) return finish(*decided);
 
   // 2. CSDP: a = −c (CSDP minimises aᵀz), Aⱼ = Fⱼ, C = −F0.
   const Eigen::VectorXd a = -form.objective;

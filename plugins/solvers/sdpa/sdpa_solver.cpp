@@ -202,26 +202,7 @@ SolveResult SdpaSolver::Solve(const ConvexProgram& program) {
   };
 
   const sdp::BlockForm form = sdp::ReduceToBlocks(program);
-  switch (form.outcome) {
-    case sdp::BlockForm::Outcome::kInfeasible:
-    case sdp::BlockForm::Outcome::kUnbounded:
-      result.status = form.outcome == sdp::BlockForm::Outcome::kInfeasible
-                          ? SolveStatus::kInfeasible
-                          : SolveStatus::kUnbounded;
-      result.solver_message = "not sent to SDPA: " + form.reason;
-      result.iterations = 0;
-      return finish(result);
-    case sdp::BlockForm::Outcome::kSolvedAtBase:
-      result.status = SolveStatus::kOptimal;
-      result.solver_message = "not sent to SDPA: " + form.reason;
-      result.iterations = 0;
-      result.y = form.ToY(Eigen::VectorXd::Zero(0));
-      result.objective = program.objective().dot(result.y);
-      result.dual_objective = result.objective;
-      return finish(result);
-    case sdp::BlockForm::Outcome::kSolve:
-      break;
-  }
+  if (auto decided = sdp::DecidedWithoutSolver(form, program, "SDPA")) return finish(*decided);
 
   SdpaRun run;
   {
