@@ -10,35 +10,13 @@
 #include "gig/config.h"
 #include "gig/registry.h"
 #include "gig/slot.h"
+#include "line_game.h"
 
 namespace gig {
 namespace {
 
-class Line : public State {
- public:
-  explicit Line(std::vector<double> v) : v(std::move(v)) {}
-  std::unique_ptr<State> Clone() const override { return std::make_unique<Line>(*this); }
-  double DistanceTo(const State& other) const override {
-    const auto& o = dynamic_cast<const Line&>(other).v;
-    double d = 0;
-    for (size_t i = 0; i < v.size(); ++i) d = std::max(d, std::abs(v[i] - o[i]));
-    return d;
-  }
-  std::vector<double> v;
-};
-
-class Shift : public Move {
- public:
-  Shift(int i, double d) : i_(i), d_(d) {}
-  void ApplyTo(State& s) const override { dynamic_cast<Line&>(s).v[i_] += d_; }
-  double Size() const override { return std::abs(d_); }
-  Json ToJson() const override { return Json{{"delta", d_}}; }
-  double delta() const { return d_; }
-
- private:
-  int i_;
-  double d_;
-};
+using testing::Line;
+using testing::Shift;
 
 // Moves coordinate `mine` towards `target` (a fixed value, or another
 // coordinate when `follow` ≥ 0) by at most `step`.
