@@ -62,6 +62,7 @@ Response Stackelberg::GenerateScenarios(Player& leader, const Attacker& follower
   for (const auto& a : binding_) warm += working.Add(a) ? 1 : 0;
 
   Response r;
+  std::unique_ptr<State> anticipated;  // the state the last candidate anticipates
   int rounds = 0;
   bool settled = false;
   double worst = 0.0;  // the follower's value at the last candidate
@@ -77,7 +78,7 @@ Response Stackelberg::GenerateScenarios(Player& leader, const Attacker& follower
       settled = true;
       break;
     }
-    const std::unique_ptr<State> anticipated = leader.AnticipatedState(state, r);
+    anticipated = leader.AnticipatedState(state, r);
     const AttackResponse reply = follower.BestResponse(*anticipated);
     evaluations += reply.evaluations;
     worst = reply.value;
@@ -109,8 +110,7 @@ Response Stackelberg::GenerateScenarios(Player& leader, const Attacker& follower
 
   // Keep the actions that bind at this optimum as the next call's warm start.
   binding_.clear();
-  if (IsUsable(r.solve.status) && r.robust) {
-    const std::unique_ptr<State> anticipated = leader.AnticipatedState(state, r);
+  if (IsUsable(r.solve.status) && r.robust && anticipated) {
     const double near = 1e-6 * std::max(1.0, std::abs(r.value));
     try {
       for (const auto& a : working.actions())
