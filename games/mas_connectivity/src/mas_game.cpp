@@ -46,7 +46,7 @@ Json MasGame::Describe(const State& state) const {
   const NetworkOf net = StateNetwork(*model_, ms);
   const Eigen::VectorXd& w = net.weights;
   Json j = Json::object();
-  j["lambda2"] = Lambda2(*model_, ms);
+  j["lambda2"] = Lambda2(*model_, net);
   // Connectivity from the graph (Boost.Graph), not from a float test on λ₂;
   // a lost robot (isolated, all its links gone) is not a component.
   const Topology topo = AnalyseTopology(model_->num_robots(), model_->links(), w, net.removed);

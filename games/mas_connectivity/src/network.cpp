@@ -42,15 +42,11 @@ Eigen::VectorXd LinkWeights(const Model& model, const MasState& state) {
   return StateNetwork(model, state).weights;
 }
 
-std::vector<int> AliveRobots(const Model& model, const MasState& state) {
-  std::vector<int> alive;
-  for (int i = 0; i < model.num_robots(); ++i)
-    if (!state.failed().count(i)) alive.push_back(i);
-  return alive;
+double Lambda2(const Model& model, const MasState& state) {
+  return Lambda2(model, StateNetwork(model, state));
 }
 
-double Lambda2(const Model& model, const MasState& state) {
-  const NetworkOf net = StateNetwork(model, state);
+double Lambda2(const Model& model, const NetworkOf& net) {
   return AlgebraicConnectivity(Laplacian(model.num_robots(), model.links(), net.weights),
                                net.alive);
 }

@@ -26,8 +26,8 @@ struct NetworkOf {
 };
 NetworkOf StateNetwork(const Model& model, const MasState& state);
 Eigen::VectorXd LinkWeights(const Model& model, const MasState& state);
-std::vector<int> AliveRobots(const Model& model, const MasState& state);
 double Lambda2(const Model& model, const MasState& state);
+double Lambda2(const Model& model, const NetworkOf& network);  // of StateNetwork's result
 
 // Laplacian of n nodes from links and their weights; links flagged in
 // `removed` (same length as links, may be empty) are left out.
