@@ -1,5 +1,6 @@
 #include "gig/config.h"
 
+#include "document_limits.h"
 #include "scalar_text.h"
 
 #include <cctype>
@@ -10,7 +11,6 @@
 #include <filesystem>
 #include <fstream>
 #include <optional>
-#include <sstream>
 #include <vector>
 
 namespace gig {
@@ -19,6 +19,12 @@ namespace {
 const char* kNotAMap = "the document must be a map of sections (model, game, solver, ...)";
 
 Document Parse(const std::string& text, const std::string& file) {
+  if (text.size() > kMaxConfigBytes) {
+    throw ConfigError("", "the file is larger than " + std::to_string(kMaxConfigBytes) +
+                              " bytes, the most a config may hold",
+                      -1, file);
+  }
+  internal::CheckUtf8Text(text, file);
   std::vector<YAML::Node> documents;
   try {
     documents = YAML::LoadAll(text);
@@ -38,6 +44,7 @@ Document Parse(const std::string& text, const std::string& file) {
   if (documents.empty() || !documents[0].IsMap()) {
     throw ConfigError("", kNotAMap, documents.empty() ? -1 : LineOf(documents[0]), file);
   }
+  internal::CheckDocumentTree(documents[0], "", file);
   doc.root.reset(documents[0]);
   return doc;
 }
@@ -132,13 +139,15 @@ Document LoadDocumentFile(const std::string& path) {
     throw ConfigError("", std::string("cannot read config file: ") + std::strerror(errno), -1,
                       path);
   }
-  std::ostringstream text;
-  text << in.rdbuf();
+  // Read at most one byte past the limit (a FIFO or /dev/zero has no size).
+  std::string text(kMaxConfigBytes + 1, '\0');
+  in.read(text.data(), static_cast<std::streamsize>(text.size()));
   if (in.bad()) {
     throw ConfigError("", std::string("cannot read config file: ") + std::strerror(errno), -1,
                       path);
   }
-  return Parse(text.str(), path);
+  text.resize(static_cast<std::size_t>(in.gcount()));
+  return Parse(text, path);
 }
 
 Document LoadDocumentString(const std::string& text, const std::string& name) {
@@ -209,9 +218,14 @@ void ApplyOverride(Document& doc, const std::string& assignment) {
   // Parse the value.
   YAML::Node value;
   try {
-    value = Fresh(YAML::Load(value_text));
+    internal::CheckUtf8Text(value_text, "");
+    const YAML::Node parsed = YAML::Load(value_text);
+    internal::CheckDocumentTree(parsed, path_text, "");
+    value = Fresh(parsed);
   } catch (const YAML::Exception& e) {
     fail("the value is not valid YAML: " + e.msg);
+  } catch (const ConfigError& e) {
+    fail((e.path().empty() ? "" : e.path() + ": ") + e.message());
   }
 
   // Walk down, creating missing maps, then set.

@@ -9,6 +9,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <cstddef>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <utility>
@@ -40,8 +41,20 @@ struct Document {
   Document& operator=(Document&& other) { return *this = static_cast<const Document&>(other); }
 };
 
+// Limits of every document (docs/config.md, "Limits"): the file's size, and
+// the tree its aliases expand to (nodes, bytes of scalar text, nesting).
+inline constexpr std::size_t kMaxConfigBytes = 8u << 20;           // 8 MiB
+inline constexpr std::size_t kMaxConfigNodes = 1'000'000;
+inline constexpr std::size_t kMaxConfigExpandedBytes = 64u << 20;  // 64 MiB
+inline constexpr int kMaxConfigDepth = 64;
+
 // Reads and parses a file. Throws ConfigError:
 //   "cannot read config file: <reason>"                 (file set, no line)
+//   "the file is larger than 8388608 bytes ..."         (file set, no line)
+//   "the file is not valid UTF-8 ..."                   (the line of the bad byte)
+//   "the document expands to more than ... nodes", "an alias refers to a node
+//   that contains it (a cycle)", "nested deeper than 64 levels"
+//                                                       (key path and line)
 //   "invalid YAML: <parser message>"                    (with the parser's line)
 //   "the document must be a map of sections (model, game, solver, ...)"
 Document LoadDocumentFile(const std::string& path);
@@ -55,7 +68,7 @@ Document LoadDocumentString(const std::string& text, const std::string& name);
 // The value is parsed as YAML (`[1, 2]`, `true`, `{a: 1}`); missing map keys
 // on the way are created. Throws ConfigError at path "--set <assignment>"
 // for a malformed assignment, an index out of range or an index into
-// something that is not a list. The values set carry no line (-1).
+// something that is not a list, and for a value that breaks the limits above. The values set carry no line (-1).
 void ApplyOverride(Document& doc, const std::string& assignment);
 
 // The node as block-style YAML (lists of scalars stay on one line: [3, 1]).
