@@ -1,5 +1,6 @@
 #include "gig/params.h"
 
+#include "node_marks.h"
 #include "scalar_text.h"
 
 #include <algorithm>
@@ -11,6 +12,7 @@
 #include <utility>
 
 #include "gig/error.h"
+#include "gig/text.h"
 
 namespace gig {
 namespace {
@@ -129,7 +131,7 @@ std::string Expected(ParamType type, const ParamSpec& spec) {
     case ParamType::kBool: return "true or false";
     case ParamType::kInt: return "an integer" + Bounds(spec.min, spec.max, spec.min_exclusive);
     case ParamType::kDouble: return "a number" + Bounds(spec.min, spec.max, spec.min_exclusive);
-    case ParamType::kString: return "a string";
+    case ParamType::kString: return spec.is_name ? NameRule() : "a string";
     case ParamType::kEnum: return "one of " + JoinList(spec.choices);
     case ParamType::kNumberList: return "a list of numbers";
     case ParamType::kObject: return "a map";
@@ -146,17 +148,8 @@ std::string Got(const YAML::Node& node) {
   if (node.IsMap()) return "a map";
   if (node.IsSequence()) return "a list";
   const std::string& text = node.Scalar();
-  if (node.Tag() != "!" && ParseNumber(text)) return text;
-  std::string quoted = "\"";
-  for (char c : text) {
-    if (c == '"' || c == '\\') quoted += '\\';
-    if (c == '\n') {
-      quoted += "\\n";
-      continue;
-    }
-    quoted += c;
-  }
-  return quoted + "\"";
+  if (node.Tag() != "!" && ParseNumber(text)) return Printable(text);
+  return "\"" + Printable(text) + "\"";
 }
 
 // For containers expected, a scalar is "a scalar" (its text does not help).
@@ -209,9 +202,10 @@ class Validator {
           Fail(path, "a key must be a name, got " + Got(key_node), LineOf(key_node));
         }
         const std::string key = key_node.Scalar();
-        const std::string key_path = JoinPath(path, key);
+        // Shown shortened: a key may be megabytes long.
+        const std::string key_path = JoinPath(path, Printable(key));
         if (!seen.insert(key).second) {
-          Fail(key_path, "duplicate key '" + key + "'", LineOf(key_node));
+          Fail(key_path, "duplicate key '" + Printable(key) + "'", LineOf(key_node));
         }
         const ParamSpec* spec = schema.Find(key);
         if (!spec) {
@@ -246,7 +240,8 @@ class Validator {
   static std::string UnknownKeyMessage(const std::string& key, const Schema& schema) {
     std::vector<std::string> known;
     for (const auto& spec : schema.specs()) known.push_back(spec.key);
-    std::string message = "unknown key '" + key + "'";
+    std::string message = "unknown key '" + Printable(key) + "'";
+    if (key.size() > kMaxNameLength) return message + "; known keys: " + JoinList(known);
     if (auto suggestion = Suggest(key, known)) return message + "; did you mean '" + *suggestion + "'?";
     if (known.empty()) return message + "; this section takes no keys";
     return message + "; known keys: " + JoinList(known);
@@ -289,20 +284,23 @@ class Validator {
         break;
       case ParamType::kInt: {
         if (!LooksLikeInteger(text)) wrong();
-        auto v = ParseInteger(text);
-        if (!v || *v < std::numeric_limits<int>::min() || *v > std::numeric_limits<int>::max()) {
-          wrong(" (outside the range of an int)");
-        }
+        const auto v = ParseInteger(text);  // 64-bit
+        if (!v) wrong(" (beyond the range of a 64-bit integer)");
         CheckRange(static_cast<double>(*v), node, spec, type, path);
+        if (*v < std::numeric_limits<int>::min() || *v > std::numeric_limits<int>::max())
+          wrong(" (beyond " + std::to_string(std::numeric_limits<int>::max()) +
+                ", the range of this parameter)");
         break;
       }
       case ParamType::kDouble: {
         auto v = ParseNumber(text);
         if (!v) wrong();
+        if (!spec.allow_non_finite && !std::isfinite(*v)) wrong(" (numbers must be finite)");
         CheckRange(*v, node, spec, type, path);
         break;
       }
       case ParamType::kString:
+        if (spec.is_name && !IsName(text)) wrong();
         break;
       case ParamType::kEnum:
         if (std::find(spec.choices.begin(), spec.choices.end(), text) == spec.choices.end()) {
@@ -409,6 +407,16 @@ Schema::Builder& Schema::Builder::Max(double v) {
   return *this;
 }
 
+Schema::Builder& Schema::Builder::AllowNonFinite() {
+  spec_->allow_non_finite = true;
+  return *this;
+}
+
+Schema::Builder& Schema::Builder::AsName() {
+  spec_->is_name = true;
+  return *this;
+}
+
 Schema::Builder Schema::Add(ParamSpec spec) {
   for (auto& existing : specs_) {
     if (existing.key == spec.key) {
@@ -491,6 +499,13 @@ const ParamSpec* Schema::Find(const std::string& key) const {
 }
 
 // --- free functions ------------------------------------------------------------------
+
+namespace internal {
+YAML::Node CopyKeepingMarks(const YAML::Node& src) { return CopyNode(src); }
+void SetMarkLike(const YAML::Node& node, const YAML::Node& like) {
+  if (like.IsDefined()) MarkSetter::SetMark(node, like.Mark());
+}
+}  // namespace internal
 
 YAML::Node Validate(const YAML::Node& node, const Schema& schema, const std::string& path,
                     const SourceInfo& source) {

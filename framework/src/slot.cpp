@@ -1,5 +1,8 @@
 #include "gig/slot.h"
 
+#include "gig/text.h"
+#include "node_marks.h"
+
 namespace gig {
 
 SlotSection ValidateSlot(const Registry& registry, const std::string& kind, const YAML::Node& node,
@@ -7,8 +10,12 @@ SlotSection ValidateSlot(const Registry& registry, const std::string& kind, cons
                          const std::string& selector, const Schema* extra) {
   if (node && node.IsScalar() && !node.IsNull()) {
     // Shorthand: `solver: csdp` means `solver: {plugin: csdp}`.
+    // The new nodes keep the scalar's line for the messages about them.
     YAML::Node expanded(YAML::NodeType::Map);
-    expanded[selector] = node.Scalar();
+    YAML::Node key(selector);
+    internal::SetMarkLike(key, node);
+    expanded.force_insert(key, internal::CopyKeepingMarks(node));
+    internal::SetMarkLike(expanded, node);
     return ValidateSlot(registry, kind, expanded, path, source, selector, extra);
   }
   if (!node || node.IsNull() || !node.IsMap())
@@ -20,6 +27,11 @@ SlotSection ValidateSlot(const Registry& registry, const std::string& kind, cons
     throw ConfigError(path, "missing required key '" + selector + "' (the " + kind +
                                 " plugin to use)",
                       LineOf(node), source.file);
+  if (!IsName(name.Scalar()))
+    throw ConfigError(JoinPath(path, selector),
+                      "expected the name of a " + kind + " plugin (" + NameRule() + "), got '" +
+                          Printable(name.Scalar()) + "'",
+                      LineOf(name), source.file);
   const PluginSpec* found = nullptr;
   try {
     found = &registry.Require(name.Scalar(), kind, JoinPath(path, selector), LineOf(name));

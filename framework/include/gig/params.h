@@ -73,6 +73,8 @@ struct ParamSpec {
   std::optional<double> min;             // numbers: inclusive lower bound
   std::optional<double> max;             // numbers: inclusive upper bound
   bool min_exclusive = false;            // min is a strict bound
+  bool allow_non_finite = false;         // kDouble: also .inf, -.inf, .nan
+  bool is_name = false;                  // kString: a name (gig/text.h IsName)
   std::vector<std::string> choices;      // kEnum
   std::shared_ptr<const Schema> element;  // kObject / kList of objects
   std::optional<ParamType> element_type;  // kList of scalars
@@ -101,6 +103,10 @@ class Schema {
     Builder& Required();
     Builder& Min(double v, bool exclusive = false);
     Builder& Max(double v);
+    // Numbers are finite (no .inf, .nan, 1e999) unless a schema says so.
+    Builder& AllowNonFinite();
+    // A string that must be a name: see gig/text.h.
+    Builder& AsName();
 
    private:
     ParamSpec* spec_;
@@ -158,6 +164,9 @@ struct SourceInfo {
 //   wrong type:    "expected an integer ≥ 1, got \"two\""
 //   missing:       "missing required key 'plugin' (<doc>)"
 //   out of range:  "expected a number > 0, got -0.2"
+//   not finite:    "expected a number > 0, got .inf (numbers must be finite)"
+//   not a name:    "expected a name of 1 to 128 characters ..., got \"a b\""
+// Integers are read as 64-bit and then held to the bounds and to int.
 // A key present with no value (`max_move:`) counts as missing.
 YAML::Node Validate(const YAML::Node& node, const Schema& schema,
                     const std::string& path, const SourceInfo& source);
