@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "gig/error.h"
+#include "gig/mas/model.h"
 
 namespace gig::mas {
 
@@ -26,13 +27,15 @@ std::shared_ptr<const Schema> OffsetDistribution::ParamSchema() {
   s->Enum("distribution", {"uniform", "normal"},
           "uniform: each coordinate in [lower, upper]; normal: mean and stddev per coordinate")
       .Default("uniform");
+  const std::vector<double> zero{0, 0, 0};
   s->NumberList("lower", "uniform: least offset per coordinate [x, y(, z)]")
-      .Default(std::vector<double>{0, 0, 0});
+      .Default(zero).Min(-kMaxCoordinate).Max(kMaxCoordinate);
   s->NumberList("upper", "uniform: largest offset per coordinate [x, y(, z)]")
-      .Default(std::vector<double>{0, 0, 0});
-  s->NumberList("mean", "normal: mean offset per coordinate").Default(std::vector<double>{0, 0, 0});
+      .Default(zero).Min(-kMaxCoordinate).Max(kMaxCoordinate);
+  s->NumberList("mean", "normal: mean offset per coordinate")
+      .Default(zero).Min(-kMaxCoordinate).Max(kMaxCoordinate);
   s->NumberList("stddev", "normal: standard deviation per coordinate (≥ 0)")
-      .Default(std::vector<double>{0, 0, 0});
+      .Default(zero).Max(kMaxCoordinate);
   s->Int("seed", "seed of the generator (same seed, same offsets)").Default(1).Min(0);
   return s;
 }

@@ -6,8 +6,9 @@ namespace gig::mas {
 
 void RobotChoice::AddKeys(Schema& s) {
   s.String("robot", "the robot hit: its id (e.g. uav.1) or max-degree (largest weighted degree)")
-      .Required();
-  s.String("layer", "with robot: max-degree, choose among this layer's robots only");
+      .Required()
+      .AsName();
+  s.String("layer", "with robot: max-degree, choose among this layer's robots only").AsName();
 }
 
 RobotChoice::RobotChoice(const MasGame& game, const Params& params) : params_(params) {

@@ -7,6 +7,7 @@
 #include <queue>
 #include <utility>
 
+#include "gig/error.h"
 #include "gig/mas/network.h"
 #include "spectral_bounds.h"
 
@@ -55,6 +56,9 @@ class TieKeeper {
 };
 
 CutResult Finish(CutResult r, const TieKeeper& keep) {
+  // A NaN λ₂ ties with nothing, so only NaN everywhere leaves no candidate.
+  if (keep.empty())
+    throw Error("jamming: λ₂ is not a number after every cut (the link weights are not finite)");
   const auto& [links, value] = keep.Winner();
   r.links = links;
   r.value = value;

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "gig/text.h"
+
 namespace gig::mas {
 
 TargetSpec TargetSpec::List(std::vector<int> links) {
@@ -60,7 +62,7 @@ TargetSpec ParseTargets(const Params& params, const std::string& key, const Mode
     if (word == "all") return TargetSpec(TargetSet::kAll);
     if (word == "cross-layer") return TargetSpec(TargetSet::kCrossLayer);
     if (word == "in-layer") return TargetSpec(TargetSet::kInLayer);
-    throw params.Error(key, expected + ", got \"" + word + "\"");
+    throw params.Error(key, expected + ", got \"" + Printable(word) + "\"");
   }
   if (!node.IsSequence()) throw params.Error(key, expected);
   if (node.size() == 0) throw params.Error(key, "expected at least one link [id, id]");
@@ -77,7 +79,7 @@ TargetSpec ParseTargets(const Params& params, const std::string& key, const Mode
       ends[e] = id.IsScalar() ? model.FindRobot(id.Scalar()) : -1;
       if (ends[e] < 0)
         throw params.ErrorAt(JoinPath(sub, e), id,
-                             "no robot '" + (id.IsScalar() ? id.Scalar() : std::string("?")) +
+                             "no robot '" + (id.IsScalar() ? Printable(id.Scalar()) : std::string("?")) +
                                  "' (robot ids are <layer>.<k>, e.g. " + ids[0] + ")");
     }
     const int link = ends[0] == ends[1] ? -1 : model.FindLink(ends[0], ends[1]);

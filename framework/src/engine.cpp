@@ -15,7 +15,7 @@ namespace {
 
 Schema PlayerKeys() {
   Schema s;
-  s.String("name", "the player's name, as recorded").Required();
+  s.String("name", "the player's name, as recorded").Required().AsName();
   s.Int("period", "the player updates at steps that are multiples of this").Default(1).Min(1);
   s.Any("anticipates", "none, or {concept: stackelberg, follower: {plugin: <attacker>, ...}}")
       .Default("none");
@@ -37,14 +37,14 @@ Schema DynamicsKeys() {
 // The key the framework owns in each `compare` attacker slot.
 Schema CompareKeys() {
   Schema s;
-  s.String("name", "recorded as <value>_<name> and <name>_attack, e.g. greedy").Required();
+  s.String("name", "recorded as <value>_<name> and <name>_attack, e.g. greedy").Required().AsName();
   return s;
 }
 
 Schema EventKeys() {
   Schema s;
-  s.String("name", "the event's name, as recorded (default <plugin>-<position in the list>)")
-      .Default("");
+  s.String("name", "the event's name, as recorded (absent: <plugin>-<position in the list>)")
+      .AsName();
   s.Int("start", "the first step at which the event acts").Required().Min(1);
   s.Int("duration", "how many steps it lasts (absent: for good)").Min(1);
   return s;
@@ -93,6 +93,40 @@ std::vector<std::string> CheckControl(const Game& game, const std::vector<Player
   return game.UncontrolledNotes(controlled);
 }
 
+// What each player's best response needs against what the solver solves and
+// what its subgame concept and follower offer, as they declare it.
+void CheckFits(const std::vector<PlayerNode>& players, const std::vector<PlayerSlots>& slots,
+               const Solver& solver, const SlotSection& solver_slot) {
+  for (std::size_t i = 0; i < players.size(); ++i) {
+    const PlayerNode& node = players[i];
+    const std::string who = "player '" + node.name + "' (" + slots[i].player.spec->name + ", " +
+                            JoinPath("game.players", static_cast<int>(i)) + ")";
+    const ProgramClass program = node.player->BestResponseProgram();
+    if (!solver.Solves(program))
+      throw solver_slot.params.Error(
+          "plugin", "'" + solver_slot.spec->name + "' does not solve " + ToString(program) +
+                        " programs, which " + who +
+                        " solves for its best responses; choose a solver that does (gig plugins "
+                        "lists them)");
+    if (!node.follower || !slots[i].subgame) continue;
+    const std::optional<Anticipation> used = node.subgame->Uses();
+    if (!used) continue;
+    const Params& sub = slots[i].subgame->params;
+    const std::string key = sub.Has("anticipation") ? "anticipation" : "concept";
+    const std::string follower = "the follower '" + slots[i].follower->spec->name + "'";
+    const auto fits = [&](Anticipation a) {
+      return node.player->Understands(a) && node.follower->Offers(a);
+    };
+    if (fits(*used)) continue;
+    std::string message = !node.player->Understands(*used)
+                              ? who + " cannot anticipate a follower through " + ToString(*used)
+                              : follower + " cannot be anticipated through " + ToString(*used);
+    for (Anticipation other : {Anticipation::kActionSet, Anticipation::kReaction})
+      if (other != *used && fits(other)) message += "; use " + std::string(ToString(other));
+    throw sub.Error(key, message);
+  }
+}
+
 Json PluginRecord(const Registry& registry, const PluginSpec& spec) {
   const PluginInfo* info = registry.Find(spec.name);
   return Json{{"name", spec.name},
@@ -109,8 +143,7 @@ void BuildEvents(const Registry& registry, const std::vector<SlotSection>& slots
     const Params& p = slots[i].params;
     ScheduledEvent e;
     e.plugin = slots[i].spec->name;
-    e.name = p.GetString("name").empty() ? e.plugin + "-" + std::to_string(i + 1)
-                                         : p.GetString("name");
+    e.name = p.Has("name") ? p.GetString("name") : e.plugin + "-" + std::to_string(i + 1);
     for (const auto& other : c.events)
       if (other.name == e.name)
         throw p.Error("name", "two events are named '" + e.name + "' (give each its own name)");
@@ -297,6 +330,7 @@ Composition Compose(const Registry& registry, const Document& document) {
   }
   c.solver = CreateFromSlot<Solver>(registry, kind::kSolver, solver, nullptr);
   plugins.push_back(PluginRecord(registry, *solver.spec));
+  CheckFits(c.players, player_slots, *c.solver, solver);
   BuildEvents(registry, event_slots, c, plugins);
 
   // Deduplicate plugin records (several players may use the same plugin).

@@ -19,6 +19,14 @@ std::unique_ptr<State> Player::AnticipatedState(const State& state,
   return next;
 }
 
+const char* ToString(Anticipation anticipation) {
+  switch (anticipation) {
+    case Anticipation::kActionSet: return "its action set (anticipation: scenarios or enumerate)";
+    case Anticipation::kReaction: return "its reaction (anticipation: reaction)";
+  }
+  return "unknown";
+}
+
 double Attacker::ValueAfter(const State&, const Action&) const {
   throw Error("this attacker cannot evaluate a given action (ValueAfter)");
 }

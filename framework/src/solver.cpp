@@ -16,6 +16,14 @@ const char* ToString(SolveStatus status) {
   return "unknown";
 }
 
+const char* ToString(ProgramClass program_class) {
+  switch (program_class) {
+    case ProgramClass::kConic: return "conic (SDP)";
+    case ProgramClass::kNonlinear: return "nonlinear";
+  }
+  return "unknown";
+}
+
 NonlinearResult Solver::SolveNonlinear(const NonlinearProgram&) {
   throw SolverError(
       "the configured solver does not solve nonlinear programs (choose one that does, e.g. "

@@ -118,8 +118,84 @@ INSTANTIATE_TEST_SUITE_P(
         BadInputCase{"event_budget_too_large", "solver: {plugin: csdp}",
                      "solver: {plugin: csdp}\nevents:\n  - plugin: jamming\n    start: 3\n"
                      "    attacker: {plugin: jamming-exact, budget: 13, targets: cross-layer}\n",
-                     "budget: 13", "events[0].attacker.budget: expected an integer ≤ 12"}),
+                     "budget: 13", "events[0].attacker.budget: expected an integer ≤ 12"},
+        // Names are identifiers; any text is UTF-8.
+        BadInputCase{"player_name_with_space", "    - name: P1", "    - name: \"P 1\"", "P 1",
+                     "game.players[0].name: expected a name of 1 to 128 characters"},
+        BadInputCase{"player_name_too_long", "    - name: P1", "    - name: " + std::string(129, 'p'),
+                     "ppppp", "game.players[0].name: expected a name"},
+        BadInputCase{"layer_name_not_a_name", "    - name: uav", "    - name: \"u/v\"", "u/v",
+                     "model.layers[0].name: expected a name"},
+        BadInputCase{"event_name_not_a_name", "solver: {plugin: csdp}",
+                     "solver: {plugin: csdp}\nevents:\n  - {plugin: robot-failure, start: 2, "
+                     "robot: uav.1, name: \"a;b\"}\n",
+                     "a;b", "events[0].name: expected a name"},
+        BadInputCase{"name_not_utf8", "    - name: P1", "    - name: \"P\xff\"", "P\xff",
+                     "not valid UTF-8"},
+        // Numbers are finite and coordinates bounded.
+        BadInputCase{"position_inf", "robots: [[3, 1], [3, 2]]", "robots: [[3, 1], [3, .inf]]",
+                     "[3, .inf]", "model.layers[0].robots[1][1]: expected a number in [-1000000, 1000000], got .inf"},
+        BadInputCase{"position_huge", "robots: [[3, 1], [3, 2]]", "robots: [[3, 1], [1e308, 2]]",
+                     "[1e308, 2]", "model.layers[0].robots[1][0]: expected a number in [-1000000, 1000000], got 1e308"},
+        BadInputCase{"altitude_nan", "altitude: 1.2", "altitude: .nan", "altitude: .nan",
+                     "model.layers[0].altitude: expected a number in [-1000000, 1000000]"},
+        BadInputCase{"min_distance_overflow", "min_distance: 1.0", "min_distance: 1e999",
+                     "min_distance: 1e999", "model.layers[0].min_distance: expected a number in [0, 1000000], got 1e999"},
+        BadInputCase{"max_move_inf", "      max_move: 0.2\n      formulation: paper\n      anticipates",
+                     "      max_move: .inf\n      formulation: paper\n      anticipates", "max_move: .inf",
+                     "game.players[0].max_move: expected a number in (0, 1000000], got .inf"},
+        BadInputCase{"c2_inf", "c2: 6.0", "c2: .inf", "c2: .inf",
+                     "model.weight.c2: expected a number, got .inf (numbers must be finite)"},
+        BadInputCase{"tolerance_nan", "tolerance: 1.0e-6", "tolerance: .nan", "tolerance: .nan",
+                     "game.schedule.tolerance: expected a number"},
+        BadInputCase{"spoofing_offset_inf", "solver: {plugin: csdp}",
+                     "solver: {plugin: csdp}\nevents:\n  - plugin: gps-spoofing\n    start: 9\n    duration: 6\n"
+                     "    robot: max-degree\n    offset: {upper: [.inf, 0, 0]}\n",
+                     "offset:", "events[0].offset.upper[0]: expected a number in [-1000000, 1000000], got .inf"},
+        // Integers: 64-bit reading, the target's range, sums that overflow.
+        BadInputCase{"event_start_beyond_int", "solver: {plugin: csdp}",
+                     "solver: {plugin: csdp}\nevents:\n  - {plugin: robot-failure, start: 1000000000000, robot: uav.1}\n",
+                     "start: 1000000000000", "events[0].start: expected an integer ≥ 1, got 1000000000000"},
+        BadInputCase{"event_duration_overflows", "solver: {plugin: csdp}",
+                     "solver: {plugin: csdp}\nevents:\n  - plugin: gps-spoofing\n    start: 9\n"
+                     "    duration: 2147483647\n    robot: max-degree\n    offset: {upper: [0.2, 0, 0]}\n",
+                     "duration: 2147483647", "events[0].duration: start + duration = 2147483656"},
+        // Aliases: cycles and bombs stop at load, naming the key.
+        BadInputCase{"alias_cycle", "solver: {plugin: csdp}", "solver: &s [*s]", "solver: &s",
+                     "solver[0]: an alias refers to a node that contains it (a cycle)"},
+        BadInputCase{"alias_bomb", "robots: [[3, 1], [3, 2]]",
+                     "robots:\n        - &a [0, 0, 0, 0, 0, 0, 0, 0, 0, 0]\n        - &b [*a, *a, *a, *a, *a, *a, *a, *a, *a, *a]\n"
+                     "        - &c [*b, *b, *b, *b, *b, *b, *b, *b, *b, *b]\n        - &d [*c, *c, *c, *c, *c, *c, *c, *c, *c, *c]\n"
+                     "        - &e [*d, *d, *d, *d, *d, *d, *d, *d, *d, *d]\n        - &f [*e, *e, *e, *e, *e, *e, *e, *e, *e, *e]\n"
+                     "        - &g [*f, *f, *f, *f, *f, *f, *f, *f, *f, *f]\n        - &h [*g, *g, *g, *g, *g, *g, *g, *g, *g, *g]\n"
+                     "        - &i [*h, *h, *h, *h, *h, *h, *h, *h, *h, *h]\n        - &j [*i, *i, *i, *i, *i, *i, *i, *i, *i, *i]\n",
+                     "", "the document expands to more than 1000000 nodes"},
+        // A plugin section written as the plugin's name keeps its line.
+        BadInputCase{"shorthand_solver_typo", "solver: {plugin: csdp}", "solver: cdsp", "solver: cdsp",
+                     "solver.plugin: "}),
     [](const auto& info) { return info.param.name; });
+
+// A market with a solver or an anticipation its players cannot use is
+// refused when the run is composed: exit 2 with the key path, nothing written.
+TEST(Cli, MarketWithAConicSolverIsABadInputError) {
+  const std::string out = TempDir("out-market-csdp") + "/result";
+  const std::string cfg = ExamplePath("markets/stackelberg.yaml");
+  CommandResult r = RunGig("run " + cfg + " --set solver.plugin=csdp -o " + out);
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_THAT(r.output, HasSubstr("solver.plugin: 'csdp' does not solve nonlinear programs"));
+  EXPECT_FALSE(fs::exists(out)) << "output written despite the error";
+}
+
+TEST(Cli, MarketFirmEnumeratingItsFollowerIsABadInputError) {
+  const std::string out = TempDir("out-market-enum") + "/result";
+  const std::string cfg = ExamplePath("markets/stackelberg.yaml");
+  CommandResult r = RunGig("run " + cfg +
+                           " --set game.players[0].anticipates.anticipation=enumerate -o " + out);
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_THAT(r.output, HasSubstr("game.players[0].anticipates.anticipation: the follower "
+                                  "'market-follower' cannot be anticipated"));
+  EXPECT_FALSE(fs::exists(out)) << "output written despite the error";
+}
 
 TEST(Cli, RunWithoutFileRunsEmbeddedCase1AndWritesResults) {
   const std::string out = TempDir("embedded") + "/out";

@@ -2,6 +2,7 @@
 // the nash and stackelberg concepts and Ipopt, compared to the closed-form
 // equilibria of docs/markets.md (derived independently of the code) for
 // several parameter sets; and its bad inputs.
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -13,6 +14,8 @@
 
 namespace gig::testing {
 namespace {
+
+using ::testing::HasSubstr;
 
 constexpr double kTolerance = 1e-6;
 
@@ -198,27 +201,38 @@ TEST(MarketsBadInput, LeaderWithoutFollowerIsRejected) {
   EXPECT_NE(e.message().find("missing"), std::string::npos) << e.what();
 }
 
-TEST(MarketsBadInput, EnumeratingAContinuousFollowerIsAnErrorNamingReaction) {
-  std::string text = kDuopoly;
-  text.replace(text.find("anticipation: reaction"), 22, "anticipation: enumerate");
-  try {
-    RunDocument(BuiltRegistry(), LoadDocumentString(text, "<duopoly>"), RunOptions{});
-    FAIL() << "expected an error";
-  } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find("anticipation: reaction"), std::string::npos) << e.what();
+// Decided when the run is composed (a config error with the key path), not
+// at the first step.
+TEST(MarketsBadInput, EnumeratingAContinuousFollowerIsAConfigErrorNamingReaction) {
+  for (const std::string mode : {"enumerate", "scenarios"}) {
+    std::string text = kDuopoly;
+    text.replace(text.find("anticipation: reaction"), 22, "anticipation: " + mode);
+    const ConfigError e = ComposeError(LoadDocumentString(text, "<duopoly>"));
+    EXPECT_EQ(e.path(), "game.players[0].anticipates.anticipation") << mode;
+    EXPECT_EQ(e.line(), 12) << mode;
+    EXPECT_THAT(e.message(), HasSubstr("use its reaction (anticipation: reaction)")) << e.what();
   }
 }
 
-TEST(MarketsBadInput, ConicSolverForAMarketIsAnError) {
-  std::string text = kDuopoly;
-  text.replace(text.find("{plugin: ipopt}"), 15, "{plugin: csdp}");
-  try {
-    RunDocument(BuiltRegistry(), LoadDocumentString(text, "<duopoly>"), RunOptions{});
-    FAIL() << "expected an error";
-  } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find("does not solve nonlinear programs"), std::string::npos)
+TEST(MarketsBadInput, ConicSolverForAMarketIsAConfigErrorAtTheSolver) {
+  for (const std::string solver : {"csdp", "sdpa", "auto"}) {
+    std::string text = kDuopoly;
+    text.replace(text.find("{plugin: ipopt}"), 15, "{plugin: " + solver + "}");
+    const ConfigError e = ComposeError(LoadDocumentString(text, "<duopoly>"));
+    EXPECT_EQ(e.path(), "solver.plugin") << solver;
+    EXPECT_EQ(e.line(), 15) << solver;
+    EXPECT_THAT(e.message(), HasSubstr("'" + solver + "' does not solve nonlinear programs"))
         << e.what();
+    EXPECT_THAT(e.message(), HasSubstr("player 'L'")) << e.what();
   }
+}
+
+TEST(MarketsBadInput, ShorthandSolverKeepsItsLine) {
+  std::string text = kDuopoly;
+  text.replace(text.find("{plugin: ipopt}"), 15, "csdp");
+  const ConfigError e = ComposeError(LoadDocumentString(text, "<duopoly>"));
+  EXPECT_EQ(e.path(), "solver.plugin");
+  EXPECT_EQ(e.line(), 15);
 }
 
 // c_F large: F's interior Stackelberg quantity (a + 2c_L − 3c_F)/(4b) would be

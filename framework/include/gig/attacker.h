@@ -9,6 +9,15 @@
 
 namespace gig {
 
+// How a leader takes its follower into account: against the follower's
+// action set (Actions: all at once or as scenarios) or through its reaction
+// (gig/reaction.h). Leaders, followers and subgame concepts declare which
+// they support, so that a mismatch is a config error at composition.
+enum class Anticipation { kActionSet, kReaction };
+// "its action set (anticipation: scenarios or enumerate)", "its reaction
+// (anticipation: reaction)": the stackelberg concept's names for them.
+const char* ToString(Anticipation anticipation);
+
 struct AttackResponse {
   std::shared_ptr<const Action> action;
   double value = 0.0;    // the game's value after the action (λ₂ after the cut)
@@ -29,6 +38,11 @@ class GIG_API Attacker : public PluginObject {
   // start. The default throws Error: an attacker that cannot evaluate a given
   // action gets no warm start beyond its best response.
   virtual double ValueAfter(const State& state, const Action& action) const;
+  // Whether a leader may anticipate this follower that way. The default:
+  // through its action set only.
+  virtual bool Offers(Anticipation anticipation) const {
+    return anticipation == Anticipation::kActionSet;
+  }
 };
 
 }  // namespace gig

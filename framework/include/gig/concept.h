@@ -7,6 +7,7 @@
 
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -22,6 +23,9 @@ class GIG_API SubgameConcept : public PluginObject {
   // `follower` may be null (the player anticipates nothing).
   virtual Response Respond(Player& leader, const Attacker* follower, const State& state,
                            Solver& solver) = 0;
+  // How this concept anticipates a follower (nothing: it does not, or it
+  // declares nothing); checked against leader and follower at composition.
+  virtual std::optional<Anticipation> Uses() const { return std::nullopt; }
 };
 
 // One player of the top game with its subgame.

@@ -7,6 +7,7 @@
 // and the plugin changes the state in its own game's terms.
 #pragma once
 
+#include <limits>
 #include <memory>
 #include <string>
 #include <vector>
@@ -29,10 +30,19 @@ struct EventWindow {
 };
 
 // The window of an event section (its framework keys start and duration).
+// Throws ConfigError when start + duration, the step at which the event is
+// undone, would not be a step number (an int).
 inline EventWindow WindowOf(const Params& p) {
   EventWindow w;
   w.start = p.GetInt("start");
-  w.end = p.Has("duration") ? w.start + p.GetInt("duration") - 1 : -1;
+  if (!p.Has("duration")) return w;
+  const long long undone = static_cast<long long>(w.start) + p.GetInt("duration");
+  if (undone > std::numeric_limits<int>::max())
+    throw p.Error("duration", "start + duration = " + std::to_string(undone) +
+                                  " is beyond the last step a run can have (" +
+                                  std::to_string(std::numeric_limits<int>::max()) +
+                                  "); leave duration out for an event that lasts for good");
+  w.end = static_cast<int>(undone - 1);
   return w;
 }
 

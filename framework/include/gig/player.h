@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "gig/attacker.h"
 #include "gig/game.h"
 #include "gig/solver.h"
 
@@ -41,6 +42,14 @@ class GIG_API Player : public PluginObject {
   // game: robot ids). The engine refuses two players that share a part and
   // tells the game which parts nobody controls. Empty: not declared.
   virtual std::vector<std::string> Controls() const;
+  // The class of program BestResponse solves (a solver that does not solve
+  // it is refused at composition). The default: conic.
+  virtual ProgramClass BestResponseProgram() const { return ProgramClass::kConic; }
+  // Whether BestResponse understands anticipated actions of that kind. The
+  // default: a follower's actions (its action set).
+  virtual bool Understands(Anticipation anticipation) const {
+    return anticipation == Anticipation::kActionSet;
+  }
 };
 
 }  // namespace gig

@@ -23,6 +23,12 @@ enum class SolveStatus {
 
 const char* ToString(SolveStatus status);
 
+// The class of program a player's best response hands the solver: conic
+// (ConvexProgram: LMIs, an SDP) or nonlinear (NonlinearProgram). Players and
+// solvers declare theirs so that a mismatch is a config error at composition.
+enum class ProgramClass { kConic, kNonlinear };
+const char* ToString(ProgramClass program_class);  // "conic (SDP)", "nonlinear"
+
 // True when the solution may be used (optimal or reduced accuracy).
 inline bool IsUsable(SolveStatus s) {
   return s == SolveStatus::kOptimal || s == SolveStatus::kReducedAccuracy;
@@ -55,6 +61,11 @@ class GIG_API Solver : public PluginObject {
   // A local optimum of `program`. Same thread-safety. The default throws
   // SolverError: a solver that does not solve nonlinear programs says so.
   virtual NonlinearResult SolveNonlinear(const NonlinearProgram& program);
+  // Whether this solver solves programs of `program_class`. The default,
+  // conic only, matches the default SolveNonlinear.
+  virtual bool Solves(ProgramClass program_class) const {
+    return program_class == ProgramClass::kConic;
+  }
 };
 
 }  // namespace gig

@@ -4,6 +4,7 @@
 
 #include "firm_program.h"
 #include "gig/error.h"
+#include "gig/text.h"
 
 namespace gig::markets {
 
@@ -87,7 +88,7 @@ std::unique_ptr<PluginObject> FirmPlayer::Create(const CreateContext& ctx) {
   const std::string firm_name = given.empty() ? ctx.params.GetString("name") : given;
   const int firm = game.model().FirmIndex(firm_name);
   if (firm < 0)
-    throw ctx.params.Error(key, "no firm '" + firm_name + "' in the model (firms: " +
+    throw ctx.params.Error(key, "no firm '" + Printable(firm_name) + "' in the model (firms: " +
                                     FirmList(game.model()) + ")");
   game.NoteController(firm, ctx.params, key);
   return std::make_unique<FirmPlayer>(

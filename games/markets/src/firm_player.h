@@ -25,6 +25,9 @@ class FirmPlayer : public Player {
   Response BestResponse(const State& state,
                         const std::vector<std::shared_ptr<const Action>>& anticipated,
                         Solver& solver) override;
+  // A firm's program is an NLP; it anticipates a follower by its reaction.
+  ProgramClass BestResponseProgram() const override { return ProgramClass::kNonlinear; }
+  bool Understands(Anticipation a) const override { return a == Anticipation::kReaction; }
 
   static Schema ParamSchema();
   static std::unique_ptr<PluginObject> Create(const CreateContext& ctx);

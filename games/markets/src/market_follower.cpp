@@ -29,7 +29,9 @@ std::shared_ptr<const Action> MarketFollower::Reaction(const State&) const {
 
 Schema MarketFollower::ParamSchema() {
   Schema s;
-  s.String("firm", "the follower firm of the model (it must also be a player's firm)").Required();
+  s.String("firm", "the follower firm of the model (it must also be a player's firm)")
+      .Required()
+      .AsName();
   return s;
 }
 

@@ -27,6 +27,7 @@ class MarketFollower : public Attacker, public ReactiveFollower {
   std::vector<std::shared_ptr<const Action>> Actions(const State& state) const override;
   AttackResponse BestResponse(const State& state) const override;
   std::shared_ptr<const Action> Reaction(const State& state) const override;
+  bool Offers(Anticipation a) const override { return a == Anticipation::kReaction; }
 
   static Schema ParamSchema();
   static std::unique_ptr<PluginObject> Create(const CreateContext& ctx);

@@ -96,7 +96,7 @@ double MarketGame::Value(const State& state) const {
 
 Schema MarketGameSchema() {
   auto firm = std::make_shared<Schema>();
-  firm->String("name", "the firm's name (players and followers refer to it)").Required();
+  firm->String("name", "the firm's name (players and followers refer to it)").Required().AsName();
   firm->Double("cost", "cᵢ: constant marginal cost (< a)").Required().Min(0.0);
   firm->Double("quantity", "initial quantity").Default(0.0).Min(0.0);
   Schema s;

@@ -9,6 +9,7 @@
 #include "gig/mas/topology.h"
 #include "gig/registry.h"
 #include "gig/slot.h"
+#include "gig/text.h"
 
 namespace gig::mas {
 
@@ -142,20 +143,29 @@ const MasGame& AsMasGame(const std::shared_ptr<const Game>& game, const std::str
 
 Schema MasGameSchema() {
   auto layer = std::make_shared<Schema>();
-  layer->String("name", "layer name; robot ids are <name>.<k>, k from 1").Required();
-  layer->Double("altitude", "fixed altitude z of every robot of the layer").Default(0.0);
+  layer->String("name", "layer name; robot ids are <name>.<k>, k from 1").Required().AsName();
+  layer->Double("altitude", "fixed altitude z of every robot of the layer")
+      .Default(0.0)
+      .Min(-kMaxCoordinate)
+      .Max(kMaxCoordinate);
   layer->Double("min_distance", "ρ_γ: least distance between two robots of the layer")
       .Default(0.0)
-      .Min(0.0);
+      .Min(0.0)
+      .Max(kMaxCoordinate);
   layer->Any("links", "in-layer links: complete, none, or [[a, b], ...] with a, b the robots' "
                       "numbers k (from 1) or ids")
       .Default("complete");
-  layer->Any("robots", "initial positions [[x, y], ...] (z is the altitude)").Required();
+  layer->ListOfScalars("robots", ParamType::kNumberList,
+                       "initial positions [[x, y], ...] (z is the altitude)")
+      .Required()
+      .Min(-kMaxCoordinate)
+      .Max(kMaxCoordinate);
   auto cross = std::make_shared<Schema>();
   cross->Any("links", "cross-layer links: complete, none, or [[id, id], ...]").Default("complete");
   cross->Double("min_distance", "ρ₁₂: least distance between robots of different layers")
       .Default(0.0)
-      .Min(0.0);
+      .Min(0.0)
+      .Max(kMaxCoordinate);
   Schema s;
   s.Slot("weight", kWeightKind,
          "link weight function f of squared distance: {plugin: exponential-decay, ...}")
@@ -194,7 +204,7 @@ int ResolveInLayer(const Params& lp, const std::string& sub, const YAML::Node& n
   }
   for (int r : layer.robots)
     if (ids[r] == text) return r;
-  throw lp.ErrorAt(sub, node, "no robot '" + text + "' in layer '" + layer.name + "'");
+  throw lp.ErrorAt(sub, node, "no robot '" + Printable(text) + "' in layer '" + layer.name + "'");
 }
 
 int ResolveId(const Params& p, const std::string& sub, const YAML::Node& node,
@@ -202,7 +212,8 @@ int ResolveId(const Params& p, const std::string& sub, const YAML::Node& node,
   const std::string text = node.IsScalar() ? node.Scalar() : "";
   for (int r = 0; r < static_cast<int>(ids.size()); ++r)
     if (ids[r] == text) return r;
-  throw p.ErrorAt(sub, node, "no robot '" + text + "' (robot ids are <layer>.<k>, e.g. " + ids[0] + ")");
+  throw p.ErrorAt(sub, node,
+                  "no robot '" + Printable(text) + "' (robot ids are <layer>.<k>, e.g. " + ids[0] + ")");
 }
 
 // A list of pairs [[a, b], ...]; returns the pairs of robot indices.

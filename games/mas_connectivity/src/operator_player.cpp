@@ -112,8 +112,9 @@ Schema OperatorPlayer::ParamSchema() {
   Schema s;
   s.ListOfScalars("controls", ParamType::kString,
                   "the layers (by name) or robots (by id, e.g. ugv.3) this player moves")
-      .Required();
-  s.Double("max_move", "dᵧ: the farthest a robot may move in one update").Default(0.2).Min(0.0, true);
+      .Required()
+      .AsName();
+  s.Double("max_move", "dᵧ: the farthest a robot may move in one update").Default(0.2).Min(0.0, true).Max(kMaxCoordinate);
   s.Enum("formulation", {"paper", "linearized"},
          "paper: Q̄ᵧᵏ with the EDM constraint (facially reduced); linearized: without it")
       .Default("paper");

@@ -32,6 +32,10 @@ class Stackelberg : public SubgameConcept {
 
   Response Respond(Player& leader, const Attacker* follower, const State& state,
                    Solver& solver) override;
+  std::optional<gig::Anticipation> Uses() const override {
+    return anticipation_ == Anticipation::kReaction ? gig::Anticipation::kReaction
+                                                    : gig::Anticipation::kActionSet;
+  }
   static Schema ParamSchema();
   static std::unique_ptr<PluginObject> Create(const CreateContext& ctx);
 

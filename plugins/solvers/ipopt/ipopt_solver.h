@@ -43,6 +43,7 @@ class IpoptSolver : public Solver {
   SolveResult Solve(const ConvexProgram& program) override;
   // Thread-safe: concurrent calls are serialised.
   NonlinearResult SolveNonlinear(const NonlinearProgram& program) override;
+  bool Solves(ProgramClass c) const override { return c == ProgramClass::kNonlinear; }
 
  private:
   IpoptOptions options_;

@@ -12,6 +12,11 @@
 
 namespace gig::mas {
 
+// The largest coordinate |x|, |y|, |z| and length (minimum distance, move,
+// offset) a config may give, in the model's units: beyond, squared distances
+// lose the precision the weights and the SDPs need (docs/config.md, Limits).
+inline constexpr double kMaxCoordinate = 1e6;
+
 struct Layer {
   std::string name;
   double altitude = 0.0;
