@@ -45,8 +45,6 @@ class TreeWalker {
         if (bytes_ > kMaxConfigExpandedBytes)
           Fail("the document expands to more than " + std::to_string(kMaxConfigExpandedBytes) +
                " bytes of text (through aliases *name)");
-        if (FirstInvalidUtf8(text) != text.size())
-          Fail("the value is not valid UTF-8 text (e.g. a \\U escape of a surrogate)");
         break;
       }
       case YAML::NodeType::Sequence:

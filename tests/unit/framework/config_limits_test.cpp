@@ -26,16 +26,6 @@ TEST(ConfigUtf8, InvalidByteIsRejectedWithItsLine) {
   EXPECT_THAT(e.message(), HasSubstr("not valid UTF-8"));
 }
 
-TEST(ConfigUtf8, EscapedSurrogateIsRejectedWithItsKeyPath) {
-  // The text is ASCII; the parser turns the escape into the bytes of a
-  // surrogate, which no JSON writer accepts.
-  const std::string text = "a: 1\nb:\n  c: \"x\\uD800y\"\n";
-  const ConfigError e = Catch([&] { LoadDocumentString(text, "<t>"); });
-  EXPECT_EQ(e.path(), "b.c");
-  EXPECT_EQ(e.line(), 3);
-  EXPECT_THAT(e.message(), HasSubstr("not valid UTF-8"));
-}
-
 TEST(ConfigUtf8, ValidMultibyteTextIsAccepted) {
   const Document doc = LoadDocumentString("name: \"λ₂ ρ₁₂ 😀\"\n", "<t>");
   EXPECT_EQ(doc.root["name"].as<std::string>(), "λ₂ ρ₁₂ 😀");

@@ -33,16 +33,13 @@ TEST(CutSearchNonFinite, NanWeightsAreAnErrorForBothExactSearches) {
   }
 }
 
-TEST(CutSearchNonFinite, OneNanWeightStillGivesTheBestFiniteCut) {
-  // Only cuts that remove the NaN link have a λ₂; the search finds the best
-  // of them as enumeration does, and never returns a NaN value.
+TEST(CutSearchNonFinite, OneNanWeightIsAnErrorToo) {
+  // The cut Laplacians are the full one minus the cut links, so one NaN
+  // weight makes every λ₂ NaN, also after cutting that link.
   Graph graph(1.0);
   graph.g.weights(4) = std::numeric_limits<double>::quiet_NaN();
-  const CutResult bnb = ExactCut(graph.g, 2, CutSearch::kBranchAndBound);
-  const CutResult all = ExactCut(graph.g, 2, CutSearch::kEnumerate);
-  EXPECT_TRUE(std::isfinite(all.value));
-  EXPECT_EQ(all.links, bnb.links);
-  EXPECT_NE(std::find(all.links.begin(), all.links.end(), 4), all.links.end());
+  EXPECT_THROW(ExactCut(graph.g, 2, CutSearch::kBranchAndBound), Error);
+  EXPECT_THROW(ExactCut(graph.g, 2, CutSearch::kEnumerate), Error);
 }
 
 TEST(CutSearchNonFinite, FiniteWeightsStillWork) {
