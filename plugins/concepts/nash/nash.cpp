@@ -99,13 +99,14 @@ Schema Nash::ParamSchema() {
                  "sequential: due players update in config order; simultaneous: all at once")
       .Default("sequential");
   schedule->Double("tolerance", "κ: a fixed point when no robot moves more than this").Default(1e-6).Min(0.0);
-  schedule->Int("max_steps", "the most steps to run").Default(70).Min(1);
+  // Bounded so that the step counter cannot wrap and a typo cannot ask for years.
+  schedule->Int("max_steps", "the most steps to run").Default(70).Min(1).Max(1000000);
   schedule->Bool("safeguard",
                  "accept a step only if no mover's true robust value (the game's value under "
                  "its anticipated follower's best response) decreases; else shrink it")
       .Default(false);
   schedule->Int("safeguard_halvings", "how many times the safeguard halves a step before the "
-                                      "movers stay").Default(4).Min(0);
+                                      "movers stay").Default(4).Min(0).Max(60);
   Schema s;
   s.Object("schedule", schedule, "when players update and when the run stops")
       .DefaultNode(YAML::Load("{}"));
