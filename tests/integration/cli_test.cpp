@@ -194,8 +194,8 @@ TEST(Cli, MarketFirmEnumeratingItsFollowerIsABadInputError) {
   CommandResult r = RunGig("run " + cfg +
                            " --set game.players[0].anticipates.anticipation=enumerate -o " + out);
   EXPECT_EQ(r.status, 2) << r.output;
-  EXPECT_THAT(r.output, HasSubstr("game.players[0].anticipates.anticipation: the follower "
-                                  "'market-follower' cannot be anticipated"));
+  EXPECT_THAT(r.output, HasSubstr("game.players[0].anticipates.anticipation: "));
+  EXPECT_THAT(r.output, HasSubstr("use its reaction (anticipation: reaction)"));
   EXPECT_FALSE(fs::exists(out)) << "output written despite the error";
 }
 
