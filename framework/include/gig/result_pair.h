@@ -1,0 +1,28 @@
+// run.json and steps.csv are one result: run.json records steps.csv's size
+// and FNV-1a checksum under "steps_csv" (run.json format_version 2). Readers
+// of a result (gig plot, gig report, gig run --resume) refuse a pair whose
+// steps.csv is not the one its run.json was written with.
+#pragma once
+
+#include <optional>
+#include <string>
+
+#include "gig/game.h"
+
+namespace gig {
+
+// The version of run.json's layout (see docs/config.md, "run.json versions").
+inline constexpr int kRunFormatVersion = 2;
+inline constexpr const char* kStepsTableName = "steps.csv";
+
+// {file: "steps.csv", bytes, fnv1a64} of a steps table.
+GIG_API Json StepsTableRecord(const std::string& csv);
+
+// What is wrong with the pair that the run.json at `run_json_path` (whose
+// text is `run_json_text`) forms with the steps.csv beside it, naming both
+// files; nullopt when they match, when there is no steps.csv beside it, or
+// when the text is no run.json of format_version 2 (its reader says so).
+GIG_API std::optional<std::string> ResultPairProblem(const std::string& run_json_path,
+                                                     const std::string& run_json_text);
+
+}  // namespace gig
