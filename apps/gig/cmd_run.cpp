@@ -1,6 +1,8 @@
 // `gig run [FILE] [-o DIR] [--set key=value]... [--quiet] [--log-level L]`
+// `gig run --resume DIR [--set game.schedule.max_steps=N]`
 #include <boost/program_options.hpp>
 #include <chrono>
+#include <csignal>
 #include <cstdio>
 #include <iostream>
 #include <unistd.h>
@@ -11,13 +13,38 @@
 #include "gig/config.h"
 #include "gig/error.h"
 #include "gig/registry.h"
+#include "gig/output_folder.h"
+#include "gig/resume.h"
 #include "gig/runner.h"
+#include "gig/stopping.h"
 
 namespace po = boost::program_options;
 
 namespace gig::app {
 
 namespace {
+
+// Set by the first SIGINT or SIGTERM: the run stops after the solve under
+// way and writes what it recorded. A second one ends the process at once.
+StopFlag g_stop{0};
+
+extern "C" void OnStopSignal(int signal) {
+  int none = 0;
+  if (!g_stop.compare_exchange_strong(none, signal)) {
+    std::signal(signal, SIG_DFL);
+    std::raise(signal);
+  }
+}
+
+void CatchStopSignals() {
+  struct sigaction action = {};
+  action.sa_handler = OnStopSignal;
+  sigemptyset(&action.sa_mask);
+  action.sa_flags = SA_RESTART;
+  for (int signal : {SIGINT, SIGTERM}) sigaction(signal, &action, nullptr);
+}
+
+const char* SignalName(int signal) { return signal == SIGINT ? "SIGINT" : signal == SIGTERM ? "SIGTERM" : "a signal"; }
 
 // The game's value (λ₂ for the MAS game, the price for a market): the recorder
 // writes every step as {step, <value name>: ..., ...}.
@@ -60,8 +87,12 @@ void PrintSummary(const Json& result, const std::string& dir) {
   auto num = [&](const std::string& key) {
     return s.contains(key) && s[key].is_number() ? std::to_string(s[key].get<double>()) : "-";
   };
+  const std::string status = result.value("status", "");
   std::cout << "steps: " << s["steps"].get<int>()
-            << (s["converged"].get<bool>() ? " (converged)" : " (step limit)") << "\n"
+            << (status == "interrupted"      ? " (interrupted)"
+                : s["converged"].get<bool>() ? " (converged)"
+                                             : " (step limit)")
+            << "\n"
             << "final " << value << ": " << num(value) << "\n"
             << "final " << value << " under the worst anticipated attack: "
             << num(value + "_attacked");
@@ -85,12 +116,18 @@ void PrintSummary(const Json& result, const std::string& dir) {
 int RunCommand(const std::vector<std::string>& args) {
   po::options_description opts(
       "gig run [FILE] [options]\n\nRuns the composed game in FILE (YAML); without FILE, the "
-      "paper's case 1 (embedded).\nWrites DIR/run.json and DIR/steps.csv.\n\nOptions");
+      "paper's case 1 (embedded).\nWrites DIR/run.json and DIR/steps.csv. On SIGINT or SIGTERM it "
+      "stops after the solve under way\nand writes the steps so far (status interrupted); a second "
+      "signal stops it at once.\n\nOptions");
   std::string output;
+  std::string resume;
   std::vector<std::string> overrides;
   opts.add_options()("help,h", "show this help")(
       "output,o", po::value<std::string>(&output)->default_value("out"),
-      "folder for run.json and steps.csv")(
+      "folder for run.json and steps.csv (locked while the run writes there)")(
+      "resume", po::value<std::string>(&resume),
+      "continue the interrupted or step-limited run in DIR (its config as run; only "
+      "--set game.schedule.max_steps=N may be given, to raise the limit)")(
       "set", po::value<std::vector<std::string>>(&overrides)->composing(),
       "override a config value: --set game.players[0].max_move=0.1 (repeatable)")(
       "quiet,q", "no progress display; print nothing but errors and the final summary")(
@@ -122,25 +159,51 @@ int RunCommand(const std::vector<std::string>& args) {
     return kExitBadInput;
   }
 
+  const bool resuming = vm.count("resume") > 0;
+  if (resuming) {
+    if (vm.count("config")) {
+      std::cerr << "gig run: --resume continues the run recorded in DIR with its own config; give "
+                   "no FILE\n";
+      return kExitBadInput;
+    }
+    if (!vm["output"].defaulted() && output != resume) {
+      std::cerr << "gig run: --resume writes into the run's own folder " << resume << "; give no -o\n";
+      return kExitBadInput;
+    }
+    output = resume;
+  }
+  if (output.empty()) {
+    std::cerr << "gig run: error: -o: expected a folder name, got an empty one\n";
+    return kExitBadInput;
+  }
+
   Progress progress(tty, 0, level);
   try {
-    Document doc = vm.count("config") ? LoadDocumentFile(vm["config"].as<std::string>())
-                                      : LoadDocumentString(kEmbeddedCase1, "<embedded case1>");
-    for (const auto& o : overrides) ApplyOverride(doc, o);
     Registry registry;
     registry.Discover();
-    if (tty) {
-      // The step limit as run (defaults filled in), for "step k/max" and the estimate.
-      const Json config = Compose(registry, doc).config;
-      const Json limit = config.value("game", Json::object()).value("schedule", Json::object()).value("max_steps", Json());
-      if (limit.is_number_integer()) progress.set_max_steps(limit.get<int>());
-    }
     RunOptions options;
     options.output_dir = output;
     options.on_step = [&progress](const Json& step) { progress.OnStep(step); };
-    RunReport report = RunDocument(registry, doc, options);
+    options.on_step_limit = [&progress](int limit) { progress.set_max_steps(limit); };
+    options.stop = &g_stop;
+    CatchStopSignals();
+    RunReport report;
+    if (resuming) {
+      report = ResumeRun(registry, overrides, options);
+    } else {
+      Document doc = vm.count("config") ? LoadDocumentFile(vm["config"].as<std::string>())
+                                        : LoadDocumentString(kEmbeddedCase1, "<embedded case1>");
+      for (const auto& o : overrides) ApplyOverride(doc, o);
+      report = RunDocument(registry, doc, options);
+    }
     progress.Finish();
     PrintSummary(report.result, output);
+    if (report.stopped_by != 0) {
+      std::cerr << "gig run: stopped by " << SignalName(report.stopped_by) << "; the steps so far are in "
+                << output << "/run.json (status interrupted); continue with gig run --resume "
+                << output << "\n";
+      return 128 + report.stopped_by;
+    }
     if (report.outcome.solver_failures > 0) {
       std::cerr << "gig run: warning: " << report.outcome.solver_failures
                 << " updates had solver failures (those players stayed); see run.json\n";
@@ -148,6 +211,14 @@ int RunCommand(const std::vector<std::string>& args) {
     }
     return kExitOk;
   } catch (const ConfigError& e) {
+    progress.Finish();
+    std::cerr << "gig run: error: " << e.what() << "\n";
+    return kExitBadInput;
+  } catch (const OutputError& e) {
+    progress.Finish();
+    std::cerr << "gig run: error: " << e.what() << "\n";
+    return kExitBadInput;
+  } catch (const ResumeError& e) {
     progress.Finish();
     std::cerr << "gig run: error: " << e.what() << "\n";
     return kExitBadInput;

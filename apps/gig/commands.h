@@ -1,6 +1,7 @@
 // The subcommands of the gig program. Each returns the process exit status:
-// 0 success, 2 bad input (config, arguments), 3 the run finished with solver
-// failures, 1 any other error.
+// 0 success, 2 bad input (config, arguments, output folder), 3 the run
+// finished with solver failures, 1 any other error, 128 + n stopped by
+// signal n (SIGINT 130, SIGTERM 143; see docs/reliability.md).
 #pragma once
 
 #include <string>

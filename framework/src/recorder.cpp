@@ -8,6 +8,8 @@
 
 #include "gig/error.h"
 #include "gig/resilience.h"
+#include "gig/result_pair.h"
+#include "gig/resume.h"
 
 #ifndef GIG_VERSION
 #define GIG_VERSION "unknown"
@@ -22,6 +24,11 @@ std::string Number(double v) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.10g", v);
   return buf;
+}
+
+// A recorded number as the table writes it ("" when absent, null or not finite).
+std::string Number(const Json& obj, const std::string& key) {
+  return obj.contains(key) && obj[key].is_number() ? Number(obj[key].get<double>()) : "";
 }
 
 Json OrNull(const std::optional<double>& v) { return v ? Json(*v) : Json(nullptr); }
@@ -52,20 +59,6 @@ std::string CsvField(const std::string& s) {
 
 }  // namespace
 
-void WriteFileAtomically(const std::string& path, const std::string& content) {
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw Error("cannot write " + tmp);
-    out << content;
-    out.flush();
-    if (!out) throw Error("cannot write " + tmp);
-  }
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) throw Error("cannot rename " + tmp + " to " + path + ": " + ec.message());
-}
-
 RunRecorder::RunRecorder(const Composition& composition) : composition_(composition) {}
 
 void RunRecorder::OnStep(int step, const State& state, const std::vector<MoveRecord>& moves) {
@@ -75,14 +68,10 @@ void RunRecorder::OnStep(int step, const State& state, const std::vector<MoveRec
   s["step"] = step;
   Json described = game.Describe(state);
   s[value_name] = described[value_name];
-  std::string attack_text;
-  double attacked = NAN;
   if (composition_.assessor) {
     AttackResponse worst = composition_.assessor->BestResponse(state);
-    attacked = worst.value;
     s[value_name + "_attacked"] = worst.value;
     s["worst_attack"] = worst.action ? worst.action->ToJson() : Json::array();
-    attack_text = s["worst_attack"].dump();
     if (!worst.details.is_null()) s["attack_details"] = worst.details;
   }
   for (const auto& c : composition_.compared) {
@@ -100,7 +89,6 @@ void RunRecorder::OnStep(int step, const State& state, const std::vector<MoveRec
   }
 
   Json move_list = Json::array();
-  std::string moved;
   for (const auto& m : moves) {
     Json j = Json::object();
     j["player"] = m.player;
@@ -119,19 +107,56 @@ void RunRecorder::OnStep(int step, const State& state, const std::vector<MoveRec
       j["move"] = r.move ? r.move->ToJson() : Json::object();
       j["details"] = r.details;
       if (!m.safeguard.is_null()) j["safeguard"] = m.safeguard;
-      moved += (moved.empty() ? "" : "+") + m.player;
       if (!IsUsable(r.solve.status)) ++solver_failures_;
     }
     move_list.push_back(j);
   }
   s["moves"] = move_list;
+  if (static_cast<std::size_t>(step) < expected_.size()) s = Replayed(step, s);
   steps_.push_back(s);
+  AddTableRow(s, state);
+  if (on_step) on_step(s);
+}
 
-  // The step table: fixed columns, then one group per player, then the game's.
-  std::vector<std::string> header{"step", value_name, value_name + "_attacked", "worst_attack",
-                                  "moved"};
-  std::vector<std::string> row{std::to_string(step), Number(s[value_name].get<double>()), Number(attacked),
-                               attack_text, moved};
+void RunRecorder::ExpectSteps(Json recorded) { expected_ = std::move(recorded); }
+
+Json RunRecorder::Replayed(int step, const Json& computed) const {
+  const Json& recorded = expected_[static_cast<std::size_t>(step)];
+  // Compared as written (NaN is written as null), timings aside.
+  if (WithoutTimings(Json::parse(computed.dump())) != WithoutTimings(recorded)) {
+    std::string first = "the step";
+    for (auto it = recorded.begin(); it != recorded.end(); ++it)
+      if (!computed.contains(it.key()) ||
+          WithoutTimings(Json::parse(computed[it.key()].dump())) != WithoutTimings(it.value())) {
+        first = "'" + it.key() + "'";
+        break;
+      }
+    throw ResumeError("cannot resume: taking step " + std::to_string(step) + " gave another " + first +
+                " than the one recorded (the plugins, solver or machine compute differently now); "
+                "run the config again instead");
+  }
+  return recorded;  // the recorded step, with its own timings
+}
+
+Json RunRecorder::WithoutTimings(Json step) {
+  if (step.is_object() && step.contains("moves") && step["moves"].is_array())
+    for (auto& m : step["moves"])
+      if (m.is_object()) m.erase("seconds");
+  return step;
+}
+
+// The step table: fixed columns, then one group per player, then the game's.
+void RunRecorder::AddTableRow(const Json& s, const State& state) {
+  const Game& game = *composition_.game;
+  const std::string value_name = game.ValueName();
+  const std::string attacked_key = value_name + "_attacked";
+  std::vector<std::string> header{"step", value_name, attacked_key, "worst_attack", "moved"};
+  std::string moved;
+  for (const auto& m : s["moves"])
+    if (!m.value("skipped", false)) moved += (moved.empty() ? "" : "+") + m["player"].get<std::string>();
+  std::vector<std::string> row{std::to_string(s["step"].get<int>()), Number(s, value_name),
+                               Number(s, attacked_key),
+                               s.contains("worst_attack") ? s["worst_attack"].dump() : "", moved};
   if (!composition_.events.empty()) {
     header.push_back("active_events");
     std::string active;
@@ -141,13 +166,12 @@ void RunRecorder::OnStep(int step, const State& state, const std::vector<MoveRec
   for (const auto& p : composition_.players) {
     header.insert(header.end(), {p.name + ".alpha", p.name + ".status", p.name + ".iterations",
                                  p.name + ".seconds"});
-    const MoveRecord* mine = nullptr;
-    for (const auto& m : moves)
-      if (m.player == p.name && !m.skipped) mine = &m;
+    const Json* mine = nullptr;
+    for (const auto& m : s["moves"])
+      if (m["player"] == p.name && !m.value("skipped", false)) mine = &m;
     if (mine) {
-      row.insert(row.end(), {Number(mine->response.value), ToString(mine->response.solve.status),
-                             std::to_string(mine->response.solve.iterations),
-                             Number(mine->response.solve.seconds)});
+      row.insert(row.end(), {Number(*mine, "alpha"), (*mine)["status"].get<std::string>(),
+                             std::to_string((*mine)["iterations"].get<int>()), Number(*mine, "seconds")});
     } else {
       row.insert(row.end(), {"", "", "", ""});
     }
@@ -158,7 +182,6 @@ void RunRecorder::OnStep(int step, const State& state, const std::vector<MoveRec
   }
   if (csv_header_.empty()) csv_header_ = header;
   csv_rows_.push_back(row);
-  if (on_step) on_step(s);
 }
 
 Json RunRecorder::Result(const RunOutcome& outcome, double wall_seconds,
@@ -166,7 +189,7 @@ Json RunRecorder::Result(const RunOutcome& outcome, double wall_seconds,
   const std::string value_name = composition_.game->ValueName();
   Json r = Json::object();
   r["format"] = "gig-run";
-  r["format_version"] = 1;
+  r["format_version"] = kRunFormatVersion;
   r["gig_version"] = GIG_VERSION;
   r["status"] = status;
   r["config"] = composition_.config;
@@ -233,11 +256,7 @@ Json RunRecorder::Result(const RunOutcome& outcome, double wall_seconds,
   return r;
 }
 
-void RunRecorder::Write(const std::string& dir, const Json& result) const {
-  std::error_code ec;
-  std::filesystem::create_directories(dir, ec);
-  if (ec) throw Error("cannot create output folder " + dir + ": " + ec.message());
-  WriteFileAtomically(dir + "/run.json", result.dump(1) + "\n");
+std::string RunRecorder::Table() const {
   std::ostringstream csv;
   for (std::size_t i = 0; i < csv_header_.size(); ++i)
     csv << (i ? "," : "") << CsvField(csv_header_[i]);
@@ -246,7 +265,11 @@ void RunRecorder::Write(const std::string& dir, const Json& result) const {
     for (std::size_t i = 0; i < row.size(); ++i) csv << (i ? "," : "") << CsvField(row[i]);
     csv << "\n";
   }
-  WriteFileAtomically(dir + "/steps.csv", csv.str());
+  return csv.str();
+}
+
+void RunRecorder::Write(const OutputFolder& folder, const Json& result) const {
+  folder.Publish(result, Table());
 }
 
 }  // namespace gig

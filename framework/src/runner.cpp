@@ -1,18 +1,52 @@
 #include "gig/runner.h"
 
 #include <chrono>
+#include <filesystem>
 #include <iostream>
+#include <optional>
 
 #include "gig/engine.h"
 #include "gig/error.h"
+#include "gig/resume.h"
 
 namespace gig {
 
-RunReport RunDocument(const Registry& registry, const Document& document,
-                      const RunOptions& options) {
-  Composition composition = Compose(registry, document);
+namespace {
+
+// The recorder, then a look at the stop flag: a run asked to stop stops
+// after the step under way (or before its next solve, see StoppableSolver).
+class StopAfterStep : public RunObserver {
+ public:
+  StopAfterStep(RunRecorder& recorder, const StopFlag* stop) : recorder_(recorder), stop_(stop) {}
+  void OnStep(int step, const State& state, const std::vector<MoveRecord>& moves) override {
+    recorder_.OnStep(step, state, moves);
+    ThrowIfStopRequested(stop_);
+  }
+
+ private:
+  RunRecorder& recorder_;
+  const StopFlag* stop_;
+};
+
+void Publish(const RunRecorder& recorder, const OutputFolder& folder, const Json& result) {
+  try {
+    recorder.Write(folder, result);
+  } catch (const Error& e) {
+    throw Error(std::string(e.what()) + " (no result written; " + folder.dir() +
+                " holds what it held before)");
+  }
+}
+
+// Runs `composition`, recording into `folder` (null: nothing written);
+// `recorded` are the steps to take again when resuming (null: none).
+RunReport Execute(Composition& composition, const OutputFolder* folder, const RunOptions& options,
+                  const Json* recorded) {
   RunRecorder recorder(composition);
   recorder.on_step = options.on_step;
+  if (recorded) recorder.ExpectSteps(*recorded);
+  // While the recorded steps are taken again, the folder still holds more
+  // than the recorder: nothing is written if the run stops then.
+  auto replaying = [&] { return recorded && recorder.steps().size() < recorded->size(); };
   std::unique_ptr<State> state = composition.game->InitialState();
   for (const std::string& note : composition.notes) {
     if (options.on_note)
@@ -20,6 +54,9 @@ RunReport RunDocument(const Registry& registry, const Document& document,
     else
       std::cerr << "gig: note: " << note << "\n";
   }
+  if (options.on_step_limit) options.on_step_limit(composition.dynamics->StepLimit());
+  const std::shared_ptr<Solver> solver = StoppableSolver(composition.solver, options.stop);
+  StopAfterStep observer(recorder, options.stop);
 
   const auto start = std::chrono::steady_clock::now();
   auto elapsed = [&] {
@@ -27,21 +64,79 @@ RunReport RunDocument(const Registry& registry, const Document& document,
   };
   RunReport report;
   try {
-    report.outcome = composition.dynamics->Run(composition.players, *state, *composition.solver,
-                                               recorder);
+    report.outcome = composition.dynamics->Run(composition.players, *state, *solver, observer);
+  } catch (const Interrupted& e) {
+    report.stopped_by = e.signal();
+    report.result = recorder.Result(report.outcome, elapsed(), "interrupted");
+    if (folder && !replaying()) Publish(recorder, *folder, report.result);
+    return report;
+  } catch (const ResumeError&) {
+    throw;
   } catch (const std::exception& e) {
-    if (options.output_dir.empty()) throw;
-    recorder.Write(options.output_dir, recorder.Result(report.outcome, elapsed(), "aborted"));
+    if (!folder) throw;
+    if (replaying())
+      throw Error(std::string(e.what()) + " (while taking the recorded steps again; " +
+                  folder->dir() + "/run.json is as it was)");
+    Publish(recorder, *folder, recorder.Result(report.outcome, elapsed(), "aborted"));
     throw Error(std::string(e.what()) + " (the " + std::to_string(recorder.steps().size()) +
-                " steps recorded so far are in " + options.output_dir +
-                "/run.json, status \"aborted\")");
+                " steps recorded so far are in " + folder->dir() + "/run.json, status \"aborted\")");
   }
   const std::string status = report.outcome.solver_failures > 0 ? "solver-failures"
                              : report.outcome.converged         ? "converged"
                                                                 : "step-limit";
   report.result = recorder.Result(report.outcome, elapsed(), status);
-  if (!options.output_dir.empty()) recorder.Write(options.output_dir, report.result);
+  if (folder) Publish(recorder, *folder, report.result);
   return report;
+}
+
+// The plugins must be the versions the run was recorded with.
+void CheckSamePlugins(const Json& recorded, const Json& now) {
+  for (const auto& r : recorded.is_array() ? recorded : Json::array()) {
+    if (!r.is_object()) continue;
+    const Json* match = nullptr;
+    for (const auto& n : now)
+      if (n["name"] == r.value("name", Json())) match = &n;
+    if (!match || (*match)["version"] != r.value("version", Json()))
+      throw ResumeError("cannot resume: the run used plugin " + r.value("name", Json()).dump() +
+                        " version " + r.value("version", Json()).dump() + ", now " +
+                        (match ? "version " + (*match)["version"].dump() : std::string("not used")) +
+                        " (run the config again)");
+  }
+}
+
+void CheckStepLimit(const Json& run, int limit) {
+  const int last = static_cast<int>(run["steps"].size()) - 1;
+  if (limit < 0 || limit > last) return;
+  if (limit < last)
+    throw ResumeError("cannot resume: the run recorded " + std::to_string(last) + " steps, more than " +
+                      std::string(kResumableKey) + " = " + std::to_string(limit));
+  if (run["status"] != "interrupted")
+    throw ResumeError("cannot resume: the run already took its " + std::to_string(last) +
+                      " steps; give a larger limit with --set " + kResumableKey + "=N");
+}
+
+}  // namespace
+
+RunReport RunDocument(const Registry& registry, const Document& document,
+                      const RunOptions& options) {
+  Composition composition = Compose(registry, document);
+  std::optional<OutputFolder> folder;
+  if (!options.output_dir.empty()) folder.emplace(options.output_dir);
+  return Execute(composition, folder ? &*folder : nullptr, options, nullptr);
+}
+
+RunReport ResumeRun(const Registry& registry, const std::vector<std::string>& overrides,
+                    const RunOptions& options) {
+  std::error_code ec;
+  if (options.output_dir.empty() || !std::filesystem::is_directory(options.output_dir, ec))
+    throw ResumeError("cannot resume: there is no run in '" + options.output_dir + "' (not a folder)");
+  // Locked first: no other run changes run.json while it is read.
+  const OutputFolder folder(options.output_dir);
+  const RecordedRun recorded = ReadRunToResume(folder.dir(), overrides);
+  Composition composition = Compose(registry, recorded.document);
+  CheckSamePlugins(recorded.run.value("plugins", Json()), composition.plugins);
+  CheckStepLimit(recorded.run, composition.dynamics->StepLimit());
+  return Execute(composition, &folder, options, &recorded.run["steps"]);
 }
 
 }  // namespace gig

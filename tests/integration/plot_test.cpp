@@ -224,7 +224,7 @@ std::string WriteBadRun(const std::string& name, const std::string& dir) {
     text = good.substr(0, good.size() / 2);
   } else if (name == "other_version") {
     Json j = Json::parse(good);
-    j["format_version"] = 2;
+    j["format_version"] = 3;
     j["gig_version"] = "9.0.0";
     text = j.dump();
   } else if (name == "not_a_result") {
@@ -267,7 +267,7 @@ INSTANTIATE_TEST_SUITE_P(
     Runs, PlotBadInput,
     ::testing::Values(BadRun{"truncated", "truncated: the JSON ends early"},
                       BadRun{"other_version", "a result of another gig version: written by gig 9.0.0 with "
-                                              "format_version 2; this gig reads format_version 1"},
+                                              "format_version 3; this gig reads format_version 2"},
                       BadRun{"not_a_result", "not a gig run result: expected a JSON object with \"format\": \"gig-run\""},
                       BadRun{"not_json", "not a gig run result: not valid JSON"},
                       BadRun{"empty", "the file is empty (truncated?)"},

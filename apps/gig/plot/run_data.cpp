@@ -1,5 +1,7 @@
 #include "run_data.h"
 
+#include "gig/result_pair.h"
+
 #include <fstream>
 #include <map>
 #include <nlohmann/json.hpp>
@@ -301,6 +303,7 @@ RunData LoadRun(const std::string& path) {
   std::ostringstream text;
   text << in.rdbuf();
   if (in.bad()) throw RunFileError(Kind::kUnreadable, path + ": cannot read the file");
+  if (const auto problem = ResultPairProblem(path, text.str())) throw RunFileError(Kind::kMalformed, *problem);
   return ParseRun(text.str(), path);
 }
 

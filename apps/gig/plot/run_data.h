@@ -33,7 +33,7 @@ class RunFileError : public Error {
 };
 
 // The run.json format this reader understands.
-inline constexpr int kRunFormatVersion = 1;
+inline constexpr int kRunFormatVersion = 2;
 
 struct Point3 {
   double x = 0, y = 0, z = 0;

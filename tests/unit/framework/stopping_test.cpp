@@ -1,0 +1,43 @@
+// A stop request (a signal's flag) stops a run before its next solve.
+#include <gtest/gtest.h>
+
+#include <csignal>
+
+#include "gig/stopping.h"
+
+namespace gig {
+namespace {
+
+class CountingSolver : public Solver {
+ public:
+  SolveResult Solve(const ConvexProgram&) override {
+    ++solves;
+    return {};
+  }
+  int solves = 0;
+};
+
+TEST(StoppableSolver, SolvesUntilAskedToStopThenThrowsWithTheSignal) {
+  auto inner = std::make_shared<CountingSolver>();
+  StopFlag flag{0};
+  const auto solver = StoppableSolver(inner, &flag);
+  const ConvexProgram program(1);
+  solver->Solve(program);
+  EXPECT_EQ(inner->solves, 1);
+  flag = SIGTERM;
+  try {
+    solver->Solve(program);
+    ADD_FAILURE() << "no stop";
+  } catch (const Interrupted& e) {
+    EXPECT_EQ(e.signal(), SIGTERM);
+  }
+  EXPECT_EQ(inner->solves, 1);
+}
+
+TEST(StoppableSolver, WithoutAFlagIsTheSolverItself) {
+  auto inner = std::make_shared<CountingSolver>();
+  EXPECT_EQ(StoppableSolver(inner, nullptr), inner);
+}
+
+}  // namespace
+}  // namespace gig
