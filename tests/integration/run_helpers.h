@@ -4,6 +4,7 @@
 
 #include <array>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <memory>
 #include <string>
@@ -41,9 +42,15 @@ struct CommandResult {
 
 // Runs `gig <args>` from the build tree; returns its exit status and output.
 // `env` (e.g. "PATH=/nonexistent") is set for the program alone.
+// The gig program under test: this build's, or GIG_TEST_GIG (e.g. another
+// build's, to run the same checks against it).
+inline std::string GigProgram() {
+  const char* other = std::getenv("GIG_TEST_GIG");
+  return other && *other ? other : std::string(GIG_BINARY_DIR) + "/bin/gig";
+}
+
 inline CommandResult RunGig(const std::string& args, const std::string& env = "") {
-  const std::string cmd = (env.empty() ? "" : "env " + env + " ") + std::string(GIG_BINARY_DIR) + "/bin/gig " +
-                          args + " 2>&1";
+  const std::string cmd = (env.empty() ? "" : "env " + env + " ") + GigProgram() + " " + args + " 2>&1";
   CommandResult r;
   std::unique_ptr<FILE, int (*)(FILE*)> pipe(popen(cmd.c_str(), "r"), pclose);
   if (!pipe) return r;

@@ -12,6 +12,8 @@
 #include <string>
 #include <vector>
 
+#include "run_helpers.h"
+
 namespace gig::testing {
 
 class GigProcess {
@@ -28,7 +30,7 @@ class GigProcess {
       ::dup2(fds[1], STDERR_FILENO);
       ::close(fds[0]);
       ::close(fds[1]);
-      const std::string program = std::string(GIG_BINARY_DIR) + "/bin/gig";
+      const std::string program = GigProgram();
       std::vector<char*> argv{const_cast<char*>(program.c_str())};
       for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
       argv.push_back(nullptr);
