@@ -145,7 +145,7 @@ OutputFolder::OutputFolder(std::string dir) : dir_(std::move(dir)) {
   std::error_code ec;
   const fs::file_status st = fs::status(dir_, ec);
   if (fs::exists(st) && !fs::is_directory(st))
-    throw OutputError("output folder " + dir_ + ": not a folder (a file is there)");
+    throw OutputError("output folder " + dir_ + ": not a folder");
   fs::create_directories(dir_, ec);
   if (ec) throw OutputError("cannot create output folder " + dir_ + ": " + ec.message());
   const std::string lock_path = dir_ + "/" + kLockFileName;
