@@ -1,7 +1,7 @@
 # The results stress test (not a unit test): runs killed at random times and
 # concurrent runs into one folder. A short version runs with ctest; the full
 # one is `bash tests/stress/results_stress.sh build/bin/gig
-# build/tests/stress/gig_check_results examples/paper/case1.yaml 100 50`.
+# build/bin/gig_check_results examples/paper/case1.yaml 100 50`.
 add_executable(gig_check_results check_results.cpp)
 target_link_libraries(gig_check_results PRIVATE gig::framework)
 if(TARGET gig)

@@ -30,7 +30,7 @@ for ((i = 0; i < kills; ++i)); do
   sleep "$(printf '%d.%03d' $((delay_ms / 1000)) $((delay_ms % 1000)))"
   if ((RANDOM % 2)); then sig=KILL; ((++sigkill)); else sig=TERM; ((++sigterm)); fi
   kill -s "$sig" "$pid" 2> /dev/null
-  wait "$pid"
+  wait "$pid" 2> /dev/null
   case $? in
     0) ((++finished)) ;;
     130) ((++exit130)) ;;
