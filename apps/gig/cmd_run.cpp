@@ -39,7 +39,10 @@ extern "C" void OnStopSignal(int signal) {
 void CatchStopSignals() {
   struct sigaction action = {};
   action.sa_handler = OnStopSignal;
+  // One handler at a time: of two signals, the second is the second.
   sigemptyset(&action.sa_mask);
+  sigaddset(&action.sa_mask, SIGINT);
+  sigaddset(&action.sa_mask, SIGTERM);
   action.sa_flags = SA_RESTART;
   for (int signal : {SIGINT, SIGTERM}) sigaction(signal, &action, nullptr);
 }

@@ -131,7 +131,7 @@ Json RunRecorder::Replayed(int step, const Json& computed) const {
         first = "'" + it.key() + "'";
         break;
       }
-    throw ResumeError("cannot resume: taking step " + std::to_string(step) + " gave another " + first +
+    throw ResumeError("cannot resume: taking step " + std::to_string(step) + " again gave another " + first +
                 " than the one recorded (the plugins, solver or machine compute differently now); "
                 "run the config again instead");
   }
