@@ -23,6 +23,14 @@ find_package(Threads REQUIRED)
 set(GIG_PLUGIN_OUTPUT_DIR ${CMAKE_BINARY_DIR}/lib/gig/plugins)
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+# RUNPATH: built files carry their install RUNPATH, entries relative to
+# $ORIGIN that hold in both trees (bin/ beside lib/, plugins in
+# lib/gig/plugins), so the install rewrites nothing. A RUNPATH CMake rewrites
+# at install is padded with empty entries in the build tree, and the dynamic
+# loader reads an empty entry as the working directory.
+# tests/install/check_runpath.sh checks every ELF of both trees.
+set(CMAKE_BUILD_WITH_INSTALL_RPATH ON)
+set(CMAKE_INSTALL_RPATH "$ORIGIN/../lib")  # programs in bin/: tests, benchmarks
 include(cmake/GigPlugin.cmake)
 
 add_subdirectory(framework)

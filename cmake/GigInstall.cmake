@@ -18,11 +18,17 @@ set_target_properties(gig_framework PROPERTIES
 set_target_properties(gig_mas PROPERTIES
   EXPORT_NAME mas
   INSTALL_RPATH "$ORIGIN")
-set_target_properties(gig PROPERTIES
-  EXPORT_NAME gig
-  INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
+# The build tree keeps its libraries in lib/ whatever CMAKE_INSTALL_LIBDIR is.
+set(gig_program_rpath "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
+if(NOT CMAKE_INSTALL_LIBDIR STREQUAL "lib")
+  list(APPEND gig_program_rpath "$ORIGIN/../lib")
+endif()
+set_target_properties(gig gig_plugin_index PROPERTIES
+  INSTALL_RPATH "${gig_program_rpath}")
+set_target_properties(gig PROPERTIES EXPORT_NAME gig)
+set_target_properties(gig_plugin_index PROPERTIES EXPORT_NAME plugin_index)
 
-install(TARGETS gig gig_framework gig_mas gig_testing EXPORT gigTargets
+install(TARGETS gig gig_plugin_index gig_framework gig_mas gig_testing EXPORT gigTargets
   RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}

@@ -14,3 +14,8 @@ target_compile_definitions(gig_framework PRIVATE
   GIG_INSTALL_PLUGIN_SUBDIR="${GIG_PLUGIN_INSTALL_DIR}"
   GIG_VERSION="${PROJECT_VERSION}")
 set_target_properties(gig_framework PROPERTIES OUTPUT_NAME gig)
+
+# Writes a plugin library's index file at build time (see cmake/GigPlugin.cmake).
+add_executable(gig_plugin_index tools/plugin_index_main.cpp)
+target_link_libraries(gig_plugin_index PRIVATE gig_framework)
+set_target_properties(gig_plugin_index PROPERTIES OUTPUT_NAME gig-plugin-index)

@@ -15,6 +15,7 @@ function(gig_add_test_suite name folder)
   target_compile_definitions(${name} PRIVATE
     GIG_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     GIG_TEST_PLUGIN_DIR="${CMAKE_BINARY_DIR}/tests/plugins"
+    GIG_TEST_TRAP_PLUGIN_DIR="${CMAKE_BINARY_DIR}/tests/trap-plugins"
     GIG_BINARY_DIR="${CMAKE_BINARY_DIR}")
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60
     PROPERTIES ENVIRONMENT "GIG_PLUGIN_PATH=")
@@ -55,3 +56,4 @@ if(TARGET gig_markets_impl AND TARGET gig_ipopt_impl)
   gig_add_test_suite(gig_markets_tests unit/markets LIBS gig_markets_impl gig_ipopt_impl)
 endif()
 add_subdirectory(install)
+add_subdirectory(loading)

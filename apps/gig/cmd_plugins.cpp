@@ -1,5 +1,8 @@
-// `gig plugins [NAME]`: what the registry finds, generated from the plugins'
-// own manifests.
+// `gig plugins [NAME] [--check]`: what the registry finds. The listing comes
+// from the plugin index files and loads no library; NAME loads the library
+// of that plugin (and of the plugins its example config shows) to describe
+// it from its manifest; --check loads every library and reports each one
+// that fails or disagrees with its index.
 #include <boost/program_options.hpp>
 #include <algorithm>
 #include <iomanip>
@@ -53,37 +56,30 @@ void PrintSchema(const Schema& schema, const std::string& indent) {
 
 }  // namespace
 
-int PluginsCommand(const std::vector<std::string>& args) {
-  po::options_description opts(
-      "gig plugins [NAME]\n\nLists every plugin found (kind, version, summary), or the "
-      "parameters of plugin NAME and an example config section for it.\n\nOptions");
-  opts.add_options()("help,h", "show this help")("name", po::value<std::string>(), "a plugin name");
-  po::positional_options_description pos;
-  pos.add("name", 1);
-  po::variables_map vm;
-  try {
-    po::store(po::command_line_parser(args).options(opts).positional(pos).run(), vm);
-    po::notify(vm);
-  } catch (const po::error& e) {
-    std::cerr << "gig plugins: " << e.what() << "\n";
-    return kExitBadInput;
-  }
-  if (vm.count("help")) {
-    std::cout << opts << "\n";
-    return kExitOk;
-  }
-  Registry registry;
-  registry.Discover();
-  for (const auto& problem : registry.problems()) std::cerr << "gig plugins: warning: " << problem << "\n";
-  if (!vm.count("name")) {
-    std::size_t width = 0;  // the longest name, plus two spaces
-    for (const auto& info : registry.List()) width = std::max(width, info.name.size() + 2);
-    for (const auto& info : registry.List())
-      std::cout << std::left << std::setw(static_cast<int>(width)) << info.name << std::setw(10)
-                << info.kind << std::setw(8) << info.version << info.summary << "\n";
-    return kExitOk;
-  }
-  const std::string name = vm["name"].as<std::string>();
+namespace {
+
+// Loads every library found; one line per problem. Exit 0 when there is none.
+int CheckAll(Registry& registry) {
+  std::vector<std::string> problems = registry.problems();
+  const std::vector<std::string> failures = registry.LoadAll();
+  problems.insert(problems.end(), failures.begin(), failures.end());
+  for (const auto& problem : problems) std::cerr << "gig plugins: " << problem << "\n";
+  const std::size_t loaded = registry.LoadedLibraries().size();
+  std::cout << loaded << " plugin " << (loaded == 1 ? "library" : "libraries") << " loaded and "
+            << "matching their indexes, " << problems.size() << " "
+            << (problems.size() == 1 ? "problem" : "problems") << "\n";
+  return problems.empty() ? kExitOk : kExitError;
+}
+
+void PrintListing(const Registry& registry) {
+  std::size_t width = 0;  // the longest name, plus two spaces
+  for (const auto& info : registry.List()) width = std::max(width, info.name.size() + 2);
+  for (const auto& info : registry.List())
+    std::cout << std::left << std::setw(static_cast<int>(width)) << info.name << std::setw(10)
+              << info.kind << std::setw(8) << info.version << info.summary << "\n";
+}
+
+int Describe(const Registry& registry, const std::string& name) {
   const PluginInfo* info = registry.Find(name);
   if (!info) {
     std::string known;
@@ -101,6 +97,50 @@ int PluginsCommand(const std::vector<std::string>& args) {
   std::istringstream snippet(ConfigSnippet(registry, *info));
   for (std::string line; std::getline(snippet, line);) std::cout << "    " << line << "\n";
   return kExitOk;
+}
+
+}  // namespace
+
+int PluginsCommand(const std::vector<std::string>& args) {
+  po::options_description opts(
+      "gig plugins [NAME] [--check]\n\nLists every plugin found (kind, version, summary) from "
+      "the plugin index files, loading no library; or loads the library of plugin NAME and shows "
+      "its parameters and an example config section for it.\n\nOptions");
+  opts.add_options()("help,h", "show this help")(
+      "check", "load every plugin library found and report each that fails to load or disagrees "
+               "with its index (exit 1 if any)")("name", po::value<std::string>(), "a plugin name");
+  po::positional_options_description pos;
+  pos.add("name", 1);
+  po::variables_map vm;
+  try {
+    po::store(po::command_line_parser(args).options(opts).positional(pos).run(), vm);
+    po::notify(vm);
+  } catch (const po::error& e) {
+    std::cerr << "gig plugins: " << e.what() << "\n";
+    return kExitBadInput;
+  }
+  if (vm.count("help")) {
+    std::cout << opts << "\n";
+    return kExitOk;
+  }
+  if (vm.count("check") && vm.count("name")) {
+    std::cerr << "gig plugins: --check takes no plugin name\n";
+    return kExitBadInput;
+  }
+  Registry registry;
+  registry.Discover();
+  if (vm.count("check")) return CheckAll(registry);
+  for (const auto& problem : registry.problems()) std::cerr << "gig plugins: warning: " << problem << "\n";
+  if (!vm.count("name")) {
+    PrintListing(registry);
+    return kExitOk;
+  }
+  try {
+    return Describe(registry, vm["name"].as<std::string>());
+  } catch (const PluginError& e) {
+    std::cerr << "gig plugins: plugin error: " << e.what() << "\n";
+    return kExitBadInput;
+  }
 }
 
 }  // namespace gig::app

@@ -127,8 +127,12 @@ int RunCommand(const std::vector<std::string>& args) {
     Document doc = vm.count("config") ? LoadDocumentFile(vm["config"].as<std::string>())
                                       : LoadDocumentString(kEmbeddedCase1, "<embedded case1>");
     for (const auto& o : overrides) ApplyOverride(doc, o);
+    // Reads the plugin indexes only: Compose loads the libraries of the
+    // plugins the config names (every slot, nested ones included) and no other.
     Registry registry;
     registry.Discover();
+    if (level >= LogLevel::kWarning)
+      for (const auto& problem : registry.problems()) std::cerr << "gig run: warning: " << problem << "\n";
     if (tty) {
       // The step limit as run (defaults filled in), for "step k/max" and the estimate.
       const Json config = Compose(registry, doc).config;
@@ -140,6 +144,9 @@ int RunCommand(const std::vector<std::string>& args) {
     options.on_step = [&progress](const Json& step) { progress.OnStep(step); };
     RunReport report = RunDocument(registry, doc, options);
     progress.Finish();
+    if (level >= LogLevel::kInfo)
+      for (const auto& library : registry.LoadedLibraries())
+        std::cerr << "gig run: loaded plugin library " << library << "\n";
     PrintSummary(report.result, output);
     if (report.outcome.solver_failures > 0) {
       std::cerr << "gig run: warning: " << report.outcome.solver_failures

@@ -61,8 +61,12 @@ const PluginInfo* SlotPlugin(const Registry& registry, const ParamSpec& p, const
     const PluginInfo* info = registry.Find((*p.default_value)["plugin"].Scalar());
     if (info && info->schema && !is_open(info->name)) return info;
   }
-  for (const PluginInfo& candidate : registry.List(p.slot_kind))
-    if (candidate.schema && !is_open(candidate.name)) return registry.Find(candidate.name);
+  // List() loads nothing; Find() loads the one library shown.
+  for (const PluginInfo& candidate : registry.List(p.slot_kind)) {
+    if (is_open(candidate.name)) continue;
+    const PluginInfo* info = registry.Find(candidate.name);
+    if (info && info->schema) return info;
+  }
   return nullptr;
 }
 

@@ -1,5 +1,9 @@
 // The plugin registry (see gig/registry.h).
 //
+// Before dlopen, a file's ELF headers are checked against its size
+// (elf_image_check.h): the loader maps what the headers claim, and a
+// truncated file would raise SIGBUS instead of an error.
+//
 // Libraries are opened with RTLD_LAZY | RTLD_LOCAL:
 //  - RTLD_LOCAL keeps a plugin's symbols out of the global namespace. Every
 //    plugin exports the same two names (gig_plugin_abi, gig_plugin_manifest);
@@ -31,16 +35,29 @@
 #include <tuple>
 #include <utility>
 
+#include "elf_image_check.h"
 #include "gig/params.h"
 
 namespace gig {
 
 namespace fs = boost::filesystem;
 
+// One plugin library file, discovered through its index or loaded by path.
+struct Registry::Library {
+  std::string path;                  // canonical
+  std::string index_path;            // "" when it has no index
+  PluginIndex index;                 // what the index says, if it has one
+  std::shared_ptr<void> handle;      // the loaded library, once loaded
+  const Manifest* manifest = nullptr;
+  std::string error;                 // why loading failed, once tried
+};
+
 struct Registry::Entry {
   PluginInfo info;
+  // Both set when the library is loaded (at once for a static manifest).
   const PluginSpec* spec = nullptr;  // in the manifest kept alive by `holder`
   std::shared_ptr<void> holder;      // the library (or the static manifest)
+  Library* library = nullptr;        // its file, null for a static manifest
 };
 
 namespace {
@@ -108,96 +125,18 @@ struct LoadedLibrary {
   std::string path;
 };
 
-}  // namespace
+struct OpenedLibrary {
+  std::shared_ptr<void> handle;  // a LoadedLibrary
+  const Manifest* manifest = nullptr;
+};
 
-Registry::Registry() = default;
-Registry::~Registry() = default;
-
-std::vector<std::string> Registry::DefaultSearchPath() {
-  std::vector<std::string> candidates;
-#ifndef GIG_INSTALL_PLUGIN_SUBDIR
-#define GIG_INSTALL_PLUGIN_SUBDIR "lib/gig/plugins"
-#endif
-  // Beside this library (libgig.so): <libdir>/gig/plugins. In the build
-  // tree that is the build's plugin folder, in a prefix the installed one;
-  // it also serves programs that link libgig.so but live elsewhere (a
-  // plugin's own tests). An installed gig never looks into a build tree.
-  {
-    const std::string library = ThisLibraryPath();
-    if (!library.empty()) {
-      candidates.push_back(
-          (fs::path(library).parent_path() / "gig" / "plugins").string());
-    }
-  }
-  // Beside the program: <exe>/../<libdir>/gig/plugins.
-  {
-    boost::system::error_code ec;
-    fs::path program = boost::dll::program_location(ec);
-    if (!ec && program.has_parent_path()) {
-      fs::path prefix = program.parent_path().parent_path();
-      candidates.push_back((prefix / GIG_INSTALL_PLUGIN_SUBDIR).string());
-    }
-  }
-  if (const char* env = std::getenv("GIG_PLUGIN_PATH")) {
-    std::stringstream stream(env);
-    std::string entry;
-    while (std::getline(stream, entry, ':')) {
-      if (!entry.empty()) candidates.push_back(entry);
-    }
-  }
-
-  std::vector<std::string> folders;
-  std::set<std::string> seen;
-  for (const std::string& candidate : candidates) {
-    std::string canonical = Canonical(candidate);
-    if (seen.insert(canonical).second) folders.push_back(canonical);
-  }
-  return folders;
-}
-
-void Registry::Discover(const std::vector<std::string>& folders) {
-  for (const std::string& folder : folders) {
-    std::string canonical = Canonical(folder);
-    if (std::find(searched_.begin(), searched_.end(), canonical) !=
-        searched_.end()) {
-      continue;
-    }
-    searched_.push_back(canonical);
-
-    boost::system::error_code ec;
-    if (!fs::is_directory(canonical, ec)) continue;  // missing: skipped
-    std::vector<fs::path> files;
-    for (fs::directory_iterator it(canonical, ec), end; !ec && it != end;
-         it.increment(ec)) {
-      std::string name = it->path().filename().string();
-      boost::system::error_code type_ec;
-      if (name.size() > 10 && name.compare(0, 7, "libgig-") == 0 &&
-          name.compare(name.size() - 3, 3, ".so") == 0 &&
-          fs::is_regular_file(it->path(), type_ec)) {
-        files.push_back(it->path());
-      }
-    }
-    if (ec) {
-      problems_.push_back("cannot read plugin folder " + canonical + ": " +
-                          ec.message());
-    }
-    std::sort(files.begin(), files.end(),
-              [](const fs::path& a, const fs::path& b) {
-                return a.filename().string() < b.filename().string();
-              });
-    for (const fs::path& file : files) {
-      try {
-        LoadLibrary(file.string());
-      } catch (const PluginError& e) {
-        problems_.push_back(e.what());
-      }
-    }
-  }
-}
-
-void Registry::LoadLibrary(const std::string& path) {
-  const std::string canonical = Canonical(path);
-  if (loaded_paths_.count(canonical)) return;  // already registered
+// Loads the library at `canonical` and reads its manifest, checking the file
+// (before dlopen), the ABI (before anything else of the library is called)
+// and the declared kinds. Throws PluginError naming the file.
+OpenedLibrary OpenPluginLibrary(const std::string& canonical) {
+  const std::string problem = ElfImageProblem(canonical);
+  if (!problem.empty())
+    throw PluginError("cannot load plugin library " + canonical + ": " + problem);
 
   auto loaded = std::make_shared<LoadedLibrary>();
   loaded->path = canonical;
@@ -252,11 +191,272 @@ void Registry::LoadLibrary(const std::string& path) {
   }
 
   CheckDeclaredKinds(loaded->library, *manifest, canonical);
+  return {loaded, manifest};
+}
 
-  std::shared_ptr<void> holder = loaded;
-  libraries_.push_back(holder);
-  loaded_paths_.insert(canonical);
-  Register(*manifest, canonical, std::move(holder));
+// A loaded library's manifest must say what its index said: the index chose
+// this library for the plugins a config names.
+void CheckAgainstIndex(const std::string& index_path, const PluginIndex& index,
+                       const Manifest& manifest, const std::string& canonical) {
+  const std::string difference =
+      IndexDifference(index, IndexOf(manifest, fs::path(canonical).filename().string()));
+  if (!difference.empty())
+    throw PluginError(index_path + " does not match the manifest of " + canonical + ": " +
+                      difference + "; rebuild the plugin (gig_add_plugin writes its index)");
+}
+
+}  // namespace
+
+Registry::Registry() = default;
+Registry::~Registry() = default;
+
+std::vector<std::string> Registry::DefaultSearchPath(std::vector<std::string>* notes) {
+  std::vector<std::string> candidates;
+#ifndef GIG_INSTALL_PLUGIN_SUBDIR
+#define GIG_INSTALL_PLUGIN_SUBDIR "lib/gig/plugins"
+#endif
+  // Beside this library (libgig.so): <libdir>/gig/plugins. In the build
+  // tree that is the build's plugin folder, in a prefix the installed one;
+  // it also serves programs that link libgig.so but live elsewhere (a
+  // plugin's own tests). An installed gig never looks into a build tree.
+  {
+    const std::string library = ThisLibraryPath();
+    if (!library.empty()) {
+      candidates.push_back(
+          (fs::path(library).parent_path() / "gig" / "plugins").string());
+    }
+  }
+  // Beside the program: <exe>/../<libdir>/gig/plugins.
+  {
+    boost::system::error_code ec;
+    fs::path program = boost::dll::program_location(ec);
+    if (!ec && program.has_parent_path()) {
+      fs::path prefix = program.parent_path().parent_path();
+      candidates.push_back((prefix / GIG_INSTALL_PLUGIN_SUBDIR).string());
+    }
+  }
+  // Empty entries are ignored (never read as the working directory); a
+  // relative one is resolved against the working directory, with a note.
+  if (const char* env = std::getenv("GIG_PLUGIN_PATH")) {
+    std::stringstream stream(env);
+    std::string entry;
+    while (std::getline(stream, entry, ':')) {
+      if (entry.empty()) continue;
+      if (!fs::path(entry).is_absolute()) {
+        boost::system::error_code ec;
+        const std::string resolved = (fs::current_path(ec) / entry).lexically_normal().string();
+        if (notes)
+          notes->push_back("GIG_PLUGIN_PATH entry '" + entry +
+                           "' is relative: resolved against the working directory as " + resolved);
+        entry = resolved;
+      }
+      candidates.push_back(entry);
+    }
+  }
+
+  std::vector<std::string> folders;
+  std::set<std::string> seen;
+  for (const std::string& candidate : candidates) {
+    std::string canonical = Canonical(candidate);
+    if (seen.insert(canonical).second) folders.push_back(canonical);
+  }
+  return folders;
+}
+
+void Registry::Discover(const std::vector<std::string>& folders) {
+  for (const std::string& folder : folders) {
+    std::string canonical = Canonical(folder);
+    if (std::find(searched_.begin(), searched_.end(), canonical) !=
+        searched_.end()) {
+      continue;
+    }
+    searched_.push_back(canonical);
+
+    boost::system::error_code ec;
+    if (!fs::is_directory(canonical, ec)) continue;  // missing: skipped
+    std::vector<fs::path> files;
+    for (fs::directory_iterator it(canonical, ec), end; !ec && it != end;
+         it.increment(ec)) {
+      std::string name = it->path().filename().string();
+      boost::system::error_code type_ec;
+      if (name.size() > 10 && name.compare(0, 7, "libgig-") == 0 &&
+          name.compare(name.size() - 3, 3, ".so") == 0 &&
+          fs::is_regular_file(it->path(), type_ec)) {
+        files.push_back(it->path());
+      }
+    }
+    if (ec) {
+      problems_.push_back("cannot read plugin folder " + canonical + ": " +
+                          ec.message());
+    }
+    std::sort(files.begin(), files.end(),
+              [](const fs::path& a, const fs::path& b) {
+                return a.filename().string() < b.filename().string();
+              });
+    for (const fs::path& file : files) DiscoverLibrary(file.string());
+  }
+}
+
+void Registry::Discover() {
+  std::vector<std::string> notes;
+  std::vector<std::string> folders = DefaultSearchPath(&notes);
+  problems_.insert(problems_.end(), notes.begin(), notes.end());
+  Discover(folders);
+}
+
+void Registry::LoadLibrary(const std::string& path) {
+  const std::string canonical = Canonical(path);
+  auto known = files_.find(canonical);
+  if (known != files_.end()) {
+    // Discovered through its index, or loaded before.
+    if (!known->second->handle) LoadIndexed(*known->second);
+    return;
+  }
+  auto library = std::make_shared<Library>();
+  library->path = canonical;
+  const std::string index_path = IndexPathFor(canonical);
+  boost::system::error_code ec;
+  if (fs::exists(index_path, ec)) {
+    library->index_path = index_path;
+    library->index = ReadPluginIndex(index_path);
+  }
+  OpenedLibrary opened = OpenPluginLibrary(canonical);
+  if (!library->index_path.empty())
+    CheckAgainstIndex(library->index_path, library->index, *opened.manifest, canonical);
+  library->handle = opened.handle;
+  library->manifest = opened.manifest;
+  files_.emplace(canonical, library);
+  load_order_.push_back(canonical);
+  Register(*opened.manifest, canonical, opened.handle);
+}
+
+void Registry::DiscoverLibrary(const std::string& path) {
+  const std::string canonical = Canonical(path);
+  if (files_.count(canonical)) return;  // already registered
+  const std::string index_path = IndexPathFor(canonical);
+  boost::system::error_code ec;
+  if (!fs::exists(index_path, ec)) {
+    problems_.push_back(canonical + " has no index file " + index_path +
+                        ": skipped, not loaded (gig_add_plugin writes the index "
+                        "when it builds the library)");
+    return;
+  }
+  PluginIndex index;
+  try {
+    index = ReadPluginIndex(index_path);
+  } catch (const PluginError& e) {
+    problems_.push_back(std::string(e.what()) + " (" + canonical + " skipped, not loaded)");
+    return;
+  }
+  const std::string file_name = fs::path(canonical).filename().string();
+  if (index.library != file_name) {
+    problems_.push_back(index_path + " is the index of '" + index.library + "', not of " +
+                        canonical + ": skipped, not loaded");
+    return;
+  }
+  const int ours = GIG_FRAMEWORK_ABI_VERSION;
+  int theirs = index.abi;
+  for (const IndexedPlugin& plugin : index.plugins)
+    if (plugin.abi != ours) theirs = plugin.abi;
+  if (theirs != ours) {
+    problems_.push_back(canonical + " was built for gig framework ABI " + std::to_string(theirs) +
+                        ", this gig has ABI " + std::to_string(ours) +
+                        ": rebuild the plugin against this gig (its index " + index_path +
+                        " says so; not loaded)");
+    return;
+  }
+
+  auto library = std::make_shared<Library>();
+  library->path = canonical;
+  library->index_path = index_path;
+  library->index = std::move(index);
+  files_.emplace(canonical, library);
+  for (const IndexedPlugin& plugin : library->index.plugins) {
+    auto found = entries_.find(plugin.name);
+    if (found != entries_.end()) {
+      if (found->second->library != library.get())
+        problems_.push_back("plugin '" + plugin.name + "' in " + canonical +
+                            " is shadowed by " + found->second->info.library_path);
+      continue;
+    }
+    auto entry = std::make_shared<Entry>();
+    entry->info.name = plugin.name;
+    entry->info.kind = plugin.kind;
+    entry->info.version = plugin.version;
+    entry->info.summary = plugin.summary;
+    entry->info.library_path = canonical;
+    entry->library = library.get();
+    entries_.emplace(plugin.name, std::move(entry));
+  }
+}
+
+void Registry::EnsureLoaded(const Entry& entry) const {
+  {
+    std::lock_guard<std::mutex> lock(load_mutex_);
+    if (entry.spec) return;
+  }
+  if (entry.library == nullptr)  // cannot happen: static entries have a spec
+    throw PluginError("plugin '" + entry.info.name + "' has no library");
+  LoadIndexed(*entry.library);
+  std::lock_guard<std::mutex> lock(load_mutex_);
+  if (!entry.spec)
+    throw PluginError(entry.library->path + " did not provide plugin '" + entry.info.name +
+                      "' when loaded");
+}
+
+void Registry::LoadIndexed(Library& library) const {
+  std::lock_guard<std::mutex> lock(load_mutex_);
+  if (library.handle) return;
+  if (!library.error.empty()) throw PluginError(library.error);
+  OpenedLibrary opened;
+  try {
+    opened = OpenPluginLibrary(library.path);
+    if (!library.index_path.empty())
+      CheckAgainstIndex(library.index_path, library.index, *opened.manifest, library.path);
+  } catch (const PluginError& e) {
+    library.error = e.what();
+    throw;
+  }
+  library.handle = opened.handle;
+  library.manifest = opened.manifest;
+  load_order_.push_back(library.path);
+  // The entries its index made get their specs; a name an earlier library
+  // already had stays that library's (reported as shadowed at discovery).
+  for (const PluginSpec& spec : opened.manifest->plugins) {
+    auto found = entries_.find(spec.name);
+    if (found == entries_.end() || found->second->library != &library) continue;
+    Entry& entry = *found->second;
+    entry.spec = &spec;
+    entry.holder = opened.handle;
+    entry.info.summary = spec.summary;
+    entry.info.schema = &spec.schema;
+  }
+}
+
+std::vector<std::string> Registry::LoadAll() {
+  std::vector<std::string> failures;
+  for (const auto& [path, library] : files_) {
+    try {
+      LoadIndexed(*library);
+    } catch (const PluginError& e) {
+      failures.push_back(e.what());
+    }
+  }
+  return failures;
+}
+
+std::vector<std::string> Registry::LoadedLibraries() const {
+  std::lock_guard<std::mutex> lock(load_mutex_);
+  return load_order_;
+}
+
+PluginIndex Registry::IndexOfLoaded(const std::string& path) const {
+  const std::string canonical = Canonical(path);
+  auto found = files_.find(canonical);
+  std::lock_guard<std::mutex> lock(load_mutex_);
+  if (found == files_.end() || !found->second->manifest)
+    throw PluginError(canonical + " is not loaded");
+  return IndexOf(*found->second->manifest, fs::path(canonical).filename().string());
 }
 
 void Registry::AddStatic(const Manifest& manifest, const std::string& origin) {
@@ -310,7 +510,9 @@ std::vector<PluginInfo> Registry::List(const std::string& kind) const {
 
 const PluginInfo* Registry::Find(const std::string& name) const {
   auto found = entries_.find(name);
-  return found == entries_.end() ? nullptr : &found->second->info;
+  if (found == entries_.end()) return nullptr;
+  EnsureLoaded(*found->second);
+  return &found->second->info;
 }
 
 const PluginSpec& Registry::Require(const std::string& name,
@@ -362,6 +564,7 @@ const PluginSpec& Registry::Require(const std::string& name,
                           " plugin; " + listing,
                       line);
   }
+  EnsureLoaded(entry);
   return *entry.spec;
 }
 

@@ -39,7 +39,13 @@ for f in libgig-random-jammer.so libgig-huddle.so; do
   exported=$(nm -D --defined-only "$plugins/$f" | awk '$2 == "T" {print $3}' | sort | tr '\n' ' ')
   [ "$exported" = "gig_plugin_abi gig_plugin_kinds gig_plugin_manifest " ] ||
     { echo "$f exports: $exported"; exit 1; }
+  # gig_add_plugin of the installed package wrote its index beside it.
+  index=$plugins/${f%.so}.index.json
+  [ -f "$index" ] || { echo "missing $index"; exit 1; }
 done
+# Built out of tree, too: no RUNPATH entry read against the working directory.
+bash "$source/tests/loading/check_runpath.sh" \
+  --expect libgig-random-jammer.so --expect libgig-huddle.so "$plugins"
 
 step "the example's conformance tests"
 ctest --test-dir "$work/example" --output-on-failure

@@ -1,23 +1,33 @@
-// The plugin registry: finds plugin libraries, checks their ABI, reads their
+// The plugin registry: finds plugin libraries through their index files,
+// loads the ones whose plugins are used, checks their ABI, reads their
 // manifests and makes objects from them.
 //
 // Search order: <libdir>/gig/plugins beside the libgig.so in use (the build
 // tree's plugin folder, or the install prefix's), the same folder relative to
 // the running executable (<exe>/../lib/gig/plugins), then every folder in
-// GIG_PLUGIN_PATH (colon-separated), then folders added explicitly. The first
-// plugin of a name wins; a later one of the same name is reported as shadowed.
+// GIG_PLUGIN_PATH (colon-separated; empty entries ignored, relative ones
+// resolved against the working directory with a warning), then folders added
+// explicitly. The first plugin of a name wins; a later one of the same name is
+// reported as shadowed.
+//
+// Discovering reads index files only (gig/plugin_index.h): no library is
+// loaded, so no code of a library runs, until one of its plugins is asked for
+// (Require, Find, Create). A library without an index is skipped, never
+// loaded. When a library is loaded, its manifest must agree with its index.
 // Every object created holds a reference to its library, so a library stays
 // loaded while any object made from it lives.
 #pragma once
 
 #include <map>
 #include <memory>
+#include <mutex>
 #include <set>
 #include <string>
 #include <vector>
 
 #include "gig/error.h"
 #include "gig/plugin.h"
+#include "gig/plugin_index.h"
 
 namespace gig {
 
@@ -27,7 +37,9 @@ struct PluginInfo {
   std::string version;
   std::string summary;
   std::string library_path;  // the file it came from
-  const Schema* schema = nullptr;  // owned by the manifest, lives with the library
+  // Owned by the manifest, lives with the library; null until the library is
+  // loaded (List() does not load; Find() does).
+  const Schema* schema = nullptr;
 };
 
 class Registry {
@@ -38,26 +50,47 @@ class Registry {
   Registry& operator=(const Registry&) = delete;
 
   // The default search folders (build tree, install tree, GIG_PLUGIN_PATH).
-  static std::vector<std::string> DefaultSearchPath();
+  // Notes on GIG_PLUGIN_PATH entries (a relative one resolved) go to `notes`.
+  static std::vector<std::string> DefaultSearchPath(std::vector<std::string>* notes = nullptr);
 
-  // Scans every folder of the search path for plugin libraries
-  // (files named libgig-*.so). Libraries that fail to load or have another
-  // ABI are recorded in problems(), not thrown, so that one bad file does not
-  // hide the others; loading a single file with LoadLibrary throws instead.
-  void Discover(const std::vector<std::string>& folders = DefaultSearchPath());
+  // Reads the index of every plugin library (file libgig-*.so) in the
+  // folders, loading none. Libraries without an index, unreadable indexes and
+  // indexes of another ABI are recorded in problems(), not thrown, so that one
+  // bad file does not hide the others. Without folders: DefaultSearchPath(),
+  // its notes recorded in problems() too.
+  void Discover();
+  void Discover(const std::vector<std::string>& folders);
 
-  // Loads one library and registers its plugins. Throws PluginError naming
-  // the file and, for an ABI mismatch, both versions.
+  // Loads one library now and registers its plugins (an index beside it, if
+  // any, must agree). Throws PluginError naming the file and, for an ABI
+  // mismatch, both versions.
   void LoadLibrary(const std::string& path);
+
+  // Loads every discovered library not loaded yet (`gig plugins --check`).
+  // Returns one line per library that fails to load or disagrees with its
+  // index; those are not added to problems().
+  std::vector<std::string> LoadAll();
+
+  // The library files loaded so far, in load order.
+  std::vector<std::string> LoadedLibraries() const;
+
+  // The index a loaded library's manifest makes (what gig-plugin-index
+  // writes). Throws PluginError if `path` is not loaded.
+  PluginIndex IndexOfLoaded(const std::string& path) const;
 
   // Registers a manifest linked into the process (no library to hold).
   void AddStatic(const Manifest& manifest, const std::string& origin);
 
+  // Every plugin known (from indexes or loaded libraries), sorted by kind
+  // then name. Loads nothing: the infos of unloaded libraries have no schema.
   std::vector<PluginInfo> List(const std::string& kind = "") const;
+  // The plugin `name`, its library loaded (PluginError if that fails); null
+  // if no plugin has that name.
   const PluginInfo* Find(const std::string& name) const;
 
-  // The spec of `name`, which must be of `kind`. Throws ConfigError at
-  // `path` (and `line`) listing the available plugins of that kind.
+  // The spec of `name`, which must be of `kind`, its library loaded. Throws
+  // ConfigError at `path` (and `line`) listing the available plugins of that
+  // kind, PluginError if the library fails to load or disagrees with its index.
   const PluginSpec& Require(const std::string& name, const std::string& kind,
                             const std::string& path, int line = -1) const;
 
@@ -79,6 +112,7 @@ class Registry {
 
  private:
   struct Entry;
+  struct Library;
   std::shared_ptr<PluginObject> CreateObject(const std::string& name,
                                              const std::string& kind,
                                              const CreateContext& context) const;
@@ -86,12 +120,18 @@ class Registry {
                                    const std::string& kind) const;
   void Register(const Manifest& manifest, const std::string& origin,
                 std::shared_ptr<void> library);
+  void DiscoverLibrary(const std::string& path);
+  // Loads the library of `entry` if it is not loaded yet.
+  void EnsureLoaded(const Entry& entry) const;
+  void LoadIndexed(Library& library) const;
 
   std::map<std::string, std::shared_ptr<Entry>> entries_;
-  std::vector<std::shared_ptr<void>> libraries_;
+  std::vector<std::shared_ptr<void>> libraries_;  // static manifests
+  std::map<std::string, std::shared_ptr<Library>> files_;  // by canonical path
+  mutable std::vector<std::string> load_order_;
+  mutable std::mutex load_mutex_;  // loading on demand from const lookups
   std::vector<std::string> problems_;
   std::vector<std::string> searched_;    // folders Discover looked in
-  std::set<std::string> loaded_paths_;   // libraries already registered
 };
 
 }  // namespace gig

@@ -19,6 +19,7 @@
 #include "gig/convex_program.h"
 #include "gig/params.h"
 #include "gig/solver.h"
+#include "registry_test_helpers.h"
 
 namespace gig {
 namespace {
@@ -30,78 +31,6 @@ const std::string kPluginDir = fs::canonical(GIG_TEST_PLUGIN_DIR).string();
 std::string Lib(const std::string& name) {
   return kPluginDir + "/libgig-" + name + ".so";
 }
-
-bool Contains(const std::string& text, const std::string& part) {
-  return text.find(part) != std::string::npos;
-}
-
-// Whether a library whose path ends in `file_name` is in the loader's list.
-bool InLinkMap(const std::string& file_name) {
-  struct Search {
-    std::string file_name;
-    bool found = false;
-  } search{file_name};
-  dl_iterate_phdr(
-      [](dl_phdr_info* info, size_t, void* data) {
-        auto* s = static_cast<Search*>(data);
-        std::string name = info->dlpi_name ? info->dlpi_name : "";
-        if (name.size() >= s->file_name.size() &&
-            name.compare(name.size() - s->file_name.size(), s->file_name.size(),
-                         s->file_name) == 0) {
-          s->found = true;
-        }
-        return 0;
-      },
-      &search);
-  return search.found;
-}
-
-// Whether any page of `file_name` is mapped into the process.
-bool InProcMaps(const std::string& file_name) {
-  std::ifstream maps("/proc/self/maps");
-  std::string line;
-  while (std::getline(maps, line)) {
-    if (Contains(line, "/" + file_name)) return true;
-  }
-  return false;
-}
-
-// Sets an environment variable for one test, restoring it afterwards.
-class ScopedEnv {
- public:
-  ScopedEnv(const char* name, const std::string& value) : name_(name) {
-    if (const char* old = std::getenv(name)) old_ = old;
-    setenv(name, value.c_str(), 1);
-  }
-  ~ScopedEnv() {
-    if (old_) {
-      setenv(name_, old_->c_str(), 1);
-    } else {
-      unsetenv(name_);
-    }
-  }
-
- private:
-  const char* name_;
-  std::optional<std::string> old_;
-};
-
-// A temporary folder removed at the end of the test.
-class TempDir {
- public:
-  TempDir() : path_(fs::temp_directory_path() / fs::unique_path("gig-reg-%%%%%%%%")) {
-    fs::create_directories(path_);
-    path_ = fs::canonical(path_);
-  }
-  ~TempDir() {
-    boost::system::error_code ec;
-    fs::remove_all(path_, ec);
-  }
-  std::string str() const { return path_.string(); }
-
- private:
-  fs::path path_;
-};
 
 std::vector<std::string> Names(const std::vector<PluginInfo>& infos) {
   std::vector<std::string> names;
@@ -192,13 +121,16 @@ TEST(RegistryTest, ManifestKindOtherThanTheBuiltKindIsRefusedAtLoad) {
   EXPECT_TRUE(registry.List().empty());
 }
 
-TEST(RegistryTest, BuiltInLibrariesDeclareTheKindsTheyMake) {
-  // Every built-in library is built with KIND; loading them all passes the
-  // check, so each manifest agrees with its CMakeLists.txt.
+TEST(RegistryTest, BuiltInLibrariesDeclareTheKindsTheyMakeAndMatchTheirIndexes) {
+  // Every built-in library is built with KIND and has an index; loading them
+  // all passes both checks, so each manifest agrees with its CMakeLists.txt
+  // and with the index written at build time.
   Registry registry;
   registry.Discover({fs::canonical(std::string(GIG_BINARY_DIR) + "/lib/gig/plugins").string()});
   EXPECT_TRUE(registry.problems().empty())
       << ::testing::PrintToString(registry.problems());
+  EXPECT_EQ(registry.LoadAll(), std::vector<std::string>{});
+  EXPECT_GE(registry.LoadedLibraries().size(), 5u);
   EXPECT_NE(registry.Find("nash"), nullptr);
 }
 
@@ -253,17 +185,24 @@ TEST(RegistryTest, DiscoverRecordsBadFilesAndRegistersGoodOnes) {
   }
   EXPECT_EQ(registry.Find("test-wrong-abi-solver"), nullptr);
 
-  EXPECT_EQ(registry.Find("test-kind-mismatch"), nullptr);
+  // Indexed, but refused when loaded: its manifest contradicts its KIND.
+  try {
+    registry.Find("test-kind-mismatch");
+    ADD_FAILURE() << "a library whose manifest contradicts its KIND was loaded";
+  } catch (const PluginError& e) {
+    EXPECT_TRUE(Contains(e.what(), Lib("test-kind-mismatch"))) << e.what();
+    EXPECT_TRUE(Contains(e.what(), "KIND attacker")) << e.what();
+  }
 
   const std::vector<std::string>& problems = registry.problems();
-  ASSERT_EQ(problems.size(), 3u) << ::testing::PrintToString(problems);
-  // Files are visited in name order: kind-mismatch, not-a-plugin, wrong-abi.
-  EXPECT_TRUE(Contains(problems[0], Lib("test-kind-mismatch"))) << problems[0];
-  EXPECT_TRUE(Contains(problems[0], "KIND attacker")) << problems[0];
-  EXPECT_TRUE(Contains(problems[1], Lib("test-not-a-plugin"))) << problems[1];
-  EXPECT_TRUE(Contains(problems[1], "not a gig plugin")) << problems[1];
-  EXPECT_TRUE(Contains(problems[2], Lib("test-wrong-abi"))) << problems[2];
-  EXPECT_TRUE(Contains(problems[2], "ABI 999")) << problems[2];
+  ASSERT_EQ(problems.size(), 2u) << ::testing::PrintToString(problems);
+  // Files are visited in name order: not-a-plugin, wrong-abi.
+  EXPECT_TRUE(Contains(problems[0], Lib("test-not-a-plugin") + " has no index file " +
+                                        kPluginDir + "/libgig-test-not-a-plugin.index.json: "
+                                        "skipped, not loaded"))
+      << problems[0];
+  EXPECT_TRUE(Contains(problems[1], Lib("test-wrong-abi"))) << problems[1];
+  EXPECT_TRUE(Contains(problems[1], "ABI 999")) << problems[1];
 }
 
 TEST(RegistryTest, DiscoverSkipsMissingFoldersAndFilesNotNamedLikePlugins) {
@@ -333,8 +272,7 @@ TEST(RegistryTest, KindWithoutPluginsSaysWhereItSearched) {
               "plugins: none found (searched: " +
                   kPluginDir + ", " + dir.str() +
                   "/missing); plugin files that could not be used: " +
-                  registry.problems()[0] + "; " + registry.problems()[1] + "; " +
-                  registry.problems()[2]);
+                  registry.problems()[0] + "; " + registry.problems()[1]);
   }
 }
 

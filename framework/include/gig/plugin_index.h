@@ -1,0 +1,59 @@
+// A plugin library's index: the file beside it that says which plugins it
+// provides, so that the registry can list plugins and pick the libraries a
+// config needs without loading any library (loading runs its code).
+//
+// libgig-<name>.so has its index in libgig-<name>.index.json, written at build
+// time by gig_add_plugin (cmake/GigPlugin.cmake), which runs the
+// gig-plugin-index tool on the freshly built library:
+//   {"gig_plugin_index": 1,
+//    "library": "libgig-csdp.so",
+//    "abi": 2,
+//    "plugins": [{"name": "csdp", "kind": "solver", "version": "1.0.0",
+//                 "abi": 2, "summary": "..."}]}
+// Each plugin is an object (with its own "abi") so that fields can be added;
+// readers ignore keys they do not know.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "gig/plugin.h"
+
+namespace gig {
+
+inline constexpr int kPluginIndexFormat = 1;
+
+struct IndexedPlugin {
+  std::string name;
+  std::string kind;
+  std::string version;
+  std::string summary;
+  int abi = 0;
+};
+
+struct PluginIndex {
+  int format = kPluginIndexFormat;
+  std::string library;  // the library's file name, no folder
+  int abi = 0;
+  std::vector<IndexedPlugin> plugins;
+};
+
+// libgig-csdp.so -> libgig-csdp.index.json, in the same folder.
+GIG_API std::string IndexPathFor(const std::string& library_path);
+
+// What the index of a library with `manifest`, file `library_file`, says:
+// its usable plugins (those with a name, a kind and a factory), sorted by name.
+GIG_API PluginIndex IndexOf(const Manifest& manifest, const std::string& library_file);
+
+// Reads and checks the shape of an index file. Throws PluginError naming the
+// file for an unreadable file, invalid JSON or a missing or mistyped field.
+GIG_API PluginIndex ReadPluginIndex(const std::string& path);
+
+// Writes `index` as JSON to `path` (replacing it). Throws PluginError.
+GIG_API void WritePluginIndex(const PluginIndex& index, const std::string& path);
+
+// "" when both say the same; otherwise the first difference, e.g.
+// "the index lists plugin 'csdp' version 1.0.0, the library's is 1.1.0".
+GIG_API std::string IndexDifference(const PluginIndex& index, const PluginIndex& library);
+
+}  // namespace gig

@@ -1,0 +1,112 @@
+// See elf_image_check.h.
+#include "elf_image_check.h"
+
+#include <elf.h>
+#include <link.h>
+
+#include <algorithm>
+#include <cstdint>
+#include <cstring>
+#include <fstream>
+#include <vector>
+
+namespace gig {
+
+namespace {
+
+// The native ELF types: a 64-bit gig loads 64-bit libraries only.
+using Ehdr = ElfW(Ehdr);
+using Phdr = ElfW(Phdr);
+using Shdr = ElfW(Shdr);
+constexpr unsigned char kNativeClass = sizeof(void*) == 8 ? ELFCLASS64 : ELFCLASS32;
+constexpr unsigned char kNativeData =
+    __BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__ ? ELFDATA2LSB : ELFDATA2MSB;
+
+// offset + count * size without overflow; false when it does not fit in 64 bits.
+bool End(std::uint64_t offset, std::uint64_t count, std::uint64_t size, std::uint64_t& end) {
+  if (size != 0 && count > (UINT64_MAX - offset) / size) return false;
+  end = offset + count * size;
+  return true;
+}
+
+std::string Truncated(const std::string& what, std::uint64_t end, std::uint64_t file_size) {
+  return "truncated: " + what + " ends at byte " + std::to_string(end) + ", the file has " +
+         std::to_string(file_size) + " bytes";
+}
+
+// Reads `count` objects of type T at `offset`; false on a short read.
+template <typename T>
+bool ReadAt(std::ifstream& in, std::uint64_t offset, std::size_t count, std::vector<T>& out) {
+  out.resize(count);
+  in.clear();
+  in.seekg(static_cast<std::streamoff>(offset));
+  in.read(reinterpret_cast<char*>(out.data()), static_cast<std::streamsize>(count * sizeof(T)));
+  return static_cast<std::size_t>(in.gcount()) == count * sizeof(T);
+}
+
+}  // namespace
+
+std::string ElfImageProblem(const std::string& path) {
+  std::ifstream in(path, std::ios::binary | std::ios::ate);
+  if (!in) return "cannot open the file";
+  const auto file_size = static_cast<std::uint64_t>(in.tellg());
+  if (file_size == 0) return "the file is empty";
+
+  std::vector<unsigned char> ident;
+  if (!ReadAt(in, 0, std::min<std::uint64_t>(file_size, EI_NIDENT), ident) ||
+      ident.size() < SELFMAG || std::memcmp(ident.data(), ELFMAG, SELFMAG) != 0)
+    return "not an ELF file (no ELF magic number)";
+  if (ident.size() < EI_NIDENT) return Truncated("the ELF identification", EI_NIDENT, file_size);
+  if (ident[EI_CLASS] != kNativeClass)
+    return std::string("an ELF file of class ") + std::to_string(ident[EI_CLASS]) +
+           ", this gig loads " + (kNativeClass == ELFCLASS64 ? "64" : "32") + "-bit ELF only";
+  if (ident[EI_DATA] != kNativeData) return "an ELF file of the other byte order";
+  if (file_size < sizeof(Ehdr)) return Truncated("the ELF header", sizeof(Ehdr), file_size);
+
+  std::vector<Ehdr> header;
+  if (!ReadAt(in, 0, 1, header)) return "cannot read the ELF header";
+  const Ehdr& eh = header[0];
+  if (eh.e_type != ET_DYN) return "not a shared library (ELF type " + std::to_string(eh.e_type) + ")";
+
+  // Program headers: the table, then every loaded segment's bytes in the file.
+  if (eh.e_phnum == 0) return "no program headers";
+  if (eh.e_phentsize != sizeof(Phdr))
+    return "program header entries of " + std::to_string(eh.e_phentsize) + " bytes, expected " +
+           std::to_string(sizeof(Phdr));
+  std::uint64_t end = 0;
+  if (!End(eh.e_phoff, eh.e_phnum, sizeof(Phdr), end) || end > file_size)
+    return Truncated("the program header table", end, file_size);
+  std::vector<Phdr> segments;
+  if (!ReadAt(in, eh.e_phoff, eh.e_phnum, segments)) return "cannot read the program headers";
+  for (std::size_t i = 0; i < segments.size(); ++i) {
+    const Phdr& ph = segments[i];
+    if (ph.p_type != PT_LOAD && ph.p_type != PT_DYNAMIC) continue;
+    if (!End(ph.p_offset, 1, ph.p_filesz, end) || end > file_size)
+      return Truncated(std::string(ph.p_type == PT_LOAD ? "PT_LOAD" : "PT_DYNAMIC") + " segment " +
+                           std::to_string(i),
+                       end, file_size);
+  }
+
+  // Section headers (not used by the loader, but a table past the end says
+  // the file was cut short).
+  if (eh.e_shoff != 0) {
+    if (eh.e_shentsize != sizeof(Shdr))
+      return "section header entries of " + std::to_string(eh.e_shentsize) + " bytes, expected " +
+             std::to_string(sizeof(Shdr));
+    // e_shnum 0 with a table: the count is in the first entry (extended numbering).
+    const std::uint64_t count = eh.e_shnum == 0 ? 1 : eh.e_shnum;
+    if (!End(eh.e_shoff, count, sizeof(Shdr), end) || end > file_size)
+      return Truncated("the section header table", end, file_size);
+    std::vector<Shdr> sections;
+    if (!ReadAt(in, eh.e_shoff, count, sections)) return "cannot read the section headers";
+    for (std::size_t i = 0; i < sections.size(); ++i) {
+      const Shdr& sh = sections[i];
+      if (sh.sh_type == SHT_NOBITS || sh.sh_type == SHT_NULL) continue;
+      if (!End(sh.sh_offset, 1, sh.sh_size, end) || end > file_size)
+        return Truncated("section " + std::to_string(i), end, file_size);
+    }
+  }
+  return "";
+}
+
+}  // namespace gig

@@ -1,0 +1,147 @@
+// Plugin index files (see gig/plugin_index.h).
+#include "gig/plugin_index.h"
+
+#include <algorithm>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <tuple>
+
+#include "gig/error.h"
+
+namespace gig {
+
+namespace {
+
+using Json = nlohmann::json;
+
+// An index is a few hundred bytes per plugin; a larger file is not one.
+constexpr std::streamoff kMaxIndexBytes = 1 << 20;
+
+std::string Field(const Json& object, const char* key, const std::string& where,
+                  const std::string& file) {
+  if (!object.contains(key) || !object[key].is_string() || object[key].get<std::string>().empty())
+    throw PluginError(file + ": " + where + key + ": expected a non-empty string");
+  return object[key].get<std::string>();
+}
+
+int IntField(const Json& object, const char* key, const std::string& where,
+             const std::string& file) {
+  if (!object.contains(key) || !object[key].is_number_integer())
+    throw PluginError(file + ": " + where + key + ": expected an integer");
+  return object[key].get<int>();
+}
+
+}  // namespace
+
+std::string IndexPathFor(const std::string& library_path) {
+  const std::string suffix = ".so";
+  std::string stem = library_path;
+  if (stem.size() >= suffix.size() &&
+      stem.compare(stem.size() - suffix.size(), suffix.size(), suffix) == 0)
+    stem.resize(stem.size() - suffix.size());
+  return stem + ".index.json";
+}
+
+PluginIndex IndexOf(const Manifest& manifest, const std::string& library_file) {
+  PluginIndex index;
+  index.library = library_file;
+  index.abi = manifest.abi_version;
+  for (const PluginSpec& spec : manifest.plugins) {
+    if (spec.name.empty() || spec.kind.empty() || !spec.factory) continue;
+    index.plugins.push_back({spec.name, spec.kind, spec.version, spec.summary, manifest.abi_version});
+  }
+  std::sort(index.plugins.begin(), index.plugins.end(),
+            [](const IndexedPlugin& a, const IndexedPlugin& b) { return a.name < b.name; });
+  return index;
+}
+
+PluginIndex ReadPluginIndex(const std::string& path) {
+  std::ifstream in(path, std::ios::binary | std::ios::ate);
+  if (!in) throw PluginError(path + ": cannot read the plugin index");
+  const std::streamoff size = in.tellg();
+  if (size > kMaxIndexBytes)
+    throw PluginError(path + ": " + std::to_string(size) +
+                      " bytes is too large for a plugin index");
+  in.seekg(0);
+  std::stringstream text;
+  text << in.rdbuf();
+  Json json;
+  try {
+    json = Json::parse(text.str());
+  } catch (const Json::exception& e) {
+    throw PluginError(path + ": not a valid plugin index (invalid JSON: " + e.what() + ")");
+  }
+  if (!json.is_object()) throw PluginError(path + ": a plugin index is a JSON object");
+  PluginIndex index;
+  index.format = IntField(json, "gig_plugin_index", "", path);
+  if (index.format != kPluginIndexFormat)
+    throw PluginError(path + ": plugin index format " + std::to_string(index.format) +
+                      ", this gig reads format " + std::to_string(kPluginIndexFormat) +
+                      ": rebuild the plugin against this gig");
+  index.library = Field(json, "library", "", path);
+  index.abi = IntField(json, "abi", "", path);
+  if (!json.contains("plugins") || !json["plugins"].is_array())
+    throw PluginError(path + ": plugins: expected a list of plugin objects");
+  for (std::size_t i = 0; i < json["plugins"].size(); ++i) {
+    const Json& item = json["plugins"][i];
+    const std::string where = "plugins[" + std::to_string(i) + "].";
+    if (!item.is_object()) throw PluginError(path + ": plugins[" + std::to_string(i) + "]: expected an object");
+    IndexedPlugin plugin;
+    plugin.name = Field(item, "name", where, path);
+    plugin.kind = Field(item, "kind", where, path);
+    // A plugin may leave its version and summary empty.
+    if (item.contains("version") && item["version"].is_string()) plugin.version = item["version"];
+    if (item.contains("summary") && item["summary"].is_string()) plugin.summary = item["summary"];
+    plugin.abi = IntField(item, "abi", where, path);
+    index.plugins.push_back(std::move(plugin));
+  }
+  return index;
+}
+
+void WritePluginIndex(const PluginIndex& index, const std::string& path) {
+  nlohmann::ordered_json plugins = nlohmann::ordered_json::array();
+  for (const IndexedPlugin& p : index.plugins)
+    plugins.push_back(nlohmann::ordered_json{{"name", p.name}, {"kind", p.kind}, {"version", p.version},
+                       {"abi", p.abi}, {"summary", p.summary}});
+  const nlohmann::ordered_json json = {{"gig_plugin_index", index.format},
+                     {"library", index.library},
+                     {"abi", index.abi},
+                     {"plugins", plugins}};
+  std::ofstream out(path, std::ios::binary | std::ios::trunc);
+  out << json.dump(2) << "\n";
+  out.close();
+  if (!out) throw PluginError(path + ": cannot write the plugin index");
+}
+
+std::string IndexDifference(const PluginIndex& index, const PluginIndex& library) {
+  if (index.library != library.library)
+    return "the index is for library '" + index.library + "', not '" + library.library + "'";
+  if (index.abi != library.abi)
+    return "the index says ABI " + std::to_string(index.abi) + ", the library has ABI " +
+           std::to_string(library.abi);
+  auto find = [](const PluginIndex& in, const std::string& name) -> const IndexedPlugin* {
+    for (const IndexedPlugin& p : in.plugins)
+      if (p.name == name) return &p;
+    return nullptr;
+  };
+  for (const IndexedPlugin& listed : index.plugins) {
+    const IndexedPlugin* actual = find(library, listed.name);
+    if (!actual) return "the index lists plugin '" + listed.name + "', the library has none of that name";
+    if (listed.kind != actual->kind)
+      return "the index lists plugin '" + listed.name + "' as " + listed.kind +
+             ", the library's is " + actual->kind;
+    if (listed.version != actual->version)
+      return "the index lists plugin '" + listed.name + "' version " + listed.version +
+             ", the library's is " + actual->version;
+    if (listed.abi != actual->abi)
+      return "the index lists plugin '" + listed.name + "' with ABI " + std::to_string(listed.abi) +
+             ", the library's has ABI " + std::to_string(actual->abi);
+  }
+  for (const IndexedPlugin& actual : library.plugins)
+    if (!find(index, actual.name))
+      return "the library has plugin '" + actual.name + "', which the index does not list";
+  return "";
+}
+
+}  // namespace gig

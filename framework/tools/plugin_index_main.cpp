@@ -1,0 +1,41 @@
+// gig-plugin-index LIBRARY: writes the index of a freshly built plugin
+// library beside it (libgig-x.so -> libgig-x.index.json; see
+// gig/plugin_index.h). gig_add_plugin runs it after linking, so the index
+// always comes from the library's own manifest. It loads the library as the
+// registry does (file, ABI and kind checks), so a library it accepts is one
+// gig can load; anything else fails the build with the registry's message.
+#include <iostream>
+#include <string>
+
+#include "gig/error.h"
+#include "gig/plugin_index.h"
+#include "gig/registry.h"
+
+int main(int argc, char** argv) {
+  if (argc != 2) {
+    std::cerr << "usage: gig-plugin-index LIBRARY\n"
+                 "writes LIBRARY's plugin index (<name>.index.json) beside it\n";
+    return 2;
+  }
+  const std::string library = argv[1];
+  try {
+    gig::Registry registry;
+    registry.LoadLibrary(library);
+    // Two plugins of one name, or one without a name, kind or factory.
+    if (!registry.problems().empty()) {
+      for (const std::string& problem : registry.problems())
+        std::cerr << "gig-plugin-index: " << problem << "\n";
+      return 1;
+    }
+    gig::PluginIndex index = registry.IndexOfLoaded(library);
+    if (index.plugins.empty()) {
+      std::cerr << "gig-plugin-index: " << library << " provides no plugins\n";
+      return 1;
+    }
+    gig::WritePluginIndex(index, gig::IndexPathFor(library));
+  } catch (const gig::Error& e) {
+    std::cerr << "gig-plugin-index: " << e.what() << "\n";
+    return 1;
+  }
+  return 0;
+}
