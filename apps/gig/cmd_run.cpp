@@ -132,7 +132,8 @@ int RunCommand(const std::vector<std::string>& args) {
     Registry registry;
     registry.Discover();
     if (level >= LogLevel::kWarning)
-      for (const auto& problem : registry.problems()) std::cerr << "gig run: warning: " << problem << "\n";
+      for (const auto& problem : registry.problems())
+        std::cerr << "gig run: warning: " << problem << "\n";
     if (tty) {
       // The step limit as run (defaults filled in), for "step k/max" and the estimate.
       const Json config = Compose(registry, doc).config;

@@ -86,7 +86,8 @@ PluginIndex ReadPluginIndex(const std::string& path) {
   for (std::size_t i = 0; i < json["plugins"].size(); ++i) {
     const Json& item = json["plugins"][i];
     const std::string where = "plugins[" + std::to_string(i) + "].";
-    if (!item.is_object()) throw PluginError(path + ": plugins[" + std::to_string(i) + "]: expected an object");
+    if (!item.is_object())
+      throw PluginError(path + ": plugins[" + std::to_string(i) + "]: expected an object");
     IndexedPlugin plugin;
     plugin.name = Field(item, "name", where, path);
     plugin.kind = Field(item, "kind", where, path);

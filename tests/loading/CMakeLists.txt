@@ -4,7 +4,8 @@
 # A stand-in dependency that says when it is loaded (cwd_library_test.sh).
 add_library(gig_test_cwd_fake SHARED cwd_fake.c)
 set_target_properties(gig_test_cwd_fake PROPERTIES
-  LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests/cwd-fake)
+  LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests/cwd-fake
+  INSTALL_RPATH "")  # it needs only libc
 
 add_test(NAME Loading.BuildTreeRunpathHasNoEmptyOrRelativeEntry
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_runpath.sh

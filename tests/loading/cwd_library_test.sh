@@ -3,7 +3,9 @@
 # constructor writes a marker file, is copied into an otherwise empty working
 # directory under the name of every library that gig, libgig and the plugins
 # need (libyaml-cpp.so.0.7, libsdp.so.0, libgig.so, ...); then gig lists,
-# describes, checks and runs from there. The marker must never appear.
+# describes, checks and runs from there. The marker must never appear, and the
+# dynamic loader (LD_DEBUG=libs) must never try a file by a relative path: a
+# fake it maps may fail the run before its constructor could write anything.
 #
 # Usage: cwd_library_test.sh <gig build dir> <fake library>
 set -euo pipefail
@@ -32,10 +34,15 @@ echo "fakes in the working directory: $(echo $needed)"
 cd "$work/cwd"
 run() {
   echo "== gig $*"
+  rm -f "$work"/lddebug.*
   env -u LD_LIBRARY_PATH -u LD_PRELOAD GIG_PLUGIN_PATH= GIG_TEST_CWD_MARKER="$marker" \
-    "$gig" "$@" > "$work/output" 2>&1 || true
+    LD_DEBUG=libs LD_DEBUG_OUTPUT="$work/lddebug" "$gig" "$@" > "$work/output" 2>&1 || true
   tail -3 "$work/output"
   if [ -e "$marker" ]; then echo "FAIL: gig $* loaded a library from the working directory"; exit 1; fi
+  ls "$work"/lddebug.* > /dev/null || { echo "FAIL: LD_DEBUG wrote nothing"; exit 1; }
+  if grep -h 'trying file=[^/]' "$work"/lddebug.*; then
+    echo "FAIL: gig $* made the dynamic loader look in the working directory"; exit 1
+  fi
 }
 run plugins
 run plugins csdp
