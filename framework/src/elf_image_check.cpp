@@ -109,4 +109,44 @@ std::string ElfImageProblem(const std::string& path) {
   return "";
 }
 
+std::vector<std::string> ElfNeededLibraries(const std::string& path) {
+  std::vector<std::string> needed;
+  std::ifstream in(path, std::ios::binary | std::ios::ate);
+  if (!in) return needed;
+  const auto file_size = static_cast<std::uint64_t>(in.tellg());
+  std::vector<Ehdr> header;
+  std::vector<Phdr> segments;
+  if (!ReadAt(in, 0, 1, header) || !ReadAt(in, header[0].e_phoff, header[0].e_phnum, segments))
+    return needed;
+  // The string table is named by its address: find it in the loaded segments.
+  auto file_offset = [&](std::uint64_t address, std::uint64_t& offset) {
+    for (const Phdr& ph : segments)
+      if (ph.p_type == PT_LOAD && address >= ph.p_vaddr && address - ph.p_vaddr < ph.p_filesz) {
+        offset = ph.p_offset + (address - ph.p_vaddr);
+        return true;
+      }
+    return false;
+  };
+  for (const Phdr& ph : segments) {
+    if (ph.p_type != PT_DYNAMIC) continue;
+    std::vector<ElfW(Dyn)> dynamic;
+    if (!ReadAt(in, ph.p_offset, ph.p_filesz / sizeof(ElfW(Dyn)), dynamic)) return needed;
+    std::uint64_t table = 0, table_size = 0;
+    bool has_table = false;
+    for (const auto& entry : dynamic) {
+      if (entry.d_tag == DT_STRTAB) has_table = file_offset(entry.d_un.d_ptr, table);
+      if (entry.d_tag == DT_STRSZ) table_size = entry.d_un.d_val;
+    }
+    if (!has_table || table_size == 0 || table + table_size > file_size) return needed;
+    std::vector<char> strings;
+    if (!ReadAt(in, table, table_size, strings)) return needed;
+    for (const auto& entry : dynamic) {
+      if (entry.d_tag != DT_NEEDED || entry.d_un.d_val >= table_size) continue;
+      const char* name = strings.data() + entry.d_un.d_val;
+      needed.emplace_back(name, strnlen(name, table_size - entry.d_un.d_val));
+    }
+  }
+  return needed;
+}
+
 }  // namespace gig

@@ -8,6 +8,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 namespace gig {
 
@@ -15,5 +16,10 @@ namespace gig {
 // otherwise why not, e.g. "truncated: PT_LOAD segment 2 ends at byte 90112,
 // the file has 4096 bytes".
 std::string ElfImageProblem(const std::string& path);
+
+// The DT_NEEDED names of the ELF file at `path` (libgig-mas.so, libc.so.6,
+// ...), for a file ElfImageProblem accepted; empty if it has none or they
+// cannot be read.
+std::vector<std::string> ElfNeededLibraries(const std::string& path);
 
 }  // namespace gig

@@ -133,10 +133,36 @@ struct OpenedLibrary {
 // Loads the library at `canonical` and reads its manifest, checking the file
 // (before dlopen), the ABI (before anything else of the library is called)
 // and the declared kinds. Throws PluginError naming the file.
+// gig's own libraries a plugin links (libgig-mas.so, ...) come from the
+// folder of the libgig.so in use, loaded before the plugin: the plugin's
+// RUNPATH may name the prefix it was built against, which may have moved
+// since. The dynamic loader then finds them by soname, already loaded. Each
+// returned handle is closed after the plugin is loaded (which holds them).
+std::vector<std::shared_ptr<void>> LoadGigLibrariesNeededBy(const std::string& canonical) {
+  std::vector<std::shared_ptr<void>> handles;
+  const std::string own = ThisLibraryPath();
+  if (own.empty()) return handles;
+  const fs::path folder = fs::path(own).parent_path();
+  for (const std::string& needed : ElfNeededLibraries(canonical)) {
+    if (needed.compare(0, 6, "libgig") != 0 || needed.find('/') != std::string::npos) continue;
+    if (void* loaded = dlopen(needed.c_str(), RTLD_LAZY | RTLD_NOLOAD)) {  // already there
+      dlclose(loaded);
+      continue;
+    }
+    const std::string candidate = (folder / needed).string();
+    boost::system::error_code ec;
+    if (!fs::is_regular_file(candidate, ec) || !ElfImageProblem(candidate).empty()) continue;
+    if (void* handle = dlopen(candidate.c_str(), RTLD_LAZY | RTLD_LOCAL))
+      handles.emplace_back(handle, [](void* h) { dlclose(h); });
+  }
+  return handles;
+}
+
 OpenedLibrary OpenPluginLibrary(const std::string& canonical) {
   const std::string problem = ElfImageProblem(canonical);
   if (!problem.empty())
     throw PluginError("cannot load plugin library " + canonical + ": " + problem);
+  const std::vector<std::shared_ptr<void>> gig_libraries = LoadGigLibrariesNeededBy(canonical);
 
   auto loaded = std::make_shared<LoadedLibrary>();
   loaded->path = canonical;

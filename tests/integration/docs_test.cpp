@@ -34,9 +34,12 @@ void ExpectDocumented(const std::string& doc, const Schema& schema, const std::s
 TEST(ConfigDoc, DocumentsEveryParameterOfEveryBuiltInPlugin) {
   const std::string doc = ConfigDoc();
   ASSERT_FALSE(doc.empty());
-  for (const auto& info : BuiltRegistry().List()) {
+  // List() reads the indexes; Find() loads the library, and with it the schema.
+  for (const auto& listed : BuiltRegistry().List()) {
+    const PluginInfo& info = *BuiltRegistry().Find(listed.name);
     EXPECT_NE(doc.find("plugin `" + info.name + "`)"), std::string::npos)
         << "docs/config.md has no section for plugin " << info.name;
+    ASSERT_NE(info.schema, nullptr) << info.name;
     ExpectDocumented(doc, *info.schema, info.name);
   }
 }

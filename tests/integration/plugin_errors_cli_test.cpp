@@ -43,8 +43,8 @@ TEST(PluginErrorsCli, ManifestContradictingTheBuiltKindIsRefusedAtLoad) {
   const std::string out = TempDir("plugin-errors-out-kind-mismatch") + "/out";
   CommandResult r = RunCase1WithSolver("test-kind-mismatch", out);
   EXPECT_EQ(r.status, 2) << r.output;
-  EXPECT_THAT(r.output, HasSubstr("unknown solver plugin 'test-kind-mismatch'"));
-  EXPECT_THAT(r.output, HasSubstr(Lib("test-kind-mismatch") +
+  // Its index names it; its library is refused when the config asks for it.
+  EXPECT_THAT(r.output, HasSubstr("plugin error: " + Lib("test-kind-mismatch") +
                                   ": plugin 'test-kind-mismatch' is a solver plugin, but the "
                                   "library was built with gig_add_plugin(KIND attacker)"));
   EXPECT_FALSE(fs::exists(out));

@@ -38,8 +38,11 @@ YAML::Node Section(const YAML::Node& doc, const std::string& kind) {
 TEST(PluginsSnippet, EveryBuiltInPluginGetsASectionOfItsSchemaThatValidates) {
   const Registry& registry = BuiltRegistry();
   ASSERT_GE(registry.List().size(), 7u);
-  for (const PluginInfo& info : registry.List()) {
+  // List() reads the indexes; Find() loads the library, and with it the schema.
+  for (const PluginInfo& listed : registry.List()) {
+    const PluginInfo& info = *registry.Find(listed.name);
     SCOPED_TRACE(info.name);
+    ASSERT_NE(info.schema, nullptr);
     CommandResult r = RunGig("plugins " + info.name);
     ASSERT_EQ(r.status, 0) << r.output;
     YAML::Node doc;

@@ -28,7 +28,7 @@ while IFS= read -r -d '' file; do
       esac
     done
   done < <(readelf -d "$file" | sed -n 's/.*Library r\(un\)\{0,1\}path: \[\(.*\)\]$/\2/p')
-done < <(find "$@" -type f -print0)
+done < <(find "$@" -name CMakeFiles -prune -o -type f \( -name '*.so*' -o -perm -u+x \) -print0)
 
 for name in "${expect[@]}"; do
   printf '%s\n' "${checked[@]}" | grep -qxF "$name" || { echo "no ELF file $name found in $*"; bad=1; }
