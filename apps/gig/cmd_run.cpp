@@ -182,8 +182,13 @@ int RunCommand(const std::vector<std::string>& args) {
 
   Progress progress(tty, 0, level);
   try {
+    // Reads the plugin indexes only: Compose loads the libraries of the
+    // plugins the config names (every slot, nested ones included) and no other.
     Registry registry;
     registry.Discover();
+    if (level >= LogLevel::kWarning)
+      for (const auto& problem : registry.problems())
+        std::cerr << "gig run: warning: " << problem << "\n";
     RunOptions options;
     options.output_dir = output;
     options.on_step = [&progress](const Json& step) { progress.OnStep(step); };
@@ -200,6 +205,9 @@ int RunCommand(const std::vector<std::string>& args) {
       report = RunDocument(registry, doc, options);
     }
     progress.Finish();
+    if (level >= LogLevel::kInfo)
+      for (const auto& library : registry.LoadedLibraries())
+        std::cerr << "gig run: loaded plugin library " << library << "\n";
     PrintSummary(report.result, output);
     if (report.stopped_by != 0) {
       std::cerr << "gig run: stopped by " << SignalName(report.stopped_by) << "; the steps so far are in "
