@@ -48,6 +48,13 @@ if(TARGET gig_integration_tests AND TARGET gig_markets)
   # The markets integration tests load the markets and Ipopt plugins.
   add_dependencies(gig_integration_tests gig_ipopt gig_markets)
 endif()
+if(TARGET gig_csdp_impl AND TARGET gig_ipopt_impl)
+  # CSDP, SDPA and Ipopt, linked and as plugins, from several threads (also
+  # run under ThreadSanitizer: make test-tsan).
+  gig_add_test_suite(gig_native_tests unit/native LIBS gig_csdp_impl gig_sdpa_impl gig_ipopt_impl)
+  target_include_directories(gig_native_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/unit/solvers)
+  add_dependencies(gig_native_tests gig_csdp gig_sdpa gig_ipopt)
+endif()
 if(TARGET gig_mas AND TARGET gig_ipopt_impl)
   gig_add_test_suite(gig_restore_tests unit/restore LIBS gig_mas gig_ipopt_impl)
 endif()

@@ -41,7 +41,7 @@ const OpenBlasControl& FindOpenBlas() {
 
 }  // namespace
 
-SingleThreadedBlas::SingleThreadedBlas() {
+SingleThreadedBlas::SingleThreadedBlas(const NativeNumericsLock& /*held*/) {
   const OpenBlasControl& c = FindOpenBlas();
   if (c.set_num_threads == nullptr) return;
   previous_ = c.get_num_threads();

@@ -1,13 +1,17 @@
 // gig::sdp::SingleThreadedBlas: runs OpenBLAS with one thread for its
 // lifetime (a no-op with another BLAS). Debian's OpenBLAS is multi-threaded
-// and makes the small dense solves gig does slower on few cores.
+// and makes the small dense solves gig does slower on few cores. The thread
+// count is process-wide, so it is changed only under the native numerics lock
+// (gig/native_lock.h), which the constructor asks for as proof.
 #pragma once
+
+#include "gig/native_lock.h"
 
 namespace gig::sdp {
 
 class SingleThreadedBlas {
  public:
-  SingleThreadedBlas();
+  explicit SingleThreadedBlas(const NativeNumericsLock& held);
   ~SingleThreadedBlas();
   SingleThreadedBlas(const SingleThreadedBlas&) = delete;
   SingleThreadedBlas& operator=(const SingleThreadedBlas&) = delete;

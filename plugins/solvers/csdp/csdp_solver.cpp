@@ -9,13 +9,13 @@
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
-#include <mutex>
 #include <new>
 #include <string>
 #include <vector>
 
 #include "block_form.h"
 #include "gig/error.h"
+#include "gig/native_lock.h"
 #include "single_threaded_blas.h"
 
 extern "C" {
@@ -52,14 +52,6 @@ extern "C" __attribute__((visibility("default"))) int user_exit(
 
 namespace gig {
 namespace {
-
-// The solves of all CsdpSolver objects in the process share CSDP's static
-// state, so they share one lock. (One copy of this library per process is
-// assumed: a binary that links gig_csdp_impl and also loads the plugin has two.)
-std::mutex& CsdpMutex() {
-  static std::mutex mutex;
-  return mutex;
-}
 
 // ----- the CSDP driver ------------------------------------------------------
 
@@ -143,7 +135,7 @@ struct CsdpRun {
 
 // Solves  min aᵀz  s.t.  Σⱼ zⱼ Aⱼ − C ⪰ 0  with Aⱼ = blocks' coefficients[j]
 // and C = −constant. Every variable must have a nonzero entry in some block.
-// Must be called with CsdpMutex() held.
+// Must be called with the native numerics lock held (CSDP's static state).
 CsdpRun RunCsdp(const std::vector<sdp::Block>& blocks, const Eigen::VectorXd& a_vector,
                 const CsdpOptions& options) {
   CsdpWorkspace ws;
@@ -401,9 +393,9 @@ SolveResult CsdpSolver::Solve(const ConvexProgram& program) {
   CsdpRun run;
   {
     const auto before_lock = Clock::now();
-    std::lock_guard<std::mutex> lock(CsdpMutex());
+    const NativeNumericsLock lock;
     waited = Clock::now() - before_lock;
-    sdp::SingleThreadedBlas single_thread;
+    const sdp::SingleThreadedBlas single_thread(lock);
     run = RunCsdp(form.blocks, a, options_);
   }
 

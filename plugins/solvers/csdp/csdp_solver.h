@@ -21,8 +21,8 @@
 // unbounded and its "dual infeasible" (code 2) means ours is infeasible.
 //
 // Nothing is printed (printlevel 0, no param.csdp is read), all CSDP storage is
-// freed after each solve, solves are serialised by a process-wide mutex (CSDP is
-// not re-entrant), and OpenBLAS, when present, runs single-threaded during a solve.
+// freed after each solve, solves are serialised by the native numerics lock
+// (gig/native_lock.h: CSDP is not re-entrant), and OpenBLAS, when present, runs single-threaded during a solve.
 #pragma once
 
 #include "gig/solver.h"

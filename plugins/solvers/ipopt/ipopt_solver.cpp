@@ -8,10 +8,10 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <mutex>
 #include <sstream>
 
 #include "gig/error.h"
+#include "gig/native_lock.h"
 
 namespace gig {
 namespace {
@@ -21,11 +21,6 @@ constexpr double kIpoptInfinity = 1e19;
 
 double ToIpopt(double bound) {
   return std::clamp(bound, -kIpoptInfinity, kIpoptInfinity);
-}
-
-std::mutex& IpoptMutex() {
-  static std::mutex mutex;
-  return mutex;
 }
 
 // The program as Ipopt sees it; dense Jacobian and lower-triangular Hessian.
@@ -228,6 +223,11 @@ MappedStatus Map(Ipopt::ApplicationReturnStatus s) {
 
 struct IpoptSolver::Application {
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app;
+  // Releasing the application frees its MUMPS instance: a MUMPS call too.
+  ~Application() {
+    const NativeNumericsLock lock;
+    app = nullptr;
+  }
 };
 
 IpoptSolver::IpoptSolver(const IpoptOptions& options) : options_(options) {
@@ -260,7 +260,7 @@ NonlinearResult IpoptSolver::SolveNonlinear(const NonlinearProgram& program) {
   Ipopt::ApplicationReturnStatus status;
   int iterations = 0;
   {
-    std::lock_guard<std::mutex> lock(IpoptMutex());
+    const NativeNumericsLock lock;  // Ipopt's and MUMPS's static state
     if (IsNull(app_->app)) {
       // Console output off; no options file: an empty stream instead of ipopt.opt.
       Ipopt::SmartPtr<Ipopt::IpoptApplication> app = new Ipopt::IpoptApplication(false);

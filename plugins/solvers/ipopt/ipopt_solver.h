@@ -10,8 +10,8 @@
 // gives its Hessian (hessian: auto), else limited-memory BFGS.
 //
 // Nothing is printed (print_level 0, no banner, no ipopt.opt is read), solves
-// are serialised by a process-wide mutex (Ipopt with Debian's sequential MUMPS
-// is not re-entrant), and the answer is checked positively: a usable status is
+// are serialised by the native numerics lock (gig/native_lock.h: Ipopt with
+// Debian's sequential MUMPS is not re-entrant), and the answer is checked positively: a usable status is
 // reported only when Ipopt says it succeeded AND the returned point is finite
 // and within `feasibility_check` of every bound and constraint (with Debian's
 // MUMPS a failed factorisation can look like success).

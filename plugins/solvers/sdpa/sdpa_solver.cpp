@@ -8,12 +8,12 @@
 #include <cstdio>
 #include <iostream>
 #include <memory>
-#include <mutex>
 #include <sstream>
 #include <string>
 
 #include "block_form.h"
 #include "gig/error.h"
+#include "gig/native_lock.h"
 #include "single_threaded_blas.h"
 
 // SDPA's headers declare `using namespace std` and short macros: keep them
@@ -23,14 +23,8 @@
 namespace gig {
 namespace {
 
-// All SdpaSolver objects of the process share SDPA's static state.
-std::mutex& SdpaMutex() {
-  static std::mutex mutex;
-  return mutex;
-}
-
 // SDPA writes some messages (rMessage) on std::cout; collect them instead.
-// Only std::cout is redirected, and only while the SDPA mutex is held.
+// Only std::cout is redirected, and only under the native numerics lock.
 class CoutCapture {
  public:
   CoutCapture() : previous_(std::cout.rdbuf(buffer_.rdbuf())) {}
@@ -72,7 +66,8 @@ double RelativeGap(double p, double d) {
   return std::abs(p - d) / std::max(1.0, 0.5 * (std::abs(p) + std::abs(d)));
 }
 
-// Must be called with SdpaMutex() held.
+// Must be called with the native numerics lock held (SDPA's and MUMPS's
+// static state, std::cout).
 SdpaRun RunSdpa(const sdp::BlockForm& form, const SdpaOptions& o) {
   const int m = static_cast<int>(form.active.size());
   const int nb = static_cast<int>(form.blocks.size());
@@ -207,9 +202,9 @@ SolveResult SdpaSolver::Solve(const ConvexProgram& program) {
   SdpaRun run;
   {
     const auto before_lock = Clock::now();
-    std::lock_guard<std::mutex> lock(SdpaMutex());
+    const NativeNumericsLock lock;
     waited = Clock::now() - before_lock;
-    sdp::SingleThreadedBlas single_thread;
+    const sdp::SingleThreadedBlas single_thread(lock);
     run = RunSdpa(form, options_);
   }
 

@@ -22,8 +22,8 @@
 //
 // Nothing is printed: SDPA's display and result files are off and the
 // messages SDPA writes on std::cout are captured and appended to the result's
-// message. Solves are serialised by a process-wide mutex (SDPA is not
-// re-entrant), SDPA runs one thread, and OpenBLAS, when present, runs
+// message. Solves are serialised by the native numerics lock
+// (gig/native_lock.h: SDPA and its MUMPS are not re-entrant), SDPA runs one thread, and OpenBLAS, when present, runs
 // single-threaded during a solve.
 #pragma once
 
