@@ -11,6 +11,29 @@ endif()
 
 option(GIG_BUILD_TESTS "Build the test suite" ON)
 option(GIG_BUILD_BENCH "Build the benchmarks" ON)
+option(GIG_BUILD_FUZZERS "Build the libFuzzer targets (clang; see fuzz/)" OFF)
+
+# A sanitizer build (make test-sanitize, make test-tsan): every target of the
+# tree, plugins included, built with -fsanitize=<list> (address,undefined or
+# thread; the two cannot be combined) at -O1 with debug information.
+set(GIG_SANITIZE "" CACHE STRING "sanitizers to build with: address,undefined or thread (empty: none)")
+if(GIG_SANITIZE)
+  set(GIG_SANITIZE_FLAGS -fsanitize=${GIG_SANITIZE} -fno-omit-frame-pointer)
+  if(GIG_SANITIZE MATCHES "undefined")
+    list(APPEND GIG_SANITIZE_FLAGS -fno-sanitize-recover=undefined)
+  endif()
+  add_compile_options(-O1 -g ${GIG_SANITIZE_FLAGS})
+  add_link_options(-fsanitize=${GIG_SANITIZE})
+endif()
+
+if(GIG_BUILD_FUZZERS)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "GIG_BUILD_FUZZERS needs clang (make fuzz uses clang++-14)")
+  endif()
+  # Coverage feedback from all of gig, plugins included; the fuzz targets
+  # themselves link libFuzzer (fuzz/CMakeLists.txt).
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
 
 # Every dependency comes from Debian 12 packages (see .ci/install-deps).
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
@@ -38,6 +61,7 @@ if(GIG_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()
+add_subdirectory(fuzz)
 if(GIG_BUILD_BENCH)
   add_subdirectory(bench)
 endif()

@@ -1,11 +1,15 @@
 # The two commands of the README, and the steps they share.
 #   make run    install what is missing, build (Release), run the paper's case 1
 #   make test   install what is missing, build (Release), run the test suite
+# and, for reliability (docs/reliability.md):
+#   make test-sanitize  the whole suite built with ASan and UBSan, in build-asan
+#   make test-tsan      the native numerics lock test under ThreadSanitizer, in build-tsan
+#   make fuzz           each libFuzzer target for FUZZ_SECONDS, built with clang in build-fuzz
 BUILD ?= build
 JOBS ?= 2
 OUT ?= out/case1
 
-.PHONY: run test deps build bench clean
+.PHONY: run test deps build bench clean test-sanitize test-tsan fuzz
 
 run: build
 	$(BUILD)/bin/gig run -o $(OUT)
@@ -23,5 +27,35 @@ build: deps
 bench: build
 	set -e; for b in $(BUILD)/bin/gig_bench*; do echo "== $$b"; $$b; done
 
+# Sanitizer builds: their own folders, no benchmarks, optimised at -O1 with
+# debug information (see GIG_SANITIZE in CMakeLists.txt).
+ASAN_BUILD ?= build-asan
+TSAN_BUILD ?= build-tsan
+SANITIZER_CMAKE = -DCMAKE_BUILD_TYPE=None -DGIG_BUILD_BENCH=OFF
+
+test-sanitize: deps
+	cmake -S . -B $(ASAN_BUILD) $(SANITIZER_CMAKE) -DGIG_SANITIZE=address,undefined
+	cmake --build $(ASAN_BUILD) -j $(JOBS)
+	ASAN_OPTIONS=detect_leaks=1:abort_on_error=0 UBSAN_OPTIONS=print_stacktrace=1 \
+	  ctest --test-dir $(ASAN_BUILD) --output-on-failure -j $(JOBS)
+
+test-tsan: deps
+	cmake -S . -B $(TSAN_BUILD) $(SANITIZER_CMAKE) -DGIG_SANITIZE=thread
+	cmake --build $(TSAN_BUILD) -j $(JOBS) --target gig_native_tests
+	TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1 \
+	  ctest --test-dir $(TSAN_BUILD) --output-on-failure -R '^NativeNumerics'
+
+# Fuzzing with libFuzzer (clang-14): the tree with coverage, ASan and UBSan.
+FUZZ_BUILD ?= build-fuzz
+FUZZ_SECONDS ?= 60
+
+fuzz: deps
+	@command -v clang++-14 >/dev/null && [ -f /usr/lib/llvm-14/lib/libFuzzer.a ] || { echo "make fuzz needs clang-14:" \
+	  "apt-get install clang-14 libfuzzer-14-dev libclang-rt-14-dev"; exit 1; }
+	cmake -S . -B $(FUZZ_BUILD) $(SANITIZER_CMAKE) -DGIG_SANITIZE=address,undefined \
+	  -DCMAKE_C_COMPILER=clang-14 -DCMAKE_CXX_COMPILER=clang++-14 -DGIG_BUILD_FUZZERS=ON -DGIG_BUILD_TESTS=OFF
+	cmake --build $(FUZZ_BUILD) -j $(JOBS) --target gig_fuzz_config gig_fuzz_run_json
+	bash fuzz/run.sh $(FUZZ_BUILD) $(FUZZ_SECONDS)
+
 clean:
-	rm -rf $(BUILD)
+	rm -rf $(BUILD) $(ASAN_BUILD) $(TSAN_BUILD) $(FUZZ_BUILD)

@@ -5,7 +5,7 @@ target_link_libraries(gig_out_of_tree_run_check PRIVATE nlohmann_json::nlohmann_
 add_test(NAME OutOfTreePlugin.InstallBuildAndRun
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/out_of_tree_test.sh
     ${CMAKE_BINARY_DIR} ${PROJECT_SOURCE_DIR} $<TARGET_FILE:gig_out_of_tree_run_check>
-    ${CMAKE_CXX_COMPILER} "${CMAKE_CXX_COMPILER_LAUNCHER}")
+    ${CMAKE_CXX_COMPILER} "${CMAKE_CXX_COMPILER_LAUNCHER}" "${GIG_SANITIZE_FLAGS}")
 set_tests_properties(OutOfTreePlugin.InstallBuildAndRun PROPERTIES
   TIMEOUT 180
   ENVIRONMENT "GIG_PLUGIN_PATH=")

@@ -6,11 +6,14 @@
 # example's plugins found through GIG_PLUGIN_PATH.
 #
 # Usage: out_of_tree_test.sh <gig build dir> <gig source dir> <run checker>
-#        [<C++ compiler> [<compiler launcher>]]
+#        [<C++ compiler> [<compiler launcher> [<sanitizer flags>]]]
+# A gig built with sanitizers (GIG_SANITIZE) passes its flags (a ;-list), so
+# that the example, which links that libgig, is built with the same runtime.
 # Works in <gig build dir>/tests/install/out-of-tree, emptied first: a fixed
 # folder, so that a compiler cache sees the same paths every time.
 set -euo pipefail
-build=$1 source=$2 checker=$3 cxx=${4:-} launcher=${5:-}
+build=$1 source=$2 checker=$3 cxx=${4:-} launcher=${5:-} sanitize=${6:-}
+sanitize=${sanitize//;/ }
 
 work=$build/tests/install/out-of-tree
 rm -rf "$work"
@@ -25,7 +28,9 @@ step "build the example against it"
 # Unoptimised: compiling is most of this test's time (-O0 compiles about 20%
 # faster than Release here), and what it runs is small.
 args=(-S "$source/examples/out_of_tree_plugin" -B "$work/example"
-      -DCMAKE_BUILD_TYPE=None -DCMAKE_CXX_FLAGS=-O0 -DCMAKE_PREFIX_PATH="$work/prefix")
+      -DCMAKE_BUILD_TYPE=None -DCMAKE_CXX_FLAGS="-O0 $sanitize" -DCMAKE_PREFIX_PATH="$work/prefix")
+[ -n "$sanitize" ] && args+=(-DCMAKE_EXE_LINKER_FLAGS="$sanitize" -DCMAKE_SHARED_LINKER_FLAGS="$sanitize"
+                             -DCMAKE_MODULE_LINKER_FLAGS="$sanitize")
 [ -n "$cxx" ] && args+=(-DCMAKE_CXX_COMPILER="$cxx")
 [ -n "$launcher" ] && args+=(-DCMAKE_CXX_COMPILER_LAUNCHER="$launcher")
 cmake "${args[@]}" > "$work/configure.log" || { cat "$work/configure.log"; exit 1; }
