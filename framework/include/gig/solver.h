@@ -50,11 +50,7 @@ struct NonlinearResult : SolveResult {
 class GIG_API Solver : public PluginObject {
  public:
   ~Solver() override;
-  // Must be safe to call from several threads of one process at once. Every
-  // call into a native numerical library (CSDP, SDPA, Ipopt, MUMPS, BLAS
-  // thread settings, ...) is made holding gig::NativeNumericsLock
-  // (gig/native_lock.h), the one process-wide lock all solvers share, in
-  // tree and out of tree; a solver's own mutex is not enough.
+  // Safe from several threads at once; native calls hold gig::NativeNumericsLock (native_lock.h).
   virtual SolveResult Solve(const ConvexProgram& program) = 0;
   // A local optimum of `program`. Same thread-safety. The default throws
   // SolverError: a solver that does not solve nonlinear programs says so.

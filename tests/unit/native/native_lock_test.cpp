@@ -9,6 +9,8 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <functional>
 #include <future>
 #include <iostream>
@@ -155,7 +157,28 @@ std::vector<std::string> SolveNlps(Solver& solver, const std::string& who, unsig
   return errors;
 }
 
+// MUMPS stops the process with exit(0) when its state is corrupted ("PB
+// allocation in DMUMPS_LOAD_INIT"), which a test runner would count as a
+// pass: while this is alive, exit() fails the process instead.
+std::atomic<bool> g_exit_is_failure{false};
+
+class ExitIsFailure {
+ public:
+  ExitIsFailure() {
+    static const int registered = std::atexit([] {
+      if (g_exit_is_failure) {
+        std::fputs("exit() called while native solvers were running\n", stderr);
+        std::_Exit(70);
+      }
+    });
+    (void)registered;
+    g_exit_is_failure = true;
+  }
+  ~ExitIsFailure() { g_exit_is_failure = false; }
+};
+
 TEST(NativeNumericsLock, SolversOfEveryKindAndCopyRunTogether) {
+  const ExitIsFailure exit_is_failure;
   struct Worker {
     std::string who;
     std::shared_ptr<Solver> solver;
