@@ -3,7 +3,8 @@
 #  - GIG_BUILD_FUZZERS (clang only, make fuzz): gig_fuzz_<target>, a libFuzzer
 #    binary, the whole tree compiled with -fsanitize=fuzzer-no-link;
 #  - the normal build: gig_fuzz_replay_<target>, which ctest runs on every
-#    input kept in fuzz/regressions/<target>/ and the seeds in fuzz/corpus/<target>/.
+#    input kept in fuzz/regressions/<target>/ and on its seeds (fuzz/corpus/<target>/,
+#    the examples for config).
 set(GIG_FUZZ_PLUGINS gig_csdp gig_sdpa gig_auto gig_concepts gig_mas_connectivity gig_jamming
     gig_events)
 foreach(p gig_ipopt gig_markets)
@@ -12,9 +13,10 @@ foreach(p gig_ipopt gig_markets)
   endif()
 endforeach()
 
-# gig_fuzz_target(<target> LIBS <targets...>)
+# gig_fuzz_target(<target> LIBS <targets...> [SEEDS <folders...>])
+# SEEDS: further folders of inputs the replay runs (the seeds kept elsewhere).
 function(gig_fuzz_target target)
-  cmake_parse_arguments(F "" "" "LIBS" ${ARGN})
+  cmake_parse_arguments(F "" "" "LIBS;SEEDS" ${ARGN})
   set(entry ${CMAKE_CURRENT_SOURCE_DIR}/${target}_fuzzer.cpp)
   if(GIG_BUILD_FUZZERS)
     add_executable(gig_fuzz_${target} ${entry})
@@ -30,10 +32,13 @@ function(gig_fuzz_target target)
     if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${target})
       list(APPEND inputs ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${target})
     endif()
+    list(APPEND inputs ${F_SEEDS})
     add_test(NAME FuzzRegressions.${target} COMMAND gig_fuzz_replay_${target} ${inputs})
     set_tests_properties(FuzzRegressions.${target} PROPERTIES ENVIRONMENT "GIG_PLUGIN_PATH=")
   endif()
 endfunction()
 
-gig_fuzz_target(config LIBS gig::framework)
+gig_fuzz_target(config LIBS gig::framework SEEDS
+  ${PROJECT_SOURCE_DIR}/examples/paper ${PROJECT_SOURCE_DIR}/examples/n_layer
+  ${PROJECT_SOURCE_DIR}/examples/markets)
 gig_fuzz_target(run_json LIBS gig_plot)
