@@ -96,11 +96,14 @@ class BranchAndBound {
     const ProjectedSpectrum root = SpectrumOnOnesComplement(full_);
     ++r.eigen_solves;
     ++r.nodes;
-    std::vector<int> warm = RankByRayleighDrop(g_, root, g_.candidates);
-    warm.resize(k_);
-    std::sort(warm.begin(), warm.end());
-    Evaluate(warm, r);
-    warm_ = warm;
+    // Incumbents evaluated first: the greedy cut, the iterative greedy cut
+    // and the caller's hint. They only lower the first threshold; the tie
+    // rule still sees every subset within tolerance of the optimum.
+    std::vector<int> greedy = RankByRayleighDrop(g_, root, g_.candidates);
+    greedy.resize(k_);
+    Warm(greedy, r);
+    Warm(IterativeGreedy(root, r), r);
+    if (ValidHint()) Warm(g_.hint, r);
     std::vector<int> partial;
     Expand(root, partial, 0, r);
     return Finish(r, keep_);
@@ -110,6 +113,43 @@ class BranchAndBound {
   double Threshold() const {
     const double b = keep_.best();
     return b + 1e-12 * std::max(1.0, std::abs(b)) + margin_;
+  }
+
+  // Evaluates a warm-start subset once and remembers it.
+  void Warm(std::vector<int> subset, CutResult& r) {
+    std::sort(subset.begin(), subset.end());
+    if (std::find(warm_.begin(), warm_.end(), subset) != warm_.end()) return;
+    Evaluate(subset, r);
+    warm_.push_back(subset);
+  }
+
+  // The iterative greedy cut (IterativeGreedyCut), starting from the root's spectrum.
+  std::vector<int> IterativeGreedy(const ProjectedSpectrum& root, CutResult& r) {
+    std::vector<int> cut, left = g_.candidates;
+    for (int round = 0; round < k_; ++round) {
+      const int pick = round == 0 ? RankByRayleighDrop(g_, root, left).front()
+                                  : RankByRayleighDrop(g_, SpectrumOf(cut, r), left).front();
+      cut.push_back(pick);
+      left.erase(std::find(left.begin(), left.end(), pick));
+    }
+    return cut;
+  }
+
+  // Whether the hint is k distinct candidates.
+  bool ValidHint() const {
+    if (static_cast<int>(g_.hint.size()) != k_) return false;
+    std::vector<int> h = g_.hint;
+    std::sort(h.begin(), h.end());
+    if (std::adjacent_find(h.begin(), h.end()) != h.end()) return false;
+    return std::all_of(h.begin(), h.end(), [&](int k) {
+      return std::binary_search(g_.candidates.begin(), g_.candidates.end(), k);
+    });
+  }
+
+  ProjectedSpectrum SpectrumOf(std::vector<int> cut, CutResult& r) {
+    std::sort(cut.begin(), cut.end());
+    ++r.eigen_solves;
+    return SpectrumOnOnesComplement(Without(g_, full_, cut));
   }
 
   void Evaluate(const std::vector<int>& subset, CutResult& r) {
@@ -136,7 +176,8 @@ class BranchAndBound {
         const int f = g_.candidates[p];
         const Link& l = (*g_.links)[f];
         ++r.bound_evaluations;
-        if (DowndatedMinEigenvalueAbove(s, l.i, l.j, g_.weights(f), Threshold())) {
+        SecularWeights(s, l.i, l.j, c2_);
+        if (DowndatedMinEigenvalueAbove(s.values, c2_, g_.weights(f), Threshold())) {
           ++r.subsets_pruned;
           continue;
         }
@@ -144,7 +185,8 @@ class BranchAndBound {
         ++r.subsets_evaluated;
         std::vector<int> sorted = partial;
         std::sort(sorted.begin(), sorted.end());
-        if (sorted != warm_) Evaluate(sorted, r);  // the warm start is known
+        if (std::find(warm_.begin(), warm_.end(), sorted) == warm_.end())
+          Evaluate(sorted, r);  // the warm starts are known
         partial.pop_back();
       }
       return;
@@ -154,7 +196,8 @@ class BranchAndBound {
     for (int p = first; p < m; ++p) {
       const int f = g_.candidates[p];
       const Link& l = (*g_.links)[f];
-      h[p] = DowndatedMinEigenvalue(s, l.i, l.j, rem * g_.weights(f), resolution_);
+      SecularWeights(s, l.i, l.j, c2_);
+      h[p] = DowndatedMinEigenvalue(s.values, c2_, rem * g_.weights(f), resolution_);
       ++r.bound_evaluations;
     }
     // rest[p]: the sum of the rem − 1 smallest h beyond position p.
@@ -182,8 +225,7 @@ class BranchAndBound {
       partial.push_back(g_.candidates[p]);
       std::vector<int> sorted = partial;
       std::sort(sorted.begin(), sorted.end());
-      const ProjectedSpectrum child = SpectrumOnOnesComplement(Without(g_, full_, sorted));
-      ++r.eigen_solves;
+      const ProjectedSpectrum child = SpectrumOf(sorted, r);
       ++r.nodes;
       Expand(child, partial, p + 1, r);
       partial.pop_back();
@@ -196,7 +238,8 @@ class BranchAndBound {
   double margin_ = 0.0;      // numerical safety of every pruning test
   double resolution_ = 0.0;  // of the bisection for the multi-link bound
   TieKeeper keep_;
-  std::vector<int> warm_;  // the greedy warm start, evaluated first
+  std::vector<std::vector<int>> warm_;  // the warm starts, evaluated first, ascending each
+  Eigen::VectorXd c2_;                  // secular weights of the link at hand
 };
 
 CutResult Start(const CutGraph& g, int budget) {

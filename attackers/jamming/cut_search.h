@@ -35,6 +35,10 @@ struct CutGraph {
   // indices back to the model's (empty: the indices are the model's).
   std::shared_ptr<const std::vector<Link>> own_links;
   std::vector<int> model_link;
+  // A cut the branch and bound evaluates first (e.g. the previous response's
+  // best cut, in this graph's link indices); ignored unless it is ψ distinct
+  // candidates. It can only make the search faster, never change its result.
+  std::vector<int> hint;
 };
 
 enum class CutSearch { kBranchAndBound, kEnumerate };

@@ -1,5 +1,7 @@
 #include "jamming_exact.h"
 
+#include <algorithm>
+
 namespace gig::mas {
 
 const char* ToString(CutSearch search) {
@@ -14,8 +16,30 @@ CutResult ExactJammer::Solve(const Eigen::VectorXd& w) const {
   return ExactCut(GraphGiven(w), budget(), search_);
 }
 
-AttackResponse ExactJammer::BestResponseOn(const CutGraph& g) const {
+std::vector<int> ExactJammer::HintFor(const CutGraph& g) const {
+  std::vector<int> last;
+  {
+    std::lock_guard<std::mutex> lock(last_mutex_);
+    last = last_cut_;
+  }
+  if (g.model_link.empty()) return last;
+  std::vector<int> hint;
+  for (int k : last) {
+    const auto it = std::find(g.model_link.begin(), g.model_link.end(), k);
+    if (it == g.model_link.end()) return {};
+    hint.push_back(static_cast<int>(it - g.model_link.begin()));
+  }
+  return hint;
+}
+
+AttackResponse ExactJammer::BestResponseOn(const CutGraph& graph) const {
+  CutGraph g = graph;
+  if (search_ == CutSearch::kBranchAndBound) g.hint = HintFor(graph);
   const CutResult cut = ExactCut(g, budget(), search_);
+  {
+    std::lock_guard<std::mutex> lock(last_mutex_);
+    last_cut_ = ModelLinks(g, cut.links);
+  }
   AttackResponse r = Respond(g, cut, std::string("exact, ") + ToString(search_));
   r.details["subsets"] = cut.subsets;
   r.details["subsets_evaluated"] = cut.subsets_evaluated;

@@ -6,8 +6,12 @@
 // search (branch-and-bound | enumerate). Both searches return the same cut:
 // ties (equal λ₂ to 1e-12 relative) go to the lexicographically first subset
 // of link indices. Branch and bound (bounds in docs/model.md §1a) is
-// warm-started by the greedy cut; evaluations = its dense eigen-solves.
+// warm-started by the greedy cuts and by this attacker's previous best cut
+// (a leader asks for best responses at nearby states in turn); the warm start
+// changes the work, never the cut. evaluations = its dense eigen-solves.
 #pragma once
+
+#include <mutex>
 
 #include "jamming_attacker.h"
 
@@ -26,7 +30,13 @@ class ExactJammer : public JammingAttacker {
   static std::unique_ptr<PluginObject> Create(const CreateContext& ctx);
 
  private:
+  // The hint for the next search on `graph`: the previous best cut, in the
+  // graph's link indices (empty when some of its links are not in the graph).
+  std::vector<int> HintFor(const CutGraph& graph) const;
+
   CutSearch search_;
+  mutable std::mutex last_mutex_;
+  mutable std::vector<int> last_cut_;  // the previous best cut, model link indices
 };
 
 const char* ToString(CutSearch search);

@@ -1,29 +1,27 @@
 #include "spectral_bounds.h"
 
-#include <Eigen/Eigenvalues>
 #include <cmath>
+
+#include "gig/mas/symmetric_eigen.h"
 
 namespace gig::mas {
 
 namespace {
 
-// An orthonormal basis of 1⊥ in ℝⁿ: the last n − 1 columns of the Householder
-// reflection that maps e₁ to 1/√n.
-Eigen::MatrixXd OnesComplementBasis(int n) {
-  Eigen::VectorXd h = Eigen::VectorXd::Constant(n, -1.0 / std::sqrt(double(n)));
-  h(0) += 1.0;
-  Eigen::MatrixXd H = Eigen::MatrixXd::Identity(n, n) - (2.0 / h.squaredNorm()) * h * h.transpose();
-  return H.rightCols(n - 1);
-}
-
-// σ Σᵢ cᵢ²/(μᵢ − t) for t < μ₁, cᵢ = q_i(a) − q_i(b).
-double Secular(const ProjectedSpectrum& s, int a, int b, double sigma, double t) {
-  double sum = 0.0;
-  for (Eigen::Index i = 0; i < s.values.size(); ++i) {
-    const double c = s.vectors(a, i) - s.vectors(b, i);
-    sum += c * c / (s.values(i) - t);
+// φ(t) = σ Σᵢ cᵢ²/(μᵢ − t) and φ′(t) = σ Σᵢ cᵢ²/(μᵢ − t)², for t < μ₁.
+struct SecularAt {
+  double phi, slope;
+};
+SecularAt Secular(const Eigen::VectorXd& mu, const Eigen::VectorXd& c2, double sigma, double t) {
+  double phi = 0.0, slope = 0.0;
+  const Eigen::Index m = mu.size();
+  for (Eigen::Index i = 0; i < m; ++i) {
+    const double d = 1.0 / (mu(i) - t);
+    const double term = c2(i) * d;
+    phi += term;
+    slope += term * d;
   }
-  return sigma * sum;
+  return {sigma * phi, sigma * slope};
 }
 
 }  // namespace
@@ -32,49 +30,100 @@ ProjectedSpectrum SpectrumOnOnesComplement(const Eigen::MatrixXd& laplacian) {
   const int n = static_cast<int>(laplacian.rows());
   ProjectedSpectrum s;
   if (n < 2) return s;
-  const Eigen::MatrixXd v = OnesComplementBasis(n);
-  Eigen::MatrixXd m = v.transpose() * laplacian * v;
-  m = 0.5 * (m + m.transpose());
-  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(m);
-  s.values = eig.eigenvalues();
-  s.vectors = v * eig.eigenvectors();
+  // H = I − τhhᵀ, h = e₁ − 1/√n, maps e₁ to 1/√n; V = H's last n − 1 columns.
+  Eigen::VectorXd h = Eigen::VectorXd::Constant(n, -1.0 / std::sqrt(double(n)));
+  h(0) += 1.0;
+  const double tau = 2.0 / h.squaredNorm();
+  // HLH = L − hvᵀ − vhᵀ with p = Lh, v = τp − (τ²/2)(hᵀp)h; VᵀLV is its
+  // trailing block. Only the lower triangle is read by the solver.
+  const Eigen::VectorXd p = laplacian * h;
+  const Eigen::VectorXd v = tau * p - (0.5 * tau * tau * h.dot(p)) * h;
+  Eigen::MatrixXd m(n - 1, n - 1);
+  for (int j = 1; j < n; ++j)
+    for (int i = j; i < n; ++i)
+      m(i - 1, j - 1) = laplacian(i, j) - h(i) * v(j) - v(i) * h(j);
+  Eigen::VectorXd values;
+  SymmetricEigenpairs(m, values);  // m now holds the eigenvectors Y
+  // Q = VY = Ỹ − τh(h₂:ₙᵀY), Ỹ = Y with a zero row on top.
+  const Eigen::RowVectorXd hy = tau * (h.tail(n - 1).transpose() * m);
+  s.vectors.resize(n, n - 1);
+  s.vectors.row(0) = -h(0) * hy;
+  s.vectors.bottomRows(n - 1) = m - h.tail(n - 1) * hy;
+  s.values = std::move(values);
+  s.by_robot = s.vectors.transpose();
   return s;
+}
+
+void SecularWeights(const ProjectedSpectrum& s, int a, int b, Eigen::VectorXd& c2) {
+  c2 = (s.by_robot.col(a) - s.by_robot.col(b)).array().square();
 }
 
 double DowndatedMinEigenvalue(const ProjectedSpectrum& s, int a, int b, double sigma,
                               double resolution) {
-  const double mu1 = s.values(0);
+  Eigen::VectorXd c2;
+  SecularWeights(s, a, b, c2);
+  return DowndatedMinEigenvalue(s.values, c2, sigma, resolution);
+}
+
+double DowndatedMinEigenvalue(const Eigen::VectorXd& mu, const Eigen::VectorXd& c2, double sigma,
+                              double resolution) {
+  const double mu1 = mu(0);
   if (!(sigma > 0.0)) return mu1;
   // Below μ₁ the secular function is increasing from 0; at lo = μ₁ − σ‖c‖² it
   // is ≤ σ‖c‖²/(μ₁ − lo) = 1, so the root (or μ₁, when there is none) is in [lo, μ₁].
-  double norm2 = 0.0;
-  for (Eigen::Index i = 0; i < s.values.size(); ++i) {
-    const double c = s.vectors(a, i) - s.vectors(b, i);
-    norm2 += c * c;
-  }
-  double step = sigma * norm2 + resolution;
+  double step = sigma * c2.sum() + resolution;
   double lo = mu1 - step;
-  while (Secular(s, a, b, sigma, lo) > 1.0) {  // only by rounding
+  SecularAt at_lo = Secular(mu, c2, sigma, lo);
+  while (at_lo.phi > 1.0) {  // only by rounding
     step *= 2.0;
     lo = mu1 - step;
+    at_lo = Secular(mu, c2, sigma, lo);
   }
-  double hi = mu1;
-  while (hi - lo > resolution) {
-    const double mid = 0.5 * (lo + hi);
-    if (mid <= lo || mid >= hi) break;
-    if (Secular(s, a, b, sigma, mid) <= 1.0)
-      lo = mid;
-    else
-      hi = mid;
+  if (!(at_lo.phi > 0.0)) return lo;  // φ ≡ 0 (underflow): nothing to bracket
+  // G = 1/φ is concave and decreasing below μ₁ (a harmonic sum of positive
+  // decreasing linear functions), and the root solves G = 1. A chord of G lies
+  // below it, so the chord's crossing of 1 is ≤ the root; a tangent lies
+  // above it, so Newton's step from hi is ≥ the root. Every point tried is
+  // classified by φ ≤ 1 (a new lo) or φ > 1 (a new hi), as bisection would.
+  double g_lo = 1.0 / at_lo.phi;
+  double hi = mu1, g_hi = 0.0;  // G(μ₁) ≥ 0: a valid chord end
+  SecularAt at_hi{0.0, 0.0};
+  bool hi_evaluated = false;
+  auto attempt = [&](double t) {
+    if (!(t > lo && t < hi)) return;
+    const SecularAt at = Secular(mu, c2, sigma, t);
+    if (at.phi <= 1.0) {
+      lo = t;
+      g_lo = 1.0 / at.phi;
+    } else {
+      hi = t;
+      g_hi = 1.0 / at.phi;
+      at_hi = at;
+      hi_evaluated = true;
+    }
+  };
+  for (int iteration = 0; iteration < 200 && hi - lo > resolution; ++iteration) {
+    const double width = hi - lo;
+    if (hi_evaluated && at_hi.slope > 0.0)
+      attempt(hi - at_hi.phi * (at_hi.phi - 1.0) / at_hi.slope);
+    if (g_lo > g_hi) attempt(lo + (g_lo - 1.0) * (hi - lo) / (g_lo - g_hi));
+    if (hi - lo > 0.5 * width) attempt(0.5 * (lo + hi));
   }
   return lo;
 }
 
 bool DowndatedMinEigenvalueAbove(const ProjectedSpectrum& s, int a, int b, double sigma,
                                  double theta) {
-  if (!(theta < s.values(0))) return false;
+  Eigen::VectorXd c2;
+  SecularWeights(s, a, b, c2);
+  return DowndatedMinEigenvalueAbove(s.values, c2, sigma, theta);
+}
+
+bool DowndatedMinEigenvalueAbove(const Eigen::VectorXd& mu, const Eigen::VectorXd& c2,
+                                 double sigma, double theta) {
+  if (!(theta < mu(0))) return false;
   if (!(sigma > 0.0)) return true;
-  return Secular(s, a, b, sigma, theta) < 1.0;
+  return Secular(mu, c2, sigma, theta).phi < 1.0;
 }
 
 }  // namespace gig::mas

@@ -2,13 +2,19 @@
 # types are shared by the game, player and attacker plugins) and the plugin
 # library with the game, the weight functions and the operator player.
 find_package(Boost 1.74 REQUIRED)  # Boost.Graph is header-only
+find_package(LAPACK REQUIRED)  # dsyevd, the dense symmetric eigen-solver (symmetric_eigen.h)
 add_library(gig_mas SHARED
   src/model.cpp src/network.cpp src/topology.cpp src/state.cpp
-  src/mas_game.cpp src/operator_program.cpp src/restoration.cpp)
+  src/mas_game.cpp src/operator_program.cpp src/restoration.cpp
+  src/symmetric_eigen.cpp src/sparse_spectrum.cpp)
 target_include_directories(gig_mas PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:include>)
-target_link_libraries(gig_mas PUBLIC gig::framework PRIVATE Boost::boost)
+target_link_libraries(gig_mas PUBLIC gig::framework PRIVATE Boost::boost LAPACK::LAPACK
+  gig_block_form)  # SingleThreadedBlas around each dense eigen-solve
+# Spectra (header-only, on Eigen): Lanczos for λ₂ of large sparse Laplacians.
+find_path(SPECTRA_INCLUDE_DIR Spectra/SymEigsShiftSolver.h REQUIRED)
+target_include_directories(gig_mas PRIVATE ${SPECTRA_INCLUDE_DIR})
 set_target_properties(gig_mas PROPERTIES OUTPUT_NAME gig-mas)
 add_library(gig::mas ALIAS gig_mas)  # the name plugins link, in the tree and installed
 

@@ -1,7 +1,9 @@
 #include "gig/mas/network.h"
 
-#include <Eigen/Eigenvalues>
 #include <cmath>
+
+#include "gig/mas/sparse_spectrum.h"
+#include "gig/mas/symmetric_eigen.h"
 
 namespace gig::mas {
 
@@ -47,6 +49,31 @@ double Lambda2(const Model& model, const MasState& state) {
 }
 
 double Lambda2(const Model& model, const NetworkOf& net) {
+  long present = 0;
+  for (size_t k = 0; k < model.links().size(); ++k)
+    present += !net.removed[k] && net.weights(static_cast<Eigen::Index>(k)) != 0.0;
+  const auto alive = static_cast<int>(net.alive.size());
+  if (UseLanczos(alive, present)) {
+    if (alive == model.num_robots())
+      return LanczosFiedlerSpectrum(alive, model.links(), net.weights, net.removed).lambda2;
+    // The network of the robots still there, renumbered.
+    std::vector<int> index(model.num_robots(), -1);
+    for (int p = 0; p < alive; ++p) index[net.alive[p]] = p;
+    std::vector<Link> links;
+    std::vector<double> w;
+    for (size_t k = 0; k < model.links().size(); ++k) {
+      Link l = model.links()[k];
+      if (net.removed[k] || index[l.i] < 0 || index[l.j] < 0) continue;
+      l.i = index[l.i];
+      l.j = index[l.j];
+      links.push_back(l);
+      w.push_back(net.weights(static_cast<Eigen::Index>(k)));
+    }
+    return LanczosFiedlerSpectrum(
+               alive, links,
+               Eigen::Map<const Eigen::VectorXd>(w.data(), static_cast<Eigen::Index>(w.size())))
+        .lambda2;
+  }
   return AlgebraicConnectivity(Laplacian(model.num_robots(), model.links(), net.weights),
                                net.alive);
 }
@@ -75,6 +102,10 @@ Spectrum FiedlerSpectrum(const Eigen::MatrixXd& laplacian, const std::vector<int
   for (size_t p = 0; p < alive.size() && s.fiedler.size() > 0; ++p)
     full(alive[p]) = s.fiedler(static_cast<Eigen::Index>(p));
   s.fiedler = full;
+  Eigen::MatrixXd space = Eigen::MatrixXd::Zero(laplacian.rows(), s.fiedler_space.cols());
+  for (size_t p = 0; p < alive.size(); ++p)
+    space.row(alive[p]) = s.fiedler_space.row(static_cast<Eigen::Index>(p));
+  s.fiedler_space = space;
   return s;
 }
 
@@ -95,22 +126,23 @@ Eigen::MatrixXd Laplacian(int n, const std::vector<Link>& links, const Eigen::Ve
 
 double AlgebraicConnectivity(const Eigen::MatrixXd& laplacian) {
   if (laplacian.rows() < 2) return 0.0;
-  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(laplacian, Eigen::EigenvaluesOnly);
-  return eig.eigenvalues()(1);
+  return SymmetricEigenvalues(laplacian)(1);
 }
 
 Spectrum FiedlerSpectrum(const Eigen::MatrixXd& laplacian) {
   Spectrum s;
   const auto n = laplacian.rows();
   if (n < 2) return s;
-  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(laplacian);
-  const Eigen::VectorXd& values = eig.eigenvalues();
+  Eigen::MatrixXd vectors = laplacian;
+  Eigen::VectorXd values;
+  SymmetricEigenpairs(vectors, values);
   s.lambda2 = values(1);
-  s.fiedler = eig.eigenvectors().col(1);
-  const double tol = 1e-9 * std::max(1.0, std::abs(values(n - 1)));
+  s.fiedler = vectors.col(1);
+  const double tol = 1e-9 * std::max(1.0, 2.0 * laplacian.diagonal().maxCoeff());
   s.multiplicity = 0;
   for (Eigen::Index k = 1; k < n; ++k)
     if (std::abs(values(k) - s.lambda2) <= tol) ++s.multiplicity;
+  s.fiedler_space = vectors.middleCols(1, s.multiplicity);
   return s;
 }
 

@@ -90,6 +90,46 @@ TEST(SpectralBounds, DowndateIsALowerBoundWithinItsResolutionAndTheThresholdTest
   EXPECT_GT(checked, 300);
 }
 
+// Graphs whose spectra have repeated eigenvalues (unit-weight cycles and
+// complete graphs, equal-weight stars) or a zero λ₂ (two components), where
+// secular weights vanish and roots sit on poles: the downdate stays a lower
+// bound within its resolution for every link and every σ = r w.
+TEST(SpectralBounds, DowndateIsALowerBoundWithRepeatedEigenvaluesAndDisconnectedGraphs) {
+  int checked = 0;
+  double worst_above = -1.0, worst_below = 0.0;
+  for (int n = 4; n <= 9; ++n) {
+    std::vector<Graph> graphs(4, Graph{n, {}, {}});
+    for (int i = 0; i < n; ++i) {
+      graphs[0].edges.emplace_back(std::min(i, (i + 1) % n), std::max(i, (i + 1) % n));
+      for (int j = i + 1; j < n; ++j) graphs[1].edges.emplace_back(i, j);
+      if (i > 0) graphs[2].edges.emplace_back(0, i);
+      for (int j = i + 1; j < n; ++j)
+        if ((i < n / 2) == (j < n / 2)) graphs[3].edges.emplace_back(i, j);
+    }
+    for (Graph& g : graphs) {
+      g.w.assign(g.edges.size(), 1.3);
+      const Eigen::MatrixXd l = RefLaplacian(g.n, g.edges, g.w);
+      const ProjectedSpectrum s = SpectrumOnOnesComplement(l);
+      for (size_t e = 0; e < g.edges.size(); ++e) {
+        const auto [a, b] = g.edges[e];
+        for (double factor : {1.0, 2.0, 3.0}) {
+          const double sigma = factor * g.w[e];
+          const double exact = RefMinOnOnesComplement(l - EdgeLaplacian(g.n, a, b, sigma));
+          const double lb = DowndatedMinEigenvalue(s, a, b, sigma, 1e-10);
+          EXPECT_LE(lb, exact + 1e-11);
+          EXPECT_GE(lb, exact - 1e-9);
+          worst_above = std::max(worst_above, lb - exact);
+          worst_below = std::min(worst_below, lb - exact);
+          ++checked;
+        }
+      }
+    }
+  }
+  EXPECT_GT(checked, 500);
+  EXPECT_LE(worst_above, 1e-11);
+  EXPECT_GE(worst_below, -1e-9);
+}
+
 TEST(SpectralBounds, ConcavityBoundIsBelowAndRayleighBoundAboveTheCutValue) {
   std::mt19937 rng(99);
   int checked = 0;

@@ -27,7 +27,8 @@ struct NetworkOf {
 NetworkOf StateNetwork(const Model& model, const MasState& state);
 Eigen::VectorXd LinkWeights(const Model& model, const MasState& state);
 double Lambda2(const Model& model, const MasState& state);
-double Lambda2(const Model& model, const NetworkOf& network);  // of StateNetwork's result
+// Of StateNetwork's result; by Lanczos for large sparse networks (sparse_spectrum.h).
+double Lambda2(const Model& model, const NetworkOf& network);
 
 // Laplacian of n nodes from links and their weights; links flagged in
 // `removed` (same length as links, may be empty) are left out.
@@ -37,10 +38,15 @@ Eigen::MatrixXd Laplacian(int n, const std::vector<Link>& links, const Eigen::Ve
 struct Spectrum {
   double lambda2 = 0.0;     // second-smallest eigenvalue
   Eigen::VectorXd fiedler;  // a unit eigenvector of λ₂ (any one when repeated)
-  int multiplicity = 1;     // of λ₂, to a relative tolerance
+  // The eigenvalues within 1e-9 s of λ₂, s = max(1, 2 maxᵢ Lᵢᵢ) ≥ λ_max, and an
+  // orthonormal basis of their eigenvectors (⊥ 1), n × multiplicity: when λ₂
+  // is repeated, the Fiedler space, which unlike `fiedler` does not depend on
+  // the solver.
+  int multiplicity = 1;
+  Eigen::MatrixXd fiedler_space;
 };
 
-// λ₂ of a symmetric Laplacian (dense, Eigen). Correct when λ₂ is repeated:
+// λ₂ of a symmetric Laplacian (dense, LAPACK dsyevd). Correct when λ₂ is repeated:
 // eigenvalues are sorted, so the second one is λ₂ whatever its multiplicity.
 double AlgebraicConnectivity(const Eigen::MatrixXd& laplacian);
 Spectrum FiedlerSpectrum(const Eigen::MatrixXd& laplacian);

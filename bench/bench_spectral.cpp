@@ -1,0 +1,284 @@
+// The exact jamming attacker and the eigen-solves behind it at swarm scale.
+// Instances: 3 layers of N/3 robots (altitudes 0, 1.2, 2.4), seeded random
+// positions in a box of area ∝ N (at least 0.6 apart within a layer), the
+// default exponential-decay weight, links complete (disk = 0) or between
+// robots at most 2.5 apart (disk = 1), every link attackable.
+//   BM_NodeSpectrum/n             one branch-and-bound node's spectrum on 1⊥
+//                                 (every eigenpair) of a complete n-robot Laplacian
+//   BM_Lambda2Dense/n/disk        λ₂ and a Fiedler vector, dense solver
+//   BM_Lambda2Lanczos/n/disk      the same by Lanczos (Spectra, shift-invert)
+//   BM_ExactAttack/N/ψ/disk       one exact attack (branch and bound) at the
+//                                 start positions
+//   BM_RobustResponse/N/ψ/disk    one robust best response of the first
+//                                 layer's player (linearized, scenario
+//                                 generation, CSDP, jamming-exact follower),
+//                                 with the follower's own time per response
+#include <benchmark/benchmark.h>
+
+#include <chrono>
+#include <random>
+#include <sstream>
+
+#include "bench_registry.h"
+#include "cut_search.h"
+#include "gig/config.h"
+#include "gig/engine.h"
+#include "gig/mas/mas_game.h"
+#include "gig/mas/network.h"
+#include "spectral_bounds.h"
+#if __has_include("gig/mas/sparse_spectrum.h")
+#include "gig/mas/sparse_spectrum.h"
+#define GIG_BENCH_HAS_LANCZOS 1
+#endif
+
+namespace {
+
+using namespace gig;
+using bench::Plugins;
+
+struct Robot {
+  int layer, number;  // number from 1 within the layer
+  double x, y, z;
+};
+
+std::vector<Robot> Robots(int n) {
+  std::mt19937 rng(2026 + n);
+  const double scale = std::sqrt(n / 30.0);
+  std::uniform_real_distribution<double> ux(0.0, 4.0 * scale), uy(0.0, 3.0 * scale);
+  std::vector<Robot> out;
+  for (int l = 0; l < 3; ++l) {
+    const int k = n / 3 + (l < n % 3 ? 1 : 0);
+    std::vector<Robot> layer;
+    while (static_cast<int>(layer.size()) < k) {
+      const Robot r{l, static_cast<int>(layer.size()) + 1, ux(rng), uy(rng), 1.2 * l};
+      bool ok = true;
+      for (const Robot& q : layer) ok = ok && std::hypot(q.x - r.x, q.y - r.y) >= 0.6;
+      if (ok) layer.push_back(r);
+    }
+    out.insert(out.end(), layer.begin(), layer.end());
+  }
+  return out;
+}
+
+bool Linked(const Robot& a, const Robot& b, bool disk) {
+  return !disk || std::hypot(a.x - b.x, a.y - b.y, a.z - b.z) <= 2.5;
+}
+
+std::string Id(const Robot& r) { return "l" + std::to_string(r.layer + 1) + "." + std::to_string(r.number); }
+
+std::string InstanceYaml(int n, bool disk, int budget) {
+  const std::vector<Robot> robots = Robots(n);
+  std::ostringstream c;
+  c.precision(10);
+  c << "model:\n  game: mas-connectivity\n  weight: {plugin: exponential-decay}\n  layers:\n";
+  for (int l = 0; l < 3; ++l) {
+    c << "    - {name: l" << l + 1 << ", altitude: " << 1.2 * l << ", min_distance: 0.5, links: ";
+    if (!disk) {
+      c << "complete";
+    } else {
+      c << "[";
+      bool first = true;
+      for (const Robot& a : robots)
+        for (const Robot& b : robots)
+          if (a.layer == l && b.layer == l && a.number < b.number && Linked(a, b, true)) {
+            c << (first ? "" : ", ") << "[" << a.number << ", " << b.number << "]";
+            first = false;
+          }
+      c << "]";
+    }
+    c << ", robots: [";
+    bool first = true;
+    for (const Robot& r : robots)
+      if (r.layer == l) {
+        c << (first ? "" : ", ") << "[" << r.x << ", " << r.y << "]";
+        first = false;
+      }
+    c << "]}\n";
+  }
+  c << "  cross_layer: {min_distance: 0.5, links: ";
+  if (!disk) {
+    c << "complete";
+  } else {
+    c << "[";
+    bool first = true;
+    for (const Robot& a : robots)
+      for (const Robot& b : robots)
+        if (a.layer < b.layer && Linked(a, b, true)) {
+          c << (first ? "" : ", ") << "[" << Id(a) << ", " << Id(b) << "]";
+          first = false;
+        }
+    c << "]";
+  }
+  c << "}\ngame:\n  concept: nash\n  players:\n";
+  for (int l = 0; l < 3; ++l)
+    c << "    - name: P" << l + 1 << "\n      plugin: mas-operator\n      controls: [l" << l + 1
+      << "]\n      formulation: linearized\n      anticipates:\n        concept: stackelberg\n"
+      << "        follower: {plugin: jamming-exact, budget: " << budget << "}\n";
+  return c.str();
+}
+
+Composition ComposeInstance(int n, bool disk, int budget) {
+  return Compose(Plugins(), LoadDocumentString(InstanceYaml(n, disk, budget), "<spectral>"));
+}
+
+// The follower, timed: every call's wall time is added up.
+class TimedAttacker : public Attacker {
+ public:
+  explicit TimedAttacker(const Attacker& inner) : inner_(inner) {}
+  mutable double seconds = 0.0;
+  mutable long calls = 0;
+
+ private:
+  template <typename F>
+  auto Timed(F f) const {
+    const auto t0 = std::chrono::steady_clock::now();
+    auto out = f();
+    seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    return out;
+  }
+
+ public:
+  std::vector<std::shared_ptr<const Action>> Actions(const State& s) const override {
+    return Timed([&] { return inner_.Actions(s); });
+  }
+  AttackResponse BestResponse(const State& s) const override {
+    ++calls;
+    return Timed([&] { return inner_.BestResponse(s); });
+  }
+  double ValueAfter(const State& s, const Action& a) const override {
+    return Timed([&] { return inner_.ValueAfter(s, a); });
+  }
+
+ private:
+  const Attacker& inner_;
+};
+
+void BM_RobustResponse(benchmark::State& st) {
+  const int n = static_cast<int>(st.range(0)), psi = static_cast<int>(st.range(1));
+  const bool disk = st.range(2) == 1;
+  Composition c = ComposeInstance(n, disk, psi);
+  const std::unique_ptr<State> start = c.game->InitialState();
+  double attacker = 0.0;
+  long calls = 0, responses = 0;
+  Response r;
+  for (auto _ : st) {
+    st.PauseTiming();
+    Composition fresh = ComposeInstance(n, disk, psi);  // no warm start from a previous response
+    PlayerNode& node = fresh.players[0];
+    TimedAttacker timed(*node.follower);
+    st.ResumeTiming();
+    r = node.subgame->Respond(*node.player, &timed, *start, *fresh.solver);
+    attacker += timed.seconds;
+    calls += timed.calls;
+    ++responses;
+  }
+  if (!IsUsable(r.solve.status)) st.SkipWithError(r.solve.solver_message.c_str());
+  auto game = std::dynamic_pointer_cast<mas::MasGame>(c.game);
+  st.counters["links"] = static_cast<double>(game->model().links().size());
+  st.counters["alpha"] = r.value;
+  st.counters["attacker_s"] = attacker / responses;
+  st.counters["attacker_calls"] = static_cast<double>(calls) / responses;
+  st.counters["solver_s"] = r.solve.seconds;
+  st.counters["rounds"] = r.details.value("scenario_rounds", 1);
+}
+
+mas::CutGraph StartGraph(const mas::MasGame& game) {
+  mas::CutGraph g;
+  g.num_robots = game.model().num_robots();
+  g.links = &game.model().links();
+  g.weights = mas::LinkWeights(game.model(), game.model().initial_positions());
+  for (int k = 0; k < static_cast<int>(g.links->size()); ++k) g.candidates.push_back(k);
+  return g;
+}
+
+void BM_ExactAttack(benchmark::State& st) {
+  const int n = static_cast<int>(st.range(0)), psi = static_cast<int>(st.range(1));
+  Composition c = ComposeInstance(n, st.range(2) == 1, psi);
+  auto game = std::dynamic_pointer_cast<mas::MasGame>(c.game);
+  const mas::CutGraph g = StartGraph(*game);
+  mas::CutResult r;
+  for (auto _ : st) {
+    r = mas::ExactCut(g, psi);
+    benchmark::DoNotOptimize(r.value);
+  }
+  st.counters["links"] = static_cast<double>(g.links->size());
+  st.counters["nodes"] = static_cast<double>(r.nodes);
+  st.counters["eigen_solves"] = static_cast<double>(r.eigen_solves);
+  st.counters["bound_evals"] = static_cast<double>(r.bound_evaluations);
+  std::ostringstream label;
+  label.precision(13);
+  label << "value " << r.value;
+  st.SetLabel(label.str());
+}
+
+Eigen::MatrixXd CompleteLaplacian(int n) {
+  std::mt19937 rng(n);
+  std::uniform_real_distribution<double> w(0.05, 2.0);
+  Eigen::MatrixXd l = Eigen::MatrixXd::Zero(n, n);
+  for (int i = 0; i < n; ++i)
+    for (int j = i + 1; j < n; ++j) {
+      const double x = w(rng);
+      l(i, j) = l(j, i) = -x;
+      l(i, i) += x;
+      l(j, j) += x;
+    }
+  return l;
+}
+
+void BM_NodeSpectrum(benchmark::State& st) {
+  const Eigen::MatrixXd l = CompleteLaplacian(static_cast<int>(st.range(0)));
+  for (auto _ : st) {
+    mas::ProjectedSpectrum s = mas::SpectrumOnOnesComplement(l);
+    benchmark::DoNotOptimize(s.values.data());
+  }
+}
+
+struct Network {
+  int n;
+  std::vector<mas::Link> links;
+  Eigen::VectorXd weights;
+};
+
+Network NetworkOfInstance(int n, bool disk) {
+  Composition c = ComposeInstance(n, disk, 1);
+  auto game = std::dynamic_pointer_cast<mas::MasGame>(c.game);
+  return {game->model().num_robots(), game->model().links(),
+          mas::LinkWeights(game->model(), game->model().initial_positions())};
+}
+
+void BM_Lambda2Dense(benchmark::State& st) {
+  const Network net = NetworkOfInstance(static_cast<int>(st.range(0)), st.range(1) == 1);
+  for (auto _ : st) {
+    mas::Spectrum s = mas::FiedlerSpectrum(mas::Laplacian(net.n, net.links, net.weights));
+    benchmark::DoNotOptimize(s.lambda2);
+  }
+  st.counters["links"] = static_cast<double>(net.links.size());
+}
+
+#ifdef GIG_BENCH_HAS_LANCZOS
+void BM_Lambda2Lanczos(benchmark::State& st) {
+  const Network net = NetworkOfInstance(static_cast<int>(st.range(0)), st.range(1) == 1);
+  for (auto _ : st) {
+    mas::Spectrum s = mas::LanczosFiedlerSpectrum(net.n, net.links, net.weights);
+    benchmark::DoNotOptimize(s.lambda2);
+  }
+  st.counters["links"] = static_cast<double>(net.links.size());
+}
+BENCHMARK(BM_Lambda2Lanczos)
+    ->ArgsProduct({{60, 120, 240, 480, 960}, {1}})
+    ->Unit(benchmark::kMillisecond);
+#endif
+
+BENCHMARK(BM_NodeSpectrum)->Arg(30)->Arg(60)->Arg(90)->Arg(120)->Arg(200)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Lambda2Dense)->ArgsProduct({{60, 120, 240, 480, 960}, {1}})->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ExactAttack)
+    ->ArgsProduct({{30, 60}, {1, 2, 3}, {0, 1}})
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_RobustResponse)
+    ->Args({30, 3, 0})
+    ->Args({60, 2, 0})
+    ->Args({60, 3, 1})
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1);
+
+}  // namespace

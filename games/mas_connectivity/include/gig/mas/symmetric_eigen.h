@@ -1,0 +1,20 @@
+// Dense symmetric eigen-solves by LAPACK's divide and conquer (dsyevd): the
+// one dense solver behind λ₂, Fiedler vectors and the exact attacker's
+// spectra (blocked Householder tridiagonalisation; 3–4× faster than Eigen's
+// SelfAdjointEigenSolver from n ≈ 60 on, docs/performance.md), with OpenBLAS
+// held to one thread during each solve.
+#pragma once
+
+#include <Eigen/Dense>
+
+namespace gig::mas {
+
+// Every eigenvalue of the symmetric matrix m, ascending (only m's lower
+// triangle is read).
+Eigen::VectorXd SymmetricEigenvalues(Eigen::MatrixXd m);
+
+// Every eigenpair: on return `values` ascending and `m` holds the orthonormal
+// eigenvectors as columns, in the same order.
+void SymmetricEigenpairs(Eigen::MatrixXd& m, Eigen::VectorXd& values);
+
+}  // namespace gig::mas

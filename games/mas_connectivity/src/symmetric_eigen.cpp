@@ -1,0 +1,61 @@
+#include "gig/mas/symmetric_eigen.h"
+
+#include <algorithm>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "gig/error.h"
+#include "single_threaded_blas.h"
+
+extern "C" void dsyevd_(const char* jobz, const char* uplo, const int* n, double* a,
+                        const int* lda, double* w, double* work, const int* lwork, int* iwork,
+                        const int* liwork, int* info);
+
+namespace gig::mas {
+
+namespace {
+
+// dsyevd on the n × n column-major matrix a: eigenvalues into w, and with
+// vectors the eigenvectors over a.
+void Dsyevd(bool vectors, int n, double* a, double* w) {
+  // OpenBLAS's threads make these small solves several times slower in wall
+  // time on a busy machine (docs/performance.md).
+  const sdp::SingleThreadedBlas one_thread;
+  const char jobz = vectors ? 'V' : 'N', uplo = 'L';
+  const int lda = std::max(1, n);
+  int info = 0, lwork = -1, liwork = -1, iwork_query = 0;
+  double work_query = 0.0;
+  dsyevd_(&jobz, &uplo, &n, a, &lda, w, &work_query, &lwork, &iwork_query, &liwork, &info);
+  if (info != 0) throw Error("dsyevd workspace query failed, info " + std::to_string(info));
+  lwork = static_cast<int>(work_query);
+  liwork = iwork_query;
+  std::vector<double> work(std::max(1, lwork));
+  std::vector<int> iwork(std::max(1, liwork));
+  dsyevd_(&jobz, &uplo, &n, a, &lda, w, work.data(), &lwork, iwork.data(), &liwork, &info);
+  if (info != 0)
+    throw Error("dsyevd (symmetric eigen-solve of size " + std::to_string(n) +
+                ") failed, info " + std::to_string(info));
+}
+
+}  // namespace
+
+// A matrix with a NaN or infinite entry has NaN eigenvalues (and vectors), as
+// with Eigen's solver, rather than whatever LAPACK makes of it.
+Eigen::VectorXd SymmetricEigenvalues(Eigen::MatrixXd m) {
+  Eigen::VectorXd values(m.rows());
+  if (!m.allFinite()) {
+    values.setConstant(std::numeric_limits<double>::quiet_NaN());
+  } else if (m.rows() > 0) Dsyevd(false, static_cast<int>(m.rows()), m.data(), values.data());
+  return values;
+}
+
+void SymmetricEigenpairs(Eigen::MatrixXd& m, Eigen::VectorXd& values) {
+  values.resize(m.rows());
+  if (!m.allFinite()) {
+    values.setConstant(std::numeric_limits<double>::quiet_NaN());
+    m.setConstant(std::numeric_limits<double>::quiet_NaN());
+  } else if (m.rows() > 0) Dsyevd(true, static_cast<int>(m.rows()), m.data(), values.data());
+}
+
+}  // namespace gig::mas

@@ -1,0 +1,119 @@
+// The exact search (cut_search.h) against enumeration on random weighted
+// graphs: ψ = 1, 2, 3, continuous weights, weights from {1, 2} (many ties),
+// equal weights on symmetric graphs (repeated λ₂), disconnected graphs, all
+// candidates or a random part, with and without a hint (a warm start). The
+// branch and bound must return enumeration's cut and a bit-equal value, and
+// that value must be the least λ₂ by an independent reference eigen-solve.
+#include "cut_search.h"
+
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "test_models.h"
+
+namespace gig::mas {
+namespace {
+
+struct Instance {
+  int n;
+  std::vector<Link> links;
+  Eigen::VectorXd weights;
+};
+
+Instance RandomInstance(std::mt19937& rng, int kind) {
+  const int n = 5 + static_cast<int>(rng() % 5);
+  Instance g{n, {}, {}};
+  std::vector<double> w;
+  auto add = [&](int i, int j, double x) {
+    g.links.push_back({i, j, LinkKind::kInLayer, false});
+    w.push_back(x);
+  };
+  std::uniform_real_distribution<double> u(0.05, 2.0);
+  std::bernoulli_distribution coin(0.55);
+  switch (kind % 4) {
+    case 0:  // continuous weights
+      for (int i = 0; i < n; ++i)
+        for (int j = i + 1; j < n; ++j)
+          if (j == i + 1 || coin(rng)) add(i, j, u(rng));
+      break;
+    case 1:  // weights 1 or 2: many equal cut values
+      for (int i = 0; i < n; ++i)
+        for (int j = i + 1; j < n; ++j)
+          if (j == i + 1 || coin(rng)) add(i, j, 1.0 + static_cast<double>(rng() % 2));
+      break;
+    case 2:  // a cycle or a complete graph, unit weights: λ₂ repeated
+      if (rng() % 2 == 0) {
+        for (int i = 0; i < n; ++i) add(std::min(i, (i + 1) % n), std::max(i, (i + 1) % n), 1.0);
+      } else {
+        for (int i = 0; i < n; ++i)
+          for (int j = i + 1; j < n; ++j) add(i, j, 1.0);
+      }
+      break;
+    default:  // two components (λ₂ = 0 before any cut)
+      for (int i = 0; i < n; ++i)
+        for (int j = i + 1; j < n; ++j)
+          if ((i < n / 2) == (j < n / 2) && (j == i + 1 || coin(rng))) add(i, j, u(rng));
+      break;
+  }
+  g.weights = Eigen::Map<Eigen::VectorXd>(w.data(), static_cast<Eigen::Index>(w.size()));
+  return g;
+}
+
+// The least λ₂ over every ψ-subset, by the test's own Laplacian and solver.
+double ReferenceOptimum(const CutGraph& g, int budget) {
+  double best = std::numeric_limits<double>::infinity();
+  ForEachSubset(g.candidates, budget, [&](const std::vector<int>& s) {
+    std::vector<std::pair<int, int>> edges;
+    std::vector<double> w;
+    for (size_t k = 0; k < g.links->size(); ++k) {
+      if (std::find(s.begin(), s.end(), static_cast<int>(k)) != s.end()) continue;
+      edges.emplace_back((*g.links)[k].i, (*g.links)[k].j);
+      w.push_back(g.weights(static_cast<Eigen::Index>(k)));
+    }
+    best = std::min(best, testing::RefLambda2(testing::RefLaplacian(g.num_robots, edges, w)));
+  });
+  return best;
+}
+
+TEST(CutSearch, BranchAndBoundIsEnumerationOnRandomWeightedGraphsWithTiesAndRepeatedLambda2) {
+  std::mt19937 rng(4242);
+  int instances = 0;
+  double deviation = 0.0;
+  for (int trial = 0; trial < 240; ++trial) {
+    const Instance inst = RandomInstance(rng, trial);
+    CutGraph g;
+    g.num_robots = inst.n;
+    g.links = &inst.links;
+    g.weights = inst.weights;
+    for (int k = 0; k < static_cast<int>(inst.links.size()); ++k)
+      if (trial % 3 != 0 || rng() % 3 != 0) g.candidates.push_back(k);
+    for (int budget = 1; budget <= 3; ++budget) {
+      if (static_cast<int>(g.candidates.size()) < budget) continue;
+      SCOPED_TRACE("trial " + std::to_string(trial) + " budget " + std::to_string(budget));
+      const CutResult enumerated = ExactCut(g, budget, CutSearch::kEnumerate);
+      // A random hint (any ψ candidates) and a nonsense one change nothing.
+      CutGraph hinted = g;
+      std::vector<int> pool = g.candidates;
+      std::shuffle(pool.begin(), pool.end(), rng);
+      hinted.hint.assign(pool.begin(), pool.begin() + budget);
+      CutGraph bad = g;
+      bad.hint = {-1, 1000};
+      for (const CutGraph* search : {&g, &hinted, &bad}) {
+        const CutResult bb = ExactCut(*search, budget, CutSearch::kBranchAndBound);
+        EXPECT_EQ(bb.links, enumerated.links);
+        EXPECT_EQ(bb.value, enumerated.value);
+        EXPECT_EQ(bb.subsets_evaluated + bb.subsets_pruned, bb.subsets);
+      }
+      const double reference = ReferenceOptimum(g, budget);
+      EXPECT_NEAR(enumerated.value, reference, 1e-9);
+      deviation = std::max(deviation, std::abs(enumerated.value - reference));
+      ++instances;
+    }
+  }
+  EXPECT_GT(instances, 600);
+  EXPECT_LT(deviation, 1e-9);
+}
+
+}  // namespace
+}  // namespace gig::mas
