@@ -15,7 +15,7 @@
 //                                 with the follower's own time per response
 #include <benchmark/benchmark.h>
 
-#include <chrono>
+#include <ctime>
 #include <random>
 #include <sstream>
 
@@ -121,7 +121,15 @@ Composition ComposeInstance(int n, bool disk, int budget) {
   return Compose(Plugins(), LoadDocumentString(InstanceYaml(n, disk, budget), "<spectral>"));
 }
 
-// The follower, timed: every call's wall time is added up.
+double ThreadSeconds() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
+// The follower, timed: every call's CPU time (of this thread: the attacker
+// runs on it, with one BLAS thread) is added up. CPU rather than wall time,
+// since the machine measured on is shared.
 class TimedAttacker : public Attacker {
  public:
   explicit TimedAttacker(const Attacker& inner) : inner_(inner) {}
@@ -131,9 +139,9 @@ class TimedAttacker : public Attacker {
  private:
   template <typename F>
   auto Timed(F f) const {
-    const auto t0 = std::chrono::steady_clock::now();
+    const double t0 = ThreadSeconds();
     auto out = f();
-    seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    seconds += ThreadSeconds() - t0;
     return out;
   }
 

@@ -78,12 +78,33 @@ std::vector<int> RankByRayleighDrop(const CutGraph& g, const ProjectedSpectrum& 
   return out;
 }
 
+// out[p] = the sum of the `count` smallest v[q], q > p, for p ≥ first (∞
+// when there are fewer than `count`).
+std::vector<double> SmallestSumsBeyond(const std::vector<double>& v, int first, int count) {
+  const int m = static_cast<int>(v.size());
+  std::vector<double> out(m, std::numeric_limits<double>::infinity());
+  std::priority_queue<double> smallest;  // max-heap of the `count` smallest seen
+  double sum = 0.0;
+  for (int p = m - 1; p >= first; --p) {
+    if (static_cast<int>(smallest.size()) == count) out[p] = sum;
+    smallest.push(v[p]);
+    sum += v[p];
+    if (static_cast<int>(smallest.size()) > count) {
+      sum -= smallest.top();
+      smallest.pop();
+    }
+  }
+  return out;
+}
+
 // Depth-first branch and bound over subsets of candidate positions taken in
 // ascending order (each subset visited once). A node is a partial cut P; its
 // spectrum on 1⊥ bounds every completion (docs/model.md §1a):
 //   last link:   λ₂(L_P − w bbᵀ) exactly, from the secular equation;
 //   r ≥ 2 links: λ₂(L_P − Σ_{f∈Q} w_f b_f b_fᵀ) ≥ (1/r) Σ_{f∈Q} λ_min(L_P − r w_f b_f b_fᵀ)
-//                (λ_min is concave), separable, so the best completion is a sort.
+//                (λ_min is concave), separable, so the best completion is a sort;
+//                and λ₂ > θ when Σ_{f∈Q} φ_f(θ) < 1 (the trace of a PSD
+//                matrix bounds its largest eigenvalue), also a sort.
 class BranchAndBound {
  public:
   BranchAndBound(const CutGraph& g, int k) : g_(g), k_(k), full_(FullLaplacian(g)) {
@@ -191,34 +212,30 @@ class BranchAndBound {
       }
       return;
     }
-    // h[p] = λ_min(L_P − rem·w bbᵀ) for the candidate at position p.
-    std::vector<double> h(m, 0.0);
+    // h[p] = λ_min(L_P − rem·w bbᵀ) for the candidate at position p, and
+    // phi[p] = φ_p(θ) = w bᵀ(L_P − θ)⁺b, its secular function at the threshold.
+    const double theta = Threshold();
+    const bool trace_test = theta < s.values(0);
+    std::vector<double> h(m, 0.0), minus_phi(m, 0.0);
     for (int p = first; p < m; ++p) {
       const int f = g_.candidates[p];
       const Link& l = (*g_.links)[f];
       SecularWeights(s, l.i, l.j, c2_);
       h[p] = DowndatedMinEigenvalue(s.values, c2_, rem * g_.weights(f), resolution_);
+      if (trace_test) minus_phi[p] = -SecularFunction(s.values, c2_, g_.weights(f), theta);
       ++r.bound_evaluations;
     }
-    // rest[p]: the sum of the rem − 1 smallest h beyond position p.
-    std::vector<double> rest(m, std::numeric_limits<double>::infinity());
-    std::priority_queue<double> smallest;  // max-heap of the rem − 1 smallest seen
-    double sum = 0.0;
-    for (int p = m - 1; p >= first; --p) {
-      if (static_cast<int>(smallest.size()) == rem - 1) rest[p] = sum;
-      smallest.push(h[p]);
-      sum += h[p];
-      if (static_cast<int>(smallest.size()) > rem - 1) {
-        sum -= smallest.top();
-        smallest.pop();
-      }
-    }
+    // The concavity bound: h[p] plus the rem − 1 smallest h beyond p, over rem.
+    const std::vector<double> rest = SmallestSumsBeyond(h, first, rem - 1);
+    // The trace bound: φ[p] plus the rem − 1 largest φ beyond p below 1
+    // means every completion through p stays above θ (docs/model.md §1a).
+    const std::vector<double> minus_phi_rest = SmallestSumsBeyond(minus_phi, first, rem - 1);
     std::vector<std::pair<double, int>> children;
     for (int p = first; p < m; ++p)
       if (std::isfinite(rest[p])) children.emplace_back((h[p] + rest[p]) / rem, p);
     std::sort(children.begin(), children.end());
     for (const auto& [bound, p] : children) {
-      if (bound > Threshold()) {
+      if (bound > Threshold() || (trace_test && -(minus_phi[p] + minus_phi_rest[p]) < 1.0)) {
         r.subsets_pruned += Binomial(m - p - 1, rem - 1);
         continue;
       }

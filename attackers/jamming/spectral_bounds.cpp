@@ -119,6 +119,11 @@ bool DowndatedMinEigenvalueAbove(const ProjectedSpectrum& s, int a, int b, doubl
   return DowndatedMinEigenvalueAbove(s.values, c2, sigma, theta);
 }
 
+double SecularFunction(const Eigen::VectorXd& mu, const Eigen::VectorXd& c2, double sigma,
+                       double t) {
+  return Secular(mu, c2, sigma, t).phi;
+}
+
 bool DowndatedMinEigenvalueAbove(const Eigen::VectorXd& mu, const Eigen::VectorXd& c2,
                                  double sigma, double theta) {
   if (!(theta < mu(0))) return false;

@@ -59,4 +59,10 @@ bool DowndatedMinEigenvalueAbove(const ProjectedSpectrum& s, int a, int b, doubl
 bool DowndatedMinEigenvalueAbove(const Eigen::VectorXd& mu, const Eigen::VectorXd& c2,
                                  double sigma, double theta);
 
+// φ(t) = σ Σᵢ cᵢ²/(μᵢ − t) = σ bᵀ(L − t)⁺b on 1⊥, for t < μ₁. For a set Q of
+// links, λ₂(L − Σ_{f∈Q} w_f b_f b_fᵀ) > t whenever Σ_{f∈Q} φ_f(t) < 1 with σ = w_f
+// (the trace bound, docs/model.md §1a).
+double SecularFunction(const Eigen::VectorXd& mu, const Eigen::VectorXd& c2, double sigma,
+                       double t);
+
 }  // namespace gig::mas

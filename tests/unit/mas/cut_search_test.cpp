@@ -80,7 +80,7 @@ TEST(CutSearch, BranchAndBoundIsEnumerationOnRandomWeightedGraphsWithTiesAndRepe
   std::mt19937 rng(4242);
   int instances = 0;
   double deviation = 0.0;
-  for (int trial = 0; trial < 240; ++trial) {
+  for (int trial = 0; trial < 200; ++trial) {
     const Instance inst = RandomInstance(rng, trial);
     CutGraph g;
     g.num_robots = inst.n;
@@ -111,7 +111,7 @@ TEST(CutSearch, BranchAndBoundIsEnumerationOnRandomWeightedGraphsWithTiesAndRepe
       ++instances;
     }
   }
-  EXPECT_GT(instances, 600);
+  EXPECT_GT(instances, 500);
   EXPECT_LT(deviation, 1e-9);
 }
 

@@ -130,6 +130,49 @@ TEST(SpectralBounds, DowndateIsALowerBoundWithRepeatedEigenvaluesAndDisconnected
   EXPECT_GE(worst_below, -1e-9);
 }
 
+// The trace bound: whenever Σ_{f∈Q} φ_f(θ) < 1 (σ = w_f) the cut value is
+// above θ; checked at thresholds just below the cut value (where it must
+// fire for the bound to prune anything) and at random ones.
+TEST(SpectralBounds, TraceBoundNeverClaimsAValueAboveTheCutValue) {
+  std::mt19937 rng(2027);
+  int claimed = 0, checked = 0;
+  for (int trial = 0; trial < 60; ++trial) {
+    const Graph g = RandomGraph(rng, 6 + trial % 6, 0.5);
+    const Eigen::MatrixXd l = RefLaplacian(g.n, g.edges, g.w);
+    const ProjectedSpectrum s = SpectrumOnOnesComplement(l);
+    const int m = static_cast<int>(g.edges.size());
+    for (int r = 1; r <= 3 && r <= m; ++r) {
+      for (int draw = 0; draw < 8; ++draw) {
+        std::vector<int> q;
+        while (static_cast<int>(q.size()) < r) {
+          const int e = static_cast<int>(rng() % m);
+          if (std::find(q.begin(), q.end(), e) == q.end()) q.push_back(e);
+        }
+        Eigen::MatrixXd cut = l;
+        for (int e : q) cut -= EdgeLaplacian(g.n, g.edges[e].first, g.edges[e].second, g.w[e]);
+        const double exact = RefMinOnOnesComplement(cut);
+        std::uniform_real_distribution<double> below(exact - 1.0, s.lambda2());
+        for (double theta : {exact - 1e-7, exact - 1e-3, exact - 0.1, below(rng), exact + 1e-7}) {
+          if (!(theta < s.lambda2())) continue;
+          double trace = 0.0;
+          Eigen::VectorXd c2;
+          for (int e : q) {
+            SecularWeights(s, g.edges[e].first, g.edges[e].second, c2);
+            trace += SecularFunction(s.values, c2, g.w[e], theta);
+          }
+          ++checked;
+          if (trace < 1.0) {
+            ++claimed;
+            EXPECT_GT(exact, theta) << "trial " << trial << " r " << r;
+          }
+        }
+      }
+    }
+  }
+  EXPECT_GT(checked, 1000);
+  EXPECT_GT(claimed, 100);  // the bound is not vacuous
+}
+
 TEST(SpectralBounds, ConcavityBoundIsBelowAndRayleighBoundAboveTheCutValue) {
   std::mt19937 rng(99);
   int checked = 0;
