@@ -53,7 +53,8 @@ double Lambda2(const Model& model, const NetworkOf& net) {
   for (size_t k = 0; k < model.links().size(); ++k)
     present += !net.removed[k] && net.weights(static_cast<Eigen::Index>(k)) != 0.0;
   const auto alive = static_cast<int>(net.alive.size());
-  if (UseLanczos(alive, present)) {
+  // Non-finite weights keep the dense solver's NaN rather than a Lanczos error.
+  if (UseLanczos(alive, present) && net.weights.allFinite()) {
     if (alive == model.num_robots())
       return LanczosFiedlerSpectrum(alive, model.links(), net.weights, net.removed).lambda2;
     // The network of the robots still there, renumbered.

@@ -160,3 +160,31 @@ TEST(SymmetricEigen, MatchesEigensSolverAndIsNanOnNonFiniteInput) {
 
 }  // namespace
 }  // namespace gig::mas
+
+namespace gig::mas {
+namespace {
+
+// Lambda2 of a state takes Lanczos for a large sparse network; it must give
+// the dense λ₂ (of the robots still there when some are lost).
+TEST(Lambda2, LargeSparseNetworksGoToLanczosAndAgreeWithTheDenseSolver) {
+  std::mt19937 rng(90);
+  auto model = testing::MakeRandomModel(rng, 60, 70, 0.08, 6.0);
+  const long links = static_cast<long>(model->links().size());
+  ASSERT_TRUE(UseLanczos(model->num_robots(), links));
+  MasState state(model->initial_positions());
+  const Eigen::VectorXd w = LinkWeights(*model, model->initial_positions());
+  EXPECT_NEAR(Lambda2(*model, state),
+              AlgebraicConnectivity(Laplacian(model->num_robots(), model->links(), w)), 1e-9);
+  state.failed() = {3, 77};
+  std::vector<int> alive;
+  for (int i = 0; i < model->num_robots(); ++i)
+    if (!state.failed().count(i)) alive.push_back(i);
+  const NetworkOf net = StateNetwork(*model, state);
+  EXPECT_NEAR(Lambda2(*model, state),
+              AlgebraicConnectivity(Laplacian(model->num_robots(), model->links(), net.weights),
+                                    alive),
+              1e-9);
+}
+
+}  // namespace
+}  // namespace gig::mas

@@ -12,12 +12,13 @@
 
 namespace gig::mas {
 
-// From this many robots on, and when the network is sparse (below
-// kLanczosMaxDensity of all pairs linked), λ₂ comes from Lanczos; below, from
-// the dense solver. The crossover measured by bench/bench_spectral.cpp
-// (docs/performance.md, "Eigenvalues at scale").
-inline constexpr int kLanczosMinRobots = 400;
-inline constexpr double kLanczosMaxDensity = 0.05;
+// From this many robots on, and when at most kLanczosMaxDensity of all pairs
+// are linked, λ₂ comes from Lanczos; otherwise from the dense solver. The
+// crossover measured by bench/bench_spectral.cpp (docs/performance.md,
+// "Eigenvalues at scale"): equal at 60 robots, Lanczos 1.4× faster at 120
+// (21 % of pairs linked) and 23× at 960.
+inline constexpr int kLanczosMinRobots = 120;
+inline constexpr double kLanczosMaxDensity = 0.25;
 
 // The spectrum (λ₂, one Fiedler vector, the Fiedler space and its dimension)
 // of the Laplacian of n robots with these links and weights (links flagged in
