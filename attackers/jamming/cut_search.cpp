@@ -82,12 +82,33 @@ std::vector<int> RankByRayleighDrop(const CutGraph& g, const ProjectedSpectrum& 
   return out;
 }
 
+// out[p] = the sum of the `count` smallest v[q], q > p, for p ≥ first (∞
+// when there are fewer than `count`).
+std::vector<double> SmallestSumsBeyond(const std::vector<double>& v, int first, int count) {
+  const int m = static_cast<int>(v.size());
+  std::vector<double> out(m, std::numeric_limits<double>::infinity());
+  std::priority_queue<double> smallest;  // max-heap of the `count` smallest seen
+  double sum = 0.0;
+  for (int p = m - 1; p >= first; --p) {
+    if (static_cast<int>(smallest.size()) == count) out[p] = sum;
+    smallest.push(v[p]);
+    sum += v[p];
+    if (static_cast<int>(smallest.size()) > count) {
+      sum -= smallest.top();
+      smallest.pop();
+    }
+  }
+  return out;
+}
+
 // Depth-first branch and bound over subsets of candidate positions taken in
 // ascending order (each subset visited once). A node is a partial cut P; its
 // spectrum on 1⊥ bounds every completion (docs/model.md §1a):
 //   last link:   λ₂(L_P − w bbᵀ) exactly, from the secular equation;
 //   r ≥ 2 links: λ₂(L_P − Σ_{f∈Q} w_f b_f b_fᵀ) ≥ (1/r) Σ_{f∈Q} λ_min(L_P − r w_f b_f b_fᵀ)
-//                (λ_min is concave), separable, so the best completion is a sort.
+//                (λ_min is concave), separable, so the best completion is a sort;
+//                and λ₂ > θ when Σ_{f∈Q} φ_f(θ) < 1 (the trace of a PSD
+//                matrix bounds its largest eigenvalue), also a sort.
 class BranchAndBound {
  public:
   BranchAndBound(const CutGraph& g, int k) : g_(g), k_(k), full_(FullLaplacian(g)) {
@@ -100,11 +121,14 @@ class BranchAndBound {
     const ProjectedSpectrum root = SpectrumOnOnesComplement(full_);
     ++r.eigen_solves;
     ++r.nodes;
-    std::vector<int> warm = RankByRayleighDrop(g_, root, g_.candidates);
-    warm.resize(k_);
-    std::sort(warm.begin(), warm.end());
-    Evaluate(warm, r);
-    warm_ = warm;
+    // Incumbents evaluated first: the greedy cut, the iterative greedy cut
+    // and the caller's hint. They only lower the first threshold; the tie
+    // rule still sees every subset within tolerance of the optimum.
+    std::vector<int> greedy = RankByRayleighDrop(g_, root, g_.candidates);
+    greedy.resize(k_);
+    Warm(greedy, r);
+    Warm(IterativeGreedy(root, r), r);
+    if (ValidHint()) Warm(g_.hint, r);
     std::vector<int> partial;
     Expand(root, partial, 0, r);
     return Finish(r, keep_);
@@ -114,6 +138,43 @@ class BranchAndBound {
   double Threshold() const {
     const double b = keep_.best();
     return b + 1e-12 * std::max(1.0, std::abs(b)) + margin_;
+  }
+
+  // Evaluates a warm-start subset once and remembers it.
+  void Warm(std::vector<int> subset, CutResult& r) {
+    std::sort(subset.begin(), subset.end());
+    if (std::find(warm_.begin(), warm_.end(), subset) != warm_.end()) return;
+    Evaluate(subset, r);
+    warm_.push_back(subset);
+  }
+
+  // The iterative greedy cut (IterativeGreedyCut), starting from the root's spectrum.
+  std::vector<int> IterativeGreedy(const ProjectedSpectrum& root, CutResult& r) {
+    std::vector<int> cut, left = g_.candidates;
+    for (int round = 0; round < k_; ++round) {
+      const int pick = round == 0 ? RankByRayleighDrop(g_, root, left).front()
+                                  : RankByRayleighDrop(g_, SpectrumOf(cut, r), left).front();
+      cut.push_back(pick);
+      left.erase(std::find(left.begin(), left.end(), pick));
+    }
+    return cut;
+  }
+
+  // Whether the hint is k distinct candidates.
+  bool ValidHint() const {
+    if (static_cast<int>(g_.hint.size()) != k_) return false;
+    std::vector<int> h = g_.hint;
+    std::sort(h.begin(), h.end());
+    if (std::adjacent_find(h.begin(), h.end()) != h.end()) return false;
+    return std::all_of(h.begin(), h.end(), [&](int k) {
+      return std::binary_search(g_.candidates.begin(), g_.candidates.end(), k);
+    });
+  }
+
+  ProjectedSpectrum SpectrumOf(std::vector<int> cut, CutResult& r) {
+    std::sort(cut.begin(), cut.end());
+    ++r.eigen_solves;
+    return SpectrumOnOnesComplement(Without(g_, full_, cut));
   }
 
   void Evaluate(const std::vector<int>& subset, CutResult& r) {
@@ -140,7 +201,8 @@ class BranchAndBound {
         const int f = g_.candidates[p];
         const Link& l = (*g_.links)[f];
         ++r.bound_evaluations;
-        if (DowndatedMinEigenvalueAbove(s, l.i, l.j, g_.weights(f), Threshold())) {
+        SecularWeights(s, l.i, l.j, c2_);
+        if (DowndatedMinEigenvalueAbove(s.values, c2_, g_.weights(f), Threshold())) {
           ++r.subsets_pruned;
           continue;
         }
@@ -148,46 +210,43 @@ class BranchAndBound {
         ++r.subsets_evaluated;
         std::vector<int> sorted = partial;
         std::sort(sorted.begin(), sorted.end());
-        if (sorted != warm_) Evaluate(sorted, r);  // the warm start is known
+        if (std::find(warm_.begin(), warm_.end(), sorted) == warm_.end())
+          Evaluate(sorted, r);  // the warm starts are known
         partial.pop_back();
       }
       return;
     }
-    // h[p] = λ_min(L_P − rem·w bbᵀ) for the candidate at position p.
-    std::vector<double> h(m, 0.0);
+    // h[p] = λ_min(L_P − rem·w bbᵀ) for the candidate at position p, and
+    // phi[p] = φ_p(θ) = w bᵀ(L_P − θ)⁺b, its secular function at the threshold.
+    const double theta = Threshold();
+    const bool trace_test = theta < s.values(0);
+    std::vector<double> h(m, 0.0), minus_phi(m, 0.0);
     for (int p = first; p < m; ++p) {
       const int f = g_.candidates[p];
       const Link& l = (*g_.links)[f];
-      h[p] = DowndatedMinEigenvalue(s, l.i, l.j, rem * g_.weights(f), resolution_);
+      SecularWeights(s, l.i, l.j, c2_);
+      h[p] = DowndatedMinEigenvalue(s.values, c2_, rem * g_.weights(f), resolution_);
+      if (trace_test) minus_phi[p] = -SecularFunction(s.values, c2_, g_.weights(f), theta);
       ++r.bound_evaluations;
     }
-    // rest[p]: the sum of the rem − 1 smallest h beyond position p.
-    std::vector<double> rest(m, std::numeric_limits<double>::infinity());
-    std::priority_queue<double> smallest;  // max-heap of the rem − 1 smallest seen
-    double sum = 0.0;
-    for (int p = m - 1; p >= first; --p) {
-      if (static_cast<int>(smallest.size()) == rem - 1) rest[p] = sum;
-      smallest.push(h[p]);
-      sum += h[p];
-      if (static_cast<int>(smallest.size()) > rem - 1) {
-        sum -= smallest.top();
-        smallest.pop();
-      }
-    }
+    // The concavity bound: h[p] plus the rem − 1 smallest h beyond p, over rem.
+    const std::vector<double> rest = SmallestSumsBeyond(h, first, rem - 1);
+    // The trace bound: φ[p] plus the rem − 1 largest φ beyond p below 1
+    // means every completion through p stays above θ (docs/model.md §1a).
+    const std::vector<double> minus_phi_rest = SmallestSumsBeyond(minus_phi, first, rem - 1);
     std::vector<std::pair<double, int>> children;
     for (int p = first; p < m; ++p)
       if (std::isfinite(rest[p])) children.emplace_back((h[p] + rest[p]) / rem, p);
     std::sort(children.begin(), children.end());
     for (const auto& [bound, p] : children) {
-      if (bound > Threshold()) {
+      if (bound > Threshold() || (trace_test && -(minus_phi[p] + minus_phi_rest[p]) < 1.0)) {
         r.subsets_pruned += Binomial(m - p - 1, rem - 1);
         continue;
       }
       partial.push_back(g_.candidates[p]);
       std::vector<int> sorted = partial;
       std::sort(sorted.begin(), sorted.end());
-      const ProjectedSpectrum child = SpectrumOnOnesComplement(Without(g_, full_, sorted));
-      ++r.eigen_solves;
+      const ProjectedSpectrum child = SpectrumOf(sorted, r);
       ++r.nodes;
       Expand(child, partial, p + 1, r);
       partial.pop_back();
@@ -200,7 +259,8 @@ class BranchAndBound {
   double margin_ = 0.0;      // numerical safety of every pruning test
   double resolution_ = 0.0;  // of the bisection for the multi-link bound
   TieKeeper keep_;
-  std::vector<int> warm_;  // the greedy warm start, evaluated first
+  std::vector<std::vector<int>> warm_;  // the warm starts, evaluated first, ascending each
+  Eigen::VectorXd c2_;                  // secular weights of the link at hand
 };
 
 CutResult Start(const CutGraph& g, int budget) {

@@ -90,6 +90,89 @@ TEST(SpectralBounds, DowndateIsALowerBoundWithinItsResolutionAndTheThresholdTest
   EXPECT_GT(checked, 300);
 }
 
+// Graphs whose spectra have repeated eigenvalues (unit-weight cycles and
+// complete graphs, equal-weight stars) or a zero λ₂ (two components), where
+// secular weights vanish and roots sit on poles: the downdate stays a lower
+// bound within its resolution for every link and every σ = r w.
+TEST(SpectralBounds, DowndateIsALowerBoundWithRepeatedEigenvaluesAndDisconnectedGraphs) {
+  int checked = 0;
+  double worst_above = -1.0, worst_below = 0.0;
+  for (int n = 4; n <= 9; ++n) {
+    std::vector<Graph> graphs(4, Graph{n, {}, {}});
+    for (int i = 0; i < n; ++i) {
+      graphs[0].edges.emplace_back(std::min(i, (i + 1) % n), std::max(i, (i + 1) % n));
+      for (int j = i + 1; j < n; ++j) graphs[1].edges.emplace_back(i, j);
+      if (i > 0) graphs[2].edges.emplace_back(0, i);
+      for (int j = i + 1; j < n; ++j)
+        if ((i < n / 2) == (j < n / 2)) graphs[3].edges.emplace_back(i, j);
+    }
+    for (Graph& g : graphs) {
+      g.w.assign(g.edges.size(), 1.3);
+      const Eigen::MatrixXd l = RefLaplacian(g.n, g.edges, g.w);
+      const ProjectedSpectrum s = SpectrumOnOnesComplement(l);
+      for (size_t e = 0; e < g.edges.size(); ++e) {
+        const auto [a, b] = g.edges[e];
+        for (double factor : {1.0, 2.0, 3.0}) {
+          const double sigma = factor * g.w[e];
+          const double exact = RefMinOnOnesComplement(l - EdgeLaplacian(g.n, a, b, sigma));
+          const double lb = DowndatedMinEigenvalue(s, a, b, sigma, 1e-10);
+          EXPECT_LE(lb, exact + 1e-11);
+          EXPECT_GE(lb, exact - 1e-9);
+          worst_above = std::max(worst_above, lb - exact);
+          worst_below = std::min(worst_below, lb - exact);
+          ++checked;
+        }
+      }
+    }
+  }
+  EXPECT_GT(checked, 500);
+  EXPECT_LE(worst_above, 1e-11);
+  EXPECT_GE(worst_below, -1e-9);
+}
+
+// The trace bound: whenever Σ_{f∈Q} φ_f(θ) < 1 (σ = w_f) the cut value is
+// above θ; checked at thresholds just below the cut value (where it must
+// fire for the bound to prune anything) and at random ones.
+TEST(SpectralBounds, TraceBoundNeverClaimsAValueAboveTheCutValue) {
+  std::mt19937 rng(2027);
+  int claimed = 0, checked = 0;
+  for (int trial = 0; trial < 60; ++trial) {
+    const Graph g = RandomGraph(rng, 6 + trial % 6, 0.5);
+    const Eigen::MatrixXd l = RefLaplacian(g.n, g.edges, g.w);
+    const ProjectedSpectrum s = SpectrumOnOnesComplement(l);
+    const int m = static_cast<int>(g.edges.size());
+    for (int r = 1; r <= 3 && r <= m; ++r) {
+      for (int draw = 0; draw < 8; ++draw) {
+        std::vector<int> q;
+        while (static_cast<int>(q.size()) < r) {
+          const int e = static_cast<int>(rng() % m);
+          if (std::find(q.begin(), q.end(), e) == q.end()) q.push_back(e);
+        }
+        Eigen::MatrixXd cut = l;
+        for (int e : q) cut -= EdgeLaplacian(g.n, g.edges[e].first, g.edges[e].second, g.w[e]);
+        const double exact = RefMinOnOnesComplement(cut);
+        std::uniform_real_distribution<double> below(exact - 1.0, s.lambda2());
+        for (double theta : {exact - 1e-7, exact - 1e-3, exact - 0.1, below(rng), exact + 1e-7}) {
+          if (!(theta < s.lambda2())) continue;
+          double trace = 0.0;
+          Eigen::VectorXd c2;
+          for (int e : q) {
+            SecularWeights(s, g.edges[e].first, g.edges[e].second, c2);
+            trace += SecularFunction(s.values, c2, g.w[e], theta);
+          }
+          ++checked;
+          if (trace < 1.0) {
+            ++claimed;
+            EXPECT_GT(exact, theta) << "trial " << trial << " r " << r;
+          }
+        }
+      }
+    }
+  }
+  EXPECT_GT(checked, 1000);
+  EXPECT_GT(claimed, 100);  // the bound is not vacuous
+}
+
 TEST(SpectralBounds, ConcavityBoundIsBelowAndRayleighBoundAboveTheCutValue) {
   std::mt19937 rng(99);
   int checked = 0;
