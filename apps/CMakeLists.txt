@@ -7,7 +7,7 @@ configure_file(gig/embedded_case1.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/embedded_ca
 
 # Figures and the report page of a run result (gig plot, gig report).
 add_library(gig_plot STATIC
-  gig/plot/run_data.cpp gig/plot/gnuplot.cpp gig/plot/figure.cpp gig/plot/style.cpp
+  gig/plot/run_data.cpp gig/plot/safe_text.cpp gig/plot/gnuplot.cpp gig/plot/figure.cpp gig/plot/style.cpp
   gig/plot/top_view.cpp gig/plot/fig_configuration.cpp gig/plot/fig_network.cpp
   gig/plot/fig_connectivity.cpp gig/plot/fig_animation.cpp gig/plot/fig_resilience.cpp
   gig/plot/svg_text.cpp gig/plot/render.cpp gig/plot/report_html.cpp)

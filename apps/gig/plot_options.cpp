@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "commands.h"
+#include "plot/safe_text.h"
 
 namespace po = boost::program_options;
 
@@ -46,6 +47,11 @@ void ReadFigureOptions(const std::string& figures, const std::string& size, cons
   ParseSize(size, "size", args.figure.png_width, args.figure.png_height);
   ParseSize(gif_size, "gif-size", args.figure.gif_width, args.figure.gif_height);
   if (args.figure.frame_delay_ms < 10) throw po::error("--frame-ms: expected at least 10");
+  // The unit is written on the axes: plain text only, nothing PlainText would change.
+  const std::string& unit = args.figure.length_unit;
+  if (unit.empty() || unit.size() > 16 || plot::PlainText(unit) != unit)
+    throw po::error("--unit: expected up to 16 letters, digits or plain punctuation (e.g. m, km, ft), got '" +
+                    plot::Shown(unit) + "'");
 }
 
 std::optional<int> ParsePlotCommandLine(const std::vector<std::string>& command_line,

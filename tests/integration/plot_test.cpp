@@ -241,9 +241,55 @@ std::string WriteBadRun(const std::string& name, const std::string& dir) {
     Json j = Json::parse(good);
     j["events"][1]["robots"][0] = "ugv.9";
     text = j.dump();
+  } else if (name == "deep_nesting") {
+    // Deep enough to overflow the stack of a recursive reader or writer.
+    Json j = Json::parse(good);
+    j["config"]["deep"] = "HERE";
+    text = j.dump();
+    text.replace(text.find("\"HERE\""), 6, std::string(200000, '[') + std::string(200000, ']'));
+  } else if (name == "config_not_object") {
+    Json j = Json::parse(good);
+    j["config"] = Json::array({1, 2});
+    text = j.dump();
+  } else if (name == "players_not_list") {
+    Json j = Json::parse(good);
+    j["config"]["game"]["players"] = "P1";
+    text = j.dump();
+  } else if (name == "step_number_absurd") {
+    Json j = Json::parse(good);
+    j["steps"][2]["step"] = 1000000000000000;  // would wrap around in an int
+    text = j.dump();
+  } else if (name == "number_overflow") {
+    Json j = Json::parse(good);
+    j["steps"][3]["positions"][1][0] = 12345.5;
+    text = j.dump();
+    text.replace(text.find("12345.5"), 7, "1e999");
+  } else if (name == "position_absurd") {
+    Json j = Json::parse(good);
+    j["steps"][3]["positions"][1][0] = 1e300;
+    text = j.dump();
+  } else if (name == "weight_negative") {
+    Json j = Json::parse(good);
+    j["steps"][1]["weights"][0] = -1.0;
+    text = j.dump();
+  } else if (name == "event_ends_before_start") {
+    Json j = Json::parse(good);
+    j["events"][0]["end"] = 2;
+    text = j.dump();
+  } else if (name == "gig_version_not_string") {
+    Json j = Json::parse(good);
+    j["gig_version"] = 7;
+    text = j.dump();
+  } else if (name == "not_utf8") {
+    Json j = Json::parse(good);
+    j["events"][0]["name"] = "jamXX";
+    text = j.dump();
+    text.replace(text.find("jamXX") + 3, 2, "\xff\xfe");
   }
   const std::string path = dir + "/run.json";
   std::ofstream(path, std::ios::binary) << text;
+  // Larger than any run.json read: a sparse file, so the test stays cheap.
+  if (name == "too_big") fs::resize_file(path, (std::uintmax_t{64} << 20) + 1);
   return path;
 }
 
@@ -272,7 +318,18 @@ INSTANTIATE_TEST_SUITE_P(
                       BadRun{"not_json", "not a gig run result: not valid JSON"},
                       BadRun{"empty", "the file is empty (truncated?)"},
                       BadRun{"wrong_positions", "steps[3].positions: expected 9 positions (one per robot), got 8"},
-                      BadRun{"unknown_robot_in_event", "events[1].robots[0]: no robot ugv.9 in model.robots"}),
+                      BadRun{"unknown_robot_in_event", "events[1].robots[0]: no robot ugv.9 in model.robots"},
+                      BadRun{"deep_nesting", "not a gig run result: nested deeper than 64 levels"},
+                      BadRun{"config_not_object", "config: expected an object, got array"},
+                      BadRun{"players_not_list", "config.game.players: expected a list, got string"},
+                      BadRun{"step_number_absurd", "steps[2].step: expected an integer from 0 to"},
+                      BadRun{"number_overflow", "not a gig run result: a number too large for a double (1e999)"},
+                      BadRun{"position_absurd", "steps[3].positions[1][0]: expected a finite number of magnitude"},
+                      BadRun{"weight_negative", "steps[1].weights[0]: expected a number from 0 to"},
+                      BadRun{"event_ends_before_start", "events[0].end: expected the last step, at least start (4)"},
+                      BadRun{"gig_version_not_string", "gig_version: expected a string, got number"},
+                      BadRun{"not_utf8", "not a gig run result: not valid UTF-8 at line 1, byte"},
+                      BadRun{"too_big", "larger than 64 MiB"}),
     [](const auto& info) { return info.param.name; });
 
 TEST(Plot, BadInputLeavesEarlierFiguresAsTheyWere) {

@@ -21,12 +21,12 @@ FigureScript AnimationFigure(const RunData& run, const FigureOptions& opt) {
     AddTopView(run, i, tag, true, false, fig.data, b);
     std::string title = "step " + std::to_string(s.step) + " / " + std::to_string(last) + "   λ₂ = " + Num(s.lambda2);
     if (s.lambda2_attacked) title += ", under attack " + Num(*s.lambda2_attacked);
-    if (!s.active_events.empty()) {
-      title += "\\nevents:";
-      for (const auto& e : s.active_events) title += " " + e;
-    }
-    // Double quotes so that \n breaks the line.
-    fig.body += "set title \"" + title + "\" font ',11'\n" + b.Command("plot");
+    std::string events;
+    for (const auto& e : s.active_events) events += " " + PlainText(e, 24);
+    // The names as safe literals, the line break as gnuplot's own "\n".
+    fig.body += "set title " + GpString(title) +
+                (events.empty() ? "" : " . \"\\n\" . " + GpString(PlainText("events:" + events, 80))) +
+                " font ',11'\n" + b.Command("plot");
   }
   return fig;
 }

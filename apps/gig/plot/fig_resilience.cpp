@@ -9,23 +9,25 @@ namespace gig::plot {
 
 FigureScript ResilienceFigure(const RunData& run, const EventInfo& ev, const FigureOptions&) {
   FigureScript fig;
-  std::string safe;
-  for (char c : ev.name) safe += std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_' ? c : '_';
-  fig.name = "resilience-" + safe;
+  fig.name = "resilience-" + FileStem(ev.name);  // made unique among the figures by BuildFigures
   fig.title = "Resilience to event " + ev.name + (ev.plugin.empty() ? "" : " (" + ev.plugin + ")");
   const int last = run.steps.back().step;
   const int end = std::min(ev.end.value_or(last), last);
   // steps_to_recover counts from the event's first step.
   const int recovered = ev.steps_to_recover ? std::min(last, ev.start + *ev.steps_to_recover) : last;
-  const int x0 = std::max(run.steps.front().step, ev.start - 5);
-  const int x1 = std::min(last, std::max(recovered, end) + 5);
+  // An event starting after the last step (the run ended first) shows the last steps.
+  int x0 = std::max(run.steps.front().step, std::min(ev.start, last) - 5);
+  int x1 = std::min(last, std::max({recovered, end, x0}) + 5);
   ScriptBuilder b;
   std::vector<std::string> rows;
   double ymax = ev.lambda2_before.value_or(0);
-  for (const auto& s : run.steps) {
-    if (s.step < x0 || s.step > x1) continue;
-    rows.push_back(std::to_string(s.step) + " " + Num(s.lambda2));
-    ymax = std::max(ymax, s.lambda2);
+  for (int pass = 0; pass < 2 && rows.empty(); ++pass) {
+    if (pass == 1) x0 = run.steps.front().step, x1 = last;  // no step recorded near the event: all of them
+    for (const auto& s : run.steps) {
+      if (s.step < x0 || s.step > x1) continue;
+      rows.push_back(std::to_string(s.step) + " " + Num(s.lambda2));
+      ymax = std::max(ymax, s.lambda2);
+    }
   }
   ymax = ymax > 0 ? ymax * 1.25 : 1.0;
   fig.data += b.Block("win", {Num(ev.start - 0.5) + " " + Num(ymax), Num(end + 0.5) + " " + Num(ymax)});

@@ -2,12 +2,18 @@
 
 #include <cmath>
 #include <cstdio>
+#include <stdexcept>
 
 namespace gig::plot {
 
 std::string ScriptBuilder::Block(const std::string& name, const std::vector<std::string>& rows) const {
   std::string out = "$" + name + " << EOD\n";
-  for (const auto& r : rows) out += r + "\n";
+  for (const auto& r : rows) {
+    // Rows are numbers and DataText fields: none can end the block early.
+    if (r.find_first_of("\n\r") != std::string::npos || r.rfind("EOD", 0) == 0)
+      throw std::logic_error("data block $" + name + ": a row that would end the block");
+    out += r + "\n";
+  }
   return out + "EOD\n";
 }
 
@@ -20,18 +26,6 @@ std::string ScriptBuilder::Command(const std::string& verb) const {
   std::string out = verb + " ";
   for (std::size_t i = 0; i < specs_.size(); ++i) out += (i ? ", \\\n  " : "") + specs_[i];
   return out + "\n";
-}
-
-std::string GpString(const std::string& text) {
-  std::string out = "'";
-  for (char c : text) out += c == '\'' ? std::string("''") : std::string(1, c);
-  return out + "'";
-}
-
-std::string DataText(const std::string& text) {
-  std::string out = "\"";
-  for (char c : text) out += c == '"' ? '\'' : c;
-  return out + "\"";
 }
 
 double NiceStep(double range, int max_ticks) {

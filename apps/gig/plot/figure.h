@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "run_data.h"
+#include "safe_text.h"
 
 namespace gig::plot {
 
@@ -30,7 +31,8 @@ struct FigureScript {
 // Builds a data block and the plot elements that draw from it.
 class ScriptBuilder {
  public:
-  // Starts "$name << EOD"; rows are added with Row(), closed by Block()'s end.
+  // "$name << EOD", the rows, "EOD". A row holding a line break or starting
+  // with EOD is a bug (std::logic_error): strings go in through DataText.
   std::string Block(const std::string& name, const std::vector<std::string>& rows) const;
   // One plot element; `spec` is gnuplot's text after the data ("using ... with ...").
   void Element(const std::string& spec, const std::string& label);
@@ -43,10 +45,6 @@ class ScriptBuilder {
   std::vector<std::string> specs_, labels_;
 };
 
-// Text for gnuplot inside single quotes ('' is a quote).
-std::string GpString(const std::string& text);
-// Text as a field of a data block ("..." with no inner quote).
-std::string DataText(const std::string& text);
 // A tick step of 1, 2 or 5 × 10^k giving at most `max_ticks` ticks over `range`.
 double NiceStep(double range, int max_ticks);
 // A number with enough digits for a plot.

@@ -2,9 +2,11 @@
 
 #include <unistd.h>
 
+#include <cctype>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <set>
 #include <sstream>
 
 #include "gnuplot.h"
@@ -34,6 +36,23 @@ std::string Joined(const std::vector<std::string>& names) {
   std::string out;
   for (const auto& n : names) out += (out.empty() ? "" : ", ") + n;
   return out;
+}
+
+std::string Lower(std::string s) {
+  for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return s;
+}
+
+// Two events may still give one stem (the same name twice, a hash collision,
+// names differing in case on a case-insensitive file system): later ones get
+// -2, -3, ...
+void MakeNamesUnique(std::vector<FigureScript>& figures) {
+  std::set<std::string> taken;
+  for (auto& f : figures) {
+    std::string name = f.name;
+    for (int n = 2; !taken.insert(Lower(name)).second; ++n) name = f.name + "-" + std::to_string(n);
+    f.name = name;
+  }
 }
 
 }  // namespace
@@ -66,6 +85,7 @@ std::vector<FigureScript> BuildFigures(const RunData& run, const std::vector<std
     for (const auto& ev : run.events) out.push_back(ResilienceFigure(run, ev, opt));
   if (out.empty())
     throw FigureNameError("nothing to draw: the run has no events, so no resilience figure (" + run.path + ")");
+  MakeNamesUnique(out);
   return out;
 }
 

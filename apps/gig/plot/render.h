@@ -21,7 +21,9 @@ class FigureNameError : public PlotError {
 const std::vector<std::string>& FigureNames();
 
 // Scripts for the figures named (all when empty). `resilience` stands for
-// one figure per event. Throws FigureNameError for an unknown name.
+// one figure per event (resilience-<FileStem of the event's name>). Every
+// figure gets its own name, also as a file name on a case-insensitive file
+// system. Throws FigureNameError for an unknown name.
 std::vector<FigureScript> BuildFigures(const RunData& run, const std::vector<std::string>& names,
                                        const FigureOptions& opt);
 

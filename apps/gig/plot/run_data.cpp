@@ -1,9 +1,15 @@
 #include "run_data.h"
 
+#include <algorithm>
+#include <cstdint>
+#include <cstdio>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <sstream>
+
+#include "safe_text.h"
 
 namespace gig::plot {
 
@@ -12,7 +18,14 @@ namespace {
 using Json = nlohmann::ordered_json;
 using Kind = RunFileError::Kind;
 
-// Checked access to one document, naming the key path in every error.
+std::string NumberText(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", v);
+  return buf;
+}
+
+// Checked access to one document, naming the key path in every error. The
+// only way the document is read: nothing reaches a figure unchecked.
 class Reader {
  public:
   explicit Reader(std::string file) : file_(std::move(file)) {}
@@ -21,28 +34,75 @@ class Reader {
     throw RunFileError(Kind::kMalformed, file_ + ": " + path + ": " + what);
   }
 
+  void ExpectObject(const Json& v, const std::string& path) const {
+    if (!v.is_object()) Fail(path, std::string("expected an object, got ") + v.type_name());
+  }
   const Json& Get(const Json& obj, const std::string& path, const char* key, Json::value_t type) const {
+    ExpectObject(obj, path.empty() ? "(document)" : path);
     if (!obj.contains(key)) Fail(Join(path, key), "missing");
     const Json& v = obj[key];
     if (!Is(v, type)) Fail(Join(path, key), std::string("expected ") + TypeName(type) + ", got " + v.type_name());
     return v;
   }
+  // Absent or null: nullptr.
   const Json* Optional(const Json& obj, const std::string& path, const char* key, Json::value_t type) const {
+    ExpectObject(obj, path.empty() ? "(document)" : path);
     if (!obj.contains(key) || obj[key].is_null()) return nullptr;
     return &Get(obj, path, key, type);
   }
-  double Number(const Json& obj, const std::string& path, const char* key) const {
-    return Get(obj, path, key, Json::value_t::number_float).get<double>();
+
+  // A finite number within [lo, hi].
+  double Number(const Json& v, const std::string& path, double lo, double hi) const {
+    if (!v.is_number()) Fail(path, std::string("expected a number, got ") + v.type_name());
+    const double x = v.get<double>();
+    if (!(x >= lo && x <= hi))
+      Fail(path, (lo == -hi ? "expected a finite number of magnitude at most " + NumberText(hi)
+                            : "expected a number from " + NumberText(lo) + " to " + NumberText(hi)) +
+                     ", got " + v.dump());
+    return x;
   }
-  std::optional<double> OptionalNumber(const Json& obj, const std::string& path, const char* key) const {
+  double Number(const Json& obj, const std::string& path, const char* key, double lo, double hi) const {
+    return Number(Get(obj, path, key, Json::value_t::number_float), Join(path, key), lo, hi);
+  }
+  std::optional<double> OptionalNumber(const Json& obj, const std::string& path, const char* key, double lo,
+                                       double hi) const {
     const Json* v = Optional(obj, path, key, Json::value_t::number_float);
-    return v ? std::optional<double>(v->get<double>()) : std::nullopt;
+    return v ? std::optional<double>(Number(*v, Join(path, key), lo, hi)) : std::nullopt;
   }
-  int Int(const Json& obj, const std::string& path, const char* key) const {
-    return Get(obj, path, key, Json::value_t::number_integer).get<int>();
+
+  // An integer within [lo, hi] (so that it fits an int and sums of a few do too).
+  int Int(const Json& v, const std::string& path, int lo, int hi) const {
+    if (!v.is_number_integer()) Fail(path, std::string("expected an integer, got ") + v.type_name());
+    // Non-negative integers are held unsigned, possibly above INT64_MAX.
+    const bool in_range = v.is_number_unsigned()
+                              ? v.get<std::uint64_t>() <= static_cast<std::uint64_t>(std::max(hi, 0)) &&
+                                    static_cast<std::int64_t>(v.get<std::uint64_t>()) >= lo
+                              : v.get<std::int64_t>() >= lo && v.get<std::int64_t>() <= hi;
+    if (!in_range)
+      Fail(path, "expected an integer from " + std::to_string(lo) + " to " + std::to_string(hi) + ", got " + v.dump());
+    return static_cast<int>(v.get<std::int64_t>());
+  }
+  int Int(const Json& obj, const std::string& path, const char* key, int lo, int hi) const {
+    return Int(Get(obj, path, key, Json::value_t::number_integer), Join(path, key), lo, hi);
+  }
+  std::optional<int> OptionalInt(const Json& obj, const std::string& path, const char* key, int lo, int hi) const {
+    const Json* v = Optional(obj, path, key, Json::value_t::number_integer);
+    return v ? std::optional<int>(Int(*v, Join(path, key), lo, hi)) : std::nullopt;
+  }
+
+  std::string String(const Json& v, const std::string& path) const {
+    if (!v.is_string()) Fail(path, std::string("expected a string, got ") + v.type_name());
+    return v.get<std::string>();
   }
   std::string String(const Json& obj, const std::string& path, const char* key) const {
     return Get(obj, path, key, Json::value_t::string).get<std::string>();
+  }
+  std::optional<std::string> OptionalString(const Json& obj, const std::string& path, const char* key) const {
+    const Json* v = Optional(obj, path, key, Json::value_t::string);
+    return v ? std::optional<std::string>(v->get<std::string>()) : std::nullopt;
+  }
+  bool Bool(const Json& obj, const std::string& path, const char* key) const {
+    return Get(obj, path, key, Json::value_t::boolean).get<bool>();
   }
 
   static std::string Join(const std::string& path, const char* key) {
@@ -86,8 +146,7 @@ class Parser {
 
   void Run() {
     run_.status = r_.String(doc_, "", "status");
-    if (doc_.contains("gig_version") && doc_["gig_version"].is_string())
-      run_.gig_version = doc_["gig_version"].get<std::string>();
+    run_.gig_version = r_.OptionalString(doc_, "", "gig_version").value_or("");
     Model(r_.Get(doc_, "", "model", kObject));
     const Json& steps = r_.Get(doc_, "", "steps", kArray);
     if (steps.empty()) r_.Fail("steps", "no step recorded");
@@ -95,24 +154,17 @@ class Parser {
     if (const Json* events = r_.Optional(doc_, "", "events", kArray))
       for (std::size_t i = 0; i < events->size(); ++i) Event((*events)[i], Reader::Index("events", i));
     Summary(r_.Get(doc_, "", "summary", kObject));
-    if (doc_.contains("config")) {
-      run_.config_json = doc_["config"].dump(2);
-      const Json& game = doc_["config"].value("game", Json::object());
-      if (game.is_object() && game.contains("players") && game["players"].is_array())
-        for (const Json& p : game["players"])
-          if (p.is_object() && p.contains("name") && p["name"].is_string())
-            run_.players.push_back(p["name"].get<std::string>());
-    }
+    if (const Json* config = r_.Optional(doc_, "", "config", kObject)) Config(*config);
   }
 
  private:
   void Model(const Json& model) {
     const Json& robots = r_.Get(model, "model", "robots", kArray);
     for (std::size_t i = 0; i < robots.size(); ++i) {
-      if (!robots[i].is_string()) r_.Fail(Reader::Index("model.robots", i), "expected a robot id (string)");
+      const std::string path = Reader::Index("model.robots", i);
+      if (!robots[i].is_string()) r_.Fail(path, "expected a robot id (string)");
       const std::string id = robots[i].get<std::string>();
-      if (!index_.emplace(id, static_cast<int>(i)).second)
-        r_.Fail(Reader::Index("model.robots", i), "robot " + id + " is listed twice");
+      if (!index_.emplace(id, static_cast<int>(i)).second) r_.Fail(path, "robot " + Shown(id) + " is listed twice");
       run_.robots.push_back(id);
     }
     if (run_.robots.empty()) r_.Fail("model.robots", "no robot");
@@ -122,13 +174,13 @@ class Parser {
       const std::string path = Reader::Index("model.layers", l);
       LayerInfo layer;
       layer.name = r_.String(layers[l], path, "name");
-      layer.altitude = r_.Number(layers[l], path, "altitude");
+      layer.altitude = r_.Number(layers[l], path, "altitude", -kMaxRunCoordinate, kMaxRunCoordinate);
       layer.robots = Robots(r_.Get(layers[l], path, "robots", kArray), path + ".robots");
       for (int r : layer.robots) run_.robot_layer[r] = static_cast<int>(l);
       run_.layers.push_back(std::move(layer));
     }
     for (std::size_t i = 0; i < run_.robots.size(); ++i)
-      if (run_.robot_layer[i] < 0) r_.Fail("model.layers", "robot " + run_.robots[i] + " is in no layer");
+      if (run_.robot_layer[i] < 0) r_.Fail("model.layers", "robot " + Shown(run_.robots[i]) + " is in no layer");
     const Json& links = r_.Get(model, "model", "links", kArray);
     for (std::size_t k = 0; k < links.size(); ++k) {
       const std::string path = Reader::Index("model.links", k);
@@ -136,9 +188,9 @@ class Parser {
       link.robots = Pair(r_.Get(links[k], path, "robots", kArray), path + ".robots");
       const std::string kind = r_.String(links[k], path, "kind");
       if (kind != "in-layer" && kind != "cross-layer")
-        r_.Fail(path + ".kind", "expected in-layer or cross-layer, got " + kind);
+        r_.Fail(path + ".kind", "expected in-layer or cross-layer, got " + Shown(kind));
       link.cross_layer = kind == "cross-layer";
-      link.is_protected = r_.Get(links[k], path, "protected", kBool).get<bool>();
+      link.is_protected = r_.Bool(links[k], path, "protected");
       run_.links.push_back(link);
     }
   }
@@ -146,7 +198,7 @@ class Parser {
   int Robot(const Json& v, const std::string& path) const {
     if (!v.is_string()) r_.Fail(path, "expected a robot id (string)");
     auto it = index_.find(v.get<std::string>());
-    if (it == index_.end()) r_.Fail(path, "no robot " + v.get<std::string>() + " in model.robots");
+    if (it == index_.end()) r_.Fail(path, "no robot " + Shown(v.get<std::string>()) + " in model.robots");
     return it->second;
   }
   std::vector<int> Robots(const Json& list, const std::string& path) const {
@@ -165,40 +217,38 @@ class Parser {
   }
 
   void Step(const Json& s, const std::string& path) {
-    if (!s.is_object()) r_.Fail(path, "expected an object");
+    r_.ExpectObject(s, path);
     StepData step;
-    step.step = r_.Int(s, path, "step");
+    step.step = r_.Int(s, path, "step", 0, kMaxRunStep);
     if (!run_.steps.empty() && step.step <= run_.steps.back().step)
       r_.Fail(path + ".step", "steps out of order (" + std::to_string(step.step) + " after " +
                                   std::to_string(run_.steps.back().step) + ")");
-    step.lambda2 = r_.Number(s, path, "lambda2");
-    step.lambda2_attacked = r_.OptionalNumber(s, path, "lambda2_attacked");
-    step.lambda2_greedy = r_.OptionalNumber(s, path, "lambda2_greedy");
+    step.lambda2 = r_.Number(s, path, "lambda2", -kMaxRunValue, kMaxRunValue);
+    step.lambda2_attacked = r_.OptionalNumber(s, path, "lambda2_attacked", -kMaxRunValue, kMaxRunValue);
+    step.lambda2_greedy = r_.OptionalNumber(s, path, "lambda2_greedy", -kMaxRunValue, kMaxRunValue);
     if (const Json* w = r_.Optional(s, path, "worst_attack", kArray)) step.worst_attack = Pairs(*w, path + ".worst_attack");
     const Json& pos = r_.Get(s, path, "positions", kArray);
     if (pos.size() != run_.robots.size())
       r_.Fail(path + ".positions", "expected " + std::to_string(run_.robots.size()) + " positions (one per robot), got " +
                                        std::to_string(pos.size()));
     for (std::size_t i = 0; i < pos.size(); ++i) {
-      const Json& p = pos[i];
-      if (!p.is_array() || p.size() != 3 || !p[0].is_number() || !p[1].is_number() || !p[2].is_number())
-        r_.Fail(Reader::Index(path + ".positions", i), "expected [x, y, z]");
-      step.positions.push_back({p[0].get<double>(), p[1].get<double>(), p[2].get<double>()});
+      const std::string at = Reader::Index(path + ".positions", i);
+      if (!pos[i].is_array() || pos[i].size() != 3) r_.Fail(at, "expected [x, y, z]");
+      double xyz[3];
+      for (std::size_t c = 0; c < 3; ++c)
+        xyz[c] = r_.Number(pos[i][c], Reader::Index(at, c), -kMaxRunCoordinate, kMaxRunCoordinate);
+      step.positions.push_back({xyz[0], xyz[1], xyz[2]});
     }
     if (const Json* w = r_.Optional(s, path, "weights", kArray)) {
       if (w->size() != run_.links.size())
         r_.Fail(path + ".weights", "expected " + std::to_string(run_.links.size()) + " weights (one per link), got " +
                                        std::to_string(w->size()));
-      for (std::size_t k = 0; k < w->size(); ++k) {
-        if (!(*w)[k].is_number()) r_.Fail(Reader::Index(path + ".weights", k), "expected a number");
-        step.weights.push_back((*w)[k].get<double>());
-      }
+      for (std::size_t k = 0; k < w->size(); ++k)
+        step.weights.push_back(r_.Number((*w)[k], Reader::Index(path + ".weights", k), 0, kMaxRunValue));
     }
     if (const Json* a = r_.Optional(s, path, "active_events", kArray))
-      for (std::size_t i = 0; i < a->size(); ++i) {
-        if (!(*a)[i].is_string()) r_.Fail(Reader::Index(path + ".active_events", i), "expected an event name");
-        step.active_events.push_back((*a)[i].get<std::string>());
-      }
+      for (std::size_t i = 0; i < a->size(); ++i)
+        step.active_events.push_back(r_.String((*a)[i], Reader::Index(path + ".active_events", i)));
     if (const Json* v = r_.Optional(s, path, "spoofed", kArray)) step.spoofed = Robots(*v, path + ".spoofed");
     if (const Json* v = r_.Optional(s, path, "failed", kArray)) step.failed = Robots(*v, path + ".failed");
     if (const Json* v = r_.Optional(s, path, "jammed", kArray)) step.jammed = Pairs(*v, path + ".jammed");
@@ -206,35 +256,52 @@ class Parser {
   }
 
   void Event(const Json& e, const std::string& path) {
-    if (!e.is_object()) r_.Fail(path, "expected an object");
+    r_.ExpectObject(e, path);
     EventInfo ev;
     ev.name = r_.String(e, path, "name");
-    if (const Json* p = r_.Optional(e, path, "plugin", kString)) ev.plugin = p->get<std::string>();
-    ev.start = r_.Int(e, path, "start");
-    if (e.contains("end") && !e["end"].is_null()) ev.end = r_.Int(e, path, "end");
+    ev.plugin = r_.OptionalString(e, path, "plugin").value_or("");
+    // An event may start after the last recorded step (the run ended earlier).
+    ev.start = r_.Int(e, path, "start", 0, kMaxRunStep);
+    if (const Json* end = r_.Optional(e, path, "end", Json::value_t::number_integer)) {
+      ev.end = r_.Int(*end, path + ".end", 0, kMaxRunStep);
+      if (*ev.end < ev.start)
+        r_.Fail(path + ".end", "expected the last step, at least start (" + std::to_string(ev.start) + "), got " +
+                                   std::to_string(*ev.end));
+    }
     if (const Json* v = r_.Optional(e, path, "robots", kArray)) ev.robots = Robots(*v, path + ".robots");
     if (const Json* v = r_.Optional(e, path, "links", kArray)) ev.links = Pairs(*v, path + ".links");
     if (const Json* res = r_.Optional(e, path, "resilience", kObject)) {
       const std::string rp = path + ".resilience";
-      ev.lambda2_before = r_.OptionalNumber(*res, rp, "lambda2_before");
-      ev.lambda2_min = r_.OptionalNumber(*res, rp, "lambda2_min");
-      ev.deficit = r_.OptionalNumber(*res, rp, "deficit");
-      if (res->contains("steps_to_recover") && !(*res)["steps_to_recover"].is_null())
-        ev.steps_to_recover = r_.Int(*res, rp, "steps_to_recover");
+      ev.lambda2_before = r_.OptionalNumber(*res, rp, "lambda2_before", -kMaxRunValue, kMaxRunValue);
+      ev.lambda2_min = r_.OptionalNumber(*res, rp, "lambda2_min", -kMaxRunValue, kMaxRunValue);
+      ev.deficit = r_.OptionalNumber(*res, rp, "deficit", -kMaxRunValue, kMaxRunValue);
+      ev.steps_to_recover = r_.OptionalInt(*res, rp, "steps_to_recover", 0, kMaxRunStep);
     }
     run_.events.push_back(std::move(ev));
   }
 
   void Summary(const Json& s) {
     SummaryInfo& out = run_.summary;
-    out.steps = r_.Int(s, "summary", "steps");
-    out.converged = r_.Get(s, "summary", "converged", kBool).get<bool>();
-    out.solver_failures = r_.Int(s, "summary", "solver_failures");
-    if (s.contains("solves") && s["solves"].is_number_integer()) out.solves = s["solves"].get<int>();
-    out.lambda2 = r_.OptionalNumber(s, "summary", "lambda2");
-    out.lambda2_attacked = r_.OptionalNumber(s, "summary", "lambda2_attacked");
-    out.solve_seconds = r_.OptionalNumber(s, "summary", "solve_seconds");
-    out.wall_seconds = r_.OptionalNumber(s, "summary", "wall_seconds");
+    out.steps = r_.Int(s, "summary", "steps", 0, kMaxRunStep);
+    out.converged = r_.Bool(s, "summary", "converged");
+    out.solver_failures = r_.Int(s, "summary", "solver_failures", 0, std::numeric_limits<int>::max());
+    out.solves = r_.OptionalInt(s, "summary", "solves", 0, std::numeric_limits<int>::max()).value_or(0);
+    out.lambda2 = r_.OptionalNumber(s, "summary", "lambda2", -kMaxRunValue, kMaxRunValue);
+    out.lambda2_attacked = r_.OptionalNumber(s, "summary", "lambda2_attacked", -kMaxRunValue, kMaxRunValue);
+    out.solve_seconds = r_.OptionalNumber(s, "summary", "solve_seconds", 0, kMaxRunValue);
+    out.wall_seconds = r_.OptionalNumber(s, "summary", "wall_seconds", 0, kMaxRunValue);
+  }
+
+  // The config as run: shown whole; only the players' names are read.
+  void Config(const Json& config) {
+    run_.config_json = config.dump(2);
+    const Json* game = r_.Optional(config, "config", "game", kObject);
+    if (!game) return;
+    const Json* players = r_.Optional(*game, "config.game", "players", kArray);
+    if (!players) return;
+    for (std::size_t i = 0; i < players->size(); ++i)
+      if (auto name = r_.OptionalString((*players)[i], Reader::Index("config.game.players", i), "name"))
+        run_.players.push_back(*name);
   }
 
   const Json& doc_;
@@ -260,24 +327,57 @@ int RunData::FindLink(LinkEnds ends) const {
   return -1;
 }
 
-RunData ParseRun(const std::string& text, const std::string& name) {
-  if (OnlySpace(text, 0))
-    throw RunFileError(Kind::kTruncated, name + ": the file is empty (truncated?); expected a gig run result");
-  Json doc;
+namespace {
+
+// Thrown by the parser callback past kMaxRunJsonDepth: the document is never
+// built that deep, so nothing recurses through it.
+struct TooDeep {};
+
+// Line (from 1) of byte `at` in `text`.
+std::size_t LineOf(const std::string& text, std::size_t at) {
+  return 1 + static_cast<std::size_t>(std::count(text.begin(), text.begin() + std::min(at, text.size()), '\n'));
+}
+
+Json ParseJson(const std::string& text, const std::string& name) {
+  // A multi-byte character cut at the very end is a truncated file, said below.
+  if (const std::size_t bad = FindInvalidUtf8(text); bad != std::string::npos && bad + 4 <= text.size())
+    throw RunFileError(Kind::kNotJson, name + ": not a gig run result: not valid UTF-8 at line " +
+                                           std::to_string(LineOf(text, bad)) + ", byte " + std::to_string(bad));
   try {
-    doc = Json::parse(text);
+    return Json::parse(text, [](int depth, Json::parse_event_t, Json&) {
+      if (depth > kMaxRunJsonDepth) throw TooDeep{};
+      return true;
+    });
+  } catch (const TooDeep&) {
+    throw RunFileError(Kind::kNotJson, name + ": not a gig run result: nested deeper than " +
+                                           std::to_string(kMaxRunJsonDepth) + " levels");
   } catch (const Json::parse_error& e) {
     // The parser reached the end of the text: what is there reads as the
     // beginning of a JSON document that was cut short.
     if (e.byte >= text.size() || OnlySpace(text, e.byte > 0 ? e.byte - 1 : 0))
       throw RunFileError(Kind::kTruncated, name + ": truncated: the JSON ends early (after " +
                                                std::to_string(text.size()) + " bytes)");
-    throw RunFileError(Kind::kNotJson, name + ": not a gig run result: not valid JSON (" + e.what() + ")");
+    throw RunFileError(Kind::kNotJson, name + ": not a gig run result: not valid JSON (" + Shown(e.what(), 200) + ")");
+  } catch (const Json::out_of_range& e) {
+    // nlohmann: "number overflow parsing '1e999'".
+    const std::string what = e.what();
+    const std::size_t quote = what.find('\'');
+    const std::string number = quote == std::string::npos ? "" : what.substr(quote + 1, what.rfind('\'') - quote - 1);
+    throw RunFileError(Kind::kNotJson, name + ": not a gig run result: a number too large for a double (" +
+                                           Shown(number, 40) + ")");
   }
+}
+
+}  // namespace
+
+RunData ParseRun(const std::string& text, const std::string& name) {
+  if (OnlySpace(text, 0))
+    throw RunFileError(Kind::kTruncated, name + ": the file is empty (truncated?); expected a gig run result");
+  const Json doc = ParseJson(text, name);
   if (!doc.is_object() || !doc.contains("format") || doc["format"] != "gig-run")
     throw RunFileError(Kind::kNotGigResult,
                        name + ": not a gig run result: expected a JSON object with \"format\": \"gig-run\"" +
-                           (doc.is_object() && doc.contains("format") ? ", got \"format\": " + doc["format"].dump()
+                           (doc.is_object() && doc.contains("format") ? ", got \"format\": " + Shown(doc["format"].dump())
                                                                        : std::string()));
   if (!doc.contains("format_version") || doc["format_version"] != kRunFormatVersion) {
     const std::string version = !doc.contains("gig_version") ? "an unknown version"
@@ -285,9 +385,9 @@ RunData ParseRun(const std::string& text, const std::string& name) {
                                                                  : doc["gig_version"].dump();
     const std::string format = doc.contains("format_version") ? doc["format_version"].dump() : "none";
     throw RunFileError(Kind::kOtherVersion,
-                       name + ": a result of another gig version: written by gig " + version + " with format_version " +
-                           format + "; this gig reads format_version " + std::to_string(kRunFormatVersion) +
-                           " (re-run the config with this gig)");
+                       name + ": a result of another gig version: written by gig " + Shown(version) +
+                           " with format_version " + Shown(format) + "; this gig reads format_version " +
+                           std::to_string(kRunFormatVersion) + " (re-run the config with this gig)");
   }
   RunData run;
   run.path = name;
@@ -298,10 +398,19 @@ RunData ParseRun(const std::string& text, const std::string& name) {
 RunData LoadRun(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw RunFileError(Kind::kUnreadable, path + ": cannot read the file");
-  std::ostringstream text;
-  text << in.rdbuf();
+  // Read at most one byte past the limit, so that neither a huge file nor a
+  // device without end (/dev/zero) is read whole.
+  std::string text;
+  std::vector<char> chunk(1 << 20);
+  while (in && text.size() <= kMaxRunFileBytes) {
+    in.read(chunk.data(), static_cast<std::streamsize>(chunk.size()));
+    text.append(chunk.data(), static_cast<std::size_t>(in.gcount()));
+  }
   if (in.bad()) throw RunFileError(Kind::kUnreadable, path + ": cannot read the file");
-  return ParseRun(text.str(), path);
+  if (text.size() > kMaxRunFileBytes)
+    throw RunFileError(Kind::kUnreadable, path + ": larger than " + std::to_string(kMaxRunFileBytes >> 20) +
+                                              " MiB, the most a run.json may hold");
+  return ParseRun(text, path);
 }
 
 }  // namespace gig::plot

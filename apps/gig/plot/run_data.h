@@ -3,6 +3,7 @@
 // checks the whole document first, so a figure never starts from bad data.
 #pragma once
 
+#include <cstddef>
 #include <optional>
 #include <set>
 #include <string>
@@ -34,6 +35,15 @@ class RunFileError : public Error {
 
 // The run.json format this reader understands.
 inline constexpr int kRunFormatVersion = 1;
+
+// Limits on a run.json, which is untrusted: beyond them it is refused (exit
+// status 2) before anything is drawn. Far above what a run writes (the
+// paper's case 1 is about 0.3 MB, nested 8 levels deep).
+inline constexpr std::size_t kMaxRunFileBytes = std::size_t{64} << 20;  // 64 MiB
+inline constexpr int kMaxRunJsonDepth = 64;              // nested arrays and objects
+inline constexpr int kMaxRunStep = 100'000'000;          // step numbers, event windows
+inline constexpr double kMaxRunCoordinate = 1e9;         // |x|, |y|, |z|, altitudes
+inline constexpr double kMaxRunValue = 1e12;             // |λ₂|, weights, deficits, seconds
 
 struct Point3 {
   double x = 0, y = 0, z = 0;
@@ -101,10 +111,13 @@ struct RunData {
   int FindLink(LinkEnds ends) const;
 };
 
-// Reads and checks `path`. Throws RunFileError.
+// Reads and checks `path` (at most kMaxRunFileBytes). Throws RunFileError.
 RunData LoadRun(const std::string& path);
 
-// The same for a document held in memory; `name` stands for the file.
+// The same for a document held in memory; `name` stands for the file. The
+// whole document is checked: well-formed UTF-8, nesting within
+// kMaxRunJsonDepth, every key read of the right type and range, with the
+// key path named in the error ("steps[3].positions[1][0]: ...").
 RunData ParseRun(const std::string& text, const std::string& name);
 
 }  // namespace gig::plot

@@ -7,21 +7,6 @@
 
 namespace gig::plot {
 
-std::string XmlEscape(const std::string& text) {
-  std::string out;
-  for (char c : text) {
-    switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      case '\'': out += "&#39;"; break;
-      default: out += c;
-    }
-  }
-  return out;
-}
-
 std::string LabelPlotElements(const std::string& svg, const std::vector<std::string>& labels,
                               const std::string& name) {
   static const std::regex kTitle(R"(<title>gnuplot_plot_([0-9]+)</title>)");

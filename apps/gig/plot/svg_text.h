@@ -4,6 +4,8 @@
 #include <string>
 #include <vector>
 
+#include "safe_text.h"
+
 namespace gig::plot {
 
 // Replaces the titles gnuplot gives its plot elements (gnuplot_plot_1, ...)
@@ -14,7 +16,5 @@ std::string LabelPlotElements(const std::string& svg, const std::vector<std::str
 // The <svg> element alone (no XML declaration), every id prefixed with
 // `prefix` so that several figures can live in one HTML page.
 std::string InlineSvg(const std::string& svg, const std::string& prefix);
-
-std::string XmlEscape(const std::string& text);
 
 }  // namespace gig::plot
