@@ -46,4 +46,4 @@ std::string XmlEscape(std::string_view text);
 // not UTF-8 as \xNN, cut after `max_chars` characters.
 std::string Shown(std::string_view text, std::size_t max_chars = 80);
 
-}  // namespace gig::plot
+} // namespace gig::plot
