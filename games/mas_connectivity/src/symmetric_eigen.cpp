@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "gig/error.h"
+#include "gig/native_lock.h"
 #include "single_threaded_blas.h"
 
 extern "C" void dsyevd_(const char* jobz, const char* uplo, const int* n, double* a,
@@ -20,8 +21,10 @@ namespace {
 // vectors the eigenvectors over a.
 void Dsyevd(bool vectors, int n, double* a, double* w) {
   // OpenBLAS's threads make these small solves several times slower in wall
-  // time on a busy machine (docs/performance.md).
-  const sdp::SingleThreadedBlas one_thread;
+  // time on a busy machine (docs/performance.md). Its thread count is process
+  // wide, so it is changed only under the native numerics lock.
+  const NativeNumericsLock lock;
+  const sdp::SingleThreadedBlas one_thread(lock);
   const char jobz = vectors ? 'V' : 'N', uplo = 'L';
   const int lda = std::max(1, n);
   int info = 0, lwork = -1, liwork = -1, iwork_query = 0;
