@@ -4,6 +4,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "gig/bounded_json.h"
 #include "gig/fnv1a.h"
 
 namespace gig {
@@ -14,7 +15,7 @@ Json StepsTableRecord(const std::string& csv) {
 
 std::optional<std::string> ResultPairProblem(const std::string& run_json_path,
                                              const std::string& run_json_text) {
-  const Json doc = Json::parse(run_json_text, nullptr, /*allow_exceptions=*/false);
+  const Json doc = ParseBoundedJsonOrDiscarded(run_json_text);
   if (!doc.is_object() || doc.value("format", Json()) != "gig-run" ||
       doc.value("format_version", Json()) != kRunFormatVersion)
     return std::nullopt;

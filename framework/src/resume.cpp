@@ -3,6 +3,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "gig/bounded_json.h"
 #include "gig/result_pair.h"
 
 namespace gig {
@@ -16,7 +17,7 @@ RecordedRun ReadRunToResume(const std::string& dir, const std::vector<std::strin
   std::ostringstream text;
   text << in.rdbuf();
   RecordedRun r;
-  r.run = Json::parse(text.str(), nullptr, /*allow_exceptions=*/false);
+  r.run = ParseBoundedJsonOrDiscarded(text.str());
   if (!r.run.is_object() || r.run.value("format", Json()) != "gig-run")
     throw ResumeError("cannot resume: " + path + " is not a gig run result");
   if (r.run.value("format_version", Json()) != kRunFormatVersion)

@@ -329,10 +329,6 @@ int RunData::FindLink(LinkEnds ends) const {
 
 namespace {
 
-// Thrown by the parser callback past kMaxRunJsonDepth: the document is never
-// built that deep, so nothing recurses through it.
-struct TooDeep {};
-
 // Line (from 1) of byte `at` in `text`.
 std::size_t LineOf(const std::string& text, std::size_t at) {
   return 1 + static_cast<std::size_t>(std::count(text.begin(), text.begin() + std::min(at, text.size()), '\n'));
@@ -344,11 +340,8 @@ Json ParseJson(const std::string& text, const std::string& name) {
     throw RunFileError(Kind::kNotJson, name + ": not a gig run result: not valid UTF-8 at line " +
                                            std::to_string(LineOf(text, bad)) + ", byte " + std::to_string(bad));
   try {
-    return Json::parse(text, [](int depth, Json::parse_event_t, Json&) {
-      if (depth > kMaxRunJsonDepth) throw TooDeep{};
-      return true;
-    });
-  } catch (const TooDeep&) {
+    return ParseBoundedJson(text, kMaxRunJsonDepth);
+  } catch (const JsonTooDeep&) {
     throw RunFileError(Kind::kNotJson, name + ": not a gig run result: nested deeper than " +
                                            std::to_string(kMaxRunJsonDepth) + " levels");
   } catch (const Json::parse_error& e) {

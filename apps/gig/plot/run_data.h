@@ -10,6 +10,7 @@
 #include <utility>
 #include <vector>
 
+#include "gig/bounded_json.h"
 #include "gig/error.h"
 
 namespace gig::plot {
