@@ -12,6 +12,7 @@
 
 #include "gig/bounded_json.h"
 #include "gig/error.h"
+#include "gig/result_pair.h"
 
 namespace gig::plot {
 
@@ -34,8 +35,8 @@ class RunFileError : public Error {
   Kind kind_;
 };
 
-// The run.json format this reader understands.
-inline constexpr int kRunFormatVersion = 2;
+// The run.json format this reader understands: the recorder's (gig/result_pair.h).
+using gig::kRunFormatVersion;
 
 // Limits on a run.json, which is untrusted: beyond them it is refused (exit
 // status 2) before anything is drawn. Far above what a run writes (the
