@@ -54,7 +54,7 @@ void SolveFor(benchmark::State& st, const std::string& layer) {
   auto solver = CreateFromSlot<Solver>(Plugins(), kind::kSolver, slot, nullptr);
   for (auto _ : st) {
     mas::OperatorProgram built = mas::BuildOperatorProgram(pb);
-    SolveResult r = solver->Solve(built.program);
+    SolveResult r = AsConic(*solver).Solve(built.program);
     benchmark::DoNotOptimize(r.objective);
     if (r.status != SolveStatus::kOptimal) st.SkipWithError("solver did not reach optimal");
   }

@@ -33,7 +33,7 @@ void BM_IpoptFirmAlone(benchmark::State& st) {
   const markets::MarketState s({1.0, 2.0, 3.0});
   IpoptSolver ipopt;
   for (auto _ : st) {
-    NonlinearResult r = ipopt.SolveNonlinear(markets::FirmProgram(m, s, 0));
+    NonlinearResult r = AsNonlinear(ipopt).Solve(markets::FirmProgram(m, s, 0));
     if (!IsUsable(r.status)) st.SkipWithError(r.solver_message.c_str());
     benchmark::DoNotOptimize(r.y);
   }
@@ -44,7 +44,7 @@ void BM_IpoptLeader(benchmark::State& st) {
   const markets::MarketState s({0.0, 0.0, 3.0});
   IpoptSolver ipopt;
   for (auto _ : st) {
-    NonlinearResult r = ipopt.SolveNonlinear(markets::FirmProgram(m, s, 0, 1));
+    NonlinearResult r = AsNonlinear(ipopt).Solve(markets::FirmProgram(m, s, 0, 1));
     if (!IsUsable(r.status)) st.SkipWithError(r.solver_message.c_str());
     benchmark::DoNotOptimize(r.y);
   }

@@ -61,13 +61,12 @@ void RespondOnce(benchmark::State& st, const std::string& anticipation) {
   const int budget = static_cast<int>(st.range(0));
   const Document doc = LoadDocumentString(ScaledConfig(budget, anticipation), "<scaled>");
   Composition c = Compose(Plugins(), doc);
-  PlayerNode& node = c.players[0];
   const std::unique_ptr<State> start = c.game->InitialState();
   Response r;
   for (auto _ : st) {
     // A fresh concept object per response: no warm start from a previous one.
     Composition fresh = Compose(Plugins(), doc);
-    r = fresh.players[0].subgame->Respond(*node.player, node.follower.get(), *start, *c.solver);
+    r = fresh.players[0].subgame->Respond(fresh.players[0], *start, *c.solver);
   }
   if (!IsUsable(r.solve.status)) st.SkipWithError(r.solve.solver_message.c_str());
   st.counters["alpha"] = r.value;

@@ -97,7 +97,7 @@ const Instance& Scaled(int k, bool all_attacks) {
   }
   in.built = mas::BuildOperatorProgram(pb);
   for (const char* name : {"csdp", "sdpa"}) {
-    const SolveResult r = MakeSolver(name)->Solve(in.built.program);
+    const SolveResult r = AsConic(*MakeSolver(name)).Solve(in.built.program);
     in.optimum[name] = IsUsable(r.status) ? r.objective : std::nan("");
   }
   return cache.emplace(std::make_pair(k, all_attacks), std::move(in)).first->second;
@@ -112,7 +112,7 @@ void Solve(benchmark::State& st, const std::string& solver_name, bool all_attack
     // (A virtual call into a plugin: it cannot be optimised away. Not
     // DoNotOptimize(r.objective): this libbenchmark's "+r" constraint can
     // leave a double that is read afterwards clobbered.)
-    r = solver->Solve(in.built.program);
+    r = AsConic(*solver).Solve(in.built.program);
   }
   if (!IsUsable(r.status)) {
     st.SkipWithError((solver_name + ": " + ToString(r.status) + " " + r.solver_message).c_str());

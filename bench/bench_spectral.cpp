@@ -21,6 +21,7 @@
 
 #include "bench_registry.h"
 #include "cut_search.h"
+#include "gig/attacker.h"
 #include "gig/config.h"
 #include "gig/engine.h"
 #include "gig/mas/mas_game.h"
@@ -130,9 +131,10 @@ double ThreadSeconds() {
 // The follower, timed: every call's CPU time (of this thread: the attacker
 // runs on it, with one BLAS thread) is added up. CPU rather than wall time,
 // since the machine measured on is shared.
-class TimedAttacker : public Attacker {
+class TimedAttacker : public Attacker, public ActionEvaluation {
  public:
-  explicit TimedAttacker(const Attacker& inner) : inner_(inner) {}
+  explicit TimedAttacker(const FollowerNode& inner)
+      : inner_(*inner.follower), actions_(*inner.action_set), evaluation_(*inner.evaluation) {}
   mutable double seconds = 0.0;
   mutable long calls = 0;
 
@@ -147,18 +149,20 @@ class TimedAttacker : public Attacker {
 
  public:
   std::vector<std::shared_ptr<const Action>> Actions(const State& s) const override {
-    return Timed([&] { return inner_.Actions(s); });
+    return Timed([&] { return actions_.Actions(s); });
   }
   AttackResponse BestResponse(const State& s) const override {
     ++calls;
     return Timed([&] { return inner_.BestResponse(s); });
   }
   double ValueAfter(const State& s, const Action& a) const override {
-    return Timed([&] { return inner_.ValueAfter(s, a); });
+    return Timed([&] { return evaluation_.ValueAfter(s, a); });
   }
 
  private:
-  const Attacker& inner_;
+  const Follower& inner_;
+  const FiniteActionSet& actions_;
+  const ActionEvaluation& evaluation_;
 };
 
 void BM_RobustResponse(benchmark::State& st) {
@@ -173,11 +177,12 @@ void BM_RobustResponse(benchmark::State& st) {
     st.PauseTiming();
     Composition fresh = ComposeInstance(n, disk, psi);  // no warm start from a previous response
     PlayerNode& node = fresh.players[0];
-    TimedAttacker timed(*node.follower);
+    auto timed = std::make_shared<TimedAttacker>(*node.follower);
+    node.follower = ComposeFollower(timed, "timed");
     st.ResumeTiming();
-    r = node.subgame->Respond(*node.player, &timed, *start, *fresh.solver);
-    attacker += timed.seconds;
-    calls += timed.calls;
+    r = node.subgame->Respond(node, *start, *fresh.solver);
+    attacker += timed->seconds;
+    calls += timed->calls;
     ++responses;
   }
   if (!IsUsable(r.solve.status)) st.SkipWithError(r.solve.solver_message.c_str());

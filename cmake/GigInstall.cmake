@@ -4,7 +4,7 @@
 # each into <libdir>/gig/plugins) and the CMake package config, so that out
 # of tree
 #   find_package(gig REQUIRED)
-#   gig_add_plugin(NAME my-attacker KIND attacker SOURCES my_attacker.cpp LIBS gig::mas)
+#   gig_add_plugin(NAME my-attacker KIND follower SOURCES my_attacker.cpp LIBS gig::mas)
 # builds a plugin. Installed binaries find their libraries through RPATHs
 # relative to themselves, so a prefix can be moved.
 include(GNUInstallDirs)

@@ -16,7 +16,7 @@
 #    (gig_plugin_abi, gig_plugin_manifest and, with KIND, gig_plugin_kinds);
 #  - stamped with the ABI of the gig headers it is compiled against
 #    (GIG_FRAMEWORK_ABI_VERSION, read back by the registry before anything else);
-#  - KIND (attacker, player, solver, concept, game, or a family's own kind such
+#  - KIND (follower, player, solver, concept, game, or a family's own kind such
 #    as weight; several allowed) is compiled in, and the registry refuses the
 #    library at load if its manifest declares a plugin of another kind;
 #  - its RUNPATH is the same in the build and the install tree: $ORIGIN/../..

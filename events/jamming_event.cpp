@@ -34,7 +34,7 @@ Json JammingEvent::Targets() const {
 
 Schema JammingEvent::ParamSchema() {
   Schema s;
-  s.Slot("attacker", kind::kAttacker,
+  s.Slot("attacker", kind::kFollower,
          "whose best response is cut: {plugin: jamming-exact, budget: 1, ...}")
       .Required();
   return s;
@@ -44,9 +44,15 @@ std::unique_ptr<PluginObject> JammingEvent::Create(const CreateContext& ctx) {
   AsMasGame(ctx.game, "jamming");
   if (!ctx.registry) throw PluginError("jamming needs the registry to create its attacker");
   const Params& p = ctx.params;
-  SlotSection slot = ValidateSlot(*ctx.registry, kind::kAttacker, p.Raw("attacker"),
+  SlotSection slot = ValidateSlot(*ctx.registry, kind::kFollower, p.Raw("attacker"),
                                   JoinPath(p.path(), "attacker"), p.source());
-  auto attacker = CreateFromSlot<Attacker>(*ctx.registry, kind::kAttacker, slot, ctx.game);
+  auto follower = CreateFromSlot<Follower>(*ctx.registry, kind::kFollower, slot, ctx.game);
+  auto attacker = std::dynamic_pointer_cast<Attacker>(follower);
+  if (!attacker || !follower->Properties().minimises_leader_value)
+    throw p.Error("attacker", "'" + slot.spec->name +
+                                  "' is a follower but not an attacker (one that minimises its "
+                                  "leader's value and cuts links); name an attacker, e.g. "
+                                  "jamming-exact");
   return std::make_unique<JammingEvent>(ctx.game, attacker, WindowOf(p));
 }
 

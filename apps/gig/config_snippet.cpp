@@ -120,7 +120,7 @@ std::string ConfigSnippet(const Registry& registry, const PluginInfo& info) {
   } else if (info.kind == kind::kPlayer) {
     out << "game:\n  players:\n    - name: P1\n      plugin: " << info.name << "\n";
     WriteKeys(out, registry, schema, "      ", "      ", open);
-  } else if (info.kind == kind::kAttacker) {
+  } else if (info.kind == kind::kFollower) {
     out << "game:\n  players:\n    - name: P1\n      # ... the player's own keys\n"
         << "      anticipates:\n        concept: stackelberg\n        follower:\n"
         << "          plugin: " << info.name << "\n";

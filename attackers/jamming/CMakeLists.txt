@@ -3,4 +3,4 @@ add_library(gig_jamming_impl STATIC
   jamming_attacker.cpp jamming_exact.cpp jamming_greedy.cpp)
 target_include_directories(gig_jamming_impl PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(gig_jamming_impl PUBLIC gig_mas)
-gig_add_plugin(NAME gig_jamming KIND attacker SOURCES plugin_manifest.cpp LIBS gig_jamming_impl)
+gig_add_plugin(NAME gig_jamming KIND follower SOURCES plugin_manifest.cpp LIBS gig_jamming_impl)

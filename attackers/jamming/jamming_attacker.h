@@ -18,7 +18,7 @@
 
 namespace gig::mas {
 
-class JammingAttacker : public Attacker {
+class JammingAttacker : public Attacker, public ActionEvaluation {
  public:
   JammingAttacker(std::shared_ptr<const Model> model, int budget, TargetSpec targets);
 

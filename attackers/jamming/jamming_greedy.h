@@ -21,6 +21,12 @@ class GreedyJammer : public JammingAttacker {
                bool report_gap);
 
   AttackResponse BestResponseOn(const CutGraph& graph) const override;
+  // A heuristic: its cut need not be the worst one.
+  FollowerProperties Properties() const override {
+    FollowerProperties p = JammingAttacker::Properties();
+    p.exact = false;
+    return p;
+  }
 
   static Schema ParamSchema();
   static std::unique_ptr<PluginObject> CreateOneShot(const CreateContext& ctx);

@@ -10,15 +10,15 @@ gig::Manifest BuildManifest() {
   gig::Manifest m;
   m.library = "gig-jamming";
   m.plugins.push_back(
-      gig::PluginSpec{"jamming-exact", gig::kind::kAttacker, "1.1.0",
+      gig::PluginSpec{"jamming-exact", gig::kind::kFollower, "1.1.0",
                       "jams the ψ links whose loss minimises λ₂ (branch and bound, or enumeration)",
                       ExactJammer::ParamSchema(), ExactJammer::Create});
   m.plugins.push_back(gig::PluginSpec{
-      "jamming-greedy", gig::kind::kAttacker, "1.0.0",
+      "jamming-greedy", gig::kind::kFollower, "1.0.0",
       "jams the ψ links with the largest w(u_i - u_j)^2 for the Fiedler vector u (paper §6.A)",
       GreedyJammer::ParamSchema(), GreedyJammer::CreateOneShot});
   m.plugins.push_back(gig::PluginSpec{
-      "jamming-greedy-iterative", gig::kind::kAttacker, "1.0.0",
+      "jamming-greedy-iterative", gig::kind::kFollower, "1.0.0",
       "jams one link at a time, the largest w(u_i - u_j)^2, recomputing u after each cut",
       GreedyJammer::ParamSchema(), GreedyJammer::CreateIterative});
   return m;

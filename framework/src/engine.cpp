@@ -17,14 +17,14 @@ Schema PlayerKeys() {
   Schema s;
   s.String("name", "the player's name, as recorded").Required().AsName();
   s.Int("period", "the player updates at steps that are multiples of this").Default(1).Min(1);
-  s.Any("anticipates", "none, or {concept: stackelberg, follower: {plugin: <attacker>, ...}}")
+  s.Any("anticipates", "none, or {concept: stackelberg, follower: {plugin: <follower>, ...}}")
       .Default("none");
   return s;
 }
 
 Schema AnticipationKeys() {
   Schema s;
-  s.Any("follower", "the follower anticipated: {plugin: <attacker>, ...}").Required();
+  s.Any("follower", "the follower anticipated: {plugin: <follower>, ...}").Required();
   return s;
 }
 
@@ -34,10 +34,12 @@ Schema DynamicsKeys() {
   return s;
 }
 
-// The key the framework owns in each `compare` attacker slot.
+// The key the framework owns in each `compare` follower slot.
 Schema CompareKeys() {
   Schema s;
-  s.String("name", "recorded as <value>_<name> and <name>_attack, e.g. greedy").Required().AsName();
+  s.String("name", "recorded per step as compared.<name>.{value, action}, e.g. greedy")
+      .Required()
+      .AsName();
   return s;
 }
 
@@ -65,7 +67,8 @@ std::vector<std::string> CheckControl(const Game& game, const std::vector<Player
   std::map<std::string, std::size_t> owner;
   std::vector<std::string> controlled;
   for (std::size_t i = 0; i < players.size(); ++i) {
-    for (const std::string& part : players[i].player->Controls()) {
+    if (!players[i].control) continue;
+    for (const std::string& part : players[i].control->Controls()) {
       auto [it, fresh] = owner.emplace(part, i);
       if (fresh) {
         controlled.push_back(part);
@@ -86,11 +89,22 @@ std::vector<std::string> CheckControl(const Game& game, const std::vector<Player
       throw ConfigError(path_of(i),
                         "'" + part + "' is controlled by two players, '" + players[first].name +
                             "' (" + where + ") and '" + players[i].name +
-                            "': each robot (part of the state) must have at most one player",
+                            "': each " + game.Language().part +
+                            " (part of the state) must have at most one player",
                         line_of(i), src.file);
     }
   }
-  return game.UncontrolledNotes(controlled);
+  std::vector<std::string> notes;
+  for (const PlayerNode& p : players)
+    if (!p.control)
+      notes.push_back("player '" + p.name +
+                      "' does not declare which parts of the state it controls "
+                      "(gig::StateControl): no check that it shares none with another player");
+  if (const auto* game_notes = dynamic_cast<const ControlNotes*>(&game)) {
+    const std::vector<std::string> more = game_notes->UncontrolledNotes(controlled);
+    notes.insert(notes.end(), more.begin(), more.end());
+  }
+  return notes;
 }
 
 // What each player's best response needs against what the solver solves and
@@ -101,13 +115,13 @@ void CheckFits(const std::vector<PlayerNode>& players, const std::vector<PlayerS
     const PlayerNode& node = players[i];
     const std::string who = "player '" + node.name + "' (" + slots[i].player.spec->name + ", " +
                             JoinPath("game.players", static_cast<int>(i)) + ")";
-    const ProgramClass program = node.player->BestResponseProgram();
-    if (!solver.Solves(program))
+    const ProgramClass program = node.properties.program;
+    if (solver.Family() != program)
       throw solver_slot.params.Error(
-          "plugin", "'" + solver_slot.spec->name + "' does not solve " + ToString(program) +
-                        " programs, which " + who +
-                        " solves for its best responses; choose a solver that does (gig plugins "
-                        "lists them)");
+          "plugin", "'" + solver_slot.spec->name + "' is a " + FamilyName(solver.Family()) +
+                        " solver; " + who + " solves " + ToString(program) +
+                        " programs for its best responses: choose a " + FamilyName(program) +
+                        " solver (gig plugins lists them by family)");
     if (!node.follower || !slots[i].subgame) continue;
     const std::optional<Anticipation> used = node.subgame->Uses();
     if (!used) continue;
@@ -115,10 +129,10 @@ void CheckFits(const std::vector<PlayerNode>& players, const std::vector<PlayerS
     const std::string key = sub.Has("anticipation") ? "anticipation" : "concept";
     const std::string follower = "the follower '" + slots[i].follower->spec->name + "'";
     const auto fits = [&](Anticipation a) {
-      return node.player->Understands(a) && node.follower->Offers(a);
+      return node.properties.Understands(a) && node.follower->Offers(a);
     };
     if (fits(*used)) continue;
-    std::string message = !node.player->Understands(*used)
+    std::string message = !node.properties.Understands(*used)
                               ? who + " cannot anticipate a follower through " + ToString(*used)
                               : follower + " cannot be anticipated through " + ToString(*used);
     for (Anticipation other : {Anticipation::kActionSet, Anticipation::kReaction})
@@ -170,7 +184,7 @@ void BuildEvents(const Registry& registry, const std::vector<SlotSection>& slots
                    [](auto* a, auto* b) { return a->window.start < b->window.start; });
   std::unique_ptr<State> scratch = c.game->InitialState();
   for (const auto* e : by_start) e->event->Preflight(*scratch);
-  c.dynamics->SetEvents(c.events);
+  c.schedule = EventSchedule(c.events);
 }
 
 }  // namespace
@@ -179,14 +193,18 @@ Schema TopLevelSchema() {
   Schema s;
   s.Any("model", "the game's model: {game: <game plugin>, ...}").Required();
   s.Any("game", "the top game: {concept: nash, schedule: {...}, players: [...]}").Required();
-  s.Any("solver", "the convex solver: {plugin: csdp, ...}").DefaultNode(YAML::Load("{plugin: csdp}"));
+  s.Any("solver",
+        "the solver of the players' programs: {plugin: <solver>, ...}; default: the default "
+        "solver of the family of programs the game's players solve (conic: csdp, nonlinear: "
+        "ipopt)")
+      .DefaultNode(YAML::Load("~"));
   s.Any("events", "attacks that really happen during the run").DefaultNode(YAML::Load("[]"));
   s.Any("compare",
-        "more attackers recorded at every step beside the assessed one, each "
-        "{name: <name>, plugin: <attacker>, ...}: <value>_<name> and <name>_attack")
+        "more followers recorded at every step beside the assessed one, each "
+        "{name: <name>, plugin: <follower>, ...}: compared.<name>.{value, action}")
       .DefaultNode(YAML::Load("[]"));
   s.Any("assess",
-        "the attacker whose best response is recorded at every step: {plugin: <attacker>, ...}; "
+        "the follower whose best response is recorded at every step: {plugin: <follower>, ...}; "
         "default: the first follower a player anticipates")
       .DefaultNode(YAML::Load("~"));
   return s;
@@ -203,14 +221,13 @@ Composition Compose(const Registry& registry, const Document& document) {
   const Schema dyn_keys = DynamicsKeys();
   SlotSection dynamics =
       ValidateSlot(registry, kind::kConcept, top["game"], "game", src, "concept", &dyn_keys);
-  SlotSection solver = ValidateSlot(registry, kind::kSolver, top["solver"], "solver", src);
   std::optional<SlotSection> assess;
   if (top["assess"] && !top["assess"].IsNull())
-    assess = ValidateSlot(registry, kind::kAttacker, top["assess"], "assess", src);
+    assess = ValidateSlot(registry, kind::kFollower, top["assess"], "assess", src);
 
   const YAML::Node compare = top["compare"];
   if (!compare.IsSequence())
-    throw ConfigError("compare", "expected a list of attackers, [{name: ..., plugin: ...}, ...]",
+    throw ConfigError("compare", "expected a list of followers, [{name: ..., plugin: ...}, ...]",
                       LineOf(compare), src.file);
   std::vector<SlotSection> compare_slots;
   const Schema compare_keys = CompareKeys();
@@ -218,15 +235,14 @@ Composition Compose(const Registry& registry, const Document& document) {
   for (std::size_t i = 0; i < compare.size(); ++i) {
     const std::string path = JoinPath("compare", static_cast<int>(i));
     compare_slots.push_back(
-        ValidateSlot(registry, kind::kAttacker, compare[i], path, src, "plugin", &compare_keys));
+        ValidateSlot(registry, kind::kFollower, compare[i], path, src, "plugin", &compare_keys));
     const std::string name = compare_slots.back().params.GetString("name");
     const bool word = !name.empty() && std::all_of(name.begin(), name.end(), [](unsigned char ch) {
       return std::isalnum(ch) || ch == '_';
     });
-    if (!word || name == "attacked")
+    if (!word)
       throw compare_slots.back().params.Error(
-          "name", "expected a name of letters, digits and '_' other than 'attacked', got '" +
-                      name + "'");
+          "name", "expected a name of letters, digits and '_', got '" + name + "'");
     if (!compare_names.insert(name).second)
       throw compare_slots.back().params.Error("name", "'" + name + "' is used twice in compare");
   }
@@ -266,7 +282,7 @@ Composition Compose(const Registry& registry, const Document& document) {
                           LineOf(ant), src.file);
       ps.subgame = ValidateSlot(registry, kind::kConcept, ant, apath, src, "concept",
                                 &anticipation_keys);
-      ps.follower = ValidateSlot(registry, kind::kAttacker, ps.subgame->normalized["follower"],
+      ps.follower = ValidateSlot(registry, kind::kFollower, ps.subgame->normalized["follower"],
                                  JoinPath(apath, "follower"), src);
       ps.subgame->normalized["follower"] = ps.follower->normalized;
     }
@@ -275,9 +291,17 @@ Composition Compose(const Registry& registry, const Document& document) {
     player_slots.push_back(std::move(ps));
   }
 
-  // 2. Build. The game first: players and attackers are made for it.
+  // 2. Build. The game first: players and followers are made for it, and
+  // its class of programs names the default solver.
   c.game = CreateFromSlot<Game>(registry, kind::kGame, model, nullptr);
   plugins.push_back(PluginRecord(registry, *model.spec));
+  YAML::Node solver_node = top["solver"];
+  if (!solver_node || solver_node.IsNull()) {
+    solver_node = YAML::Node(YAML::NodeType::Map);
+    solver_node["plugin"] = registry.DefaultSolver(FamilyName(c.game->Properties().programs),
+                                                   "solver", src.file);
+  }
+  SlotSection solver = ValidateSlot(registry, kind::kSolver, solver_node, "solver", src);
   c.dynamics = std::dynamic_pointer_cast<DynamicsConcept>(
       CreateFromSlot<PluginObject>(registry, kind::kConcept, dynamics, c.game));
   if (!c.dynamics)
@@ -287,10 +311,9 @@ Composition Compose(const Registry& registry, const Document& document) {
                       LineOf(top["game"]["concept"]), src.file);
   plugins.push_back(PluginRecord(registry, *dynamics.spec));
   for (auto& ps : player_slots) {
-    PlayerNode node;
-    node.name = ps.player.params.GetString("name");
-    node.period = ps.player.params.GetInt("period");
-    node.player = CreateFromSlot<Player>(registry, kind::kPlayer, ps.player, c.game);
+    PlayerNode node = ComposePlayer(ps.player.params.GetString("name"),
+                                    ps.player.params.GetInt("period"),
+                                    CreateFromSlot<Player>(registry, kind::kPlayer, ps.player, c.game));
     plugins.push_back(PluginRecord(registry, *ps.player.spec));
     if (ps.subgame) {
       node.subgame = std::dynamic_pointer_cast<SubgameConcept>(
@@ -299,17 +322,19 @@ Composition Compose(const Registry& registry, const Document& document) {
         throw ps.subgame->params.Error(
             "concept", "'" + ps.subgame->spec->name +
                            "' runs a top game, not a player's subgame (use e.g. stackelberg)");
-      node.follower = CreateFromSlot<Attacker>(registry, kind::kAttacker, *ps.follower, c.game);
+      node.follower = ComposeFollower(
+          CreateFromSlot<Follower>(registry, kind::kFollower, *ps.follower, c.game),
+          ps.follower->spec->name);
       plugins.push_back(PluginRecord(registry, *ps.subgame->spec));
       plugins.push_back(PluginRecord(registry, *ps.follower->spec));
-      if (!c.assessor) c.assessor = node.follower;
+      if (!c.assessor) c.assessor = node.follower->follower;
     } else {
       // A player that anticipates nothing still needs a subgame concept:
       // plain best response, i.e. the leader alone.
       struct Alone : SubgameConcept {
-        Response Respond(Player& leader, const Attacker*, const State& state,
+        Response Respond(const PlayerNode& leader, const State& state,
                          Solver& solver) override {
-          return leader.BestResponse(state, {}, solver);
+          return leader.player->BestResponse(state, {}, solver);
         }
       };
       node.subgame = std::make_shared<Alone>();
@@ -317,15 +342,16 @@ Composition Compose(const Registry& registry, const Document& document) {
     c.players.push_back(std::move(node));
   }
   if (assess) {
-    // An attacker of its own, e.g. to see how a design that anticipates
+    // A follower of its own, e.g. to see how a design that anticipates
     // nothing fares under attack.
-    c.assessor = CreateFromSlot<Attacker>(registry, kind::kAttacker, *assess, c.game);
+    c.assessor = CreateFromSlot<Follower>(registry, kind::kFollower, *assess, c.game);
     plugins.push_back(PluginRecord(registry, *assess->spec));
   }
   c.notes = CheckControl(*c.game, c.players, player_slots, src);
   for (const auto& slot : compare_slots) {
     c.compared.push_back(
-        {slot.params.GetString("name"), CreateFromSlot<Attacker>(registry, kind::kAttacker, slot, c.game)});
+        {slot.params.GetString("name"),
+         CreateFromSlot<Follower>(registry, kind::kFollower, slot, c.game)});
     plugins.push_back(PluginRecord(registry, *slot.spec));
   }
   c.solver = CreateFromSlot<Solver>(registry, kind::kSolver, solver, nullptr);

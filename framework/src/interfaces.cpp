@@ -1,23 +1,18 @@
 // Out-of-line destructors: the key functions that make the framework library
 // the one home of each interface's vtable and type_info (see plugin_object.h).
+// Also the small helpers that query the interfaces' capabilities.
 #include "gig/attacker.h"
 #include "gig/concept.h"
 #include "gig/error.h"
 #include "gig/event.h"
+#include "gig/follower.h"
 #include "gig/game.h"
+#include "gig/interface_version.h"
 #include "gig/player.h"
 #include "gig/plugin_object.h"
-#include "gig/reaction.h"
 #include "gig/solver.h"
 
 namespace gig {
-
-std::unique_ptr<State> Player::AnticipatedState(const State& state,
-                                                const Response& response) const {
-  std::unique_ptr<State> next = state.Clone();
-  if (response.move) response.move->ApplyTo(*next);
-  return next;
-}
 
 const char* ToString(Anticipation anticipation) {
   switch (anticipation) {
@@ -27,8 +22,67 @@ const char* ToString(Anticipation anticipation) {
   return "unknown";
 }
 
-double Attacker::ValueAfter(const State&, const Action&) const {
-  throw Error("this attacker cannot evaluate a given action (ValueAfter)");
+std::string Describe(const FollowerProperties& p) {
+  std::string s;
+  const auto add = [&s](const char* word) { s += (s.empty() ? "" : ", ") + std::string(word); };
+  if (p.finite_actions) add("finite actions");
+  if (p.reaction) add("reaction");
+  add(p.minimises_leader_value ? "zero-sum" : "own objective");
+  add(p.exact ? "exact" : "heuristic");
+  return s;
+}
+
+FollowerNode ComposeFollower(std::shared_ptr<Follower> follower, const std::string& plugin) {
+  FollowerNode node;
+  node.properties = follower->Properties();
+  node.action_set = dynamic_cast<const FiniteActionSet*>(follower.get());
+  node.reaction = dynamic_cast<const ReactionFunction*>(follower.get());
+  node.evaluation = dynamic_cast<const ActionEvaluation*>(follower.get());
+  const auto disagree = [&](const char* property, bool declared, const char* capability) {
+    throw PluginError("follower '" + plugin + "' declares " + property + " = " +
+                      (declared ? "true" : "false") + " but " +
+                      (declared ? "does not implement " : "implements ") + capability +
+                      " (fix the plugin: its Properties() and its interfaces must agree)");
+  };
+  if (node.properties.finite_actions != (node.action_set != nullptr))
+    disagree("finite_actions", node.properties.finite_actions, "gig::FiniteActionSet");
+  if (node.properties.reaction != (node.reaction != nullptr))
+    disagree("reaction", node.properties.reaction, "gig::ReactionFunction");
+  node.follower = std::move(follower);
+  return node;
+}
+
+PlayerNode ComposePlayer(std::string name, int period, std::shared_ptr<Player> player) {
+  PlayerNode node;
+  node.name = std::move(name);
+  node.period = period;
+  node.properties = player->Properties();
+  node.control = dynamic_cast<const StateControl*>(player.get());
+  node.anticipation_model = dynamic_cast<const AnticipationModel*>(player.get());
+  node.player = std::move(player);
+  return node;
+}
+
+std::unique_ptr<State> AnticipatedStateOf(const AnticipationModel* model, const State& state,
+                                          const Response& response) {
+  if (model) return model->AnticipatedState(state, response);
+  std::unique_ptr<State> next = state.Clone();
+  if (response.move) response.move->ApplyTo(*next);
+  return next;
+}
+
+std::shared_ptr<const Move> ScaledOrStay(const std::shared_ptr<const Move>& move, double factor) {
+  const auto* scalable = dynamic_cast<const ScalableMove*>(move.get());
+  return scalable ? scalable->Scaled(factor) : nullptr;
+}
+
+GameLanguage Game::Language() const {
+  GameLanguage l;
+  l.value_symbol = ValueName();
+  l.value_name = ValueName();
+  l.follower_action = "action";
+  l.part = "part";
+  return l;
 }
 
 PluginObject::~PluginObject() = default;
@@ -38,21 +92,24 @@ PluginError::~PluginError() = default;
 SolverError::~SolverError() = default;
 State::~State() = default;
 Move::~Move() = default;
+ScalableMove::~ScalableMove() = default;
 Action::~Action() = default;
 Game::~Game() = default;
+ControlNotes::~ControlNotes() = default;
+Follower::~Follower() = default;
+FiniteActionSet::~FiniteActionSet() = default;
+ReactionFunction::~ReactionFunction() = default;
+ActionEvaluation::~ActionEvaluation() = default;
 Attacker::~Attacker() = default;
 Player::~Player() = default;
+StateControl::~StateControl() = default;
+AnticipationModel::~AnticipationModel() = default;
 Solver::~Solver() = default;
+ConicSolver::~ConicSolver() = default;
+NonlinearSolver::~NonlinearSolver() = default;
 SubgameConcept::~SubgameConcept() = default;
 RunObserver::~RunObserver() = default;
 DynamicsConcept::~DynamicsConcept() = default;
-ReactiveFollower::~ReactiveFollower() = default;
 Event::~Event() = default;
-
-std::vector<std::string> Player::Controls() const { return {}; }
-std::shared_ptr<const Move> Move::Scaled(double) const { return nullptr; }
-std::vector<std::string> Game::UncontrolledNotes(const std::vector<std::string>&) const {
-  return {};
-}
 
 }  // namespace gig

@@ -49,7 +49,10 @@ PluginIndex IndexOf(const Manifest& manifest, const std::string& library_file) {
   index.abi = manifest.abi_version;
   for (const PluginSpec& spec : manifest.plugins) {
     if (spec.name.empty() || spec.kind.empty() || !spec.factory) continue;
-    index.plugins.push_back({spec.name, spec.kind, spec.version, spec.summary, manifest.abi_version});
+    const int version =
+        spec.interface_version != 0 ? spec.interface_version : interface_version::Of(spec.kind);
+    index.plugins.push_back({spec.name, spec.kind, spec.version, spec.summary, version,
+                             spec.family, spec.family_default});
   }
   std::sort(index.plugins.begin(), index.plugins.end(),
             [](const IndexedPlugin& a, const IndexedPlugin& b) { return a.name < b.name; });
@@ -94,7 +97,10 @@ PluginIndex ReadPluginIndex(const std::string& path) {
     // A plugin may leave its version and summary empty.
     if (item.contains("version") && item["version"].is_string()) plugin.version = item["version"];
     if (item.contains("summary") && item["summary"].is_string()) plugin.summary = item["summary"];
-    plugin.abi = IntField(item, "abi", where, path);
+    plugin.interface_version = IntField(item, "interface", where, path);
+    if (item.contains("family") && item["family"].is_string()) plugin.family = item["family"];
+    if (item.contains("family_default") && item["family_default"].is_boolean())
+      plugin.family_default = item["family_default"];
     index.plugins.push_back(std::move(plugin));
   }
   return index;
@@ -104,7 +110,8 @@ void WritePluginIndex(const PluginIndex& index, const std::string& path) {
   nlohmann::ordered_json plugins = nlohmann::ordered_json::array();
   for (const IndexedPlugin& p : index.plugins)
     plugins.push_back(nlohmann::ordered_json{{"name", p.name}, {"kind", p.kind}, {"version", p.version},
-                       {"abi", p.abi}, {"summary", p.summary}});
+                       {"interface", p.interface_version}, {"family", p.family},
+                       {"family_default", p.family_default}, {"summary", p.summary}});
   const nlohmann::ordered_json json = {{"gig_plugin_index", index.format},
                      {"library", index.library},
                      {"abi", index.abi},
@@ -135,9 +142,15 @@ std::string IndexDifference(const PluginIndex& index, const PluginIndex& library
     if (listed.version != actual->version)
       return "the index lists plugin '" + listed.name + "' version " + listed.version +
              ", the library's is " + actual->version;
-    if (listed.abi != actual->abi)
-      return "the index lists plugin '" + listed.name + "' with ABI " + std::to_string(listed.abi) +
-             ", the library's has ABI " + std::to_string(actual->abi);
+    if (listed.interface_version != actual->interface_version)
+      return "the index lists plugin '" + listed.name + "' with " + listed.kind +
+             " interface version " + std::to_string(listed.interface_version) +
+             ", the library's has " + std::to_string(actual->interface_version);
+    if (listed.family != actual->family || listed.family_default != actual->family_default)
+      return "the index lists plugin '" + listed.name + "' in family '" + listed.family +
+             "', the library's is in '" + actual->family + "'";
+    if (listed.summary != actual->summary)
+      return "the index lists plugin '" + listed.name + "' with another summary than the library's";
   }
   for (const IndexedPlugin& actual : library.plugins)
     if (!find(index, actual.name))

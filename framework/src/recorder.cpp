@@ -34,8 +34,7 @@ std::string Number(const Json& obj, const std::string& key) {
 Json OrNull(const std::optional<double>& v) { return v ? Json(*v) : Json(nullptr); }
 
 // The resilience figures of an event on the per-step series `key`.
-Json ResilienceOf(const Json& steps, const std::string& key, const std::string& value_name,
-                  const EventWindow& window) {
+Json ResilienceOf(const Json& steps, const std::string& key, const EventWindow& window) {
   std::vector<double> values;
   for (const auto& s : steps) {
     if (!s.contains(key) || !s[key].is_number()) return nullptr;
@@ -43,8 +42,8 @@ Json ResilienceOf(const Json& steps, const std::string& key, const std::string& 
   }
   const Resilience r = MeasureResilience(values, window);
   Json j = Json::object();
-  j[value_name + "_before"] = OrNull(r.before);
-  j[value_name + "_min"] = OrNull(r.minimum);
+  j["value_before"] = OrNull(r.before);
+  j["value_min"] = OrNull(r.minimum);
   j["steps_to_recover"] = r.steps_to_recover ? Json(*r.steps_to_recover) : Json(nullptr);
   j["deficit"] = r.deficit;
   return j;
@@ -69,15 +68,19 @@ void RunRecorder::OnStep(int step, const State& state, const std::vector<MoveRec
   Json described = game.Describe(state);
   s[value_name] = described[value_name];
   if (composition_.assessor) {
-    AttackResponse worst = composition_.assessor->BestResponse(state);
-    s[value_name + "_attacked"] = worst.value;
-    s["worst_attack"] = worst.action ? worst.action->ToJson() : Json::array();
-    if (!worst.details.is_null()) s["attack_details"] = worst.details;
+    const FollowerResponse reply = composition_.assessor->BestResponse(state);
+    s["follower_value"] = reply.value;
+    s["follower_action"] = reply.action ? reply.action->ToJson() : Json::array();
+    if (!reply.details.is_null()) s["follower_details"] = reply.details;
   }
-  for (const auto& c : composition_.compared) {
-    const AttackResponse r = c.attacker->BestResponse(state);
-    s[value_name + "_" + c.name] = r.value;
-    s[c.name + "_attack"] = r.action ? r.action->ToJson() : Json::array();
+  if (!composition_.compared.empty()) {
+    Json compared = Json::object();
+    for (const auto& c : composition_.compared) {
+      const FollowerResponse r = c.follower->BestResponse(state);
+      compared[c.name] = Json{{"value", r.value},
+                              {"action", r.action ? r.action->ToJson() : Json::array()}};
+    }
+    s["compared"] = compared;
   }
   for (auto it = described.begin(); it != described.end(); ++it)
     if (it.key() != value_name) s[it.key()] = it.value();
@@ -97,7 +100,7 @@ void RunRecorder::OnStep(int step, const State& state, const std::vector<MoveRec
       j["reason"] = "nothing moved since its last update";
     } else {
       const Response& r = m.response;
-      j["alpha"] = r.value;
+      j["value"] = r.value;
       j["status"] = ToString(r.solve.status);
       j["solver_code"] = r.solve.solver_code;
       j["solver_message"] = r.solve.solver_message;
@@ -149,14 +152,14 @@ Json RunRecorder::WithoutTimings(Json step) {
 void RunRecorder::AddTableRow(const Json& s, const State& state) {
   const Game& game = *composition_.game;
   const std::string value_name = game.ValueName();
-  const std::string attacked_key = value_name + "_attacked";
-  std::vector<std::string> header{"step", value_name, attacked_key, "worst_attack", "moved"};
+  std::vector<std::string> header{"step", value_name, "follower_value", "follower_action", "moved"};
   std::string moved;
   for (const auto& m : s["moves"])
     if (!m.value("skipped", false)) moved += (moved.empty() ? "" : "+") + m["player"].get<std::string>();
   std::vector<std::string> row{std::to_string(s["step"].get<int>()), Number(s, value_name),
-                               Number(s, attacked_key),
-                               s.contains("worst_attack") ? s["worst_attack"].dump() : "", moved};
+                               Number(s, "follower_value"),
+                               s.contains("follower_action") ? s["follower_action"].dump() : "",
+                               moved};
   if (!composition_.events.empty()) {
     header.push_back("active_events");
     std::string active;
@@ -164,13 +167,13 @@ void RunRecorder::AddTableRow(const Json& s, const State& state) {
     row.push_back(active);
   }
   for (const auto& p : composition_.players) {
-    header.insert(header.end(), {p.name + ".alpha", p.name + ".status", p.name + ".iterations",
+    header.insert(header.end(), {p.name + ".value", p.name + ".status", p.name + ".iterations",
                                  p.name + ".seconds"});
     const Json* mine = nullptr;
     for (const auto& m : s["moves"])
       if (m["player"] == p.name && !m.value("skipped", false)) mine = &m;
     if (mine) {
-      row.insert(row.end(), {Number(*mine, "alpha"), (*mine)["status"].get<std::string>(),
+      row.insert(row.end(), {Number(*mine, "value"), (*mine)["status"].get<std::string>(),
                              std::to_string((*mine)["iterations"].get<int>()), Number(*mine, "seconds")});
     } else {
       row.insert(row.end(), {"", "", "", ""});
@@ -194,6 +197,12 @@ Json RunRecorder::Result(const RunOutcome& outcome, double wall_seconds,
   r["status"] = status;
   r["config"] = composition_.config;
   r["plugins"] = composition_.plugins;
+  r["value_name"] = value_name;
+  const GameLanguage language = composition_.game->Language();
+  r["language"] = Json{{"value_symbol", language.value_symbol},
+                       {"value_name", language.value_name},
+                       {"follower_action", language.follower_action},
+                       {"part", language.part}};
   r["model"] = composition_.game->DescribeModel();
   r["notes"] = composition_.notes;
   Json summary = Json::object();
@@ -205,9 +214,9 @@ Json RunRecorder::Result(const RunOutcome& outcome, double wall_seconds,
   if (!steps_.empty()) {
     const Json& last = steps_.back();
     summary[value_name] = last[value_name];
-    if (last.contains(value_name + "_attacked")) {
-      summary[value_name + "_attacked"] = last[value_name + "_attacked"];
-      summary["worst_attack"] = last["worst_attack"];
+    if (last.contains("follower_value")) {
+      summary["follower_value"] = last["follower_value"];
+      summary["follower_action"] = last["follower_action"];
     }
   }
   double solve_seconds = 0.0;
@@ -243,11 +252,10 @@ Json RunRecorder::Result(const RunOutcome& outcome, double wall_seconds,
       j["end"] = e.window.end < 0 ? Json(nullptr) : Json(e.window.end);
       const Json targets = e.event->Targets();
       for (auto it = targets.begin(); it != targets.end(); ++it) j[it.key()] = it.value();
-      j["resilience"] = ResilienceOf(steps_, value_name, value_name, e.window);
-      // The same figures for the value under the worst anticipated attack.
+      j["resilience"] = ResilienceOf(steps_, value_name, e.window);
+      // The same figures for the value once the assessed follower has acted.
       if (composition_.assessor)
-        j["resilience_attacked"] =
-            ResilienceOf(steps_, value_name + "_attacked", value_name, e.window);
+        j["resilience_follower"] = ResilienceOf(steps_, "follower_value", e.window);
       events.push_back(j);
     }
     r["events"] = events;

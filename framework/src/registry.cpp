@@ -62,6 +62,17 @@ struct Registry::Entry {
 
 namespace {
 
+// Why a plugin of `kind` built against interface `version` cannot be used
+// here ("" when it can). A family's own kind (Of() = 0) is checked when it is
+// created (Registry::Create); 0 = stamped by this gig (a static manifest).
+std::string StaleInterface(const std::string& name, const std::string& kind, int version) {
+  const int ours = interface_version::Of(kind);
+  if (ours == 0 || version == 0 || version == ours) return "";
+  return "plugin '" + name + "' was built against version " + std::to_string(version) +
+         " of gig's " + kind + " interface, this gig has version " + std::to_string(ours) +
+         ": rebuild it against this gig";
+}
+
 // A canonical spelling for a path that may not exist.
 std::string Canonical(const std::string& path) {
   boost::system::error_code ec;
@@ -381,9 +392,7 @@ void Registry::DiscoverLibrary(const std::string& path) {
     return;
   }
   const int ours = GIG_FRAMEWORK_ABI_VERSION;
-  int theirs = index.abi;
-  for (const IndexedPlugin& plugin : index.plugins)
-    if (plugin.abi != ours) theirs = plugin.abi;
+  const int theirs = index.abi;
   if (theirs != ours) {
     problems_.push_back(canonical + " was built for gig framework ABI " + std::to_string(theirs) +
                         ", this gig has ABI " + std::to_string(ours) +
@@ -398,6 +407,11 @@ void Registry::DiscoverLibrary(const std::string& path) {
   library->index = std::move(index);
   files_.emplace(canonical, library);
   for (const IndexedPlugin& plugin : library->index.plugins) {
+    if (const std::string stale = StaleInterface(plugin.name, plugin.kind, plugin.interface_version);
+        !stale.empty()) {
+      problems_.push_back(stale + " (" + canonical + ", as its index says; not usable)");
+      continue;
+    }
     auto found = entries_.find(plugin.name);
     if (found != entries_.end()) {
       if (found->second->library != library.get())
@@ -410,6 +424,8 @@ void Registry::DiscoverLibrary(const std::string& path) {
     entry->info.kind = plugin.kind;
     entry->info.version = plugin.version;
     entry->info.summary = plugin.summary;
+    entry->info.family = plugin.family;
+    entry->info.family_default = plugin.family_default;
     entry->info.library_path = canonical;
     entry->library = library.get();
     entries_.emplace(plugin.name, std::move(entry));
@@ -503,6 +519,11 @@ void Registry::Register(const Manifest& manifest, const std::string& origin,
           (spec.name.empty() ? "" : " ('" + spec.name + "')"));
       continue;
     }
+    if (const std::string stale = StaleInterface(spec.name, spec.kind, spec.interface_version);
+        !stale.empty()) {
+      problems_.push_back(stale + " (" + origin + "; not usable)");
+      continue;
+    }
     auto found = entries_.find(spec.name);
     if (found != entries_.end()) {
       problems_.push_back("plugin '" + spec.name + "' in " + origin +
@@ -514,6 +535,8 @@ void Registry::Register(const Manifest& manifest, const std::string& origin,
     entry->info.kind = spec.kind;
     entry->info.version = spec.version;
     entry->info.summary = spec.summary;
+    entry->info.family = spec.family;
+    entry->info.family_default = spec.family_default;
     entry->info.library_path = origin;
     entry->info.schema = &spec.schema;
     entry->spec = &spec;
@@ -652,6 +675,38 @@ void Registry::ThrowWrongKind(const std::string& name,
   throw PluginError("plugin '" + name + "' (" + library + ") declares kind '" +
                     kind + "' but its factory made an object that is not " +
                     WithArticle(kind) + ": fix the plugin's manifest");
+}
+
+void Registry::CheckInterface(const std::string& name, int expected) const {
+  auto found = entries_.find(name);
+  if (found == entries_.end()) return;  // CreateObject reports the unknown name
+  EnsureLoaded(*found->second);
+  const int theirs = found->second->spec->interface_version;
+  if (theirs != 0 && theirs != expected)
+    throw PluginError("plugin '" + name + "' (" + found->second->info.library_path +
+                      ") was built against version " + std::to_string(theirs) + " of its " +
+                      found->second->info.kind + " interface, this gig has version " +
+                      std::to_string(expected) + ": rebuild it against this gig");
+}
+
+std::string Registry::DefaultSolver(const std::string& family, const std::string& path,
+                                    const std::string& file) const {
+  std::vector<std::string> defaults, members;
+  for (const auto& [name, entry] : entries_) {
+    if (entry->info.kind != kind::kSolver || entry->info.family != family) continue;
+    members.push_back(name);
+    if (entry->info.family_default) defaults.push_back(name);
+  }
+  if (defaults.size() == 1) return defaults.front();
+  if (defaults.empty())
+    throw ConfigError(path, "no solver of the " + family + " family is installed as its default" +
+                                (members.empty() ? "" : " (name one: " + Join(members) + ")") +
+                                "; name one, e.g. solver: {plugin: <name>}",
+                      -1, file);
+  throw ConfigError(path, "several " + family + " solvers say they are the default (" +
+                              Join(defaults) + "); name one, e.g. solver: {plugin: " +
+                              defaults.front() + "}",
+                    -1, file);
 }
 
 }  // namespace gig

@@ -64,7 +64,8 @@ RunReport Execute(Composition& composition, const OutputFolder* folder, const Ru
   };
   RunReport report;
   try {
-    report.outcome = composition.dynamics->Run(composition.players, *state, *solver, observer);
+    report.outcome = composition.dynamics->Run(composition.players, *state, *solver,
+                                               composition.schedule, observer);
   } catch (const Interrupted& e) {
     report.stopped_by = e.signal();
     report.result = recorder.Result(report.outcome, elapsed(), "interrupted");

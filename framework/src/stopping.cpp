@@ -6,21 +6,34 @@ namespace gig {
 
 namespace {
 
-class Stoppable : public Solver {
+// The same solver, of the same family, checking the flag before every solve.
+class StoppableConic : public ConicSolver {
  public:
-  Stoppable(std::shared_ptr<Solver> inner, const StopFlag* flag)
-      : inner_(std::move(inner)), flag_(flag) {}
+  StoppableConic(std::shared_ptr<Solver> inner, const StopFlag* flag)
+      : holder_(std::move(inner)), inner_(AsConic(*holder_)), flag_(flag) {}
   SolveResult Solve(const ConvexProgram& program) override {
     ThrowIfStopRequested(flag_);
-    return inner_->Solve(program);
-  }
-  NonlinearResult SolveNonlinear(const NonlinearProgram& program) override {
-    ThrowIfStopRequested(flag_);
-    return inner_->SolveNonlinear(program);
+    return inner_.Solve(program);
   }
 
  private:
-  std::shared_ptr<Solver> inner_;
+  std::shared_ptr<Solver> holder_;
+  ConicSolver& inner_;
+  const StopFlag* flag_;
+};
+
+class StoppableNonlinear : public NonlinearSolver {
+ public:
+  StoppableNonlinear(std::shared_ptr<Solver> inner, const StopFlag* flag)
+      : holder_(std::move(inner)), inner_(AsNonlinear(*holder_)), flag_(flag) {}
+  NonlinearResult Solve(const NonlinearProgram& program) override {
+    ThrowIfStopRequested(flag_);
+    return inner_.Solve(program);
+  }
+
+ private:
+  std::shared_ptr<Solver> holder_;
+  NonlinearSolver& inner_;
   const StopFlag* flag_;
 };
 
@@ -38,7 +51,9 @@ void ThrowIfStopRequested(const StopFlag* flag) {
 
 std::shared_ptr<Solver> StoppableSolver(std::shared_ptr<Solver> solver, const StopFlag* flag) {
   if (flag == nullptr) return solver;
-  return std::make_shared<Stoppable>(std::move(solver), flag);
+  if (solver->Family() == ProgramClass::kConic)
+    return std::make_shared<StoppableConic>(std::move(solver), flag);
+  return std::make_shared<StoppableNonlinear>(std::move(solver), flag);
 }
 
 }  // namespace gig

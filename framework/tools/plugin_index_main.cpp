@@ -4,6 +4,7 @@
 // always comes from the library's own manifest. It loads the library as the
 // registry does (file, ABI and kind checks), so a library it accepts is one
 // gig can load; anything else fails the build with the registry's message.
+#include <filesystem>
 #include <iostream>
 #include <string>
 
@@ -19,6 +20,10 @@ int main(int argc, char** argv) {
   }
   const std::string library = argv[1];
   try {
+    // The index of an earlier build (perhaps of another format) says nothing
+    // about this library: it is written again from the library itself.
+    std::error_code ignored;
+    std::filesystem::remove(gig::IndexPathFor(library), ignored);
     gig::Registry registry;
     registry.LoadLibrary(library);
     // Two plugins of one name, or one without a name, kind or factory.

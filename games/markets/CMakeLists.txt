@@ -13,4 +13,4 @@ set_target_properties(gig_markets_impl PROPERTIES
   CXX_VISIBILITY_PRESET hidden
   VISIBILITY_INLINES_HIDDEN ON)
 
-gig_add_plugin(NAME gig_markets KIND game player attacker SOURCES src/plugin_manifest.cpp LIBS gig_markets_impl)
+gig_add_plugin(NAME gig_markets KIND game player follower SOURCES src/plugin_manifest.cpp LIBS gig_markets_impl)

@@ -31,7 +31,7 @@ YAML::Node Section(const YAML::Node& doc, const std::string& kind) {
   if (kind == kind::kGame) return doc["model"];
   if (kind == kind::kConcept) return doc["game"];
   if (kind == kind::kPlayer) return doc["game"]["players"][0];
-  if (kind == kind::kAttacker) return doc["game"]["players"][0]["anticipates"]["follower"];
+  if (kind == kind::kFollower) return doc["game"]["players"][0]["anticipates"]["follower"];
   return doc[kind];  // weight
 }
 

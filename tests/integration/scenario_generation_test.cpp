@@ -26,7 +26,7 @@ Response RespondWith(Document doc, int p, const std::string& anticipation,
   std::unique_ptr<State> state = c.game->InitialState();
   AsMas(*state).positions() = positions;
   PlayerNode& node = c.players[p];
-  return node.subgame->Respond(*node.player, node.follower.get(), *state, *c.solver);
+  return node.subgame->Respond(node, *state, *c.solver);
 }
 
 void ExpectSameAlpha(const Document& doc, int p, const Eigen::MatrixXd& x, const std::string& what) {

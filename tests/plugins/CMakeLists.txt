@@ -48,11 +48,11 @@ gig_add_test_plugin(test-wrong-kind wrong_kind.cpp)      # says solver, makes no
 gig_add_test_plugin(test-not-a-plugin not_a_plugin.cpp NO_INDEX)  # exports nothing
 gig_add_test_plugin(test-failing-player failing_player.cpp)  # throws mid-run
 if(TARGET gig_mas)
-  gig_add_test_plugin(test-misbehaving misbehaving.cpp KIND attacker player concept
+  gig_add_test_plugin(test-misbehaving misbehaving.cpp KIND follower player concept
     LIBS gig_mas)                                        # break the conformance rules
 endif()
 gig_add_test_plugin(test-kind-mismatch kind_mismatch.cpp NO_INDEX
-  KIND attacker)                                         # built as attacker, manifest says solver
+  KIND follower)                                         # built as attacker, manifest says solver
 # Its index agrees with its manifest (a solver): the KIND check at load refuses it.
 configure_file(kind_mismatch.index.json
   ${GIG_TEST_PLUGIN_OUTPUT_DIR}/libgig-test-kind-mismatch.index.json COPYONLY)

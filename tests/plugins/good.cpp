@@ -6,7 +6,7 @@
 
 namespace {
 
-class EchoSolver : public gig::Solver {
+class EchoSolver : public gig::ConicSolver {
  public:
   explicit EchoSolver(double scale) : scale_(scale) {}
   // Returns y = scale · c, "optimal": enough to prove the object works.

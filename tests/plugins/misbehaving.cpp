@@ -88,13 +88,13 @@ class Wanderer : public Player {
 class LeakyDynamics : public DynamicsConcept {
  public:
   RunOutcome Run(std::vector<PlayerNode>& players, State& state, Solver& solver,
-                 RunObserver& observer) override {
+                 const EventSchedule&, RunObserver& observer) override {
     observer.OnStep(0, state, {});
     RunOutcome outcome;
     for (int k = 2; k <= 3; ++k) {
       std::vector<MoveRecord> moves;
       for (PlayerNode& p : players) {
-        MoveRecord m{p.name, p.subgame->Respond(*p.player, p.follower.get(), state, solver)};
+        MoveRecord m{p.name, p.subgame->Respond(p, state, solver)};
         m.response.move->ApplyTo(state);
         moves.push_back(std::move(m));
       }
@@ -109,7 +109,7 @@ class LeakyDynamics : public DynamicsConcept {
 PluginSpec Cutter(const char* name, Fault fault) {
   PluginSpec spec;
   spec.name = name;
-  spec.kind = kind::kAttacker;
+  spec.kind = kind::kFollower;
   spec.version = "1.0.0";
   spec.schema.Int("budget", "links to cut").Default(1).Min(1);
   spec.factory = [fault](const CreateContext& ctx) -> std::unique_ptr<PluginObject> {

@@ -11,31 +11,46 @@
 #include <string>
 #include <vector>
 
-#include "gig/attacker.h"
 #include "gig/event.h"
+#include "gig/follower.h"
+#include "gig/interface_version.h"
 #include "gig/player.h"
 
 namespace gig {
 
+struct PlayerNode;
+
 class GIG_API SubgameConcept : public PluginObject {
  public:
+  static constexpr const char* kKind = "concept";
+  static constexpr int kInterfaceVersion = interface_version::kConcept;
+
   ~SubgameConcept() override;
-  // `follower` may be null (the player anticipates nothing).
-  virtual Response Respond(Player& leader, const Attacker* follower, const State& state,
-                           Solver& solver) = 0;
+  // The response of `leader`'s player in its subgame (leader.follower empty:
+  // it anticipates nothing).
+  virtual Response Respond(const PlayerNode& leader, const State& state, Solver& solver) = 0;
   // How this concept anticipates a follower (nothing: it does not, or it
   // declares nothing); checked against leader and follower at composition.
   virtual std::optional<Anticipation> Uses() const { return std::nullopt; }
 };
 
-// One player of the top game with its subgame.
+// One player of the top game with its subgame, its declared properties and
+// its capabilities, queried once at composition (null: not offered).
 struct PlayerNode {
   std::string name;
   int period = 1;
   std::shared_ptr<Player> player;
+  PlayerProperties properties;
+  const StateControl* control = nullptr;
+  const AnticipationModel* anticipation_model = nullptr;
   std::shared_ptr<SubgameConcept> subgame;  // how its response is computed
-  std::shared_ptr<Attacker> follower;       // null: anticipates nothing
+  std::optional<FollowerNode> follower;     // empty: anticipates nothing
+
+  const Follower* follower_object() const { return follower ? follower->follower.get() : nullptr; }
 };
+
+// Queries `player`'s capabilities into a node.
+PlayerNode ComposePlayer(std::string name, int period, std::shared_ptr<Player> player);
 
 // One player's update within a step, as recorded.
 struct MoveRecord {
@@ -62,26 +77,18 @@ struct RunOutcome {
 
 class GIG_API DynamicsConcept : public PluginObject {
  public:
+  static constexpr const char* kKind = "concept";
+  static constexpr int kInterfaceVersion = interface_version::kConcept;
+
   ~DynamicsConcept() override;
+  // Runs the top game from `state`. `events` are the realised events: the
+  // dynamics applies them at every step and phase and does not stop at a
+  // fixed point while one is pending.
   virtual RunOutcome Run(std::vector<PlayerNode>& players, State& state, Solver& solver,
-                         RunObserver& observer) = 0;
+                         const EventSchedule& events, RunObserver& observer) = 0;
   // The most steps a run takes (−1: no fixed limit); events starting later
   // are config errors.
   virtual int StepLimit() const { return -1; }
-  // The realised events; a dynamics applies them with ApplyEvents at every
-  // step and does not stop at a fixed point while EventsPending.
-  void SetEvents(std::vector<ScheduledEvent> events) { events_ = std::move(events); }
-
- protected:
-  void ApplyEvents(int step, EventPhase phase, State& state) const {
-    for (const auto& e : events_) e.event->Apply(step, phase, state);
-  }
-  bool EventsPending(int step) const {
-    for (const auto& e : events_)
-      if (e.window.PendingAfter(step)) return true;
-    return false;
-  }
-  std::vector<ScheduledEvent> events_;
 };
 
 }  // namespace gig

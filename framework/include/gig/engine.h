@@ -6,18 +6,17 @@
 //   game:   {concept: <dynamics concept>, ..., players: [...]}
 //     players[i]: {name, plugin: <player>, period, ...,
 //                  anticipates: none | {concept: <subgame concept>, ...,
-//                                       follower: {plugin: <attacker>, ...}}}
-//   solver: {plugin: <solver>, ...}                     (default csdp)
+//                                       follower: {plugin: <follower>, ...}}}
+//   solver: {plugin: <solver>, ...}   (default: the default of the game's solver family)
 //   events: [{plugin: <event>, name, start, duration, ...}, ...]   (realised attacks)
-//   assess: {plugin: <attacker>, ...}   (optional) the attack recorded per step
-//   compare: [{name, plugin: <attacker>, ...}, ...]   more attacks recorded per step
+//   assess: {plugin: <follower>, ...}   (optional) the follower recorded per step
+//   compare: [{name, plugin: <follower>, ...}, ...]   more followers recorded per step
 #pragma once
 
 #include <memory>
 #include <string>
 #include <vector>
 
-#include "gig/attacker.h"
 #include "gig/concept.h"
 #include "gig/config.h"
 #include "gig/event.h"
@@ -32,19 +31,20 @@ struct Composition {
   std::shared_ptr<DynamicsConcept> dynamics;
   std::vector<PlayerNode> players;
   std::shared_ptr<Solver> solver;
-  // The attacker whose best response is recorded at every step: `assess`
+  // The follower whose best response is recorded at every step: `assess`
   // when given, else the first follower any player anticipates; null when
   // there is neither.
-  std::shared_ptr<Attacker> assessor;
-  // Further attackers recorded at every step under their own names (e.g. a
+  std::shared_ptr<Follower> assessor;
+  // Further followers recorded at every step under their own names (e.g. a
   // greedy heuristic beside the exact assessor); they never act on the run.
   struct Compared {
     std::string name;
-    std::shared_ptr<Attacker> attacker;
+    std::shared_ptr<Follower> follower;
   };
   std::vector<Compared> compared;
-  // The realised events, in config order (the dynamics holds them too).
+  // The realised events, in config order, and as the dynamics is handed them.
   std::vector<ScheduledEvent> events;
+  EventSchedule schedule;
   // Said once at the start of a run (stderr and run.json "notes"), e.g. parts
   // of the state that no player controls.
   std::vector<std::string> notes;

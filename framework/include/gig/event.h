@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "gig/game.h"
+#include "gig/interface_version.h"
 #include "gig/params.h"
 
 namespace gig {
@@ -48,6 +49,9 @@ inline EventWindow WindowOf(const Params& p) {
 
 class GIG_API Event : public PluginObject {
  public:
+  static constexpr const char* kKind = "event";
+  static constexpr int kInterfaceVersion = interface_version::kEvent;
+
   ~Event() override;
   // Called at every step and phase; acts only when due (it knows its window).
   virtual void Apply(int step, EventPhase phase, State& state) = 0;
@@ -65,6 +69,28 @@ struct ScheduledEvent {
   std::string plugin;
   EventWindow window;
   std::shared_ptr<Event> event;
+};
+
+// The realised events of a run, handed to the dynamics as a collaborator: it
+// applies them at every step and phase and does not stop at a fixed point
+// while one is pending.
+class GIG_API EventSchedule {
+ public:
+  EventSchedule() = default;
+  explicit EventSchedule(std::vector<ScheduledEvent> events) : events_(std::move(events)) {}
+  void Apply(int step, EventPhase phase, State& state) const {
+    for (const auto& e : events_) e.event->Apply(step, phase, state);
+  }
+  // Whether an event still has something to do after `step`.
+  bool PendingAfter(int step) const {
+    for (const auto& e : events_)
+      if (e.window.PendingAfter(step)) return true;
+    return false;
+  }
+  const std::vector<ScheduledEvent>& events() const { return events_; }
+
+ private:
+  std::vector<ScheduledEvent> events_;
 };
 
 }  // namespace gig

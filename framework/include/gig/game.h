@@ -9,7 +9,9 @@
 #include <utility>
 #include <vector>
 
+#include "gig/interface_version.h"
 #include "gig/plugin_object.h"
+#include "gig/program_class.h"
 
 namespace gig {
 
@@ -32,22 +34,51 @@ class GIG_API Move {
   virtual void ApplyTo(State& state) const = 0;
   virtual double Size() const = 0;  // ∞-norm of the change
   virtual Json ToJson() const = 0;
-  // The same move scaled by `factor` in [0, 1] (a shorter step in the same
-  // direction; 0: stay), or null when the move cannot be scaled (the
-  // default). Used by the step safeguard of the dynamics.
-  virtual std::shared_ptr<const Move> Scaled(double factor) const;
 };
 
-// A follower's (attacker's) action, e.g. a set of links to jam.
+// Capability of a Move: the same move scaled by `factor` in [0, 1] (a
+// shorter step in the same direction; 0: stay). Used by the step safeguard.
+class GIG_API ScalableMove {
+ public:
+  virtual ~ScalableMove();
+  virtual std::shared_ptr<const Move> Scaled(double factor) const = 0;
+};
+
+// `move` scaled by `factor` when it is a ScalableMove, else null (stay).
+std::shared_ptr<const Move> ScaledOrStay(const std::shared_ptr<const Move>& move, double factor);
+
+// A follower's action, e.g. a set of links to jam or a firm's reaction.
 class GIG_API Action {
  public:
   virtual ~Action();
   virtual Json ToJson() const = 0;
 };
 
+// What a game declares about itself.
+struct GameProperties {
+  // The class of program its players' best responses solve: the default
+  // solver is the default of that family.
+  ProgramClass programs = ProgramClass::kConic;
+};
+
+// How a game's results speak its language: recorded in run.json ("language")
+// and used by `gig run`, `gig plot` and `gig report`. Every text is plain.
+struct GameLanguage {
+  std::string value_symbol;   // the value as a symbol, "λ₂"
+  std::string value_name;     // and in words, "algebraic connectivity"
+  std::string follower_action;  // what a follower's action is called, "cut"
+  std::string part;           // a part of the state a player controls, "robot"
+};
+
 class GIG_API Game : public PluginObject {
  public:
+  static constexpr const char* kKind = "game";
+  static constexpr int kInterfaceVersion = interface_version::kGame;
+
   ~Game() override;
+  virtual GameProperties Properties() const { return {}; }
+  // The default: the value's name as its symbol and word, "action", "part".
+  virtual GameLanguage Language() const;
   virtual std::unique_ptr<State> InitialState() const = 0;
   // What is recorded of a state at every step (for the MAS game: positions of
   // all robots and the true λ₂).
@@ -59,11 +90,17 @@ class GIG_API Game : public PluginObject {
   // The common objective's name and value (λ₂ for the MAS game).
   virtual std::string ValueName() const = 0;
   virtual double Value(const State& state) const = 0;
-  // Notes about the parts of the state no player controls, given the ids
-  // every player declared (Player::Controls), e.g. "layer relay: no player
-  // controls it; its 4 robots stay fixed". Said once at the start of a run.
+};
+
+// Capability of a Game: notes about the parts of the state no player
+// controls, given the ids every player declared (StateControl), e.g. "layer
+// relay: no player controls it; its 4 robots stay fixed". Said once at the
+// start of a run.
+class GIG_API ControlNotes {
+ public:
+  virtual ~ControlNotes();
   virtual std::vector<std::string> UncontrolledNotes(
-      const std::vector<std::string>& controlled) const;
+      const std::vector<std::string>& controlled) const = 0;
 };
 
 }  // namespace gig

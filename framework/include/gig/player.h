@@ -1,19 +1,23 @@
-// The Player interface: a decision maker controlling part of the state, whose
+// The Player role: a decision maker controlling part of the state, whose
 // best response may be made robust against anticipated follower actions.
+//
+// A player declares what it needs through PlayerProperties and may offer
+// optional capabilities (below), which the engine queries once at composition.
 #pragma once
 
 #include <memory>
 #include <string>
 #include <vector>
 
-#include "gig/attacker.h"
+#include "gig/follower.h"
 #include "gig/game.h"
+#include "gig/interface_version.h"
 #include "gig/solver.h"
 
 namespace gig {
 
 struct Response {
-  std::shared_ptr<const Move> move;  // never null; an empty move = stay
+  std::shared_ptr<const Move> move;  // null or an empty move: stay
   double value = 0.0;                // the player's optimal value (the SDP's α)
   SolveResult solve;                 // solver statistics (status, iterations, time)
   Json details = Json::object();     // player-specific facts worth recording
@@ -22,34 +26,57 @@ struct Response {
   bool robust = true;
 };
 
+// What a player declares; checked at composition against the solver and
+// against what its subgame concept and follower offer.
+struct PlayerProperties {
+  ProgramClass program = ProgramClass::kConic;  // the class of program BestResponse solves
+  bool anticipates_action_sets = true;          // understands a follower's actions
+  bool anticipates_reactions = false;           // understands a follower's reaction
+
+  bool Understands(Anticipation anticipation) const {
+    return anticipation == Anticipation::kActionSet ? anticipates_action_sets
+                                                    : anticipates_reactions;
+  }
+};
+
 class GIG_API Player : public PluginObject {
  public:
+  static constexpr const char* kKind = "player";
+  static constexpr int kInterfaceVersion = interface_version::kPlayer;
+
   ~Player() override;
+  virtual PlayerProperties Properties() const { return {}; }
   // The best response to `state`, robust against every action in
-  // `anticipated` (empty: no anticipation). A solver failure is not thrown:
-  // the response is "stay" and `solve.status` says why.
+  // `anticipated` (empty: no anticipation). `solver` is of the family
+  // Properties().program names (AsConic / AsNonlinear). A solver failure is
+  // not thrown: the response is "stay" and `solve.status` says why.
   virtual Response BestResponse(const State& state,
                                 const std::vector<std::shared_ptr<const Action>>& anticipated,
                                 Solver& solver) = 0;
-  // The state as this player's program sees it once `response` is applied:
-  // what an anticipated follower is asked about when the leader's worst case
-  // is checked (Stackelberg scenario generation). The default is the true
-  // state after the move; a player whose program is an approximation (the
-  // MAS operator's linearised weights) returns that approximation.
-  virtual std::unique_ptr<State> AnticipatedState(const State& state,
-                                                  const Response& response) const;
-  // The ids of the parts of the state this player may change (for the MAS
-  // game: robot ids). The engine refuses two players that share a part and
-  // tells the game which parts nobody controls. Empty: not declared.
-  virtual std::vector<std::string> Controls() const;
-  // The class of program BestResponse solves (a solver that does not solve
-  // it is refused at composition). The default: conic.
-  virtual ProgramClass BestResponseProgram() const { return ProgramClass::kConic; }
-  // Whether BestResponse understands anticipated actions of that kind. The
-  // default: a follower's actions (its action set).
-  virtual bool Understands(Anticipation anticipation) const {
-    return anticipation == Anticipation::kActionSet;
-  }
 };
+
+// Capability: the ids of the parts of the state this player may change (for
+// the MAS game: robot ids). The engine refuses two players that share a part
+// and tells the game (ControlNotes) which parts nobody controls.
+class GIG_API StateControl {
+ public:
+  virtual ~StateControl();
+  virtual std::vector<std::string> Controls() const = 0;
+};
+
+// Capability: the state as this player's program sees it once `response` is
+// applied, when that is an approximation of the true state after the move
+// (the MAS operator's linearised weights). A Stackelberg leader's worst case
+// is checked there. Without it, the true state after the move is used.
+class GIG_API AnticipationModel {
+ public:
+  virtual ~AnticipationModel();
+  virtual std::unique_ptr<State> AnticipatedState(const State& state,
+                                                  const Response& response) const = 0;
+};
+
+// The state `model` anticipates, or (model null) the true state after the move.
+std::unique_ptr<State> AnticipatedStateOf(const AnticipationModel* model, const State& state,
+                                          const Response& response);
 
 }  // namespace gig

@@ -10,13 +10,17 @@
 #include <string>
 #include <vector>
 
+#include "gig/interface_version.h"
 #include "gig/params.h"
 #include "gig/plugin_object.h"
 
-// Bump whenever a type crossing the plugin boundary changes layout or meaning
-// (this header, the interfaces in framework/include/gig, Params, Schema).
+// The manifest ABI: bump whenever the structures a library hands the
+// registry change layout or meaning (this header's Manifest and PluginSpec,
+// Params, Schema). Each interface a plugin implements is versioned on its
+// own (gig/interface_version.h), so a change to one interface refuses only
+// the plugins of that interface.
 #ifndef GIG_FRAMEWORK_ABI_VERSION
-#define GIG_FRAMEWORK_ABI_VERSION 2
+#define GIG_FRAMEWORK_ABI_VERSION 3
 #endif
 
 namespace gig {
@@ -29,7 +33,7 @@ class Registry;
 namespace kind {
 inline constexpr const char* kGame = "game";
 inline constexpr const char* kPlayer = "player";
-inline constexpr const char* kAttacker = "attacker";
+inline constexpr const char* kFollower = "follower";
 inline constexpr const char* kSolver = "solver";
 inline constexpr const char* kConcept = "concept";
 inline constexpr const char* kEvent = "event";
@@ -54,6 +58,15 @@ struct PluginSpec {
   std::string summary;  // one line, shown by `gig plugins`
   Schema schema;        // every parameter the plugin accepts
   Factory factory;
+  // The version of its kind's interface the plugin was built against; 0:
+  // stamped by GIG_PLUGIN_MANIFEST from gig/interface_version.h (a family's
+  // own kind sets its family's number, e.g. WeightFunction::kInterfaceVersion).
+  int interface_version = 0;
+  // Solvers: the class of program they solve, "conic" or "nonlinear"; the
+  // family's default solver says family_default (the engine's choice when a
+  // config names none). Other kinds may name their game family here.
+  std::string family;
+  bool family_default = false;
 };
 
 struct Manifest {
@@ -62,13 +75,22 @@ struct Manifest {
   std::vector<PluginSpec> plugins;
 };
 
+namespace detail {
+// Fills in the interface versions the library was compiled against.
+inline Manifest Stamped(Manifest manifest) {
+  for (PluginSpec& spec : manifest.plugins)
+    if (spec.interface_version == 0) spec.interface_version = interface_version::Of(spec.kind);
+  return manifest;
+}
+}  // namespace detail
+
 }  // namespace gig
 
 // Use once per plugin library, in a .cpp:
 //   GIG_PLUGIN_MANIFEST(BuildManifest)   where  gig::Manifest BuildManifest();
 //
 // When the library is built with gig_add_plugin(... KIND <kinds>) (see
-// cmake/GigPlugin.cmake), GIG_PLUGIN_KINDS holds those kinds ("attacker",
+// cmake/GigPlugin.cmake), GIG_PLUGIN_KINDS holds those kinds ("follower",
 // "player,solver") and the library also exports gig_plugin_kinds: the
 // registry then refuses, at load, a manifest with a plugin of another kind.
 #ifdef GIG_PLUGIN_KINDS
@@ -88,6 +110,6 @@ struct Manifest {
   GIG_PLUGIN_DETAIL_KINDS                                                 \
   extern "C" __attribute__((visibility("default")))                       \
   const ::gig::Manifest* gig_plugin_manifest() {                          \
-    static const ::gig::Manifest manifest = builder();                    \
+    static const ::gig::Manifest manifest = ::gig::detail::Stamped(builder()); \
     return &manifest;                                                     \
   }

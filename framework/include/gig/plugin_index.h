@@ -5,13 +5,14 @@
 // libgig-<name>.so has its index in libgig-<name>.index.json, written at build
 // time by gig_add_plugin (cmake/GigPlugin.cmake), which runs the
 // gig-plugin-index tool on the freshly built library:
-//   {"gig_plugin_index": 1,
+//   {"gig_plugin_index": 2,
 //    "library": "libgig-csdp.so",
-//    "abi": 2,
+//    "abi": 3,                       the manifest ABI (GIG_FRAMEWORK_ABI_VERSION)
 //    "plugins": [{"name": "csdp", "kind": "solver", "version": "1.0.0",
-//                 "abi": 2, "summary": "..."}]}
-// Each plugin is an object (with its own "abi") so that fields can be added;
-// readers ignore keys they do not know.
+//                 "interface": 3,    its kind's interface version (interface_version.h)
+//                 "family": "conic", "family_default": true, "summary": "..."}]}
+// Each plugin is an object so that fields can be added; readers ignore keys
+// they do not know.
 #pragma once
 
 #include <string>
@@ -21,14 +22,16 @@
 
 namespace gig {
 
-inline constexpr int kPluginIndexFormat = 1;
+inline constexpr int kPluginIndexFormat = 2;
 
 struct IndexedPlugin {
   std::string name;
   std::string kind;
   std::string version;
   std::string summary;
-  int abi = 0;
+  int interface_version = 0;
+  std::string family;
+  bool family_default = false;
 };
 
 struct PluginIndex {

@@ -37,6 +37,8 @@ struct PluginInfo {
   std::string version;
   std::string summary;
   std::string library_path;  // the file it came from
+  std::string family;        // solvers: "conic" or "nonlinear" (PluginSpec::family)
+  bool family_default = false;
   // Owned by the manifest, lives with the library; null until the library is
   // loaded (List() does not load; Find() does).
   const Schema* schema = nullptr;
@@ -97,14 +99,24 @@ class Registry {
   // Makes an object of plugin `name` (of `kind`) from validated params and
   // casts it to T. Throws PluginError if the factory throws, returns null, or
   // returns an object that is not a T (the manifest lied about the kind).
+  // When T states its interface version (T::kInterfaceVersion, as a
+  // family's own kind does), a plugin built against another one is refused.
   template <typename T>
   std::shared_ptr<T> Create(const std::string& name, const std::string& kind,
                             const CreateContext& context) const {
+    if constexpr (requires { T::kInterfaceVersion; })
+      CheckInterface(name, T::kInterfaceVersion);
     std::shared_ptr<PluginObject> object = CreateObject(name, kind, context);
     auto typed = std::dynamic_pointer_cast<T>(object);
     if (!typed) ThrowWrongKind(name, kind);
     return typed;
   }
+
+  // The solver a config gets when it names none: the default of `family`
+  // ("conic", "nonlinear"). Throws ConfigError at `path` when no solver of
+  // that family, or more than one, says it is the default.
+  std::string DefaultSolver(const std::string& family, const std::string& path,
+                            const std::string& file = "") const;
 
   // Problems met while discovering (unloadable files, ABI mismatches, names
   // shadowed by an earlier folder), one line each.
@@ -118,6 +130,7 @@ class Registry {
                                              const CreateContext& context) const;
   [[noreturn]] void ThrowWrongKind(const std::string& name,
                                    const std::string& kind) const;
+  void CheckInterface(const std::string& name, int expected) const;
   void Register(const Manifest& manifest, const std::string& origin,
                 std::shared_ptr<void> library);
   void DiscoverLibrary(const std::string& path);

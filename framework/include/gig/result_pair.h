@@ -12,7 +12,7 @@
 namespace gig {
 
 // The version of run.json's layout (see docs/config.md, "run.json versions").
-inline constexpr int kRunFormatVersion = 2;
+inline constexpr int kRunFormatVersion = 3;
 inline constexpr const char* kStepsTableName = "steps.csv";
 
 // {file: "steps.csv", bytes, fnv1a64} of a steps table.

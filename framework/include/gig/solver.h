@@ -1,6 +1,12 @@
-// The Solver interface: the optimum of a ConvexProgram and, for solvers that
-// handle them, of a NonlinearProgram (a local optimum). Implementations live in
-// plugins/solvers/<name>/ and are the only code that includes a solver header.
+// Solvers, in families by the class of program they solve (as CasADi splits
+// `conic` from `nlpsol`):
+//   ConicSolver      the optimum of a ConvexProgram (SDP, SOCP, LP): csdp, sdpa, auto
+//   NonlinearSolver  a local optimum of a NonlinearProgram: ipopt
+// A plugin of kind "solver" is one of them; its PluginSpec names its family
+// ("conic", "nonlinear") and whether it is the family's default. The engine
+// checks at composition that each player's program class is the solver's.
+// Implementations live in plugins/solvers/<name>/ and are the only code that
+// includes a solver's header.
 #pragma once
 
 #include <Eigen/Dense>
@@ -8,7 +14,9 @@
 
 #include "gig/convex_program.h"
 #include "gig/nonlinear_program.h"
+#include "gig/interface_version.h"
 #include "gig/plugin_object.h"
+#include "gig/program_class.h"
 
 namespace gig {
 
@@ -22,12 +30,6 @@ enum class SolveStatus {
 };
 
 const char* ToString(SolveStatus status);
-
-// The class of program a player's best response hands the solver: conic
-// (ConvexProgram: LMIs, an SDP) or nonlinear (NonlinearProgram). Players and
-// solvers declare theirs so that a mismatch is a config error at composition.
-enum class ProgramClass { kConic, kNonlinear };
-const char* ToString(ProgramClass program_class);  // "conic (SDP)", "nonlinear"
 
 // True when the solution may be used (optimal or reduced accuracy).
 inline bool IsUsable(SolveStatus s) {
@@ -55,17 +57,33 @@ struct NonlinearResult : SolveResult {
 
 class GIG_API Solver : public PluginObject {
  public:
+  static constexpr const char* kKind = "solver";
+  static constexpr int kInterfaceVersion = interface_version::kSolver;
+
   ~Solver() override;
+  // The class of program this solver solves (its family).
+  virtual ProgramClass Family() const = 0;
+};
+
+class GIG_API ConicSolver : public Solver {
+ public:
+  ~ConicSolver() override;
+  ProgramClass Family() const final { return ProgramClass::kConic; }
   // Safe from several threads at once; native calls hold gig::NativeNumericsLock (native_lock.h).
   virtual SolveResult Solve(const ConvexProgram& program) = 0;
-  // A local optimum of `program`. Same thread-safety. The default throws
-  // SolverError: a solver that does not solve nonlinear programs says so.
-  virtual NonlinearResult SolveNonlinear(const NonlinearProgram& program);
-  // Whether this solver solves programs of `program_class`. The default,
-  // conic only, matches the default SolveNonlinear.
-  virtual bool Solves(ProgramClass program_class) const {
-    return program_class == ProgramClass::kConic;
-  }
 };
+
+class GIG_API NonlinearSolver : public Solver {
+ public:
+  ~NonlinearSolver() override;
+  ProgramClass Family() const final { return ProgramClass::kNonlinear; }
+  // A local optimum of `program`. Same thread-safety as ConicSolver::Solve.
+  virtual NonlinearResult Solve(const NonlinearProgram& program) = 0;
+};
+
+// `solver` as the family a player declared. Composition has checked the
+// family, so a mismatch is a bug: SolverError naming both families.
+ConicSolver& AsConic(Solver& solver);
+NonlinearSolver& AsNonlinear(Solver& solver);
 
 }  // namespace gig

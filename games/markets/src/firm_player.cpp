@@ -16,6 +16,10 @@ std::string FirmList(const MarketModel& m) {
 }
 }  // namespace
 
+std::vector<std::string> FirmPlayer::Controls() const {
+  return {game_->model().firms[firm_].name};
+}
+
 Response FirmPlayer::BestResponse(const State& state,
                                   const std::vector<std::shared_ptr<const Action>>& anticipated,
                                   Solver& solver) {
@@ -37,14 +41,14 @@ Response FirmPlayer::BestResponse(const State& state,
   const double now = s->quantity(firm_);
   Response response;
   response.move = std::make_shared<QuantityMove>(firm_, name, now, now);  // stay unless solved
-  NonlinearResult r = solver.SolveNonlinear(FirmProgram(model, *s, firm_, follower));
+  NonlinearResult r = AsNonlinear(solver).Solve(FirmProgram(model, *s, firm_, follower));
   if (follower >= 0) {
     // The follower's reaction has two branches: it produces (the program
     // above) or the leader keeps it out. The leader's best response is the
     // better optimum of the two; a branch may be infeasible (F produces at
     // any q_L, or at none), but any other failure is reported.
     NonlinearResult out =
-        solver.SolveNonlinear(FirmProgram(model, *s, firm_, follower, FollowerBranch::kFollowerOut));
+        AsNonlinear(solver).Solve(FirmProgram(model, *s, firm_, follower, FollowerBranch::kFollowerOut));
     const int iterations = r.iterations + out.iterations;
     const double seconds = r.seconds + out.seconds;
     auto infeasible = [](const NonlinearResult& x) { return x.status == SolveStatus::kInfeasible; };

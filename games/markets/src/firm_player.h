@@ -18,7 +18,7 @@
 
 namespace gig::markets {
 
-class FirmPlayer : public Player {
+class FirmPlayer : public Player, public StateControl {
  public:
   FirmPlayer(std::shared_ptr<const MarketGame> game, int firm)
       : game_(std::move(game)), firm_(firm) {}
@@ -26,8 +26,15 @@ class FirmPlayer : public Player {
                         const std::vector<std::shared_ptr<const Action>>& anticipated,
                         Solver& solver) override;
   // A firm's program is an NLP; it anticipates a follower by its reaction.
-  ProgramClass BestResponseProgram() const override { return ProgramClass::kNonlinear; }
-  bool Understands(Anticipation a) const override { return a == Anticipation::kReaction; }
+  PlayerProperties Properties() const override {
+    PlayerProperties p;
+    p.program = ProgramClass::kNonlinear;
+    p.anticipates_action_sets = false;
+    p.anticipates_reactions = true;
+    return p;
+  }
+  // Its firm's quantity.
+  std::vector<std::string> Controls() const override;
 
   static Schema ParamSchema();
   static std::unique_ptr<PluginObject> Create(const CreateContext& ctx);

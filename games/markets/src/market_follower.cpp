@@ -4,19 +4,13 @@
 
 namespace gig::markets {
 
-std::vector<std::shared_ptr<const Action>> MarketFollower::Actions(const State&) const {
-  throw Error("market-follower '" + game_->model().firms[firm_].name +
-              "': a quantity is continuous and cannot be enumerated; anticipate it with "
-              "anticipates: {concept: stackelberg, anticipation: reaction, ...}");
-}
-
-AttackResponse MarketFollower::BestResponse(const State& state) const {
+FollowerResponse MarketFollower::BestResponse(const State& state) const {
   const auto* s = dynamic_cast<const MarketState*>(&state);
   if (s == nullptr) throw Error("market-follower: given a state of another game");
   const MarketModel& m = game_->model();
   const double rest = s->TotalExcept(firm_);
   const double q = BestResponseQuantity(m, firm_, rest);
-  AttackResponse r;
+  FollowerResponse r;
   r.action = std::make_shared<QuantityAction>(m.firms[firm_].name, q);
   r.value = m.Price(rest + q);
   r.evaluations = 1;

@@ -13,21 +13,24 @@
 #include <memory>
 #include <string>
 
-#include "gig/attacker.h"
+#include "gig/follower.h"
 #include "gig/markets/market_game.h"
-#include "gig/reaction.h"
 
 namespace gig::markets {
 
-class MarketFollower : public Attacker, public ReactiveFollower {
+class MarketFollower : public Follower, public ReactionFunction {
  public:
   MarketFollower(std::shared_ptr<const MarketGame> game, int firm)
       : game_(std::move(game)), firm_(firm) {}
-  // A quantity cannot be enumerated: throws, naming anticipation: reaction.
-  std::vector<std::shared_ptr<const Action>> Actions(const State& state) const override;
-  AttackResponse BestResponse(const State& state) const override;
+  // A reaction (no finite action set), its own profit as objective, exact.
+  FollowerProperties Properties() const override {
+    FollowerProperties p;
+    p.reaction = true;
+    p.exact = true;
+    return p;
+  }
+  FollowerResponse BestResponse(const State& state) const override;
   std::shared_ptr<const Action> Reaction(const State& state) const override;
-  bool Offers(Anticipation a) const override { return a == Anticipation::kReaction; }
 
   static Schema ParamSchema();
   static std::unique_ptr<PluginObject> Create(const CreateContext& ctx);

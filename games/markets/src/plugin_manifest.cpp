@@ -18,7 +18,7 @@ gig::Manifest BuildManifest() {
                                  "a firm choosing its quantity: profit-maximising best response "
                                  "by an NLP (a Stackelberg leader when it anticipates a follower)",
                                  markets::FirmPlayer::ParamSchema(), markets::FirmPlayer::Create});
-  m.plugins.push_back(PluginSpec{"market-follower", kind::kAttacker, "1.0.0",
+  m.plugins.push_back(PluginSpec{"market-follower", kind::kFollower, "1.0.0",
                                  "a follower firm, anticipated by its reaction to its leader",
                                  markets::MarketFollower::ParamSchema(),
                                  markets::MarketFollower::Create});

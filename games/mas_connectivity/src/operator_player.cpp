@@ -14,7 +14,7 @@ constexpr double kRestorationTrigger = 1e-9;
 
 OperatorPlayer::OperatorPlayer(std::shared_ptr<const Model> model, std::vector<int> controlled,
                                double max_move, Formulation formulation,
-                               std::shared_ptr<Solver> restore_solver)
+                               std::shared_ptr<NonlinearSolver> restore_solver)
     : model_(std::move(model)),
       controlled_(std::move(controlled)),
       max_move_(max_move),
@@ -59,7 +59,7 @@ Response OperatorPlayer::BestResponse(const State& state,
   OperatorProgram built = BuildOperatorProgram(problem);
 
   Response response;
-  response.solve = solver.Solve(built.program);
+  response.solve = AsConic(solver).Solve(built.program);
   response.details["formulation"] = formulation_ == Formulation::kPaper ? "paper" : "linearized";
   response.details["free_dimensions"] = built.basis.cols();
   response.details["attack_blocks"] = built.attack_blocks;
@@ -134,13 +134,20 @@ std::unique_ptr<PluginObject> OperatorPlayer::Create(const CreateContext& ctx) {
   if (robots.empty()) throw ctx.params.Error("controls", "a player must control at least one robot");
   const Formulation f = ctx.params.GetString("formulation") == "paper" ? Formulation::kPaper
                                                                        : Formulation::kLinearized;
-  std::shared_ptr<Solver> restore_solver;
+  std::shared_ptr<NonlinearSolver> restore_solver;
   if (ctx.params.GetString("recovery") == "restore") {
     if (!ctx.registry) throw PluginError("mas-operator needs the registry to create its solver");
     const std::string path = JoinPath(ctx.params.path(), "restore_solver");
     SlotSection slot = ValidateSlot(*ctx.registry, kind::kSolver, ctx.params.Raw("restore_solver"),
                                     path, ctx.params.source());
-    restore_solver = CreateFromSlot<Solver>(*ctx.registry, kind::kSolver, slot, nullptr);
+    restore_solver = std::dynamic_pointer_cast<NonlinearSolver>(
+        CreateFromSlot<Solver>(*ctx.registry, kind::kSolver, slot, nullptr));
+    if (!restore_solver)
+      throw ConfigError(path + ".plugin",
+                        "'" + slot.spec->name +
+                            "' is a conic solver; restoration solves a nonlinear program: name "
+                            "a nonlinear solver, e.g. {plugin: ipopt}",
+                        LineOf(ctx.params.Raw("restore_solver")), ctx.params.source().file);
   }
   return std::make_unique<OperatorPlayer>(game.shared_model(), robots,
                                           ctx.params.GetDouble("max_move"), f,

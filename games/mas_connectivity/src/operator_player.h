@@ -16,10 +16,11 @@
 
 namespace gig::mas {
 
-class OperatorPlayer : public Player {
+class OperatorPlayer : public Player, public StateControl, public AnticipationModel {
  public:
   OperatorPlayer(std::shared_ptr<const Model> model, std::vector<int> controlled, double max_move,
-                 Formulation formulation, std::shared_ptr<Solver> restore_solver = nullptr);
+                 Formulation formulation,
+                 std::shared_ptr<NonlinearSolver> restore_solver = nullptr);
   Response BestResponse(const State& state,
                         const std::vector<std::shared_ptr<const Action>>& anticipated,
                         Solver& solver) override;
@@ -37,7 +38,7 @@ class OperatorPlayer : public Player {
   std::vector<std::string> ids_;
   double max_move_;
   Formulation formulation_;
-  std::shared_ptr<Solver> restore_solver_;  // null: recovery relax
+  std::shared_ptr<NonlinearSolver> restore_solver_;  // null: recovery relax
 
   Response RestorationResponse(const Eigen::MatrixXd& positions, double shortfall,
                                const std::vector<int>& movable,

@@ -102,10 +102,10 @@ RestorationProgram BuildRestorationProgram(const RestorationProblem& pb) {
   return out;
 }
 
-Restoration Restore(const RestorationProblem& problem, Solver& solver) {
+Restoration Restore(const RestorationProblem& problem, NonlinearSolver& solver) {
   const RestorationProgram built = BuildRestorationProgram(problem);
   Restoration r;
-  r.solve = solver.SolveNonlinear(built.program);
+  r.solve = solver.Solve(built.program);
   const int m = static_cast<int>(problem.controlled.size());
   r.displacement = Eigen::MatrixXd::Zero(m, 3);
   if (IsUsable(r.solve.status))

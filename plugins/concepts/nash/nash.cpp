@@ -7,7 +7,7 @@
 namespace gig::concepts {
 
 RunOutcome Nash::Run(std::vector<PlayerNode>& players, State& state, Solver& solver,
-                     RunObserver& observer) {
+                     const EventSchedule& events, RunObserver& observer) {
   RunOutcome outcome;
   int longest = 1;
   for (const auto& p : players) longest = std::max(longest, p.period);
@@ -26,7 +26,7 @@ RunOutcome Nash::Run(std::vector<PlayerNode>& players, State& state, Solver& sol
   observer.OnStep(0, state, {});
 
   for (int k = 1; k <= max_steps_; ++k) {
-    ApplyEvents(k, EventPhase::kBeforeUpdates, state);
+    events.Apply(k, EventPhase::kBeforeUpdates, state);
     std::vector<MoveRecord> moves;
     std::vector<size_t> due;
     for (size_t p = 0; p < players.size(); ++p)
@@ -39,11 +39,10 @@ RunOutcome Nash::Run(std::vector<PlayerNode>& players, State& state, Solver& sol
         rec.skipped = true;
         return rec;
       }
-      rec.response = players[p].subgame->Respond(*players[p].player, players[p].follower.get(),
-                                                 view, solver);
+      rec.response = players[p].subgame->Respond(players[p], view, solver);
       if (!IsUsable(rec.response.solve.status)) ++outcome.solver_failures;
       if (safeguard_.enabled && sequential_)
-        GuardMoves(*game_, {&rec}, {players[p].follower.get()}, view, safeguard_.max_halvings);
+        GuardMoves(*game_, {&rec}, {players[p].follower_object()}, view, safeguard_.max_halvings);
       // A failed solve proves nothing about a fixed point: solve again next time.
       last_move[p] = !IsUsable(rec.response.solve.status)
                          ? std::numeric_limits<double>::infinity()
@@ -62,10 +61,10 @@ RunOutcome Nash::Run(std::vector<PlayerNode>& players, State& state, Solver& sol
       for (size_t p : due) moves.push_back(respond(p, *view));
       if (safeguard_.enabled) {
         std::vector<MoveRecord*> recs;
-        std::vector<const Attacker*> followers;
+        std::vector<const Follower*> followers;
         for (size_t q = 0; q < due.size(); ++q) {
           recs.push_back(&moves[q]);
-          followers.push_back(players[due[q]].follower.get());
+          followers.push_back(players[due[q]].follower_object());
         }
         GuardMoves(*game_, recs, followers, *view, safeguard_.max_halvings);
         for (size_t q = 0; q < due.size(); ++q)
@@ -77,13 +76,13 @@ RunOutcome Nash::Run(std::vector<PlayerNode>& players, State& state, Solver& sol
       for (size_t q = 0; q < due.size(); ++q)
         if (!moves[q].skipped) left_behind[due[q]] = state.Clone();
     }
-    ApplyEvents(k, EventPhase::kAfterUpdates, state);
+    events.Apply(k, EventPhase::kAfterUpdates, state);
     history.push_front(state.Clone());
     if (static_cast<int>(history.size()) > longest + 1) history.pop_back();
     outcome.steps = k;
     observer.OnStep(k, state, moves);
 
-    bool fixed = k > longest && !EventsPending(k);
+    bool fixed = k > longest && !events.PendingAfter(k);
     for (const auto& p : players) fixed = fixed && unchanged_over(p.period);
     if (fixed) {
       outcome.converged = true;

@@ -34,7 +34,7 @@ class Nash : public DynamicsConcept {
         safeguard_(safeguard),
         game_(std::move(game)) {}
   RunOutcome Run(std::vector<PlayerNode>& players, State& state, Solver& solver,
-                 RunObserver& observer) override;
+                 const EventSchedule& events, RunObserver& observer) override;
   int StepLimit() const override { return max_steps_; }
   static Schema ParamSchema();
 

@@ -4,12 +4,12 @@
 
 namespace gig::concepts {
 
-double RobustValue(const Game& game, const Attacker* follower, const State& state) {
+double RobustValue(const Game& game, const Follower* follower, const State& state) {
   return follower ? follower->BestResponse(state).value : game.Value(state);
 }
 
 void GuardMoves(const Game& game, const std::vector<MoveRecord*>& records,
-                const std::vector<const Attacker*>& followers, const State& state,
+                const std::vector<const Follower*>& followers, const State& state,
                 int max_halvings) {
   std::vector<size_t> movers;
   for (size_t i = 0; i < records.size(); ++i) {
@@ -26,7 +26,7 @@ void GuardMoves(const Game& game, const std::vector<MoveRecord*>& records,
   auto evaluate = [&](double factor) {
     for (size_t i : movers) {
       const auto& move = records[i]->response.move;
-      trial[i] = factor == 1.0 ? move : move->Scaled(factor);
+      trial[i] = factor == 1.0 ? move : ScaledOrStay(move, factor);
       if (!trial[i]) return false;
     }
     std::unique_ptr<State> next = state.Clone();
@@ -57,7 +57,7 @@ void GuardMoves(const Game& game, const std::vector<MoveRecord*>& records,
     if (accepted) {
       rec.response.move = trial[i];
     } else {
-      rec.response.move = rec.response.move->Scaled(0.0);  // null when it cannot scale: stay
+      rec.response.move = ScaledOrStay(rec.response.move, 0.0);  // null when it cannot scale: stay
       after[i] = before[i];
     }
     rec.safeguard = Json{{"robust_before", before[i]},

@@ -3,15 +3,14 @@
 #include <typeinfo>
 
 #include "gig/error.h"
-#include "gig/reaction.h"
 
 namespace gig::concepts {
 
-std::vector<std::shared_ptr<const Action>> AnticipateReaction(const Attacker* follower,
+std::vector<std::shared_ptr<const Action>> AnticipateReaction(const FollowerNode* follower,
                                                               const State& state) {
   if (follower == nullptr)
     throw Error("stackelberg (anticipation: reaction): the leader has no follower to anticipate");
-  const auto* reactive = dynamic_cast<const ReactiveFollower*>(follower);
+  const ReactionFunction* reactive = follower->reaction;
   if (reactive == nullptr)
     throw Error(
         "stackelberg (anticipation: reaction): the follower has a finite action set and no "

@@ -6,13 +6,13 @@
 #include <memory>
 #include <vector>
 
-#include "gig/attacker.h"
+#include "gig/follower.h"
 
 namespace gig::concepts {
 
 // {the follower's reaction to `state`}. Throws gig::Error when there is no
 // follower or the follower has no reaction to anticipate.
-std::vector<std::shared_ptr<const Action>> AnticipateReaction(const Attacker* follower,
+std::vector<std::shared_ptr<const Action>> AnticipateReaction(const FollowerNode* follower,
                                                               const State& state);
 
 }  // namespace gig::concepts

@@ -30,32 +30,34 @@ class WorkingSet {
 
 }  // namespace
 
-Response Stackelberg::Respond(Player& leader, const Attacker* follower, const State& state,
-                              Solver& solver) {
+Response Stackelberg::Respond(const PlayerNode& leader, const State& state, Solver& solver) {
   if (anticipation_ == Anticipation::kReaction) {
-    const auto reaction = AnticipateReaction(follower, state);
-    Response r = leader.BestResponse(state, reaction, solver);
+    const auto reaction = AnticipateReaction(leader.follower ? &*leader.follower : nullptr, state);
+    Response r = leader.player->BestResponse(state, reaction, solver);
     r.details["anticipated_actions"] = reaction.size();
     return r;
   }
-  if (!follower) return leader.BestResponse(state, {}, solver);
-  return anticipation_ == Anticipation::kEnumerate
-             ? Enumerate(leader, *follower, state, solver)
-             : GenerateScenarios(leader, *follower, state, solver);
+  if (!leader.follower) return leader.player->BestResponse(state, {}, solver);
+  if (!leader.follower->action_set)  // composition checks this; a direct caller may not
+    throw Error("stackelberg: the follower has no finite action set to anticipate; use "
+                "anticipation: reaction");
+  return anticipation_ == Anticipation::kEnumerate ? Enumerate(leader, state, solver)
+                                                   : GenerateScenarios(leader, state, solver);
 }
 
-Response Stackelberg::Enumerate(Player& leader, const Attacker& follower, const State& state,
-                                Solver& solver) {
-  const std::vector<std::shared_ptr<const Action>> anticipated = follower.Actions(state);
-  Response r = leader.BestResponse(state, anticipated, solver);
+Response Stackelberg::Enumerate(const PlayerNode& leader, const State& state, Solver& solver) {
+  const std::vector<std::shared_ptr<const Action>> anticipated =
+      leader.follower->action_set->Actions(state);
+  Response r = leader.player->BestResponse(state, anticipated, solver);
   r.details["anticipated_actions"] = anticipated.size();
   return r;
 }
 
-Response Stackelberg::GenerateScenarios(Player& leader, const Attacker& follower,
-                                        const State& state, Solver& solver) {
+Response Stackelberg::GenerateScenarios(const PlayerNode& leader, const State& state,
+                                        Solver& solver) {
+  const Follower& follower = *leader.follower->follower;
   WorkingSet working;
-  const AttackResponse now = follower.BestResponse(state);
+  const FollowerResponse now = follower.BestResponse(state);
   long evaluations = now.evaluations;
   working.Add(now.action);
   int warm = 0;
@@ -70,7 +72,7 @@ Response Stackelberg::GenerateScenarios(Player& leader, const Attacker& follower
   long iterations = 0;
   while (rounds < max_rounds_) {
     ++rounds;
-    r = leader.BestResponse(state, working.actions(), solver);
+    r = leader.player->BestResponse(state, working.actions(), solver);
     seconds += r.solve.seconds;
     iterations += r.solve.iterations;
     if (!IsUsable(r.solve.status)) break;
@@ -78,8 +80,8 @@ Response Stackelberg::GenerateScenarios(Player& leader, const Attacker& follower
       settled = true;
       break;
     }
-    anticipated = leader.AnticipatedState(state, r);
-    const AttackResponse reply = follower.BestResponse(*anticipated);
+    anticipated = AnticipatedStateOf(leader.anticipation_model, state, r);
+    const FollowerResponse reply = follower.BestResponse(*anticipated);
     evaluations += reply.evaluations;
     worst = reply.value;
     const double slack = tolerance_ * std::max(1.0, std::abs(r.value));
@@ -101,23 +103,21 @@ Response Stackelberg::GenerateScenarios(Player& leader, const Attacker& follower
   r.solve.iterations = iterations;
   if (IsUsable(r.solve.status) && !settled) {
     // Not robust against every action: a failure, and the leader stays.
-    r.move = r.move ? r.move->Scaled(0.0) : nullptr;
+    r.move = ScaledOrStay(r.move, 0.0);
     r.solve.status = SolveStatus::kIterationLimit;
     r.solve.solver_message = "scenario generation did not settle in " + std::to_string(rounds) +
                              " rounds: the follower's best reply (" + std::to_string(worst) +
                              ") is below the leader's value (" + std::to_string(r.value) + ")";
   }
 
-  // Keep the actions that bind at this optimum as the next call's warm start.
+  // Keep the actions that bind at this optimum as the next call's warm
+  // start (a follower that cannot evaluate given actions gets none).
   binding_.clear();
-  if (IsUsable(r.solve.status) && r.robust && anticipated) {
+  const ActionEvaluation* evaluation = leader.follower->evaluation;
+  if (evaluation && IsUsable(r.solve.status) && r.robust && anticipated) {
     const double near = 1e-6 * std::max(1.0, std::abs(r.value));
-    try {
-      for (const auto& a : working.actions())
-        if (follower.ValueAfter(*anticipated, *a) <= r.value + near) binding_.push_back(a);
-    } catch (const Error&) {
-      binding_.clear();  // the follower cannot evaluate given actions: no warm start
-    }
+    for (const auto& a : working.actions())
+      if (evaluation->ValueAfter(*anticipated, *a) <= r.value + near) binding_.push_back(a);
   }
   r.details["anticipated_actions"] = working.actions().size();
   r.details["scenario_rounds"] = rounds;

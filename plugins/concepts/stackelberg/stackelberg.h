@@ -6,11 +6,11 @@
 //   anticipation: scenarios  — cutting-set scenario generation (Mutapcic &
 //     Boyd 2009): solve with a working set of actions; at the candidate, ask
 //     the follower for its best response in the state the leader's program
-//     anticipates (Player::AnticipatedState: for the MAS operator the same
+//     anticipates (gig::AnticipationModel: for the MAS operator the same
 //     linearised weights its SDP uses); add that action and solve again while
 //     it is worse than the leader's value by more than `tolerance`.
 //   anticipation: reaction   — for a follower with a continuous action set
-//     (gig/reaction.h): the leader is handed the follower's reaction.
+//     (gig::ReactionFunction): the leader is handed the follower's reaction.
 // The working set starts from the follower's best response now and the
 // actions that bound the leader's previous optimum (one object per player,
 // so this warm start is the player's own).
@@ -30,8 +30,7 @@ class Stackelberg : public SubgameConcept {
   Stackelberg(Anticipation anticipation, double tolerance, int max_rounds)
       : anticipation_(anticipation), tolerance_(tolerance), max_rounds_(max_rounds) {}
 
-  Response Respond(Player& leader, const Attacker* follower, const State& state,
-                   Solver& solver) override;
+  Response Respond(const PlayerNode& leader, const State& state, Solver& solver) override;
   std::optional<gig::Anticipation> Uses() const override {
     return anticipation_ == Anticipation::kReaction ? gig::Anticipation::kReaction
                                                     : gig::Anticipation::kActionSet;
@@ -40,10 +39,8 @@ class Stackelberg : public SubgameConcept {
   static std::unique_ptr<PluginObject> Create(const CreateContext& ctx);
 
  private:
-  Response Enumerate(Player& leader, const Attacker& follower, const State& state,
-                     Solver& solver);
-  Response GenerateScenarios(Player& leader, const Attacker& follower, const State& state,
-                             Solver& solver);
+  Response Enumerate(const PlayerNode& leader, const State& state, Solver& solver);
+  Response GenerateScenarios(const PlayerNode& leader, const State& state, Solver& solver);
 
   Anticipation anticipation_;
   double tolerance_;

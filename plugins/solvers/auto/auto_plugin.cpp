@@ -27,7 +27,7 @@ gig::Schema AutoSchema() {
   return s;
 }
 
-std::shared_ptr<gig::Solver> MakeSolver(const gig::CreateContext& ctx, const std::string& key,
+std::shared_ptr<gig::ConicSolver> MakeSolver(const gig::CreateContext& ctx, const std::string& key,
                                         std::string* name) {
   const gig::Params& p = ctx.params;
   gig::SlotSection slot = gig::ValidateSlot(*ctx.registry, gig::kind::kSolver, p.Raw(key),
@@ -35,7 +35,12 @@ std::shared_ptr<gig::Solver> MakeSolver(const gig::CreateContext& ctx, const std
   if (slot.spec->name == "auto")
     throw p.Error(key, "must name a solver other than 'auto'");
   *name = slot.spec->name;
-  return gig::CreateFromSlot<gig::Solver>(*ctx.registry, gig::kind::kSolver, slot, nullptr);
+  auto conic = std::dynamic_pointer_cast<gig::ConicSolver>(
+      gig::CreateFromSlot<gig::Solver>(*ctx.registry, gig::kind::kSolver, slot, nullptr));
+  if (!conic)
+    throw p.Error(key, "'" + slot.spec->name + "' is not a conic solver (auto switches between "
+                       "conic solvers, e.g. csdp and sdpa)");
+  return conic;
 }
 
 gig::Manifest BuildManifest() {
@@ -48,6 +53,7 @@ gig::Manifest BuildManifest() {
   spec.version = "1.0.0";
   spec.summary = "picks a solver per program by block size (CSDP below the threshold, SDPA from it)";
   spec.schema = AutoSchema();
+  spec.family = "conic";
   spec.factory = [](const gig::CreateContext& ctx) -> std::unique_ptr<gig::PluginObject> {
     if (ctx.registry == nullptr) throw gig::PluginError("auto needs the registry to create its solvers");
     std::string small_name, large_name;

@@ -14,8 +14,8 @@ int LargestMatrixBlock(const ConvexProgram& program) {
   return largest;
 }
 
-SizeSwitchSolver::SizeSwitchSolver(std::shared_ptr<Solver> small, std::string small_name,
-                                   std::shared_ptr<Solver> large, std::string large_name,
+SizeSwitchSolver::SizeSwitchSolver(std::shared_ptr<ConicSolver> small, std::string small_name,
+                                   std::shared_ptr<ConicSolver> large, std::string large_name,
                                    int threshold)
     : small_(std::move(small)),
       small_name_(std::move(small_name)),

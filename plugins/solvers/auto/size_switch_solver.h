@@ -17,18 +17,18 @@ namespace gig {
 // The largest matrix block the block form of `program` has (0 if none).
 int LargestMatrixBlock(const ConvexProgram& program);
 
-class SizeSwitchSolver : public Solver {
+class SizeSwitchSolver : public ConicSolver {
  public:
-  SizeSwitchSolver(std::shared_ptr<Solver> small, std::string small_name,
-                   std::shared_ptr<Solver> large, std::string large_name, int threshold);
+  SizeSwitchSolver(std::shared_ptr<ConicSolver> small, std::string small_name,
+                   std::shared_ptr<ConicSolver> large, std::string large_name, int threshold);
 
   // Safe from several threads when both solvers are (the Solver contract).
   SolveResult Solve(const ConvexProgram& program) override;
 
  private:
-  std::shared_ptr<Solver> small_;
+  std::shared_ptr<ConicSolver> small_;
   std::string small_name_;
-  std::shared_ptr<Solver> large_;
+  std::shared_ptr<ConicSolver> large_;
   std::string large_name_;
   int threshold_;
 };

@@ -53,8 +53,10 @@ gig::Manifest BuildManifest() {
   spec.name = "csdp";
   spec.kind = gig::kind::kSolver;
   spec.version = "1.0.0";
-  spec.summary = "CSDP 6.2 interior-point SDP solver (default)";
+  spec.summary = "CSDP 6.2 interior-point SDP solver (the conic default)";
   spec.schema = CsdpSchema();
+  spec.family = "conic";
+  spec.family_default = true;
   spec.factory = [](const gig::CreateContext& ctx) -> std::unique_ptr<gig::PluginObject> {
     const gig::Params& p = ctx.params;
     gig::CsdpOptions o;

@@ -49,7 +49,7 @@ struct CsdpOptions {
   int fastmode = 0;          // 1: faster, less accurate (skips refinement)
 };
 
-class CsdpSolver : public Solver {
+class CsdpSolver : public ConicSolver {
  public:
   // Throws SolverError when an option is out of its meaningful range.
   explicit CsdpSolver(const CsdpOptions& options = {});

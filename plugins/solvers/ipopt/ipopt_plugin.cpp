@@ -36,6 +36,8 @@ gig::Manifest BuildManifest() {
   spec.version = "1.0.0";
   spec.summary = "Ipopt 3.11 interior-point solver for nonlinear programs (MUMPS)";
   spec.schema = IpoptSchema();
+  spec.family = "nonlinear";
+  spec.family_default = true;
   spec.factory = [](const gig::CreateContext& ctx) -> std::unique_ptr<gig::PluginObject> {
     const gig::Params& p = ctx.params;
     gig::IpoptOptions o;

@@ -242,13 +242,7 @@ IpoptSolver::IpoptSolver(const IpoptOptions& options) : options_(options) {
   app_ = std::make_shared<Application>();
 }
 
-SolveResult IpoptSolver::Solve(const ConvexProgram&) {
-  throw SolverError(
-      "ipopt solves nonlinear programs, not semidefinite ones: choose an SDP solver "
-      "(solver: {plugin: csdp})");
-}
-
-NonlinearResult IpoptSolver::SolveNonlinear(const NonlinearProgram& program) {
+NonlinearResult IpoptSolver::Solve(const NonlinearProgram& program) {
   const bool exact = options_.hessian == "exact" ||
                      (options_.hessian == "auto" && program.HasExactHessian());
   if (exact && !program.HasExactHessian())

@@ -33,17 +33,14 @@ struct IpoptOptions {
   double feasibility_check = 1e-6;  // a "solved" point violating more than this is a failure
 };
 
-class IpoptSolver : public Solver {
+class IpoptSolver : public NonlinearSolver {
  public:
   // Throws SolverError when an option is out of its meaningful range.
   explicit IpoptSolver(const IpoptOptions& options = {});
   const IpoptOptions& options() const { return options_; }
 
-  // Ipopt is not an SDP solver: throws SolverError naming what to choose.
-  SolveResult Solve(const ConvexProgram& program) override;
   // Thread-safe: concurrent calls are serialised.
-  NonlinearResult SolveNonlinear(const NonlinearProgram& program) override;
-  bool Solves(ProgramClass c) const override { return c == ProgramClass::kNonlinear; }
+  NonlinearResult Solve(const NonlinearProgram& program) override;
 
  private:
   IpoptOptions options_;

@@ -48,6 +48,7 @@ gig::Manifest BuildManifest() {
   spec.version = "1.0.0";
   spec.summary = "SDPA 7.3 primal-dual interior-point SDP solver";
   spec.schema = SdpaSchema();
+  spec.family = "conic";
   spec.factory = [](const gig::CreateContext& ctx) -> std::unique_ptr<gig::PluginObject> {
     const gig::Params& p = ctx.params;
     gig::SdpaOptions o;

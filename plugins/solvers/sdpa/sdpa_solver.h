@@ -47,7 +47,7 @@ struct SdpaOptions {
   double accept_gap = 1e-6;   // pdFEAS accepted as optimal at or below this gap
 };
 
-class SdpaSolver : public Solver {
+class SdpaSolver : public ConicSolver {
  public:
   // Throws SolverError when an option is out of its meaningful range.
   explicit SdpaSolver(const SdpaOptions& options = {});

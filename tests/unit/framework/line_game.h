@@ -24,7 +24,7 @@ class Line : public State {
   std::vector<double> v;
 };
 
-class Shift : public Move {
+class Shift : public Move, public ScalableMove {
  public:
   Shift(int i, double d) : i_(i), d_(d) {}
   void ApplyTo(State& s) const override { dynamic_cast<Line&>(s).v[i_] += d_; }

@@ -44,12 +44,12 @@ class Chaser : public Player {
 };
 
 struct Alone : SubgameConcept {
-  Response Respond(Player& p, const Attacker*, const State& s, Solver& solver) override {
-    return p.BestResponse(s, {}, solver);
+  Response Respond(const PlayerNode& p, const State& s, Solver& solver) override {
+    return p.player->BestResponse(s, {}, solver);
   }
 };
 
-struct NoSolver : Solver {
+struct NoSolver : ConicSolver {
   SolveResult Solve(const ConvexProgram&) override { return {}; }
 };
 
@@ -84,7 +84,9 @@ std::shared_ptr<DynamicsConcept> MakeNash(const std::string& schedule) {
 }
 
 PlayerNode Node(const std::string& name, int period, std::shared_ptr<Chaser> p) {
-  return PlayerNode{name, period, std::move(p), std::make_shared<Alone>(), nullptr};
+  PlayerNode node = ComposePlayer(name, period, std::move(p));
+  node.subgame = std::make_shared<Alone>();
+  return node;
 }
 
 TEST(NashDynamics, PlayersUpdateOnlyAtMultiplesOfTheirPeriods) {
@@ -94,7 +96,7 @@ TEST(NashDynamics, PlayersUpdateOnlyAtMultiplesOfTheirPeriods) {
   Line state({0.0, 0.0});
   NoSolver solver;
   Log log;
-  RunOutcome out = nash->Run(players, state, solver, log);
+  RunOutcome out = nash->Run(players, state, solver, EventSchedule{}, log);
   EXPECT_EQ(out.steps, 12);
   EXPECT_FALSE(out.converged);
   for (int k = 1; k <= 12; ++k) {
@@ -116,7 +118,7 @@ TEST(NashDynamics, SequentialOrderShowsEachPlayerThePreviousMove) {
   Line state({0.0, 0.0});
   NoSolver solver;
   Log log;
-  nash->Run(players, state, solver, log);
+  nash->Run(players, state, solver, EventSchedule{}, log);
   EXPECT_DOUBLE_EQ(log.deltas[2]["A"], 1.0);
   EXPECT_DOUBLE_EQ(log.deltas[2]["B"], 0.5);
 }
@@ -129,7 +131,7 @@ TEST(NashDynamics, SimultaneousOrderShowsEveryPlayerTheSameState) {
   Line state({0.0, 0.0});
   NoSolver solver;
   Log log;
-  nash->Run(players, state, solver, log);
+  nash->Run(players, state, solver, EventSchedule{}, log);
   EXPECT_DOUBLE_EQ(log.deltas[2]["A"], 1.0);
   EXPECT_DOUBLE_EQ(log.deltas[2]["B"], 0.0);
   EXPECT_DOUBLE_EQ(state.v[0], 1.0);
@@ -147,7 +149,7 @@ TEST(NashDynamics, StopsAtTheFixedPointAndSkipsPlayersWhoseViewDidNotChange) {
   Line state({0.0, 0.0});
   NoSolver solver;
   Log log;
-  RunOutcome out = nash->Run(players, state, solver, log);
+  RunOutcome out = nash->Run(players, state, solver, EventSchedule{}, log);
   EXPECT_TRUE(out.converged);
   EXPECT_DOUBLE_EQ(state.v[0], 2.0);
   EXPECT_DOUBLE_EQ(state.v[1], 2.0);

@@ -56,7 +56,7 @@ TEST(RegistryLoadingTest, TheBuiltIndexListsWhatTheManifestDeclares) {
   EXPECT_EQ(index.plugins[0].name, "test-echo-solver");
   EXPECT_EQ(index.plugins[0].kind, "solver");
   EXPECT_EQ(index.plugins[0].version, "1.0.0");
-  EXPECT_EQ(index.plugins[0].abi, GIG_FRAMEWORK_ABI_VERSION);
+  EXPECT_EQ(index.plugins[0].interface_version, interface_version::kSolver);
   EXPECT_EQ(index.plugins[1].name, "test-widget");
   EXPECT_EQ(index.plugins[1].kind, "widget");
 }

@@ -319,7 +319,7 @@ TEST(RegistryTest, CreateMakesObjectsOfTheDeclaredKindFromParams) {
   ASSERT_NE(solver, nullptr);
   ConvexProgram program(2);
   program.objective() << 1.0, -3.0;
-  SolveResult result = solver->Solve(program);
+  SolveResult result = AsConic(*solver).Solve(program);
   EXPECT_EQ(result.status, SolveStatus::kOptimal);
   ASSERT_EQ(result.y.size(), 2);
   EXPECT_DOUBLE_EQ(result.y[0], 2.0);
@@ -431,7 +431,7 @@ TEST(RegistryTest, LibraryStaysLoadedWhileAnObjectLivesAndUnloadsAfter) {
   EXPECT_TRUE(InProcMaps(file));
   ConvexProgram program(1);
   program.objective() << 2.0;
-  SolveResult result = solver->Solve(program);
+  SolveResult result = AsConic(*solver).Solve(program);
   ASSERT_EQ(result.y.size(), 1);
   EXPECT_DOUBLE_EQ(result.y[0], 6.0);
   EXPECT_EQ(result.solver_message, "echo");
@@ -477,7 +477,7 @@ TEST(RegistryTest, ListIsSortedByKindThenNameAndFiltersByKind) {
   registry.AddStatic(StaticManifest({StaticSpec("zeta", "game"),
                                      StaticSpec("beta", kind::kSolver),
                                      StaticSpec("alpha", "game"),
-                                     StaticSpec("omega", kind::kAttacker)}),
+                                     StaticSpec("omega", kind::kFollower)}),
                      "static:test");
   registry.LoadLibrary(Lib("test-good"));
   std::vector<PluginInfo> all = registry.List();

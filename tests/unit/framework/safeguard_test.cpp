@@ -8,6 +8,7 @@
 #include <map>
 
 #include "catch_config_error.h"
+#include "gig/attacker.h"
 #include "gig/concept.h"
 #include "gig/config.h"
 #include "gig/registry.h"
@@ -74,12 +75,12 @@ class Pusher : public Player {
 };
 
 struct Alone : SubgameConcept {
-  Response Respond(Player& p, const Attacker*, const State& s, Solver& solver) override {
-    return p.BestResponse(s, {}, solver);
+  Response Respond(const PlayerNode& p, const State& s, Solver& solver) override {
+    return p.player->BestResponse(s, {}, solver);
   }
 };
 
-struct NoSolver : Solver {
+struct NoSolver : ConicSolver {
   SolveResult Solve(const ConvexProgram&) override { return {}; }
 };
 
@@ -113,8 +114,10 @@ std::shared_ptr<DynamicsConcept> MakeNash(const std::string& schedule,
 
 PlayerNode Node(const std::string& name, int mine, double step,
                 std::shared_ptr<Attacker> follower = nullptr) {
-  return PlayerNode{name, 1, std::make_shared<Pusher>(mine, step), std::make_shared<Alone>(),
-                    std::move(follower)};
+  PlayerNode node = ComposePlayer(name, 1, std::make_shared<Pusher>(mine, step));
+  node.subgame = std::make_shared<Alone>();
+  if (follower) node.follower = ComposeFollower(std::move(follower), "peak");
+  return node;
 }
 
 TEST(Safeguard, KeepsImprovingStepsHalvesOvershootsAndRefusesTheRest) {
@@ -128,7 +131,7 @@ TEST(Safeguard, KeepsImprovingStepsHalvesOvershootsAndRefusesTheRest) {
   Line state({0.0});
   NoSolver solver;
   Log log;
-  RunOutcome out = nash->Run(players, state, solver, log);
+  RunOutcome out = nash->Run(players, state, solver, EventSchedule{}, log);
   EXPECT_DOUBLE_EQ(log.values[1][0], 1.0);
   EXPECT_DOUBLE_EQ(log.values[2][0], 2.0);
   EXPECT_DOUBLE_EQ(log.values[3][0], 2.5);
@@ -151,7 +154,7 @@ TEST(Safeguard, WithoutItTheSameRunOvershoots) {
   Line state({0.0});
   NoSolver solver;
   Log log;
-  nash->Run(players, state, solver, log);
+  nash->Run(players, state, solver, EventSchedule{}, log);
   EXPECT_DOUBLE_EQ(state.v[0], 4.0);
   EXPECT_TRUE(log.guard[3]["A"].is_null());
 }
@@ -164,7 +167,7 @@ TEST(Safeguard, UsesTheValueUnderTheAnticipatedFollowerNotTheGamesValue) {
   Line state({0.0});
   NoSolver solver;
   Log log;
-  nash->Run(players, state, solver, log);
+  nash->Run(players, state, solver, EventSchedule{}, log);
   EXPECT_DOUBLE_EQ(state.v[0], 2.5);
 }
 
@@ -178,7 +181,7 @@ TEST(Safeguard, SimultaneousMovesAreShrunkTogether) {
   Line state({0.0, 0.0});
   NoSolver solver;
   Log log;
-  nash->Run(players, state, solver, log);
+  nash->Run(players, state, solver, EventSchedule{}, log);
   EXPECT_DOUBLE_EQ(state.v[0], 1.5);
   EXPECT_DOUBLE_EQ(state.v[1], 1.5);
   EXPECT_EQ(log.guard[2]["A"]["outcome"], "shrunk");

@@ -3,10 +3,11 @@
 // naming the fix, a follower without a reaction or no follower at all.
 #include <gtest/gtest.h>
 
+#include "gig/attacker.h"
 #include "gig/concept.h"
+#include "nodes.h"
 #include "gig/config.h"
 #include "gig/error.h"
-#include "gig/reaction.h"
 #include "gig/registry.h"
 #include "gig/slot.h"
 
@@ -25,7 +26,12 @@ struct Point : State {
 };
 
 // Actions are 1, 2; the reaction is 7.
-struct Reactive : Attacker, ReactiveFollower {
+struct Reactive : Attacker, ReactionFunction {
+  FollowerProperties Properties() const override {
+    FollowerProperties p = Attacker::Properties();
+    p.reaction = true;
+    return p;
+  }
   std::vector<std::shared_ptr<const Action>> Actions(const State&) const override {
     return {std::make_shared<Tag>(1), std::make_shared<Tag>(2)};
   }
@@ -50,7 +56,7 @@ struct Recorder : Player {
   std::vector<int> seen;
 };
 
-struct NoSolver : Solver {
+struct NoSolver : ConicSolver {
   SolveResult Solve(const ConvexProgram&) override { return {}; }
 };
 
@@ -74,7 +80,7 @@ TEST(StackelbergReaction, LeaderIsHandedTheReactionOnly) {
   Recorder leader;
   Reactive follower;
   NoSolver solver;
-  const Response r = concept_->Respond(leader, &follower, Point{}, solver);
+  const Response r = concept_->Respond(testing::Lead(leader, &follower), Point{}, solver);
   EXPECT_EQ(leader.seen, std::vector<int>{7});
   EXPECT_EQ(r.details["anticipated_actions"], 1);
 }
@@ -84,7 +90,7 @@ TEST(StackelbergReaction, EnumerateStillEnumeratesAReactiveFollower) {
   Recorder leader;
   Reactive follower;
   NoSolver solver;
-  concept_->Respond(leader, &follower, Point{}, solver);
+  concept_->Respond(testing::Lead(leader, &follower), Point{}, solver);
   EXPECT_EQ(leader.seen, (std::vector<int>{1, 2}));
 }
 
@@ -94,7 +100,7 @@ TEST(StackelbergReaction, FollowerWithoutReactionIsAnErrorNamingEnumerate) {
   Finite follower;
   NoSolver solver;
   try {
-    concept_->Respond(leader, &follower, Point{}, solver);
+    concept_->Respond(testing::Lead(leader, &follower), Point{}, solver);
     FAIL() << "expected an error";
   } catch (const Error& e) {
     EXPECT_NE(std::string(e.what()).find("anticipation: enumerate"), std::string::npos);
@@ -105,7 +111,7 @@ TEST(StackelbergReaction, NoFollowerIsAnError) {
   auto concept_ = MakeStackelberg("reaction");
   Recorder leader;
   NoSolver solver;
-  EXPECT_THROW(concept_->Respond(leader, nullptr, Point{}, solver), Error);
+  EXPECT_THROW(concept_->Respond(testing::Lead(leader), Point{}, solver), Error);
 }
 
 }  // namespace

@@ -8,7 +8,9 @@
 #include <algorithm>
 #include <cstdlib>
 
+#include "gig/attacker.h"
 #include "gig/concept.h"
+#include "nodes.h"
 #include "gig/config.h"
 #include "gig/registry.h"
 #include "gig/slot.h"
@@ -44,7 +46,7 @@ struct Recorder : Player {
   std::vector<int> seen;
 };
 
-struct NoSolver : Solver {
+struct NoSolver : ConicSolver {
   SolveResult Solve(const ConvexProgram&) override { return {}; }
 };
 
@@ -67,7 +69,7 @@ TEST(Stackelberg, LeaderAnticipatesEveryActionOfTheFollower) {
   Recorder leader;
   ThreeActions follower;
   NoSolver solver;
-  Response r = concept_->Respond(leader, &follower, Point{}, solver);
+  Response r = concept_->Respond(testing::Lead(leader, &follower), Point{}, solver);
   EXPECT_EQ(leader.seen, (std::vector<int>{1, 2, 3}));
   EXPECT_EQ(r.details["anticipated_actions"], 3);
 }
@@ -77,7 +79,7 @@ TEST(Stackelberg, WithoutFollowerTheLeaderAnticipatesNothing) {
   Recorder leader;
   leader.seen = {99};
   NoSolver solver;
-  concept_->Respond(leader, nullptr, Point{}, solver);
+  concept_->Respond(testing::Lead(leader), Point{}, solver);
   EXPECT_TRUE(leader.seen.empty());
 }
 
@@ -125,7 +127,7 @@ struct RowPlayer : Player {
   std::vector<int> last_set;
 };
 
-struct ColumnPlayer : Attacker {
+struct ColumnPlayer : Attacker, ActionEvaluation {
   explicit ColumnPlayer(const Matrix& m) : payoff(m) {}
   std::vector<std::shared_ptr<const Action>> Actions(const State&) const override {
     std::vector<std::shared_ptr<const Action>> out;
@@ -165,7 +167,7 @@ TEST(StackelbergScenarios, ReachesTheEnumeratedOptimumOnRandomMatrixGames) {
     RowPlayer leader(m);
     ColumnPlayer follower(m);
     NoSolver solver;
-    Response r = scenarios->Respond(leader, &follower, Row{0}, solver);
+    Response r = scenarios->Respond(testing::Lead(leader, &follower), Row{0}, solver);
     EXPECT_TRUE(IsUsable(r.solve.status)) << r.solve.solver_message;
     EXPECT_DOUBLE_EQ(r.value, MaxMin(m)) << "trial " << trial;
     // Each round adds a new column, so it can never take more than cols solves.
@@ -182,13 +184,13 @@ TEST(StackelbergScenarios, StartsTheNextResponseFromTheBindingActions) {
   RowPlayer leader(m);
   ColumnPlayer follower(m);
   NoSolver solver;
-  Response first = scenarios->Respond(leader, &follower, Row{0}, solver);
+  Response first = scenarios->Respond(testing::Lead(leader, &follower), Row{0}, solver);
   ASSERT_DOUBLE_EQ(first.value, 5);
   EXPECT_EQ(leader.solves, 2);
   // From row 2 the follower's reply now is column 0; the warm start adds the
   // binding column 1, so one solve settles it.
   leader.solves = 0;
-  Response second = scenarios->Respond(leader, &follower, Row{2}, solver);
+  Response second = scenarios->Respond(testing::Lead(leader, &follower), Row{2}, solver);
   EXPECT_DOUBLE_EQ(second.value, 5);
   EXPECT_EQ(leader.solves, 1);
   EXPECT_EQ(second.details["scenario_warm_start"], 1);
@@ -203,7 +205,7 @@ TEST(StackelbergScenarios, TooFewRoundsIsARecordedFailureNotASilentAnswer) {
   RowPlayer leader(m);
   ColumnPlayer follower(m);
   NoSolver solver;
-  Response r = scenarios->Respond(leader, &follower, Row{0}, solver);
+  Response r = scenarios->Respond(testing::Lead(leader, &follower), Row{0}, solver);
   EXPECT_EQ(r.solve.status, SolveStatus::kIterationLimit);
   EXPECT_NE(r.solve.solver_message.find("did not settle in 2 rounds"), std::string::npos)
       << r.solve.solver_message;
@@ -228,7 +230,7 @@ TEST(StackelbergScenarios, AReplyAlreadyAnticipatedSettlesToSolverAccuracy) {
   OverstatingRowPlayer leader(m);
   ColumnPlayer follower(m);
   NoSolver solver;
-  Response r = scenarios->Respond(leader, &follower, Row{0}, solver);
+  Response r = scenarios->Respond(testing::Lead(leader, &follower), Row{0}, solver);
   EXPECT_TRUE(IsUsable(r.solve.status)) << r.solve.solver_message;
   EXPECT_NEAR(r.value, 5, 1e-4);
   EXPECT_NEAR(r.details["scenario_solver_gap"].get<double>(), 1e-5, 1e-9);
@@ -240,7 +242,7 @@ TEST(StackelbergScenarios, AnUnsettledResponseIsAFailureAndTheLeaderStays) {
   RowPlayer leader(m);
   ColumnPlayer follower(m);
   NoSolver solver;
-  Response r = scenarios->Respond(leader, &follower, Row{0}, solver);
+  Response r = scenarios->Respond(testing::Lead(leader, &follower), Row{0}, solver);
   EXPECT_FALSE(IsUsable(r.solve.status));
   EXPECT_EQ(r.move, nullptr);  // PickRow cannot scale: no move at all
 }

@@ -8,7 +8,7 @@
 namespace gig {
 namespace {
 
-class CountingSolver : public Solver {
+class CountingSolver : public ConicSolver {
  public:
   SolveResult Solve(const ConvexProgram&) override {
     ++solves;
@@ -22,11 +22,11 @@ TEST(StoppableSolver, SolvesUntilAskedToStopThenThrowsWithTheSignal) {
   StopFlag flag{0};
   const auto solver = StoppableSolver(inner, &flag);
   const ConvexProgram program(1);
-  solver->Solve(program);
+  AsConic(*solver).Solve(program);
   EXPECT_EQ(inner->solves, 1);
   flag = SIGTERM;
   try {
-    solver->Solve(program);
+    AsConic(*solver).Solve(program);
     ADD_FAILURE() << "no stop";
   } catch (const Interrupted& e) {
     EXPECT_EQ(e.signal(), SIGTERM);

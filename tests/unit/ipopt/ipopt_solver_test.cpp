@@ -70,7 +70,7 @@ TEST(IpoptSolver, RosenbrockWithExactHessianReachesOneOne) {
   p.SetStart(Eigen::Vector2d(-1.2, 1.0));
   ASSERT_TRUE(p.HasExactHessian());
   IpoptSolver solver;
-  const NonlinearResult r = solver.SolveNonlinear(p);
+  const NonlinearResult r = solver.Solve(p);
   ASSERT_EQ(r.status, SolveStatus::kOptimal) << r.solver_message;
   EXPECT_NEAR(r.y[0], 1.0, 1e-6);
   EXPECT_NEAR(r.y[1], 1.0, 1e-6);
@@ -87,7 +87,7 @@ TEST(IpoptSolver, RosenbrockByAutomaticDifferentiationAndLimitedMemory) {
   p.SetStart(Eigen::Vector2d(-1.2, 1.0));
   EXPECT_FALSE(p.HasExactHessian());
   IpoptSolver solver;
-  const NonlinearResult r = solver.SolveNonlinear(p);
+  const NonlinearResult r = solver.Solve(p);
   ASSERT_TRUE(IsUsable(r.status)) << r.solver_message;
   EXPECT_NEAR(r.y[0], 1.0, 1e-6);
   EXPECT_NEAR(r.y[1], 1.0, 1e-6);
@@ -116,7 +116,7 @@ TEST(IpoptSolver, ProjectionOntoHalfSpaceMatchesClosedFormKktPoint) {
   p.SetObjective(HalfSquaredDistance(pt));
   p.AddConstraint(Linear(a, "half-space"), -kInfinity, beta);
   IpoptSolver solver;
-  const NonlinearResult r = solver.SolveNonlinear(p);
+  const NonlinearResult r = solver.Solve(p);
   ASSERT_EQ(r.status, SolveStatus::kOptimal) << r.solver_message;
   EXPECT_LT((r.y - (pt - t * a)).cwiseAbs().maxCoeff(), 1e-7);
   ASSERT_EQ(r.multipliers.size(), 1);
@@ -136,7 +136,7 @@ TEST(IpoptSolver, EqualityWithActiveBoundMatchesClosedForm) {
   p.SetBounds(1, 0.0, kInfinity);
   p.AddConstraint(Linear(Eigen::Vector2d(1, 1), "sum"), 1.0, 1.0);
   IpoptSolver solver;
-  const NonlinearResult r = solver.SolveNonlinear(p);
+  const NonlinearResult r = solver.Solve(p);
   ASSERT_EQ(r.status, SolveStatus::kOptimal) << r.solver_message;
   EXPECT_NEAR(r.y[0], 1.0, 1e-7);
   EXPECT_NEAR(r.y[1], 0.0, 1e-7);
@@ -152,7 +152,7 @@ TEST(IpoptSolver, ClosestPointOutsideDiskIsRadialProjection) {
   p.AddConstraint(SquaredNorm("outside the unit disk"), 1.0, kInfinity);
   p.SetStart(q);
   IpoptSolver solver;
-  const NonlinearResult r = solver.SolveNonlinear(p);
+  const NonlinearResult r = solver.Solve(p);
   ASSERT_EQ(r.status, SolveStatus::kOptimal) << r.solver_message;
   EXPECT_NEAR(r.y[0], 0.6, 1e-7);
   EXPECT_NEAR(r.y[1], 0.8, 1e-7);
@@ -170,7 +170,7 @@ TEST(IpoptSolver, InfeasibleProgramIsReportedInfeasibleWithoutPoint) {
   p.AddConstraint(SquaredNorm("unit disk"), -kInfinity, 1.0);
   p.SetBounds(0, 2.0, kInfinity);
   IpoptSolver solver;
-  const NonlinearResult r = solver.SolveNonlinear(p);
+  const NonlinearResult r = solver.Solve(p);
   EXPECT_EQ(r.status, SolveStatus::kInfeasible) << r.solver_message;
   EXPECT_EQ(r.solver_code, 2);
   EXPECT_NE(r.solver_message.find("Infeasible"), std::string::npos);
@@ -184,7 +184,7 @@ TEST(IpoptSolver, IterationLimitIsReportedAsSuch) {
   IpoptOptions o;
   o.max_iter = 2;
   IpoptSolver solver(o);
-  const NonlinearResult r = solver.SolveNonlinear(p);
+  const NonlinearResult r = solver.Solve(p);
   EXPECT_EQ(r.status, SolveStatus::kIterationLimit) << r.solver_message;
   EXPECT_EQ(r.y.size(), 0);
 }
@@ -196,7 +196,7 @@ TEST(IpoptSolver, FunctionThatThrowsIsAFailureWithItsMessage) {
   f.gradient = [](const Eigen::VectorXd&, Eigen::VectorXd& g) { g.setZero(); };
   p.SetObjective(f);
   IpoptSolver solver;
-  const NonlinearResult r = solver.SolveNonlinear(p);
+  const NonlinearResult r = solver.Solve(p);
   EXPECT_FALSE(IsUsable(r.status));
   EXPECT_NE(r.solver_message.find("model broke"), std::string::npos) << r.solver_message;
 }
@@ -207,7 +207,7 @@ TEST(IpoptSolver, ExactHessianRequestedWithoutOneIsAnError) {
   IpoptOptions o;
   o.hessian = "exact";
   IpoptSolver solver(o);
-  EXPECT_THROW(solver.SolveNonlinear(p), SolverError);
+  EXPECT_THROW(solver.Solve(p), SolverError);
 }
 
 TEST(IpoptSolver, PrintsNothing) {
@@ -215,7 +215,7 @@ TEST(IpoptSolver, PrintsNothing) {
   p.SetObjective(Rosenbrock());
   IpoptSolver solver;
   ::testing::internal::CaptureStdout();
-  const NonlinearResult r = solver.SolveNonlinear(p);
+  const NonlinearResult r = solver.Solve(p);
   const std::string out = ::testing::internal::GetCapturedStdout();
   EXPECT_TRUE(IsUsable(r.status));
   EXPECT_EQ(out, "");
@@ -231,7 +231,7 @@ TEST(IpoptSolver, ConcurrentSolvesAreSerialisedAndCorrect) {
       p.SetObjective(HalfSquaredDistance(Eigen::Vector2d(0.3 * (k + 1), 0.4 * (k + 1)) / 4.0));
       p.AddConstraint(SquaredNorm("outside the unit disk"), 1.0, kInfinity);
       p.SetStart(Eigen::Vector2d(0.1, 0.1));
-      const NonlinearResult r = solver.SolveNonlinear(p);
+      const NonlinearResult r = solver.Solve(p);
       if (IsUsable(r.status)) answers[k] = r.y;
     });
   for (auto& t : threads) t.join();
@@ -256,31 +256,44 @@ TEST(IpoptSolver, OneSolverSolvesProgramsOfEitherHessianModeInTurn) {
   NonlinearProgram infeasible(1);
   infeasible.AddConstraint(SquaredNorm("x² ≤ −1"), -kInfinity, -1.0);
   for (int round = 0; round < 2; ++round) {
-    const NonlinearResult a = solver.SolveNonlinear(exact);
+    const NonlinearResult a = solver.Solve(exact);
     ASSERT_EQ(a.status, SolveStatus::kOptimal) << a.solver_message;
     EXPECT_NEAR(a.y[0], 1.0, 1e-6);
-    EXPECT_FALSE(IsUsable(solver.SolveNonlinear(infeasible).status));
-    const NonlinearResult b = solver.SolveNonlinear(approximate);
+    EXPECT_FALSE(IsUsable(solver.Solve(infeasible).status));
+    const NonlinearResult b = solver.Solve(approximate);
     ASSERT_TRUE(IsUsable(b.status)) << b.solver_message;
     EXPECT_NEAR(b.y[0], 0.5, 1e-6);
     EXPECT_NEAR(b.y[1], -2.0, 1e-6);
   }
 }
 
-TEST(IpoptSolver, RefusesConvexConicPrograms) {
+TEST(IpoptSolver, IsANonlinearSolverNotAConicOne) {
   IpoptSolver solver;
-  EXPECT_THROW(solver.Solve(ConvexProgram(1)), SolverError);
-}
-
-TEST(Solver, DefaultSolveNonlinearSaysItCannot) {
-  struct ConicOnly : Solver {
-    SolveResult Solve(const ConvexProgram&) override { return {}; }
-  } conic;
+  EXPECT_EQ(solver.Family(), ProgramClass::kNonlinear);
+  Solver& as_solver = solver;
+  EXPECT_NO_THROW(AsNonlinear(as_solver));
   try {
-    conic.SolveNonlinear(NonlinearProgram(1));
+    AsConic(as_solver);
     FAIL() << "expected SolverError";
   } catch (const SolverError& e) {
-    EXPECT_NE(std::string(e.what()).find("does not solve nonlinear programs"), std::string::npos);
+    EXPECT_NE(std::string(e.what()).find("a conic program was handed to a nonlinear solver"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
+TEST(Solver, AConicSolverIsNoNonlinearOne) {
+  struct ConicOnly : ConicSolver {
+    SolveResult Solve(const ConvexProgram&) override { return {}; }
+  } conic;
+  EXPECT_EQ(conic.Family(), ProgramClass::kConic);
+  try {
+    AsNonlinear(conic);
+    FAIL() << "expected SolverError";
+  } catch (const SolverError& e) {
+    EXPECT_NE(std::string(e.what()).find("a nonlinear program was handed to a conic solver"),
+              std::string::npos)
+        << e.what();
   }
 }
 

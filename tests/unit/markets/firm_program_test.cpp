@@ -58,7 +58,7 @@ TEST(FirmProgram, AloneOptimumIsTheClosedFormBestResponse) {
   const MarketModel m = Model();
   const MarketState s({1.0, 2.0, 3.0});
   IpoptSolver ipopt;
-  const NonlinearResult r = ipopt.SolveNonlinear(FirmProgram(m, s, 0));
+  const NonlinearResult r = ipopt.Solve(FirmProgram(m, s, 0));
   ASSERT_EQ(r.status, SolveStatus::kOptimal) << r.solver_message;
   EXPECT_NEAR(r.y[0], (30 - 3 - 1.5 * 5) / 3.0, 1e-8);  // (a − c − bR)/(2b)
 }
@@ -67,7 +67,7 @@ TEST(FirmProgram, LeaderOptimumIsTheClosedFormStackelbergQuantity) {
   const MarketModel m = Model();
   const MarketState s({0.0, 0.0, 3.0});  // C fixed at 3: R₋ = 3 for leader A, follower B
   IpoptSolver ipopt;
-  const NonlinearResult r = ipopt.SolveNonlinear(FirmProgram(m, s, 0, 1));
+  const NonlinearResult r = ipopt.Solve(FirmProgram(m, s, 0, 1));
   ASSERT_EQ(r.status, SolveStatus::kOptimal) << r.solver_message;
   const double ql = (30 + 5 - 2 * 3 - 1.5 * 3) / (2 * 1.5);  // (a + c_F − 2c_L − bR₋)/(2b)
   EXPECT_NEAR(r.y[0], ql, 1e-8);

@@ -135,11 +135,11 @@ std::vector<std::string> SolveSdps(Solver& solver, const std::string& who, unsig
       const Eigen::MatrixXd m = RandomSymmetric(6, rng);
       Eigen::VectorXd optimum(1);
       optimum(0) = MinEigenvalue(m);
-      const std::string e = CheckSdp(solver.Solve(MinEigenvalueProgram(m)), optimum, who + " λ_min");
+      const std::string e = CheckSdp(AsConic(solver).Solve(MinEigenvalueProgram(m)), optimum, who + " λ_min");
       if (!e.empty()) errors.push_back(e);
     } else {
       const BoxLp lp = RandomBoxLp(24, rng);
-      const std::string e = CheckSdp(solver.Solve(lp.program), lp.optimum, who + " box LP");
+      const std::string e = CheckSdp(AsConic(solver).Solve(lp.program), lp.optimum, who + " box LP");
       if (!e.empty()) errors.push_back(e);
     }
   }
@@ -151,7 +151,7 @@ std::vector<std::string> SolveNlps(Solver& solver, const std::string& who, unsig
   std::vector<std::string> errors;
   for (int k = 0; k < rounds; ++k) {
     const Projection proj = RandomProjection(8, rng);
-    const std::string e = CheckNlp(solver.SolveNonlinear(proj.program), proj, who);
+    const std::string e = CheckNlp(AsNonlinear(solver).Solve(proj.program), proj, who);
     if (!e.empty()) errors.push_back(e);
   }
   return errors;
@@ -241,16 +241,16 @@ TEST(NativeNumericsLock, EveryAdapterTakesIt) {
   const Projection nlp = RandomProjection(3, rng);
   for (const std::string name : {"csdp", "sdpa"}) {
     const std::shared_ptr<Solver> solver = PluginSolver(name);
-    ExpectWaitsForTheLock([&] { solver->Solve(sdp); }, name + " (plugin)");
+    ExpectWaitsForTheLock([&] { AsConic(*solver).Solve(sdp); }, name + " (plugin)");
   }
   CsdpSolver csdp;
   ExpectWaitsForTheLock([&] { csdp.Solve(sdp); }, "csdp (linked)");
   SdpaSolver sdpa;
   ExpectWaitsForTheLock([&] { sdpa.Solve(sdp); }, "sdpa (linked)");
   const std::shared_ptr<Solver> ipopt = PluginSolver("ipopt");
-  ExpectWaitsForTheLock([&] { ipopt->SolveNonlinear(nlp.program); }, "ipopt (plugin)");
+  ExpectWaitsForTheLock([&] { AsNonlinear(*ipopt).Solve(nlp.program); }, "ipopt (plugin)");
   auto linked = std::make_unique<IpoptSolver>();
-  ExpectWaitsForTheLock([&] { linked->SolveNonlinear(nlp.program); }, "ipopt (linked)");
+  ExpectWaitsForTheLock([&] { AsNonlinear(*linked).Solve(nlp.program); }, "ipopt (linked)");
   // Releasing Ipopt's application frees its MUMPS instance, a MUMPS call.
   ExpectWaitsForTheLock([&] { linked.reset(); }, "ipopt's destructor");
 }

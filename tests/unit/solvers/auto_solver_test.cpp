@@ -66,7 +66,7 @@ TEST(AutoSolverTest, PicksBySizeAndReturnsThatSolversAnswer) {
   for (int n : {3, 5, 6, 9}) {
     const Eigen::MatrixXd m = RandomSymmetric(n, rng);
     const ConvexProgram program = MinEigenvalueProgram(m);
-    const SolveResult r = solver->Solve(program);
+    const SolveResult r = AsConic(*solver).Solve(program);
     ASSERT_EQ(r.status, SolveStatus::kOptimal) << r.solver_message;
     const bool large = n >= 6;
     EXPECT_TRUE(StartsWith(r.solver_message, large ? "auto: sdpa" : "auto: csdp")) << r.solver_message;
@@ -85,10 +85,10 @@ TEST(AutoSolverTest, SolversAreConfigurable) {
   auto solver = SolverFromYaml(
       "solver: {plugin: auto, threshold: 4, small: {plugin: sdpa}, large: {plugin: csdp, maxiter: 1}}");
   std::mt19937 rng(5);
-  const SolveResult small = solver->Solve(MinEigenvalueProgram(RandomSymmetric(3, rng)));
+  const SolveResult small = AsConic(*solver).Solve(MinEigenvalueProgram(RandomSymmetric(3, rng)));
   EXPECT_TRUE(StartsWith(small.solver_message, "auto: sdpa")) << small.solver_message;
   EXPECT_EQ(small.status, SolveStatus::kOptimal);
-  const SolveResult large = solver->Solve(MinEigenvalueProgram(RandomSymmetric(5, rng)));
+  const SolveResult large = AsConic(*solver).Solve(MinEigenvalueProgram(RandomSymmetric(5, rng)));
   EXPECT_TRUE(StartsWith(large.solver_message, "auto: csdp")) << large.solver_message;
   EXPECT_EQ(large.status, SolveStatus::kIterationLimit) << large.solver_message;
 }

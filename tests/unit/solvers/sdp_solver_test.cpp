@@ -34,7 +34,7 @@ class SdpSolverTest : public ::testing::TestWithParam<std::string> {
   std::unique_ptr<Solver> Make(int max_iterations = 0) const {
     return MakeSdpSolver(GetParam(), max_iterations);
   }
-  SolveResult Solve(const ConvexProgram& program) const { return Make()->Solve(program); }
+  SolveResult Solve(const ConvexProgram& program) const { return AsConic(*Make()).Solve(program); }
 };
 
 void ExpectSolvedFeasibly(const ConvexProgram& program, const SolveResult& r) {
@@ -52,7 +52,7 @@ TEST_P(SdpSolverTest, MaximisedShiftEqualsMinimumEigenvalue) {
   for (int n : {2, 5, 12}) {
     const Eigen::MatrixXd m = RandomSymmetric(n, rng);
     const ConvexProgram program = MinEigenvalueProgram(m);
-    const SolveResult r = solver->Solve(program);
+    const SolveResult r = AsConic(*solver).Solve(program);
     ExpectSolvedFeasibly(program, r);
     EXPECT_NEAR(r.y(0), MinEigenvalue(m), kTol) << "size " << n;
     EXPECT_NEAR(r.dual_objective, r.objective, kTol);
@@ -255,11 +255,11 @@ TEST_P(SdpSolverTest, ConcurrentSolvesMatchSequentialOnes) {
   }
   auto solver = Make();
   std::vector<SolveResult> sequential;
-  for (const auto& p : programs) sequential.push_back(solver->Solve(p));
+  for (const auto& p : programs) sequential.push_back(AsConic(*solver).Solve(p));
 
   std::vector<SolveResult> concurrent(programs.size());
   auto work = [&](std::size_t begin, std::size_t end) {
-    for (std::size_t i = begin; i < end; ++i) concurrent[i] = solver->Solve(programs[i]);
+    for (std::size_t i = begin; i < end; ++i) concurrent[i] = AsConic(*solver).Solve(programs[i]);
   };
   std::thread first(work, 0, 50);
   std::thread second(work, 50, 100);
@@ -284,7 +284,7 @@ TEST_P(SdpSolverTest, SolvesWriteNothingToStdout) {
   testing::internal::CaptureStdout();
   Solve(optimal);
   Solve(SmallLp());
-  Make(/*max_iterations=*/1)->Solve(optimal);
+  AsConic(*Make(/*max_iterations=*/1)).Solve(optimal);
   {
     ConvexProgram infeasible(1);
     infeasible.AddInequality(Row({1}), -1.0);
@@ -300,7 +300,7 @@ TEST_P(SdpSolverTest, OneIterationIsNeverReportedOptimalWithAWrongAnswer) {
   auto solver = Make(/*max_iterations=*/1);
   for (int n : {3, 8}) {
     const Eigen::MatrixXd m = RandomSymmetric(n, rng);
-    const SolveResult r = solver->Solve(MinEigenvalueProgram(m));
+    const SolveResult r = AsConic(*solver).Solve(MinEigenvalueProgram(m));
     EXPECT_NE(r.status, SolveStatus::kOptimal) << r.solver_message;
     EXPECT_EQ(r.status, SolveStatus::kIterationLimit) << r.solver_message;
     EXPECT_EQ(r.iterations, 1);

@@ -25,7 +25,7 @@ inline constexpr int kDefaultMaxIterations = 100;
 
 // The solver `name` with its defaults, or with an iteration limit when
 // `max_iterations` > 0.
-inline std::unique_ptr<Solver> MakeSdpSolver(const std::string& name, int max_iterations = 0) {
+inline std::unique_ptr<ConicSolver> MakeSdpSolver(const std::string& name, int max_iterations = 0) {
   if (name == "csdp") {
     CsdpOptions o;
     if (max_iterations > 0) o.maxiter = max_iterations;

@@ -103,7 +103,7 @@ inline Failures CheckAttacker(const std::string& name, const std::string& params
       auto game = MakeMasGame(registry, RandomMasModel(seed, options.uavs, options.ugvs,
                                                        options.protected_links));
       SlotSection slot;
-      auto attacker = MakePlugin<Attacker>(registry, kind::kAttacker, name, params_yaml, game, &slot);
+      auto attacker = MakePlugin<Attacker>(registry, kind::kFollower, name, params_yaml, game, &slot);
       if (!slot.spec->schema.Find("budget")) {
         fail("the attacker has no `budget` parameter, which the kit needs");
         return failures;
@@ -128,13 +128,12 @@ inline Failures CheckAttacker(const std::string& name, const std::string& params
         fail("BestResponse reports λ₂ " + std::to_string(response.value) +
              " but λ₂ without its links is " + std::to_string(truth));
 
-      try {
-        const double after = attacker->ValueAfter(*state, *response.action);
+      // ValueAfter is an optional capability: checked when offered.
+      if (const auto* evaluation = dynamic_cast<const ActionEvaluation*>(attacker.get())) {
+        const double after = evaluation->ValueAfter(*state, *response.action);
         if (!Near(after, truth))
           fail("ValueAfter of its own cut is " + std::to_string(after) + ", λ₂ without it is " +
                std::to_string(truth));
-      } catch (const Error&) {
-        // Not implemented (the default throws): nothing to check.
       }
 
       const auto again = attacker->BestResponse(*state);

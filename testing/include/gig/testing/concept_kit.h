@@ -77,10 +77,11 @@ inline Failures CheckConcept(const std::string& name, const std::string& params_
       auto game = MakeMasGame(registry, RandomMasModel(seed));
       auto solver = MakePlugin<Solver>(registry, kind::kSolver, options.solver, "{}", nullptr);
       auto concept_object = MakePlugin<PluginObject>(registry, kind::kConcept, name, params_yaml, game);
-      auto follower = options.attacker.empty()
-                          ? nullptr
-                          : MakePlugin<Attacker>(registry, kind::kAttacker, options.attacker,
-                                                 options.attacker_params, game);
+      std::optional<FollowerNode> follower;
+      if (!options.attacker.empty())
+        follower = ComposeFollower(MakePlugin<Follower>(registry, kind::kFollower, options.attacker,
+                                                        options.attacker_params, game),
+                                   options.attacker);
       auto make_player = [&](const std::string& layer) {
         return MakePlugin<Player>(registry, kind::kPlayer, options.player,
                                   detail::WithControls(options.player_params, layer), game);
@@ -88,12 +89,13 @@ inline Failures CheckConcept(const std::string& name, const std::string& params_
       const std::vector<int>& ugvs = game->model().layers()[1].robots;
 
       if (auto subgame = std::dynamic_pointer_cast<SubgameConcept>(concept_object)) {
-        auto leader = make_player("ugv");
         auto state = game->InitialState();
-        for (const Attacker* f : {static_cast<const Attacker*>(follower.get()),
-                                  static_cast<const Attacker*>(nullptr)}) {
+        for (bool with_follower : {true, false}) {
+          PlayerNode leader = ComposePlayer("leader", 1, make_player("ugv"));
+          if (with_follower) leader.follower = follower;
+          const bool f = leader.follower.has_value();
           const std::string with = f ? " (with a follower)" : " (without a follower)";
-          const Response r = subgame->Respond(*leader, f, *state, *solver);
+          const Response r = subgame->Respond(leader, *state, *solver);
           auto* d = dynamic_cast<const mas::Displacement*>(r.move.get());
           if (!d) {
             fail("the response has no Displacement move" + with);
@@ -103,25 +105,23 @@ inline Failures CheckConcept(const std::string& name, const std::string& params_
             if (std::find(ugvs.begin(), ugvs.end(), robot) == ugvs.end())
               fail("the response moves " + game->model().robot_ids()[robot] +
                    ", not the leader's" + with);
-          const Response again = subgame->Respond(*leader, f, *state, *solver);
+          const Response again = subgame->Respond(leader, *state, *solver);
           auto* d2 = dynamic_cast<const mas::Displacement*>(again.move.get());
           if (!d2 || d2->robots() != d->robots() || (d2->deltas() - d->deltas()).norm() > 1e-9)
             fail("two responses to the same state differ" + with);
         }
       } else if (auto dynamics = std::dynamic_pointer_cast<DynamicsConcept>(concept_object)) {
-        std::vector<PlayerNode> players(2);
+        std::vector<PlayerNode> players;
         const char* layers[2] = {"uav", "ugv"};
         for (int p = 0; p < 2; ++p) {
-          players[p].name = std::string("P") + layers[p];
-          players[p].period = p + 1;
-          players[p].player = make_player(layers[p]);
+          players.push_back(ComposePlayer(std::string("P") + layers[p], p + 1, make_player(layers[p])));
           players[p].subgame = MakePlugin<SubgameConcept>(registry, kind::kConcept,
                                                           options.subgame, "{}", game);
           players[p].follower = follower;
         }
         auto state = game->InitialState();
         detail::StepLog log;
-        const RunOutcome outcome = dynamics->Run(players, *state, *solver, log);
+        const RunOutcome outcome = dynamics->Run(players, *state, *solver, EventSchedule{}, log);
         if (log.steps.empty() || log.steps[0].step != 0) {
           fail("the first step reported is not step 0");
           continue;

@@ -62,7 +62,7 @@ inline Failures CheckPlayer(const std::string& name, const std::string& params_y
 
       std::vector<std::vector<std::shared_ptr<const Action>>> anticipations(1);
       if (!options.attacker.empty())
-        anticipations.push_back(MakePlugin<Attacker>(registry, kind::kAttacker, options.attacker,
+        anticipations.push_back(MakePlugin<Attacker>(registry, kind::kFollower, options.attacker,
                                                      options.attacker_params, game)
                                     ->Actions(*game->InitialState()));
       for (std::size_t a = 0; a < anticipations.size(); ++a) {

@@ -123,7 +123,7 @@ inline Failures CheckSolver(const std::string& name, const std::string& params_y
     const std::string where = name + " on " + k.label + ": ";
     auto fail = [&](const std::string& what) { failures.push_back(where + what); };
     try {
-      SolveResult r = solver->Solve(k.program);
+      SolveResult r = AsConic(*solver).Solve(k.program);
       alone.push_back(r);
       if (!IsUsable(r.status)) {
         fail(std::string("status ") + ToString(r.status) + " (" + r.solver_message + ")");
@@ -153,7 +153,7 @@ inline Failures CheckSolver(const std::string& name, const std::string& params_y
     infeasible.AddInequality(Eigen::RowVectorXd::Constant(1, -1.0), -1.0);  // y ≥ 1
     infeasible.AddInequality(Eigen::RowVectorXd::Constant(1, 1.0), -1.0);   // y ≤ −1
     try {
-      SolveResult r = solver->Solve(infeasible);
+      SolveResult r = AsConic(*solver).Solve(infeasible);
       if (IsUsable(r.status))
         failures.push_back(name + " on an infeasible program: reported " + ToString(r.status));
     } catch (const std::exception& e) {
@@ -166,7 +166,7 @@ inline Failures CheckSolver(const std::string& name, const std::string& params_y
   auto run = [&](int t) {
     for (const KnownProgram& k : all) {
       try {
-        threaded[t].push_back(solver->Solve(k.program));
+        threaded[t].push_back(AsConic(*solver).Solve(k.program));
       } catch (...) {
         threaded[t].push_back(SolveResult{});
       }

@@ -74,7 +74,7 @@ class QuantityAction : public Action {
   double quantity_;
 };
 
-// A follower's reaction (gig/reaction.h): follower `firm` best-responds to the
+// A follower's reaction (gig::ReactionFunction): follower `firm` best-responds to the
 // others' total, so, with everyone but its leader L held fixed, its quantity
 // solves its first-order condition a − c_F − b(Q₋ + q_L) − 2b q_F = 0, Q₋ the
 // total of the firms other than F and L (valid while q_F > 0).

@@ -21,7 +21,7 @@
 
 namespace gig::mas {
 
-class GIG_API MasGame : public Game {
+class GIG_API MasGame : public Game, public ControlNotes {
  public:
   explicit MasGame(std::shared_ptr<const Model> model) : model_(std::move(model)) {}
 
@@ -30,6 +30,9 @@ class GIG_API MasGame : public Game {
   Json DescribeModel() const override;
   std::vector<std::pair<std::string, double>> Columns(const State& state) const override;
   std::string ValueName() const override { return "lambda2"; }
+  GameLanguage Language() const override {
+    return {"λ₂", "algebraic connectivity", "cut", "robot"};
+  }
   double Value(const State& state) const override;
   // One note per layer with robots no player controls (they stay fixed).
   std::vector<std::string> UncontrolledNotes(

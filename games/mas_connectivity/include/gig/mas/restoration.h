@@ -54,6 +54,6 @@ struct Restoration {
 };
 
 // Builds and solves the restoration program with `solver`.
-Restoration Restore(const RestorationProblem& problem, Solver& solver);
+Restoration Restore(const RestorationProblem& problem, NonlinearSolver& solver);
 
 }  // namespace gig::mas

@@ -52,7 +52,7 @@ class GIG_API MasState : public State {
 const MasState& AsMas(const State& state);
 MasState& AsMas(State& state);
 
-class GIG_API Displacement : public Move {
+class GIG_API Displacement : public Move, public ScalableMove {
  public:
   Displacement(std::vector<int> robots, Eigen::MatrixXd deltas, std::vector<std::string> ids)
       : robots_(std::move(robots)), deltas_(std::move(deltas)), ids_(std::move(ids)) {}

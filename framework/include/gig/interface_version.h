@@ -1,0 +1,36 @@
+// The version of each interface that crosses the plugin boundary, as
+// gz-plugin versions its interfaces: a plugin records, per plugin, the
+// version of its kind's interface it was built against (PluginSpec), and the
+// registry refuses only the plugins whose interface changed since. Bump one
+// number when that interface (its header and the types it passes) changes
+// layout or meaning; the manifest structures themselves (Manifest,
+// PluginSpec, Params, Schema) are versioned by GIG_MANIFEST_ABI_VERSION
+// (plugin.h).
+#pragma once
+
+#include <string_view>
+
+namespace gig::interface_version {
+
+inline constexpr int kGame = 3;      // game.h: Game, State, Move, Action
+inline constexpr int kPlayer = 3;    // player.h
+inline constexpr int kFollower = 3;  // follower.h, attacker.h
+inline constexpr int kSolver = 3;    // solver.h, convex_program.h, nonlinear_program.h
+inline constexpr int kConcept = 3;   // concept.h
+inline constexpr int kEvent = 3;     // event.h
+
+// The framework's version of a framework kind's interface ("game", "player",
+// "follower", "solver", "concept", "event"); 0 for a family's own kind, whose
+// version its family's header states.
+// Inline: a plugin stamps the versions it was compiled against (plugin.h).
+constexpr int Of(std::string_view kind) {
+  if (kind == "game") return kGame;
+  if (kind == "player") return kPlayer;
+  if (kind == "follower") return kFollower;
+  if (kind == "solver") return kSolver;
+  if (kind == "concept") return kConcept;
+  if (kind == "event") return kEvent;
+  return 0;
+}
+
+}  // namespace gig::interface_version
