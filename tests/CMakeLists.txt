@@ -16,6 +16,7 @@ function(gig_add_test_suite name folder)
     GIG_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     GIG_TEST_PLUGIN_DIR="${CMAKE_BINARY_DIR}/tests/plugins"
     GIG_TEST_TRAP_PLUGIN_DIR="${CMAKE_BINARY_DIR}/tests/trap-plugins"
+    GIG_TEST_STALE_PLUGIN_DIR="${CMAKE_BINARY_DIR}/tests/stale-plugins"
     GIG_BINARY_DIR="${CMAKE_BINARY_DIR}")
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60
     PROPERTIES ENVIRONMENT "GIG_PLUGIN_PATH=")

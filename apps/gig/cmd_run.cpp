@@ -49,16 +49,8 @@ void CatchStopSignals() {
 
 const char* SignalName(int signal) { return signal == SIGINT ? "SIGINT" : signal == SIGTERM ? "SIGTERM" : "a signal"; }
 
-// The game's value (λ₂ for the MAS game, the price for a market): the recorder
-// writes every step as {step, <value name>: ..., ...}.
-std::string ValueName(const Json& step) {
-  for (auto it = step.begin(); it != step.end(); ++it)
-    if (it.key() != "step") return it.key();
-  return "value";
-}
-
 // One line per realised event: what it hit and its resilience figures.
-void PrintEvents(const Json& events) {
+void PrintEvents(const Json& events, const std::string& value, const std::string& outcome) {
   auto num = [](const Json& j, const char* key) {
     return j.contains(key) && j[key].is_number() ? std::to_string(j[key].get<double>()) : "-";
   };
@@ -69,11 +61,11 @@ void PrintEvents(const Json& events) {
     for (const char* key : {"robots", "links"})
       if (e.contains(key) && !e[key].empty()) std::cout << ", " << key << " " << e[key].dump();
     std::cout << ")\n";
-    for (const char* key : {"resilience", "resilience_attacked"}) {
+    for (const char* key : {"resilience", "resilience_follower"}) {
       if (!e.contains(key) || !e[key].is_object()) continue;
       const Json& r = e[key];
-      std::cout << "  " << (std::string(key) == "resilience" ? "lambda2" : "lambda2 under attack")
-                << ": before " << num(r, "lambda2_before") << ", min " << num(r, "lambda2_min")
+      std::cout << "  " << (std::string(key) == "resilience" ? value : value + " " + outcome)
+                << ": before " << num(r, "value_before") << ", min " << num(r, "value_min")
                 << ", back within 5 % after "
                 << (r["steps_to_recover"].is_null() ? std::string("never")
                                                     : std::to_string(r["steps_to_recover"].get<int>()) +
@@ -85,8 +77,10 @@ void PrintEvents(const Json& events) {
 
 void PrintSummary(const Json& result, const std::string& dir) {
   const Json& s = result["summary"];
-  const std::string value =
-      result["steps"].empty() ? "lambda2" : ValueName(result["steps"].front());
+  const std::string value = result.value("value_name", "value");
+  const Json language = result.value("language", Json::object());
+  const std::string outcome = language.value("follower_outcome", "after the follower's response");
+  const std::string action = language.value("follower_action", "action");
   auto num = [&](const std::string& key) {
     return s.contains(key) && s[key].is_number() ? std::to_string(s[key].get<double>()) : "-";
   };
@@ -97,14 +91,13 @@ void PrintSummary(const Json& result, const std::string& dir) {
                                              : " (step limit)")
             << "\n"
             << "final " << value << ": " << num(value) << "\n"
-            << "final " << value << " under the worst anticipated attack: "
-            << num(value + "_attacked");
-  if (s.contains("worst_attack")) std::cout << "  cut " << s["worst_attack"].dump();
+            << "final " << value << " " << outcome << ": " << num("follower_value");
+  if (s.contains("follower_action")) std::cout << "  " << action << " " << s["follower_action"].dump();
   std::cout << "\n"
             << "solves: " << s["solves"].get<int>() << " in " << num("solve_seconds") << " s"
             << ", solver failures: " << s["solver_failures"].get<int>() << "\n"
             << "time: " << num("wall_seconds") << " s\n";
-  if (result.contains("events")) PrintEvents(result["events"]);
+  if (result.contains("events")) PrintEvents(result["events"], value, outcome);
   if (s.contains("safeguard")) {
     const Json& g = s["safeguard"];
     std::cout << "safeguard: " << g["guarded"].get<int>() << " moves checked, "
@@ -193,6 +186,9 @@ int RunCommand(const std::vector<std::string>& args) {
     options.output_dir = output;
     options.on_step = [&progress](const Json& step) { progress.OnStep(step); };
     options.on_step_limit = [&progress](int limit) { progress.set_max_steps(limit); };
+    options.on_language = [&progress](const GameLanguage& l) {
+      progress.set_value_symbol(l.value_symbol);
+    };
     options.stop = &g_stop;
     CatchStopSignals();
     RunReport report;

@@ -43,21 +43,22 @@ double Progress::Elapsed() const {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
 }
 
-std::string Progress::Line(const Json& step, int max_steps, double elapsed) {
+std::string Progress::Line(const Json& step, int max_steps, double elapsed,
+                           const std::string& symbol) {
   const int k = step.value("step", 0);
   std::string text = "step " + std::to_string(k);
   if (max_steps > 0) text += "/" + std::to_string(max_steps);
   // The game's value is the first key after "step" (λ₂ for the MAS game, the
-  // price for a market), and "<value>_attacked" its value under attack.
+  // price for a market), and "follower_value" its value once the assessed
+  // follower has acted.
   std::string value = "value";
   for (auto it = step.begin(); it != step.end(); ++it)
     if (it.key() != "step") {
       value = it.key();
       break;
     }
-  text += "  " + (value == "lambda2" ? std::string("λ₂") : value) + " " + Value(step, value.c_str());
-  if (step.contains(value + "_attacked"))
-    text += "  under attack " + Value(step, (value + "_attacked").c_str());
+  text += "  " + (symbol.empty() ? value : symbol) + " " + Value(step, value.c_str());
+  if (step.contains("follower_value")) text += "  follower " + Value(step, "follower_value");
   text += "  elapsed " + Clock(elapsed);
   // The run may stop earlier (a fixed point): the estimate is for the step limit.
   if (max_steps > 0 && k > 0) text += "  ETA " + Clock(elapsed / k * std::max(0, max_steps - k));
@@ -86,8 +87,8 @@ void Progress::OnStep(const Json& step) {
     const std::string status = m.value("status", "");
     if (status == "optimal" || status == "reduced-accuracy") {
       char buf[160];
-      std::snprintf(buf, sizeof buf, "step %d: %s updated (%s, α %.5g, %d iterations, %.3f s, move %.3g)", k,
-                    player.c_str(), status.c_str(), m.value("alpha", 0.0), m.value("iterations", 0),
+      std::snprintf(buf, sizeof buf, "step %d: %s updated (%s, value %.5g, %d iterations, %.3f s, move %.3g)", k,
+                    player.c_str(), status.c_str(), m.value("value", 0.0), m.value("iterations", 0),
                     m.value("seconds", 0.0), m.value("move_size", 0.0));
       Message(LogLevel::kInfo, buf);
     } else {
@@ -96,10 +97,10 @@ void Progress::OnStep(const Json& step) {
                                       m.value("solver_message", "") + "); it stays");
     }
   }
-  Message(LogLevel::kDebug, "step " + std::to_string(k) + ": λ₂ " + Value(step, "lambda2") + ", under attack " +
-                                Value(step, "lambda2_attacked"));
+  Message(LogLevel::kDebug, "step " + std::to_string(k) + ": follower value " +
+                                Value(step, "follower_value"));
   if (!line_) return;
-  std::fprintf(out_, "\r\033[K%s", Line(step, max_steps_, Elapsed()).c_str());
+  std::fprintf(out_, "\r\033[K%s", Line(step, max_steps_, Elapsed(), symbol_).c_str());
   std::fflush(out_);
   drawn_ = true;
 }

@@ -23,6 +23,8 @@ class Progress {
   Progress(bool line, int max_steps, LogLevel level, std::FILE* out = stdout, std::FILE* err = stderr);
 
   void set_max_steps(int max_steps) { max_steps_ = max_steps; }
+  // The game's symbol for its value (λ₂), shown on the line; default: its key.
+  void set_value_symbol(std::string symbol) { symbol_ = std::move(symbol); }
 
   // After every recorded step: messages for its moves, then the line.
   void OnStep(const Json& step);
@@ -30,7 +32,8 @@ class Progress {
   void Finish();
 
   // The line for `step` after `elapsed` seconds (no control characters).
-  static std::string Line(const Json& step, int max_steps, double elapsed);
+  static std::string Line(const Json& step, int max_steps, double elapsed,
+                          const std::string& symbol = "");
 
  private:
   void Message(LogLevel level, const std::string& text);
@@ -42,6 +45,7 @@ class Progress {
   std::FILE* out_;
   std::FILE* err_;
   bool drawn_ = false;
+  std::string symbol_;
   std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
 };
 

@@ -295,13 +295,14 @@ Composition Compose(const Registry& registry, const Document& document) {
   // its class of programs names the default solver.
   c.game = CreateFromSlot<Game>(registry, kind::kGame, model, nullptr);
   plugins.push_back(PluginRecord(registry, *model.spec));
-  YAML::Node solver_node = top["solver"];
-  if (!solver_node || solver_node.IsNull()) {
-    solver_node = YAML::Node(YAML::NodeType::Map);
-    solver_node["plugin"] = registry.DefaultSolver(FamilyName(c.game->Properties().programs),
-                                                   "solver", src.file);
-  }
-  SlotSection solver = ValidateSlot(registry, kind::kSolver, solver_node, "solver", src);
+  const YAML::Node given_solver = top["solver"];
+  const bool solver_given = given_solver && !given_solver.IsNull();
+  YAML::Node default_solver(YAML::NodeType::Map);
+  if (!solver_given)
+    default_solver["plugin"] = registry.DefaultSolver(FamilyName(c.game->Properties().programs),
+                                                      "solver", src.file);
+  SlotSection solver = ValidateSlot(registry, kind::kSolver,
+                                    solver_given ? given_solver : default_solver, "solver", src);
   c.dynamics = std::dynamic_pointer_cast<DynamicsConcept>(
       CreateFromSlot<PluginObject>(registry, kind::kConcept, dynamics, c.game));
   if (!c.dynamics)

@@ -202,6 +202,7 @@ Json RunRecorder::Result(const RunOutcome& outcome, double wall_seconds,
   r["language"] = Json{{"value_symbol", language.value_symbol},
                        {"value_name", language.value_name},
                        {"follower_action", language.follower_action},
+                       {"follower_outcome", language.follower_outcome},
                        {"part", language.part}};
   r["model"] = composition_.game->DescribeModel();
   r["notes"] = composition_.notes;

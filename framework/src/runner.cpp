@@ -55,6 +55,7 @@ RunReport Execute(Composition& composition, const OutputFolder* folder, const Ru
       std::cerr << "gig: note: " << note << "\n";
   }
   if (options.on_step_limit) options.on_step_limit(composition.dynamics->StepLimit());
+  if (options.on_language) options.on_language(composition.game->Language());
   const std::shared_ptr<Solver> solver = StoppableSolver(composition.solver, options.stop);
   StopAfterStep observer(recorder, options.stop);
 

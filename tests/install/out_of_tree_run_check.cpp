@@ -72,7 +72,7 @@ int main(int argc, char** argv) {
   Json first_cut;
   for (const Json& step : steps) {
     const std::string at = "step " + std::to_string(step.at("step").get<int>()) + ": ";
-    const Json& cut = step.at("worst_attack");
+    const Json& cut = step.at("follower_action");
     std::set<std::set<std::string>> distinct;
     for (const Json& pair : cut) {
       std::set<std::string> key{pair[0].get<std::string>(), pair[1].get<std::string>()};
@@ -86,7 +86,7 @@ int main(int argc, char** argv) {
            std::to_string(budget));
     if (first_cut.is_null()) first_cut = cut;
     else if (cut != first_cut) fail(at + "the seeded jammer changed its cut: " + cut.dump());
-    if (step.at("lambda2_attacked").get<double>() > step.at("lambda2").get<double>() + 1e-12)
+    if (step.at("follower_value").get<double>() > step.at("lambda2").get<double>() + 1e-12)
       fail(at + "λ₂ under the cut exceeds λ₂");
 
     const Json& x = step.at("positions");

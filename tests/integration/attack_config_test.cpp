@@ -147,7 +147,7 @@ TEST(AttackRecording, GreedyWithReportGapRecordsTheGapToTheBruteForceOptimum) {
   ASSERT_EQ(run["steps"].size(), 7u);
   for (const Json& step : run["steps"]) {
     SCOPED_TRACE("step " + std::to_string(step["step"].get<int>()));
-    const Json& d = step["attack_details"];
+    const Json& d = step["follower_details"];
     EXPECT_EQ(d["method"], "greedy");
     EXPECT_EQ(d["budget"], 2);
     EXPECT_EQ(d["candidates"], 5);
@@ -157,11 +157,11 @@ TEST(AttackRecording, GreedyWithReportGapRecordsTheGapToTheBruteForceOptimum) {
         optimum = std::min(optimum, Lambda2Without(run, step["weights"], {targets[i], targets[j]}));
     EXPECT_NEAR(d["exact_value"].get<double>(), optimum, 1e-9);
     EXPECT_NEAR(d["gap"].get<double>(),
-                step["lambda2_attacked"].get<double>() - d["exact_value"].get<double>(), 1e-12);
+                step["follower_value"].get<double>() - d["exact_value"].get<double>(), 1e-12);
     EXPECT_GE(d["gap"].get<double>(), 0.0);
     // The recorded worst attack is two of the listed links.
-    ASSERT_EQ(step["worst_attack"].size(), 2u);
-    for (const auto& pair : step["worst_attack"]) {
+    ASSERT_EQ(step["follower_action"].size(), 2u);
+    for (const auto& pair : step["follower_action"]) {
       const bool listed_link = std::any_of(listed.begin(), listed.end(), [&](const auto& p) {
         return (pair[0] == p.first && pair[1] == p.second) ||
                (pair[0] == p.second && pair[1] == p.first);
@@ -187,10 +187,10 @@ TEST(CompareAttackers, GreedyIsRecordedBesideTheExactAttackAndNeverBelowIt) {
   const RunReport run = RunDocument(BuiltRegistry(), doc, RunOptions{});
   ASSERT_EQ(run.result["steps"].size(), 13u);
   for (const Json& step : run.result["steps"]) {
-    ASSERT_TRUE(step.contains("lambda2_greedy")) << step["step"];
-    EXPECT_GE(step["lambda2_greedy"].get<double>(), step["lambda2_attacked"].get<double>() - 1e-12);
-    EXPECT_LE(step["lambda2_greedy"].get<double>(), step["lambda2"].get<double>() + 1e-12);
-    EXPECT_EQ(step["greedy_attack"].size(), 1u);
+    ASSERT_TRUE(step.contains("compared")) << step["step"];
+    EXPECT_GE(step["compared"]["greedy"]["value"].get<double>(), step["follower_value"].get<double>() - 1e-12);
+    EXPECT_LE(step["compared"]["greedy"]["value"].get<double>(), step["lambda2"].get<double>() + 1e-12);
+    EXPECT_EQ(step["compared"]["greedy"]["action"].size(), 1u);
   }
   EXPECT_EQ(run.result["config"]["compare"][0]["name"], "greedy");
 }

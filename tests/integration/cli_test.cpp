@@ -184,7 +184,7 @@ TEST(Cli, MarketWithAConicSolverIsABadInputError) {
   const std::string cfg = ExamplePath("markets/stackelberg.yaml");
   CommandResult r = RunGig("run " + cfg + " --set solver.plugin=csdp -o " + out);
   EXPECT_EQ(r.status, 2) << r.output;
-  EXPECT_THAT(r.output, HasSubstr("solver.plugin: 'csdp' does not solve nonlinear programs"));
+  EXPECT_THAT(r.output, HasSubstr("solver.plugin: 'csdp' is a conic solver; player 'L'"));
   EXPECT_FALSE(fs::exists(out)) << "output written despite the error";
 }
 
@@ -213,15 +213,15 @@ TEST(Cli, RunWithoutFileRunsEmbeddedCase1AndWritesResults) {
   EXPECT_EQ(run["config"]["model"]["weight"]["cap_below_c1"], false);
   EXPECT_EQ(run["config"]["game"]["players"][0]["anticipates"]["anticipation"], "scenarios");
   const Json& step4 = run["steps"][4];
-  for (const char* key : {"lambda2", "lambda2_attacked", "worst_attack", "positions", "moves"})
+  for (const char* key : {"lambda2", "follower_value", "follower_action", "positions", "moves"})
     EXPECT_TRUE(step4.contains(key)) << key;
   const Json& move = step4["moves"][0];
-  for (const char* key : {"player", "alpha", "status", "iterations", "seconds"})
+  for (const char* key : {"player", "value", "status", "iterations", "seconds"})
     EXPECT_TRUE(move.contains(key)) << key;
   EXPECT_EQ(move["status"], "optimal");
   EXPECT_GT(move["iterations"].get<int>(), 0);
   const std::string csv = ReadFile(out + "/steps.csv");
-  EXPECT_THAT(csv, HasSubstr("step,lambda2,lambda2_attacked"));
+  EXPECT_THAT(csv, HasSubstr("step,lambda2,follower_value,follower_action"));
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 6);  // header + 5 steps
   EXPECT_FALSE(fs::exists(out + "/run.json.tmp"));
 }

@@ -45,7 +45,7 @@ std::set<std::string> OtherPlayers(const Json& result, const std::string& robot)
 
 // The paper's connectivity curve is λ₂ under the worst single cut (case 1
 // converges to its 1.4); the case-4 checks are on that value.
-const char* kCurve = "lambda2_attacked";
+const char* kCurve = "follower_value";
 
 class Case4 : public ::testing::TestWithParam<const char*> {
  protected:
@@ -76,7 +76,7 @@ TEST_P(Case4, ConnectivityDropsWhenTheSpoofingStartsAndRisesAtTheOtherPlayersFir
   int first = -1;
   for (int k = start; k <= end && first < 0; ++k)
     for (const auto& m : r["steps"][k]["moves"])
-      if (others.count(m["player"]) && m.contains("alpha")) first = k;
+      if (others.count(m["player"]) && m.contains("value")) first = k;
   ASSERT_GT(first, 0) << "no other player updates inside the window";
   EXPECT_GT(At(r, first, kCurve), At(r, first - 1, kCurve)) << "step " << first;
   // The spoofed robot moved by the offsets only: x grew by ≤ 0.2 per
@@ -99,13 +99,13 @@ TEST_P(Case4, RunReportsTheResilienceFiguresFromItsOwnSteps) {
   const int start = e["start"].get<int>(), end = e["end"].get<int>();
   const Json& res = e["resilience"];
   const double before = At(r, start - 1, "lambda2");
-  EXPECT_EQ(res["lambda2_before"].get<double>(), before);
+  EXPECT_EQ(res["value_before"].get<double>(), before);
   double least = INFINITY, deficit = 0.0;
   for (int k = start; k <= end; ++k) {
     least = std::min(least, At(r, k, "lambda2"));
     deficit += std::max(0.0, before - At(r, k, "lambda2"));
   }
-  EXPECT_EQ(res["lambda2_min"].get<double>(), least);
+  EXPECT_EQ(res["value_min"].get<double>(), least);
   EXPECT_NEAR(res["deficit"].get<double>(), deficit, 1e-12);
   int back = -1;
   for (int k = end + 1; k < static_cast<int>(r["steps"].size()) && back < 0; ++k)
@@ -197,13 +197,13 @@ TEST(RobotFailure, TheGameGoesOnWithTheOtherRobots) {
     // Nobody moves the lost robot, and the recorded worst cut is a link of
     // the others.
     EXPECT_EQ(s["positions"][lost], r["steps"][2]["positions"][lost]);
-    for (const auto& link : s["worst_attack"])
+    for (const auto& link : s["follower_action"])
       for (const auto& id : link) EXPECT_NE(id, "ugv.6");
-    if (s["lambda2_attacked"].is_number()) {
+    if (s["follower_value"].is_number()) {
       std::set<std::pair<std::string, std::string>> cut;
-      for (const auto& link : s["worst_attack"])
+      for (const auto& link : s["follower_action"])
         cut.insert({link[0].get<std::string>(), link[1].get<std::string>()});
-      EXPECT_NEAR(s["lambda2_attacked"].get<double>(), ReducedLambda2(r, s, "ugv.6", cut), 1e-9);
+      EXPECT_NEAR(s["follower_value"].get<double>(), ReducedLambda2(r, s, "ugv.6", cut), 1e-9);
     }
   }
 }
@@ -219,11 +219,11 @@ TEST(Jamming, CutsTheAttackersBestResponseForItsDuration) {
   // The cut is the worst single cut of the network as step 2 left it; step
   // 3 has no update (P1 every 2, P2 every 4), so its λ₂ is step 2's λ₂
   // under that attack.
-  EXPECT_EQ(r["events"][0]["links"], steps[2]["worst_attack"]);
-  EXPECT_EQ(steps[3]["jammed"], steps[2]["worst_attack"]);
-  EXPECT_EQ(steps[4]["jammed"], steps[2]["worst_attack"]);
+  EXPECT_EQ(r["events"][0]["links"], steps[2]["follower_action"]);
+  EXPECT_EQ(steps[3]["jammed"], steps[2]["follower_action"]);
+  EXPECT_EQ(steps[4]["jammed"], steps[2]["follower_action"]);
   EXPECT_TRUE(steps[5]["jammed"].empty());
-  EXPECT_NEAR(steps[3]["lambda2"].get<double>(), steps[2]["lambda2_attacked"].get<double>(), 1e-12);
+  EXPECT_NEAR(steps[3]["lambda2"].get<double>(), steps[2]["follower_value"].get<double>(), 1e-12);
   EXPECT_EQ(steps[3]["active_events"], Json::array({"jam"}));
   EXPECT_TRUE(steps[5]["active_events"].empty());
 }
@@ -235,12 +235,12 @@ TEST(Jamming, ForGoodKeepsTheLinksCutAndTheAttackerLooksElsewhere) {
                            "attacker: {plugin: jamming-exact, budget: 1}}]"});
   const Json& r = run.result;
   EXPECT_TRUE(r["events"][0]["end"].is_null());
-  const Json cut = r["steps"][2]["worst_attack"];
+  const Json cut = r["steps"][2]["follower_action"];
   for (int k = 3; k <= 6; ++k) {
     const Json& s = r["steps"][k];
     EXPECT_EQ(s["jammed"], cut) << "step " << k;
     // A jammed link is gone: no attacker cuts it again.
-    EXPECT_NE(s["worst_attack"], cut) << "step " << k;
+    EXPECT_NE(s["follower_action"], cut) << "step " << k;
   }
   bool recorded = false;
   for (const auto& p : r["plugins"]) recorded = recorded || p["name"] == "jamming";

@@ -221,7 +221,7 @@ TEST(MarketsBadInput, ConicSolverForAMarketIsAConfigErrorAtTheSolver) {
     const ConfigError e = ComposeError(LoadDocumentString(text, "<duopoly>"));
     EXPECT_EQ(e.path(), "solver.plugin") << solver;
     EXPECT_EQ(e.line(), 15) << solver;
-    EXPECT_THAT(e.message(), HasSubstr("'" + solver + "' does not solve nonlinear programs"))
+    EXPECT_THAT(e.message(), HasSubstr("'" + solver + "' is a conic solver; player"))
         << e.what();
     EXPECT_THAT(e.message(), HasSubstr("player 'L'")) << e.what();
   }

@@ -118,15 +118,15 @@ void CheckRobustLambda2NeverDecreases(const Json& r) {
     // Recomputed here; 1e-12 covers only the difference between two
     // eigen-solvers on the same matrix.
     EXPECT_GE(now, before - 1e-12) << "step " << k;
-    EXPECT_NEAR(now, steps[k]["lambda2_attacked"].get<double>(), 1e-9) << "step " << k;
+    EXPECT_NEAR(now, steps[k]["follower_value"].get<double>(), 1e-9) << "step " << k;
     // The values the run itself recorded never decrease, exactly.
-    EXPECT_GE(steps[k]["lambda2_attacked"].get<double>(),
-              steps[k - 1]["lambda2_attacked"].get<double>())
+    EXPECT_GE(steps[k]["follower_value"].get<double>(),
+              steps[k - 1]["follower_value"].get<double>())
         << "step " << k;
     before = now;
   }
-  EXPECT_GT(steps.back()["lambda2_attacked"].get<double>(),
-            steps[0]["lambda2_attacked"].get<double>());
+  EXPECT_GT(steps.back()["follower_value"].get<double>(),
+            steps[0]["follower_value"].get<double>());
 }
 
 void CheckSafeguardRecords(const Json& r) {

@@ -38,7 +38,7 @@ Eigen::MatrixXd PositionsOf(const Json& step) {
 Topology AttackedTopology(const Model& model, const Json& step) {
   const Eigen::VectorXd w = LinkWeights(model, PositionsOf(step));
   std::vector<bool> cut(model.links().size(), false);
-  for (const Json& pair : step["worst_attack"]) {
+  for (const Json& pair : step["follower_action"]) {
     const int a = model.FindRobot(pair[0]), b = model.FindRobot(pair[1]);
     for (size_t k = 0; k < model.links().size(); ++k) {
       const Link& l = model.links()[k];
@@ -59,7 +59,7 @@ TEST(PaperCase3, UnderThePapersReadingLambda2ObeysTheBoundThatRulesOutItsMagnitu
     const RunReport run = RunExample(file);
     for (const Json& step : run.result["steps"]) {
       EXPECT_LE(step["lambda2"].get<double>(), bound) << file << " step " << step["step"];
-      EXPECT_LE(step["lambda2_attacked"].get<double>(), step["lambda2"].get<double>() + 1e-12);
+      EXPECT_LE(step["follower_value"].get<double>(), step["lambda2"].get<double>() + 1e-12);
     }
   }
 }
@@ -72,10 +72,10 @@ TEST(PaperCase3, UnderTheDistanceVariantTheSecureDesignResistsTheTwoCuts) {
   const Json& s = secure.result["steps"].back();
   const Json& n = naive.result["steps"].back();
   // Both are assessed by the same attacker: ψ = 2 cross-layer cuts, exact.
-  EXPECT_EQ(s["worst_attack"].size(), 2u);
-  EXPECT_EQ(n["worst_attack"].size(), 2u);
+  EXPECT_EQ(s["follower_action"].size(), 2u);
+  EXPECT_EQ(n["follower_action"].size(), 2u);
   // The secure design keeps more connectivity under its worst attack...
-  EXPECT_GT(s["lambda2_attacked"].get<double>(), 2.0 * n["lambda2_attacked"].get<double>());
+  EXPECT_GT(s["follower_value"].get<double>(), 2.0 * n["follower_value"].get<double>());
   // ... at a price without attack (the paper's "price of security").
   EXPECT_LT(s["lambda2"].get<double>(), n["lambda2"].get<double>());
   // After the worst two cuts the secure network, UAV included, is one

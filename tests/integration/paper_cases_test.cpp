@@ -65,7 +65,7 @@ RunReport* PaperCases::case2_ = nullptr;
 TEST_F(PaperCases, Case1RobustConnectivityMatchesThePaper) {
   const Json& s = case1_->result["summary"];
   EXPECT_EQ(s["solver_failures"].get<int>(), 0);
-  const double attacked = s["lambda2_attacked"].get<double>();
+  const double attacked = s["follower_value"].get<double>();
   EXPECT_GE(attacked, 1.38);
   EXPECT_LE(attacked, 1.48);
   EXPECT_GT(s["lambda2"].get<double>(), attacked);
@@ -83,8 +83,8 @@ TEST_F(PaperCases, Case1NetworkStaysConnectedWithoutBridges) {
 
 TEST_F(PaperCases, Case1ConvergesWithinTwoPercentByStep40) {
   const Json& steps = case1_->result["steps"];
-  const double final_value = steps.back()["lambda2_attacked"].get<double>();
-  const double at40 = steps[40]["lambda2_attacked"].get<double>();
+  const double final_value = steps.back()["follower_value"].get<double>();
+  const double at40 = steps[40]["follower_value"].get<double>();
   ASSERT_EQ(steps[40]["step"].get<int>(), 40);
   EXPECT_LE(std::abs(at40 - final_value), 0.02 * final_value);
 }
@@ -149,7 +149,7 @@ TEST(PaperCaseRuns, TwoRunsOfTheSameConfigGiveTheSameResults) {
   RunReport a = RunExample("paper/case1.yaml");
   RunReport b = RunExample("paper/case1.yaml");
   EXPECT_EQ(a.result["steps"].back()["positions"], b.result["steps"].back()["positions"]);
-  EXPECT_EQ(a.result["summary"]["lambda2_attacked"], b.result["summary"]["lambda2_attacked"]);
+  EXPECT_EQ(a.result["summary"]["follower_value"], b.result["summary"]["follower_value"]);
 }
 
 }  // namespace

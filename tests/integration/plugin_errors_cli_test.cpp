@@ -46,7 +46,7 @@ TEST(PluginErrorsCli, ManifestContradictingTheBuiltKindIsRefusedAtLoad) {
   // Its index names it; its library is refused when the config asks for it.
   EXPECT_THAT(r.output, HasSubstr("plugin error: " + Lib("test-kind-mismatch") +
                                   ": plugin 'test-kind-mismatch' is a solver plugin, but the "
-                                  "library was built with gig_add_plugin(KIND attacker)"));
+                                  "library was built with gig_add_plugin(KIND follower)"));
   EXPECT_FALSE(fs::exists(out));
 }
 

@@ -67,7 +67,7 @@ TEST(PluginLoadingCli, CheckLoadsEveryLibraryAndReportsEachProblem) {
   EXPECT_EQ(r.status, 1) << r.output;
   EXPECT_THAT(r.output, HasSubstr(kTestPlugins + "/libgig-test-kind-mismatch.so: plugin "
                                   "'test-kind-mismatch' is a solver plugin, but the library was "
-                                  "built with gig_add_plugin(KIND attacker)"));
+                                  "built with gig_add_plugin(KIND follower)"));
   EXPECT_THAT(r.output, HasSubstr(kTestPlugins + "/libgig-test-wrong-abi.so was built for gig "
                                   "framework ABI 999"));
   EXPECT_THAT(r.output, HasSubstr(kTestPlugins + "/libgig-test-not-a-plugin.so has no index file"));

@@ -43,7 +43,7 @@ TEST(Progress, OnATerminalOneLineRedrawsInPlacePerStep) {
   // Steps 0..5, each drawn over the previous line, then the line is cleared.
   for (int k = 0; k <= 5; ++k) EXPECT_THAT(r.output, HasSubstr("\r\033[Kstep " + std::to_string(k) + "/5  λ₂ "));
   EXPECT_EQ(Count(r.output, "\r\033[K"), 6 + 1);
-  EXPECT_TRUE(std::regex_search(r.output, std::regex("step 3/5  λ₂ [0-9.]+  under attack [0-9.]+  elapsed [0-9.]+ s  ETA [0-9.]+ s")))
+  EXPECT_TRUE(std::regex_search(r.output, std::regex("step 3/5  λ₂ [0-9.]+  follower [0-9.]+  elapsed [0-9.]+ s  ETA [0-9.]+ s")))
       << r.output;
   EXPECT_THAT(r.output, HasSubstr("steps: 5 (step limit)"));
 }

@@ -19,7 +19,7 @@ int Decreases(const Json& result) {
   int n = 0;
   const Json& steps = result["steps"];
   for (std::size_t k = 1; k < steps.size(); ++k)
-    n += steps[k]["lambda2_attacked"].get<double>() < steps[k - 1]["lambda2_attacked"].get<double>();
+    n += steps[k]["follower_value"].get<double>() < steps[k - 1]["follower_value"].get<double>();
   return n;
 }
 

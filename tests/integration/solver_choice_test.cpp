@@ -43,12 +43,12 @@ TEST_P(Case1Solvers, TrajectoryAndFinalLambda2MatchCsdp) {
   ASSERT_EQ(a.size(), b.size());
   for (std::size_t i = 0; i < a.size(); ++i) {
     EXPECT_NEAR(a[i]["lambda2"].get<double>(), b[i]["lambda2"].get<double>(), 1e-5) << "step " << i;
-    EXPECT_EQ(a[i]["worst_attack"], b[i]["worst_attack"]) << "step " << i;
+    EXPECT_EQ(a[i]["follower_action"], b[i]["follower_action"]) << "step " << i;
   }
   EXPECT_NEAR(reference.result["summary"]["lambda2"].get<double>(),
               other.result["summary"]["lambda2"].get<double>(), 1e-5);
-  EXPECT_NEAR(reference.result["summary"]["lambda2_attacked"].get<double>(),
-              other.result["summary"]["lambda2_attacked"].get<double>(), 1e-5);
+  EXPECT_NEAR(reference.result["summary"]["follower_value"].get<double>(),
+              other.result["summary"]["follower_value"].get<double>(), 1e-5);
 }
 
 INSTANTIATE_TEST_SUITE_P(Case1, Case1Solvers, ::testing::Values("sdpa", "auto"),

@@ -44,6 +44,15 @@ gig_add_test_plugin(test-wrong-abi wrong_abi.cpp NO_INDEX
 configure_file(wrong_abi.index.json
   ${GIG_TEST_PLUGIN_OUTPUT_DIR}/libgig-test-wrong-abi.index.json COPYONLY)
 gig_add_test_plugin(test-throwing throwing.cpp)          # factories that fail
+# One plugin built against an older follower interface, one current: in a
+# folder of its own, so that its refusal is seen only by the test that asks.
+# Its index is the one the older gig's gig-plugin-index wrote (this one refuses
+# to index a stale plugin).
+gig_add_test_plugin(test-stale-interface stale_interface.cpp NO_INDEX)
+set_target_properties(gig_test_stale_interface_plugin PROPERTIES
+  LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests/stale-plugins)
+configure_file(stale_interface.index.json
+  ${CMAKE_BINARY_DIR}/tests/stale-plugins/libgig-test-stale-interface.index.json COPYONLY)
 gig_add_test_plugin(test-wrong-kind wrong_kind.cpp)      # says solver, makes none
 gig_add_test_plugin(test-not-a-plugin not_a_plugin.cpp NO_INDEX)  # exports nothing
 gig_add_test_plugin(test-failing-player failing_player.cpp)  # throws mid-run

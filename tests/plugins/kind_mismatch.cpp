@@ -1,4 +1,4 @@
-// Built with gig_add_plugin(KIND attacker) but its manifest declares a
+// Built with gig_add_plugin(KIND follower) but its manifest declares a
 // solver: the registry must refuse the library at load, naming the file.
 #include <memory>
 

@@ -67,6 +67,8 @@ struct GameLanguage {
   std::string value_symbol;   // the value as a symbol, "λ₂"
   std::string value_name;     // and in words, "algebraic connectivity"
   std::string follower_action;  // what a follower's action is called, "cut"
+  // The value once the assessed follower has acted, "under the worst anticipated attack".
+  std::string follower_outcome;
   std::string part;           // a part of the state a player controls, "robot"
 };
 

@@ -21,6 +21,8 @@ struct RunOptions {
   std::function<void(const std::string& note)> on_note;
   // Told the dynamics' step limit (−1: none) once the game is composed.
   std::function<void(int step_limit)> on_step_limit;
+  // Told the game's language (its value's symbol, ...) once it is composed.
+  std::function<void(const GameLanguage& language)> on_language;
   // Set (to a signal number) to stop the run: it stops before its next solve
   // or after the step under way, whichever comes first, and writes what it
   // recorded with status "interrupted". Null: the run is never stopped.

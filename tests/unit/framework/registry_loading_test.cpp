@@ -111,7 +111,7 @@ TEST(RegistryLoadingTest, UnreadableIndexIsAProblemNamingItAndTheLibraryIsNotLoa
   TempDir dir;
   fs::copy_file(kTrapLib, dir.str() + "/libgig-test-trap.so");
   const std::string index = dir.str() + "/libgig-test-trap.index.json";
-  WriteFile(index, "{\"gig_plugin_index\": 1, \"library\": ");
+  WriteFile(index, "{\"gig_plugin_index\": " + std::to_string(kPluginIndexFormat) + ", \"library\": ");
   Registry registry;
   registry.Discover({dir.str()});
   ASSERT_EQ(registry.problems().size(), 1u) << ::testing::PrintToString(registry.problems());
@@ -129,12 +129,20 @@ std::string GoodCopyWithIndex(const TempDir& dir, const std::string& index) {
   return copy;
 }
 
-const char* const kGoodIndexHead =
-    R"({"gig_plugin_index": 1, "library": "libgig-test-good.so", "abi": )";
+const std::string kGoodIndexHead = R"({"gig_plugin_index": )" +
+                                   std::to_string(kPluginIndexFormat) +
+                                   R"(, "library": "libgig-test-good.so", "abi": )";
+
+// The summaries good.cpp gives its plugins (an index must repeat them).
+std::string SummaryOf(const std::string& name) {
+  return name == "test-echo-solver" ? "returns scale times the objective vector (tests only)"
+                                    : "a plugin of a kind the framework does not know";
+}
 
 std::string Plugin(const std::string& name, const std::string& kind, const std::string& version) {
   return R"({"name": ")" + name + R"(", "kind": ")" + kind + R"(", "version": ")" + version +
-         R"(", "abi": )" + std::to_string(GIG_FRAMEWORK_ABI_VERSION) + "}";
+         R"(", "interface": )" + std::to_string(interface_version::Of(kind)) +
+         R"(, "summary": ")" + SummaryOf(name) + R"("})";
 }
 
 TEST(RegistryLoadingTest, IndexDisagreeingWithTheManifestIsAnErrorNamingTheIndex) {
@@ -186,8 +194,9 @@ TEST(RegistryLoadingTest, IndexOfAnotherAbiIsRefusedWithoutLoadingNamingBothVers
   TempDir dir;
   fs::copy_file(kTrapLib, dir.str() + "/libgig-test-trap.so");
   WriteFile(dir.str() + "/libgig-test-trap.index.json",
-            R"({"gig_plugin_index": 1, "library": "libgig-test-trap.so", "abi": 7, "plugins": [)"
-            R"({"name": "test-trap-widget", "kind": "widget", "version": "1.0.0", "abi": 7}]})");
+            R"({"gig_plugin_index": )" + std::to_string(kPluginIndexFormat) +
+                R"(, "library": "libgig-test-trap.so", "abi": 7, "plugins": [)"
+                R"({"name": "test-trap-widget", "kind": "widget", "version": "1.0.0", "interface": 0}]})");
   Registry registry;
   registry.Discover({dir.str()});
   ASSERT_EQ(registry.problems().size(), 1u);
@@ -248,6 +257,27 @@ TEST(RegistryLoadingTest, TruncatedPluginIsRefusedBeforeDlopenNamingTheFile) {
       EXPECT_TRUE(Contains(what, length == 0 ? "the file is empty" : "truncated")) << what;
     }
   }
+}
+
+// Each interface has its own version: a plugin built against an older
+// follower interface is refused, from its index and without loading, while
+// the other plugins of its library stay usable.
+TEST(RegistryLoadingTest, PluginOfAnOlderInterfaceAloneIsRefusedNamingTheInterface) {
+  const std::string dir = fs::canonical(GIG_TEST_STALE_PLUGIN_DIR).string();
+  Registry registry;
+  registry.Discover({dir});
+  ASSERT_EQ(registry.problems().size(), 1u) << ::testing::PrintToString(registry.problems());
+  EXPECT_EQ(registry.problems()[0],
+            "plugin 'test-stale-follower' was built against version " +
+                std::to_string(interface_version::kFollower - 1) +
+                " of gig's follower interface, this gig has version " +
+                std::to_string(interface_version::kFollower) +
+                ": rebuild it against this gig (" + dir +
+                "/libgig-test-stale-interface.so, as its index says; not usable)");
+  EXPECT_THROW(registry.Require("test-stale-follower", "follower", "follower.plugin"), ConfigError);
+  const PluginInfo* widget = registry.Find("test-current-widget");
+  ASSERT_NE(widget, nullptr);
+  EXPECT_EQ(widget->kind, "widget");
 }
 
 }  // namespace

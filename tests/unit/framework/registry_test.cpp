@@ -114,7 +114,7 @@ TEST(RegistryTest, ManifestKindOtherThanTheBuiltKindIsRefusedAtLoad) {
     EXPECT_EQ(std::string(e.what()),
               Lib("test-kind-mismatch") +
                   ": plugin 'test-kind-mismatch' is a solver plugin, but the "
-                  "library was built with gig_add_plugin(KIND attacker): make "
+                  "library was built with gig_add_plugin(KIND follower): make "
                   "the KIND of its CMakeLists.txt and the kind in its manifest "
                   "agree");
   }
@@ -191,7 +191,7 @@ TEST(RegistryTest, DiscoverRecordsBadFilesAndRegistersGoodOnes) {
     ADD_FAILURE() << "a library whose manifest contradicts its KIND was loaded";
   } catch (const PluginError& e) {
     EXPECT_TRUE(Contains(e.what(), Lib("test-kind-mismatch"))) << e.what();
-    EXPECT_TRUE(Contains(e.what(), "KIND attacker")) << e.what();
+    EXPECT_TRUE(Contains(e.what(), "KIND follower")) << e.what();
   }
 
   const std::vector<std::string>& problems = registry.problems();

@@ -36,7 +36,9 @@ class MarketGame : public Game {
   std::string ValueName() const override { return "price"; }
   // The firms' programs are NLPs (solver family: nonlinear).
   GameProperties Properties() const override { return {ProgramClass::kNonlinear}; }
-  GameLanguage Language() const override { return {"P", "market price", "reaction", "firm"}; }
+  GameLanguage Language() const override {
+    return {"P", "market price", "reaction", "after the follower's reaction", "firm"};
+  }
   double Value(const State& state) const override;
 
   // Where in the document a firm's player or an anticipated follower was made
