@@ -24,6 +24,13 @@ class RandomJammer : public gig::Attacker {
   RandomJammer(std::shared_ptr<const Model> model, int budget, unsigned seed)
       : model_(std::move(model)), budget_(budget), seed_(seed) {}
 
+  // An attacker (finite actions, zero-sum) whose reply is no optimum.
+  gig::FollowerProperties Properties() const override {
+    gig::FollowerProperties p = gig::Attacker::Properties();
+    p.exact = false;
+    return p;
+  }
+
   // The links it may cut at `positions`, ascending.
   std::vector<int> Targets(const Eigen::MatrixXd& positions) const {
     const Eigen::VectorXd w = gig::mas::LinkWeights(*model_, positions);
@@ -86,7 +93,7 @@ class RandomJammer : public gig::Attacker {
 gig::Manifest BuildManifest() {
   gig::PluginSpec spec;
   spec.name = "random-jammer";
-  spec.kind = gig::kind::kAttacker;
+  spec.kind = gig::kind::kFollower;
   spec.version = "1.0.0";
   spec.summary = "jams budget links drawn at random (seeded) from the unprotected ones";
   spec.schema.Int("budget", "ψ: how many links it cuts").Default(1).Min(1);
