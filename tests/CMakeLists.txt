@@ -62,6 +62,15 @@ endif()
 if(TARGET gig_markets_impl AND TARGET gig_ipopt_impl)
   gig_add_test_suite(gig_markets_tests unit/markets LIBS gig_markets_impl gig_ipopt_impl)
 endif()
+if(TARGET gig_finite AND TARGET gig_csdp_impl)
+  # Finite games; the commitment LPs are solved by CSDP and SDPA (linked).
+  gig_add_test_suite(gig_finite_tests unit/finite LIBS gig_finite gig_csdp_impl gig_sdpa_impl)
+  target_include_directories(gig_finite_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/unit/solvers)
+  # The independent truth for the equilibrium enumeration (Debian lrslib). When
+  # it is missing the path is "...-NOTFOUND" and those tests fail saying so.
+  find_program(GIG_LRSNASH_PROGRAM lrsnash)
+  target_compile_definitions(gig_finite_tests PRIVATE GIG_LRSNASH="${GIG_LRSNASH_PROGRAM}")
+endif()
 add_subdirectory(install)
 add_subdirectory(stress)
 add_subdirectory(loading)

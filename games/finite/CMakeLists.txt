@@ -1,0 +1,16 @@
+# The finite (normal-form) game family: games given by payoff tables, their
+# mixed profiles, Nash equilibria of bimatrix games (all extreme equilibria,
+# Lemke–Howson), Stackelberg commitment (one LP per follower reply, solved by
+# any gig::Solver) and learning dynamics. Numerics only: no plugin interface
+# is used (docs/finite.md).
+add_library(gig_finite SHARED
+  src/normal_form.cpp src/game_generators.cpp src/textbook_games.cpp
+  src/mixed_profile.cpp src/polytope_vertices.cpp src/best_response_polytope.cpp
+  src/equilibrium_enumeration.cpp src/lemke_howson.cpp src/stackelberg_commitment.cpp
+  src/security_game.cpp src/learning_dynamics.cpp)
+target_include_directories(gig_finite PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:include>)
+target_link_libraries(gig_finite PUBLIC gig::framework)
+set_target_properties(gig_finite PROPERTIES OUTPUT_NAME gig-finite)
+add_library(gig::finite ALIAS gig_finite)  # the name users link, in the tree and installed

@@ -1,0 +1,75 @@
+#include "gig/finite/stackelberg_commitment.h"
+
+#include <string>
+
+#include "gig/error.h"
+#include "gig/finite/best_response_polytope.h"
+#include "gig/finite/normal_form.h"
+
+namespace gig::finite {
+
+ConvexProgram FollowerReplyProgram(const Eigen::MatrixXd& leader_payoffs,
+                                   const Eigen::MatrixXd& follower_payoffs, int reply) {
+  ValidateBimatrix(leader_payoffs, follower_payoffs, "Stackelberg commitment");
+  const int m = static_cast<int>(leader_payoffs.rows());
+  const int n = static_cast<int>(leader_payoffs.cols());
+  if (reply < 0 || reply >= n)
+    throw Error("Stackelberg commitment: the follower has no reply " + std::to_string(reply));
+  const Eigen::MatrixXd a = PositiveUnitPayoffs(leader_payoffs);
+  const Eigen::MatrixXd b = PositiveUnitPayoffs(follower_payoffs);
+  ConvexProgram program(m);
+  program.objective() = a.col(reply);
+  for (int k = 0; k < n; ++k)
+    if (k != reply) program.AddInequality((b.col(k) - b.col(reply)).transpose(), 0.0);
+  for (int i = 0; i < m; ++i) program.AddInequality(-Eigen::RowVectorXd::Unit(m, i), 0.0);
+  program.AddEquality(Eigen::RowVectorXd::Ones(m), 1.0);
+  return program;
+}
+
+SolveResult SolveReplyLp(const ConvexProgram& program, Solver& solver, const std::string& what,
+                         FollowerReplyLp& lp) {
+  SolveResult r = solver.Solve(program);
+  lp.status = r.status;
+  lp.solver_code = r.solver_code;
+  lp.solver_message = r.solver_message;
+  if (IsUsable(r.status)) {
+    lp.max_violation = program.MaxViolation(r.y);
+  } else if (r.status != SolveStatus::kInfeasible) {
+    throw Error(what + " ended with status " + ToString(r.status) + " (solver code " +
+                std::to_string(r.solver_code) + ": " + r.solver_message + ")");
+  }
+  return r;
+}
+
+StackelbergCommitment StrongStackelberg(const Eigen::MatrixXd& leader_payoffs,
+                                        const Eigen::MatrixXd& follower_payoffs, Solver& solver) {
+  ValidateBimatrix(leader_payoffs, follower_payoffs, "Stackelberg commitment");
+  const int n = static_cast<int>(leader_payoffs.cols());
+  StackelbergCommitment best;
+  for (int j = 0; j < n; ++j) {
+    const ConvexProgram program = FollowerReplyProgram(leader_payoffs, follower_payoffs, j);
+    FollowerReplyLp lp;
+    lp.reply = j;
+    const SolveResult r = SolveReplyLp(
+        program, solver,
+        "Stackelberg commitment: the LP for follower reply " + std::to_string(j), lp);
+    if (IsUsable(r.status)) {
+      // An interior-point x is feasible to the solver's tolerance only.
+      lp.leader_strategy = ToProbabilities(r.y.cwiseMax(0.0));
+      lp.leader_value = lp.leader_strategy.dot(leader_payoffs.col(j));
+      if (best.follower_reply < 0 || lp.leader_value > best.leader_value) {
+        best.follower_reply = j;
+        best.leader_value = lp.leader_value;
+        best.leader_strategy = lp.leader_strategy;
+        best.follower_value = lp.leader_strategy.dot(follower_payoffs.col(j));
+      }
+    }
+    best.lps.push_back(std::move(lp));
+  }
+  if (best.follower_reply < 0)
+    throw Error("Stackelberg commitment: the solver found every follower reply's LP infeasible, "
+                "but some reply is a best reply to any commitment");
+  return best;
+}
+
+}  // namespace gig::finite

@@ -1,0 +1,112 @@
+// gig's enumeration of extreme equilibria against lrsnash (exact rational
+// arithmetic) on random integer bimatrix games up to 8×8, many of them
+// degenerate (payoffs from ranges of 2 to 5 integers), both directions of set
+// equality to 1e-9; and every Lemke–Howson end point is in lrsnash's set.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <string>
+
+#include "equilibrium_test_support.h"
+#include "gig/finite/best_response_polytope.h"
+#include "gig/finite/equilibrium_enumeration.h"
+#include "gig/finite/game_generators.h"
+#include "gig/finite/lemke_howson.h"
+#include "lrsnash_runner.h"
+
+namespace gig::finite {
+namespace {
+
+using testing::LrsnashPath;
+using testing::Nearest;
+using testing::RunLrsnash;
+
+constexpr double kTolerance = 1e-9;
+
+struct RandomCase {
+  int m, n;
+  std::int64_t lo, hi;
+  std::uint64_t seed;
+};
+
+// 64 games: every size from 2×2 to 8×8 in steps, small payoff ranges
+// (degenerate games likely) and a wide one (generic games).
+std::vector<RandomCase> Cases() {
+  std::vector<RandomCase> cases;
+  const std::vector<std::pair<int, int>> sizes{{2, 2}, {2, 3}, {3, 3}, {3, 5}, {4, 4},
+                                               {5, 3}, {5, 6}, {6, 6}, {7, 5}, {8, 8},
+                                               {8, 6}, {4, 8}, {1, 4}, {6, 1}, {7, 7},
+                                               {3, 8}};
+  const std::vector<std::pair<int, int>> ranges{{0, 1}, {-1, 1}, {0, 4}, {-50, 50}};
+  std::uint64_t seed = 1;
+  for (auto [m, n] : sizes)
+    for (auto [lo, hi] : ranges) cases.push_back({m, n, lo, hi, seed++});
+  return cases;
+}
+
+// A game is degenerate when some vertex of P or Q has more tight
+// constraints (labels) than its dimension.
+bool IsDegenerate(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) {
+  const BestResponsePolytopes bp = MakeBestResponsePolytopes(a, b);
+  for (const PolytopeVertex& v : EnumerateVertices(bp.p_matrix, bp.p_rhs))
+    if (static_cast<int>(v.tight.size()) > a.rows()) return true;
+  for (const PolytopeVertex& v : EnumerateVertices(bp.q_matrix, bp.q_rhs))
+    if (static_cast<int>(v.tight.size()) > a.cols()) return true;
+  return false;
+}
+
+TEST(FiniteLrsnashTest, LrsnashIsInstalled) {
+  ASSERT_FALSE(LrsnashPath().empty()) << "lrsnash not found: apt-get install lrslib";
+}
+
+TEST(FiniteLrsnashTest, EnumerationEqualsLrsnashAndLemkeHowsonEndsInIt) {
+  ASSERT_FALSE(LrsnashPath().empty()) << "lrsnash not found: apt-get install lrslib";
+  int games = 0, degenerate = 0, lrs_pairs = 0, lh_runs = 0;
+  double max_difference = 0.0;
+  for (const RandomCase& c : Cases()) {
+    const NormalFormGame game = RandomIntegerGame({c.m, c.n}, c.lo, c.hi, c.seed);
+    const Eigen::MatrixXd a = game.RowPayoffs(), b = game.ColumnPayoffs();
+    const std::string name = std::to_string(c.m) + "×" + std::to_string(c.n) + " [" +
+                             std::to_string(c.lo) + ", " + std::to_string(c.hi) + "] seed " +
+                             std::to_string(c.seed);
+    SCOPED_TRACE(name);
+    const std::vector<testing::LrsEquilibrium> truth = RunLrsnash(a, b);
+    const std::vector<BimatrixEquilibrium> ours = EnumerateExtremeEquilibria(a, b);
+    ++games;
+    degenerate += IsDegenerate(a, b);
+    lrs_pairs += static_cast<int>(truth.size());
+    // lrsnash prints each pair once: its set has no duplicates, nor has ours.
+    for (std::size_t k = 0; k < ours.size(); ++k)
+      for (std::size_t l = k + 1; l < ours.size(); ++l)
+        EXPECT_GT(testing::PairDistance(ours[k].row, ours[k].column, ours[l].row, ours[l].column),
+                  kTolerance) << "gig lists a pair twice";
+    for (const auto& t : truth) {
+      const auto [k, d] = Nearest(ours, t.row, t.column);
+      EXPECT_LE(d, kTolerance) << "lrsnash's equilibrium x = " << t.row.transpose()
+                               << ", y = " << t.column.transpose() << " is missing";
+      if (d <= kTolerance) max_difference = std::max(max_difference, d);
+    }
+    for (const auto& e : ours) {
+      const auto [k, d] = Nearest(truth, e.row, e.column);
+      EXPECT_LE(d, kTolerance) << "gig's x = " << e.row.transpose() << ", y = "
+                               << e.column.transpose() << " is not in lrsnash's set";
+    }
+    EXPECT_EQ(ours.size(), truth.size());
+    for (const LemkeHowsonResult& r : LemkeHowsonAllLabels(a, b)) {
+      ++lh_runs;
+      const auto [k, d] = Nearest(truth, r.equilibrium.row, r.equilibrium.column);
+      EXPECT_LE(d, kTolerance) << "Lemke–Howson from label " << r.dropped_label << " ended at x = "
+                               << r.equilibrium.row.transpose()
+                               << ", y = " << r.equilibrium.column.transpose();
+    }
+  }
+  // The counts the documentation quotes (docs/finite.md), printed for the record.
+  std::printf("lrsnash comparison: %d games, %d degenerate, %d extreme equilibria, "
+              "%d Lemke-Howson runs, max difference %.3g\n",
+              games, degenerate, lrs_pairs, lh_runs, max_difference);
+  // The sample must exercise degenerate games, or the comparison proves less than it says.
+  EXPECT_GE(degenerate, games / 3);
+}
+
+}  // namespace
+}  // namespace gig::finite
