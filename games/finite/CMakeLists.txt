@@ -6,7 +6,7 @@
 add_library(gig_finite SHARED
   src/normal_form.cpp src/game_generators.cpp src/textbook_games.cpp
   src/mixed_profile.cpp src/polytope_vertices.cpp src/best_response_polytope.cpp
-  src/equilibrium_enumeration.cpp src/lemke_howson.cpp src/stackelberg_commitment.cpp
+  src/equilibrium_enumeration.cpp src/lemke_howson.cpp src/lp_polish.cpp src/stackelberg_commitment.cpp
   src/security_game.cpp src/learning_dynamics.cpp)
 target_include_directories(gig_finite PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>

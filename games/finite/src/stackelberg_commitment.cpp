@@ -1,9 +1,11 @@
 #include "gig/finite/stackelberg_commitment.h"
 
+#include <optional>
 #include <string>
 
 #include "gig/error.h"
 #include "gig/finite/best_response_polytope.h"
+#include "gig/finite/lp_polish.h"
 #include "gig/finite/normal_form.h"
 
 namespace gig::finite {
@@ -34,6 +36,11 @@ SolveResult SolveReplyLp(const ConvexProgram& program, Solver& solver, const std
   lp.solver_message = r.solver_message;
   if (IsUsable(r.status)) {
     lp.max_violation = program.MaxViolation(r.y);
+    if (std::optional<Eigen::VectorXd> polished = PolishLpSolution(program, r.y)) {
+      r.y = *std::move(polished);
+      r.objective = program.objective().dot(r.y);
+      lp.polished = true;
+    }
   } else if (r.status != SolveStatus::kInfeasible) {
     throw Error(what + " ended with status " + ToString(r.status) + " (solver code " +
                 std::to_string(r.solver_code) + ": " + r.solver_message + ")");
@@ -54,7 +61,7 @@ StackelbergCommitment StrongStackelberg(const Eigen::MatrixXd& leader_payoffs,
         program, solver,
         "Stackelberg commitment: the LP for follower reply " + std::to_string(j), lp);
     if (IsUsable(r.status)) {
-      // An interior-point x is feasible to the solver's tolerance only.
+      // An unpolished interior-point x is feasible to the solver's tolerance only.
       lp.leader_strategy = ToProbabilities(r.y.cwiseMax(0.0));
       lp.leader_value = lp.leader_strategy.dot(leader_payoffs.col(j));
       if (best.follower_reply < 0 || lp.leader_value > best.leader_value) {

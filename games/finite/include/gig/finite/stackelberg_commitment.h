@@ -37,6 +37,7 @@ struct FollowerReplyLp {
   Eigen::VectorXd leader_strategy;  // the LP's x as probabilities (empty unless usable)
   double leader_value = 0.0;        // xᵀA e_j in the original payoffs (usable only)
   double max_violation = 0.0;       // of the LP's constraints at the solver's x
+  bool polished = false;            // x was moved onto the optimal face (gig/finite/lp_polish.h)
 };
 
 struct StackelbergCommitment {
@@ -48,7 +49,8 @@ struct StackelbergCommitment {
 };
 
 // Solves one reply's LP with `solver` and records status, solver code and
-// message (and, when usable, the constraint violation) in lp. A status other
+// message (and, when usable, the constraint violation) in lp; a usable
+// solution is polished (gig/finite/lp_polish.h) before it is returned. A status other
 // than usable or infeasible throws gig::Error "<what>: ... status ...".
 // Shared by every multiple-LPs commitment (security games too).
 SolveResult SolveReplyLp(const ConvexProgram& program, Solver& solver, const std::string& what,

@@ -1,0 +1,154 @@
+// The strong Stackelberg commitment by the multiple-LPs method, each LP
+// solved by CSDP and by SDPA through gig::Solver, against: the classic
+// commitment example solved by hand, and an independent brute force over
+// the vertices of each follower reply's region {x ∈ simplex : j is a best
+// reply to x} (a linear objective is maximised at a vertex).
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <limits>
+
+#include "gig/error.h"
+#include "gig/finite/equilibrium_enumeration.h"
+#include "gig/finite/game_generators.h"
+#include "gig/finite/polytope_vertices.h"
+#include "gig/finite/stackelberg_commitment.h"
+#include "sdp_solvers.h"
+
+namespace gig::finite {
+namespace {
+
+using testing_solvers::MakeSdpSolver;
+using testing_solvers::SdpSolverNames;
+using testing_solvers::SolverName;
+
+// The leader's best value under commitment by brute force: for each reply j
+// the vertices of {x : x ≥ 0, Σx = 1, (B e_k − B e_j)ᵀx ≤ 0 ∀k ≠ j}.
+double BruteForceCommitmentValue(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) {
+  const int m = static_cast<int>(a.rows()), n = static_cast<int>(a.cols());
+  double best = -std::numeric_limits<double>::infinity();
+  for (int j = 0; j < n; ++j) {
+    Eigen::MatrixXd g(n - 1 + m + 2, m);
+    Eigen::VectorXd h = Eigen::VectorXd::Zero(g.rows());
+    int r = 0;
+    for (int k = 0; k < n; ++k)
+      if (k != j) g.row(r++) = (b.col(k) - b.col(j)).transpose();
+    g.middleRows(r, m) = -Eigen::MatrixXd::Identity(m, m);
+    r += m;
+    g.row(r) = Eigen::RowVectorXd::Ones(m);  // Σx ≤ 1 and −Σx ≤ −1: Σx = 1
+    h[r++] = 1;
+    g.row(r) = -Eigen::RowVectorXd::Ones(m);
+    h[r++] = -1;
+    for (const PolytopeVertex& v : EnumerateVertices(g, h)) best = std::max(best, v.point.dot(a.col(j)));
+  }
+  return best;
+}
+
+class FiniteStackelbergTest : public ::testing::TestWithParam<std::string> {};
+
+// Conitzer & Sandholm (EC 2006, §1) and von Stengel & Zamir ("Leadership
+// games with convex strategy sets", GEB 69, 2010, Fig. 1): leader A =
+// [[2, 4], [1, 3]], follower B = [[1, 0], [0, 1]]. Row 0 strictly dominates
+// for the leader, so the only Nash equilibrium is (row 0, column 0), value 2.
+// Committing to x = (p, 1 − p): the follower's column 1 is a best reply iff
+// 1 − p ≥ p, i.e. p ≤ ½, giving the leader 4p + 3(1 − p) = 3 + p, at most 3.5
+// at p = ½; column 0 (p ≥ ½) gives 2p + (1 − p) = 1 + p ≤ 2. So the strong
+// Stackelberg value is 3.5 at x = (½, ½), follower column 1 (tie broken for
+// the leader), against 2 in the Nash equilibrium.
+TEST_P(FiniteStackelbergTest, ClassicCommitmentExampleBeatsNash) {
+  Eigen::MatrixXd a(2, 2), b(2, 2);
+  a << 2, 4, 1, 3;
+  b << 1, 0, 0, 1;
+  auto solver = MakeSdpSolver(GetParam());
+  const StackelbergCommitment c = StrongStackelberg(a, b, *solver);
+  EXPECT_NEAR(c.leader_value, 3.5, 1e-7);
+  EXPECT_EQ(c.follower_reply, 1);
+  EXPECT_NEAR(c.leader_strategy[0], 0.5, 1e-7);
+  EXPECT_NEAR(c.follower_value, 0.5, 1e-7);
+  ASSERT_EQ(c.lps.size(), 2u);
+  for (const FollowerReplyLp& lp : c.lps) EXPECT_TRUE(IsUsable(lp.status)) << ToString(lp.status);
+  EXPECT_NEAR(c.lps[0].leader_value, 2.0, 1e-7);
+
+  const std::vector<BimatrixEquilibrium> nash = EnumerateExtremeEquilibria(a, b);
+  ASSERT_EQ(nash.size(), 1u);
+  EXPECT_DOUBLE_EQ(nash[0].row_payoff, 2.0);
+  EXPECT_NEAR(BruteForceCommitmentValue(a, b), 3.5, 1e-12);
+}
+
+// A follower reply that is strictly dominated is never a best reply: its LP
+// is infeasible, reported as such, and the commitment uses the others.
+TEST_P(FiniteStackelbergTest, DominatedReplyLpIsReportedInfeasible) {
+  Eigen::MatrixXd a(2, 3), b(2, 3);
+  a << 1, 5, 9, 2, 0, 9;
+  b << 3, 1, 0, 1, 3, 0;  // column 2 is strictly dominated for the follower
+  auto solver = MakeSdpSolver(GetParam());
+  const StackelbergCommitment c = StrongStackelberg(a, b, *solver);
+  ASSERT_EQ(c.lps.size(), 3u);
+  EXPECT_EQ(c.lps[2].status, SolveStatus::kInfeasible);
+  EXPECT_NE(c.follower_reply, 2);
+  EXPECT_NEAR(c.leader_value, BruteForceCommitmentValue(a, b), 1e-7);
+}
+
+// A solver that fails: the failure is an error naming the reply and status.
+class FailingSolver : public Solver {
+ public:
+  SolveResult Solve(const ConvexProgram&) override {
+    SolveResult r;
+    r.status = SolveStatus::kIterationLimit;
+    r.solver_code = 4;
+    r.solver_message = "maximum iterations reached";
+    return r;
+  }
+};
+
+TEST(FiniteStackelbergStatusTest, UnusableStatusIsAnErrorNamingIt) {
+  Eigen::MatrixXd a(2, 2), b(2, 2);
+  a << 2, 4, 1, 3;
+  b << 1, 0, 0, 1;
+  FailingSolver solver;
+  try {
+    StrongStackelberg(a, b, solver);
+    FAIL() << "no error";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("follower reply 0"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find(ToString(SolveStatus::kIterationLimit)),
+              std::string::npos) << e.what();
+  }
+}
+
+// Random games, integer payoffs from small ranges (ties, lower-dimensional
+// best-reply regions) and a wide range: LP method = brute force to 1e-7, and
+// the reported strategy makes the reported reply a best reply.
+TEST_P(FiniteStackelbergTest, MultipleLpsEqualBruteForceOnRandomGames) {
+  auto solver = MakeSdpSolver(GetParam());
+  int games = 0, lps = 0, infeasible = 0, polished = 0;
+  std::uint64_t seed = 100;
+  for (auto [m, n] : std::vector<std::pair<int, int>>{{2, 2}, {2, 3}, {3, 2}, {3, 3}, {4, 3},
+                                                      {3, 5}, {5, 5}, {6, 4}})
+    for (auto [lo, hi] : std::vector<std::pair<int, int>>{{0, 2}, {-3, 3}, {-100, 100}}) {
+      const NormalFormGame game = RandomIntegerGame({m, n}, lo, hi, ++seed);
+      const Eigen::MatrixXd a = game.RowPayoffs(), b = game.ColumnPayoffs();
+      SCOPED_TRACE(std::to_string(m) + "×" + std::to_string(n) + " seed " + std::to_string(seed));
+      const StackelbergCommitment c = StrongStackelberg(a, b, *solver);
+      const double scale = std::max(1.0, a.cwiseAbs().maxCoeff());
+      EXPECT_NEAR(c.leader_value, BruteForceCommitmentValue(a, b), 1e-7 * scale);
+      const Eigen::RowVectorXd follower = c.leader_strategy.transpose() * b;
+      EXPECT_GE(follower[c.follower_reply], follower.maxCoeff() - 1e-6 * std::max(1.0, b.cwiseAbs().maxCoeff()));
+      ++games;
+      for (const FollowerReplyLp& lp : c.lps) {
+        ++lps;
+        infeasible += lp.status == SolveStatus::kInfeasible;
+        polished += lp.polished;
+      }
+    }
+  EXPECT_EQ(games, 24);
+  std::printf("commitment vs brute force (%s): %d games, %d LPs, %d infeasible, %d polished\n",
+              GetParam().c_str(), games, lps, infeasible, polished);
+}
+
+INSTANTIATE_TEST_SUITE_P(Solvers, FiniteStackelbergTest, ::testing::ValuesIn(SdpSolverNames()),
+                         SolverName());
+
+}  // namespace
+}  // namespace gig::finite
