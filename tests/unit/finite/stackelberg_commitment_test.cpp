@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <limits>
 
@@ -13,6 +14,8 @@
 #include "gig/finite/equilibrium_enumeration.h"
 #include "gig/finite/game_generators.h"
 #include "gig/finite/polytope_vertices.h"
+#include "gig/finite/security_game.h"
+#include "gig/finite/seeded_random.h"
 #include "gig/finite/stackelberg_commitment.h"
 #include "sdp_solvers.h"
 
@@ -145,6 +148,75 @@ TEST_P(FiniteStackelbergTest, MultipleLpsEqualBruteForceOnRandomGames) {
   EXPECT_EQ(games, 24);
   std::printf("commitment vs brute force (%s): %d games, %d LPs, %d infeasible, %d polished\n",
               GetParam().c_str(), games, lps, infeasible, polished);
+}
+
+// Two targets, one resource, coverage c on target 0 and 1 − c on target 1:
+//   target 0: defender +1 covered / −2 uncovered, attacker −1 / +2;
+//   target 1: defender +1 / −1, attacker −1 / +1.
+// Ua(0) = 2 − 3c, Ua(1) = 2c − 1: target 0 is a best reply iff c ≤ 3/5, where
+// Ud(0) = 3c − 2 peaks at −1/5; target 1 iff c ≥ 3/5, where Ud(1) = 1 − 2c
+// peaks at −1/5 too. So the defender's value is −1/5 at c = (3/5, 2/5) and
+// the attacker gets 1/5 (either target). Both solutions must say so.
+TEST_P(FiniteStackelbergTest, TwoTargetSecurityGameMatchesHandSolution) {
+  SecurityGame game;
+  game.resources = 1;
+  game.targets = {{1, -2, -1, 2}, {1, -1, -1, 1}};
+  auto solver = MakeSdpSolver(GetParam());
+  const SecurityCommitment compact = SolveSecurityGameCompact(game, *solver);
+  EXPECT_NEAR(compact.defender_value, -0.2, 1e-7);
+  EXPECT_NEAR(compact.attacker_value, 0.2, 1e-7);
+  EXPECT_NEAR(compact.coverage[0], 0.6, 1e-7);
+  EXPECT_NEAR(compact.coverage[1], 0.4, 1e-7);
+
+  const NormalFormGame normal = SecurityNormalForm(game);
+  ASSERT_EQ(normal.num_actions(0), 2);  // {0}, {1}
+  const StackelbergCommitment c = StrongStackelberg(normal.RowPayoffs(), normal.ColumnPayoffs(), *solver);
+  EXPECT_NEAR(c.leader_value, -0.2, 1e-7);
+  EXPECT_NEAR(c.leader_strategy[0], 0.6, 1e-7);  // the allocation {0} is coverage of target 0
+}
+
+// Random security games (defender gains from coverage, attacker loses):
+// the compact coverage LPs, the normal form's multiple LPs and the brute
+// force on the normal form agree.
+TEST_P(FiniteStackelbergTest, SecurityCompactLpEqualsNormalForm) {
+  auto solver = MakeSdpSolver(GetParam());
+  SeededEngine engine(7);
+  for (auto [targets, resources] : std::vector<std::pair<int, int>>{{2, 1}, {3, 1}, {3, 2}, {4, 2},
+                                                                     {5, 2}, {5, 3}, {6, 1}}) {
+    SecurityGame game;
+    game.resources = resources;
+    for (int t = 0; t < targets; ++t) {
+      SecurityTarget s;
+      s.defender_uncovered = static_cast<double>(UniformInt(engine, -10, 0));
+      s.defender_covered = s.defender_uncovered + static_cast<double>(UniformInt(engine, 1, 10));
+      s.attacker_covered = static_cast<double>(UniformInt(engine, -10, 0));
+      s.attacker_uncovered = s.attacker_covered + static_cast<double>(UniformInt(engine, 1, 10));
+      game.targets.push_back(s);
+    }
+    SCOPED_TRACE(std::to_string(targets) + " targets, " + std::to_string(resources) + " resources");
+    const SecurityCommitment compact = SolveSecurityGameCompact(game, *solver);
+    const NormalFormGame normal = SecurityNormalForm(game);
+    const Eigen::MatrixXd a = normal.RowPayoffs(), b = normal.ColumnPayoffs();
+    const StackelbergCommitment c = StrongStackelberg(a, b, *solver);
+    EXPECT_NEAR(compact.defender_value, c.leader_value, 1e-7 * 10);  // relative to payoffs of size 10
+    EXPECT_NEAR(c.leader_value, BruteForceCommitmentValue(a, b), 1e-7 * 10);  // relative to payoffs of size 10
+    EXPECT_NEAR(compact.coverage.sum(), resources, 1e-9);
+  }
+}
+
+TEST(FiniteSecurityGameTest, AllocationsAreEveryResourceSetOnce) {
+  SecurityGame game;
+  game.targets.resize(5);
+  game.resources = 2;
+  const std::vector<std::vector<int>> sets = DefenderAllocations(game);
+  ASSERT_EQ(sets.size(), 10u);  // C(5, 2)
+  EXPECT_EQ(sets.front(), (std::vector<int>{0, 1}));
+  EXPECT_EQ(sets.back(), (std::vector<int>{3, 4}));
+  game.resources = 6;
+  EXPECT_THROW(DefenderAllocations(game), Error);
+  game.resources = 1;
+  game.targets[2].attacker_covered = std::nan("");
+  EXPECT_THROW(SecurityNormalForm(game), Error);
 }
 
 INSTANTIATE_TEST_SUITE_P(Solvers, FiniteStackelbergTest, ::testing::ValuesIn(SdpSolverNames()),
