@@ -126,6 +126,7 @@ TEST(FiniteStackelbergStatusTest, UnusableStatusIsAnErrorNamingIt) {
 TEST_P(FiniteStackelbergTest, MultipleLpsEqualBruteForceOnRandomGames) {
   auto solver = MakeSdpSolver(GetParam());
   int games = 0, lps = 0, infeasible = 0, polished = 0;
+  double max_difference = 0;
   std::uint64_t seed = 100;
   for (auto [m, n] : std::vector<std::pair<int, int>>{{2, 2}, {2, 3}, {3, 2}, {3, 3}, {4, 3},
                                                       {3, 5}, {5, 5}, {6, 4}})
@@ -134,8 +135,9 @@ TEST_P(FiniteStackelbergTest, MultipleLpsEqualBruteForceOnRandomGames) {
       const Eigen::MatrixXd a = game.RowPayoffs(), b = game.ColumnPayoffs();
       SCOPED_TRACE(std::to_string(m) + "×" + std::to_string(n) + " seed " + std::to_string(seed));
       const StackelbergCommitment c = StrongStackelberg(a, b, *solver);
-      const double scale = std::max(1.0, a.cwiseAbs().maxCoeff());
-      EXPECT_NEAR(c.leader_value, BruteForceCommitmentValue(a, b), 1e-7 * scale);
+      const double truth = BruteForceCommitmentValue(a, b);
+      EXPECT_NEAR(c.leader_value, truth, 1e-7);
+      max_difference = std::max(max_difference, std::abs(c.leader_value - truth));
       const Eigen::RowVectorXd follower = c.leader_strategy.transpose() * b;
       EXPECT_GE(follower[c.follower_reply], follower.maxCoeff() - 1e-6 * std::max(1.0, b.cwiseAbs().maxCoeff()));
       ++games;
@@ -146,8 +148,9 @@ TEST_P(FiniteStackelbergTest, MultipleLpsEqualBruteForceOnRandomGames) {
       }
     }
   EXPECT_EQ(games, 24);
-  std::printf("commitment vs brute force (%s): %d games, %d LPs, %d infeasible, %d polished\n",
-              GetParam().c_str(), games, lps, infeasible, polished);
+  std::printf("commitment vs brute force (%s): %d games, %d LPs, %d infeasible, %d polished, "
+              "max difference %.3g\n",
+              GetParam().c_str(), games, lps, infeasible, polished, max_difference);
 }
 
 // Two targets, one resource, coverage c on target 0 and 1 − c on target 1:
@@ -198,8 +201,8 @@ TEST_P(FiniteStackelbergTest, SecurityCompactLpEqualsNormalForm) {
     const NormalFormGame normal = SecurityNormalForm(game);
     const Eigen::MatrixXd a = normal.RowPayoffs(), b = normal.ColumnPayoffs();
     const StackelbergCommitment c = StrongStackelberg(a, b, *solver);
-    EXPECT_NEAR(compact.defender_value, c.leader_value, 1e-7 * 10);  // relative to payoffs of size 10
-    EXPECT_NEAR(c.leader_value, BruteForceCommitmentValue(a, b), 1e-7 * 10);  // relative to payoffs of size 10
+    EXPECT_NEAR(compact.defender_value, c.leader_value, 1e-7);
+    EXPECT_NEAR(c.leader_value, BruteForceCommitmentValue(a, b), 1e-7);
     EXPECT_NEAR(compact.coverage.sum(), resources, 1e-9);
   }
 }
