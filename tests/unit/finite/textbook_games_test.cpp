@@ -3,6 +3,7 @@
 // profile arithmetic against sums written out by hand.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "equilibrium_test_support.h"
@@ -108,6 +109,28 @@ TEST(FiniteMixedProfileTest, PayoffsEqualExplicitTripleSums) {
   for (int p = 0; p < 3; ++p) nash_conv += best[p] - value[p];
   EXPECT_NEAR(NashConv(game, s), nash_conv, 1e-12);
   EXPECT_NEAR(best[1], second_player_values.maxCoeff(), 1e-12);
+}
+
+// A 3-player coordination game: every "all play a" profile is a pure
+// equilibrium (a lone deviator gets 0 instead of w_a ≥ 1), so NashConv is 0
+// there; at "all uniform" each player gets Σ_a w_a/k³ but could get
+// max_a w_a/k², so NashConv = 3 (max w/k² − Σw/k³) > 0.
+TEST(FiniteMixedProfileTest, CoordinationGameNashConvAtPureAndUniformProfiles) {
+  const int k = 3;
+  const NormalFormGame game = RandomCoordinationGame(3, k, 1, 9, 21);
+  double max_w = 0, sum_w = 0;
+  for (int a = 0; a < k; ++a) {
+    EXPECT_EQ(NashConv(game, PureProfile(game, {a, a, a})), 0.0);
+    const double w = game.payoff(0, {a, a, a});
+    max_w = std::max(max_w, w);
+    sum_w += w;
+  }
+  EXPECT_NEAR(NashConv(game, UniformProfile(game)), 3 * (max_w / (k * k) - sum_w / (k * k * k)),
+              1e-12);
+  // (0, 0, 1): only player 2 can make everyone agree, gaining w₀; at
+  // (0, 1, 2) nobody can alone, so it is an equilibrium too.
+  EXPECT_EQ(NashConv(game, PureProfile(game, {0, 0, 1})), game.payoff(0, {0, 0, 0}));
+  EXPECT_EQ(NashConv(game, PureProfile(game, {0, 1, 2})), 0.0);
 }
 
 TEST(FiniteMixedProfileTest, RejectsProfilesThatAreNotDistributions) {
