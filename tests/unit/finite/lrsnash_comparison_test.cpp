@@ -55,6 +55,45 @@ bool IsDegenerate(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) {
   return false;
 }
 
+struct ComparisonCounts {
+  int equilibria = 0, lemke_howson_runs = 0;
+  double max_difference = 0.0;
+};
+
+// gig's extreme equilibria equal lrsnash's (each within 1e-9 of one of the
+// other, no duplicates, same count) and every Lemke–Howson run ends in that set.
+ComparisonCounts ExpectEqualsLrsnash(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) {
+  ComparisonCounts counts;
+  const std::vector<testing::LrsEquilibrium> truth = RunLrsnash(a, b);
+  const std::vector<BimatrixEquilibrium> ours = EnumerateExtremeEquilibria(a, b);
+  counts.equilibria = static_cast<int>(truth.size());
+  // lrsnash prints each pair once: its set has no duplicates, nor has ours.
+  for (std::size_t k = 0; k < ours.size(); ++k)
+    for (std::size_t l = k + 1; l < ours.size(); ++l)
+      EXPECT_GT(testing::PairDistance(ours[k].row, ours[k].column, ours[l].row, ours[l].column),
+                kTolerance) << "gig lists a pair twice";
+  for (const auto& t : truth) {
+    const auto [k, d] = Nearest(ours, t.row, t.column);
+    EXPECT_LE(d, kTolerance) << "lrsnash's equilibrium x = " << t.row.transpose()
+                             << ", y = " << t.column.transpose() << " is missing";
+    if (d <= kTolerance) counts.max_difference = std::max(counts.max_difference, d);
+  }
+  for (const auto& e : ours) {
+    const auto [k, d] = Nearest(truth, e.row, e.column);
+    EXPECT_LE(d, kTolerance) << "gig's x = " << e.row.transpose() << ", y = "
+                             << e.column.transpose() << " is not in lrsnash's set";
+  }
+  EXPECT_EQ(ours.size(), truth.size());
+  for (const LemkeHowsonResult& r : LemkeHowsonAllLabels(a, b)) {
+    ++counts.lemke_howson_runs;
+    const auto [k, d] = Nearest(truth, r.equilibrium.row, r.equilibrium.column);
+    EXPECT_LE(d, kTolerance) << "Lemke–Howson from label " << r.dropped_label << " ended at x = "
+                             << r.equilibrium.row.transpose()
+                             << ", y = " << r.equilibrium.column.transpose();
+  }
+  return counts;
+}
+
 TEST(FiniteLrsnashTest, LrsnashIsInstalled) {
   ASSERT_FALSE(LrsnashPath().empty()) << "lrsnash not found: apt-get install lrslib";
 }
@@ -70,35 +109,12 @@ TEST(FiniteLrsnashTest, EnumerationEqualsLrsnashAndLemkeHowsonEndsInIt) {
                              std::to_string(c.lo) + ", " + std::to_string(c.hi) + "] seed " +
                              std::to_string(c.seed);
     SCOPED_TRACE(name);
-    const std::vector<testing::LrsEquilibrium> truth = RunLrsnash(a, b);
-    const std::vector<BimatrixEquilibrium> ours = EnumerateExtremeEquilibria(a, b);
+    const ComparisonCounts counts = ExpectEqualsLrsnash(a, b);
     ++games;
     degenerate += IsDegenerate(a, b);
-    lrs_pairs += static_cast<int>(truth.size());
-    // lrsnash prints each pair once: its set has no duplicates, nor has ours.
-    for (std::size_t k = 0; k < ours.size(); ++k)
-      for (std::size_t l = k + 1; l < ours.size(); ++l)
-        EXPECT_GT(testing::PairDistance(ours[k].row, ours[k].column, ours[l].row, ours[l].column),
-                  kTolerance) << "gig lists a pair twice";
-    for (const auto& t : truth) {
-      const auto [k, d] = Nearest(ours, t.row, t.column);
-      EXPECT_LE(d, kTolerance) << "lrsnash's equilibrium x = " << t.row.transpose()
-                               << ", y = " << t.column.transpose() << " is missing";
-      if (d <= kTolerance) max_difference = std::max(max_difference, d);
-    }
-    for (const auto& e : ours) {
-      const auto [k, d] = Nearest(truth, e.row, e.column);
-      EXPECT_LE(d, kTolerance) << "gig's x = " << e.row.transpose() << ", y = "
-                               << e.column.transpose() << " is not in lrsnash's set";
-    }
-    EXPECT_EQ(ours.size(), truth.size());
-    for (const LemkeHowsonResult& r : LemkeHowsonAllLabels(a, b)) {
-      ++lh_runs;
-      const auto [k, d] = Nearest(truth, r.equilibrium.row, r.equilibrium.column);
-      EXPECT_LE(d, kTolerance) << "Lemke–Howson from label " << r.dropped_label << " ended at x = "
-                               << r.equilibrium.row.transpose()
-                               << ", y = " << r.equilibrium.column.transpose();
-    }
+    lrs_pairs += counts.equilibria;
+    lh_runs += counts.lemke_howson_runs;
+    max_difference = std::max(max_difference, counts.max_difference);
   }
   // The counts the documentation quotes (docs/finite.md), printed for the record.
   std::printf("lrsnash comparison: %d games, %d degenerate, %d extreme equilibria, "
@@ -106,6 +122,27 @@ TEST(FiniteLrsnashTest, EnumerationEqualsLrsnashAndLemkeHowsonEndsInIt) {
               games, degenerate, lrs_pairs, lh_runs, max_difference);
   // The sample must exercise degenerate games, or the comparison proves less than it says.
   EXPECT_GE(degenerate, games / 3);
+}
+
+// Games degenerate by construction: constant payoffs (every profile an
+// equilibrium), the 4×4 identity coordination game (one equilibrium per
+// nonempty set of actions: 15), duplicated rows and columns, a zero-sum game
+// with payoffs in {−1, 0, 1}, and rock-paper-scissors.
+TEST(FiniteLrsnashTest, StructuredDegenerateGamesEqualLrsnash) {
+  ASSERT_FALSE(LrsnashPath().empty()) << "lrsnash not found: apt-get install lrslib";
+  const Eigen::MatrixXd constant = Eigen::MatrixXd::Constant(3, 4, 2.0);
+  EXPECT_EQ(ExpectEqualsLrsnash(constant, constant).equilibria, 12);  // the pure profiles
+  const Eigen::MatrixXd identity = Eigen::MatrixXd::Identity(4, 4);
+  EXPECT_EQ(ExpectEqualsLrsnash(identity, identity).equilibria, 15);
+  Eigen::MatrixXd dup_a(3, 3), dup_b(3, 3);
+  dup_a << 1, 3, 3, 1, 3, 3, 2, 0, 0;  // rows 0 and 1 equal for the row player
+  dup_b << 2, 1, 1, 2, 1, 1, 0, 3, 3;  // columns 1 and 2 equal for the column player
+  ExpectEqualsLrsnash(dup_a, dup_b);
+  const NormalFormGame zero_sum = RandomZeroSumGame({5, 5}, -1, 1, 77);
+  ExpectEqualsLrsnash(zero_sum.RowPayoffs(), zero_sum.ColumnPayoffs());
+  Eigen::MatrixXd rps(3, 3);
+  rps << 0, -1, 1, 1, 0, -1, -1, 1, 0;
+  EXPECT_EQ(ExpectEqualsLrsnash(rps, -rps).equilibria, 1);
 }
 
 }  // namespace
