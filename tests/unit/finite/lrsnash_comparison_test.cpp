@@ -73,20 +73,20 @@ ComparisonCounts ExpectEqualsLrsnash(const Eigen::MatrixXd& a, const Eigen::Matr
       EXPECT_GT(testing::PairDistance(ours[k].row, ours[k].column, ours[l].row, ours[l].column),
                 kTolerance) << "gig lists a pair twice";
   for (const auto& t : truth) {
-    const auto [k, d] = Nearest(ours, t.row, t.column);
+    const double d = Nearest(ours, t.row, t.column).second;
     EXPECT_LE(d, kTolerance) << "lrsnash's equilibrium x = " << t.row.transpose()
                              << ", y = " << t.column.transpose() << " is missing";
     if (d <= kTolerance) counts.max_difference = std::max(counts.max_difference, d);
   }
   for (const auto& e : ours) {
-    const auto [k, d] = Nearest(truth, e.row, e.column);
+    const double d = Nearest(truth, e.row, e.column).second;
     EXPECT_LE(d, kTolerance) << "gig's x = " << e.row.transpose() << ", y = "
                              << e.column.transpose() << " is not in lrsnash's set";
   }
   EXPECT_EQ(ours.size(), truth.size());
   for (const LemkeHowsonResult& r : LemkeHowsonAllLabels(a, b)) {
     ++counts.lemke_howson_runs;
-    const auto [k, d] = Nearest(truth, r.equilibrium.row, r.equilibrium.column);
+    const double d = Nearest(truth, r.equilibrium.row, r.equilibrium.column).second;
     EXPECT_LE(d, kTolerance) << "Lemke–Howson from label " << r.dropped_label << " ended at x = "
                              << r.equilibrium.row.transpose()
                              << ", y = " << r.equilibrium.column.transpose();
