@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <string>
+#include <utility>
 
 #include "gig/error.h"
 #include "gig/finite/seeded_random.h"

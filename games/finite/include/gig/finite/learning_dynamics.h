@@ -16,6 +16,7 @@
 #pragma once
 
 #include <Eigen/Dense>
+#include <utility>
 #include <vector>
 
 namespace gig::finite {
@@ -30,7 +31,7 @@ const char* ToString(DynamicsOutcome outcome);
 struct BestResponseTrajectory {
   std::vector<std::pair<int, int>> profiles;  // the start, then after each move
   DynamicsOutcome outcome = DynamicsOutcome::kStepLimit;
-  int cycle_length = 0;  // moves in the cycle (kCycled only)
+  int cycle_length = 0;  // turns in the cycle, idle turns included (kCycled only)
 };
 
 BestResponseTrajectory BestResponseDynamics(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b,
