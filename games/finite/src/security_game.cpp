@@ -102,7 +102,7 @@ double PayoffScale(const SecurityGame& game) {
 
 }  // namespace
 
-SecurityCommitment SolveSecurityGameCompact(const SecurityGame& game, Solver& solver) {
+SecurityCommitment SolveSecurityGameCompact(const SecurityGame& game, ConicSolver& solver) {
   ValidateSecurityGame(game);
   const int t = static_cast<int>(game.targets.size());
   const double scale = PayoffScale(game);

@@ -28,7 +28,7 @@ ConvexProgram FollowerReplyProgram(const Eigen::MatrixXd& leader_payoffs,
   return program;
 }
 
-SolveResult SolveReplyLp(const ConvexProgram& program, Solver& solver, const std::string& what,
+SolveResult SolveReplyLp(const ConvexProgram& program, ConicSolver& solver, const std::string& what,
                          FollowerReplyLp& lp) {
   SolveResult r = solver.Solve(program);
   lp.status = r.status;
@@ -49,7 +49,7 @@ SolveResult SolveReplyLp(const ConvexProgram& program, Solver& solver, const std
 }
 
 StackelbergCommitment StrongStackelberg(const Eigen::MatrixXd& leader_payoffs,
-                                        const Eigen::MatrixXd& follower_payoffs, Solver& solver) {
+                                        const Eigen::MatrixXd& follower_payoffs, ConicSolver& solver) {
   ValidateBimatrix(leader_payoffs, follower_payoffs, "Stackelberg commitment");
   const int n = static_cast<int>(leader_payoffs.cols());
   StackelbergCommitment best;

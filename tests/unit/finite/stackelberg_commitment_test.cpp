@@ -94,7 +94,7 @@ TEST_P(FiniteStackelbergTest, DominatedReplyLpIsReportedInfeasible) {
 }
 
 // A solver that fails: the failure is an error naming the reply and status.
-class FailingSolver : public Solver {
+class FailingSolver : public ConicSolver {
  public:
   SolveResult Solve(const ConvexProgram&) override {
     SolveResult r;

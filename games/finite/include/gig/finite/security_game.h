@@ -56,6 +56,6 @@ struct SecurityCommitment {
 
 // The compact coverage LPs above, solved by `solver`; statuses are handled as
 // in StrongStackelberg.
-SecurityCommitment SolveSecurityGameCompact(const SecurityGame& game, Solver& solver);
+SecurityCommitment SolveSecurityGameCompact(const SecurityGame& game, ConicSolver& solver);
 
 }  // namespace gig::finite

@@ -53,7 +53,7 @@ struct StackelbergCommitment {
 // solution is polished (gig/finite/lp_polish.h) before it is returned. A status other
 // than usable or infeasible throws gig::Error "<what>: ... status ...".
 // Shared by every multiple-LPs commitment (security games too).
-SolveResult SolveReplyLp(const ConvexProgram& program, Solver& solver, const std::string& what,
+SolveResult SolveReplyLp(const ConvexProgram& program, ConicSolver& solver, const std::string& what,
                          FollowerReplyLp& lp);
 
 // Solves the n LPs with `solver`. A status other than usable or infeasible
@@ -61,6 +61,6 @@ SolveResult SolveReplyLp(const ConvexProgram& program, Solver& solver, const std
 // the status: a commitment computed without one of the LPs could be wrong.
 // All LPs infeasible (impossible in exact arithmetic) also throws.
 StackelbergCommitment StrongStackelberg(const Eigen::MatrixXd& leader_payoffs,
-                                        const Eigen::MatrixXd& follower_payoffs, Solver& solver);
+                                        const Eigen::MatrixXd& follower_payoffs, ConicSolver& solver);
 
 }  // namespace gig::finite
