@@ -341,34 +341,11 @@ std::string MessageOf(int code) {
   }
 }
 
-void CheckOptions(const CsdpOptions& o) {
-  auto positive = [](double v, const char* name) {
-    if (!(v > 0.0)) throw SolverError(std::string("csdp: ") + name + " must be > 0");
-  };
-  positive(o.axtol, "axtol");
-  positive(o.atytol, "atytol");
-  positive(o.objtol, "objtol");
-  positive(o.pinftol, "pinftol");
-  positive(o.dinftol, "dinftol");
-  positive(o.minstepp, "minstepp");
-  positive(o.minstepd, "minstepd");
-  if (o.maxiter < 1) throw SolverError("csdp: maxiter must be >= 1");
-  if (!(o.minstepfrac > 0.0 && o.minstepfrac <= o.maxstepfrac && o.maxstepfrac < 1.0))
-    throw SolverError("csdp: need 0 < minstepfrac <= maxstepfrac < 1");
-  auto flag = [](int v, const char* name) {
-    if (v != 0 && v != 1) throw SolverError(std::string("csdp: ") + name + " must be 0 or 1");
-  };
-  flag(o.usexzgap, "usexzgap");
-  flag(o.tweakgap, "tweakgap");
-  flag(o.affine, "affine");
-  flag(o.fastmode, "fastmode");
-  if (!(o.perturbobj >= 0.0)) throw SolverError("csdp: perturbobj must be >= 0");
-}
 
 }  // namespace
 
 CsdpSolver::CsdpSolver(const CsdpOptions& options) : options_(options) {
-  CheckOptions(options_);
+  CsdpOptionBinding().Check(options_);
 }
 
 SolveResult CsdpSolver::Solve(const ConvexProgram& program) {

@@ -25,6 +25,7 @@
 // (gig/native_lock.h: CSDP is not re-entrant), and OpenBLAS, when present, runs single-threaded during a solve.
 #pragma once
 
+#include "gig/option_binding.h"
 #include "gig/solver.h"
 
 namespace gig {
@@ -48,6 +49,9 @@ struct CsdpOptions {
   double perturbobj = 1;     // > 0: perturb the objective slightly (stability)
   int fastmode = 0;          // 1: faster, less accurate (skips refinement)
 };
+
+// Its keys, meanings, ranges and rules, once (csdp_options.cpp).
+const OptionBinding<CsdpOptions>& CsdpOptionBinding();
 
 class CsdpSolver : public ConicSolver {
  public:

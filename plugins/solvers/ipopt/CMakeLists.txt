@@ -4,7 +4,7 @@
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
 
-add_library(gig_ipopt_impl STATIC ipopt_solver.cpp)
+add_library(gig_ipopt_impl STATIC ipopt_solver.cpp ipopt_options.cpp)
 target_include_directories(gig_ipopt_impl PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(gig_ipopt_impl
   PUBLIC gig::framework

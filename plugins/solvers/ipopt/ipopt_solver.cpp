@@ -231,14 +231,7 @@ struct IpoptSolver::Application {
 };
 
 IpoptSolver::IpoptSolver(const IpoptOptions& options) : options_(options) {
-  if (!(options_.tol > 0) || !(options_.acceptable_tol > 0) || !(options_.constr_viol_tol > 0))
-    throw SolverError("ipopt: tolerances must be positive");
-  if (options_.max_iter < 0) throw SolverError("ipopt: max_iter must be ≥ 0");
-  if (options_.hessian != "auto" && options_.hessian != "exact" &&
-      options_.hessian != "limited-memory")
-    throw SolverError("ipopt: hessian must be auto, exact or limited-memory");
-  if (!(options_.feasibility_check > 0))
-    throw SolverError("ipopt: feasibility_check must be positive");
+  IpoptOptionBinding().Check(options_);
   app_ = std::make_shared<Application>();
 }
 

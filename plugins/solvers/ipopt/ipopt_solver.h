@@ -20,6 +20,7 @@
 #include <memory>
 #include <string>
 
+#include "gig/option_binding.h"
 #include "gig/solver.h"
 
 namespace gig {
@@ -32,6 +33,9 @@ struct IpoptOptions {
   std::string hessian = "auto";   // auto | exact | limited-memory
   double feasibility_check = 1e-6;  // a "solved" point violating more than this is a failure
 };
+
+// Its keys, meanings, ranges and rules, once (ipopt_options.cpp).
+const OptionBinding<IpoptOptions>& IpoptOptionBinding();
 
 class IpoptSolver : public NonlinearSolver {
  public:

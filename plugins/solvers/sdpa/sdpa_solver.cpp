@@ -167,24 +167,12 @@ std::string PhaseMeaning(SDPA::PhaseType phase) {
   return "unknown phase";
 }
 
-void CheckOptions(const SdpaOptions& o) {
-  auto fail = [](const std::string& what) { throw SolverError("sdpa: " + what); };
-  if (o.maxIteration < 1) fail("maxIteration must be >= 1");
-  if (!(o.epsilonStar > 0.0)) fail("epsilonStar must be > 0");
-  if (!(o.epsilonDash > 0.0)) fail("epsilonDash must be > 0");
-  if (!(o.lambdaStar > 0.0)) fail("lambdaStar must be > 0");
-  if (!(o.omegaStar > 1.0)) fail("omegaStar must be > 1");
-  if (!(o.lowerBound < o.upperBound)) fail("lowerBound must be below upperBound");
-  if (!(o.betaStar >= 0.0 && o.betaStar < 1.0)) fail("betaStar must be in [0, 1)");
-  if (!(o.betaBar >= 0.0 && o.betaBar < 1.0)) fail("betaBar must be in [0, 1)");
-  if (!(o.betaStar <= o.betaBar)) fail("betaStar must not exceed betaBar");
-  if (!(o.gammaStar > 0.0 && o.gammaStar < 1.0)) fail("gammaStar must be in (0, 1)");
-  if (!(o.accept_gap >= 0.0)) fail("accept_gap must be >= 0");
-}
 
 }  // namespace
 
-SdpaSolver::SdpaSolver(const SdpaOptions& options) : options_(options) { CheckOptions(options_); }
+SdpaSolver::SdpaSolver(const SdpaOptions& options) : options_(options) {
+  SdpaOptionBinding().Check(options_);
+}
 
 SolveResult SdpaSolver::Solve(const ConvexProgram& program) {
   using Clock = std::chrono::steady_clock;

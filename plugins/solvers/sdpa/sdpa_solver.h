@@ -27,6 +27,7 @@
 // single-threaded during a solve.
 #pragma once
 
+#include "gig/option_binding.h"
 #include "gig/solver.h"
 
 namespace gig {
@@ -46,6 +47,9 @@ struct SdpaOptions {
   double epsilonDash = 1e-7;  // relative feasibility tolerance
   double accept_gap = 1e-6;   // pdFEAS accepted as optimal at or below this gap
 };
+
+// Its keys, meanings, ranges and rules, once (sdpa_options.cpp).
+const OptionBinding<SdpaOptions>& SdpaOptionBinding();
 
 class SdpaSolver : public ConicSolver {
  public:
