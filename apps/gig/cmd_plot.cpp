@@ -15,15 +15,18 @@ namespace gig::app {
 int PlotCommand(const std::vector<std::string>& args) {
   PlotArgs a;
   if (const auto done = ParsePlotCommandLine(args, "plot",
-      "gig plot RUN.json [options]\n\nDraws the figures of a run result (run.json) with gnuplot: configuration, "
-      "network,\nconnectivity (SVG and PNG), animation (GIF), resilience-<event> (SVG and PNG, one per\nevent). "
-      "Needs gnuplot (Debian package gnuplot-nox).\n\nOptions",
+      "gig plot RUN.json [options]\n\nDraws the figures of a run result (run.json) with gnuplot: value, players "
+      "(SVG and PNG),\nresilience-<event> (SVG and PNG, one per event) and, for a run with robots,\n"
+      "configuration, network (SVG and PNG), animation (GIF). Needs gnuplot (Debian\npackage gnuplot-nox).\n\n"
+      "Options",
                                              "folder for the figures (default: figures/ next to RUN.json)", "figures", a))
     return *done;
   const auto start = std::chrono::steady_clock::now();
   try {
     const plot::RunData run = plot::LoadRun(a.run);
-    const auto scripts = plot::BuildFigures(run, a.figures, a.figure);
+    std::vector<std::string> notes;
+    const auto scripts = plot::BuildFigures(run, a.figures, a.figure, &notes);
+    for (const auto& note : notes) std::cerr << "gig plot: note: " << note << "\n";
     plot::Staging staging(a.output);
     const auto drawn = plot::DrawFigures(scripts, staging.path(), a.figure);
     std::vector<std::string> files;

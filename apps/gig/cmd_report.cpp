@@ -26,7 +26,9 @@ int ReportCommand(const std::vector<std::string>& args) {
   try {
     a.figure.png = false;  // the page embeds the SVGs
     const plot::RunData run = plot::LoadRun(a.run);
-    const auto scripts = plot::BuildFigures(run, a.figures, a.figure);
+    std::vector<std::string> notes;
+    const auto scripts = plot::BuildFigures(run, a.figures, a.figure, &notes);
+    for (const auto& note : notes) std::cerr << "gig report: note: " << note << "\n";
     plot::Staging staging(a.output);
     const auto drawn = plot::DrawFigures(scripts, staging.path(), a.figure);
     const std::string html = plot::ReportHtml(run, drawn, staging.path());

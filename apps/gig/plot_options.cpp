@@ -31,7 +31,7 @@ void AddFigureOptions(po::options_description& opts, std::string& figures, std::
                       std::string& gif_size, PlotArgs& args) {
   opts.add_options()(
       "figures", po::value<std::string>(&figures),
-      "comma-separated subset: configuration,network,connectivity,animation,resilience (default: all)")(
+      "comma-separated subset: configuration,network,value,players,animation,resilience (default: all)")(
       "size", po::value<std::string>(&size)->default_value("1050x788"), "PNG size in pixels, WIDTHxHEIGHT")(
       "gif-size", po::value<std::string>(&gif_size)->default_value("800x600"), "animation size in pixels")(
       "frame-ms", po::value<int>(&args.figure.frame_delay_ms)->default_value(150), "animation: time per frame (ms)")(

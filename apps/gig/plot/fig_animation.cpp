@@ -1,5 +1,6 @@
 // Figure `animation`: one GIF frame per recorded step, the top view of that
-// step (attacked links and spoofed robots highlighted where they occur).
+// step (the follower's cut, jammed links and spoofed robots highlighted
+// where they occur).
 #include "figure.h"
 #include "style.h"
 #include "top_view.h"
@@ -19,8 +20,9 @@ FigureScript AnimationFigure(const RunData& run, const FigureOptions& opt) {
     ScriptBuilder b;
     const std::string tag = "_" + std::to_string(i);
     AddTopView(run, i, tag, true, false, fig.data, b);
-    std::string title = "step " + std::to_string(s.step) + " / " + std::to_string(last) + "   λ₂ = " + Num(s.lambda2);
-    if (s.lambda2_attacked) title += ", under attack " + Num(*s.lambda2_attacked);
+    std::string title = "step " + std::to_string(s.step) + " / " + std::to_string(last) + "   " +
+                        run.language.value_symbol + " = " + Num(s.value);
+    if (s.follower_value) title += ", with the " + run.language.follower_action + " " + Num(*s.follower_value);
     std::string events;
     for (const auto& e : s.active_events) events += " " + PlainText(e, 24);
     // The names as safe literals, the line break as gnuplot's own "\n".

@@ -14,8 +14,9 @@ FigureScript NetworkFigure(const RunData& run, const FigureOptions& opt) {
   ScriptBuilder b;
   AddTopView(run, last, "", false, true, fig.data, b);
   fig.body = TopViewAxes(PlaneBounds(run, last, last), opt) +
-             "set title " + GpString("step " + std::to_string(run.steps[last].step) + ", λ₂ = " +
-                                     Num(run.steps[last].lambda2)) + " font ',10'\n" +
+             "set title " + GpString("step " + std::to_string(run.steps[last].step) + ", " +
+                                     run.language.value_symbol + " = " + Num(run.steps[last].value)) +
+             " font ',10'\n" +
              b.Command("plot");
   fig.labels = b.labels();
   return fig;

@@ -1,5 +1,6 @@
-// Figure `resilience-<event>`: λ₂ around one realised event's window, the
-// level before it, the lowest point reached and the step it recovered.
+// Figure `resilience-<event>`: the game's value (λ₂, a price, ...) around
+// one realised event's window, the level before it, the lowest point reached
+// and the step it recovered.
 #include <algorithm>
 
 #include "figure.h"
@@ -8,6 +9,7 @@
 namespace gig::plot {
 
 FigureScript ResilienceFigure(const RunData& run, const EventInfo& ev, const FigureOptions&) {
+  const std::string& symbol = run.language.value_symbol;
   FigureScript fig;
   fig.name = "resilience-" + FileStem(ev.name);  // made unique among the figures by BuildFigures
   fig.title = "Resilience to event " + ev.name + (ev.plugin.empty() ? "" : " (" + ev.plugin + ")");
@@ -20,13 +22,13 @@ FigureScript ResilienceFigure(const RunData& run, const EventInfo& ev, const Fig
   int x1 = std::min(last, std::max({recovered, end, x0}) + 5);
   ScriptBuilder b;
   std::vector<std::string> rows;
-  double ymax = ev.lambda2_before.value_or(0);
+  double ymax = ev.value_before.value_or(0);
   for (int pass = 0; pass < 2 && rows.empty(); ++pass) {
     if (pass == 1) x0 = run.steps.front().step, x1 = last;  // no step recorded near the event: all of them
     for (const auto& s : run.steps) {
       if (s.step < x0 || s.step > x1) continue;
-      rows.push_back(std::to_string(s.step) + " " + Num(s.lambda2));
-      ymax = std::max(ymax, s.lambda2);
+      rows.push_back(std::to_string(s.step) + " " + Num(s.value));
+      ymax = std::max(ymax, s.value);
     }
   }
   ymax = ymax > 0 ? ymax * 1.25 : 1.0;
@@ -38,26 +40,27 @@ FigureScript ResilienceFigure(const RunData& run, const EventInfo& ev, const Fig
                 "' title " + GpString("event " + ev.name),
             "key event");
   fig.data += b.Block("l", rows);
-  b.Element("$l using 1:2 with linespoints lw 2 pt 7 ps 0.6*psc lc rgb '#0072b2' title 'λ₂'", "lambda2");
+  b.Element("$l using 1:2 with linespoints lw 2 pt 7 ps 0.6*psc lc rgb '#0072b2' title " + GpString(symbol), "value");
   std::string extra;
-  if (ev.lambda2_before)
-    b.Element(Num(*ev.lambda2_before) + " with lines dt (4,3) lw 1.5 lc rgb '#555555' title " +
-                  GpString("λ₂ before = " + Num(*ev.lambda2_before)),
-              "lambda2 before");
-  if (ev.lambda2_min) {
+  if (ev.value_before)
+    b.Element(Num(*ev.value_before) + " with lines dt (4,3) lw 1.5 lc rgb '#555555' title " +
+                  GpString(symbol + " before = " + Num(*ev.value_before)),
+              "value before");
+  if (ev.value_min) {
     // The lowest point, at the first step inside the window where it is reached.
     int at = ev.start;
     for (const auto& s : run.steps)
-      if (s.step >= ev.start && s.step <= recovered && std::abs(s.lambda2 - *ev.lambda2_min) < 1e-9) {
+      if (s.step >= ev.start && s.step <= recovered && std::abs(s.value - *ev.value_min) < 1e-9) {
         at = s.step;
         break;
       }
-    fig.data += b.Block("min", {std::to_string(at) + " " + Num(*ev.lambda2_min)});
+    fig.data += b.Block("min", {std::to_string(at) + " " + Num(*ev.value_min)});
     b.Element("$min using 1:2 with points pt 9 ps 1.8*psc lc rgb '" + std::string(kAttackColour) + "' title " +
-                  GpString("lowest λ₂ = " + Num(*ev.lambda2_min)),
-              "lambda2 min");
+                  GpString("lowest " + symbol + " = " + Num(*ev.value_min)),
+              "value min");
   }
-  std::string recovery = ev.steps_to_recover ? "back within 5 % of λ₂ before " + std::to_string(*ev.steps_to_recover) +
+  std::string recovery = ev.steps_to_recover ? "back within 5 % of " + symbol + " before " +
+                                                   std::to_string(*ev.steps_to_recover) +
                                                    " steps after the start"
                                              : "not recovered by the end of the run";
   if (ev.deficit) recovery += ", deficit " + Num(*ev.deficit);
@@ -67,7 +70,8 @@ FigureScript ResilienceFigure(const RunData& run, const EventInfo& ev, const Fig
                   ? "set arrow from " + std::to_string(recovered) + ", graph 0 to " + std::to_string(recovered) +
                         ", graph 1 nohead dt (2,2) lc rgb '#009e73' lw 1.5\n"
                   : std::string()) +
-             "set xlabel 'step'\nset ylabel 'algebraic connectivity λ₂'\nset key outside top center vertical maxrows 2\n" +
+             "set xlabel 'step'\nset ylabel " + GpString(run.language.value_name + " " + symbol) +
+             "\nset key outside top center vertical maxrows 2\n" +
              b.Command("plot");
   fig.labels = b.labels();
   return fig;

@@ -44,4 +44,9 @@ std::string Num(double v) {
   return buf;
 }
 
+std::string UpperFirst(std::string text) {
+  if (!text.empty() && text[0] >= 'a' && text[0] <= 'z') text[0] = static_cast<char>(text[0] - 'a' + 'A');
+  return text;
+}
+
 }  // namespace gig::plot

@@ -49,14 +49,18 @@ class ScriptBuilder {
 double NiceStep(double range, int max_ticks);
 // A number with enough digits for a plot.
 std::string Num(double v);
+// `text` with its first letter upper case (ASCII letters only): a title from a word.
+std::string UpperFirst(std::string text);
 
-// The figures, one builder each (fig_*.cpp).
+// The figures, one builder each (fig_*.cpp). Of robots (run.has_robots only):
 FigureScript ConfigurationFigure(const RunData& run, const FigureOptions& opt);
 FigureScript NetworkFigure(const RunData& run, const FigureOptions& opt);
-FigureScript ConnectivityFigure(const RunData& run, const FigureOptions& opt);
 FigureScript AnimationFigure(const RunData& run, const FigureOptions& opt);
-// The resilience of one event: λ₂ around its window, with the level before
-// it, the lowest point and the recovery.
+// Of every game: the value per step, each player's value per step.
+FigureScript ValueFigure(const RunData& run, const FigureOptions& opt);
+FigureScript PlayersFigure(const RunData& run, const FigureOptions& opt);
+// The resilience of one event: the value around its window, with the level
+// before it, the lowest point and the recovery.
 FigureScript ResilienceFigure(const RunData& run, const EventInfo& event, const FigureOptions& opt);
 
 }  // namespace gig::plot

@@ -58,33 +58,48 @@ void MakeNamesUnique(std::vector<FigureScript>& figures) {
 }  // namespace
 
 const std::vector<std::string>& FigureNames() {
-  static const std::vector<std::string> kNames{"configuration", "network", "connectivity", "animation",
+  static const std::vector<std::string> kNames{"configuration", "network", "value", "players", "animation",
                                                "resilience"};
   return kNames;
 }
 
 std::vector<FigureScript> BuildFigures(const RunData& run, const std::vector<std::string>& names,
-                                       const FigureOptions& opt) {
+                                       const FigureOptions& opt, std::vector<std::string>* notes) {
   for (const auto& n : names) {
-    bool known = false;
+    bool known = n == "connectivity";
     for (const auto& k : FigureNames()) known |= n == k;
     if (!known) throw FigureNameError("unknown figure '" + n + "'; the figures are " + Joined(FigureNames()));
   }
   auto wanted = [&](const std::string& n) {
     if (names.empty()) return true;
     for (const auto& w : names)
-      if (w == n) return true;
+      if (w == n || (n == "value" && w == "connectivity")) return true;
     return false;
   };
   std::vector<FigureScript> out;
-  if (wanted("configuration")) out.push_back(ConfigurationFigure(run, opt));
-  if (wanted("network")) out.push_back(NetworkFigure(run, opt));
-  if (wanted("connectivity")) out.push_back(ConnectivityFigure(run, opt));
-  if (wanted("animation")) out.push_back(AnimationFigure(run, opt));
+  using Builder = FigureScript (*)(const RunData&, const FigureOptions&);
+  // In drawing order; the figures of robots need a model with robots.
+  const std::vector<std::pair<std::string, Builder>> builders{
+      {"configuration", ConfigurationFigure}, {"network", NetworkFigure}, {"value", ValueFigure},
+      {"players", PlayersFigure},             {"animation", AnimationFigure}};
+  bool skipped = false;
+  for (const auto& [name, build] : builders) {
+    if (!wanted(name)) continue;
+    const bool of_robots = name != "value" && name != "players";
+    if (of_robots && !run.has_robots) {
+      skipped = true;
+      if (notes) notes->push_back("skipping figure " + name + ": the run's model has no robots (a figure of the MAS game)");
+      continue;
+    }
+    out.push_back(build(run, opt));
+  }
   if (wanted("resilience"))
     for (const auto& ev : run.events) out.push_back(ResilienceFigure(run, ev, opt));
   if (out.empty())
-    throw FigureNameError("nothing to draw: the run has no events, so no resilience figure (" + run.path + ")");
+    throw FigureNameError(std::string("nothing to draw: ") +
+                          (skipped ? "the figures asked for are of robots, and the run's model has none"
+                                   : "the run has no events, so no resilience figure") +
+                          " (" + run.path + ")");
   MakeNamesUnique(out);
   return out;
 }

@@ -21,11 +21,15 @@ class FigureNameError : public PlotError {
 const std::vector<std::string>& FigureNames();
 
 // Scripts for the figures named (all when empty). `resilience` stands for
-// one figure per event (resilience-<FileStem of the event's name>). Every
-// figure gets its own name, also as a file name on a case-insensitive file
-// system. Throws FigureNameError for an unknown name.
+// one figure per event (resilience-<FileStem of the event's name>);
+// `connectivity`, the name of `value` before run.json version 3, stands for
+// `value`. Every figure gets its own name, also as a file name on a
+// case-insensitive file system. The figures of robots (configuration,
+// network, animation) are skipped for a run whose model has none, each with
+// a one-line note added to `notes`. Throws FigureNameError for an unknown
+// name or when nothing is left to draw.
 std::vector<FigureScript> BuildFigures(const RunData& run, const std::vector<std::string>& names,
-                                       const FigureOptions& opt);
+                                       const FigureOptions& opt, std::vector<std::string>* notes = nullptr);
 
 struct DrawnFigure {
   std::string name, title;

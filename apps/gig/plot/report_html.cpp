@@ -87,6 +87,7 @@ window.addEventListener('load', function () {
 
 std::string ReportHtml(const RunData& run, const std::vector<DrawnFigure>& figures, const std::string& folder) {
   const SummaryInfo& s = run.summary;
+  const Language& lang = run.language;
   std::string players;
   for (const auto& p : run.players) players += (players.empty() ? "" : ", ") + p;
   std::string html =
@@ -100,28 +101,37 @@ std::string ReportHtml(const RunData& run, const std::vector<DrawnFigure>& figur
       "<h1>gig run</h1>\n<p>" + XmlEscape(run.path) + " — gig " + XmlEscape(run.gig_version) + ", status <b>" +
       XmlEscape(run.status) + "</b></p>\n<h2>Summary</h2>\n<table id=\"summary\">\n" +
       Row("steps", std::to_string(s.steps) + (s.converged ? " (converged)" : " (not converged)")) +
-      Row("final λ₂", Opt(s.lambda2)) + Row("final λ₂ under the worst anticipated attack", Opt(s.lambda2_attacked)) +
-      Row("worst attack at the end", Links(run, run.steps.back().worst_attack)) +
+      Row("final " + lang.value_symbol + " (" + lang.value_name + ")", Opt(s.value)) +
+      Row("final " + lang.value_symbol + " with the follower’s " + lang.follower_action, Opt(s.follower_value)) +
+      Row("the follower’s " + lang.follower_action + " at the end",
+          run.has_robots ? Links(run, run.steps.back().follower_cut) : s.follower_action_text) +
       Row("solves", std::to_string(s.solves)) + Row("solver time (s)", Opt(s.solve_seconds)) +
       Row("wall time (s)", Opt(s.wall_seconds)) + Row("solver failures", std::to_string(s.solver_failures)) +
       Row("players", players) +
-      Row("robots / layers / links", std::to_string(run.robots.size()) + " / " + std::to_string(run.layers.size()) +
-                                         " / " + std::to_string(run.links.size())) +
+      (run.has_robots ? Row("robots / layers / links", std::to_string(run.robots.size()) + " / " +
+                                                           std::to_string(run.layers.size()) + " / " +
+                                                           std::to_string(run.links.size()))
+                      : std::string()) +
       "</table>\n";
 
   html += "<h2>Events</h2>\n";
   if (run.events.empty()) {
-    html += "<p>No realised attack or failure in this run.</p>\n";
+    html += "<p>No realised event in this run.</p>\n";
   } else {
-    html += "<table id=\"events\">\n<tr><th>event</th><th>plugin</th><th>steps</th><th>robots</th><th>links</th>"
-            "<th>λ₂ before</th><th>lowest λ₂</th><th>steps to recover</th><th>deficit</th></tr>\n";
+    // Robots and links: the MAS game's events only.
+    html += "<table id=\"events\">\n<tr><th>event</th><th>plugin</th><th>steps</th>" +
+            std::string(run.has_robots ? "<th>robots</th><th>links</th>" : "") + "<th>" + XmlEscape(lang.value_symbol) +
+            " before</th><th>lowest " + XmlEscape(lang.value_symbol) +
+            "</th><th>steps to recover</th><th>deficit</th></tr>\n";
     for (const auto& e : run.events) {
       std::string robots;
       for (int r : e.robots) robots += (robots.empty() ? "" : ", ") + run.robots[r];
       const std::string window = std::to_string(e.start) + "–" + (e.end ? std::to_string(*e.end) : "end (for good)");
       html += "<tr><td>" + XmlEscape(e.name) + "</td><td>" + XmlEscape(e.plugin) + "</td><td>" + XmlEscape(window) +
-              "</td><td>" + XmlEscape(robots) + "</td><td>" + XmlEscape(Links(run, e.links)) + "</td><td>" +
-              Opt(e.lambda2_before) + "</td><td>" + Opt(e.lambda2_min) + "</td><td>" +
+              "</td>" +
+              (run.has_robots ? "<td>" + XmlEscape(robots) + "</td><td>" + XmlEscape(Links(run, e.links)) + "</td>"
+                              : std::string()) +
+              "<td>" + Opt(e.value_before) + "</td><td>" + Opt(e.value_min) + "</td><td>" +
               (e.steps_to_recover ? std::to_string(*e.steps_to_recover) : "never") + "</td><td>" + Opt(e.deficit) +
               "</td></tr>\n";
     }

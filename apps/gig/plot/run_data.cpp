@@ -147,10 +147,22 @@ class Parser {
   void Run() {
     run_.status = r_.String(doc_, "", "status");
     run_.gig_version = r_.OptionalString(doc_, "", "gig_version").value_or("");
-    Model(r_.Get(doc_, "", "model", kObject));
+    run_.value_name = Word(doc_, "", "value_name");
+    const Json& language = r_.Get(doc_, "", "language", kObject);
+    run_.language = {Word(language, "language", "value_symbol"), Word(language, "language", "value_name"),
+                     Word(language, "language", "follower_action"), Word(language, "language", "part")};
+    const Json& model = r_.Get(doc_, "", "model", kObject);
+    // Only the MAS game's model has robots: the figures of robots need it.
+    run_.has_robots = model.contains("robots");
+    if (run_.has_robots) Model(model);
     const Json& steps = r_.Get(doc_, "", "steps", kArray);
     if (steps.empty()) r_.Fail("steps", "no step recorded");
     for (std::size_t i = 0; i < steps.size(); ++i) Step(steps[i], Reader::Index("steps", i));
+    // Every step one entry per compared follower and per player (none where not recorded).
+    for (auto& step : run_.steps) {
+      step.compared.resize(run_.compared.size());
+      step.player_values.resize(run_.move_players.size());
+    }
     if (const Json* events = r_.Optional(doc_, "", "events", kArray))
       for (std::size_t i = 0; i < events->size(); ++i) Event((*events)[i], Reader::Index("events", i));
     Summary(r_.Get(doc_, "", "summary", kObject));
@@ -158,6 +170,24 @@ class Parser {
   }
 
  private:
+  // A word of the game's language or its value's key: a non-empty string of
+  // at most kMaxRunNameBytes bytes.
+  std::string Word(const Json& obj, const std::string& path, const char* key) const {
+    const std::string word = r_.String(obj, path, key);
+    if (word.empty() || word.size() > kMaxRunNameBytes)
+      r_.Fail(Reader::Join(path, key), "expected a non-empty string of at most " + std::to_string(kMaxRunNameBytes) +
+                                           " bytes, got " + std::to_string(word.size()) + " bytes");
+    return word;
+  }
+
+  // Index of `name` in `names`, added when new.
+  static std::size_t IndexOf(std::vector<std::string>& names, const std::string& name) {
+    for (std::size_t i = 0; i < names.size(); ++i)
+      if (names[i] == name) return i;
+    names.push_back(name);
+    return names.size() - 1;
+  }
+
   void Model(const Json& model) {
     const Json& robots = r_.Get(model, "model", "robots", kArray);
     for (std::size_t i = 0; i < robots.size(); ++i) {
@@ -223,10 +253,41 @@ class Parser {
     if (!run_.steps.empty() && step.step <= run_.steps.back().step)
       r_.Fail(path + ".step", "steps out of order (" + std::to_string(step.step) + " after " +
                                   std::to_string(run_.steps.back().step) + ")");
-    step.lambda2 = r_.Number(s, path, "lambda2", -kMaxRunValue, kMaxRunValue);
-    step.lambda2_attacked = r_.OptionalNumber(s, path, "lambda2_attacked", -kMaxRunValue, kMaxRunValue);
-    step.lambda2_greedy = r_.OptionalNumber(s, path, "lambda2_greedy", -kMaxRunValue, kMaxRunValue);
-    if (const Json* w = r_.Optional(s, path, "worst_attack", kArray)) step.worst_attack = Pairs(*w, path + ".worst_attack");
+    step.value = r_.Number(s, path, run_.value_name.c_str(), -kMaxRunValue, kMaxRunValue);
+    step.follower_value = r_.OptionalNumber(s, path, "follower_value", -kMaxRunValue, kMaxRunValue);
+    if (const Json* compared = r_.Optional(s, path, "compared", kObject))
+      for (auto it = compared->begin(); it != compared->end(); ++it) {
+        const std::string at = path + ".compared." + Shown(it.key(), 40);
+        r_.ExpectObject(it.value(), at);
+        const std::size_t k = IndexOf(run_.compared, it.key());
+        step.compared.resize(std::max(step.compared.size(), k + 1));
+        step.compared[k] = r_.OptionalNumber(it.value(), at, "value", -kMaxRunValue, kMaxRunValue);
+      }
+    if (const Json* moves = r_.Optional(s, path, "moves", kArray))
+      for (std::size_t i = 0; i < moves->size(); ++i) Move((*moves)[i], Reader::Index(path + ".moves", i), step);
+    if (const Json* a = r_.Optional(s, path, "active_events", kArray))
+      for (std::size_t i = 0; i < a->size(); ++i)
+        step.active_events.push_back(r_.String((*a)[i], Reader::Index(path + ".active_events", i)));
+    if (run_.has_robots) RobotsOfStep(s, path, step);
+    run_.steps.push_back(std::move(step));
+  }
+
+  // One player's move: its value, unless it skipped.
+  void Move(const Json& m, const std::string& path, StepData& step) {
+    const std::string player = r_.String(m, path, "player");
+    const std::size_t k = IndexOf(run_.move_players, player);
+    step.player_values.resize(std::max(step.player_values.size(), k + 1));
+    const Json* skipped = r_.Optional(m, path, "skipped", kBool);
+    if (skipped && skipped->get<bool>()) return;
+    // A failed solve may leave no value (null).
+    step.player_values[k] = r_.OptionalNumber(m, path, "value", -kMaxRunValue, kMaxRunValue);
+  }
+
+  // The MAS game's part of a step: the follower's cut, positions, weights,
+  // what the events did.
+  void RobotsOfStep(const Json& s, const std::string& path, StepData& step) const {
+    if (const Json* w = r_.Optional(s, path, "follower_action", kArray))
+      step.follower_cut = Pairs(*w, path + ".follower_action");
     const Json& pos = r_.Get(s, path, "positions", kArray);
     if (pos.size() != run_.robots.size())
       r_.Fail(path + ".positions", "expected " + std::to_string(run_.robots.size()) + " positions (one per robot), got " +
@@ -246,13 +307,9 @@ class Parser {
       for (std::size_t k = 0; k < w->size(); ++k)
         step.weights.push_back(r_.Number((*w)[k], Reader::Index(path + ".weights", k), 0, kMaxRunValue));
     }
-    if (const Json* a = r_.Optional(s, path, "active_events", kArray))
-      for (std::size_t i = 0; i < a->size(); ++i)
-        step.active_events.push_back(r_.String((*a)[i], Reader::Index(path + ".active_events", i)));
     if (const Json* v = r_.Optional(s, path, "spoofed", kArray)) step.spoofed = Robots(*v, path + ".spoofed");
     if (const Json* v = r_.Optional(s, path, "failed", kArray)) step.failed = Robots(*v, path + ".failed");
     if (const Json* v = r_.Optional(s, path, "jammed", kArray)) step.jammed = Pairs(*v, path + ".jammed");
-    run_.steps.push_back(std::move(step));
   }
 
   void Event(const Json& e, const std::string& path) {
@@ -268,12 +325,14 @@ class Parser {
         r_.Fail(path + ".end", "expected the last step, at least start (" + std::to_string(ev.start) + "), got " +
                                    std::to_string(*ev.end));
     }
-    if (const Json* v = r_.Optional(e, path, "robots", kArray)) ev.robots = Robots(*v, path + ".robots");
-    if (const Json* v = r_.Optional(e, path, "links", kArray)) ev.links = Pairs(*v, path + ".links");
+    if (run_.has_robots) {
+      if (const Json* v = r_.Optional(e, path, "robots", kArray)) ev.robots = Robots(*v, path + ".robots");
+      if (const Json* v = r_.Optional(e, path, "links", kArray)) ev.links = Pairs(*v, path + ".links");
+    }
     if (const Json* res = r_.Optional(e, path, "resilience", kObject)) {
       const std::string rp = path + ".resilience";
-      ev.lambda2_before = r_.OptionalNumber(*res, rp, "lambda2_before", -kMaxRunValue, kMaxRunValue);
-      ev.lambda2_min = r_.OptionalNumber(*res, rp, "lambda2_min", -kMaxRunValue, kMaxRunValue);
+      ev.value_before = r_.OptionalNumber(*res, rp, "value_before", -kMaxRunValue, kMaxRunValue);
+      ev.value_min = r_.OptionalNumber(*res, rp, "value_min", -kMaxRunValue, kMaxRunValue);
       ev.deficit = r_.OptionalNumber(*res, rp, "deficit", -kMaxRunValue, kMaxRunValue);
       ev.steps_to_recover = r_.OptionalInt(*res, rp, "steps_to_recover", 0, kMaxRunStep);
     }
@@ -286,8 +345,11 @@ class Parser {
     out.converged = r_.Bool(s, "summary", "converged");
     out.solver_failures = r_.Int(s, "summary", "solver_failures", 0, std::numeric_limits<int>::max());
     out.solves = r_.OptionalInt(s, "summary", "solves", 0, std::numeric_limits<int>::max()).value_or(0);
-    out.lambda2 = r_.OptionalNumber(s, "summary", "lambda2", -kMaxRunValue, kMaxRunValue);
-    out.lambda2_attacked = r_.OptionalNumber(s, "summary", "lambda2_attacked", -kMaxRunValue, kMaxRunValue);
+    out.value = r_.OptionalNumber(s, "summary", run_.value_name.c_str(), -kMaxRunValue, kMaxRunValue);
+    out.follower_value = r_.OptionalNumber(s, "summary", "follower_value", -kMaxRunValue, kMaxRunValue);
+    // Shown as text only (the MAS game's links are read in the steps).
+    if (s.contains("follower_action") && !s["follower_action"].is_null())
+      out.follower_action_text = Shown(s["follower_action"].dump(), 200);
     out.solve_seconds = r_.OptionalNumber(s, "summary", "solve_seconds", 0, kMaxRunValue);
     out.wall_seconds = r_.OptionalNumber(s, "summary", "wall_seconds", 0, kMaxRunValue);
   }
@@ -377,10 +439,16 @@ RunData ParseRun(const std::string& text, const std::string& name) {
                                 : doc["gig_version"].is_string() ? doc["gig_version"].get<std::string>()
                                                                  : doc["gig_version"].dump();
     const std::string format = doc.contains("format_version") ? doc["format_version"].dump() : "none";
-    throw RunFileError(Kind::kOtherVersion,
-                       name + ": a result of another gig version: written by gig " + Shown(version) +
-                           " with format_version " + Shown(format) + "; this gig reads format_version " +
-                           std::to_string(kRunFormatVersion) + " (re-run the config with this gig)");
+    // Version 2 held the same results under the MAS game's names: say where the mapping is.
+    const std::string why = format == "2"
+                                ? "; version 3 renamed version 2's keys (lambda2_attacked, worst_attack, alpha, ...: "
+                                  "the mapping is in docs/config.md, \"run.json versions\"); re-run the config "
+                                  "with this gig"
+                                : " (re-run the config with this gig; see docs/config.md, \"run.json versions\")";
+    throw RunFileError(Kind::kOtherVersion, name + ": a result of another gig version: written by gig " +
+                                                Shown(version) + " with format_version " + Shown(format) +
+                                                "; this gig reads format_version " +
+                                                std::to_string(kRunFormatVersion) + why);
   }
   RunData run;
   run.path = name;

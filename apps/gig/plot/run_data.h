@@ -1,6 +1,9 @@
-// A run result (run.json) read for drawing: the model, every step's
-// positions, weights and connectivity, and the realised events. Reading
-// checks the whole document first, so a figure never starts from bad data.
+// A run result (run.json, format_version 3) read for drawing: the game's
+// value and the follower's at every step, the players' values, the realised
+// events, the words the game's results are spoken in and, for a run whose
+// model has robots (the MAS game), the robots' positions, weights and links.
+// Reading checks the whole document first, so a figure never starts from
+// bad data.
 #pragma once
 
 #include <cstddef>
@@ -45,7 +48,8 @@ inline constexpr std::size_t kMaxRunFileBytes = std::size_t{64} << 20;  // 64 Mi
 inline constexpr int kMaxRunJsonDepth = 64;              // nested arrays and objects
 inline constexpr int kMaxRunStep = 100'000'000;          // step numbers, event windows
 inline constexpr double kMaxRunCoordinate = 1e9;         // |x|, |y|, |z|, altitudes
-inline constexpr double kMaxRunValue = 1e12;             // |λ₂|, weights, deficits, seconds
+inline constexpr double kMaxRunValue = 1e12;             // |values|, weights, deficits, seconds
+inline constexpr std::size_t kMaxRunNameBytes = 200;     // value_name, the language's words
 
 struct Point3 {
   double x = 0, y = 0, z = 0;
@@ -65,16 +69,28 @@ struct LayerInfo {
   std::vector<int> robots;  // robot indices
 };
 
+// How the game's results speak (run.json "language"): λ₂, "algebraic
+// connectivity", "cut", "robot" for the MAS game; P, "market price",
+// "reaction", "firm" for a market. Untrusted text like every name.
+struct Language {
+  std::string value_symbol, value_name, follower_action, part;
+};
+
 struct StepData {
   int step = 0;
-  double lambda2 = 0;
-  std::optional<double> lambda2_attacked;  // under the exact worst attack
-  std::optional<double> lambda2_greedy;    // under the greedy attack, when recorded
-  std::vector<LinkEnds> worst_attack;      // the exact worst attack's links
-  std::vector<Point3> positions;           // one per robot
-  std::vector<double> weights;             // one per link (empty in older results)
+  double value = 0;                       // the game's value (RunData::value_name)
+  std::optional<double> follower_value;   // under the follower's best response
+  // Under each compared follower's response, by index into RunData::compared.
+  std::vector<std::optional<double>> compared;
+  // Each player's value in this step's move, by index into RunData::move_players;
+  // none when it skipped, did not move or its value was not a number.
+  std::vector<std::optional<double>> player_values;
   std::vector<std::string> active_events;
-  std::vector<int> spoofed, failed;        // robot indices
+  // The MAS game only (RunData::has_robots).
+  std::vector<LinkEnds> follower_cut;     // the follower's action: the links it cuts
+  std::vector<Point3> positions;          // one per robot
+  std::vector<double> weights;            // one per link (may be empty)
+  std::vector<int> spoofed, failed;       // robot indices
   std::vector<LinkEnds> jammed;
 };
 
@@ -82,9 +98,9 @@ struct EventInfo {
   std::string name, plugin;
   int start = 0;
   std::optional<int> end;  // last step; none = for good
-  std::vector<int> robots;
-  std::vector<LinkEnds> links;
-  std::optional<double> lambda2_before, lambda2_min, deficit;
+  std::vector<int> robots;          // the MAS game only
+  std::vector<LinkEnds> links;      // the MAS game only
+  std::optional<double> value_before, value_min, deficit;  // of the game's value
   std::optional<int> steps_to_recover;
 };
 
@@ -92,21 +108,31 @@ struct SummaryInfo {
   int steps = 0;
   bool converged = false;
   int solver_failures = 0, solves = 0;
-  std::optional<double> lambda2, lambda2_attacked, solve_seconds, wall_seconds;
+  std::optional<double> value, follower_value, solve_seconds, wall_seconds;
+  // The follower's action at the end: its links for the MAS game (in
+  // RunData::steps.back().follower_cut), compact JSON text for other games.
+  std::string follower_action_text;
 };
 
 struct RunData {
   std::string path;        // the file read
   std::string status;      // converged | step-limit | solver-failures | aborted
   std::string gig_version;
+  std::string value_name;           // the game's value key: "lambda2", "price"
+  Language language;
+  // A model with robots (the MAS game): robots, layers, links and the steps'
+  // positions are read and checked; otherwise they stay empty.
+  bool has_robots = false;
   std::vector<std::string> robots;  // ids, e.g. "uav.1"
   std::vector<int> robot_layer;     // layer index of each robot
   std::vector<LayerInfo> layers;
   std::vector<LinkInfo> links;
   std::vector<StepData> steps;      // step 0 (the start) first
+  std::vector<std::string> compared;      // compared followers, in order of appearance
+  std::vector<std::string> move_players;  // players with a move, in order of appearance
   std::vector<EventInfo> events;
   SummaryInfo summary;
-  std::vector<std::string> players;
+  std::vector<std::string> players;  // from the config
   std::string config_json;          // the config as run, pretty-printed
 
   // Index of the link joining a and b (either order), or -1.

@@ -19,6 +19,12 @@ std::string LayerColour(int index) {
   return kColours[index % 8];
 }
 
+std::string SeriesColour(int index) {
+  static const char* kColours[] = {"#7f3c8d", "#009e73", "#e69f00", "#56b4e9",
+                                   "#cc79a7", "#8c564b", "#0072b2", "#000000"};
+  return kColours[index % 8];
+}
+
 int LayerPointType(int index) {
   static const int kTypes[] = {7, 5, 9, 13, 11, 15};
   return kTypes[index % 6];

@@ -15,6 +15,9 @@ inline constexpr const char* kCutColourSolid = "#9b30c8";  // the anticipated cu
 inline constexpr const char* kProtectedColour = "#000000";
 inline constexpr const char* kEventFill = "#f2b134";
 
+// Colour of compared follower or player `index` (red is kept for the follower).
+std::string SeriesColour(int index);
+
 // Point type of layer `index` (circle, square, triangle, diamond, ...).
 int LayerPointType(int index);
 

@@ -55,14 +55,14 @@ void AddTopView(const RunData& run, std::size_t step_index, const std::string& t
   for (const auto& l : run.links) cross |= l.cross_layer, prot |= l.is_protected;
   for (std::size_t i = 0; i < run.steps.size(); ++i)
     if (run_legend || i == step_index)
-      cut |= !run.steps[i].worst_attack.empty(), jam |= !run.steps[i].jammed.empty();
+      cut |= !run.steps[i].follower_cut.empty(), jam |= !run.steps[i].jammed.empty();
   auto key = [&](const std::string& style, const std::string& title) {
     b.Element("keyentry with lines " + style + " title " + GpString(title), "key " + title);
   };
   key("lc rgb '#555555' lw 3", "in-layer");
   if (cross) key(cross_style + " lw 2", "cross-layer");
   if (prot) key("lc rgb '" + std::string(kProtectedColour) + "' lw 3", "protected");
-  if (cut) key(cut_style + " lw 3", "worst cut");
+  if (cut) key(cut_style + " lw 3", "worst " + run.language.follower_action);
   if (jam) key("lc rgb '" + std::string(kAttackColour) + "' lw 4", "jammed");
   for (std::size_t k = 0; k < run.links.size(); ++k) {
     const LinkInfo& link = run.links[k];
@@ -72,7 +72,7 @@ void AddTopView(const RunData& run, std::size_t step_index, const std::string& t
     if (Contains(step.jammed, run, static_cast<int>(k))) {
       style = "lc rgb '" + std::string(kAttackColour) + "' dt 1 lw " + Num(std::max(lw, 3.0));
       
-    } else if (Contains(step.worst_attack, run, static_cast<int>(k))) {
+    } else if (Contains(step.follower_cut, run, static_cast<int>(k))) {
       style = cut_style + " lw " + Num(std::max(lw, 2.0));
       
     } else if (link.is_protected) {

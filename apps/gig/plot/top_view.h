@@ -1,5 +1,5 @@
 // The network at one step seen from above: links (width ∝ weight, cross-layer
-// dotted, protected marked, the worst anticipated attack dashed red, links
+// dotted, protected marked, the follower's cut (the worst anticipated attack) dashed red, links
 // jammed by an event solid red), robots by layer, spoofed and failed robots
 // ringed. Shared by the `network` figure and the animation's frames.
 #pragma once

@@ -4,8 +4,9 @@
 It is three_layers.run.json (a real run of three_layers.yaml) with two
 realised events added by hand, in the run.json fields for events: a jamming
 of two cross-layer links over steps 4-6 and a spoofed robot from step 8 to the
-end. The recorded lambda2 values are the real run's (the events did not act
-on it); the resilience figures are computed from them by their definitions.
+end. The recorded values (lambda2, the run's value_name) are the real run's
+(the events did not act on it); the resilience figures are computed from them
+by their definitions (run.json format_version 3: value_before, value_min).
 Used by the figure tests to check that events are drawn.
 """
 import json
@@ -14,7 +15,7 @@ import os
 here = os.path.dirname(os.path.abspath(__file__))
 run = json.load(open(os.path.join(here, "three_layers.run.json")))
 run["fixture"] = "hand-made from a real 3-layer run by make_events_fixture.py; not a run's output"
-lam = [s["lambda2"] for s in run["steps"]]
+lam = [s[run["value_name"]] for s in run["steps"]]
 last = len(lam) - 1
 
 
@@ -27,7 +28,7 @@ def resilience(start, end):
         if lam[s] >= 0.95 * before:
             recover = s - start
             break
-    return {"lambda2_before": before, "lambda2_min": min(window),
+    return {"value_before": before, "value_min": min(window),
             "steps_to_recover": recover, "deficit": sum(max(0.0, before - v) for v in window)}
 
 

@@ -1,0 +1,84 @@
+// Figure `value`: the game's value per step (λ₂ for the MAS game, the price
+// for a market), with the follower's response and under each compared
+// follower's response (when recorded), each realised event's window shaded
+// and labelled. The words come from the run's language.
+#include <algorithm>
+
+#include "figure.h"
+#include "style.h"
+
+namespace gig::plot {
+
+namespace {
+
+std::string Cell(const std::optional<double>& v) { return v ? Num(*v) : "NaN"; }
+
+}  // namespace
+
+FigureScript ValueFigure(const RunData& run, const FigureOptions&) {
+  const Language& lang = run.language;
+  FigureScript fig;
+  fig.name = "value";
+  fig.title = UpperFirst(lang.value_name) + " " + lang.value_symbol + " per step";
+  ScriptBuilder b;
+  bool follower = false;
+  std::vector<bool> compared(run.compared.size(), false);
+  double ymin = 0, ymax = 0;
+  std::vector<std::string> rows;
+  auto extend = [&](const std::optional<double>& v) {
+    if (v) ymin = std::min(ymin, *v), ymax = std::max(ymax, *v);
+  };
+  for (const auto& s : run.steps) {
+    follower |= s.follower_value.has_value();
+    extend(s.value);
+    extend(s.follower_value);
+    std::string row = std::to_string(s.step) + " " + Num(s.value) + " " + Cell(s.follower_value);
+    for (std::size_t c = 0; c < run.compared.size(); ++c) {
+      compared[c] = compared[c] || s.compared[c].has_value();
+      extend(s.compared[c]);
+      row += " " + Cell(s.compared[c]);
+    }
+    rows.push_back(row);
+  }
+  // From 0 (or below, for a negative value) to a quarter above the highest.
+  ymax = ymax > 0 ? ymax * 1.25 : 1.0;
+  ymin = ymin < 0 ? ymin * 1.25 : 0.0;
+  const int first = run.steps.front().step, last = run.steps.back().step;
+  std::string labels;
+  for (std::size_t e = 0; e < run.events.size(); ++e) {
+    const EventInfo& ev = run.events[e];
+    const int end = std::min(ev.end.value_or(last), last);
+    // The window covers its steps: from just before the first to just after the last.
+    const std::string block = "event" + std::to_string(e);
+    fig.data += b.Block(block, {Num(ev.start - 0.5) + " " + Num(ymax), Num(end + 0.5) + " " + Num(ymax)});
+    b.Element("$" + block + " using 1:2 with filledcurves y1=" + Num(ymin) +
+                  " fs transparent solid 0.22 noborder lc rgb '" + std::string(kEventFill) + "' notitle",
+              "event " + ev.name);
+    if (e == 0)
+      b.Element("keyentry with filledcurves fs transparent solid 0.22 noborder lc rgb '" + std::string(kEventFill) +
+                    "' title 'event window'",
+                "key event window");
+    labels += "set label " + std::to_string(e + 1) + " " + GpString(ev.name) + " at " + Num(ev.start - 0.3) +
+              ", graph " + Num(0.05 + 0.07 * static_cast<double>(e % 3)) + " left font ',9' front\n";
+  }
+  fig.data += b.Block("values", rows);
+  b.Element("$values using 1:2 with lines lw 2 lc rgb '#0072b2' title " + GpString(lang.value_symbol), "value");
+  if (follower)
+    b.Element("$values using 1:3 with lines lw 2 dt (6,3) lc rgb '" + std::string(kAttackColour) + "' title " +
+                  GpString(lang.value_symbol + " with the follower’s " + lang.follower_action),
+              "follower value");
+  for (std::size_t c = 0; c < run.compared.size(); ++c)
+    if (compared[c])
+      b.Element("$values using 1:" + std::to_string(4 + c) + " with lines lw 1.5 dt (2,2) lc rgb '" +
+                    SeriesColour(static_cast<int>(c)) + "' title " +
+                    GpString(lang.value_symbol + " with the " + lang.follower_action + " of " + run.compared[c]),
+                "compared " + run.compared[c]);
+  fig.body = CommonSettings() + labels + "set xrange [" + std::to_string(first) + ":" + std::to_string(last) + "]\n" +
+             "set yrange [" + Num(ymin) + ":" + Num(ymax) + "]\n" +
+             "set xlabel 'step'\nset ylabel " + GpString(lang.value_name + " " + lang.value_symbol) + "\n" +
+             "set key outside top center horizontal\n" + b.Command("plot");
+  fig.labels = b.labels();
+  return fig;
+}
+
+}  // namespace gig::plot
