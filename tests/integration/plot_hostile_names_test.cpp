@@ -2,7 +2,9 @@
 // attack gnuplot: backquoted shell commands, system(), newlines that end a
 // string or a data block (EOD), quotes, @ macros, backslashes, control
 // characters, names that map to one file name. Each name is a robot, layer,
-// event, event plugin or player of the events fixture. The commands run by
+// event, event plugin, player (in the config and in the moves), compared
+// follower, the value's key or a word of the run's language in the events
+// fixture. The commands run by
 // the names would create files named PWNED-* in the test's folder: none may
 // exist afterwards, and every figure must still be drawn.
 #include <gmock/gmock.h>
@@ -93,8 +95,27 @@ protected:
     for (auto &step : run["steps"])
       if (!step["active_events"].empty())
         step["active_events"].push_back("y\n!" + touch + "-active\n");
-    // Players and plugin instances of the config.
+    // Players and plugin instances of the config; players of the moves.
     run["config"]["game"]["players"][0]["name"] = "P`" + touch + "-player`";
+    for (auto &step : run["steps"])
+      for (auto &move : step["moves"])
+        if (move["player"] == "P2")
+          move["player"] = "Q'\n!" + touch + "-move-player\n";
+    // The value's key (in every step and the summary), the language's words
+    // and a compared follower.
+    const std::string value = "v`" + touch + "-value`";
+    run["value_name"] = value;
+    run["summary"][value] = run["summary"]["lambda2"];
+    run["summary"].erase("lambda2");
+    for (auto &step : run["steps"]) {
+      step[value] = step["lambda2"];
+      step.erase("lambda2");
+      step["compared"] = {{"g\nEOD\n!" + touch + "-compared\n",
+                           {{"value", step["follower_value"]}, {"action", Json::array()}}}};
+    }
+    run["language"]["value_symbol"] = "S`" + touch + "-symbol`";
+    run["language"]["value_name"] = "n'\n!" + touch + "-value-name\n";
+    run["language"]["follower_action"] = "a\"\nset output '" + dir_ + "/PWNED-action'\n";
     run["config"]["game"]["players"][1]["plugin"] =
         "mas`" + touch + "-plugin-instance`";
     events_ = run["events"].size();
@@ -136,8 +157,8 @@ TEST_F(HostileNames, PlotRunsNoCommandAndDrawsEveryFigure) {
   for (const std::string name : {std::string("x/1"), std::string("x_1"),
                                  "s`touch " + dir_ + "/PWNED-event`"})
     EXPECT_EQ(drawn_events.count(name), 1u) << name;
-  for (const std::string f : {"configuration.svg", "network.svg",
-                              "connectivity.svg", "animation.gif"})
+  for (const std::string f : {"configuration.svg", "network.svg", "value.svg",
+                              "players.svg", "animation.gif"})
     EXPECT_TRUE(files.count(f)) << f;
   // The labels are the names, whatever they hold, in well-formed SVG.
   const auto network = ByLabel(SvgElements(dir_ + "/figures/network.svg"));
@@ -147,6 +168,10 @@ TEST_F(HostileNames, PlotRunsNoCommandAndDrawsEveryFigure) {
       ByLabel(SvgElements(dir_ + "/figures/configuration.svg"));
   EXPECT_TRUE(
       configuration.count("trajectory h`touch " + dir_ + "/PWNED-robot`"));
+  const auto value = ByLabel(SvgElements(dir_ + "/figures/value.svg"));
+  EXPECT_EQ(value.count("compared g\nEOD\n!touch " + dir_ + "/PWNED-compared\n"), 1u);
+  const auto players = ByLabel(SvgElements(dir_ + "/figures/players.svg"));
+  EXPECT_EQ(players.count("player Q'\n!touch " + dir_ + "/PWNED-move-player\n"), 1u);
 }
 
 TEST_F(HostileNames, ReportRunsNoCommandAndShowsEveryFigure) {
@@ -161,10 +186,11 @@ TEST_F(HostileNames, ReportRunsNoCommandAndShowsEveryFigure) {
        at != std::string::npos;
        at = html.find("<figure class=\"gig-figure\"", at + 1))
     ++figures;
-  EXPECT_EQ(figures, 4 + static_cast<int>(events_));
+  EXPECT_EQ(figures, 5 + static_cast<int>(events_));
   // The names are shown as text, escaped.
   EXPECT_THAT(html, HasSubstr("<td>s`touch " + dir_ + "/PWNED-event`</td>"));
   EXPECT_THAT(html, HasSubstr("P`touch " + dir_ + "/PWNED-player`"));
+  EXPECT_THAT(html, HasSubstr("final S`touch " + dir_ + "/PWNED-symbol`"));
   EXPECT_EQ(html.find("<td>u\"q"), std::string::npos)
       << "a quote reached the page unescaped";
   // Every inline SVG is well-formed XML, control characters and all.

@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <map>
 #include <set>
 
 #include "figure_checks.h"
@@ -51,7 +52,8 @@ class PlotOfEventsRun : public ::testing::Test {
 TEST_F(PlotOfEventsRun, WritesEveryFigureAndNothingElse) {
   ASSERT_NO_FATAL_FAILURE(Draw(""));
   std::set<std::string> expected{"configuration.svg", "configuration.png", "network.svg", "network.png",
-                                 "connectivity.svg",  "connectivity.png",  "animation.gif"};
+                                 "value.svg",         "value.png",         "players.svg", "players.png",
+                                 "animation.gif"};
   for (const auto& e : run_["events"]) {
     expected.insert("resilience-" + e["name"].get<std::string>() + ".svg");
     expected.insert("resilience-" + e["name"].get<std::string>() + ".png");
@@ -97,14 +99,14 @@ TEST_F(PlotOfEventsRun, NetworkHasOnePathPerLinkAndOneMarkerPerRobotOfEachLayer)
   EXPECT_EQ(elements.at("spoofed robots").markers, static_cast<int>(spoofed.size()));
 }
 
-TEST_F(PlotOfEventsRun, ConnectivityHasBothCurvesAndOneShadedWindowPerEvent) {
-  ASSERT_NO_FATAL_FAILURE(Draw("connectivity"));
-  const auto elements = ByLabel(SvgElements(dir_ + "/connectivity.svg"));
-  ASSERT_TRUE(elements.count("lambda2"));
-  ASSERT_TRUE(elements.count("lambda2 attacked"));
-  EXPECT_EQ(elements.at("lambda2").paths, 1);
-  EXPECT_EQ(elements.at("lambda2 attacked").paths, 1);
-  EXPECT_FALSE(elements.count("lambda2 greedy")) << "no greedy attack recorded in this run";
+TEST_F(PlotOfEventsRun, ValueHasBothCurvesAndOneShadedWindowPerEvent) {
+  ASSERT_NO_FATAL_FAILURE(Draw("value"));
+  const auto elements = ByLabel(SvgElements(dir_ + "/value.svg"));
+  ASSERT_TRUE(elements.count("value"));
+  ASSERT_TRUE(elements.count("follower value"));
+  EXPECT_EQ(elements.at("value").paths, 1);
+  EXPECT_EQ(elements.at("follower value").paths, 1);
+  for (const auto& e : elements) EXPECT_NE(e.first.rfind("compared ", 0), 0u) << "no compared follower in this run";
   ASSERT_EQ(run_["events"].size(), 2u);
   for (const auto& e : run_["events"]) {
     const std::string label = "event " + e["name"].get<std::string>();
@@ -118,14 +120,30 @@ TEST_F(PlotOfEventsRun, EachEventHasAResilienceFigure) {
   for (const auto& e : run_["events"]) {
     const auto elements = ByLabel(SvgElements(dir_ + "/resilience-" + e["name"].get<std::string>() + ".svg"));
     EXPECT_TRUE(elements.count("event " + e["name"].get<std::string>()));
-    EXPECT_TRUE(elements.count("lambda2"));
-    EXPECT_TRUE(elements.count("lambda2 before"));
+    EXPECT_TRUE(elements.count("value"));
+    EXPECT_TRUE(elements.count("value before"));
+  }
+}
+
+TEST_F(PlotOfEventsRun, PlayersHasOneCurveOfOnePointPerMovePerPlayer) {
+  ASSERT_NO_FATAL_FAILURE(Draw("players"));
+  const auto elements = ByLabel(SvgElements(dir_ + "/players.svg"));
+  // Counted from the run: the moves of each player that did not skip.
+  std::map<std::string, int> moves;
+  for (const auto& step : run_["steps"])
+    for (const auto& m : step["moves"])
+      if (!m.value("skipped", false)) ++moves[m["player"].get<std::string>()];
+  ASSERT_EQ(moves.size(), run_["config"]["game"]["players"].size());
+  for (const auto& [player, n] : moves) {
+    const std::string label = "player " + player;
+    ASSERT_TRUE(elements.count(label)) << label;
+    EXPECT_EQ(elements.at(label).markers, n) << label;
   }
 }
 
 TEST_F(PlotOfEventsRun, PngsAreCompleteImagesOfTheRequestedSize) {
-  ASSERT_NO_FATAL_FAILURE(Draw("configuration,network,connectivity,resilience"));
-  ASSERT_EQ(FilesIn(dir_).size(), 2 * (3 + run_["events"].size()));
+  ASSERT_NO_FATAL_FAILURE(Draw("configuration,network,value,players,resilience"));
+  ASSERT_EQ(FilesIn(dir_).size(), 2 * (4 + run_["events"].size()));
   for (const auto& f : FilesIn(dir_)) {
     if (fs::path(f).extension() != ".png") continue;
     const ImageSize size = PngSize(dir_ + "/" + f);
@@ -142,16 +160,24 @@ TEST_F(PlotOfEventsRun, AnimationHasOneFramePerStep) {
   EXPECT_EQ(gif.screen.height, 240);
 }
 
-TEST(Plot, ConnectivityDrawsTheGreedyAttackWhenRecorded) {
+TEST(Plot, ValueDrawsEveryComparedFollowerWhenRecorded) {
   const std::string dir = TempDir("plot-greedy");
   Json run = ReadJson(DataPath(kEventsRun));
-  for (auto& step : run["steps"]) step["lambda2_greedy"] = step["lambda2_attacked"].get<double>() * 1.1;
+  for (auto& step : run["steps"])
+    step["compared"] = {{"greedy", {{"value", step["follower_value"].get<double>() * 1.1}, {"action", Json::array()}}},
+                        {"random", {{"value", step["follower_value"].get<double>() * 1.3}, {"action", Json::array()}}}};
   std::ofstream(dir + "/run.json") << run.dump();
-  const CommandResult r = RunGig("plot " + dir + "/run.json -o " + dir + "/f --figures connectivity");
+  const CommandResult r = RunGig("plot " + dir + "/run.json -o " + dir + "/f --figures value");
   ASSERT_EQ(r.status, 0) << r.output;
-  const auto elements = ByLabel(SvgElements(dir + "/f/connectivity.svg"));
-  ASSERT_TRUE(elements.count("lambda2 greedy"));
-  EXPECT_EQ(elements.at("lambda2 greedy").paths, 1);
+  const auto elements = ByLabel(SvgElements(dir + "/f/value.svg"));
+  for (const std::string name : {"greedy", "random"}) {
+    ASSERT_TRUE(elements.count("compared " + name)) << name;
+    EXPECT_EQ(elements.at("compared " + name).paths, 1) << name;
+  }
+  // The legend names each in the run's language (a cut for the MAS game).
+  const std::string svg = ReadBinary(dir + "/f/value.svg");
+  EXPECT_THAT(svg, HasSubstr("λ₂ with the cut of greedy"));
+  EXPECT_THAT(svg, HasSubstr("λ₂ with the follower’s cut"));
 }
 
 TEST(Plot, RealThreeLayerRunOfThreePlayersNeedsNoOptions) {
@@ -165,7 +191,7 @@ TEST(Plot, RealThreeLayerRunOfThreePlayersNeedsNoOptions) {
   // Default folder: figures/ next to run.json; no events, so no resilience figures.
   EXPECT_EQ(FilesIn(dir + "/figures"),
             (std::set<std::string>{"configuration.svg", "configuration.png", "network.svg", "network.png",
-                                   "connectivity.svg", "connectivity.png", "animation.gif"}));
+                                   "value.svg", "value.png", "players.svg", "players.png", "animation.gif"}));
   const auto config = ByLabel(SvgElements(dir + "/figures/configuration.svg"));
   EXPECT_EQ(config.at("end markers").markers, static_cast<int>(result["model"]["robots"].size()));
   EXPECT_EQ(ReadGif(dir + "/figures/animation.gif").frames, static_cast<int>(result["steps"].size()));
@@ -177,10 +203,13 @@ TEST(Plot, RealThreeLayerRunOfThreePlayersNeedsNoOptions) {
 TEST(Plot, FiguresOptionPicksASubset) {
   const std::string dir = TempDir("plot-subset");
   ASSERT_EQ(RunGig("run -o " + dir + " --set game.schedule.max_steps=3").status, 0);
-  const CommandResult r = RunGig("plot " + dir + "/run.json -o " + dir + "/f --figures connectivity,network");
+  const CommandResult r = RunGig("plot " + dir + "/run.json -o " + dir + "/f --figures value,network");
   ASSERT_EQ(r.status, 0) << r.output;
-  EXPECT_EQ(FilesIn(dir + "/f"),
-            (std::set<std::string>{"network.svg", "network.png", "connectivity.svg", "connectivity.png"}));
+  EXPECT_EQ(FilesIn(dir + "/f"), (std::set<std::string>{"network.svg", "network.png", "value.svg", "value.png"}));
+  // `connectivity`, the figure's name before run.json version 3, still picks it.
+  const CommandResult old = RunGig("plot " + dir + "/run.json -o " + dir + "/g --figures connectivity");
+  ASSERT_EQ(old.status, 0) << old.output;
+  EXPECT_EQ(FilesIn(dir + "/g"), (std::set<std::string>{"value.svg", "value.png"}));
 }
 
 TEST(Plot, UnknownFigureIsBadInputAndWritesNothing) {
@@ -188,7 +217,7 @@ TEST(Plot, UnknownFigureIsBadInputAndWritesNothing) {
   const CommandResult r = RunGig("plot " + DataPath(kEventsRun) + " -o " + dir + " --figures network,netwrok");
   EXPECT_EQ(r.status, 2) << r.output;
   EXPECT_THAT(r.output, HasSubstr("unknown figure 'netwrok'"));
-  EXPECT_THAT(r.output, HasSubstr("configuration, network, connectivity, animation, resilience"));
+  EXPECT_THAT(r.output, HasSubstr("configuration, network, value, players, animation, resilience"));
   EXPECT_FALSE(fs::exists(dir));
 }
 
@@ -217,6 +246,37 @@ struct BadRun {
 };
 void PrintTo(const BadRun& c, std::ostream* os) { *os << c.name; }
 
+// `run` (version 3) as version 2 wrote it: the keys named after the MAS game
+// (the mapping of docs/config.md, "run.json versions", read backwards).
+Json AsVersion2(Json run) {
+  const std::string value = run["value_name"];
+  auto rename = [](Json& obj, const std::string& from, const std::string& to) {
+    if (!obj.contains(from)) return;
+    obj[to] = obj[from];
+    obj.erase(from);
+  };
+  run["format_version"] = 2;
+  run.erase("value_name");
+  run.erase("language");
+  rename(run["summary"], "follower_value", value + "_attacked");
+  rename(run["summary"], "follower_action", "worst_attack");
+  for (auto& step : run["steps"]) {
+    rename(step, "follower_value", value + "_attacked");
+    rename(step, "follower_action", "worst_attack");
+    rename(step, "follower_details", "attack_details");
+    for (auto& m : step["moves"]) rename(m, "value", "alpha");
+  }
+  for (auto& e : run["events"]) {
+    rename(e, "resilience_follower", "resilience_attacked");
+    for (const char* key : {"resilience", "resilience_attacked"})
+      if (e.contains(key)) {
+        rename(e[key], "value_before", value + "_before");
+        rename(e[key], "value_min", value + "_min");
+      }
+  }
+  return run;
+}
+
 std::string WriteBadRun(const std::string& name, const std::string& dir) {
   const std::string good = ReadBinary(DataPath(kEventsRun));
   std::string text;
@@ -224,8 +284,54 @@ std::string WriteBadRun(const std::string& name, const std::string& dir) {
     text = good.substr(0, good.size() / 2);
   } else if (name == "other_version") {
     Json j = Json::parse(good);
-    j["format_version"] = 3;
+    j["format_version"] = 4;
     j["gig_version"] = "9.0.0";
+    text = j.dump();
+  } else if (name == "version_2") {
+    text = AsVersion2(Json::parse(good)).dump();
+  } else if (name == "value_name_missing") {
+    Json j = Json::parse(good);
+    j.erase("value_name");
+    text = j.dump();
+  } else if (name == "language_not_object") {
+    Json j = Json::parse(good);
+    j["language"] = "λ₂";
+    text = j.dump();
+  } else if (name == "language_word_empty") {
+    Json j = Json::parse(good);
+    j["language"]["value_symbol"] = "";
+    text = j.dump();
+  } else if (name == "value_missing_in_step") {
+    Json j = Json::parse(good);
+    j["steps"][2].erase("lambda2");
+    text = j.dump();
+  } else if (name == "follower_value_absurd") {
+    Json j = Json::parse(good);
+    j["steps"][2]["follower_value"] = -1e300;
+    text = j.dump();
+  } else if (name == "compared_value_absurd") {
+    Json j = Json::parse(good);
+    j["steps"][1]["compared"] = {{"greedy", {{"value", 1e300}, {"action", Json::array()}}}};
+    text = j.dump();
+  } else if (name == "compared_not_object") {
+    Json j = Json::parse(good);
+    j["steps"][1]["compared"] = {{"greedy", 0.5}};
+    text = j.dump();
+  } else if (name == "move_value_not_number") {
+    Json j = Json::parse(good);
+    j["steps"][1]["moves"][0]["value"] = "high";
+    text = j.dump();
+  } else if (name == "move_without_player") {
+    Json j = Json::parse(good);
+    j["steps"][1]["moves"][0].erase("player");
+    text = j.dump();
+  } else if (name == "follower_cut_unknown_robot") {
+    Json j = Json::parse(good);
+    j["steps"][1]["follower_action"][0][0] = "ugv.9";
+    text = j.dump();
+  } else if (name == "resilience_value_absurd") {
+    Json j = Json::parse(good);
+    j["events"][0]["resilience"]["value_before"] = 1e300;
     text = j.dump();
   } else if (name == "not_a_result") {
     text = R"({"model": {}, "steps": []})";
@@ -313,7 +419,25 @@ INSTANTIATE_TEST_SUITE_P(
     Runs, PlotBadInput,
     ::testing::Values(BadRun{"truncated", "truncated: the JSON ends early"},
                       BadRun{"other_version", "a result of another gig version: written by gig 9.0.0 with "
-                                              "format_version 3; this gig reads format_version 2"},
+                                              "format_version 4; this gig reads format_version 3 (re-run the "
+                                              "config with this gig; see docs/config.md, \"run.json versions\")"},
+                      BadRun{"version_2", "a result of another gig version: written by gig 0.1.0 with "
+                                          "format_version 2; this gig reads format_version 3; version 3 renamed "
+                                          "version 2's keys (lambda2_attacked, worst_attack, alpha, ...: the "
+                                          "mapping is in docs/config.md, \"run.json versions\")"},
+                      BadRun{"value_name_missing", "value_name: missing"},
+                      BadRun{"language_not_object", "language: expected an object, got string"},
+                      BadRun{"language_word_empty", "language.value_symbol: expected a non-empty string"},
+                      BadRun{"value_missing_in_step", "steps[2].lambda2: missing"},
+                      BadRun{"follower_value_absurd", "steps[2].follower_value: expected a finite number of magnitude"},
+                      BadRun{"compared_value_absurd", "steps[1].compared.greedy.value: expected a finite number of"},
+                      BadRun{"compared_not_object", "steps[1].compared.greedy: expected an object, got number"},
+                      BadRun{"move_value_not_number", "steps[1].moves[0].value: expected a number, got string"},
+                      BadRun{"move_without_player", "steps[1].moves[0].player: missing"},
+                      BadRun{"follower_cut_unknown_robot",
+                             "steps[1].follower_action[0][0]: no robot ugv.9 in model.robots"},
+                      BadRun{"resilience_value_absurd",
+                             "events[0].resilience.value_before: expected a finite number of magnitude"},
                       BadRun{"not_a_result", "not a gig run result: expected a JSON object with \"format\": \"gig-run\""},
                       BadRun{"not_json", "not a gig run result: not valid JSON"},
                       BadRun{"empty", "the file is empty (truncated?)"},

@@ -39,8 +39,8 @@ class Report : public ::testing::Test {
     ASSERT_EQ(result_.status, 0) << result_.output;
     html_ = ReadBinary(dir_ + "/report.html");
   }
-  // Figures: configuration, network, connectivity, animation, one resilience per event.
-  static int ExpectedFigures() { return 4 + static_cast<int>(run_["events"].size()); }
+  // Figures: configuration, network, value, players, animation, one resilience per event.
+  static int ExpectedFigures() { return 5 + static_cast<int>(run_["events"].size()); }
 
   static std::string dir_;
   static CommandResult result_;
@@ -85,7 +85,22 @@ TEST_F(Report, HoldsTheSummaryTheEventsAndTheConfigAsRun) {
   // The config as run, defaults included, as JSON.
   EXPECT_THAT(html_, HasSubstr("&quot;max_steps&quot;: " +
                                std::to_string(run_["config"]["game"]["schedule"]["max_steps"].get<int>())));
-  EXPECT_THAT(html_, HasSubstr("&quot;anticipation&quot;: &quot;enumerate&quot;"));
+  EXPECT_THAT(html_, HasSubstr("&quot;anticipation&quot;: &quot;scenarios&quot;"));
+}
+
+TEST_F(Report, SpeaksTheRunsLanguage) {
+  // The MAS game's words, from run.json's language.
+  ASSERT_EQ(run_["language"]["value_symbol"], "λ₂");
+  EXPECT_THAT(html_, HasSubstr("<tr><th>final λ₂ (algebraic connectivity)</th>"));
+  EXPECT_THAT(html_, HasSubstr("<tr><th>final λ₂ with the follower’s cut</th>"));
+  // The follower's cut at the end, as robot ids.
+  const auto& cut = run_["summary"]["follower_action"];
+  ASSERT_FALSE(cut.empty());
+  EXPECT_THAT(html_, HasSubstr("<tr><th>the follower’s cut at the end</th><td>" + cut[0][0].get<std::string>() + "–" +
+                               cut[0][1].get<std::string>()));
+  EXPECT_THAT(html_, HasSubstr("<th>λ₂ before</th><th>lowest λ₂</th>"));
+  EXPECT_THAT(html_, HasSubstr("<tr><th>robots / layers / links</th><td>" +
+                               std::to_string(run_["model"]["robots"].size()) + " / "));
 }
 
 std::string FindChromium() {

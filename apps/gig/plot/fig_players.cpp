@@ -27,9 +27,10 @@ FigureScript PlayersFigure(const RunData& run, const FigureOptions&) {
   fig.data += b.Block("players", rows);
   for (std::size_t p = 0; p < run.move_players.size(); ++p) {
     const std::string colour = SeriesColour(static_cast<int>(p));
-    b.Element("$players using 1:" + std::to_string(2 + p) + " with linespoints lw 1.5 pt 7 ps 0.5*psc lc rgb '" +
-                  colour + "' title " + GpString(run.move_players[p]),
-              "player " + run.move_players[p]);
+    const std::string style = " with linespoints lw 1.5 pt 7 ps 0.5*psc lc rgb '" + colour + "'";
+    // The legend apart from the data, so that the data element holds one point per move.
+    b.Element("$players using 1:" + std::to_string(2 + p) + style + " notitle", "player " + run.move_players[p]);
+    b.Element("keyentry" + style + " title " + GpString(run.move_players[p]), "key player " + run.move_players[p]);
   }
   // A run without a move (one step, or every player skipped): the axes alone.
   if (b.empty()) b.Element("NaN notitle", "no player moved");
