@@ -180,6 +180,35 @@ TEST(Plot, ValueDrawsEveryComparedFollowerWhenRecorded) {
   EXPECT_THAT(svg, HasSubstr("λ₂ with the follower’s cut"));
 }
 
+TEST(Plot, ValueDrawsTheFirst24ComparedFollowersAndSaysSo) {
+  const std::string dir = TempDir("plot-many-compared");
+  Json run = ReadJson(DataPath(kEventsRun));
+  for (auto& step : run["steps"])
+    for (int c = 0; c < 30; ++c)
+      step["compared"]["c" + std::to_string(c)] = {{"value", 0.01 * c}, {"action", Json::array()}};
+  std::ofstream(dir + "/run.json") << run.dump();
+  const CommandResult r = RunGig("plot " + dir + "/run.json -o " + dir + "/f --figures value");
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_THAT(r.output, HasSubstr("gig plot: note: figure value: drawing the first 24 of 30 compared followers"));
+  int drawn = 0;
+  for (const auto& e : SvgElements(dir + "/f/value.svg")) drawn += e.label.rfind("compared c", 0) == 0;
+  EXPECT_EQ(drawn, 24);
+}
+
+TEST(Plot, ARunOfItsStartAloneIsDrawn) {
+  // A run that stopped after recording step 0 (aborted, interrupted).
+  const std::string dir = TempDir("plot-one-step");
+  Json run = ReadJson(DataPath(kEventsRun));
+  run["steps"] = Json::array({run["steps"][0]});
+  run.erase("events");
+  std::ofstream(dir + "/run.json") << run.dump();
+  const CommandResult r = RunGig("plot " + dir + "/run.json -o " + dir + "/f");
+  ASSERT_EQ(r.status, 0) << r.output;
+  const auto value = ByLabel(SvgElements(dir + "/f/value.svg"));
+  EXPECT_EQ(value.at("value").paths, 1);
+  EXPECT_EQ(ReadGif(dir + "/f/animation.gif").frames, 1);
+}
+
 TEST(Plot, RealThreeLayerRunOfThreePlayersNeedsNoOptions) {
   const std::string dir = TempDir("plot-three");
   const CommandResult run = RunGig("run " + DataPath("three_layers.yaml") + " -o " + dir + " --set game.schedule.max_steps=4");

@@ -64,7 +64,7 @@ FigureScript ResilienceFigure(const RunData& run, const EventInfo& ev, const Fig
                                                    " steps after the start"
                                              : "not recovered by the end of the run";
   if (ev.deficit) recovery += ", deficit " + Num(*ev.deficit);
-  fig.body = CommonSettings() + "set xrange [" + std::to_string(x0) + ":" + std::to_string(x1) + "]\n" +
+  fig.body = CommonSettings() + StepRange(x0, x1) +
              "set yrange [0:" + Num(ymax) + "]\n" + "set title " + GpString(recovery) + " font ',9'\n" +
              (ev.steps_to_recover
                   ? "set arrow from " + std::to_string(recovered) + ", graph 0 to " + std::to_string(recovered) +

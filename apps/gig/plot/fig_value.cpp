@@ -1,19 +1,14 @@
 // Figure `value`: the game's value per step (λ₂ for the MAS game, the price
 // for a market), with the follower's response and under each compared
-// follower's response (when recorded), each realised event's window shaded
-// and labelled. The words come from the run's language.
+// follower's response (when recorded; the first kMaxDrawnSeries), each
+// realised event's window shaded and labelled. The words come from the run's
+// language.
 #include <algorithm>
 
 #include "figure.h"
 #include "style.h"
 
 namespace gig::plot {
-
-namespace {
-
-std::string Cell(const std::optional<double>& v) { return v ? Num(*v) : "NaN"; }
-
-}  // namespace
 
 FigureScript ValueFigure(const RunData& run, const FigureOptions&) {
   const Language& lang = run.language;
@@ -22,24 +17,17 @@ FigureScript ValueFigure(const RunData& run, const FigureOptions&) {
   fig.title = UpperFirst(lang.value_name) + " " + lang.value_symbol + " per step";
   ScriptBuilder b;
   bool follower = false;
-  std::vector<bool> compared(run.compared.size(), false);
   double ymin = 0, ymax = 0;
   std::vector<std::string> rows;
-  auto extend = [&](const std::optional<double>& v) {
-    if (v) ymin = std::min(ymin, *v), ymax = std::max(ymax, *v);
-  };
   for (const auto& s : run.steps) {
     follower |= s.follower_value.has_value();
-    extend(s.value);
-    extend(s.follower_value);
-    std::string row = std::to_string(s.step) + " " + Num(s.value) + " " + Cell(s.follower_value);
-    for (std::size_t c = 0; c < run.compared.size(); ++c) {
-      compared[c] = compared[c] || s.compared[c].has_value();
-      extend(s.compared[c]);
-      row += " " + Cell(s.compared[c]);
-    }
-    rows.push_back(row);
+    ymin = std::min({ymin, s.value, s.follower_value.value_or(0)});
+    ymax = std::max({ymax, s.value, s.follower_value.value_or(0)});
+    rows.push_back(std::to_string(s.step) + " " + Num(s.value) + " " +
+                   (s.follower_value ? Num(*s.follower_value) : "NaN"));
   }
+  const std::size_t drawn = std::min(run.compared.size(), kMaxDrawnSeries);
+  const auto compared = SeriesRows(run, &StepData::compared, drawn, ymin, ymax);
   // From 0 (or below, for a negative value) to a quarter above the highest.
   ymax = ymax > 0 ? ymax * 1.25 : 1.0;
   ymin = ymin < 0 ? ymin * 1.25 : 0.0;
@@ -67,13 +55,15 @@ FigureScript ValueFigure(const RunData& run, const FigureOptions&) {
     b.Element("$values using 1:3 with lines lw 2 dt (6,3) lc rgb '" + std::string(kAttackColour) + "' title " +
                   GpString(lang.value_symbol + " with the follower’s " + lang.follower_action),
               "follower value");
-  for (std::size_t c = 0; c < run.compared.size(); ++c)
-    if (compared[c])
-      b.Element("$values using 1:" + std::to_string(4 + c) + " with lines lw 1.5 dt (2,2) lc rgb '" +
-                    SeriesColour(static_cast<int>(c)) + "' title " +
-                    GpString(lang.value_symbol + " with the " + lang.follower_action + " of " + run.compared[c]),
-                "compared " + run.compared[c]);
-  fig.body = CommonSettings() + labels + "set xrange [" + std::to_string(first) + ":" + std::to_string(last) + "]\n" +
+  for (std::size_t c = 0; c < drawn; ++c) {
+    if (compared[c].empty()) continue;
+    const std::string block = "compared" + std::to_string(c);
+    fig.data += b.Block(block, compared[c]);
+    b.Element("$" + block + " using 1:2 with lines lw 1.5 dt (2,2) lc rgb '" + SeriesColour(static_cast<int>(c)) +
+                  "' title " + GpString(lang.value_symbol + " with the " + lang.follower_action + " of " + run.compared[c]),
+              "compared " + run.compared[c]);
+  }
+  fig.body = CommonSettings() + labels + StepRange(first, last) +
              "set yrange [" + Num(ymin) + ":" + Num(ymax) + "]\n" +
              "set xlabel 'step'\nset ylabel " + GpString(lang.value_name + " " + lang.value_symbol) + "\n" +
              "set key outside top center horizontal\n" + b.Command("plot");

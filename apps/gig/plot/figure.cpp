@@ -1,5 +1,6 @@
 #include "figure.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <stdexcept>
@@ -42,6 +43,25 @@ std::string Num(double v) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.6g", v);
   return buf;
+}
+
+std::vector<std::vector<std::string>> SeriesRows(const RunData& run, std::vector<SeriesValue> StepData::*member,
+                                                 std::size_t count, double& ymin, double& ymax) {
+  std::vector<std::vector<std::string>> rows(count);
+  std::vector<std::size_t> last(count, run.steps.size());  // step index of the series' last row
+  for (std::size_t i = 0; i < run.steps.size(); ++i)
+    for (const SeriesValue& v : run.steps[i].*member) {
+      if (v.series >= count) continue;
+      if (last[v.series] != run.steps.size() && last[v.series] + 1 != i) rows[v.series].emplace_back();
+      rows[v.series].push_back(std::to_string(run.steps[i].step) + " " + Num(v.value));
+      last[v.series] = i;
+      ymin = std::min(ymin, v.value), ymax = std::max(ymax, v.value);
+    }
+  return rows;
+}
+
+std::string StepRange(int first, int last) {
+  return "set xrange [" + std::to_string(first) + ":" + std::to_string(std::max(last, first + 1)) + "]\n";
 }
 
 std::string UpperFirst(std::string text) {

@@ -45,6 +45,21 @@ class ScriptBuilder {
   std::vector<std::string> specs_, labels_;
 };
 
+// The most curves of compared followers, and of players, one figure draws
+// (a run.json may name any number): the first ones, in order of appearance.
+inline constexpr std::size_t kMaxDrawnSeries = 24;
+
+// The data rows ("step value") of series 0 .. count-1 of `member` (the
+// steps' compared or player_values), one list per series; an empty row where
+// a series misses steps, so that its line breaks there. Widens [ymin, ymax]
+// to the values.
+std::vector<std::vector<std::string>> SeriesRows(const RunData& run, std::vector<SeriesValue> StepData::*member,
+                                                 std::size_t count, double& ymin, double& ymax);
+
+// "set xrange [first:last]" over steps, one step wide at least (gnuplot
+// refuses an empty range; a run may have recorded its start only).
+std::string StepRange(int first, int last);
+
 // A tick step of 1, 2 or 5 × 10^k giving at most `max_ticks` ticks over `range`.
 double NiceStep(double range, int max_ticks);
 // A number with enough digits for a plot.

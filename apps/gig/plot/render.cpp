@@ -92,6 +92,10 @@ std::vector<FigureScript> BuildFigures(const RunData& run, const std::vector<std
       continue;
     }
     out.push_back(build(run, opt));
+    const std::size_t series = name == "value" ? run.compared.size() : name == "players" ? run.move_players.size() : 0;
+    if (series > kMaxDrawnSeries && notes)
+      notes->push_back("figure " + name + ": drawing the first " + std::to_string(kMaxDrawnSeries) + " of " +
+                       std::to_string(series) + (name == "value" ? " compared followers" : " players"));
   }
   if (wanted("resilience"))
     for (const auto& ev : run.events) out.push_back(ResilienceFigure(run, ev, opt));

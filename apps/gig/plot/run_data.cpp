@@ -158,11 +158,6 @@ class Parser {
     const Json& steps = r_.Get(doc_, "", "steps", kArray);
     if (steps.empty()) r_.Fail("steps", "no step recorded");
     for (std::size_t i = 0; i < steps.size(); ++i) Step(steps[i], Reader::Index("steps", i));
-    // Every step one entry per compared follower and per player (none where not recorded).
-    for (auto& step : run_.steps) {
-      step.compared.resize(run_.compared.size());
-      step.player_values.resize(run_.move_players.size());
-    }
     if (const Json* events = r_.Optional(doc_, "", "events", kArray))
       for (std::size_t i = 0; i < events->size(); ++i) Event((*events)[i], Reader::Index("events", i));
     Summary(r_.Get(doc_, "", "summary", kObject));
@@ -180,12 +175,12 @@ class Parser {
     return word;
   }
 
-  // Index of `name` in `names`, added when new.
-  static std::size_t IndexOf(std::vector<std::string>& names, const std::string& name) {
-    for (std::size_t i = 0; i < names.size(); ++i)
-      if (names[i] == name) return i;
-    names.push_back(name);
-    return names.size() - 1;
+  // Index of `name` in `names` (indexed by `index`), added when new.
+  static std::size_t IndexOf(std::vector<std::string>& names, std::map<std::string, std::size_t>& index,
+                             const std::string& name) {
+    const auto [it, added] = index.emplace(name, names.size());
+    if (added) names.push_back(name);
+    return it->second;
   }
 
   void Model(const Json& model) {
@@ -259,9 +254,9 @@ class Parser {
       for (auto it = compared->begin(); it != compared->end(); ++it) {
         const std::string at = path + ".compared." + Shown(it.key(), 40);
         r_.ExpectObject(it.value(), at);
-        const std::size_t k = IndexOf(run_.compared, it.key());
-        step.compared.resize(std::max(step.compared.size(), k + 1));
-        step.compared[k] = r_.OptionalNumber(it.value(), at, "value", -kMaxRunValue, kMaxRunValue);
+        const std::size_t k = IndexOf(run_.compared, compared_index_, it.key());
+        if (auto v = r_.OptionalNumber(it.value(), at, "value", -kMaxRunValue, kMaxRunValue))
+          step.compared.push_back({k, *v});
       }
     if (const Json* moves = r_.Optional(s, path, "moves", kArray))
       for (std::size_t i = 0; i < moves->size(); ++i) Move((*moves)[i], Reader::Index(path + ".moves", i), step);
@@ -275,12 +270,11 @@ class Parser {
   // One player's move: its value, unless it skipped.
   void Move(const Json& m, const std::string& path, StepData& step) {
     const std::string player = r_.String(m, path, "player");
-    const std::size_t k = IndexOf(run_.move_players, player);
-    step.player_values.resize(std::max(step.player_values.size(), k + 1));
+    const std::size_t k = IndexOf(run_.move_players, player_index_, player);
     const Json* skipped = r_.Optional(m, path, "skipped", kBool);
     if (skipped && skipped->get<bool>()) return;
     // A failed solve may leave no value (null).
-    step.player_values[k] = r_.OptionalNumber(m, path, "value", -kMaxRunValue, kMaxRunValue);
+    if (auto v = r_.OptionalNumber(m, path, "value", -kMaxRunValue, kMaxRunValue)) step.player_values.push_back({k, *v});
   }
 
   // The MAS game's part of a step: the follower's cut, positions, weights,
@@ -369,7 +363,8 @@ class Parser {
   const Json& doc_;
   RunData& run_;
   Reader r_;
-  std::map<std::string, int> index_;
+  std::map<std::string, int> index_;  // robot ids
+  std::map<std::string, std::size_t> compared_index_, player_index_;
 };
 
 bool OnlySpace(const std::string& text, std::size_t from) {

@@ -76,15 +76,21 @@ struct Language {
   std::string value_symbol, value_name, follower_action, part;
 };
 
+// One value of a series (a compared follower, a player) at a step.
+struct SeriesValue {
+  std::size_t series = 0;
+  double value = 0;
+};
+
 struct StepData {
   int step = 0;
   double value = 0;                       // the game's value (RunData::value_name)
   std::optional<double> follower_value;   // under the follower's best response
-  // Under each compared follower's response, by index into RunData::compared.
-  std::vector<std::optional<double>> compared;
-  // Each player's value in this step's move, by index into RunData::move_players;
-  // none when it skipped, did not move or its value was not a number.
-  std::vector<std::optional<double>> player_values;
+  // Recorded values only, so that memory follows the file's size: under
+  // each compared follower's response (index into RunData::compared) and
+  // of each player's move (index into RunData::move_players; none when it
+  // skipped or its value was null).
+  std::vector<SeriesValue> compared, player_values;
   std::vector<std::string> active_events;
   // The MAS game only (RunData::has_robots).
   std::vector<LinkEnds> follower_cut;     // the follower's action: the links it cuts
