@@ -102,7 +102,8 @@ TEST_F(PlotOfMarketRun, FiguresOfRobotsAloneAreNothingToDraw) {
   const std::string out = dir_ + "/robots";
   const CommandResult r = RunGig("plot " + dir_ + "/run.json -o " + out + " --figures configuration,network");
   EXPECT_EQ(r.status, 2) << r.output;
-  EXPECT_THAT(r.output, HasSubstr("nothing to draw: the figures asked for are of robots, and the run's model has none"));
+  EXPECT_THAT(r.output,
+              HasSubstr("nothing to draw: the figures asked for are of robots, and the run's model has none"));
   EXPECT_FALSE(fs::exists(out));
 }
 

@@ -22,7 +22,8 @@ FigureScript PlayersFigure(const RunData& run, const FigureOptions&) {
     if (rows[p].empty()) continue;
     const std::string block = "player" + std::to_string(p);
     fig.data += b.Block(block, rows[p]);
-    const std::string style = " with linespoints lw 1.5 pt 7 ps 0.5*psc lc rgb '" + SeriesColour(static_cast<int>(p)) + "'";
+    const std::string style =
+        " with linespoints lw 1.5 pt 7 ps 0.5*psc lc rgb '" + SeriesColour(static_cast<int>(p)) + "'";
     // The legend apart from the data, so that the data element holds one point per move.
     b.Element("$" + block + " using 1:2" + style + " notitle", "player " + run.move_players[p]);
     b.Element("keyentry" + style + " title " + GpString(run.move_players[p]), "key player " + run.move_players[p]);

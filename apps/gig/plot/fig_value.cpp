@@ -59,8 +59,9 @@ FigureScript ValueFigure(const RunData& run, const FigureOptions&) {
     if (compared[c].empty()) continue;
     const std::string block = "compared" + std::to_string(c);
     fig.data += b.Block(block, compared[c]);
+    const std::string title = lang.value_symbol + " with the " + lang.follower_action + " of " + run.compared[c];
     b.Element("$" + block + " using 1:2 with lines lw 1.5 dt (2,2) lc rgb '" + SeriesColour(static_cast<int>(c)) +
-                  "' title " + GpString(lang.value_symbol + " with the " + lang.follower_action + " of " + run.compared[c]),
+                  "' title " + GpString(title),
               "compared " + run.compared[c]);
   }
   fig.body = CommonSettings() + labels + StepRange(first, last) +

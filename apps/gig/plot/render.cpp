@@ -88,7 +88,8 @@ std::vector<FigureScript> BuildFigures(const RunData& run, const std::vector<std
     const bool of_robots = name != "value" && name != "players";
     if (of_robots && !run.has_robots) {
       skipped = true;
-      if (notes) notes->push_back("skipping figure " + name + ": the run's model has no robots (a figure of the MAS game)");
+      if (notes)
+        notes->push_back("skipping figure " + name + ": the run's model has no robots (a figure of the MAS game)");
       continue;
     }
     out.push_back(build(run, opt));

@@ -274,7 +274,8 @@ class Parser {
     const Json* skipped = r_.Optional(m, path, "skipped", kBool);
     if (skipped && skipped->get<bool>()) return;
     // A failed solve may leave no value (null).
-    if (auto v = r_.OptionalNumber(m, path, "value", -kMaxRunValue, kMaxRunValue)) step.player_values.push_back({k, *v});
+    if (auto v = r_.OptionalNumber(m, path, "value", -kMaxRunValue, kMaxRunValue))
+      step.player_values.push_back({k, *v});
   }
 
   // The MAS game's part of a step: the follower's cut, positions, weights,
