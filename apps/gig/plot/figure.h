@@ -45,18 +45,37 @@ class ScriptBuilder {
   std::vector<std::string> specs_, labels_;
 };
 
+// The most curves of compared followers, and of players, one figure draws
+// (a run.json may name any number): the first ones, in order of appearance.
+inline constexpr std::size_t kMaxDrawnSeries = 24;
+
+// The data rows ("step value") of series 0 .. count-1 of `member` (the
+// steps' compared or player_values), one list per series; an empty row where
+// a series misses steps, so that its line breaks there. Widens [ymin, ymax]
+// to the values.
+std::vector<std::vector<std::string>> SeriesRows(const RunData& run, std::vector<SeriesValue> StepData::*member,
+                                                 std::size_t count, double& ymin, double& ymax);
+
+// "set xrange [first:last]" over steps, one step wide at least (gnuplot
+// refuses an empty range; a run may have recorded its start only).
+std::string StepRange(int first, int last);
+
 // A tick step of 1, 2 or 5 × 10^k giving at most `max_ticks` ticks over `range`.
 double NiceStep(double range, int max_ticks);
 // A number with enough digits for a plot.
 std::string Num(double v);
+// `text` with its first letter upper case (ASCII letters only): a title from a word.
+std::string UpperFirst(std::string text);
 
-// The figures, one builder each (fig_*.cpp).
+// The figures, one builder each (fig_*.cpp). Of robots (run.has_robots only):
 FigureScript ConfigurationFigure(const RunData& run, const FigureOptions& opt);
 FigureScript NetworkFigure(const RunData& run, const FigureOptions& opt);
-FigureScript ConnectivityFigure(const RunData& run, const FigureOptions& opt);
 FigureScript AnimationFigure(const RunData& run, const FigureOptions& opt);
-// The resilience of one event: λ₂ around its window, with the level before
-// it, the lowest point and the recovery.
+// Of every game: the value per step, each player's value per step.
+FigureScript ValueFigure(const RunData& run, const FigureOptions& opt);
+FigureScript PlayersFigure(const RunData& run, const FigureOptions& opt);
+// The resilience of one event: the value around its window, with the level
+// before it, the lowest point and the recovery.
 FigureScript ResilienceFigure(const RunData& run, const EventInfo& event, const FigureOptions& opt);
 
 }  // namespace gig::plot
