@@ -11,9 +11,9 @@ target_link_libraries(gig_bench_scale PRIVATE gig::framework benchmark::benchmar
 add_dependencies(gig_bench_scale gig_csdp gig_concepts gig_mas_connectivity gig_jamming)
 
 # Nonlinear programs (Ipopt): markets best responses, MAS restoration.
-if(TARGET gig_ipopt_impl AND TARGET gig_markets_impl)
+if(TARGET gig_ipopt_impl AND TARGET gig_markets_family)
   add_executable(gig_bench_nlp bench_nlp.cpp)
-  target_link_libraries(gig_bench_nlp PRIVATE gig::framework gig_mas gig_markets_impl
+  target_link_libraries(gig_bench_nlp PRIVATE gig::framework gig_mas gig_markets_family
     gig_ipopt_impl benchmark::benchmark benchmark::benchmark_main)
   target_compile_definitions(gig_bench_nlp PRIVATE GIG_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   add_dependencies(gig_bench_nlp gig_ipopt gig_concepts gig_markets)

@@ -8,7 +8,7 @@
 //                        the registry and plugins, without writing
 #include <benchmark/benchmark.h>
 
-#include "firm_program.h"
+#include "gig/markets/firm_program.h"
 #include "gig/config.h"
 #include "gig/mas/restoration.h"
 #include "gig/mas/weight_function.h"

@@ -1,6 +1,7 @@
 # `cmake --install`: the gig program, libgig (gig::framework), the MAS game
-# library (gig::mas, which MAS plugins link), the finite-games library
-# (gig::finite, docs/finite.md), the conformance kits
+# library (gig::mas, which MAS plugins link), the markets library
+# (gig::markets), the finite-games library (gig::finite, docs/finite.md), the
+# conformance kits
 # (gig::testing), the headers, the built-in plugins (gig_add_plugin installs
 # each into <libdir>/gig/plugins) and the CMake package config, so that out
 # of tree
@@ -22,6 +23,9 @@ set_target_properties(gig_mas PROPERTIES
 set_target_properties(gig_finite PROPERTIES
   EXPORT_NAME finite
   INSTALL_RPATH "$ORIGIN")
+set_target_properties(gig_markets_family PROPERTIES
+  EXPORT_NAME markets
+  INSTALL_RPATH "$ORIGIN")
 # The build tree keeps its libraries in lib/ whatever CMAKE_INSTALL_LIBDIR is.
 set(gig_program_rpath "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 if(NOT CMAKE_INSTALL_LIBDIR STREQUAL "lib")
@@ -32,7 +36,7 @@ set_target_properties(gig gig_plugin_index PROPERTIES
 set_target_properties(gig PROPERTIES EXPORT_NAME gig)
 set_target_properties(gig_plugin_index PROPERTIES EXPORT_NAME plugin_index)
 
-install(TARGETS gig gig_plugin_index gig_framework gig_mas gig_finite gig_testing
+install(TARGETS gig gig_plugin_index gig_framework gig_mas gig_finite gig_markets_family gig_testing
   EXPORT gigTargets
   RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
@@ -42,6 +46,7 @@ install(DIRECTORY
     ${PROJECT_SOURCE_DIR}/framework/include/gig
     ${PROJECT_SOURCE_DIR}/games/mas_connectivity/include/gig
     ${PROJECT_SOURCE_DIR}/games/finite/include/gig
+    ${PROJECT_SOURCE_DIR}/games/markets/include/gig
     ${PROJECT_SOURCE_DIR}/testing/include/gig
   DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}
   FILES_MATCHING PATTERN "*.h")

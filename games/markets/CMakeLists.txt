@@ -1,16 +1,17 @@
-# The markets game family: gig_markets_impl (model, game, firm, follower; a
-# static library that the tests link directly) and the plugin library
-# libgig-markets.so (the manifest). Best responses are solved by whichever
-# NLP solver the document configures (solver: {plugin: ipopt}).
-add_library(gig_markets_impl STATIC
+# The markets game family: the library gig::markets (libgig-markets-family.so:
+# model, game, firm player, follower firm; installed with its headers, so that
+# an out-of-tree market plugin links it) and the plugin library
+# libgig-markets.so (the manifest). Best responses are solved by the
+# configured nonlinear solver (the family's default: ipopt).
+add_library(gig_markets_family SHARED
   src/market.cpp src/market_game.cpp src/firm_program.cpp src/firm_player.cpp
   src/market_follower.cpp)
-target_include_directories(gig_markets_impl
-  PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(gig_markets_impl PUBLIC gig::framework)
-set_target_properties(gig_markets_impl PROPERTIES
-  POSITION_INDEPENDENT_CODE ON
-  CXX_VISIBILITY_PRESET hidden
-  VISIBILITY_INLINES_HIDDEN ON)
+target_include_directories(gig_markets_family PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:include>)
+target_link_libraries(gig_markets_family PUBLIC gig::framework)
+set_target_properties(gig_markets_family PROPERTIES OUTPUT_NAME gig-markets-family)
+add_library(gig::markets ALIAS gig_markets_family)  # the name users link, in the tree and installed
 
-gig_add_plugin(NAME gig_markets KIND game player follower SOURCES src/plugin_manifest.cpp LIBS gig_markets_impl)
+gig_add_plugin(NAME gig_markets KIND game player follower SOURCES src/plugin_manifest.cpp
+  LIBS gig_markets_family)

@@ -1,8 +1,8 @@
-#include "firm_player.h"
+#include "gig/markets/firm_player.h"
 
 #include <algorithm>
 
-#include "firm_program.h"
+#include "gig/markets/firm_program.h"
 #include "gig/error.h"
 #include "gig/text.h"
 

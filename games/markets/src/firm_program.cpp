@@ -1,4 +1,4 @@
-#include "firm_program.h"
+#include "gig/markets/firm_program.h"
 
 namespace gig::markets {
 

@@ -1,4 +1,4 @@
-#include "market_follower.h"
+#include "gig/markets/market_follower.h"
 
 #include "gig/error.h"
 

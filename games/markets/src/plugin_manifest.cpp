@@ -1,8 +1,8 @@
 // The markets plugin library: the market game, the firm player and the
 // market follower.
-#include "firm_player.h"
+#include "gig/markets/firm_player.h"
 #include "gig/markets/market_game.h"
-#include "market_follower.h"
+#include "gig/markets/market_follower.h"
 
 namespace {
 

@@ -3,7 +3,7 @@
 // closed-form best responses of docs/markets.md.
 #include <gtest/gtest.h>
 
-#include "firm_program.h"
+#include "gig/markets/firm_program.h"
 #include "ipopt_solver.h"
 
 namespace gig::markets {
