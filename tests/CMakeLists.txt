@@ -43,8 +43,11 @@ if(TARGET gig_mas)
   add_dependencies(gig_integration_tests gig gig_csdp gig_sdpa gig_auto gig_concepts gig_mas_connectivity gig_jamming)
   add_dependencies(gig_integration_tests gig_events)
   # The built-in plugins against the conformance kits (gig/testing), by name.
-  gig_add_test_suite(gig_conformance_tests conformance LIBS gig_testing)
+  gig_add_test_suite(gig_conformance_tests conformance LIBS gig_testing gig::markets)
   add_dependencies(gig_conformance_tests gig_csdp gig_sdpa gig_auto gig_mas_connectivity gig_jamming)
+  if(TARGET gig_markets)
+    add_dependencies(gig_conformance_tests gig_markets)
+  endif()
 endif()
 if(TARGET gig_integration_tests AND TARGET gig_markets)
   # The markets integration tests load the markets and Ipopt plugins.

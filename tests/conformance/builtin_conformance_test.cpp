@@ -1,6 +1,7 @@
 // The built-in plugins against the conformance kits (gig/testing/*.h), the
 // same checks an out-of-tree plugin runs. A new plugin adds one line here.
-#include "gig/testing/gtest.h"
+#include "gig/testing/markets_fixture.h"
+#include "gig/testing/mas_gtest.h"
 
 GIG_ATTACKER_CONFORMANCE(JammingExactBudget1, "jamming-exact", "{budget: 1}")
 GIG_ATTACKER_CONFORMANCE(JammingExactBudget2, "jamming-exact", "{budget: 2}")
@@ -22,3 +23,11 @@ GIG_ATTACKER_CONFORMANCE(JammingGreedyIterative, "jamming-greedy-iterative", "{b
                          {.claims_best_response = false})
 GIG_SOLVER_CONFORMANCE(Sdpa, "sdpa", "{}")
 GIG_SOLVER_CONFORMANCE(Auto, "auto", "{}")
+
+// The family-neutral follower kit, on each family's fixture.
+GIG_FOLLOWER_CONFORMANCE(JammingExactOnMas, ::gig::testing::MasFixture(), "jamming-exact",
+                         "{budget: 2}")
+GIG_FOLLOWER_CONFORMANCE(JammingGreedyOnMas, ::gig::testing::MasFixture(), "jamming-greedy",
+                         "{budget: 1}")
+GIG_FOLLOWER_CONFORMANCE(MarketFollower, ::gig::testing::MarketsFixture(), "market-follower",
+                         "{firm: F2}")

@@ -8,6 +8,8 @@
 
 #include "gig/testing/attacker_kit.h"
 #include "gig/testing/concept_kit.h"
+#include "gig/testing/follower_kit.h"
+#include "gig/testing/mas_fixture.h"
 #include "gig/testing/player_kit.h"
 #include "gig/testing/solver_kit.h"
 
@@ -52,6 +54,21 @@ TEST(ConformanceKits, AttackerWorseThanGreedyFailsOnlyWhenItClaimsBestResponse) 
                             {.instances = 6, .claims_best_response = false,
                              .registry = &BuiltAndTestPlugins()})
                   .empty());
+}
+
+TEST(ConformanceKits, FollowerDeclaringACapabilityItLacksFails) {
+  const Failures f = CheckFollower(MasFixture(), "test-lying-follower", "{}",
+                                   {.instances = 1, .registry = &BuiltAndTestPlugins()});
+  ASSERT_EQ(f.size(), 1u) << All(f);
+  EXPECT_THAT(f[0], HasSubstr("declares reaction = true but does not implement gig::ReactionFunction"));
+}
+
+TEST(ConformanceKits, FollowerClaimingAnExactZeroSumReplyThatIsNotTheMinimumFails) {
+  const Failures f = CheckFollower(MasFixture(), "test-not-minimal-cutter", "{}",
+                                   {.instances = 6, .registry = &BuiltAndTestPlugins()});
+  ASSERT_FALSE(f.empty());
+  for (const std::string& failure : f)
+    EXPECT_THAT(failure, HasSubstr("declares an exact zero-sum reply")) << failure;
 }
 
 TEST(ConformanceKits, PlayerMovingOthersUpAndTooFarFails) {

@@ -63,6 +63,49 @@ class BadCutter : public Attacker {
   Fault fault_;
 };
 
+// Declares a reaction it does not offer (no gig::ReactionFunction).
+class LyingFollower : public Follower {
+ public:
+  FollowerProperties Properties() const override {
+    FollowerProperties p;
+    p.reaction = true;
+    return p;
+  }
+  FollowerResponse BestResponse(const State&) const override { return {}; }
+};
+
+// Claims an exact zero-sum reply (Attacker's defaults) but always cuts the
+// last unprotected link, whichever single cut lowers λ₂ most.
+class NotMinimalCutter : public Attacker, public ActionEvaluation {
+ public:
+  explicit NotMinimalCutter(std::shared_ptr<const mas::Model> model) : model_(std::move(model)) {}
+  std::vector<std::shared_ptr<const Action>> Actions(const State&) const override {
+    std::vector<std::shared_ptr<const Action>> out;
+    for (int k = 0; k < static_cast<int>(model_->links().size()); ++k)
+      if (!model_->links()[k].is_protected)
+        out.push_back(std::make_shared<mas::LinkCut>(std::vector<int>{k}, Json::array({k})));
+    return out;
+  }
+  AttackResponse BestResponse(const State& state) const override {
+    const auto actions = Actions(state);
+    AttackResponse r;
+    r.action = actions.back();
+    r.value = ValueAfter(state, *r.action);
+    return r;
+  }
+  double ValueAfter(const State& state, const Action& action) const override {
+    const auto& cut = dynamic_cast<const mas::LinkCut&>(action);
+    std::vector<bool> removed(model_->links().size(), false);
+    for (int k : cut.links()) removed[k] = true;
+    const auto& x = mas::AsMas(state).positions();
+    return mas::AlgebraicConnectivity(mas::Laplacian(model_->num_robots(), model_->links(),
+                                                     mas::LinkWeights(*model_, x), removed));
+  }
+
+ private:
+  std::shared_ptr<const mas::Model> model_;
+};
+
 class Wanderer : public Player {
  public:
   Wanderer(std::shared_ptr<const mas::Model> model, double max_move)
@@ -125,6 +168,22 @@ Manifest BuildManifest() {
   m.plugins.push_back(Cutter("test-protected-cutter", Fault::kProtected));
   m.plugins.push_back(Cutter("test-short-cutter", Fault::kShort));
   m.plugins.push_back(Cutter("test-last-cutter", Fault::kLast));
+  PluginSpec liar;
+  liar.name = "test-lying-follower";
+  liar.kind = kind::kFollower;
+  liar.version = "1.0.0";
+  liar.factory = [](const CreateContext&) -> std::unique_ptr<PluginObject> {
+    return std::make_unique<LyingFollower>();
+  };
+  m.plugins.push_back(std::move(liar));
+  PluginSpec not_minimal;
+  not_minimal.name = "test-not-minimal-cutter";
+  not_minimal.kind = kind::kFollower;
+  not_minimal.version = "1.0.0";
+  not_minimal.factory = [](const CreateContext& ctx) -> std::unique_ptr<PluginObject> {
+    return std::make_unique<NotMinimalCutter>(mas::AsMasGame(ctx.game, "test").shared_model());
+  };
+  m.plugins.push_back(std::move(not_minimal));
   PluginSpec wanderer;
   wanderer.name = "test-wanderer";
   wanderer.kind = kind::kPlayer;

@@ -1,6 +1,6 @@
 // The example plugins against gig's conformance kits. The random jammer does
 // not claim a best response, so it is not compared with greedy.
-#include "gig/testing/gtest.h"
+#include "gig/testing/mas_gtest.h"
 
 GIG_ATTACKER_CONFORMANCE(RandomJammer, "random-jammer", "{budget: 2, seed: 7}",
                          {.claims_best_response = false})

@@ -25,6 +25,7 @@
 #include "gig/attacker.h"
 #include "gig/mas/state.h"
 #include "gig/testing/kit.h"
+#include "gig/testing/mas_fixture.h"
 
 namespace gig::testing {
 

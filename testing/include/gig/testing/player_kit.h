@@ -21,6 +21,7 @@
 #include "gig/player.h"
 #include "gig/mas/state.h"
 #include "gig/testing/kit.h"
+#include "gig/testing/mas_fixture.h"
 
 namespace gig::testing {
 
