@@ -227,6 +227,27 @@ TEST(MarketsBadInput, ConicSolverForAMarketIsAConfigErrorAtTheSolver) {
   }
 }
 
+// Without a solver section the game's class of programs picks the solver: a
+// market's firms solve NLPs, so the nonlinear family's default, and the MAS
+// game's operators SDPs, so the conic one's.
+TEST(SolverFamilies, WithoutASolverTheGameGetsItsFamilysDefault) {
+  std::string market = kDuopoly;
+  const std::size_t at = market.find("solver: {plugin: ipopt}");
+  ASSERT_NE(at, std::string::npos);
+  market.erase(at, std::string("solver: {plugin: ipopt}").size());
+  const RunReport r = RunDocument(BuiltRegistry(), LoadDocumentString(market, "<duopoly>"), RunOptions{});
+  EXPECT_EQ(r.result["config"]["solver"]["plugin"], "ipopt");
+  EXPECT_EQ(r.result["status"], "converged");
+
+  Document mas = LoadDocumentFile(ExamplePath("paper/case1.yaml"));
+  mas.root.remove("solver");
+  ApplyOverride(mas, "game.schedule.max_steps=2");
+  const RunReport m = RunDocument(BuiltRegistry(), mas, RunOptions{});
+  EXPECT_EQ(m.result["config"]["solver"]["plugin"], "csdp");
+  EXPECT_EQ(m.result["language"]["value_symbol"], "λ₂");
+  EXPECT_EQ(r.result["language"]["value_symbol"], "P");
+}
+
 TEST(MarketsBadInput, ShorthandSolverKeepsItsLine) {
   std::string text = kDuopoly;
   text.replace(text.find("{plugin: ipopt}"), 15, "csdp");
