@@ -14,3 +14,18 @@ target_include_directories(gig_finite PUBLIC
 target_link_libraries(gig_finite PUBLIC gig::framework)
 set_target_properties(gig_finite PROPERTIES OUTPUT_NAME gig-finite)
 add_library(gig::finite ALIAS gig_finite)  # the name users link, in the tree and installed
+
+# The finite family as plugins (docs/finite.md, "Plugins"): gig_finite_plugins_impl
+# (a static library that tests may link) and libgig-finite-plugins.so.
+add_library(gig_finite_plugins_impl STATIC
+  src/plugins/finite_game.cpp src/plugins/finite_model_reader.cpp src/plugins/best_reply.cpp
+  src/plugins/finite_player.cpp src/plugins/finite_follower.cpp src/plugins/fictitious_play.cpp
+  src/plugins/all_equilibria.cpp)
+target_include_directories(gig_finite_plugins_impl PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src/plugins)
+target_link_libraries(gig_finite_plugins_impl PUBLIC gig_finite gig::framework)
+set_target_properties(gig_finite_plugins_impl PROPERTIES
+  POSITION_INDEPENDENT_CODE ON
+  CXX_VISIBILITY_PRESET hidden
+  VISIBILITY_INLINES_HIDDEN ON)
+gig_add_plugin(NAME gig_finite_plugins KIND game player follower concept
+  SOURCES src/plugins/plugin_manifest.cpp LIBS gig_finite_plugins_impl)

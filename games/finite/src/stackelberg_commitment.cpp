@@ -28,12 +28,13 @@ ConvexProgram FollowerReplyProgram(const Eigen::MatrixXd& leader_payoffs,
   return program;
 }
 
-SolveResult SolveReplyLp(const ConvexProgram& program, ConicSolver& solver, const std::string& what,
-                         FollowerReplyLp& lp) {
+SolveResult RecordReplyLp(const ConvexProgram& program, ConicSolver& solver, FollowerReplyLp& lp) {
   SolveResult r = solver.Solve(program);
   lp.status = r.status;
   lp.solver_code = r.solver_code;
   lp.solver_message = r.solver_message;
+  lp.iterations = r.iterations;
+  lp.seconds = r.seconds;
   if (IsUsable(r.status)) {
     lp.max_violation = program.MaxViolation(r.y);
     if (std::optional<Eigen::VectorXd> polished = PolishLpSolution(program, r.y)) {
@@ -41,15 +42,22 @@ SolveResult SolveReplyLp(const ConvexProgram& program, ConicSolver& solver, cons
       r.objective = program.objective().dot(r.y);
       lp.polished = true;
     }
-  } else if (r.status != SolveStatus::kInfeasible) {
-    throw Error(what + " ended with status " + ToString(r.status) + " (solver code " +
-                std::to_string(r.solver_code) + ": " + r.solver_message + ")");
   }
   return r;
 }
 
-StackelbergCommitment StrongStackelberg(const Eigen::MatrixXd& leader_payoffs,
-                                        const Eigen::MatrixXd& follower_payoffs, ConicSolver& solver) {
+SolveResult SolveReplyLp(const ConvexProgram& program, ConicSolver& solver, const std::string& what,
+                         FollowerReplyLp& lp) {
+  SolveResult r = RecordReplyLp(program, solver, lp);
+  if (!IsUsable(r.status) && r.status != SolveStatus::kInfeasible)
+    throw Error(what + " ended with status " + ToString(r.status) + " (solver code " +
+                std::to_string(r.solver_code) + ": " + r.solver_message + ")");
+  return r;
+}
+
+StackelbergCommitment SolveCommitmentLps(const Eigen::MatrixXd& leader_payoffs,
+                                         const Eigen::MatrixXd& follower_payoffs,
+                                         ConicSolver& solver) {
   ValidateBimatrix(leader_payoffs, follower_payoffs, "Stackelberg commitment");
   const int n = static_cast<int>(leader_payoffs.cols());
   StackelbergCommitment best;
@@ -57,9 +65,7 @@ StackelbergCommitment StrongStackelberg(const Eigen::MatrixXd& leader_payoffs,
     const ConvexProgram program = FollowerReplyProgram(leader_payoffs, follower_payoffs, j);
     FollowerReplyLp lp;
     lp.reply = j;
-    const SolveResult r = SolveReplyLp(
-        program, solver,
-        "Stackelberg commitment: the LP for follower reply " + std::to_string(j), lp);
+    const SolveResult r = RecordReplyLp(program, solver, lp);
     if (IsUsable(r.status)) {
       // An unpolished interior-point x is feasible to the solver's tolerance only.
       lp.leader_strategy = ToProbabilities(r.y.cwiseMax(0.0));
@@ -73,6 +79,17 @@ StackelbergCommitment StrongStackelberg(const Eigen::MatrixXd& leader_payoffs,
     }
     best.lps.push_back(std::move(lp));
   }
+  return best;
+}
+
+StackelbergCommitment StrongStackelberg(const Eigen::MatrixXd& leader_payoffs,
+                                        const Eigen::MatrixXd& follower_payoffs, ConicSolver& solver) {
+  StackelbergCommitment best = SolveCommitmentLps(leader_payoffs, follower_payoffs, solver);
+  for (const FollowerReplyLp& lp : best.lps)
+    if (!IsUsable(lp.status) && lp.status != SolveStatus::kInfeasible)
+      throw Error("Stackelberg commitment: the LP for follower reply " + std::to_string(lp.reply) +
+                  " ended with status " + ToString(lp.status) + " (solver code " +
+                  std::to_string(lp.solver_code) + ": " + lp.solver_message + ")");
   if (best.follower_reply < 0)
     throw Error("Stackelberg commitment: the solver found every follower reply's LP infeasible, "
                 "but some reply is a best reply to any commitment");

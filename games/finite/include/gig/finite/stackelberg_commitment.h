@@ -38,6 +38,8 @@ struct FollowerReplyLp {
   double leader_value = 0.0;        // xᵀA e_j in the original payoffs (usable only)
   double max_violation = 0.0;       // of the LP's constraints at the solver's x
   bool polished = false;            // x was moved onto the optimal face (gig/finite/lp_polish.h)
+  int iterations = 0;               // the solver's
+  double seconds = 0.0;
 };
 
 struct StackelbergCommitment {
@@ -49,14 +51,25 @@ struct StackelbergCommitment {
 };
 
 // Solves one reply's LP with `solver` and records status, solver code and
-// message (and, when usable, the constraint violation) in lp; a usable
-// solution is polished (gig/finite/lp_polish.h) before it is returned. A status other
-// than usable or infeasible throws gig::Error "<what>: ... status ...".
+// message, work (iterations, seconds) and, when usable, the constraint
+// violation in lp; a usable solution is polished (gig/finite/lp_polish.h)
+// before it is returned. Never throws on a status: the caller decides.
+SolveResult RecordReplyLp(const ConvexProgram& program, ConicSolver& solver, FollowerReplyLp& lp);
+
+// RecordReplyLp, then: a status other than usable or infeasible throws
+// gig::Error "<what>: ... status ...".
 // Shared by every multiple-LPs commitment (security games too).
 SolveResult SolveReplyLp(const ConvexProgram& program, ConicSolver& solver, const std::string& what,
                          FollowerReplyLp& lp);
 
-// Solves the n LPs with `solver`. A status other than usable or infeasible
+// The n LPs solved with `solver`, every status recorded in lps and nothing
+// thrown for one: follower_reply is −1 when no LP was usable. What a caller
+// that reports statuses itself uses (the finite-player plugin).
+StackelbergCommitment SolveCommitmentLps(const Eigen::MatrixXd& leader_payoffs,
+                                         const Eigen::MatrixXd& follower_payoffs,
+                                         ConicSolver& solver);
+
+// SolveCommitmentLps, checked: a status other than usable or infeasible
 // (failed, unbounded, iteration limit) throws gig::Error naming the reply and
 // the status: a commitment computed without one of the LPs could be wrong.
 // All LPs infeasible (impossible in exact arithmetic) also throws.

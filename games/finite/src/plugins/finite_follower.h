@@ -1,0 +1,47 @@
+// The finite follower (plugin "finite-follower"): `player`, one of the two
+// players of a two-player finite game, as the follower of the other (its
+// leader). Its actions are its pure replies (FiniteActionSet); its best
+// response is a pure best reply to the leader's current mixed strategy, ties
+// broken in the leader's favour (strong Stackelberg), then by lowest index.
+//
+// `value` (FollowerResponse::value, ActionEvaluation::ValueAfter) is the
+// LEADER's expected payoff once the follower has replied, the leader playing
+// its current mixed strategy: what a Stackelberg leader's value is compared
+// with. The follower's own payoff is in details.follower_payoff.
+//
+// Properties: finite actions, exact; minimises_leader_value only when the
+// game is constant-sum (A + B the same at every profile).
+//
+//   follower: {plugin: finite-follower, player: col}
+#pragma once
+
+#include <memory>
+
+#include "finite_game.h"
+#include "gig/follower.h"
+
+namespace gig::finite {
+
+class FiniteFollower : public Follower, public FiniteActionSet, public ActionEvaluation {
+ public:
+  FiniteFollower(std::shared_ptr<const FiniteGame> game, int player);
+  FollowerProperties Properties() const override;
+  FollowerResponse BestResponse(const State& state) const override;
+  std::vector<std::shared_ptr<const Action>> Actions(const State& state) const override;
+  double ValueAfter(const State& state, const Action& action) const override;
+
+  static Schema ParamSchema();
+  static std::unique_ptr<PluginObject> Create(const CreateContext& ctx);
+
+ private:
+  // Both players' expected payoffs when the follower plays `reply`.
+  std::vector<double> PayoffsAfter(const FiniteState& state, int reply) const;
+
+  std::shared_ptr<const FiniteGame> game_;
+  int player_, leader_;
+};
+
+// Whether A + B is the same at every profile (to the tie tolerance).
+bool IsConstantSum(const NormalFormGame& game);
+
+}  // namespace gig::finite

@@ -1,0 +1,268 @@
+#include "finite_model_reader.h"
+
+#include <cmath>
+#include <set>
+
+#include "gig/finite/game_generators.h"
+#include "gig/finite/textbook_games.h"
+#include "gig/text.h"
+
+namespace gig::finite {
+namespace {
+
+const std::vector<std::string> kTextbook{"matching-pennies", "battle-of-the-sexes",
+                                         "prisoners-dilemma", "rock-paper-scissors"};
+
+std::string Join(const std::vector<std::string>& items) {
+  std::string s;
+  for (const std::string& i : items) s += (s.empty() ? "" : ", ") + i;
+  return s;
+}
+
+std::string Kind(const YAML::Node& node) {
+  return node.IsSequence() ? "a list" : node.IsMap() ? "a map" : "\"" + Printable(node.Scalar()) + "\"";
+}
+
+// A flat list of numbers at `path`, validated by the framework's own rules
+// (numbers finite, the same messages as every schema key).
+std::vector<double> NumbersAt(const YAML::Node& list, const std::string& path,
+                              const SourceInfo& source) {
+  Schema schema;
+  schema.NumberList(path, "numbers");
+  YAML::Node wrapper(YAML::NodeType::Map);
+  wrapper[path] = list;
+  return Params(Validate(wrapper, schema, "", source), "", source).GetNumberList(path);
+}
+
+ConfigError ErrorAt(const std::string& path, const YAML::Node& at, const std::string& message,
+                    const SourceInfo& source) {
+  return ConfigError(path, message, LineOf(at), source.file);
+}
+
+// One player's table, nested one level per player (level 0: the first
+// player's action), appended in flat profile order.
+void ReadNested(const YAML::Node& node, const std::vector<std::vector<std::string>>& actions,
+                const std::vector<std::string>& players, std::size_t level, const std::string& path,
+                const SourceInfo& source, std::vector<double>& out) {
+  const std::size_t count = actions[level].size();
+  const std::string what = "one per action of " + players[level] + " (" + Join(actions[level]) + ")";
+  if (level + 1 == actions.size()) {
+    const std::vector<double> numbers = NumbersAt(node, path, source);
+    if (numbers.size() != count)
+      throw ErrorAt(path, node,
+                    "expected " + std::to_string(count) + " payoffs, " + what + ", got " +
+                        std::to_string(numbers.size()),
+                    source);
+    out.insert(out.end(), numbers.begin(), numbers.end());
+    return;
+  }
+  if (!node.IsSequence() || node.size() != count)
+    throw ErrorAt(path, node,
+                  "expected a list of " + std::to_string(count) + " " +
+                      (level + 2 == actions.size() ? "rows" : "tables") + ", " + what + ", got " +
+                      (node.IsSequence() ? "a list of " + std::to_string(node.size())
+                                         : Kind(node)),
+                  source);
+  for (std::size_t i = 0; i < count; ++i)
+    ReadNested(node[i], actions, players, level + 1, JoinPath(path, static_cast<int>(i)), source,
+               out);
+}
+
+void ReadGiven(const Params& p, NamedGame& g) {
+  if (!p.Has("payoffs"))
+    throw p.Error("players", "the players are given but not their payoffs (payoffs: {" +
+                                 std::string("<player>: <table>, ...})"));
+  for (const Params& player : p.Children("players")) {
+    const std::string name = player.GetString("name");
+    if (g.PlayerIndex(name) >= 0) throw player.Error("name", "two players are named '" + name + "'");
+    std::vector<std::string> actions;
+    const YAML::Node list = player.Raw("actions");
+    for (std::size_t a = 0; a < list.size(); ++a) actions.push_back(list[a].Scalar());
+    if (actions.empty()) throw player.Error("actions", "expected at least one action");
+    std::set<std::string> seen;
+    for (const std::string& a : actions)
+      if (!seen.insert(a).second)
+        throw player.Error("actions", "two actions of '" + name + "' are named '" + a + "'");
+    g.players.push_back(name);
+    g.actions.push_back(std::move(actions));
+  }
+  if (g.players.empty()) throw p.Error("players", "expected at least one player");
+  std::vector<int> counts;
+  for (const auto& a : g.actions) counts.push_back(static_cast<int>(a.size()));
+  try {
+    CountProfiles(counts);
+  } catch (const Error& e) {
+    throw p.Error("players", e.what());
+  }
+
+  const YAML::Node payoffs = p.Raw("payoffs");
+  const std::string path = JoinPath(p.path(), "payoffs");
+  if (!payoffs.IsMap())
+    throw ErrorAt(path, payoffs,
+                  "expected a map of one table per player {" + g.PlayerList() + "}, got " +
+                      Kind(payoffs),
+                  p.source());
+  for (const auto& kv : payoffs) {
+    const std::string key = kv.first.Scalar();
+    if (g.PlayerIndex(key) < 0)
+      throw ErrorAt(JoinPath(path, Printable(key)), kv.first,
+                    "no player '" + Printable(key) + "' (players: " + g.PlayerList() + ")",
+                    p.source());
+  }
+  std::vector<std::vector<double>> tables;
+  for (const std::string& player : g.players) {
+    const YAML::Node table = payoffs[player];
+    if (!table.IsDefined() || table.IsNull())
+      throw ErrorAt(path, payoffs, "missing the table of player '" + player + "'", p.source());
+    tables.emplace_back();
+    ReadNested(table, g.actions, g.players, 0, JoinPath(path, player), p.source(), tables.back());
+  }
+  g.game = NormalFormGame(counts, std::move(tables));
+}
+
+std::vector<std::string> Numbered(const std::string& prefix, int n) {
+  std::vector<std::string> names;
+  for (int i = 1; i <= n; ++i) names.push_back(prefix + std::to_string(i));
+  return names;
+}
+
+void ReadGenerated(const Params& p, NamedGame& g) {
+  const Params gen = p.Child("generate");
+  std::vector<int> counts;
+  for (double c : gen.GetNumberList("actions")) counts.push_back(static_cast<int>(c));
+  if (counts.empty()) throw gen.Error("actions", "expected at least one player's action count");
+  const int low = gen.GetInt("low"), high = gen.GetInt("high");
+  if (low > high) throw gen.Error("high", "expected high ≥ low = " + std::to_string(low));
+  const std::string kind = gen.GetString("kind");
+  const auto seed = static_cast<std::uint64_t>(gen.GetInt("seed"));
+  try {
+    CountProfiles(counts);
+  } catch (const Error& e) {
+    throw gen.Error("actions", e.what());
+  }
+  if (kind == "random") {
+    g.game = RandomIntegerGame(counts, low, high, seed);
+  } else if (kind == "zero-sum") {
+    g.game = RandomZeroSumGame(counts, low, high, seed);
+  } else {
+    for (int c : counts)
+      if (c != counts[0])
+        throw gen.Error("actions", "a coordination game gives every player the same number of "
+                                   "actions");
+    if (low < 1) throw gen.Error("low", "a coordination game's rewards must be ≥ 1");
+    g.game = RandomCoordinationGame(static_cast<int>(counts.size()), counts[0], low, high, seed);
+  }
+  g.players = counts.size() == 2 ? std::vector<std::string>{"row", "col"}
+                                 : Numbered("p", static_cast<int>(counts.size()));
+  for (int c : counts) g.actions.push_back(Numbered("a", c));
+}
+
+void ReadTextbook(const Params& p, NamedGame& g) {
+  const std::string name = p.GetString("textbook");
+  std::vector<std::string> actions;
+  if (name == "matching-pennies") {
+    g.game = MatchingPennies();
+    actions = {"heads", "tails"};
+  } else if (name == "battle-of-the-sexes") {
+    g.game = BattleOfTheSexes();
+    actions = {"opera", "football"};
+  } else if (name == "prisoners-dilemma") {
+    g.game = PrisonersDilemma();
+    actions = {"cooperate", "defect"};
+  } else {
+    g.game = RockPaperScissors();
+    actions = {"rock", "paper", "scissors"};
+  }
+  g.players = {"row", "col"};
+  g.actions = {actions, actions};
+}
+
+void ReadStart(const Params& p, NamedGame& g) {
+  g.start = UniformProfile(g.game);
+  if (!p.Has("start")) return;
+  const YAML::Node start = p.Raw("start");
+  const std::string path = JoinPath(p.path(), "start");
+  if (!start.IsMap())
+    throw ErrorAt(path, start, "expected a map {<player>: [probabilities], ...}, got " + Kind(start),
+                  p.source());
+  for (const auto& kv : start) {
+    const std::string key = kv.first.Scalar();
+    const int player = g.PlayerIndex(key);
+    const std::string at = JoinPath(path, Printable(key));
+    if (player < 0)
+      throw ErrorAt(at, kv.first, "no player '" + Printable(key) + "' (players: " + g.PlayerList() + ")",
+                    p.source());
+    const std::vector<double> x = NumbersAt(kv.second, at, p.source());
+    const std::size_t n = g.actions[player].size();
+    if (x.size() != n)
+      throw ErrorAt(at, kv.second,
+                    "expected " + std::to_string(n) + " probabilities, one per action (" +
+                        Join(g.actions[player]) + "), got " + std::to_string(x.size()),
+                    p.source());
+    double sum = 0;
+    for (double v : x) {
+      if (v < 0) throw ErrorAt(at, kv.second, "expected probabilities ≥ 0", p.source());
+      sum += v;
+    }
+    if (std::abs(sum - 1.0) > 1e-9)
+      throw ErrorAt(at, kv.second,
+                    "expected probabilities that sum to 1, got a sum of " +
+                        detail::ShortestDouble(sum),
+                    p.source());
+    g.start[player] = Eigen::Map<const Eigen::VectorXd>(x.data(), static_cast<Eigen::Index>(n));
+  }
+}
+
+}  // namespace
+
+Schema FiniteModelSchema() {
+  auto player = std::make_shared<Schema>();
+  player->String("name", "the player's name (payoffs, start and players refer to it)")
+      .Required()
+      .AsName();
+  player->ListOfScalars("actions", ParamType::kString, "the names of its actions").Required().AsName();
+  auto generate = std::make_shared<Schema>();
+  generate->Enum("kind", {"random", "zero-sum", "coordination"},
+                 "random: every payoff drawn; zero-sum: the last player gets minus the others' "
+                 "sum; coordination: all get w_a when all play a, else 0")
+      .Required();
+  generate->ListOfScalars("actions", ParamType::kInt, "each player's number of actions, [m, n]")
+      .Required()
+      .Min(1);
+  generate->Int("seed", "the seed: the same game on every machine").Default(1).Min(0);
+  generate->Int("low", "the smallest payoff drawn").Default(1).Min(-1000000).Max(1000000);
+  generate->Int("high", "the largest payoff drawn").Default(9).Min(-1000000).Max(1000000);
+  Schema s;
+  s.ListOf("players", player, "the players and their actions (with payoffs)");
+  s.Any("payoffs", "one table per player, {<player>: nested lists, row's action outermost}");
+  s.Object("generate", generate, "a game drawn from a seed instead of players and payoffs");
+  s.Enum("textbook", kTextbook, "a textbook game by name instead of players and payoffs");
+  s.Any("start", "initial mixed strategies {<player>: [probabilities]} (absent: uniform)");
+  return s;
+}
+
+NamedGame ReadFiniteModel(const Params& p) {
+  std::vector<std::string> given;
+  for (const char* key : {"players", "generate", "textbook"})
+    if (p.Has(key)) given.push_back(key);
+  if (given.empty() && p.Has("payoffs"))
+    throw p.Error("payoffs", "payoffs are given without their players (players: [{name: ..., "
+                             "actions: [...]}, ...])");
+  if (given.empty())
+    throw ConfigError(p.path(),
+                      "expected the game: players and payoffs, generate: {...} or textbook: <name>",
+                      LineOf(p.node()), p.source().file);
+  if (given.size() > 1)
+    throw p.Error(given[1], "the game is given twice (" + given[0] + " and " + given[1] +
+                                "): give one of players and payoffs, generate, textbook");
+  if (given[0] != "players" && p.Has("payoffs"))
+    throw p.Error("payoffs", "payoffs belong with players, not with " + given[0]);
+  NamedGame g{NormalFormGame({1}, {{0.0}}), {}, {}, {}};
+  if (given[0] == "players") ReadGiven(p, g);
+  else if (given[0] == "generate") ReadGenerated(p, g);
+  else ReadTextbook(p, g);
+  ReadStart(p, g);
+  return g;
+}
+
+}  // namespace gig::finite

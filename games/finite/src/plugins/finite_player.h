@@ -1,0 +1,52 @@
+// The finite player (plugin "finite-player"): controls one player of the
+// finite game (`player`, default: the player's own name).
+//
+// Alone, its best response is a pure best response to the others' current
+// mixed strategies, the lowest action index among ties (or, with `favour:
+// <player>`, the tie that is best for that player: a Stackelberg follower
+// played in the top game). Its move sets its mixed strategy to that action
+// (a ScalableMove: a convex step towards it). No solver is used.
+//
+// As a Stackelberg leader (anticipating a finite-follower), its response is
+// the strong Stackelberg commitment against that follower by the multiple-LPs
+// method (gig/finite/stackelberg_commitment.h), one LP per follower reply
+// solved by the configured conic solver. It always solves the LPs of every
+// reply of the follower, whichever of them the concept hands it (a reply
+// outside a scenario working set may be the one worth inducing).
+// response.value is the leader's commitment value; every LP's status is in
+// details.lps; an LP ending neither usable nor infeasible makes the response
+// a stay whose solve.status is that LP's status.
+#pragma once
+
+#include <memory>
+
+#include "finite_game.h"
+#include "gig/player.h"
+
+namespace gig::finite {
+
+class FinitePlayer : public Player, public StateControl {
+ public:
+  FinitePlayer(std::shared_ptr<const FiniteGame> game, int player, int favour)
+      : game_(std::move(game)), player_(player), favour_(favour) {}
+  Response BestResponse(const State& state,
+                        const std::vector<std::shared_ptr<const Action>>& anticipated,
+                        Solver& solver) override;
+  // Conic (its commitment LPs); a follower's finite action set only.
+  PlayerProperties Properties() const override { return {}; }
+  std::vector<std::string> Controls() const override;
+
+  static Schema ParamSchema();
+  static std::unique_ptr<PluginObject> Create(const CreateContext& ctx);
+
+ private:
+  Response Alone(const FiniteState& state) const;
+  Response Commit(const FiniteState& state, int follower, Solver& solver) const;
+  std::shared_ptr<const Move> MoveTo(const FiniteState& state, const Eigen::VectorXd& to) const;
+
+  std::shared_ptr<const FiniteGame> game_;
+  int player_;
+  int favour_;  // −1: ties go to the lowest index
+};
+
+}  // namespace gig::finite
