@@ -50,6 +50,12 @@ if(TARGET gig_integration_tests AND TARGET gig_markets)
   # The markets integration tests load the markets and Ipopt plugins.
   add_dependencies(gig_integration_tests gig_ipopt gig_markets)
 endif()
+if(TARGET gig_integration_tests AND TARGET gig_finite_plugins)
+  # The finite family's integration tests load its plugins and compute their
+  # independent truths with gig_finite.
+  add_dependencies(gig_integration_tests gig_finite_plugins)
+  target_link_libraries(gig_integration_tests PRIVATE gig_finite)
+endif()
 if(TARGET gig_csdp_impl AND TARGET gig_ipopt_impl)
   # CSDP, SDPA and Ipopt, linked and as plugins, from several threads (also
   # run under ThreadSanitizer: make test-tsan).
