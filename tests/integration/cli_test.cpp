@@ -308,7 +308,9 @@ TEST(Registry, BuiltInPluginsAreExactlyTheExpectedSet) {
                                           "stackelberg", "ipopt", "market", "market-firm",
                                           "market-follower", "jamming-greedy",
                                           "jamming-greedy-iterative", "jamming", "gps-spoofing",
-                                          "robot-failure"}));
+                                          "robot-failure",
+                                          "finite", "finite-player", "finite-follower",
+                                          "fictitious-play", "all-equilibria"}));
   EXPECT_TRUE(BuiltRegistry().problems().empty());
 }
 

@@ -264,6 +264,11 @@ game:
       anticipates: {concept: stackelberg, follower: {plugin: finite-follower, player: col}}
 )";
 
+// The players and payoffs of kGiven (lines 3 to 8).
+const char* kTable =
+    "  players:\n    - {name: row, actions: [U, D]}\n    - {name: col, actions: [L, R]}\n"
+    "  payoffs:\n    row: [[2, 4], [1, 3]]\n    col: [[1, 0], [0, 1]]\n";
+
 struct BadCase {
   std::string what, from, to, path;
   int line;
@@ -282,16 +287,24 @@ TEST(FiniteBadInput, IsExitTwoWithTheKeyPathAndNothingWritten) {
        "numbers must be finite"},
       {"overflowing payoff", "[[2, 4], [1, 3]]", "[[2, 1e999], [1, 3]]", "model.payoffs.row[0][1]",
        7, "numbers must be finite"},
-      {"unknown textbook", "  players:\n    - {name: row, actions: [U, D]}\n    - {name: col, "
-                           "actions: [L, R]}\n  payoffs:\n    row: [[2, 4], [1, 3]]\n    col: "
-                           "[[1, 0], [0, 1]]\n",
-       "  textbook: matching-penny\n", "model.textbook", 3, "did you mean 'matching-pennies'?"},
+      {"unknown textbook", kTable, "  textbook: matching-penny\n", "model.textbook", 3, "did you mean 'matching-pennies'?"},
       {"unknown player's table", "col: [[1, 0]", "cl: [[1, 0]", "model.payoffs.cl", 8,
        "no player 'cl' (players: row, col)"},
       {"bad action name", "[U, D]", "[U, \"a b\"]", "model.players[0].actions[1]", 4,
        "expected a name"},
       {"three players with a leader", "", "", "game.players[0].anticipates.follower", 9,
        "two-player game; this game has 3 players"},
+      {"start not summing to 1", "game:\n  concept", "  start: {row: [0.5, 0.6]}\ngame:\n  concept",
+       "model.start.row", 9, "expected probabilities that sum to 1, got a sum of 1.1"},
+      {"start of the wrong size", "game:\n  concept", "  start: {col: [1]}\ngame:\n  concept",
+       "model.start.col", 9, "expected 2 probabilities, one per action (L, R), got 1"},
+      {"the game given twice", "game:\n  concept", "  textbook: matching-pennies\ngame:\n  concept",
+       "model.textbook", 9, "the game is given twice (players and textbook)"},
+      {"generate without kind", kTable, "  generate: {actions: [2, 2]}\n", "model.generate.kind", 3,
+       "missing required key 'kind'"},
+      {"coordination of unequal sizes", kTable,
+       "  generate: {kind: coordination, actions: [2, 3]}\n", "model.generate.actions", 3,
+       "the same number of actions"},
       {"own follower", "player: col}}", "player: row}}", "game.players[0].anticipates.follower.player",
        14, "cannot be its own follower"},
   };

@@ -126,8 +126,26 @@ std::vector<std::string> Numbered(const std::string& prefix, int n) {
   return names;
 }
 
+// The keys of `generate`.
+Schema GenerateSchema() {
+  Schema generate;
+  generate.Enum("kind", {"random", "zero-sum", "coordination"},
+                "random: every payoff drawn; zero-sum: the last player gets minus the others' "
+                "sum; coordination: all get w_a when all play a, else 0")
+      .Required();
+  generate.ListOfScalars("actions", ParamType::kInt, "each player's number of actions, [m, n]")
+      .Required()
+      .Min(1);
+  generate.Int("seed", "the seed: the same game on every machine").Default(1).Min(0);
+  generate.Int("low", "the smallest payoff drawn").Default(1).Min(-1000000).Max(1000000);
+  generate.Int("high", "the largest payoff drawn").Default(9).Min(-1000000).Max(1000000);
+  return generate;
+}
+
 void ReadGenerated(const Params& p, NamedGame& g) {
-  const Params gen = p.Child("generate");
+  const std::string path = JoinPath(p.path(), "generate");
+  const Params gen(Validate(p.Raw("generate"), GenerateSchema(), path, p.source()), path,
+                   p.source());
   std::vector<int> counts;
   for (double c : gen.GetNumberList("actions")) counts.push_back(static_cast<int>(c));
   if (counts.empty()) throw gen.Error("actions", "expected at least one player's action count");
@@ -221,21 +239,14 @@ Schema FiniteModelSchema() {
       .Required()
       .AsName();
   player->ListOfScalars("actions", ParamType::kString, "the names of its actions").Required().AsName();
-  auto generate = std::make_shared<Schema>();
-  generate->Enum("kind", {"random", "zero-sum", "coordination"},
-                 "random: every payoff drawn; zero-sum: the last player gets minus the others' "
-                 "sum; coordination: all get w_a when all play a, else 0")
-      .Required();
-  generate->ListOfScalars("actions", ParamType::kInt, "each player's number of actions, [m, n]")
-      .Required()
-      .Min(1);
-  generate->Int("seed", "the seed: the same game on every machine").Default(1).Min(0);
-  generate->Int("low", "the smallest payoff drawn").Default(1).Min(-1000000).Max(1000000);
-  generate->Int("high", "the largest payoff drawn").Default(9).Min(-1000000).Max(1000000);
   Schema s;
   s.ListOf("players", player, "the players and their actions (with payoffs)");
   s.Any("payoffs", "one table per player, {<player>: nested lists, row's action outermost}");
-  s.Object("generate", generate, "a game drawn from a seed instead of players and payoffs");
+  // Validated when read (GenerateSchema): an object key would put its
+  // required keys into every example section of `gig plugins finite`.
+  s.Any("generate",
+        "a game drawn from a seed instead of players and payoffs: {kind: random | zero-sum | "
+        "coordination, actions: [m, n], seed: 1, low: 1, high: 9}");
   s.Enum("textbook", kTextbook, "a textbook game by name instead of players and payoffs");
   s.Any("start", "initial mixed strategies {<player>: [probabilities]} (absent: uniform)");
   return s;
