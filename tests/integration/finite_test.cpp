@@ -332,6 +332,28 @@ TEST(FiniteBadInput, IsExitTwoWithTheKeyPathAndNothingWritten) {
   }
 }
 
+// Refused at composition, at game.concept: a game of three players, and a
+// 13×13 game (C(26, 13) = 10400600 constraint subsets per polytope, more
+// than the 3000000 the enumeration allows; 12×12 has 2704156).
+TEST(FiniteBadInput, AllEquilibriaNeedsAnEnumerableTwoPlayerGame) {
+  for (const std::string actions : {"[2, 2, 2]", "[13, 13]"}) {
+    SCOPED_TRACE(actions);
+    const Document doc = LoadDocumentString(
+        "model: {game: finite, generate: {kind: random, actions: " + actions +
+            "}}\ngame:\n  concept: all-equilibria\n  players: [{name: p1, plugin: finite-player}]\n",
+        "<enumerate>");
+    try {
+      RunDoc(doc);
+      ADD_FAILURE() << "no error";
+    } catch (const ConfigError& e) {
+      EXPECT_EQ(e.path(), "game.concept") << e.what();
+      EXPECT_EQ(e.line(), 3) << e.what();
+      EXPECT_THAT(e.message(), HasSubstr(actions == "[13, 13]" ? "10400600 constraint subsets"
+                                                               : "this game has 3 players"));
+    }
+  }
+}
+
 TEST(FiniteCli, PluginsListsTheFinitePlugins) {
   const CommandResult r = RunGig("plugins", "GIG_PLUGIN_PATH=");
   EXPECT_EQ(r.status, 0) << r.output;

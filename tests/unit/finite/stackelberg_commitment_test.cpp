@@ -120,6 +120,24 @@ TEST(FiniteStackelbergStatusTest, UnusableStatusIsAnErrorNamingIt) {
   }
 }
 
+// The same solver through SolveCommitmentLps: nothing thrown, every LP's
+// status, code and message recorded, no commitment (follower_reply −1).
+TEST(FiniteStackelbergStatusTest, SolveCommitmentLpsRecordsEveryStatusWithoutThrowing) {
+  Eigen::MatrixXd a(2, 2), b(2, 2);
+  a << 2, 4, 1, 3;
+  b << 1, 0, 0, 1;
+  FailingSolver solver;
+  StackelbergCommitment c;
+  ASSERT_NO_THROW(c = SolveCommitmentLps(a, b, solver));
+  EXPECT_EQ(c.follower_reply, -1);
+  ASSERT_EQ(c.lps.size(), 2u);
+  for (const FollowerReplyLp& lp : c.lps) {
+    EXPECT_EQ(lp.status, SolveStatus::kIterationLimit);
+    EXPECT_EQ(lp.solver_code, 4);
+    EXPECT_EQ(lp.solver_message, "maximum iterations reached");
+  }
+}
+
 // Random games, integer payoffs from small ranges (ties, lower-dimensional
 // best-reply regions) and a wide range: LP method = brute force to 1e-7, and
 // the reported strategy makes the reported reply a best reply.
