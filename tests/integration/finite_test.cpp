@@ -305,6 +305,8 @@ TEST(FiniteBadInput, IsExitTwoWithTheKeyPathAndNothingWritten) {
       {"coordination of unequal sizes", kTable,
        "  generate: {kind: coordination, actions: [2, 3]}\n", "model.generate.actions", 3,
        "the same number of actions"},
+      {"a table given twice", "    col: [[1, 0], [0, 1]]\n", "    col: [[1, 0], [0, 1]]\n    row: [[0, 0], [0, 0]]\n",
+       "model.payoffs.row", 9, "duplicate key 'row'"},
       {"own follower", "player: col}}", "player: row}}", "game.players[0].anticipates.follower.player",
        14, "cannot be its own follower"},
   };

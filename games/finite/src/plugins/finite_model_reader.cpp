@@ -102,8 +102,12 @@ void ReadGiven(const Params& p, NamedGame& g) {
                   "expected a map of one table per player {" + g.PlayerList() + "}, got " +
                       Kind(payoffs),
                   p.source());
+  std::set<std::string> keys;
   for (const auto& kv : payoffs) {
     const std::string key = kv.first.Scalar();
+    if (!keys.insert(key).second)
+      throw ErrorAt(JoinPath(path, Printable(key)), kv.first,
+                    "duplicate key '" + Printable(key) + "'", p.source());
     if (g.PlayerIndex(key) < 0)
       throw ErrorAt(JoinPath(path, Printable(key)), kv.first,
                     "no player '" + Printable(key) + "' (players: " + g.PlayerList() + ")",
@@ -203,10 +207,13 @@ void ReadStart(const Params& p, NamedGame& g) {
   if (!start.IsMap())
     throw ErrorAt(path, start, "expected a map {<player>: [probabilities], ...}, got " + Kind(start),
                   p.source());
+  std::set<std::string> keys;
   for (const auto& kv : start) {
     const std::string key = kv.first.Scalar();
     const int player = g.PlayerIndex(key);
     const std::string at = JoinPath(path, Printable(key));
+    if (!keys.insert(key).second)
+      throw ErrorAt(at, kv.first, "duplicate key '" + Printable(key) + "'", p.source());
     if (player < 0)
       throw ErrorAt(at, kv.first, "no player '" + Printable(key) + "' (players: " + g.PlayerList() + ")",
                     p.source());
