@@ -64,7 +64,7 @@ void PrintEvents(const Json& events, const std::string& value, const std::string
     for (const char* key : {"resilience", "resilience_follower"}) {
       if (!e.contains(key) || !e[key].is_object()) continue;
       const Json& r = e[key];
-      std::cout << "  " << (std::string(key) == "resilience" ? value : value + " " + outcome)
+      std::cout << "  " << (std::string(key) == "resilience" ? value : outcome)
                 << ": before " << num(r, "value_before") << ", min " << num(r, "value_min")
                 << ", back within 5 % after "
                 << (r["steps_to_recover"].is_null() ? std::string("never")
@@ -79,7 +79,8 @@ void PrintSummary(const Json& result, const std::string& dir) {
   const Json& s = result["summary"];
   const std::string value = result.value("value_name", "value");
   const Json language = result.value("language", Json::object());
-  const std::string outcome = language.value("follower_outcome", "after the follower's response");
+  const std::string outcome =
+      language.value("follower_outcome", value + " after the follower's response");
   const std::string action = language.value("follower_action", "action");
   auto num = [&](const std::string& key) {
     return s.contains(key) && s[key].is_number() ? std::to_string(s[key].get<double>()) : "-";
@@ -91,7 +92,7 @@ void PrintSummary(const Json& result, const std::string& dir) {
                                              : " (step limit)")
             << "\n"
             << "final " << value << ": " << num(value) << "\n"
-            << "final " << value << " " << outcome << ": " << num("follower_value");
+            << "final " << outcome << ": " << num("follower_value");
   if (s.contains("follower_action")) std::cout << "  " << action << " " << s["follower_action"].dump();
   std::cout << "\n"
             << "solves: " << s["solves"].get<int>() << " in " << num("solve_seconds") << " s"

@@ -81,7 +81,7 @@ GameLanguage Game::Language() const {
   l.value_symbol = ValueName();
   l.value_name = ValueName();
   l.follower_action = "action";
-  l.follower_outcome = "after the assessed follower's best response";
+  l.follower_outcome = ValueName() + " after the assessed follower's best response";
   l.part = "part";
   return l;
 }

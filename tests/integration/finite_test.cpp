@@ -379,7 +379,7 @@ TEST(FiniteCli, ExamplesRunAndTheSummaryUsesTheFiniteLanguage) {
     EXPECT_EQ(r.status, 0) << r.output;
     EXPECT_THAT(r.output, HasSubstr("final nash_conv: "));
     if (std::string(example) == "commitment") {
-      EXPECT_THAT(r.output, HasSubstr("final nash_conv — the leader's expected payoff after the "
+      EXPECT_THAT(r.output, HasSubstr("final leader's expected payoff after the "
                                       "follower's reply: 3.5"));
       EXPECT_THAT(r.output, HasSubstr("reply {\"player\":\"col\",\"action\":\"R\"}"));
       std::ifstream in(out + "/run.json");

@@ -36,7 +36,10 @@ std::string Describe(const FollowerProperties& properties);
 
 struct FollowerResponse {
   std::shared_ptr<const Action> action;  // null: the follower does nothing
-  double value = 0.0;    // the game's value once the follower has acted (λ₂ after the cut)
+  // The value the follower's response leaves, on its leader's scale (what the
+  // leader's Response::value bounds): λ₂ after the cut for the MAS game; the
+  // leader's expected payoff for a finite game; the price for a market.
+  double value = 0.0;
   long evaluations = 0;  // work done, in the follower's own unit (jamming: eigen-solves)
   Json details;          // follower-specific figures, recorded per step (null: none)
 };

@@ -67,7 +67,8 @@ struct GameLanguage {
   std::string value_symbol;   // the value as a symbol, "λ₂"
   std::string value_name;     // and in words, "algebraic connectivity"
   std::string follower_action;  // what a follower's action is called, "cut"
-  // The value once the assessed follower has acted, "under the worst anticipated attack".
+  // What follower_value is, as the summary says it after "final ": "lambda2
+  // under the worst anticipated attack", "price after the follower's reaction".
   std::string follower_outcome;
   std::string part;           // a part of the state a player controls, "robot"
 };

@@ -81,7 +81,7 @@ class FiniteGame : public Game, public ControlNotes {
     // The assessed follower's value is its leader's payoff (finite_follower.h),
     // so its outcome says so rather than "NashConv after ...".
     return {"NashConv", "sum of the players' gains from deviating", "reply",
-            "— the leader's expected payoff after the follower's reply", "player"};
+            "leader's expected payoff after the follower's reply", "player"};
   }
   std::unique_ptr<State> InitialState() const override;
   Json Describe(const State& state) const override;

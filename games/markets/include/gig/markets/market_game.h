@@ -37,7 +37,7 @@ class MarketGame : public Game {
   // The firms' programs are NLPs (solver family: nonlinear).
   GameProperties Properties() const override { return {ProgramClass::kNonlinear}; }
   GameLanguage Language() const override {
-    return {"P", "market price", "reaction", "after the follower's reaction", "firm"};
+    return {"P", "market price", "reaction", "price after the follower's reaction", "firm"};
   }
   double Value(const State& state) const override;
 

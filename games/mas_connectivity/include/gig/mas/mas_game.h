@@ -31,7 +31,7 @@ class GIG_API MasGame : public Game, public ControlNotes {
   std::vector<std::pair<std::string, double>> Columns(const State& state) const override;
   std::string ValueName() const override { return "lambda2"; }
   GameLanguage Language() const override {
-    return {"λ₂", "algebraic connectivity", "cut", "under the worst anticipated attack", "robot"};
+    return {"λ₂", "algebraic connectivity", "cut", "lambda2 under the worst anticipated attack", "robot"};
   }
   double Value(const State& state) const override;
   // One note per layer with robots no player controls (they stay fixed).
