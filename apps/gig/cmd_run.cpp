@@ -91,11 +91,14 @@ void PrintSummary(const Json& result, const std::string& dir) {
                 : s["converged"].get<bool>() ? " (converged)"
                                              : " (step limit)")
             << "\n"
-            << "final " << value << ": " << num(value) << "\n"
-            << "final " << outcome << ": " << num("follower_value");
-  if (s.contains("follower_action")) std::cout << "  " << action << " " << s["follower_action"].dump();
-  std::cout << "\n"
-            << "solves: " << s["solves"].get<int>() << " in " << num("solve_seconds") << " s"
+            << "final " << value << ": " << num(value) << "\n";
+  // Only when a follower was assessed (a player anticipates one, or `assess`).
+  if (s.contains("follower_value")) {
+    std::cout << "final " << outcome << ": " << num("follower_value");
+    if (s.contains("follower_action")) std::cout << "  " << action << " " << s["follower_action"].dump();
+    std::cout << "\n";
+  }
+  std::cout << "solves: " << s["solves"].get<int>() << " in " << num("solve_seconds") << " s"
             << ", solver failures: " << s["solver_failures"].get<int>() << "\n"
             << "time: " << num("wall_seconds") << " s\n";
   if (result.contains("events")) PrintEvents(result["events"], value, outcome);

@@ -1,4 +1,5 @@
-# Two plugins built against an installed gig:
+# Three plugins built against an installed gig (two of the MAS game, one of
+# the finite game family):
 #   cmake -S . -B build -DCMAKE_PREFIX_PATH=<gig prefix>
 #   cmake --build build
 #   GIG_PLUGIN_PATH=$PWD/build/lib/gig/plugins <gig prefix>/bin/gig run config.yaml
@@ -14,6 +15,7 @@ find_package(gig 0.1 REQUIRED)
 
 add_subdirectory(random_jammer)
 add_subdirectory(huddle_player)
+add_subdirectory(logit_player)
 
 # The conformance kits on both plugins (needs GoogleTest).
 option(BUILD_TESTING "Build the conformance tests" ON)

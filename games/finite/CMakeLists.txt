@@ -7,7 +7,10 @@ add_library(gig_finite SHARED
   src/normal_form.cpp src/game_generators.cpp src/textbook_games.cpp
   src/mixed_profile.cpp src/polytope_vertices.cpp src/best_response_polytope.cpp
   src/equilibrium_enumeration.cpp src/lemke_howson.cpp src/lp_polish.cpp src/stackelberg_commitment.cpp
-  src/security_game.cpp src/learning_dynamics.cpp)
+  src/security_game.cpp src/learning_dynamics.cpp
+  # The game as composed from YAML (its state, moves and replies are public,
+  # so that out-of-tree plugins of the family can use them).
+  src/finite_game.cpp src/finite_model_reader.cpp src/best_reply.cpp)
 target_include_directories(gig_finite PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:include>)
@@ -18,7 +21,6 @@ add_library(gig::finite ALIAS gig_finite)  # the name users link, in the tree an
 # The finite family as plugins (docs/finite.md, "Plugins"): gig_finite_plugins_impl
 # (a static library that tests may link) and libgig-finite-plugins.so.
 add_library(gig_finite_plugins_impl STATIC
-  src/plugins/finite_game.cpp src/plugins/finite_model_reader.cpp src/plugins/best_reply.cpp
   src/plugins/finite_player.cpp src/plugins/finite_follower.cpp src/plugins/fictitious_play.cpp
   src/plugins/all_equilibria.cpp)
 target_include_directories(gig_finite_plugins_impl PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src/plugins)

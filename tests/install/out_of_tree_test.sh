@@ -37,7 +37,7 @@ cmake "${args[@]}" > "$work/configure.log" || { cat "$work/configure.log"; exit 
 cmake --build "$work/example" -j 2 > "$work/build.log" || { cat "$work/build.log"; exit 1; }
 echo "configured and built ($SECONDS s)"
 plugins=$work/example/lib/gig/plugins
-for f in libgig-random-jammer.so libgig-huddle.so; do
+for f in libgig-random-jammer.so libgig-huddle.so libgig-logit.so; do
   [ -f "$plugins/$f" ] || { echo "missing $plugins/$f"; exit 1; }
   # Hidden visibility: the manifest symbols are its only exported functions
   # of its own (the standard library's templates are default-visible anyway).
@@ -50,7 +50,7 @@ for f in libgig-random-jammer.so libgig-huddle.so; do
 done
 # Built out of tree, too: no RUNPATH entry read against the working directory.
 bash "$source/tests/loading/check_runpath.sh" \
-  --expect libgig-random-jammer.so --expect libgig-huddle.so "$plugins"
+  --expect libgig-random-jammer.so --expect libgig-huddle.so --expect libgig-logit.so "$plugins"
 
 step "the example's conformance tests"
 ctest --test-dir "$work/example" --output-on-failure
@@ -61,7 +61,7 @@ prefix=$work/moved
 gig=$prefix/bin/gig
 listing=$(GIG_PLUGIN_PATH="$plugins" "$gig" plugins 2>&1)
 echo "$listing"
-for name in random-jammer huddle csdp mas-connectivity jamming-exact nash; do
+for name in random-jammer huddle logit csdp mas-connectivity jamming-exact nash finite; do
   grep -q "^$name " <<< "$listing" || { echo "gig plugins does not list $name"; exit 1; }
 done
 if grep -q "warning" <<< "$listing"; then echo "gig plugins warned"; exit 1; fi
@@ -71,3 +71,15 @@ step "run the example's config with the installed gig"
 GIG_PLUGIN_PATH="$plugins" "$gig" run "$source/examples/out_of_tree_plugin/config.yaml" \
   -o "$work/out"
 "$checker" "$work/out/run.json" "$plugins" "$prefix"
+
+step "run the finite family's example with the installed gig"
+# Matching pennies between logit players: by symmetry the only logit QRE is
+# both uniform, the Nash equilibrium, so the run converges with NashConv 0.
+summary=$(GIG_PLUGIN_PATH="$plugins" "$gig" run "$source/examples/out_of_tree_plugin/finite_config.yaml" \
+  -o "$work/out-finite" -q)
+echo "$summary"
+grep -q "(converged)" <<< "$summary" || { echo "the logit run did not converge"; exit 1; }
+# From its non-uniform start it took steps to get there.
+steps=$(sed -n 's/^steps: \([0-9]*\) .*/\1/p' <<< "$summary")
+[ "$steps" -gt 5 ] || { echo "the logit run took only $steps steps from its start"; exit 1; }
+grep -q "^final nash_conv: 0.000000$" <<< "$summary" || { echo "NashConv is not 0"; exit 1; }

@@ -15,7 +15,7 @@
 
 #include <memory>
 
-#include "finite_game.h"
+#include "gig/finite/finite_game.h"
 #include "gig/concept.h"
 #include "gig/plugin.h"
 

@@ -1,6 +1,6 @@
 #include "fictitious_play.h"
 
-#include "finite_game.h"
+#include "gig/finite/finite_game.h"
 
 namespace gig::finite {
 

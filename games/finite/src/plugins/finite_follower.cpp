@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "best_reply.h"
-#include "finite_reply.h"
+#include "gig/finite/best_reply.h"
+#include "gig/finite/finite_reply.h"
 #include "gig/text.h"
 
 namespace gig::finite {

@@ -17,7 +17,7 @@
 
 #include <memory>
 
-#include "finite_game.h"
+#include "gig/finite/finite_game.h"
 #include "gig/follower.h"
 
 namespace gig::finite {

@@ -1,7 +1,7 @@
 #include "finite_player.h"
 
-#include "best_reply.h"
-#include "finite_reply.h"
+#include "gig/finite/best_reply.h"
+#include "gig/finite/finite_reply.h"
 #include "gig/finite/stackelberg_commitment.h"
 #include "gig/text.h"
 

@@ -20,7 +20,7 @@
 
 #include <memory>
 
-#include "finite_game.h"
+#include "gig/finite/finite_game.h"
 #include "gig/player.h"
 
 namespace gig::finite {

@@ -3,7 +3,7 @@
 #include "all_equilibria.h"
 #include "fictitious_play.h"
 #include "finite_follower.h"
-#include "finite_model_reader.h"
+#include "gig/finite/finite_model_reader.h"
 #include "finite_player.h"
 
 namespace {

@@ -17,7 +17,7 @@
 // path and line: shapes, non-finite payoffs, names, probabilities.
 #pragma once
 
-#include "finite_game.h"
+#include "gig/finite/finite_game.h"
 #include "gig/params.h"
 
 namespace gig::finite {

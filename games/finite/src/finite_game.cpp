@@ -1,4 +1,4 @@
-#include "finite_game.h"
+#include "gig/finite/finite_game.h"
 
 #include <algorithm>
 

@@ -1,4 +1,4 @@
-#include "best_reply.h"
+#include "gig/finite/best_reply.h"
 
 #include <algorithm>
 

@@ -1,4 +1,4 @@
-#include "finite_model_reader.h"
+#include "gig/finite/finite_model_reader.h"
 
 #include <cmath>
 #include <set>
