@@ -1,5 +1,6 @@
 // The built-in plugins against the conformance kits (gig/testing/*.h), the
 // same checks an out-of-tree plugin runs. A new plugin adds one line here.
+#include "gig/testing/finite_fixture.h"
 #include "gig/testing/markets_fixture.h"
 #include "gig/testing/mas_gtest.h"
 
@@ -31,3 +32,9 @@ GIG_FOLLOWER_CONFORMANCE(JammingGreedyOnMas, ::gig::testing::MasFixture(), "jamm
                          "{budget: 1}")
 GIG_FOLLOWER_CONFORMANCE(MarketFollower, ::gig::testing::MarketsFixture(), "market-follower",
                          "{firm: F2}")
+// A zero-sum game's follower declares the zero-sum property: the kit then
+// checks that its reply is the leader's worst one.
+GIG_FOLLOWER_CONFORMANCE(FiniteFollower, ::gig::testing::FiniteFixture(), "finite-follower",
+                         "{player: col}")
+GIG_FOLLOWER_CONFORMANCE(FiniteFollowerZeroSum, ::gig::testing::FiniteFixture("zero-sum"),
+                         "finite-follower", "{player: col}")
