@@ -71,12 +71,19 @@ int CheckAll(Registry& registry) {
   return problems.empty() ? kExitOk : kExitError;
 }
 
+// "[conic, default] " for a solver of a family, "" otherwise.
+std::string FamilyTag(const PluginInfo& info) {
+  if (info.family.empty()) return "";
+  return "[" + info.family + (info.family_default ? ", default" : "") + "] ";
+}
+
 void PrintListing(const Registry& registry) {
   std::size_t width = 0;  // the longest name, plus two spaces
   for (const auto& info : registry.List()) width = std::max(width, info.name.size() + 2);
   for (const auto& info : registry.List())
     std::cout << std::left << std::setw(static_cast<int>(width)) << info.name << std::setw(10)
-              << info.kind << std::setw(8) << info.version << info.summary << "\n";
+              << info.kind << std::setw(8) << info.version << FamilyTag(info) << info.summary
+              << "\n";
 }
 
 int Describe(const Registry& registry, const std::string& name) {
@@ -87,7 +94,10 @@ int Describe(const Registry& registry, const std::string& name) {
     std::cerr << "gig plugins: no plugin named '" << name << "'; available: " << known << "\n";
     return kExitBadInput;
   }
-  std::cout << info->name << " (" << info->kind << ", version " << info->version << ")\n"
+  std::cout << info->name << " (" << info->kind
+            << (info->family.empty() ? "" : ", " + info->family + " family" +
+                                                 (info->family_default ? ", its default" : ""))
+            << ", version " << info->version << ")\n"
             << "  " << info->summary << "\n  library: " << info->library_path << "\n\nParameters:\n";
   if (info->schema && !info->schema->specs().empty())
     PrintSchema(*info->schema, "  ");

@@ -17,7 +17,7 @@ gig::Manifest BuildManifest() {
   spec.name = "csdp";
   spec.kind = gig::kind::kSolver;
   spec.version = "1.0.0";
-  spec.summary = "CSDP 6.2 interior-point SDP solver (the conic default)";
+  spec.summary = "CSDP 6.2 interior-point SDP solver";
   spec.schema = gig::CsdpOptionBinding().MakeSchema();
   spec.family = "conic";
   spec.family_default = true;
