@@ -73,6 +73,21 @@ std::string StaleInterface(const std::string& name, const std::string& kind, int
          ": rebuild it against this gig";
 }
 
+// What the registry lists of a plugin, from its index entry or its spec
+// (both have these fields).
+template <typename Described>
+PluginInfo InfoOf(const Described& plugin, const std::string& library_path) {
+  PluginInfo info;
+  info.name = plugin.name;
+  info.kind = plugin.kind;
+  info.version = plugin.version;
+  info.summary = plugin.summary;
+  info.family = plugin.family;
+  info.family_default = plugin.family_default;
+  info.library_path = library_path;
+  return info;
+}
+
 // A canonical spelling for a path that may not exist.
 std::string Canonical(const std::string& path) {
   boost::system::error_code ec;
@@ -420,13 +435,7 @@ void Registry::DiscoverLibrary(const std::string& path) {
       continue;
     }
     auto entry = std::make_shared<Entry>();
-    entry->info.name = plugin.name;
-    entry->info.kind = plugin.kind;
-    entry->info.version = plugin.version;
-    entry->info.summary = plugin.summary;
-    entry->info.family = plugin.family;
-    entry->info.family_default = plugin.family_default;
-    entry->info.library_path = canonical;
+    entry->info = InfoOf(plugin, canonical);
     entry->library = library.get();
     entries_.emplace(plugin.name, std::move(entry));
   }
@@ -531,13 +540,7 @@ void Registry::Register(const Manifest& manifest, const std::string& origin,
       continue;
     }
     auto entry = std::make_shared<Entry>();
-    entry->info.name = spec.name;
-    entry->info.kind = spec.kind;
-    entry->info.version = spec.version;
-    entry->info.summary = spec.summary;
-    entry->info.family = spec.family;
-    entry->info.family_default = spec.family_default;
-    entry->info.library_path = origin;
+    entry->info = InfoOf(spec, origin);
     entry->info.schema = &spec.schema;
     entry->spec = &spec;
     entry->holder = library;
