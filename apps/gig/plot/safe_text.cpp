@@ -87,23 +87,38 @@ std::size_t FindInvalidUtf8(std::string_view text) {
   return std::string_view::npos;
 }
 
-std::string PlainText(std::string_view text, std::size_t max_chars) {
+namespace {
+
+// `text` code point by code point, at most `max_chars` of them (then "…"):
+// `put(out, at, n, cp)` appends what stands for the n bytes at `at` (n = 0:
+// one byte that is not UTF-8).
+template <typename Put>
+std::string EachCodePoint(std::string_view text, std::size_t max_chars, Put put) {
   std::string out;
   std::size_t chars = 0;
-  char32_t cp;
+  char32_t cp = 0;
   for (std::size_t at = 0; at < text.size(); ++chars) {
     if (chars == max_chars)
       return out + "…";
     const std::size_t n = Decode(text, at, cp);
-    if (n == 1 && IsPlainAscii(text[at]))
-      out += text[at];
-    else if (n > 1 && IsPlainNonAscii(cp))
-      out.append(text, at, n);
-    else
-      out += '?';
+    put(out, at, n, cp);
     at += n ? n : 1;
   }
   return out;
+}
+
+}  // namespace
+
+std::string PlainText(std::string_view text, std::size_t max_chars) {
+  return EachCodePoint(text, max_chars,
+                       [&](std::string& out, std::size_t at, std::size_t n, char32_t cp) {
+                         if (n == 1 && IsPlainAscii(text[at]))
+                           out += text[at];
+                         else if (n > 1 && IsPlainNonAscii(cp))
+                           out.append(text, at, n);
+                         else
+                           out += '?';
+                       });
 }
 
 std::string GpString(std::string_view text) {
@@ -174,22 +189,15 @@ std::string XmlEscape(std::string_view text) {
 }
 
 std::string Shown(std::string_view text, std::size_t max_chars) {
-  std::string out;
-  std::size_t chars = 0;
-  char32_t cp;
-  for (std::size_t at = 0; at < text.size(); ++chars) {
-    if (chars == max_chars)
-      return out + "…";
-    const std::size_t n = Decode(text, at, cp);
-    if (n == 0 || cp < 0x20 || cp == 0x7F || (n > 1 && !IsPlainNonAscii(cp))) {
-      for (std::size_t i = 0; i < (n ? n : 1); ++i)
-        out += "\\x" + Hex(static_cast<unsigned char>(text[at + i]), 2);
-    } else {
-      out.append(text, at, n);
-    }
-    at += n ? n : 1;
-  }
-  return out;
+  return EachCodePoint(text, max_chars,
+                       [&](std::string& out, std::size_t at, std::size_t n, char32_t cp) {
+                         if (n == 0 || cp < 0x20 || cp == 0x7F || (n > 1 && !IsPlainNonAscii(cp))) {
+                           for (std::size_t i = 0; i < (n ? n : 1); ++i)
+                             out += "\\x" + Hex(static_cast<unsigned char>(text[at + i]), 2);
+                         } else {
+                           out.append(text, at, n);
+                         }
+                       });
 }
 
 } // namespace gig::plot
