@@ -7,33 +7,20 @@ namespace gig {
 namespace {
 
 // The same solver, of the same family, checking the flag before every solve.
-class StoppableConic : public ConicSolver {
+// Made only for a solver of `Family` (StoppableSolver asks Family()).
+template <typename Family, typename Program, typename Result>
+class Stoppable : public Family {
  public:
-  StoppableConic(std::shared_ptr<Solver> inner, const StopFlag* flag)
-      : holder_(std::move(inner)), inner_(AsConic(*holder_)), flag_(flag) {}
-  SolveResult Solve(const ConvexProgram& program) override {
+  Stoppable(std::shared_ptr<Solver> inner, const StopFlag* flag)
+      : holder_(std::move(inner)), inner_(dynamic_cast<Family&>(*holder_)), flag_(flag) {}
+  Result Solve(const Program& program) override {
     ThrowIfStopRequested(flag_);
     return inner_.Solve(program);
   }
 
  private:
   std::shared_ptr<Solver> holder_;
-  ConicSolver& inner_;
-  const StopFlag* flag_;
-};
-
-class StoppableNonlinear : public NonlinearSolver {
- public:
-  StoppableNonlinear(std::shared_ptr<Solver> inner, const StopFlag* flag)
-      : holder_(std::move(inner)), inner_(AsNonlinear(*holder_)), flag_(flag) {}
-  NonlinearResult Solve(const NonlinearProgram& program) override {
-    ThrowIfStopRequested(flag_);
-    return inner_.Solve(program);
-  }
-
- private:
-  std::shared_ptr<Solver> holder_;
-  NonlinearSolver& inner_;
+  Family& inner_;
   const StopFlag* flag_;
 };
 
@@ -52,8 +39,10 @@ void ThrowIfStopRequested(const StopFlag* flag) {
 std::shared_ptr<Solver> StoppableSolver(std::shared_ptr<Solver> solver, const StopFlag* flag) {
   if (flag == nullptr) return solver;
   if (solver->Family() == ProgramClass::kConic)
-    return std::make_shared<StoppableConic>(std::move(solver), flag);
-  return std::make_shared<StoppableNonlinear>(std::move(solver), flag);
+    return std::make_shared<Stoppable<ConicSolver, ConvexProgram, SolveResult>>(std::move(solver),
+                                                                               flag);
+  return std::make_shared<Stoppable<NonlinearSolver, NonlinearProgram, NonlinearResult>>(
+      std::move(solver), flag);
 }
 
 }  // namespace gig
