@@ -61,6 +61,8 @@ if(TARGET gig_integration_tests AND TARGET gig_finite_plugins)
   # independent truths with gig_finite.
   add_dependencies(gig_integration_tests gig_finite_plugins)
   target_link_libraries(gig_integration_tests PRIVATE gig_finite)
+  # The brute-force truth the finite unit tests use too.
+  target_include_directories(gig_integration_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/unit/finite)
 endif()
 if(TARGET gig_csdp_impl AND TARGET gig_ipopt_impl)
   # CSDP, SDPA and Ipopt, linked and as plugins, from several threads (also

@@ -17,8 +17,8 @@
 #include "gig/finite/equilibrium_enumeration.h"
 #include "gig/finite/game_generators.h"
 #include "gig/finite/learning_dynamics.h"
-#include "gig/finite/polytope_vertices.h"
 #include "gig/finite/textbook_games.h"
+#include "commitment_brute_force.h"
 #include "run_helpers.h"
 
 namespace gig::testing {
@@ -155,27 +155,6 @@ TEST(FiniteExamples, CommitmentBeatsNash) {
   }
 }
 
-// The leader's best value under commitment by brute force: for each reply j
-// the best vertex of {x ∈ simplex : j is a best reply to x}.
-double BruteForceCommitmentValue(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) {
-  const int m = static_cast<int>(a.rows()), n = static_cast<int>(a.cols());
-  double best = -std::numeric_limits<double>::infinity();
-  for (int j = 0; j < n; ++j) {
-    Eigen::MatrixXd g(n - 1 + m + 2, m);
-    Eigen::VectorXd h = Eigen::VectorXd::Zero(g.rows());
-    int r = 0;
-    for (int k = 0; k < n; ++k)
-      if (k != j) g.row(r++) = (b.col(k) - b.col(j)).transpose();
-    g.middleRows(r, m) = -Eigen::MatrixXd::Identity(m, m);
-    r += m;
-    g.row(r) = Eigen::RowVectorXd::Ones(m);
-    h[r++] = 1;
-    g.row(r) = -Eigen::RowVectorXd::Ones(m);
-    h[r++] = -1;
-    for (const auto& v : finite::EnumerateVertices(g, h)) best = std::max(best, v.point.dot(a.col(j)));
-  }
-  return best;
-}
 
 // Generated games, the row player leading and the column player leading
 // (its payoffs transposed): the recorded commitment value equals the brute
@@ -197,8 +176,9 @@ TEST(FiniteExamples, CommitmentOnGeneratedGamesEqualsBruteForce) {
       ExpectNoFailures(r);
       const finite::NormalFormGame g = finite::RandomIntegerGame({3, 4}, 1, 9, seed);
       const Eigen::MatrixXd a = g.RowPayoffs(), b = g.ColumnPayoffs();
-      const double expected = leader == "row" ? BruteForceCommitmentValue(a, b)
-                                              : BruteForceCommitmentValue(b.transpose(), a.transpose());
+      const double expected =
+          leader == "row" ? finite::testing::BruteForceCommitmentValue(a, b)
+                          : finite::testing::BruteForceCommitmentValue(b.transpose(), a.transpose());
       EXPECT_NEAR(r.result["steps"][1]["moves"][0]["value"].get<double>(), expected, 1e-7);
       EXPECT_NEAR(r.result["steps"][1]["follower_value"].get<double>(), expected, 1e-7);
     }
