@@ -79,6 +79,9 @@ function(gig_add_plugin)
       set(indexer gig_plugin_index)
       add_dependencies(${P_NAME} gig_plugin_index)
     endif()
+    # The index is written when the library is linked: link again when the
+    # tool changes (a new index format), so that no index is left stale.
+    set_property(TARGET ${P_NAME} APPEND PROPERTY LINK_DEPENDS $<TARGET_FILE:${indexer}>)
     add_custom_command(TARGET ${P_NAME} POST_BUILD
       COMMAND $<TARGET_FILE:${indexer}> $<TARGET_FILE:${P_NAME}>
       COMMENT "Writing the plugin index of ${P_NAME}"
