@@ -7,6 +7,7 @@
 #include "gig/event.h"
 #include "gig/follower.h"
 #include "gig/game.h"
+#include "gig/generator.h"
 #include "gig/interface_version.h"
 #include "gig/player.h"
 #include "gig/plugin_object.h"
@@ -112,5 +113,6 @@ SubgameConcept::~SubgameConcept() = default;
 RunObserver::~RunObserver() = default;
 DynamicsConcept::~DynamicsConcept() = default;
 Event::~Event() = default;
+Generator::~Generator() = default;
 
 }  // namespace gig

@@ -18,9 +18,10 @@ inline constexpr int kFollower = 3;  // follower.h, attacker.h
 inline constexpr int kSolver = 3;    // solver.h, convex_program.h, nonlinear_program.h
 inline constexpr int kConcept = 3;   // concept.h
 inline constexpr int kEvent = 3;     // event.h
+inline constexpr int kGenerator = 1; // generator.h
 
 // The framework's version of a framework kind's interface ("game", "player",
-// "follower", "solver", "concept", "event"); 0 for a family's own kind, whose
+// "follower", "solver", "concept", "event", "generator"); 0 for a family's own kind, whose
 // version its family's header states.
 // Inline: a plugin stamps the versions it was compiled against (plugin.h).
 constexpr int Of(std::string_view kind) {
@@ -30,6 +31,7 @@ constexpr int Of(std::string_view kind) {
   if (kind == "solver") return kSolver;
   if (kind == "concept") return kConcept;
   if (kind == "event") return kEvent;
+  if (kind == "generator") return kGenerator;
   return 0;
 }
 

@@ -37,6 +37,7 @@ inline constexpr const char* kFollower = "follower";
 inline constexpr const char* kSolver = "solver";
 inline constexpr const char* kConcept = "concept";
 inline constexpr const char* kEvent = "event";
+inline constexpr const char* kGenerator = "generator";
 }  // namespace kind
 
 // What a factory receives: its validated parameters, the game it belongs to
