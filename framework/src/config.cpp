@@ -7,6 +7,8 @@
 #include <cerrno>
 #include <charconv>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -270,9 +272,50 @@ void ApplyOverride(Document& doc, const std::string& assignment) {
   }
 }
 
+namespace {
+
+// Whether a plain scalar with this text would read back as something other
+// than a string (null, a boolean, a number).
+bool ReadsAsNonString(const std::string& s) {
+  return IsNullText(s) || internal::ParseBool(s) || internal::ParseInteger(s) ||
+         internal::ParseNumber(s);
+}
+
+// Emits `node` as Styled() shapes it, but keeps a string a string: yaml-cpp
+// drops the "!" tag of a quoted scalar, so "1" would come back as a number.
+void EmitStyled(YAML::Emitter& out, const YAML::Node& node) {
+  switch (node.Type()) {
+    case YAML::NodeType::Scalar:
+      if (node.Tag() == "!" && ReadsAsNonString(node.Scalar()))
+        out << YAML::DoubleQuoted << node.Scalar();
+      else
+        out << node.Scalar();
+      return;
+    case YAML::NodeType::Sequence:
+      out << (node.Style() == YAML::EmitterStyle::Flow ? YAML::Flow : YAML::Block) << YAML::BeginSeq;
+      for (const auto& item : node) EmitStyled(out, item);
+      out << YAML::EndSeq;
+      return;
+    case YAML::NodeType::Map:
+      out << YAML::Block << YAML::BeginMap;
+      for (const auto& kv : node) {
+        out << YAML::Key;
+        EmitStyled(out, kv.first);
+        out << YAML::Value;
+        EmitStyled(out, kv.second);
+      }
+      out << YAML::EndMap;
+      return;
+    default:
+      out << YAML::Null;
+  }
+}
+
+}  // namespace
+
 std::string EmitYaml(const YAML::Node& node) {
   YAML::Emitter out;  // (a global Block format would override the node styles)
-  out << Styled(node);
+  EmitStyled(out, Styled(node));
   std::string text = out.c_str();
   if (!text.empty() && text.back() != '\n') text += '\n';
   return text;
@@ -315,6 +358,56 @@ nlohmann::ordered_json ToJson(const YAML::Node& node) {
     }
   }
   return nullptr;
+}
+
+namespace {
+
+// The shortest text that reads back as `d`, with a decimal point when it is
+// integral so that it reads back as a double, not an int.
+std::string DoubleText(double d) {
+  char buf[40];
+  for (int precision = 15; precision <= 17; ++precision) {
+    std::snprintf(buf, sizeof buf, "%.*g", precision, d);
+    if (std::strtod(buf, nullptr) == d) break;
+  }
+  std::string text = buf;
+  if (text.find_first_of(".eEn") == std::string::npos) text += ".0";  // n: nan, inf
+  return text;
+}
+
+}  // namespace
+
+YAML::Node FromJson(const nlohmann::ordered_json& json) {
+  switch (json.type()) {
+    case nlohmann::ordered_json::value_t::null:
+    case nlohmann::ordered_json::value_t::discarded:
+      return YAML::Node(YAML::NodeType::Null);
+    case nlohmann::ordered_json::value_t::boolean:
+      return YAML::Node(json.get<bool>() ? "true" : "false");
+    case nlohmann::ordered_json::value_t::number_integer:
+      return YAML::Node(std::to_string(json.get<long long>()));
+    case nlohmann::ordered_json::value_t::number_unsigned:
+      return YAML::Node(std::to_string(json.get<unsigned long long>()));
+    case nlohmann::ordered_json::value_t::number_float:
+      return YAML::Node(DoubleText(json.get<double>()));
+    case nlohmann::ordered_json::value_t::string:
+    case nlohmann::ordered_json::value_t::binary: {
+      YAML::Node node(json.is_string() ? json.get<std::string>() : json.dump());
+      node.SetTag("!");  // a string, whatever it looks like
+      return node;
+    }
+    case nlohmann::ordered_json::value_t::array: {
+      YAML::Node node(YAML::NodeType::Sequence);
+      for (const auto& item : json) node.push_back(FromJson(item));
+      return node;
+    }
+    case nlohmann::ordered_json::value_t::object: {
+      YAML::Node node(YAML::NodeType::Map);
+      for (const auto& [key, value] : json.items()) node[key] = FromJson(value);
+      return node;
+    }
+  }
+  return YAML::Node(YAML::NodeType::Null);
 }
 
 }  // namespace gig

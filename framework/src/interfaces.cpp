@@ -12,6 +12,7 @@
 #include "gig/player.h"
 #include "gig/plugin_object.h"
 #include "gig/solver.h"
+#include "gig/team_composition.h"
 
 namespace gig {
 
@@ -113,6 +114,7 @@ SubgameConcept::~SubgameConcept() = default;
 RunObserver::~RunObserver() = default;
 DynamicsConcept::~DynamicsConcept() = default;
 Event::~Event() = default;
+TeamComposition::~TeamComposition() = default;
 Generator::~Generator() = default;
 
 }  // namespace gig

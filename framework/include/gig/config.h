@@ -79,4 +79,9 @@ std::string EmitYaml(const YAML::Node& node);
 // quoted scalars stay strings. Map key order is preserved.
 nlohmann::ordered_json ToJson(const YAML::Node& node);
 
+// The inverse of ToJson: strings become quoted scalars (so "1" stays a
+// string), numbers plain scalars that read back as the same double, null an
+// empty node. ToJson(FromJson(j)) == j for every j without NaN or infinity.
+YAML::Node FromJson(const nlohmann::ordered_json& json);
+
 }  // namespace gig

@@ -328,5 +328,20 @@ TEST(ToJson, NodesBuiltInCode) {
   EXPECT_TRUE(ToJson(YAML::Node()).is_null());
 }
 
+TEST(FromJson, ReadsBackAsTheSameJsonWithItsTypes) {
+  const auto j = nlohmann::ordered_json::parse(R"({
+    "zeta": 1, "alpha": [0.1, 2.0, -3.5e-300, 1e300, 0.30000000000000004],
+    "strings": ["1", "true", "null", "~", "", "a: b", "- x", "#c", "[1]"],
+    "flags": [true, false], "nothing": null, "big": 9007199254740993,
+    "nested": {"b": {"c": [[1, 2], {"d": "e"}]}}, "empty": [], "none": {}
+  })");
+  const nlohmann::ordered_json back = ToJson(FromJson(j));
+  EXPECT_EQ(back, j);
+  EXPECT_EQ(back.dump(), j.dump());  // types and key order too (2.0 stays a double)
+  // Through text as well, the way a generated config is saved and read.
+  const Document doc = LoadDocumentString(EmitYaml(FromJson(j)), "<emitted>");
+  EXPECT_EQ(ToJson(doc.root).dump(), j.dump());
+}
+
 }  // namespace
 }  // namespace gig

@@ -18,10 +18,11 @@
 #include "gig/mas/state.h"
 #include "gig/params.h"
 #include "gig/plugin.h"
+#include "gig/team_composition.h"
 
 namespace gig::mas {
 
-class GIG_API MasGame : public Game, public ControlNotes {
+class GIG_API MasGame : public Game, public ControlNotes, public TeamComposition {
  public:
   explicit MasGame(std::shared_ptr<const Model> model) : model_(std::move(model)) {}
 
@@ -37,6 +38,10 @@ class GIG_API MasGame : public Game, public ControlNotes {
   // One note per layer with robots no player controls (they stay fixed).
   std::vector<std::string> UncontrolledNotes(
       const std::vector<std::string>& controlled) const override;
+  // The team of `gig designs`: one player controlling every robot the
+  // players control, at the shortest of their periods; every other key
+  // (plugin, max_move, formulation, anticipates, ...) must agree.
+  Json TeamPlayer(const std::vector<Json>& players) const override;
 
   const Model& model() const { return *model_; }
   std::shared_ptr<const Model> shared_model() const { return model_; }
