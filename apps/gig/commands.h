@@ -21,5 +21,6 @@ int PluginsCommand(const std::vector<std::string>& args);
 int PlotCommand(const std::vector<std::string>& args);
 int ReportCommand(const std::vector<std::string>& args);
 int DesignsCommand(const std::vector<std::string>& args);
+int ExploreCommand(const std::vector<std::string>& args);
 
 }  // namespace gig::app

@@ -17,6 +17,7 @@ Commands:
   plot RUN.json      draw a run's figures (SVG, PNG, GIF) with gnuplot
   report RUN.json    write a run's self-contained HTML report
   designs [FILE]     compare the secure, naive and team designs of a game
+  explore [FILE]     find the equilibria reached from perturbed starts, with their basins
 
 Run `gig <command> --help` for a command's options.
 Plugins are searched in the build tree, the install prefix, and GIG_PLUGIN_PATH.
@@ -41,6 +42,7 @@ int main(int argc, char** argv) {
   if (command == "plot") return gig::app::PlotCommand(args);
   if (command == "report") return gig::app::ReportCommand(args);
   if (command == "designs") return gig::app::DesignsCommand(args);
+  if (command == "explore") return gig::app::ExploreCommand(args);
   std::cerr << "gig: unknown command '" << command << "'\n\n" << kUsage;
   return gig::app::kExitBadInput;
 }

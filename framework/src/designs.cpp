@@ -157,6 +157,7 @@ DesignsReport RunDesigns(const Registry& registry, const Document& document,
       secure_attacked - get("naive", "value_under_attack"), "");
   result["measures"] = measures;
   result["complete"] = report.complete;
+  if (report.stopped_by != 0) result["stopped_by"] = report.stopped_by;
 
   if (!options.output_dir.empty())
     WriteFileAtomically((std::filesystem::path(options.output_dir) / "designs.json").string(),

@@ -5,6 +5,7 @@
 #include "gig/concept.h"
 #include "gig/error.h"
 #include "gig/event.h"
+#include "gig/exploration.h"
 #include "gig/follower.h"
 #include "gig/game.h"
 #include "gig/generator.h"
@@ -115,6 +116,7 @@ RunObserver::~RunObserver() = default;
 DynamicsConcept::~DynamicsConcept() = default;
 Event::~Event() = default;
 TeamComposition::~TeamComposition() = default;
+Exploration::~Exploration() = default;
 Generator::~Generator() = default;
 
 }  // namespace gig

@@ -18,11 +18,15 @@
 #include "gig/mas/state.h"
 #include "gig/params.h"
 #include "gig/plugin.h"
+#include "gig/exploration.h"
 #include "gig/team_composition.h"
 
 namespace gig::mas {
 
-class GIG_API MasGame : public Game, public ControlNotes, public TeamComposition {
+class GIG_API MasGame : public Game,
+                        public ControlNotes,
+                        public TeamComposition,
+                        public Exploration {
  public:
   explicit MasGame(std::shared_ptr<const Model> model) : model_(std::move(model)) {}
 
@@ -42,6 +46,13 @@ class GIG_API MasGame : public Game, public ControlNotes, public TeamComposition
   // players control, at the shortest of their periods; every other key
   // (plugin, max_move, formulation, anticipates, ...) must agree.
   Json TeamPlayer(const std::vector<Json>& players) const override;
+  // `gig explore`: each robot's start moved within a disc of radius `scale`
+  // in its layer's plane, keeping every minimum distance the start kept;
+  // final states compared after the rigid motion of the plane (translation,
+  // rotation, reflection) that aligns them best, robots matched by id.
+  Json PerturbedModel(const Json& model, std::uint64_t seed, double scale) const override;
+  double DistanceModuloSymmetry(const Json& step_a, const Json& step_b) const override;
+  std::string Symmetries() const override;
 
   const Model& model() const { return *model_; }
   std::shared_ptr<const Model> shared_model() const { return model_; }
