@@ -14,11 +14,39 @@ add_library(gig_plot STATIC
 target_include_directories(gig_plot PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/gig)
 target_link_libraries(gig_plot PUBLIC gig::framework nlohmann_json::nlohmann_json)
 
-add_executable(gig gig/main.cpp gig/cmd_run.cpp gig/cmd_plugins.cpp gig/config_snippet.cpp
+# Sweeps (gig sweep): the sweep file, its points, running one, the tables and
+# statistics. A library, so that tests drive it without the command line.
+add_library(gig_sweep STATIC
+  gig/sweep/sweep_file.cpp gig/sweep/sweep_plan.cpp gig/sweep/point_run.cpp gig/sweep/sweep_stats.cpp
+  gig/sweep/sweep_table.cpp gig/sweep/sweep_session.cpp gig/sweep/launch.cpp)
+target_include_directories(gig_sweep PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/gig/sweep)
+target_link_libraries(gig_sweep PUBLIC gig::framework nlohmann_json::nlohmann_json Boost::headers)
+target_compile_definitions(gig_sweep PRIVATE GIG_APP_VERSION="${PROJECT_VERSION}")
+
+# `mpirun -np K gig sweep`: optional. Without Boost.MPI and MPI, gig sweeps
+# in one process (and says so when started by mpirun).
+option(GIG_WITH_MPI "build gig sweep's MPI ranks when Boost.MPI and MPI are found" ON)
+set(GIG_MPI_FOUND OFF)
+if(GIG_WITH_MPI)
+  find_package(MPI COMPONENTS CXX QUIET)
+  find_package(Boost 1.74 QUIET COMPONENTS mpi serialization)
+  if(MPI_CXX_FOUND AND TARGET Boost::mpi)
+    set(GIG_MPI_FOUND ON)
+  endif()
+endif()
+message(STATUS "gig sweep over MPI ranks: ${GIG_MPI_FOUND}")
+set(GIG_MPI_FOUND ${GIG_MPI_FOUND} PARENT_SCOPE)
+
+add_executable(gig gig/main.cpp gig/cmd_run.cpp gig/cmd_sweep.cpp gig/stop_signals.cpp gig/cmd_plugins.cpp gig/config_snippet.cpp
   gig/cmd_plot.cpp gig/cmd_report.cpp gig/plot_options.cpp gig/progress.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/embedded_case1.cpp)
 target_include_directories(gig PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/gig)
-target_link_libraries(gig PRIVATE gig::framework gig_plot Boost::program_options)
+target_link_libraries(gig PRIVATE gig::framework gig_plot gig_sweep Boost::program_options)
+if(GIG_MPI_FOUND)
+  target_sources(gig PRIVATE gig/sweep/sweep_mpi.cpp)
+  target_link_libraries(gig PRIVATE Boost::mpi Boost::serialization MPI::MPI_CXX)
+  target_compile_definitions(gig PRIVATE GIG_HAVE_MPI=1)
+endif()
 target_compile_definitions(gig PRIVATE GIG_APP_VERSION="${PROJECT_VERSION}")
 # The plugins are loaded at run time, but `gig run` needs them built.
 add_dependencies(gig gig_csdp gig_sdpa gig_auto gig_concepts gig_mas_connectivity gig_jamming gig_events)

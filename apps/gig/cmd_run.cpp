@@ -10,6 +10,7 @@
 #include "commands.h"
 #include "gig/engine.h"
 #include "progress.h"
+#include "stop_signals.h"
 #include "gig/config.h"
 #include "gig/error.h"
 #include "gig/registry.h"
@@ -23,31 +24,6 @@ namespace po = boost::program_options;
 namespace gig::app {
 
 namespace {
-
-// Set by the first SIGINT or SIGTERM: the run stops after the solve under
-// way and writes what it recorded. A second one ends the process at once.
-StopFlag g_stop{0};
-
-extern "C" void OnStopSignal(int signal) {
-  int none = 0;
-  if (!g_stop.compare_exchange_strong(none, signal)) {
-    std::signal(signal, SIG_DFL);
-    std::raise(signal);
-  }
-}
-
-void CatchStopSignals() {
-  struct sigaction action = {};
-  action.sa_handler = OnStopSignal;
-  // One handler at a time: of two signals, the second is the second.
-  sigemptyset(&action.sa_mask);
-  sigaddset(&action.sa_mask, SIGINT);
-  sigaddset(&action.sa_mask, SIGTERM);
-  action.sa_flags = SA_RESTART;
-  for (int signal : {SIGINT, SIGTERM}) sigaction(signal, &action, nullptr);
-}
-
-const char* SignalName(int signal) { return signal == SIGINT ? "SIGINT" : signal == SIGTERM ? "SIGTERM" : "a signal"; }
 
 // One line per realised event: what it hit and its resilience figures.
 void PrintEvents(const Json& events, const std::string& value, const std::string& outcome) {
@@ -193,7 +169,7 @@ int RunCommand(const std::vector<std::string>& args) {
     options.on_language = [&progress](const GameLanguage& l) {
       progress.set_value_symbol(l.value_symbol);
     };
-    options.stop = &g_stop;
+    options.stop = &StopRequest();
     CatchStopSignals();
     RunReport report;
     if (resuming) {

@@ -1,7 +1,8 @@
 // The subcommands of the gig program. Each returns the process exit status:
 // 0 success, 2 bad input (config, arguments, output folder), 3 the run
 // finished with solver failures, 1 any other error, 128 + n stopped by
-// signal n (SIGINT 130, SIGTERM 143; see docs/reliability.md).
+// signal n (SIGINT 130, SIGTERM 143; see docs/reliability.md); `gig sweep`
+// also 4: some points failed (the others ran).
 #pragma once
 
 #include <string>
@@ -13,10 +14,12 @@ inline constexpr int kExitOk = 0;
 inline constexpr int kExitError = 1;
 inline constexpr int kExitBadInput = 2;
 inline constexpr int kExitSolverFailures = 3;
+inline constexpr int kExitSomePointsFailed = 4;
 
 extern const char* const kEmbeddedCase1;
 
 int RunCommand(const std::vector<std::string>& args);
+int SweepCommand(const std::vector<std::string>& args);
 int PluginsCommand(const std::vector<std::string>& args);
 int PlotCommand(const std::vector<std::string>& args);
 int ReportCommand(const std::vector<std::string>& args);

@@ -13,6 +13,7 @@ Usage: gig <command> [options]
 
 Commands:
   run [FILE]         run a composed game (default: the paper's case 1, embedded)
+  sweep SWEEP.yaml   run every point of a sweep (grids, seeds) into one folder; under mpirun, over its ranks
   plugins [NAME]     list the plugins found, or show one plugin's parameters
   plot RUN.json      draw a run's figures (SVG, PNG, GIF) with gnuplot
   report RUN.json    write a run's self-contained HTML report
@@ -36,6 +37,7 @@ int main(int argc, char** argv) {
   const std::string command = args[0];
   args.erase(args.begin());
   if (command == "run") return gig::app::RunCommand(args);
+  if (command == "sweep") return gig::app::SweepCommand(args);
   if (command == "plugins") return gig::app::PluginsCommand(args);
   if (command == "plot") return gig::app::PlotCommand(args);
   if (command == "report") return gig::app::ReportCommand(args);

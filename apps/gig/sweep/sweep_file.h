@@ -1,0 +1,54 @@
+// A sweep file (`gig sweep SWEEP.yaml`): which config the points start from
+// (a base config file or a generator), its axes and how they combine, and
+// what to aggregate. Read and checked here; every problem is a ConfigError
+// naming the sweep file, the line and the key path (`set.game.players[0].max_move[2]`).
+#pragma once
+
+#include <yaml-cpp/yaml.h>
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "gig/game.h"
+#include "gig/params.h"
+
+namespace gig::sweep {
+
+// The most points one sweep may have (product grids grow fast).
+inline constexpr std::size_t kMaxPoints = 100000;
+
+struct Axis {
+  enum class Kind { kSet, kSeed, kRepeat };
+  Kind kind = Kind::kSet;
+  std::string name;   // its column: the config path, "seed" or "repeat"
+  std::string path;   // the config path it sets ("" for a generator's seed and for repeat)
+  std::vector<YAML::Node> values;  // as written (seeds and repeats: integers)
+  std::vector<int> lines;          // the line of each value in the sweep file (-1: none)
+  std::string where;               // its key path in the sweep file
+  int line = -1;
+};
+
+struct SweepFile {
+  std::string file;           // the sweep file as given
+  std::string config;         // the base config, resolved against the sweep file's folder ("" with a generator)
+  YAML::Node generator;       // the generator section ({plugin: ..., ...}); null with a base config
+  int generator_line = -1;
+  std::vector<Axis> axes;     // set axes in file order, then seeds, then repeat (when > 1)
+  bool zip = false;           // combine: zip (else product)
+  int repeat = 1;
+  std::vector<std::string> group_by;  // axis names
+  std::vector<std::string> metrics;   // row metrics aggregated
+  Json as_run;                // the sweep file as read, defaults filled in
+};
+
+// The metrics a row records (sweep.csv's columns after the axes).
+const std::vector<std::string>& RowMetrics();
+
+// The schema of a sweep file's top level (also what docs/config.md documents).
+Schema SweepSchema();
+
+// Reads and checks `path`. Throws ConfigError (exit status 2).
+SweepFile LoadSweepFile(const std::string& path);
+
+}  // namespace gig::sweep

@@ -1,0 +1,138 @@
+#include "sweep_plan.h"
+
+#include <filesystem>
+
+#include "gig/engine.h"
+#include "gig/fnv1a.h"
+#include "gig/slot.h"
+
+namespace gig::sweep {
+
+namespace {
+
+std::string Padded(std::size_t value, std::size_t width) {
+  std::string s = std::to_string(value);
+  return std::string(s.size() < width ? width - s.size() : 0, '0') + s;
+}
+
+// The value as --set reads it: YAML in flow style.
+std::string FlowText(const YAML::Node& node) {
+  YAML::Emitter out;
+  out << YAML::Flow << node;
+  return out.c_str();
+}
+
+// `inner` (a path in the config) is `axis` or lies under it, or the other way round.
+bool Related(const std::string& inner, const std::string& axis) {
+  if (axis.empty() || inner.empty()) return false;
+  auto under = [](const std::string& a, const std::string& b) {
+    return a.size() > b.size() && a.compare(0, b.size(), b) == 0 && (a[b.size()] == '.' || a[b.size()] == '[');
+  };
+  return inner == axis || under(inner, axis) || under(axis, inner);
+}
+
+}  // namespace
+
+SweepPlan MakePlan(SweepFile file) {
+  SweepPlan plan;
+  plan.file = std::move(file);
+  const auto& axes = plan.file.axes;
+  // Combinations of the set and seed axes; repeat (last, when present) is innermost.
+  std::vector<std::vector<std::size_t>> combos{{}};
+  for (const auto& axis : axes) {
+    std::vector<std::vector<std::size_t>> next;
+    const bool zipped = plan.file.zip && axis.kind != Axis::Kind::kRepeat;
+    if (zipped && !combos.front().empty()) {
+      next = combos;
+      for (std::size_t i = 0; i < next.size(); ++i) next[i].push_back(i);
+    } else {
+      for (const auto& c : combos)
+        for (std::size_t v = 0; v < axis.values.size(); ++v) {
+          next.push_back(c);
+          next.back().push_back(v);
+        }
+    }
+    combos = std::move(next);
+  }
+  const std::size_t width = std::max<std::size_t>(4, std::to_string(combos.size() - 1).size());
+  for (std::size_t i = 0; i < combos.size(); ++i) {
+    Point p;
+    p.index = i;
+    p.value = combos[i];
+    p.axes = Json::object();
+    for (std::size_t a = 0; a < axes.size(); ++a) p.axes[axes[a].name] = ToJson(axes[a].values[p.value[a]]);
+    p.id = "p" + Padded(i, width) + "-" + Fnv1a64Hex(p.axes.dump()).substr(0, 8);
+    plan.points.push_back(std::move(p));
+  }
+  return plan;
+}
+
+PointMaker::PointMaker(const SweepPlan& plan, const Registry& registry) : plan_(plan) {
+  const SweepFile& f = plan.file;
+  if (!f.config.empty()) {
+    base_ = LoadDocumentFile(f.config);
+  } else {
+    const SlotSection slot = ValidateSlot(registry, Generator::kKind, f.generator, "generator", SourceInfo{f.file});
+    generator_ = CreateFromSlot<Generator>(registry, Generator::kKind, slot, nullptr);
+  }
+}
+
+Document PointMaker::Make(const Point& point) const {
+  const SweepFile& f = plan_.file;
+  Document doc;
+  if (generator_) {
+    std::uint64_t seed = 0;
+    for (std::size_t a = 0; a < f.axes.size(); ++a)
+      if (f.axes[a].kind == Axis::Kind::kSeed) seed = f.axes[a].values[point.value[a]].as<std::uint64_t>();
+    const std::string name = "<generator " + f.generator["plugin"].Scalar() + ", seed " + std::to_string(seed) + ">";
+    Json generated;
+    try {
+      generated = generator_->Generate(seed);
+    } catch (const ConfigError& e) {
+      throw ConfigError("generator", "seed " + std::to_string(seed) + ": " + e.what(), f.generator_line, f.file);
+    }
+    doc = LoadDocumentString(generated.dump(), name);
+  } else {
+    doc = Document(YAML::Clone(base_.root), base_.source);
+  }
+  for (std::size_t a = 0; a < f.axes.size(); ++a) {
+    const Axis& axis = f.axes[a];
+    if (axis.path.empty()) continue;
+    const std::size_t k = point.value[a];
+    try {
+      ApplyOverride(doc, axis.path + "=" + FlowText(axis.values[k]));
+    } catch (const ConfigError& e) {
+      // e's path is "--set <assignment>"; its message says what is wrong.
+      throw ConfigError(axis.where + "[" + std::to_string(k) + "]", e.message(), axis.lines[k], f.file);
+    }
+  }
+  return doc;
+}
+
+std::string ConfigHash(const Json& config_as_run) { return Fnv1a64Hex(config_as_run.dump()); }
+
+std::vector<CheckedPoint> CheckPoints(const SweepPlan& plan, const PointMaker& maker, const Registry& registry) {
+  std::vector<CheckedPoint> out;
+  out.reserve(plan.points.size());
+  const auto& axes = plan.file.axes;
+  for (const Point& p : plan.points) {
+    const Document doc = maker.Make(p);
+    try {
+      Composition c = Compose(registry, doc);
+      out.push_back({ConfigHash(c.config), std::move(c.config), std::move(c.plugins)});
+    } catch (const ConfigError& e) {
+      for (std::size_t a = 0; a < axes.size(); ++a) {
+        if (!Related(e.path(), axes[a].path)) continue;
+        const std::size_t k = p.value[a];
+        throw ConfigError(axes[a].where + "[" + std::to_string(k) + "]",
+                          "value " + FlowText(axes[a].values[k]) + ": " + e.path() + ": " + e.message(),
+                          axes[a].lines[k], plan.file.file);
+      }
+      throw ConfigError(e.path(), "point " + p.id + " " + p.axes.dump() + ": " + e.message(), e.line(),
+                        e.file().empty() ? plan.file.file : e.file());
+    }
+  }
+  return out;
+}
+
+}  // namespace gig::sweep

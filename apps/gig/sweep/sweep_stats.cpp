@@ -1,0 +1,136 @@
+#include "sweep_stats.h"
+
+#include <algorithm>
+#include <boost/math/distributions/students_t.hpp>
+#include <charconv>
+#include <cmath>
+#include <map>
+
+#include "point_run.h"
+#include "sweep_table.h"
+
+namespace gig::sweep {
+
+namespace {
+
+std::string Shortest(double v) {
+  char buffer[64];
+  auto r = std::to_chars(buffer, buffer + sizeof buffer, v, std::chars_format::general, 6);
+  return std::string(buffer, r.ptr);
+}
+
+std::string Opt(const std::optional<double>& v) { return v ? Shortest(*v) : ""; }
+
+}  // namespace
+
+double StudentT975(int df) {
+  const boost::math::students_t_distribution<double> t(df);
+  return boost::math::quantile(boost::math::complement(t, 0.025));
+}
+
+std::vector<Statistic> Aggregate(const SweepFile& file, const std::vector<Json>& rows) {
+  std::vector<Json> groups;
+  std::map<std::string, std::size_t> group_of;
+  std::vector<std::vector<const Json*>> members;
+  for (const Json& row : rows) {
+    Json g = Json::object();
+    for (const auto& axis : file.group_by) g[axis] = row["axes"][axis];
+    const auto [it, fresh] = group_of.emplace(g.dump(), groups.size());
+    if (fresh) {
+      groups.push_back(g);
+      members.emplace_back();
+    }
+    if (IsFinished(row.value("status", ""))) members[it->second].push_back(&row);
+  }
+  std::vector<Statistic> out;
+  for (std::size_t g = 0; g < groups.size(); ++g) {
+    for (const auto& metric : file.metrics) {
+      Statistic s;
+      s.group = groups[g];
+      s.metric = metric;
+      std::vector<double> xs;
+      for (const Json* row : members[g])
+        if ((*row)[metric].is_number()) xs.push_back((*row)[metric].get<double>());
+      s.n = xs.size();
+      if (!xs.empty()) {
+        double sum = 0;
+        for (double x : xs) sum += x;
+        const double mean = sum / static_cast<double>(xs.size());
+        s.mean = mean;
+        std::sort(xs.begin(), xs.end());
+        const std::size_t h = xs.size() / 2;
+        s.median = xs.size() % 2 ? xs[h] : (xs[h - 1] + xs[h]) / 2;
+        if (xs.size() >= 2) {
+          double ss = 0;
+          for (double x : xs) ss += (x - mean) * (x - mean);
+          const double sd = std::sqrt(ss / static_cast<double>(xs.size() - 1));
+          const double half = StudentT975(static_cast<int>(xs.size()) - 1) * sd / std::sqrt(static_cast<double>(xs.size()));
+          s.stddev = sd;
+          s.low = mean - half;
+          s.high = mean + half;
+        }
+      }
+      out.push_back(std::move(s));
+    }
+  }
+  return out;
+}
+
+std::string SummaryCsv(const SweepFile& file, const std::vector<Statistic>& stats) {
+  std::vector<std::string> header = file.group_by;
+  for (const char* c : {"metric", "n", "mean", "median", "std", "ci95_low", "ci95_high", "interval"}) header.push_back(c);
+  std::string out = CsvLine(header);
+  for (const auto& s : stats) {
+    std::vector<std::string> cells;
+    for (const auto& axis : file.group_by) cells.push_back(CellText(s.group[axis]));
+    cells.push_back(s.metric);
+    cells.push_back(std::to_string(s.n));
+    for (const auto& v : {s.mean, s.median, s.stddev, s.low, s.high}) cells.push_back(Opt(v));
+    // The method and its sample size, only where there is an interval.
+    cells.push_back(s.low ? std::string(kIntervalMethod) + ", n=" + std::to_string(s.n) : "");
+    out += CsvLine(cells);
+  }
+  return out;
+}
+
+std::string SummaryTable(const SweepFile& file, const std::vector<Statistic>& stats) {
+  std::vector<std::vector<std::string>> lines;
+  std::vector<std::string> header = file.group_by;
+  for (const char* c : {"metric", "n", "mean", "median", "std", "95% interval (student-t)"}) header.push_back(c);
+  lines.push_back(header);
+  for (const auto& s : stats) {
+    std::vector<std::string> cells;
+    for (const auto& axis : file.group_by) cells.push_back(CellText(s.group[axis]));
+    cells.push_back(s.metric);
+    cells.push_back(std::to_string(s.n));
+    cells.push_back(s.mean ? Shortest(*s.mean) : "-");
+    cells.push_back(s.median ? Shortest(*s.median) : "-");
+    cells.push_back(s.stddev ? Shortest(*s.stddev) : "-");
+    cells.push_back(s.low ? "[" + Shortest(*s.low) + ", " + Shortest(*s.high) + "]" : s.n == 1 ? "- (n=1)" : "-");
+    lines.push_back(cells);
+  }
+  std::vector<std::size_t> width(header.size(), 0);
+  for (const auto& l : lines)
+    for (std::size_t c = 0; c < l.size(); ++c) width[c] = std::max(width[c], l[c].size());
+  std::string out;
+  for (const auto& l : lines) {
+    for (std::size_t c = 0; c < l.size(); ++c)
+      out += l[c] + (c + 1 < l.size() ? std::string(width[c] - l[c].size() + 2, ' ') : "");
+    out += "\n";
+  }
+  return out;
+}
+
+Json StatisticsJson(const std::vector<Statistic>& stats) {
+  Json out = Json::array();
+  auto opt = [](const std::optional<double>& v) { return v ? Json(*v) : Json(); };
+  for (const auto& s : stats) {
+    Json j = {{"group", s.group}, {"metric", s.metric}, {"n", s.n}, {"mean", opt(s.mean)},
+              {"median", opt(s.median)}, {"std", opt(s.stddev)}, {"ci95_low", opt(s.low)}, {"ci95_high", opt(s.high)}};
+    j["interval"] = s.low ? Json(std::string(kIntervalMethod)) : Json();
+    out.push_back(std::move(j));
+  }
+  return out;
+}
+
+}  // namespace gig::sweep

@@ -1,0 +1,37 @@
+// Statistics of a sweep's rows, grouped by axes: n, mean, median, standard
+// deviation and a 95 % Student-t interval of the mean, for each metric.
+// Only finished points count (converged, step-limit, solver-failures), and
+// of them those that recorded the metric. A group of one has a mean and a
+// median but no standard deviation and no interval; a group of none, nothing.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "sweep_file.h"
+
+namespace gig::sweep {
+
+inline constexpr const char* kIntervalMethod = "student-t 95%";
+
+struct Statistic {
+  Json group;          // {axis name: value} of the group_by axes
+  std::string metric;
+  std::size_t n = 0;
+  std::optional<double> mean, median, stddev, low, high;  // low, high: the 95 % interval of the mean
+};
+
+// t quantile of 0.975 with `df` degrees of freedom (df ≥ 1).
+double StudentT975(int df);
+
+// Groups in order of their first point; metrics in the sweep file's order.
+std::vector<Statistic> Aggregate(const SweepFile& file, const std::vector<Json>& rows);
+
+// summary.csv: the group columns, metric, n, mean, median, std, ci95_low, ci95_high, interval.
+std::string SummaryCsv(const SweepFile& file, const std::vector<Statistic>& stats);
+// The same as an aligned text table for the terminal.
+std::string SummaryTable(const SweepFile& file, const std::vector<Statistic>& stats);
+Json StatisticsJson(const std::vector<Statistic>& stats);
+
+}  // namespace gig::sweep

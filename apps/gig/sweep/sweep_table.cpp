@@ -1,0 +1,137 @@
+#include "sweep_table.h"
+
+#include <map>
+
+#include "gig/output_folder.h"
+#include "point_run.h"
+#include "sweep_stats.h"
+
+#ifndef GIG_APP_VERSION
+#define GIG_APP_VERSION "unknown"
+#endif
+
+namespace gig::sweep {
+
+std::string CsvLine(const std::vector<std::string>& cells) {
+  std::string out;
+  for (std::size_t i = 0; i < cells.size(); ++i) {
+    const std::string& c = cells[i];
+    if (i) out += ',';
+    if (c.find_first_of(",\"\r\n") != std::string::npos || (!c.empty() && (c.front() == ' ' || c.back() == ' '))) {
+      out += '"';
+      for (char ch : c) out += ch == '"' ? std::string("\"\"") : std::string(1, ch);
+      out += '"';
+    } else {
+      out += c;
+    }
+  }
+  return out + "\n";
+}
+
+std::string CellText(const Json& value) {
+  if (value.is_null()) return "";
+  if (value.is_string()) return value.get<std::string>();
+  return value.dump();
+}
+
+std::vector<std::string> SweepColumns(const SweepFile& file) {
+  std::vector<std::string> columns{"index", "id"};
+  for (const auto& a : file.axes) columns.push_back(a.name);
+  columns.push_back("status");
+  for (const auto& m : RowMetrics()) columns.push_back(m);
+  columns.push_back("error");
+  return columns;
+}
+
+std::string SweepCsv(const SweepFile& file, const std::vector<Json>& rows) {
+  std::string out = CsvLine(SweepColumns(file));
+  for (const Json& row : rows) {
+    std::vector<std::string> cells{CellText(row["index"]), CellText(row["id"])};
+    for (const auto& a : file.axes) cells.push_back(CellText(row["axes"][a.name]));
+    cells.push_back(CellText(row["status"]));
+    for (const auto& m : RowMetrics()) cells.push_back(CellText(row[m]));
+    cells.push_back(CellText(row["error"]));
+    out += CsvLine(cells);
+  }
+  return out;
+}
+
+SweepLedger::SweepLedger(const SweepPlan& plan, std::string dir, std::vector<Json> rows,
+                         std::vector<CheckedPoint> checked, std::chrono::milliseconds interval)
+    : plan_(plan), dir_(std::move(dir)), rows_(std::move(rows)), checked_(std::move(checked)), interval_(interval),
+      last_write_(std::chrono::steady_clock::now()) {}
+
+void SweepLedger::Record(Json row) {
+  const std::size_t index = row["index"].get<std::size_t>();
+  if (index >= rows_.size()) return;
+  rows_[index] = std::move(row);
+  const auto now = std::chrono::steady_clock::now();
+  if (now - last_write_ >= interval_) {
+    WriteCsv();
+    last_write_ = now;
+  }
+}
+
+void SweepLedger::WriteCsv() const { WriteFileAtomically(dir_ + "/sweep.csv", SweepCsv(plan_.file, rows_)); }
+
+std::size_t SweepLedger::Count(bool (*pred)(const std::string&)) const {
+  std::size_t n = 0;
+  for (const auto& r : rows_) n += pred(r.value("status", "")) ? 1 : 0;
+  return n;
+}
+
+std::size_t SweepLedger::CountStatus(const std::string& status) const {
+  std::size_t n = 0;
+  for (const auto& r : rows_) n += r.value("status", "") == status ? 1 : 0;
+  return n;
+}
+
+void SweepLedger::WriteAll() const {
+  const auto stats = Aggregate(plan_.file, rows_);
+  WriteCsv();
+  WriteFileAtomically(dir_ + "/summary.csv", SummaryCsv(plan_.file, stats));
+  Json doc = Json::object();
+  doc["format"] = "gig-sweep";
+  doc["sweep_format_version"] = kSweepFormatVersion;
+  doc["gig_version"] = GIG_APP_VERSION;
+  doc["sweep_file"] = plan_.file.file;
+  doc["base_config"] = plan_.file.config.empty() ? Json() : Json(plan_.file.config);
+  doc["sweep"] = plan_.file.as_run;
+  Json axes = Json::array();
+  for (const auto& a : plan_.file.axes) {
+    Json values = Json::array();
+    for (const auto& v : a.values) values.push_back(ToJson(v));
+    axes.push_back({{"name", a.name},
+                    {"kind", a.kind == Axis::Kind::kSet ? "set" : a.kind == Axis::Kind::kSeed ? "seed" : "repeat"},
+                    {"path", a.path},
+                    {"values", values}});
+  }
+  doc["axes"] = axes;
+  doc["group_by"] = plan_.file.group_by;
+  doc["metrics"] = plan_.file.metrics;
+  // Every plugin any point uses, once, with its version.
+  std::map<std::string, Json> plugins;
+  for (const auto& c : checked_)
+    for (const auto& p : c.plugins)
+      if (p.is_object() && p.contains("name")) plugins.emplace(p["name"].dump(), p);
+  doc["plugins"] = Json::array();
+  for (const auto& [name, p] : plugins) doc["plugins"].push_back(p);
+  Json counts = {{"points", rows_.size()},
+                 {"finished", Count(IsFinished)},
+                 {"failed", Count(IsFailed)},
+                 {"solver_failures", CountStatus("solver-failures")},
+                 {"pending", rows_.size() - Count(IsFinished) - Count(IsFailed)}};
+  doc["counts"] = counts;
+  doc["statistics"] = StatisticsJson(stats);
+  doc["interval_method"] = std::string(kIntervalMethod) + " interval of the mean (t quantile 0.975, n-1 degrees of freedom); none for n < 2";
+  Json points = Json::array();
+  for (std::size_t i = 0; i < rows_.size(); ++i) {
+    Json p = rows_[i];
+    p["config"] = i < checked_.size() ? checked_[i].config : Json();
+    points.push_back(std::move(p));
+  }
+  doc["points"] = points;
+  WriteFileAtomically(dir_ + "/sweep.json", doc.dump(1) + "\n");
+}
+
+}  // namespace gig::sweep

@@ -1,0 +1,51 @@
+// What a sweep writes beside its points: sweep.csv (one row per point, in
+// point order), summary.csv (the statistics) and sweep.json (the sweep file
+// as run, every point's resolved config and row, the statistics, the
+// versions). The point folders are the truth; these are rebuilt from them
+// by every `gig sweep` of the folder, each written atomically.
+#pragma once
+
+#include <chrono>
+#include <string>
+#include <vector>
+
+#include "sweep_plan.h"
+
+namespace gig::sweep {
+
+inline constexpr int kSweepFormatVersion = 1;
+
+// A CSV line of `cells` (RFC 4180 quoting where a cell needs it), ending in \n.
+std::string CsvLine(const std::vector<std::string>& cells);
+// A JSON value as a cell: "" for null, a string as it is, anything else as JSON.
+std::string CellText(const Json& value);
+
+// The columns of sweep.csv: index, id, the axes, status, the row metrics, error.
+std::vector<std::string> SweepColumns(const SweepFile& file);
+std::string SweepCsv(const SweepFile& file, const std::vector<Json>& rows);
+
+// Keeps the rows of every point and writes the files. sweep.csv is rewritten
+// as rows arrive, at most once per `interval` (a row not yet written is
+// still in its point's folder, and the next `gig sweep` finds it there).
+class SweepLedger {
+ public:
+  SweepLedger(const SweepPlan& plan, std::string dir, std::vector<Json> rows, std::vector<CheckedPoint> checked,
+              std::chrono::milliseconds interval = std::chrono::milliseconds(1000));
+  void Record(Json row);
+  // sweep.csv, summary.csv and sweep.json. Throws Error when a file cannot be written.
+  void WriteAll() const;
+  void WriteCsv() const;
+  const std::vector<Json>& rows() const { return rows_; }
+  std::size_t Count(bool (*pred)(const std::string&)) const;
+  std::size_t CountStatus(const std::string& status) const;
+
+ private:
+  const SweepPlan& plan_;
+  std::string dir_;
+  std::vector<Json> rows_;
+  std::vector<CheckedPoint> checked_;
+  std::chrono::milliseconds interval_;
+  std::chrono::steady_clock::time_point last_write_;
+};
+
+}  // namespace gig::sweep
