@@ -56,6 +56,7 @@ configure_file(stale_interface.index.json
 gig_add_test_plugin(test-wrong-kind wrong_kind.cpp)      # says solver, makes none
 gig_add_test_plugin(test-not-a-plugin not_a_plugin.cpp NO_INDEX)  # exports nothing
 gig_add_test_plugin(test-failing-player failing_player.cpp)  # throws mid-run
+gig_add_test_plugin(test-finite-generator finite_generator.cpp KIND generator)  # sweeps of seeds
 if(TARGET gig_mas)
   gig_add_test_plugin(test-misbehaving misbehaving.cpp KIND follower player concept
     LIBS gig_mas)                                        # break the conformance rules

@@ -1,0 +1,27 @@
+// docs/config.md documents every key of a sweep file (its schema).
+#include <gtest/gtest.h>
+
+#include "sweep_file.h"
+#include "sweep_test_helpers.h"
+
+namespace gig::testing {
+namespace {
+
+TEST(SweepDoc, DocumentsEveryKeyOfTheSweepFile) {
+  const std::string doc = ReadText(std::string(GIG_SOURCE_DIR) + "/docs/config.md");
+  ASSERT_NE(doc.find("## Sweep files"), std::string::npos);
+  const std::size_t section = doc.find("## Sweep files");
+  for (const auto& spec : sweep::SweepSchema().specs()) {
+    const bool own = doc.find("| `" + spec.key + "` |", section) != std::string::npos;
+    EXPECT_TRUE(own) << "docs/config.md's sweep section has no row for '" << spec.key << "'";
+    if (spec.element)
+      for (const auto& sub : spec.element->specs())
+        EXPECT_NE(doc.find("| `" + spec.key + "." + sub.key + "` |", section), std::string::npos)
+            << "no row for '" << spec.key << "." << sub.key << "'";
+  }
+  for (const auto& metric : sweep::RowMetrics())
+    EXPECT_NE(doc.find("`" + metric + "`", section), std::string::npos) << metric;
+}
+
+}  // namespace
+}  // namespace gig::testing

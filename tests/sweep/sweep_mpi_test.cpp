@@ -1,0 +1,66 @@
+// `mpirun -np 3 --oversubscribe gig sweep` gives the serial sweep's tables,
+// timings aside. Skipped when mpirun is missing or gig was built without MPI.
+// As root, OpenMPI needs OMPI_ALLOW_RUN_AS_ROOT(_CONFIRM), set here.
+#include <gtest/gtest.h>
+
+#include "sweep_test_helpers.h"
+
+namespace gig::testing {
+namespace {
+
+bool HaveMpirun() { return std::system("command -v mpirun > /dev/null 2>&1") == 0; }
+
+CommandResult Mpirun(int ranks, const std::string& args) {
+  const std::string cmd = "env " + kTestPlugins +
+                          " OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 mpirun -np " +
+                          std::to_string(ranks) + " --oversubscribe " + GigProgram() + " " + args + " 2>&1";
+  CommandResult r;
+  std::unique_ptr<FILE, int (*)(FILE*)> pipe(popen(cmd.c_str(), "r"), pclose);
+  std::array<char, 4096> buf;
+  while (std::fgets(buf.data(), buf.size(), pipe.get())) r.output += buf.data();
+  const int raw = pclose(pipe.release());
+  r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+  return r;
+}
+
+TEST(SweepMpi, ThreeRanksGiveTheSerialSweepsTables) {
+#ifndef GIG_TEST_HAVE_MPI
+  GTEST_SKIP() << "gig was built without MPI (Boost.MPI)";
+#endif
+  if (!HaveMpirun()) GTEST_SKIP() << "no mpirun on PATH";
+  const std::string dir = TempDir("mpi");
+  const std::string file = GeneratorSweep(dir, 12);
+  const CommandResult serial = RunGig("sweep " + file + " -o " + dir + "/serial", kTestPlugins);
+  ASSERT_EQ(serial.status, 0) << serial.output;
+  const CommandResult ranks = Mpirun(3, "sweep " + file + " -o " + dir + "/mpi");
+  ASSERT_EQ(ranks.status, 0) << ranks.output;
+  EXPECT_NE(ranks.output.find("3 ranks"), std::string::npos) << ranks.output;
+  const std::string a = ReadText(dir + "/serial/sweep.csv"), b = ReadText(dir + "/mpi/sweep.csv");
+  ASSERT_EQ(Lines(b).size(), 25u) << b;
+  EXPECT_EQ(WithoutColumns(a, {"wall_seconds"}), WithoutColumns(b, {"wall_seconds"}));
+  // The metrics aggregated are value and steps: no timing, so the same statistics.
+  EXPECT_EQ(ReadText(dir + "/serial/summary.csv"), ReadText(dir + "/mpi/summary.csv"));
+  // Every rank wrote point folders of its own: all of them are there, each with its run.json.
+  for (const auto& id : Column(b, "id")) EXPECT_TRUE(std::filesystem::exists(dir + "/mpi/points/" + id + "/run.json")) << id;
+
+  // Resumed under mpirun: nothing left to run.
+  const CommandResult again = Mpirun(3, "sweep " + file + " -o " + dir + "/mpi");
+  EXPECT_EQ(again.status, 0) << again.output;
+  EXPECT_NE(again.output.find("24 done before, 0 to run"), std::string::npos) << again.output;
+}
+
+TEST(SweepMpi, ABadAxisStopsEveryRankWithStatus2) {
+#ifndef GIG_TEST_HAVE_MPI
+  GTEST_SKIP() << "gig was built without MPI (Boost.MPI)";
+#endif
+  if (!HaveMpirun()) GTEST_SKIP() << "no mpirun on PATH";
+  const std::string dir = TempDir("mpi-bad");
+  WriteText(dir + "/s.yaml", "config: " + ExamplePath("paper/case1.yaml") + "\nset:\n  game.schedule.max_steps: [0]\n");
+  const CommandResult r = Mpirun(2, "sweep " + dir + "/s.yaml -o " + dir + "/out");
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_NE(r.output.find("s.yaml:3: set.game.schedule.max_steps[0]"), std::string::npos) << r.output;
+  EXPECT_FALSE(std::filesystem::exists(dir + "/out"));
+}
+
+}  // namespace
+}  // namespace gig::testing
