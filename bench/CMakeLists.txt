@@ -31,3 +31,8 @@ add_dependencies(gig_bench_spectral gig_csdp gig_concepts gig_mas_connectivity g
 # Finite games: equilibrium enumeration and Lemke–Howson (docs/finite.md).
 add_executable(gig_bench_finite bench_finite.cpp)
 target_link_libraries(gig_bench_finite PRIVATE gig_finite benchmark::benchmark benchmark::benchmark_main)
+# gig sweep's own cost per point (docs/performance.md, "Campaigns"); also bench/sweep_bench.sh.
+add_executable(gig_bench_sweep bench_sweep.cpp)
+target_link_libraries(gig_bench_sweep PRIVATE gig::framework gig_sweep benchmark::benchmark benchmark::benchmark_main)
+target_compile_definitions(gig_bench_sweep PRIVATE GIG_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(gig_bench_sweep gig_csdp gig_concepts gig_mas_connectivity gig_jamming)

@@ -139,7 +139,10 @@ Json RunPoint(const Registry& registry, const PointMaker& maker, const Point& po
               : EmptyRow(point, "failed", config_hash);
     row["error"] = e.what();
   }
-  try {
+  // A finished point is its run.json; only a failure needs a record of its
+  // own (its error, and for a point that wrote nothing, that it failed).
+  // Skipping it for the others saves two fsyncs per point.
+  if (IsFailed(row["status"].get<std::string>())) try {
     WriteRecord(dir, row);
   } catch (const std::exception& e) {
     if (row["error"] == "") row["error"] = std::string("cannot record the point: ") + e.what();

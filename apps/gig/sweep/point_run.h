@@ -34,7 +34,7 @@ Json EmptyRow(const Point& point, const std::string& status, const std::string& 
 // a pending row (nothing, an interrupted run, another config, a broken file).
 Json ReadPoint(const std::string& sweep_dir, const Point& point, const std::string& config_hash);
 
-// Runs the point into its folder and records its outcome (points/<id>/point.json).
+// Runs the point into its folder; a failed point is also recorded in points/<id>/point.json.
 // Never throws for a point that fails: the row says how. `stopped_by` is set
 // to the signal when the run was interrupted.
 Json RunPoint(const Registry& registry, const PointMaker& maker, const Point& point, const std::string& config_hash,
