@@ -5,15 +5,6 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${GIG_EMBEDDED_CA
 file(READ ${GIG_EMBEDDED_CASE1} GIG_CASE1_TEXT)
 configure_file(gig/embedded_case1.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/embedded_case1.cpp @ONLY)
 
-# Figures and the report page of a run result (gig plot, gig report).
-add_library(gig_plot STATIC
-  gig/plot/run_data.cpp gig/plot/safe_text.cpp gig/plot/gnuplot.cpp gig/plot/figure.cpp gig/plot/style.cpp
-  gig/plot/top_view.cpp gig/plot/fig_configuration.cpp gig/plot/fig_network.cpp
-  gig/plot/fig_value.cpp gig/plot/fig_players.cpp gig/plot/fig_animation.cpp gig/plot/fig_resilience.cpp
-  gig/plot/svg_text.cpp gig/plot/render.cpp gig/plot/report_html.cpp)
-target_include_directories(gig_plot PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/gig)
-target_link_libraries(gig_plot PUBLIC gig::framework nlohmann_json::nlohmann_json)
-
 # Sweeps (gig sweep): the sweep file, its points, running one, the tables and
 # statistics. A library, so that tests drive it without the command line.
 add_library(gig_sweep STATIC
@@ -22,6 +13,15 @@ add_library(gig_sweep STATIC
 target_include_directories(gig_sweep PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/gig/sweep)
 target_link_libraries(gig_sweep PUBLIC gig::framework nlohmann_json::nlohmann_json Boost::headers)
 target_compile_definitions(gig_sweep PRIVATE GIG_APP_VERSION="${PROJECT_VERSION}")
+
+# Figures and the report page of a run result (gig plot, gig report).
+add_library(gig_plot STATIC
+  gig/plot/run_data.cpp gig/plot/safe_text.cpp gig/plot/gnuplot.cpp gig/plot/figure.cpp gig/plot/style.cpp
+  gig/plot/top_view.cpp gig/plot/fig_configuration.cpp gig/plot/fig_network.cpp
+  gig/plot/fig_value.cpp gig/plot/fig_players.cpp gig/plot/fig_animation.cpp gig/plot/fig_resilience.cpp
+  gig/plot/svg_text.cpp gig/plot/render.cpp gig/plot/report_html.cpp gig/plot/sweep_figures.cpp)
+target_include_directories(gig_plot PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/gig)
+target_link_libraries(gig_plot PUBLIC gig::framework nlohmann_json::nlohmann_json gig_sweep)
 
 # `mpirun -np K gig sweep`: optional. Without Boost.MPI and MPI, gig sweeps
 # in one process (and says so when started by mpirun).

@@ -8,6 +8,7 @@
 #include "plot/gnuplot.h"
 #include "plot/render.h"
 #include "plot/run_data.h"
+#include "plot/sweep_figures.h"
 #include "plot_options.h"
 
 namespace gig::app {
@@ -15,17 +16,18 @@ namespace gig::app {
 int PlotCommand(const std::vector<std::string>& args) {
   PlotArgs a;
   if (const auto done = ParsePlotCommandLine(args, "plot",
-      "gig plot RUN.json [options]\n\nDraws the figures of a run result (run.json) with gnuplot: value, players "
+      "gig plot RUN.json|SWEEP.json [options]\n\nDraws the figures of a run result (run.json) with gnuplot: value, players "
       "(SVG and PNG),\nresilience-<event> (SVG and PNG, one per event) and, for a run with robots,\n"
-      "configuration, network (SVG and PNG), animation (GIF). Needs gnuplot (Debian\npackage gnuplot-nox).\n\n"
+      "configuration, network (SVG and PNG), animation (GIF); of a sweep (DIR/sweep.json),\n<metric>-vs-axis and <metric>-per-group for each aggregated metric. Needs gnuplot (Debian\npackage gnuplot-nox).\n\n"
       "Options",
                                              "folder for the figures (default: figures/ next to RUN.json)", "figures", a))
     return *done;
   const auto start = std::chrono::steady_clock::now();
   try {
-    const plot::RunData run = plot::LoadRun(a.run);
     std::vector<std::string> notes;
-    const auto scripts = plot::BuildFigures(run, a.figures, a.figure, &notes);
+    // A sweep's sweep.json: each metric against an axis and per group.
+    const auto scripts = plot::IsSweepFile(a.run) ? plot::SweepFigures(plot::LoadSweep(a.run), a.figure)
+                                                  : plot::BuildFigures(plot::LoadRun(a.run), a.figures, a.figure, &notes);
     for (const auto& note : notes) std::cerr << "gig plot: note: " << note << "\n";
     plot::Staging staging(a.output);
     const auto drawn = plot::DrawFigures(scripts, staging.path(), a.figure);

@@ -4,12 +4,14 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <optional>
 
 #include "commands.h"
 #include "plot/gnuplot.h"
 #include "plot/render.h"
 #include "plot/report_html.h"
 #include "plot/run_data.h"
+#include "plot/sweep_figures.h"
 #include "plot_options.h"
 
 namespace gig::app {
@@ -25,13 +27,20 @@ int ReportCommand(const std::vector<std::string>& args) {
   const auto start = std::chrono::steady_clock::now();
   try {
     a.figure.png = false;  // the page embeds the SVGs
-    const plot::RunData run = plot::LoadRun(a.run);
     std::vector<std::string> notes;
-    const auto scripts = plot::BuildFigures(run, a.figures, a.figure, &notes);
+    std::optional<plot::RunData> run;
+    std::optional<plot::SweepData> sweep;
+    // A sweep's sweep.json: the campaign on one page.
+    if (plot::IsSweepFile(a.run))
+      sweep = plot::LoadSweep(a.run);
+    else
+      run = plot::LoadRun(a.run);
+    const auto scripts = sweep ? plot::SweepFigures(*sweep, a.figure) : plot::BuildFigures(*run, a.figures, a.figure, &notes);
     for (const auto& note : notes) std::cerr << "gig report: note: " << note << "\n";
     plot::Staging staging(a.output);
     const auto drawn = plot::DrawFigures(scripts, staging.path(), a.figure);
-    const std::string html = plot::ReportHtml(run, drawn, staging.path());
+    const std::string html =
+        sweep ? plot::SweepReportHtml(*sweep, drawn, staging.path()) : plot::ReportHtml(*run, drawn, staging.path());
     {
       std::ofstream out(std::filesystem::path(staging.path()) / "report.html", std::ios::binary);
       out << html;

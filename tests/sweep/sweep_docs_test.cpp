@@ -11,7 +11,8 @@ TEST(SweepDoc, DocumentsEveryKeyOfTheSweepFile) {
   const std::string doc = ReadText(std::string(GIG_SOURCE_DIR) + "/docs/config.md");
   ASSERT_NE(doc.find("## Sweep files"), std::string::npos);
   const std::size_t section = doc.find("## Sweep files");
-  for (const auto& spec : sweep::SweepSchema().specs()) {
+  const Schema schema = sweep::SweepSchema();
+  for (const auto& spec : schema.specs()) {
     const bool own = doc.find("| `" + spec.key + "` |", section) != std::string::npos;
     EXPECT_TRUE(own) << "docs/config.md's sweep section has no row for '" << spec.key << "'";
     if (spec.element)

@@ -1,0 +1,58 @@
+// gig plot and gig report of a sweep.json: the figures and the page, and a
+// hand-edited sweep.json whose axis name is gnuplot code draws it as text.
+#include <gtest/gtest.h>
+
+#include "sweep_test_helpers.h"
+
+namespace gig::testing {
+namespace {
+
+namespace fs = std::filesystem;
+
+TEST(SweepPlot, DrawsEachMetricAgainstTheAxisAndPerGroupAndReportsTheCampaign) {
+  if (std::system("command -v gnuplot > /dev/null 2>&1") != 0) GTEST_SKIP() << "no gnuplot";
+  const std::string dir = TempDir("sweep-plot");
+  ASSERT_EQ(RunGig("sweep " + GeneratorSweep(dir, 4) + " -o " + dir + "/out -q", kTestPlugins).status, 0);
+  const CommandResult plot = RunGig("plot " + dir + "/out/sweep.json -o " + dir + "/fig");
+  ASSERT_EQ(plot.status, 0) << plot.output;
+  for (const char* f : {"value-vs-axis.svg", "value-per-group.svg", "steps-vs-axis.png"})
+    EXPECT_TRUE(fs::exists(dir + "/fig/" + f)) << f;
+  // The band is drawn: the SVG's elements are labelled.
+  EXPECT_NE(ReadText(dir + "/fig/value-vs-axis.svg").find("interval band"), std::string::npos);
+  const CommandResult report = RunGig("report " + dir + "/out/sweep.json -o " + dir + "/report.html");
+  ASSERT_EQ(report.status, 0) << report.output;
+  const std::string html = ReadText(dir + "/report.html");
+  EXPECT_NE(html.find("Student t, n=4"), std::string::npos);
+  EXPECT_NE(html.find("<svg"), std::string::npos);
+  EXPECT_NE(html.find("game.schedule.tolerance"), std::string::npos);
+}
+
+TEST(SweepPlot, AnAxisNameIsNeverGnuplotCode) {
+  if (std::system("command -v gnuplot > /dev/null 2>&1") != 0) GTEST_SKIP() << "no gnuplot";
+  const std::string dir = TempDir("sweep-plot-hostile");
+  ASSERT_EQ(RunGig("sweep " + GeneratorSweep(dir, 3) + " -o " + dir + "/out -q", kTestPlugins).status, 0);
+  Json doc = Json::parse(ReadText(dir + "/out/sweep.json"));
+  const std::string evil = "x'\nset output '" + dir + "/PWNED'\n`touch " + dir + "/PWNED2` <b>";
+  doc["axes"][0]["name"] = evil;
+  doc["group_by"] = {evil};
+  for (auto& p : doc["points"]) {
+    p["axes"][evil] = "v'; system('touch " + dir + "/PWNED3')";
+    p["axes"].erase("game.schedule.tolerance");
+  }
+  WriteText(dir + "/evil.json", doc.dump());
+  const CommandResult plot = RunGig("plot " + dir + "/evil.json -o " + dir + "/fig");
+  EXPECT_EQ(plot.status, 0) << plot.output;
+  const CommandResult report = RunGig("report " + dir + "/evil.json -o " + dir + "/r.html");
+  EXPECT_EQ(report.status, 0) << report.output;
+  for (const char* f : {"PWNED", "PWNED2", "PWNED3"}) EXPECT_FALSE(fs::exists(dir + "/" + f)) << f;
+  EXPECT_EQ(ReadText(dir + "/r.html").find("<b>"), std::string::npos);  // escaped
+  // A sweep.json with a metric that is no number is refused, naming the key.
+  doc["points"][1]["value"] = "high";
+  WriteText(dir + "/bad.json", doc.dump());
+  const CommandResult bad = RunGig("plot " + dir + "/bad.json -o " + dir + "/fig2");
+  EXPECT_EQ(bad.status, 2) << bad.output;
+  EXPECT_NE(bad.output.find("points[1].value"), std::string::npos) << bad.output;
+}
+
+}  // namespace
+}  // namespace gig::testing
