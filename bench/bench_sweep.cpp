@@ -91,4 +91,18 @@ void BM_ReadPoint(benchmark::State& state) {
 }
 BENCHMARK(BM_ReadPoint)->Unit(benchmark::kMillisecond)->Iterations(200)->Repetitions(3)->ReportAggregatesOnly();
 
+// What rank 0 does per point of an MPI sweep: parse the row a worker sent,
+// keep it (sweep.csv is rewritten at most once a second, not here).
+void BM_CoordinatorRow(benchmark::State& state) {
+  const sweep::PointMaker maker(Plan(), Plugins());
+  const auto checked = sweep::CheckPoints(Plan(), maker, Plugins());
+  int stopped = 0;
+  const std::string text =
+      sweep::RunPoint(Plugins(), maker, Plan().points[0], checked[0].config_hash, Work(), nullptr, stopped).dump();
+  sweep::SweepLedger ledger(Plan(), Work(), {sweep::EmptyRow(Plan().points[0], "pending", checked[0].config_hash)},
+                            checked, std::chrono::hours(1));
+  for (auto _ : state) ledger.Record(Json::parse(text));
+}
+BENCHMARK(BM_CoordinatorRow)->Unit(benchmark::kMicrosecond)->Repetitions(3)->ReportAggregatesOnly();
+
 }  // namespace
