@@ -92,7 +92,7 @@ int DesignsCommand(const std::vector<std::string>& args) {
     for (const auto& o : overrides) ApplyOverride(doc, o);
     DesignsOptions options;
     options.output_dir = output;
-    options.run.stop = &StopSignalFlag();
+    options.run.stop = &StopRequest();
     options.on_variant = [](const std::string& name) { std::cerr << "gig designs: running the " << name << " design\n"; };
     CatchStopSignals();
     const DesignsReport report = RunDesigns(registry, doc, options);

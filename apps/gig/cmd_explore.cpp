@@ -100,7 +100,7 @@ int ExploreCommand(const std::vector<std::string>& args) {
                                       : LoadDocumentString(kEmbeddedCase1, "<embedded case1>");
     for (const auto& o : overrides) ApplyOverride(doc, o);
     options.output_dir = output;
-    options.run.stop = &StopSignalFlag();
+    options.run.stop = &StopRequest();
     options.run.on_note = [](const std::string&) {};  // said once by the first run is enough
     const bool tty = isatty(STDERR_FILENO);
     options.on_start = [tty](int start, int of) {

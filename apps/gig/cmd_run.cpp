@@ -10,6 +10,7 @@
 #include "commands.h"
 #include "gig/engine.h"
 #include "progress.h"
+#include "stop_signals.h"
 #include "gig/config.h"
 #include "gig/error.h"
 #include "gig/registry.h"
@@ -17,7 +18,6 @@
 #include "gig/resume.h"
 #include "gig/runner.h"
 #include "gig/stopping.h"
-#include "stop_signals.h"
 
 namespace po = boost::program_options;
 
@@ -169,7 +169,7 @@ int RunCommand(const std::vector<std::string>& args) {
     options.on_language = [&progress](const GameLanguage& l) {
       progress.set_value_symbol(l.value_symbol);
     };
-    options.stop = &StopSignalFlag();
+    options.stop = &StopRequest();
     CatchStopSignals();
     RunReport report;
     if (resuming) {

@@ -18,7 +18,7 @@ extern "C" void OnStopSignal(int signal) {
 
 }  // namespace
 
-const StopFlag& StopSignalFlag() { return g_stop; }
+StopFlag& StopRequest() { return g_stop; }
 
 void CatchStopSignals() {
   struct sigaction action = {};
@@ -31,8 +31,6 @@ void CatchStopSignals() {
   for (int signal : {SIGINT, SIGTERM}) sigaction(signal, &action, nullptr);
 }
 
-const char* SignalName(int signal) {
-  return signal == SIGINT ? "SIGINT" : signal == SIGTERM ? "SIGTERM" : "a signal";
-}
+const char* SignalName(int signal) { return signal == SIGINT ? "SIGINT" : signal == SIGTERM ? "SIGTERM" : "a signal"; }
 
 }  // namespace gig::app

@@ -1,15 +1,14 @@
-// SIGINT and SIGTERM for the commands that run games: the first one sets a
-// stop flag (the run stops after the solve under way and writes what it
-// recorded); a second one ends the process at once.
+// SIGINT and SIGTERM as a stop request (gig run, gig sweep): the first sets
+// the flag, and the work stops after the solve under way; a second one ends
+// the process at once.
 #pragma once
 
 #include "gig/stopping.h"
 
 namespace gig::app {
 
-// The flag the first signal sets (0 until then).
-const StopFlag& StopSignalFlag();
-// Installs the handlers; call once, before the run.
+// The flag the handlers set (0: no signal yet).
+StopFlag& StopRequest();
 void CatchStopSignals();
 const char* SignalName(int signal);
 
