@@ -66,7 +66,7 @@ int ExploreCommand(const std::vector<std::string>& args) {
       "how far each robot's start may move (MAS: within a disc of this radius)")(
       "distance-tolerance", po::value<double>(&options.distance_tolerance)->default_value(1e-3),
       "final states this close after the best symmetry are one equilibrium")(
-      "value-tolerance", po::value<double>(&options.value_tolerance)->default_value(1e-6),
+      "value-tolerance", po::value<double>(&options.value_tolerance)->default_value(1e-4),
       "... if their final values are this close too")(
       "output,o", po::value<std::string>(&output)->default_value("explore"), "output folder")(
       "no-figures", "do not draw the equilibria's configurations")(

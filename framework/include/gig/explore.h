@@ -27,7 +27,9 @@ struct ExploreOptions {
   std::uint64_t seed = 1;            // start k uses seed + k
   double scale = 0.5;                // how far a start may move (the game's units)
   double distance_tolerance = 1e-3;  // between final states, after the best symmetry
-  double value_tolerance = 1e-6;     // between final values
+  // Between final values. Not tighter: runs from a mirrored start end 1.5e-6
+  // apart in λ₂ after 12 steps of case 1 (the solver's last digits add up).
+  double value_tolerance = 1e-4;
   std::string output_dir;            // "": nothing written; else DIR/starts/<k>/ and DIR/explore.json
   RunOptions run;                    // passed to every run (its output_dir is replaced)
   std::function<void(int start, int of)> on_start;  // told before each run
