@@ -15,7 +15,7 @@ target_include_directories(gig_plot PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/gig)
 target_link_libraries(gig_plot PUBLIC gig::framework nlohmann_json::nlohmann_json)
 
 add_executable(gig gig/main.cpp gig/cmd_run.cpp gig/cmd_plugins.cpp gig/config_snippet.cpp
-  gig/cmd_plot.cpp gig/cmd_report.cpp gig/plot_options.cpp gig/progress.cpp
+  gig/cmd_plot.cpp gig/cmd_report.cpp gig/cmd_verify.cpp gig/certificate_table.cpp gig/plot_options.cpp gig/progress.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/embedded_case1.cpp)
 target_include_directories(gig PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/gig)
 target_link_libraries(gig PRIVATE gig::framework gig_plot Boost::program_options)

@@ -7,6 +7,7 @@
 #include <iostream>
 #include <unistd.h>
 
+#include "certificate_table.h"
 #include "commands.h"
 #include "gig/engine.h"
 #include "progress.h"
@@ -209,6 +210,7 @@ int RunCommand(const std::vector<std::string>& args) {
       for (const auto& library : registry.LoadedLibraries())
         std::cerr << "gig run: loaded plugin library " << library << "\n";
     PrintSummary(report.result, output);
+    if (report.result.contains("certificate")) PrintCertificate(report.result["certificate"], std::cout);
     if (report.stopped_by != 0) {
       std::cerr << "gig run: stopped by " << SignalName(report.stopped_by) << "; the steps so far are in "
                 << output << "/run.json (status interrupted); continue with gig run --resume "

@@ -20,5 +20,6 @@ int RunCommand(const std::vector<std::string>& args);
 int PluginsCommand(const std::vector<std::string>& args);
 int PlotCommand(const std::vector<std::string>& args);
 int ReportCommand(const std::vector<std::string>& args);
+int VerifyCommand(const std::vector<std::string>& args);
 
 }  // namespace gig::app

@@ -16,6 +16,7 @@ Commands:
   plugins [NAME]     list the plugins found, or show one plugin's parameters
   plot RUN.json      draw a run's figures (SVG, PNG, GIF) with gnuplot
   report RUN.json    write a run's self-contained HTML report
+  verify RUN.json    certify a run's final state: each player's gain from deviating, NashConv
 
 Run `gig <command> --help` for a command's options.
 Plugins are searched in the build tree, the install prefix, and GIG_PLUGIN_PATH.
@@ -39,6 +40,7 @@ int main(int argc, char** argv) {
   if (command == "plugins") return gig::app::PluginsCommand(args);
   if (command == "plot") return gig::app::PlotCommand(args);
   if (command == "report") return gig::app::ReportCommand(args);
+  if (command == "verify") return gig::app::VerifyCommand(args);
   std::cerr << "gig: unknown command '" << command << "'\n\n" << kUsage;
   return gig::app::kExitBadInput;
 }

@@ -207,6 +207,10 @@ Schema TopLevelSchema() {
         "the follower whose best response is recorded at every step: {plugin: <follower>, ...}; "
         "default: the first follower a player anticipates")
       .DefaultNode(YAML::Load("~"));
+  s.Bool("verify",
+         "certify the final state at the end of the run (how far from a meta-equilibrium), "
+         "recorded as run.json's certificate; the same as gig verify on the run.json written")
+      .Default(false);
   return s;
 }
 
@@ -385,6 +389,7 @@ Composition Compose(const Registry& registry, const Document& document) {
   for (const auto& slot : compare_slots) echoed_compare.push_back(slot.normalized);
   echo["compare"] = echoed_compare;
   c.config = ToJson(echo);
+  c.verify = top["verify"].as<bool>();
   return c;
 }
 

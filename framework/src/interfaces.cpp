@@ -60,6 +60,7 @@ PlayerNode ComposePlayer(std::string name, int period, std::shared_ptr<Player> p
   node.properties = player->Properties();
   node.control = dynamic_cast<const StateControl*>(player.get());
   node.anticipation_model = dynamic_cast<const AnticipationModel*>(player.get());
+  node.certifiable = dynamic_cast<const CertifiableValue*>(player.get());
   node.player = std::move(player);
   return node;
 }
@@ -106,6 +107,8 @@ Attacker::~Attacker() = default;
 Player::~Player() = default;
 StateControl::~StateControl() = default;
 AnticipationModel::~AnticipationModel() = default;
+CertifiableValue::~CertifiableValue() = default;
+StateFromRecord::~StateFromRecord() = default;
 Solver::~Solver() = default;
 ConicSolver::~ConicSolver() = default;
 NonlinearSolver::~NonlinearSolver() = default;

@@ -17,7 +17,7 @@ std::optional<std::string> ResultPairProblem(const std::string& run_json_path,
                                              const std::string& run_json_text) {
   const Json doc = ParseBoundedJsonOrDiscarded(run_json_text);
   if (!doc.is_object() || doc.value("format", Json()) != "gig-run" ||
-      doc.value("format_version", Json()) != kRunFormatVersion)
+      !IsReadableRunFormat(doc.value("format_version", Json())))
     return std::nullopt;
   const std::filesystem::path csv_path =
       std::filesystem::path(run_json_path).parent_path() / kStepsTableName;

@@ -20,9 +20,10 @@ RecordedRun ReadRunToResume(const std::string& dir, const std::vector<std::strin
   r.run = ParseBoundedJsonOrDiscarded(text.str());
   if (!r.run.is_object() || r.run.value("format", Json()) != "gig-run")
     throw ResumeError("cannot resume: " + path + " is not a gig run result");
-  if (r.run.value("format_version", Json()) != kRunFormatVersion)
+  if (!IsReadableRunFormat(r.run.value("format_version", Json())))
     throw ResumeError("cannot resume: " + path + " has format_version " +
                       r.run.value("format_version", Json()).dump() + "; this gig resumes format_version " +
+                      std::to_string(kOldestRunFormatVersion) + " to " +
                       std::to_string(kRunFormatVersion) + " (run its config again)");
   if (const auto problem = ResultPairProblem(path, text.str()))
     throw ResumeError("cannot resume: " + *problem);

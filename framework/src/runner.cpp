@@ -5,6 +5,7 @@
 #include <iostream>
 #include <optional>
 
+#include "gig/certificate.h"
 #include "gig/engine.h"
 #include "gig/error.h"
 #include "gig/resume.h"
@@ -37,10 +38,26 @@ void Publish(const RunRecorder& recorder, const OutputFolder& folder, const Json
   }
 }
 
+// `verify: true`: the certificate of the result as it will be written, read
+// back as `gig verify` reads it, so that both give the same certificate. A
+// certificate that cannot be computed is recorded as such; the run stands.
+Json CertificateOf(const Registry& registry, const Json& result) {
+  try {
+    return CertifyRun(registry, Json::parse(result.dump()), "run.json", CertificateOptions{});
+  } catch (const std::exception& e) {
+    return Json{{"epsilon", nullptr},
+                {"nash_conv", nullptr},
+                {"certified", false},
+                {"verdict", std::string("not certified: the certificate could not be computed: ") +
+                                e.what()},
+                {"players", Json::array()}};
+  }
+}
+
 // Runs `composition`, recording into `folder` (null: nothing written);
 // `recorded` are the steps to take again when resuming (null: none).
-RunReport Execute(Composition& composition, const OutputFolder* folder, const RunOptions& options,
-                  const Json* recorded) {
+RunReport Execute(const Registry& registry, Composition& composition, const OutputFolder* folder,
+                  const RunOptions& options, const Json* recorded) {
   RunRecorder recorder(composition);
   recorder.on_step = options.on_step;
   if (recorded) recorder.ExpectSteps(*recorded);
@@ -87,6 +104,7 @@ RunReport Execute(Composition& composition, const OutputFolder* folder, const Ru
                              : report.outcome.converged         ? "converged"
                                                                 : "step-limit";
   report.result = recorder.Result(report.outcome, elapsed(), status);
+  if (composition.verify) report.result["certificate"] = CertificateOf(registry, report.result);
   if (folder) Publish(recorder, *folder, report.result);
   return report;
 }
@@ -124,7 +142,7 @@ RunReport RunDocument(const Registry& registry, const Document& document,
   Composition composition = Compose(registry, document);
   std::optional<OutputFolder> folder;
   if (!options.output_dir.empty()) folder.emplace(options.output_dir);
-  return Execute(composition, folder ? &*folder : nullptr, options, nullptr);
+  return Execute(registry, composition, folder ? &*folder : nullptr, options, nullptr);
 }
 
 RunReport ResumeRun(const Registry& registry, const std::vector<std::string>& overrides,
@@ -138,7 +156,7 @@ RunReport ResumeRun(const Registry& registry, const std::vector<std::string>& ov
   Composition composition = Compose(registry, recorded.document);
   CheckSamePlugins(recorded.run.value("plugins", Json()), composition.plugins);
   CheckStepLimit(recorded.run, composition.dynamics->StepLimit());
-  return Execute(composition, &folder, options, &recorded.run["steps"]);
+  return Execute(registry, composition, &folder, options, &recorded.run["steps"]);
 }
 
 }  // namespace gig

@@ -5,6 +5,7 @@
 # configured nonlinear solver (the family's default: ipopt).
 add_library(gig_markets_family SHARED
   src/market.cpp src/market_game.cpp src/firm_program.cpp src/firm_player.cpp
+  src/firm_certificate.cpp
   src/market_follower.cpp)
 target_include_directories(gig_markets_family PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>

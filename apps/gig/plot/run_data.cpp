@@ -430,7 +430,7 @@ RunData ParseRun(const std::string& text, const std::string& name) {
                        name + ": not a gig run result: expected a JSON object with \"format\": \"gig-run\"" +
                            (doc.is_object() && doc.contains("format") ? ", got \"format\": " + Shown(doc["format"].dump())
                                                                        : std::string()));
-  if (!doc.contains("format_version") || doc["format_version"] != kRunFormatVersion) {
+  if (!doc.contains("format_version") || !IsReadableRunFormat(doc["format_version"])) {
     const std::string version = !doc.contains("gig_version") ? "an unknown version"
                                 : doc["gig_version"].is_string() ? doc["gig_version"].get<std::string>()
                                                                  : doc["gig_version"].dump();
@@ -444,6 +444,7 @@ RunData ParseRun(const std::string& text, const std::string& name) {
     throw RunFileError(Kind::kOtherVersion, name + ": a result of another gig version: written by gig " +
                                                 Shown(version) + " with format_version " + Shown(format) +
                                                 "; this gig reads format_version " +
+                                                std::to_string(kOldestRunFormatVersion) + " to " +
                                                 std::to_string(kRunFormatVersion) + why);
   }
   RunData run;

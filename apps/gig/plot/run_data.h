@@ -1,4 +1,4 @@
-// A run result (run.json, format_version 3) read for drawing: the game's
+// A run result (run.json, format_version 3 or 4) read for drawing: the game's
 // value and the follower's at every step, the players' values, the realised
 // events, the words the game's results are spoken in and, for a run whose
 // model has robots (the MAS game), the robots' positions, weights and links.
@@ -40,6 +40,8 @@ class RunFileError : public Error {
 
 // The run.json format this reader understands: the recorder's (gig/result_pair.h).
 using gig::kRunFormatVersion;
+using gig::kOldestRunFormatVersion;
+using gig::IsReadableRunFormat;
 
 // Limits on a run.json, which is untrusted: beyond them it is refused (exit
 // status 2) before anything is drawn. Far above what a run writes (the

@@ -43,6 +43,7 @@ struct PlayerNode {
   PlayerProperties properties;
   const StateControl* control = nullptr;
   const AnticipationModel* anticipation_model = nullptr;
+  const CertifiableValue* certifiable = nullptr;
   std::shared_ptr<SubgameConcept> subgame;  // how its response is computed
   std::optional<FollowerNode> follower;     // empty: anticipates nothing
 

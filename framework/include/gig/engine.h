@@ -11,6 +11,7 @@
 //   events: [{plugin: <event>, name, start, duration, ...}, ...]   (realised attacks)
 //   assess: {plugin: <follower>, ...}   (optional) the follower recorded per step
 //   compare: [{name, plugin: <follower>, ...}, ...]   more followers recorded per step
+//   verify: false | true   certify the final state (gig/certificate.h), recorded in run.json
 #pragma once
 
 #include <memory>
@@ -48,6 +49,7 @@ struct Composition {
   // Said once at the start of a run (stderr and run.json "notes"), e.g. parts
   // of the state that no player controls.
   std::vector<std::string> notes;
+  bool verify = false;  // certify the final state at the end of the run
   Json config;   // the document as run, every default filled in
   Json plugins;  // name, kind, version and library of every plugin used
 };

@@ -106,4 +106,14 @@ class GIG_API ControlNotes {
       const std::vector<std::string>& controlled) const = 0;
 };
 
+// Capability of a Game: the state a recorded step describes (what Describe
+// wrote, read back), so that a recorded run can be certified. The record is
+// untrusted: a ConfigError names the key path below `path` (e.g.
+// "steps[70].positions[2][0]") and what is wrong.
+class GIG_API StateFromRecord {
+ public:
+  virtual ~StateFromRecord();
+  virtual std::unique_ptr<State> RestoreState(const Json& record, const std::string& path) const = 0;
+};
+
 }  // namespace gig

@@ -12,11 +12,11 @@
 
 namespace gig::interface_version {
 
-inline constexpr int kGame = 3;      // game.h: Game, State, Move, Action
-inline constexpr int kPlayer = 3;    // player.h
+inline constexpr int kGame = 4;      // game.h: Game, State, Move, Action (4: StateFromRecord)
+inline constexpr int kPlayer = 4;    // player.h (4: CertifiableValue)
 inline constexpr int kFollower = 3;  // follower.h, attacker.h
 inline constexpr int kSolver = 3;    // solver.h, convex_program.h, nonlinear_program.h
-inline constexpr int kConcept = 3;   // concept.h
+inline constexpr int kConcept = 4;   // concept.h (4: PlayerNode::certifiable)
 inline constexpr int kEvent = 3;     // event.h
 inline constexpr int kGenerator = 1; // generator.h
 

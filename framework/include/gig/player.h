@@ -6,6 +6,7 @@
 #pragma once
 
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -73,6 +74,26 @@ class GIG_API AnticipationModel {
   virtual ~AnticipationModel();
   virtual std::unique_ptr<State> AnticipatedState(const State& state,
                                                   const Response& response) const = 0;
+};
+
+// Capability: what the certificate of a state (gig/certificate.h) asks of a
+// player: its value where it stands and, when it has one, its best response
+// in closed form. Without it the player is reported as not certified.
+class GIG_API CertifiableValue {
+ public:
+  virtual ~CertifiableValue();
+  // The player's value in `state`, on Response::value's scale, once its
+  // follower has replied `reply` to that state (null: it anticipates
+  // nothing): its own program's objective at "stay". `state` may be one its
+  // AnticipationModel made (the MAS operator's linearised weights).
+  virtual double ValueAt(const State& state, const FollowerResponse* reply) const = 0;
+  // Its exact best response to `state` in closed form, anticipated as for
+  // BestResponse; nullopt: the certificate solves it through its subgame.
+  virtual std::optional<Response> ClosedFormResponse(
+      const State& /*state*/,
+      const std::vector<std::shared_ptr<const Action>>& /*anticipated*/) const {
+    return std::nullopt;
+  }
 };
 
 // The state `model` anticipates, or (model null) the true state after the move.

@@ -12,7 +12,14 @@
 namespace gig {
 
 // The version of run.json's layout (see docs/config.md, "run.json versions").
-inline constexpr int kRunFormatVersion = 3;
+// Version 4 added the top-level `certificate`; version 3 is read as well
+// (it simply has none).
+inline constexpr int kRunFormatVersion = 4;
+inline constexpr int kOldestRunFormatVersion = 3;
+inline bool IsReadableRunFormat(const Json& version) {
+  return version.is_number_integer() && version.get<long long>() >= kOldestRunFormatVersion &&
+         version.get<long long>() <= kRunFormatVersion;
+}
 inline constexpr const char* kStepsTableName = "steps.csv";
 
 // {file: "steps.csv", bytes, fnv1a64} of a steps table.
@@ -21,7 +28,7 @@ GIG_API Json StepsTableRecord(const std::string& csv);
 // What is wrong with the pair that the run.json at `run_json_path` (whose
 // text is `run_json_text`) forms with the steps.csv beside it, naming both
 // files; nullopt when they match, when there is no steps.csv beside it, or
-// when the text is no run.json of format_version 2 (its reader says so).
+// when the text is no run.json of a readable format_version (its reader says so).
 GIG_API std::optional<std::string> ResultPairProblem(const std::string& run_json_path,
                                                      const std::string& run_json_text);
 

@@ -90,6 +90,26 @@ std::vector<std::pair<std::string, double>> MarketGame::Columns(const State& sta
   return columns;
 }
 
+std::unique_ptr<State> MarketGame::RestoreState(const Json& record, const std::string& path) const {
+  const std::string where = path + ".quantities";
+  if (!record.is_object() || !record.contains("quantities") || !record["quantities"].is_object())
+    throw ConfigError(where, "expected the firms' quantities, {firm: quantity, ...}");
+  const Json& given = record["quantities"];
+  std::vector<double> q;
+  for (const Firm& f : model_.firms) {
+    if (!given.contains(f.name)) throw ConfigError(where + "." + f.name, "missing");
+    const Json& v = given[f.name];
+    // A quantity beyond a/b already drives the price below 0.
+    if (!v.is_number() || !(v.get<double>() >= 0.0) || v.get<double>() > 1e12)
+      throw ConfigError(where + "." + f.name, "expected a quantity in [0, 1e12]");
+    q.push_back(v.get<double>());
+  }
+  if (given.size() != model_.firms.size())
+    throw ConfigError(where, "expected exactly the model's " + std::to_string(model_.firms.size()) +
+                                 " firms");
+  return std::make_unique<MarketState>(std::move(q));
+}
+
 double MarketGame::Value(const State& state) const {
   return model_.Price(AsMarket(state).Total());
 }

@@ -93,6 +93,12 @@ std::unique_ptr<State> OperatorPlayer::AnticipatedState(const State& state,
   return next;
 }
 
+double OperatorPlayer::ValueAt(const State& state, const FollowerResponse* reply) const {
+  // A follower anticipated by an operator is an attacker: its reply's value
+  // is λ₂ after its cut, on this state's weights.
+  return reply ? reply->value : Lambda2(*model_, AsMas(state));
+}
+
 Response OperatorPlayer::RestorationResponse(const Eigen::MatrixXd& positions, double shortfall,
                                              const std::vector<int>& movable,
                                              const std::vector<std::string>& ids) {

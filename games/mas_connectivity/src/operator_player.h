@@ -16,7 +16,10 @@
 
 namespace gig::mas {
 
-class OperatorPlayer : public Player, public StateControl, public AnticipationModel {
+class OperatorPlayer : public Player,
+                       public StateControl,
+                       public AnticipationModel,
+                       public CertifiableValue {
  public:
   OperatorPlayer(std::shared_ptr<const Model> model, std::vector<int> controlled, double max_move,
                  Formulation formulation,
@@ -28,6 +31,9 @@ class OperatorPlayer : public Player, public StateControl, public AnticipationMo
   std::unique_ptr<State> AnticipatedState(const State& state,
                                           const Response& response) const override;
   std::vector<std::string> Controls() const override { return ids_; }
+  // λ₂ of the state's network (its weights: exact, or the linearised ones of
+  // an anticipated state) after the follower's cut: the reply's value.
+  double ValueAt(const State& state, const FollowerResponse* reply) const override;
 
   static Schema ParamSchema();
   static std::unique_ptr<PluginObject> Create(const CreateContext& ctx);

@@ -18,7 +18,7 @@
 
 namespace gig::markets {
 
-class FirmPlayer : public Player, public StateControl {
+class FirmPlayer : public Player, public StateControl, public CertifiableValue {
  public:
   FirmPlayer(std::shared_ptr<const MarketGame> game, int firm)
       : game_(std::move(game)), firm_(firm) {}
@@ -35,6 +35,12 @@ class FirmPlayer : public Player, public StateControl {
   }
   // Its firm's quantity.
   std::vector<std::string> Controls() const override;
+  // For the certificate (firm_certificate.cpp): its profit, the follower's
+  // quantity replaced by its reply; its best response in closed form.
+  double ValueAt(const State& state, const FollowerResponse* reply) const override;
+  std::optional<Response> ClosedFormResponse(
+      const State& state,
+      const std::vector<std::shared_ptr<const Action>>& anticipated) const override;
 
   static Schema ParamSchema();
   static std::unique_ptr<PluginObject> Create(const CreateContext& ctx);

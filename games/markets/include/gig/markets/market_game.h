@@ -24,7 +24,7 @@
 
 namespace gig::markets {
 
-class MarketGame : public Game {
+class MarketGame : public Game, public StateFromRecord {
  public:
   explicit MarketGame(MarketModel model) : model_(std::move(model)) {}
   const MarketModel& model() const { return model_; }
@@ -40,6 +40,8 @@ class MarketGame : public Game {
     return {"P", "market price", "reaction", "price after the follower's reaction", "firm"};
   }
   double Value(const State& state) const override;
+  // The quantities of a recorded step (Describe's "quantities").
+  std::unique_ptr<State> RestoreState(const Json& record, const std::string& path) const override;
 
   // Where in the document a firm's player or an anticipated follower was made
   // (`where` is the plugin's section; `key` the key naming the firm).

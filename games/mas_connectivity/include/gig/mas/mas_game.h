@@ -21,7 +21,7 @@
 
 namespace gig::mas {
 
-class GIG_API MasGame : public Game, public ControlNotes {
+class GIG_API MasGame : public Game, public ControlNotes, public StateFromRecord {
  public:
   explicit MasGame(std::shared_ptr<const Model> model) : model_(std::move(model)) {}
 
@@ -37,6 +37,8 @@ class GIG_API MasGame : public Game, public ControlNotes {
   // One note per layer with robots no player controls (they stay fixed).
   std::vector<std::string> UncontrolledNotes(
       const std::vector<std::string>& controlled) const override;
+  // The state a recorded step describes (state_record.cpp).
+  std::unique_ptr<State> RestoreState(const Json& record, const std::string& path) const override;
 
   const Model& model() const { return *model_; }
   std::shared_ptr<const Model> shared_model() const { return model_; }

@@ -1,0 +1,230 @@
+#include "gig/certificate.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <cstdio>
+#include <optional>
+
+namespace gig {
+
+namespace {
+
+double Slack(double tolerance, double value) { return tolerance * std::max(1.0, std::abs(value)); }
+
+// The follower's reply to `state`, checked: for a zero-sum follower whose
+// action set is small, every action is evaluated (enumeration certifies the
+// reply, and replaces it if the follower's own search missed a better
+// action); otherwise the follower's declaration (exact or heuristic) stands.
+struct CheckedReply {
+  FollowerResponse reply;
+  Json record = Json::object();
+  bool exact = true;  // the reply is certified a best response
+  std::string why;    // when not
+};
+
+CheckedReply Reply(const FollowerNode& follower, const State& state, const CertificateOptions& o) {
+  CheckedReply c;
+  c.reply = follower.follower->BestResponse(state);
+  c.record["value"] = c.reply.value;
+  c.record["action"] = c.reply.action ? c.reply.action->ToJson() : Json(nullptr);
+  c.record["exact"] = follower.properties.exact;
+  c.record["enumerated"] = false;
+  if (!c.reply.details.is_null()) c.record["details"] = c.reply.details;
+  c.exact = follower.properties.exact;
+  if (!c.exact) c.why = "the follower's reply is a heuristic's (declared not exact) and was not enumerated";
+  const bool can_enumerate = follower.action_set && follower.evaluation &&
+                             follower.properties.minimises_leader_value && o.enumerate_up_to > 0;
+  if (!can_enumerate) return c;
+  const auto actions = follower.action_set->Actions(state);
+  c.record["actions"] = actions.size();
+  if (static_cast<long>(actions.size()) > o.enumerate_up_to) return c;
+  double least = std::numeric_limits<double>::infinity();
+  std::shared_ptr<const Action> argmin;
+  for (const auto& a : actions) {
+    const double v = follower.evaluation->ValueAfter(state, *a);
+    if (v < least) least = v, argmin = a;
+  }
+  c.record["enumerated"] = true;
+  c.exact = true;
+  c.why.clear();
+  if (!argmin) return c;  // no action: the reply (doing nothing) stands
+  // How much better for the leader the follower's reply is than the best
+  // action enumerated (0 for an exact follower, to rounding).
+  c.record["gap"] = c.reply.value - least;
+  if (c.reply.value - least > Slack(o.tolerance, least)) {
+    c.record["replaced_by_enumeration"] = true;
+    c.reply.action = argmin;
+    c.reply.value = least;
+    c.reply.details = Json();
+  }
+  return c;
+}
+
+// The player's value in `state` against its follower's checked reply.
+struct Valued {
+  double value = 0.0;
+  Json follower;  // null: no follower
+  bool exact = true;
+  std::string why;
+};
+
+Valued ValueOf(const PlayerNode& node, const State& state, const CertificateOptions& o) {
+  Valued v;
+  if (!node.follower) {
+    v.value = node.certifiable->ValueAt(state, nullptr);
+    return v;
+  }
+  CheckedReply c = Reply(*node.follower, state, o);
+  v.value = node.certifiable->ValueAt(state, &c.reply);
+  v.follower = c.record;
+  v.exact = c.exact;
+  v.why = c.why;
+  return v;
+}
+
+// The actions a closed-form best response anticipates: none, or the
+// follower's reaction; nullopt when the subgame anticipates an action set
+// (its working set is the subgame's to grow).
+std::optional<std::vector<std::shared_ptr<const Action>>> ClosedFormAnticipation(
+    const PlayerNode& node, const State& state) {
+  if (!node.follower) return std::vector<std::shared_ptr<const Action>>{};
+  if (node.follower->reaction && node.subgame && node.subgame->Uses() == Anticipation::kReaction)
+    return std::vector<std::shared_ptr<const Action>>{node.follower->reaction->Reaction(state)};
+  return std::nullopt;
+}
+
+Json CertifyPlayer(PlayerNode& node, const State& state, Solver& solver,
+                   const CertificateOptions& o) {
+  Json j = Json::object();
+  j["name"] = node.name;
+  if (!node.certifiable) {
+    j["certified"] = false;
+    j["reason"] = "the player offers no value for the certificate (gig::CertifiableValue)";
+    return j;
+  }
+  // The best response from scratch: in closed form when the player has one,
+  // else through its subgame (a fresh concept, so no warm start).
+  std::optional<Response> r;
+  if (const auto anticipated = ClosedFormAnticipation(node, state))
+    r = node.certifiable->ClosedFormResponse(state, *anticipated);
+  j["method"] = r ? "closed form" : "solved";
+  if (!r) r = node.subgame->Respond(node, state, solver);
+  Json response{{"status", ToString(r->solve.status)},
+                {"value", r->value},
+                {"iterations", r->solve.iterations},
+                {"seconds", r->solve.seconds},
+                {"move", r->move ? r->move->ToJson() : Json::object()}};
+  if (!r->solve.solver_message.empty()) response["solver_message"] = r->solve.solver_message;
+  if (r->details.contains("anticipated_actions"))
+    response["working_set"] = r->details["anticipated_actions"];
+  if (r->details.contains("scenario_rounds")) response["rounds"] = r->details["scenario_rounds"];
+  j["response"] = response;
+
+  std::vector<std::string> why;
+  // Staying, under the player's own formulation and in truth.
+  Response stay;
+  stay.move = ScaledOrStay(r->move, 0.0);
+  const Valued own_now = ValueOf(node, *AnticipatedStateOf(node.anticipation_model, state, stay), o);
+  const Valued true_now = ValueOf(node, state, o);
+  j["value_now"] = own_now.value;
+  j["true_value_now"] = true_now.value;
+  if (!own_now.exact) why.push_back("now: " + own_now.why);
+
+  if (!IsUsable(r->solve.status)) {
+    why.push_back("the best response's solve failed: " + std::string(ToString(r->solve.status)) +
+                  (r->solve.solver_message.empty() ? "" : " (" + r->solve.solver_message + ")"));
+  } else if (!r->robust) {
+    why.push_back("the best response is not a robust response (e.g. a recovery move)");
+  } else {
+    const std::unique_ptr<State> anticipated = AnticipatedStateOf(node.anticipation_model, state, *r);
+    std::unique_ptr<State> after = state.Clone();
+    if (r->move) r->move->ApplyTo(*after);
+    const Valued own_best = ValueOf(node, *anticipated, o);
+    const Valued true_best = ValueOf(node, *after, o);
+    j["value_best"] = own_best.value;
+    j["true_value_best"] = true_best.value;
+    j["epsilon"] = own_best.value - own_now.value;
+    // The program's optimum bounds the best deviation's value from above
+    // (its working set is a subset of the follower's actions).
+    j["epsilon_upper"] = r->value - own_now.value;
+    j["true_gain"] = true_best.value - true_now.value;
+    if (!own_best.exact) why.push_back("at the deviation: " + own_best.why);
+    const double open = r->value - own_best.value;
+    j["working_set_gap"] = open;
+    if (open > Slack(o.tolerance, r->value))
+      why.push_back("the working set is not closed: the program's value exceeds the deviation's "
+                    "robust value by " + std::to_string(open));
+    if (node.follower) {
+      j["follower"] = own_best.follower;
+      j["follower"]["now"] = own_now.follower;
+      j["follower"]["true_now"] = true_now.follower;
+      j["follower"]["true_best"] = true_best.follower;
+    }
+  }
+  j["certified"] = why.empty();
+  if (!why.empty()) {
+    std::string reason;
+    for (const auto& w : why) reason += (reason.empty() ? "" : "; ") + w;
+    j["reason"] = reason;
+  }
+  return j;
+}
+
+std::string Number(double v) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.6g", v);
+  return text;
+}
+
+}  // namespace
+
+Json Certify(Composition& composition, const State& state, const CertificateOptions& options) {
+  const auto start = std::chrono::steady_clock::now();
+  Json players = Json::array();
+  double epsilon = -std::numeric_limits<double>::infinity();
+  double true_epsilon = epsilon;
+  double nash_conv = 0.0;
+  bool computed_any = false, all_certified = true, approximate = false;
+  std::string uncertified;
+  for (PlayerNode& node : composition.players) {
+    Json p = CertifyPlayer(node, state, *composition.solver, options);
+    approximate = approximate || node.anticipation_model != nullptr;
+    if (p.contains("epsilon")) {
+      computed_any = true;
+      epsilon = std::max(epsilon, p["epsilon"].get<double>());
+      true_epsilon = std::max(true_epsilon, p["true_gain"].get<double>());
+      nash_conv += p["epsilon"].get<double>();
+    }
+    if (!p["certified"].get<bool>()) {
+      all_certified = false;
+      uncertified += (uncertified.empty() ? "" : "; ") + node.name + ": " + p["reason"].get<std::string>();
+    }
+    players.push_back(std::move(p));
+  }
+  Json c = Json::object();
+  c["epsilon"] = computed_any ? Json(epsilon) : Json(nullptr);
+  c["nash_conv"] = computed_any ? Json(nash_conv) : Json(nullptr);
+  c["true_epsilon"] = computed_any ? Json(true_epsilon) : Json(nullptr);
+  c["certified"] = all_certified && computed_any;
+  c["tolerance"] = options.tolerance;
+  const std::string game = approximate ? "the linearised game" : "the game";
+  std::string verdict;
+  if (all_certified && computed_any) {
+    verdict = "an ε-meta-equilibrium of " + game + " with ε = " + Number(epsilon);
+    if (epsilon <= options.tolerance) verdict += " (a meta-equilibrium to tolerance)";
+    if (approximate)
+      verdict += "; with exact weights these deviations gain at most " + Number(true_epsilon);
+  } else {
+    verdict = "not certified: " + uncertified;
+    if (computed_any)
+      verdict += "; the gains as computed give ε = " + Number(epsilon) + ", not certified";
+  }
+  c["verdict"] = verdict;
+  c["players"] = players;
+  c["seconds"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return c;
+}
+
+}  // namespace gig

@@ -1,0 +1,300 @@
+// The certificate (gig/certificate.h, `gig verify`, `verify: true`) against
+// independent truths: a two-robot game whose deviation gain is computed by
+// hand, the Cournot equilibrium and perturbed market points against the
+// closed-form best responses derived here from the demand and costs, and
+// the MAS operators at the paper's starts (ε ≥ −tolerance, NashConv = Σ ε).
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include "gig/certificate.h"
+#include "gig/engine.h"
+#include "run_helpers.h"
+
+namespace gig::testing {
+namespace {
+
+using ::testing::HasSubstr;
+
+Composition ComposeText(const std::string& yaml) {
+  return Compose(BuiltRegistry(), LoadDocumentString(yaml, "<test>"));
+}
+
+Composition ComposeExample(const std::string& relative,
+                           const std::vector<std::string>& overrides = {}) {
+  Document doc = LoadDocumentFile(ExamplePath(relative));
+  for (const auto& o : overrides) ApplyOverride(doc, o);
+  return Compose(BuiltRegistry(), doc);
+}
+
+std::unique_ptr<State> Restore(const Composition& c, const Json& record) {
+  return dynamic_cast<const StateFromRecord&>(*c.game).RestoreState(record, "steps[0]");
+}
+
+const Json& PlayerRow(const Json& certificate, const std::string& name) {
+  for (const auto& p : certificate["players"])
+    if (p["name"] == name) return p;
+  throw std::runtime_error("no player " + name);
+}
+
+void ExpectNashConvIsTheSum(const Json& c) {
+  double sum = 0, most = -1e300;
+  for (const auto& p : c["players"]) {
+    sum += p["epsilon"].get<double>();
+    most = std::max(most, p["epsilon"].get<double>());
+  }
+  EXPECT_NEAR(c["nash_conv"].get<double>(), sum, 1e-12);
+  EXPECT_EQ(c["epsilon"].get<double>(), most);
+}
+
+// Two robots 2 apart, one link, each robot its own player (linearized, no
+// follower): λ₂ = 2w. A move Δ of robot 1 changes the linearised weight by
+// f′(Z)·2Δᵀ(x₁ − x₂), so the best move is d towards the other robot and
+// the gain is 2·(−f′(Z))·2·d·r; the true value there is 2 f((r − d)²).
+TEST(Certificate, TwoRobotsGainEqualsTheHandComputedOne) {
+  Composition c = ComposeText(R"(
+model:
+  game: mas-connectivity
+  weight: {plugin: exponential-decay, delta: 0.1, c1: 2.0, c2: 6.0}
+  layers:
+    - {name: g, altitude: 0, min_distance: 0.5, robots: [[0, 0], [2, 0]]}
+game:
+  concept: nash
+  players:
+    - {name: A, plugin: mas-operator, controls: [g.1], max_move: 0.2, formulation: linearized}
+    - {name: B, plugin: mas-operator, controls: [g.2], max_move: 0.2, formulation: linearized}
+)");
+  const double r = 2.0, d = 0.2, Z = r * r;
+  const double rate = std::log(0.1) / (6.0 - 2.0);  // f(Z) = exp(rate (Z − c₁))
+  auto f = [&](double z) { return std::exp(rate * (z - 2.0)); };
+  const double slope = rate * f(Z);
+  const double gain = 2.0 * (-slope) * 2.0 * d * r;
+
+  const Json cert = Certify(c, *c.game->InitialState(), CertificateOptions{});
+  ASSERT_TRUE(cert["certified"].get<bool>()) << cert.dump(2);
+  for (const char* name : {"A", "B"}) {
+    const Json& p = PlayerRow(cert, name);
+    EXPECT_NEAR(p["value_now"].get<double>(), 2 * f(Z), 1e-12) << name;
+    EXPECT_NEAR(p["epsilon"].get<double>(), gain, 1e-6) << name;
+    EXPECT_NEAR(p["value_best"].get<double>(), 2 * f(Z) + gain, 1e-6) << name;
+    EXPECT_NEAR(p["true_value_best"].get<double>(), 2 * f((r - d) * (r - d)), 1e-6) << name;
+  }
+  EXPECT_NEAR(cert["nash_conv"].get<double>(), 2 * gain, 2e-6);
+  ExpectNashConvIsTheSum(cert);
+  EXPECT_THAT(cert["verdict"].get<std::string>(), HasSubstr("ε-meta-equilibrium of the linearised game"));
+}
+
+struct Cournot {
+  double a, b;
+  std::vector<double> costs;
+  // The Cournot equilibrium: P = (a + Σc)/(N + 1), qᵢ = (P − cᵢ)/b.
+  std::vector<double> Equilibrium() const {
+    double sum = 0;
+    for (double c : costs) sum += c;
+    const double price = (a + sum) / (costs.size() + 1);
+    std::vector<double> q;
+    for (double c : costs) q.push_back((price - c) / b);
+    return q;
+  }
+  Composition Compose() const {
+    std::vector<std::string> o{"model.a=" + std::to_string(a), "model.b=" + std::to_string(b)};
+    for (std::size_t i = 0; i < costs.size(); ++i)
+      o.push_back("model.firms[" + std::to_string(i) + "].cost=" + std::to_string(costs[i]));
+    return ComposeExample("markets/cournot.yaml", o);
+  }
+};
+
+Json Quantities(const std::vector<std::string>& names, const std::vector<double>& q) {
+  Json j = Json::object();
+  for (std::size_t i = 0; i < names.size(); ++i) j[names[i]] = q[i];
+  return Json{{"quantities", j}};
+}
+
+const std::vector<std::string> kFirms{"F1", "F2", "F3"};
+
+TEST(Certificate, CournotEquilibriumHasEpsilonBelow1e8) {
+  for (const Cournot& m : {Cournot{100, 2, {10, 20, 30}}, Cournot{60, 0.5, {5, 7, 9}}}) {
+    Composition c = m.Compose();
+    const Json cert = Certify(c, *Restore(c, Quantities(kFirms, m.Equilibrium())), CertificateOptions{});
+    ASSERT_TRUE(cert["certified"].get<bool>()) << cert.dump(2);
+    EXPECT_LE(cert["epsilon"].get<double>(), 1e-8);
+    for (const auto& p : cert["players"]) EXPECT_LE(std::abs(p["epsilon"].get<double>()), 1e-8);
+    EXPECT_THAT(cert["verdict"].get<std::string>(), HasSubstr("a meta-equilibrium to tolerance"));
+  }
+}
+
+// A firm alone: profit (a − b(R + q) − cᵢ) q is concave with curvature −b,
+// maximised at q* = (a − cᵢ − bR)/(2b), so its gain is b (q* − qᵢ)².
+TEST(Certificate, PerturbedCournotPointGainEqualsTheClosedForm) {
+  const Cournot m{100, 2, {10, 20, 30}};
+  std::vector<double> q = m.Equilibrium();
+  q[0] += 1.5;
+  q[1] -= 0.7;
+  q[2] += 0.2;
+  Composition c = m.Compose();
+  const Json cert = Certify(c, *Restore(c, Quantities(kFirms, q)), CertificateOptions{});
+  ASSERT_TRUE(cert["certified"].get<bool>()) << cert.dump(2);
+  double total = 0;
+  for (double x : q) total += x;
+  for (std::size_t i = 0; i < q.size(); ++i) {
+    const double rest = total - q[i];
+    const double best = (m.a - m.costs[i] - m.b * rest) / (2 * m.b);
+    ASSERT_GT(best, 0);
+    const Json& p = PlayerRow(cert, kFirms[i]);
+    EXPECT_NEAR(p["epsilon"].get<double>(), m.b * (best - q[i]) * (best - q[i]), 1e-9) << kFirms[i];
+    EXPECT_NEAR(p["value_now"].get<double>(), (m.a - m.b * total - m.costs[i]) * q[i], 1e-9);
+  }
+  ExpectNashConvIsTheSum(cert);
+}
+
+// A leader L anticipating F: with F's reply (a − c_F − b(R₋ + q))/(2b), L's
+// profit ((a + c_F − 2c_L − bR₋ − bq)/2) q has curvature −b/2, maximised at
+// q* = (a + c_F − 2c_L − bR₋)/(2b): its gain is (b/2)(q* − q_L)², its value
+// now its profit with F's reply to q_L.
+TEST(Certificate, PerturbedStackelbergLeaderGainEqualsTheClosedForm) {
+  const double a = 20, b = 1, cl = 2, cf = 4;
+  Composition c = ComposeExample("markets/stackelberg.yaml");
+  const double ql_star = (a + cf - 2 * cl) / (2 * b);
+  const double ql = ql_star - 1.25, qf = 3.0;  // F off its reply too
+  const Json cert = Certify(c, *Restore(c, Quantities({"L", "F"}, {ql, qf})), CertificateOptions{});
+  ASSERT_TRUE(cert["certified"].get<bool>()) << cert.dump(2);
+  const Json& leader = PlayerRow(cert, "L");
+  const double reply = (a - cf - b * ql) / (2 * b);
+  EXPECT_NEAR(leader["value_now"].get<double>(), (a - b * (ql + reply) - cl) * ql, 1e-9);
+  EXPECT_NEAR(leader["epsilon"].get<double>(), b / 2 * (ql_star - ql) * (ql_star - ql), 1e-9);
+  // F alone: b (q* − q_F)², q* = (a − c_F − b q_L)/(2b).
+  const Json& follower = PlayerRow(cert, "F");
+  EXPECT_NEAR(follower["epsilon"].get<double>(), b * (reply - qf) * (reply - qf), 1e-9);
+  ExpectNashConvIsTheSum(cert);
+}
+
+// A best response from scratch is never worse than staying (staying is
+// feasible), and every follower reply is enumerated and exact.
+TEST(Certificate, MasOperatorsGainAtLeastMinusToleranceAtThePaperStarts) {
+  for (const char* example : {"paper/case1.yaml", "paper/case2.yaml"}) {
+    SCOPED_TRACE(example);
+    Composition c = ComposeExample(example);
+    const CertificateOptions options;
+    const Json cert = Certify(c, *c.game->InitialState(), options);
+    ASSERT_TRUE(cert["certified"].get<bool>()) << cert.dump(2);
+    for (const auto& p : cert["players"]) {
+      EXPECT_GE(p["epsilon"].get<double>(), -options.tolerance) << p.dump(2);
+      EXPECT_TRUE(p["follower"]["enumerated"].get<bool>());
+      EXPECT_LE(std::abs(p["follower"]["gap"].get<double>()), 1e-9);
+      EXPECT_NEAR(p["value_now"].get<double>(), p["true_value_now"].get<double>(), 1e-12);
+    }
+    ExpectNashConvIsTheSum(cert);
+  }
+}
+
+// A heuristic follower that is not enumerated certifies nothing, and a
+// solver failure is reported with its status.
+TEST(Certificate, NeverCertifiesAHeuristicReplyOrAFailedSolve) {
+  {
+    Composition c = ComposeExample(
+        "paper/case1.yaml", {"game.players[0].anticipates.follower={plugin: jamming-greedy, budget: 1}",
+                             "game.players[1].anticipates.follower={plugin: jamming-greedy, budget: 1}"});
+    CertificateOptions options;
+    options.enumerate_up_to = 0;
+    const Json cert = Certify(c, *c.game->InitialState(), options);
+    EXPECT_FALSE(cert["certified"].get<bool>());
+    EXPECT_THAT(cert["verdict"].get<std::string>(), HasSubstr("not certified"));
+    EXPECT_THAT(cert["verdict"].get<std::string>(), HasSubstr("heuristic"));
+  }
+  {
+    Composition c = ComposeExample("paper/case1.yaml", {"solver={plugin: csdp, maxiter: 1}"});
+    const Json cert = Certify(c, *c.game->InitialState(), CertificateOptions{});
+    EXPECT_FALSE(cert["certified"].get<bool>());
+    EXPECT_THAT(cert["verdict"].get<std::string>(), HasSubstr("solve failed: iteration-limit"));
+    EXPECT_FALSE(PlayerRow(cert, "P1").contains("epsilon"));
+  }
+}
+
+Json ReadJson(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream text;
+  text << in.rdbuf();
+  return Json::parse(text.str());
+}
+
+// Timings differ between two computations of the same certificate.
+Json WithoutSeconds(Json j) {
+  if (j.is_object()) {
+    j.erase("seconds");
+    for (auto& [key, value] : j.items()) value = WithoutSeconds(value);
+  } else if (j.is_array()) {
+    for (auto& value : j) value = WithoutSeconds(value);
+  }
+  return j;
+}
+
+TEST(Certificate, VerifyTrueRecordsWhatGigVerifyComputesFromTheRunJson) {
+  const std::string dir = TempDir("certificate-verify");
+  const CommandResult run = RunGig(ExamplePath("paper/case1.yaml") + " -q -o " + dir +
+                                   " --set verify=true --set game.schedule.max_steps=8");
+  ASSERT_EQ(run.status, 0) << run.output;
+  EXPECT_THAT(run.output, HasSubstr("verdict: "));
+  const Json recorded = ReadJson(dir + "/run.json");
+  EXPECT_EQ(recorded["format_version"], 4);
+  ASSERT_TRUE(recorded.contains("certificate"));
+  EXPECT_TRUE(recorded["certificate"]["epsilon"].is_number());
+
+  const CommandResult verify = RunGig("verify " + dir + "/run.json -o " + dir + "/cert.json");
+  ASSERT_EQ(verify.status, 0) << verify.output;
+  EXPECT_THAT(verify.output, HasSubstr("NashConv"));
+  const Json computed = ReadJson(dir + "/cert.json");
+  EXPECT_EQ(WithoutSeconds(computed), WithoutSeconds(recorded["certificate"]));
+  std::filesystem::remove_all(dir);
+}
+
+TEST(Certificate, BadRunJsonIsExit2WithTheKeyPath) {
+  const std::string dir = TempDir("certificate-bad");
+  ASSERT_EQ(RunGig(ExamplePath("paper/case1.yaml") + " -q -o " + dir +
+                   " --set game.schedule.max_steps=2").status,
+            0);
+  Json run = ReadJson(dir + "/run.json");
+  run["steps"][2]["positions"][0][2] = 5.0;  // uav.1 off its layer's altitude
+  {
+    std::ofstream out(dir + "/bad.json");
+    out << run.dump();
+  }
+  CommandResult r = RunGig("verify " + dir + "/bad.json -o " + dir + "/c.json");
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_THAT(r.output, HasSubstr("steps[2].positions[0][2]: expected the altitude"));
+  EXPECT_FALSE(std::filesystem::exists(dir + "/c.json"));
+
+  {
+    std::ofstream out(dir + "/cut.json");
+    out << run.dump().substr(0, 100);
+  }
+  r = RunGig("verify " + dir + "/cut.json");
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_THAT(r.output, HasSubstr("cut.json"));
+  r = RunGig("verify " + dir + "/missing.json");
+  EXPECT_EQ(r.status, 2) << r.output;
+  std::filesystem::remove_all(dir);
+}
+
+// A format-3 result (before the certificate) is still read.
+TEST(Certificate, GigVerifyReadsAFormat3Result) {
+  const std::string dir = TempDir("certificate-v3");
+  ASSERT_EQ(RunGig(ExamplePath("markets/cournot.yaml") + " -q -o " + dir).status, 0);
+  Json run = ReadJson(dir + "/run.json");
+  run["format_version"] = 3;
+  {
+    std::ofstream out(dir + "/v3.json");
+    out << run.dump();
+  }
+  const CommandResult r = RunGig("verify " + dir + "/v3.json");
+  EXPECT_EQ(r.status, 0) << r.output;
+  EXPECT_THAT(r.output, HasSubstr("a meta-equilibrium to tolerance"));
+  std::filesystem::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace gig::testing
