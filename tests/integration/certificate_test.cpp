@@ -56,6 +56,7 @@ void ExpectNashConvIsTheSum(const Json& c) {
 // follower): λ₂ = 2w. A move Δ of robot 1 changes the linearised weight by
 // f′(Z)·2Δᵀ(x₁ − x₂), so the best move is d towards the other robot and
 // the gain is 2·(−f′(Z))·2·d·r; the true value there is 2 f((r − d)²).
+// SDPA: CSDP stops "at the edge of primal feasibility" on this 1×1 LMI.
 TEST(Certificate, TwoRobotsGainEqualsTheHandComputedOne) {
   Composition c = ComposeText(R"(
 model:
@@ -68,6 +69,7 @@ game:
   players:
     - {name: A, plugin: mas-operator, controls: [g.1], max_move: 0.2, formulation: linearized}
     - {name: B, plugin: mas-operator, controls: [g.2], max_move: 0.2, formulation: linearized}
+solver: {plugin: sdpa}
 )");
   const double r = 2.0, d = 0.2, Z = r * r;
   const double rate = std::log(0.1) / (6.0 - 2.0);  // f(Z) = exp(rate (Z − c₁))
@@ -235,7 +237,7 @@ Json WithoutSeconds(Json j) {
 
 TEST(Certificate, VerifyTrueRecordsWhatGigVerifyComputesFromTheRunJson) {
   const std::string dir = TempDir("certificate-verify");
-  const CommandResult run = RunGig(ExamplePath("paper/case1.yaml") + " -q -o " + dir +
+  const CommandResult run = RunGig("run " + ExamplePath("paper/case1.yaml") + " -q -o " + dir +
                                    " --set verify=true --set game.schedule.max_steps=8");
   ASSERT_EQ(run.status, 0) << run.output;
   EXPECT_THAT(run.output, HasSubstr("verdict: "));
@@ -254,7 +256,7 @@ TEST(Certificate, VerifyTrueRecordsWhatGigVerifyComputesFromTheRunJson) {
 
 TEST(Certificate, BadRunJsonIsExit2WithTheKeyPath) {
   const std::string dir = TempDir("certificate-bad");
-  ASSERT_EQ(RunGig(ExamplePath("paper/case1.yaml") + " -q -o " + dir +
+  ASSERT_EQ(RunGig("run " + ExamplePath("paper/case1.yaml") + " -q -o " + dir +
                    " --set game.schedule.max_steps=2").status,
             0);
   Json run = ReadJson(dir + "/run.json");
@@ -283,7 +285,7 @@ TEST(Certificate, BadRunJsonIsExit2WithTheKeyPath) {
 // A format-3 result (before the certificate) is still read.
 TEST(Certificate, GigVerifyReadsAFormat3Result) {
   const std::string dir = TempDir("certificate-v3");
-  ASSERT_EQ(RunGig(ExamplePath("markets/cournot.yaml") + " -q -o " + dir).status, 0);
+  ASSERT_EQ(RunGig("run " + ExamplePath("markets/cournot.yaml") + " -q -o " + dir).status, 0);
   Json run = ReadJson(dir + "/run.json");
   run["format_version"] = 3;
   {
