@@ -25,5 +25,6 @@ int PlotCommand(const std::vector<std::string>& args);
 int ReportCommand(const std::vector<std::string>& args);
 int DesignsCommand(const std::vector<std::string>& args);
 int ExploreCommand(const std::vector<std::string>& args);
+int VerifyCommand(const std::vector<std::string>& args);
 
 }  // namespace gig::app

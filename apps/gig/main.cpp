@@ -19,6 +19,7 @@ Commands:
   report RUN.json    write a run's self-contained HTML report
   designs [FILE]     compare the secure, naive and team designs of a game
   explore [FILE]     find the equilibria reached from perturbed starts, with their basins
+  verify RUN.json    certify a run's final state: each player's gain from deviating, NashConv
 
 Run `gig <command> --help` for a command's options.
 Plugins are searched in the build tree, the install prefix, and GIG_PLUGIN_PATH.
@@ -45,6 +46,7 @@ int main(int argc, char** argv) {
   if (command == "report") return gig::app::ReportCommand(args);
   if (command == "designs") return gig::app::DesignsCommand(args);
   if (command == "explore") return gig::app::ExploreCommand(args);
+  if (command == "verify") return gig::app::VerifyCommand(args);
   std::cerr << "gig: unknown command '" << command << "'\n\n" << kUsage;
   return gig::app::kExitBadInput;
 }

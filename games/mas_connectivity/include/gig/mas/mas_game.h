@@ -26,7 +26,8 @@ namespace gig::mas {
 class GIG_API MasGame : public Game,
                         public ControlNotes,
                         public TeamComposition,
-                        public Exploration {
+                        public Exploration,
+                        public StateFromRecord {
  public:
   explicit MasGame(std::shared_ptr<const Model> model) : model_(std::move(model)) {}
 
@@ -53,6 +54,8 @@ class GIG_API MasGame : public Game,
   Json PerturbedModel(const Json& model, std::uint64_t seed, double scale) const override;
   double DistanceModuloSymmetry(const Json& step_a, const Json& step_b) const override;
   std::string Symmetries() const override;
+  // The state a recorded step describes (state_record.cpp).
+  std::unique_ptr<State> RestoreState(const Json& record, const std::string& path) const override;
 
   const Model& model() const { return *model_; }
   std::shared_ptr<const Model> shared_model() const { return model_; }
