@@ -16,9 +16,11 @@ target_link_libraries(gig_plot PUBLIC gig::framework nlohmann_json::nlohmann_jso
 
 add_executable(gig gig/main.cpp gig/cmd_run.cpp gig/cmd_plugins.cpp gig/config_snippet.cpp
   gig/cmd_plot.cpp gig/cmd_report.cpp gig/plot_options.cpp gig/progress.cpp
+  gig/cmd_generate.cpp gig/yaml_text.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/embedded_case1.cpp)
 target_include_directories(gig PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/gig)
 target_link_libraries(gig PRIVATE gig::framework gig_plot Boost::program_options)
 target_compile_definitions(gig PRIVATE GIG_APP_VERSION="${PROJECT_VERSION}")
 # The plugins are loaded at run time, but `gig run` needs them built.
-add_dependencies(gig gig_csdp gig_sdpa gig_auto gig_concepts gig_mas_connectivity gig_jamming gig_events)
+add_dependencies(gig gig_csdp gig_sdpa gig_auto gig_concepts gig_mas_connectivity gig_jamming gig_events
+  gig_mas_generator gig_markets_generator)

@@ -36,12 +36,12 @@ if(TARGET gig_ipopt_impl)
 endif()
 if(TARGET gig_mas)
   gig_add_test_suite(gig_mas_tests unit/mas LIBS gig_mas gig_csdp_impl gig_sdpa_impl gig_jamming_impl
-    gig_events_impl)
+    gig_events_impl gig_mas_generator_impl)
   target_include_directories(gig_mas_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/unit/solvers)
   gig_add_test_suite(gig_integration_tests integration LIBS gig_mas)
   # The integration tests run the gig program and load the real plugins.
   add_dependencies(gig_integration_tests gig gig_csdp gig_sdpa gig_auto gig_concepts gig_mas_connectivity gig_jamming)
-  add_dependencies(gig_integration_tests gig_events)
+  add_dependencies(gig_integration_tests gig_events gig_mas_generator)
   # The built-in plugins against the conformance kits (gig/testing), by name.
   gig_add_test_suite(gig_conformance_tests conformance LIBS gig_testing gig::markets gig::finite)
   add_dependencies(gig_conformance_tests gig_csdp gig_sdpa gig_auto gig_mas_connectivity gig_jamming)
@@ -54,7 +54,7 @@ if(TARGET gig_mas)
 endif()
 if(TARGET gig_integration_tests AND TARGET gig_markets)
   # The markets integration tests load the markets and Ipopt plugins.
-  add_dependencies(gig_integration_tests gig_ipopt gig_markets)
+  add_dependencies(gig_integration_tests gig_ipopt gig_markets gig_markets_generator)
 endif()
 if(TARGET gig_integration_tests AND TARGET gig_finite_plugins)
   # The finite family's integration tests load its plugins and compute their
@@ -75,7 +75,8 @@ if(TARGET gig_mas AND TARGET gig_ipopt_impl)
   gig_add_test_suite(gig_restore_tests unit/restore LIBS gig_mas gig_ipopt_impl)
 endif()
 if(TARGET gig_markets_family AND TARGET gig_ipopt_impl)
-  gig_add_test_suite(gig_markets_tests unit/markets LIBS gig_markets_family gig_ipopt_impl)
+  gig_add_test_suite(gig_markets_tests unit/markets LIBS gig_markets_family gig_ipopt_impl
+    gig_markets_generator_impl)
 endif()
 if(TARGET gig_finite AND TARGET gig_csdp_impl)
   # Finite games; the commitment LPs are solved by CSDP and SDPA (linked).

@@ -86,7 +86,9 @@ void PrintListing(const Registry& registry) {
               << "\n";
 }
 
-int Describe(const Registry& registry, const std::string& name) {
+}  // namespace
+
+int DescribePlugin(const Registry& registry, const std::string& name) {
   const PluginInfo* info = registry.Find(name);
   if (!info) {
     std::string known;
@@ -108,8 +110,6 @@ int Describe(const Registry& registry, const std::string& name) {
   for (std::string line; std::getline(snippet, line);) std::cout << "    " << line << "\n";
   return kExitOk;
 }
-
-}  // namespace
 
 int PluginsCommand(const std::vector<std::string>& args) {
   po::options_description opts(
@@ -146,7 +146,7 @@ int PluginsCommand(const std::vector<std::string>& args) {
     return kExitOk;
   }
   try {
-    return Describe(registry, vm["name"].as<std::string>());
+    return DescribePlugin(registry, vm["name"].as<std::string>());
   } catch (const PluginError& e) {
     std::cerr << "gig plugins: plugin error: " << e.what() << "\n";
     return kExitBadInput;

@@ -7,6 +7,10 @@
 #include <string>
 #include <vector>
 
+namespace gig {
+class Registry;
+}
+
 namespace gig::app {
 
 inline constexpr int kExitOk = 0;
@@ -20,5 +24,10 @@ int RunCommand(const std::vector<std::string>& args);
 int PluginsCommand(const std::vector<std::string>& args);
 int PlotCommand(const std::vector<std::string>& args);
 int ReportCommand(const std::vector<std::string>& args);
+int GenerateCommand(const std::vector<std::string>& args);
+
+// What `gig plugins NAME` prints: the plugin, its parameters and an example
+// section. Exit status 2 when there is no plugin of that name.
+int DescribePlugin(const Registry& registry, const std::string& name);
 
 }  // namespace gig::app

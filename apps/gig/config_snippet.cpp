@@ -134,6 +134,11 @@ std::string ConfigSnippet(const Registry& registry, const PluginInfo& info) {
     out << "# the top game (game.concept) or a player's subgame (anticipates.concept)\n"
         << "game:\n  concept: " << info.name << "\n";
     WriteKeys(out, registry, schema, "  ", "  ", open);
+  } else if (info.kind == kind::kGenerator) {
+    // Not a section of a config: its parameters, as a --params file takes them.
+    out << "# gig generate " << info.name << " --PARAM VALUE ... (a --params file: the keys below generator:)\n"
+        << "generator:\n  plugin: " << info.name << "\n";
+    WriteKeys(out, registry, schema, "  ", "  ", open);
   } else {
     // A family's own kind: the key of whichever schema has a slot of it.
     std::string key = info.kind;

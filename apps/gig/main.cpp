@@ -14,6 +14,7 @@ Usage: gig <command> [options]
 Commands:
   run [FILE]         run a composed game (default: the paper's case 1, embedded)
   plugins [NAME]     list the plugins found, or show one plugin's parameters
+  generate [NAME]    write the config a generator makes from its parameters and a seed
   plot RUN.json      draw a run's figures (SVG, PNG, GIF) with gnuplot
   report RUN.json    write a run's self-contained HTML report
 
@@ -37,6 +38,7 @@ int main(int argc, char** argv) {
   args.erase(args.begin());
   if (command == "run") return gig::app::RunCommand(args);
   if (command == "plugins") return gig::app::PluginsCommand(args);
+  if (command == "generate") return gig::app::GenerateCommand(args);
   if (command == "plot") return gig::app::PlotCommand(args);
   if (command == "report") return gig::app::ReportCommand(args);
   std::cerr << "gig: unknown command '" << command << "'\n\n" << kUsage;

@@ -114,5 +114,6 @@ RunObserver::~RunObserver() = default;
 DynamicsConcept::~DynamicsConcept() = default;
 Event::~Event() = default;
 Generator::~Generator() = default;
+GenerationNotes::~GenerationNotes() = default;
 
 }  // namespace gig

@@ -15,3 +15,11 @@ add_library(gig::markets ALIAS gig_markets_family)  # the name users link, in th
 
 gig_add_plugin(NAME gig_markets KIND game player follower SOURCES src/plugin_manifest.cpp
   LIBS gig_markets_family)
+
+# The instance generator `markets` (kind generator): random linear markets
+# written as complete configs (`gig generate markets`).
+add_library(gig_markets_generator_impl STATIC src/generator/market_generator.cpp)
+target_include_directories(gig_markets_generator_impl PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src/generator)
+target_link_libraries(gig_markets_generator_impl PUBLIC gig::framework)
+gig_add_plugin(NAME gig_markets_generator KIND generator SOURCES src/generator/plugin_manifest.cpp
+  LIBS gig_markets_generator_impl)

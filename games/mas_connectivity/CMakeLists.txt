@@ -21,3 +21,13 @@ add_library(gig::mas ALIAS gig_mas)  # the name plugins link, in the tree and in
 gig_add_plugin(NAME gig_mas_connectivity KIND game player weight
   SOURCES src/plugin_manifest.cpp src/exponential_decay.cpp src/operator_player.cpp
   LIBS gig_mas)
+
+# The instance generator `mas` (kind generator): random networks written as
+# complete configs (`gig generate mas`). Its own library, loaded only to generate.
+add_library(gig_mas_generator_impl STATIC
+  src/generator/point_grid.cpp src/generator/placement.cpp src/generator/link_rule.cpp
+  src/generator/mas_generator.cpp)
+target_include_directories(gig_mas_generator_impl PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src/generator)
+target_link_libraries(gig_mas_generator_impl PUBLIC gig_mas)
+gig_add_plugin(NAME gig_mas_generator KIND generator SOURCES src/generator/plugin_manifest.cpp
+  LIBS gig_mas_generator_impl)

@@ -8,6 +8,8 @@
 
 #include <cstdint>
 #include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
 
 #include "gig/interface_version.h"
 #include "gig/params.h"
@@ -28,6 +30,16 @@ class GIG_API Generator : public PluginObject {
   // output the standard leaves to the library). Throws ConfigError, naming
   // the parameter, when no instance can be made (robots that cannot fit).
   virtual Json Generate(std::uint64_t seed) const = 0;
+};
+
+// An optional capability of a generator (queried with dynamic_cast): what it
+// had to do to make the instance (links added to connect a network, ...),
+// which `gig generate` writes as comments at the head of the file.
+class GIG_API GenerationNotes {
+ public:
+  virtual ~GenerationNotes();
+  // The document Generate(seed) gives; its notes are appended to `notes`.
+  virtual Json GenerateWithNotes(std::uint64_t seed, std::vector<std::string>& notes) const = 0;
 };
 
 }  // namespace gig
