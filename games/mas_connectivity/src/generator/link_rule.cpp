@@ -164,47 +164,46 @@ int Components(int num_points, const std::vector<Pair>& links) {
 std::vector<Pair> Connect(const std::vector<Point>& points, std::vector<Pair>& links) {
   const int n = static_cast<int>(points.size());
   UnionFind uf(n);
-  for (const auto& [a, b] : links) uf.Join(a, b);
-  std::vector<int> size(n, 0);
-  for (int i = 0; i < n; ++i) ++size[uf.Find(i)];
-  // The largest component, ties to the one of the lowest robot.
-  int root = uf.Find(0);
-  for (int i = 0; i < n; ++i)
-    if (size[uf.Find(i)] > size[root]) root = uf.Find(i);
-  std::vector<int> outside;
-  for (int i = 0; i < n; ++i)
-    if (uf.Find(i) != root) outside.push_back(i);
-  // For each robot outside: its nearest robot inside and that distance.
-  const double inf = std::numeric_limits<double>::infinity();
-  std::vector<double> dist(n, inf);
-  std::vector<int> partner(n, -1);
-  auto offer = [&](int u, int v) {
-    const double d = Distance(points[u], points[v]);
-    if (d < dist[u] || (d == dist[u] && v < partner[u])) {
-      dist[u] = d;
-      partner[u] = v;
-    }
+  int components = n;
+  for (const auto& [a, b] : links)
+    if (uf.Join(a, b)) --components;
+  if (components == 1) return {};
+  const PointGrid grid = GridOf(points, 0.0);
+  // Pairs are ordered by (distance, robots), so that ties cannot make a cycle.
+  struct Candidate {
+    double d = std::numeric_limits<double>::infinity();
+    Pair pair{-1, -1};
+    bool operator<(const Candidate& o) const { return d < o.d || (d == o.d && pair < o.pair); }
   };
-  for (int u : outside)
-    for (int v = 0; v < n; ++v)
-      if (uf.Find(v) == root) offer(u, v);
   std::vector<Pair> added;
-  while (!outside.empty()) {
-    // The shortest pair between the connected part and the rest.
-    int u = outside[0];
-    for (int w : outside)
-      if (dist[w] < dist[u] || (dist[w] == dist[u] && w < u)) u = w;
-    const Pair link{std::min(u, partner[u]), std::max(u, partner[u])};
-    added.push_back(link);
-    // u's whole component joins the connected part.
-    const int joined = uf.Find(u);
-    std::vector<int> moved, rest;
-    for (int w : outside) (uf.Find(w) == joined ? moved : rest).push_back(w);
-    for (int w : moved) uf.Join(w, root);
-    root = uf.Find(root);
-    for (int w : rest)
-      for (int v : moved) offer(w, v);
-    outside.swap(rest);
+  std::vector<int> comp(n);
+  while (components > 1) {
+    // Borůvka: every component finds its nearest robot of another component.
+    for (int i = 0; i < n; ++i) comp[i] = uf.Find(i);
+    std::vector<Candidate> best(n);
+    auto scan = [&](int u, int ring) {
+      grid.ForEachInRing(points[u], ring, [&](int v) {
+        if (comp[v] == comp[u]) return;
+        const Candidate c{Distance(points[u], points[v]), Pair{std::min(u, v), std::max(u, v)}};
+        if (c < best[comp[u]]) best[comp[u]] = c;
+      });
+    };
+    // Neighbouring cells first, so that the bound below prunes early.
+    for (int u = 0; u < n; ++u)
+      for (int ring = 0; ring <= 1; ++ring) scan(u, ring);
+    for (int u = 0; u < n; ++u)
+      for (int ring = 2; ring <= grid.MaxRing(); ++ring) {
+        // A robot in ring r is at least (r − 1) · cell away.
+        if ((ring - 1) * grid.cell() > best[comp[u]].d) break;
+        scan(u, ring);
+      }
+    for (int c = 0; c < n; ++c) {
+      if (best[c].pair.first < 0) continue;
+      if (uf.Join(best[c].pair.first, best[c].pair.second)) {
+        added.push_back(best[c].pair);
+        --components;
+      }
+    }
   }
   links.insert(links.end(), added.begin(), added.end());
   std::sort(links.begin(), links.end());

@@ -34,12 +34,14 @@ using Pair = std::pair<int, int>;  // robot indices, first < second
 std::optional<std::vector<Pair>> RuleLinks(const LinkRule& rule, const std::vector<Point>& points,
                                            std::size_t max_links);
 
-// Joins the components of `links` over `points`: while the network is not
-// connected, the shortest pair between the part that holds the largest
-// component and any other robot is linked (Prim's rule on the components,
-// so the links added are a shortest spanning tree of them). Returns the
-// links added, in the order added; `links` gets them too (kept sorted).
-// Costs O(m · n) for m robots outside the largest component.
+// Joins the components of `links` over `points` with the fewest and
+// shortest links: rounds in which every component is linked to its nearest
+// robot of another component (Borůvka's rule, ties by robot indices), until
+// one is left. The links added are a shortest spanning tree of the
+// components (c − 1 for c components; for disk:R exactly the links longer
+// than R of the robots' Euclidean minimum spanning tree). Returns them in
+// the order added; `links` gets them too (kept sorted). Each round costs
+// about the robots times the grid cells to the nearest other component.
 std::vector<Pair> Connect(const std::vector<Point>& points, std::vector<Pair>& links);
 
 // The number of connected components (union-find).

@@ -233,14 +233,19 @@ Json MasGenerator::GenerateWithNotes(std::uint64_t seed, std::vector<std::string
     }
   auto id = [&](int r) { return LayerName(layer_of[r]) + "." + std::to_string(number_in_layer[r]); };
   if (!added.empty()) {
+    std::vector<Pair> listed = added;
+    std::sort(listed.begin(), listed.end());
+    double longest = 0;
+    for (const Pair& a : added) longest = std::max(longest, Distance(x[a.first], x[a.second]));
     std::string list;
-    for (std::size_t a = 0; a < added.size() && a < 10; ++a)
-      list += (a ? ", " : "") + id(added[a].first) + "–" + id(added[a].second) + " (" +
-              Number(Distance(x[added[a].first], x[added[a].second])) + ")";
-    if (added.size() > 10) list += ", …";
+    for (std::size_t a = 0; a < listed.size() && a < 10; ++a)
+      list += (a ? ", " : "") + id(listed[a].first) + "–" + id(listed[a].second) + " (" +
+              Number(Distance(x[listed[a].first], x[listed[a].second])) + ")";
+    if (listed.size() > 10) list += ", …";
     notes.push_back("links " + plan.rule_text + " left " + std::to_string(components) +
                     " components; " + std::to_string(added.size()) +
-                    " shortest links between them were added to connect the network: " + list);
+                    " shortest links between them were added to connect the network (the longest " +
+                    Number(longest) + "): " + list);
   }
 
   // Protected links, drawn among all links.
