@@ -3,7 +3,10 @@
 // a brute-force reading of the rule, and connectivity is a BFS of our own.
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <cmath>
+#include <functional>
+#include <tuple>
 #include <map>
 #include <queue>
 #include <random>
@@ -217,6 +220,76 @@ TEST(MasGenerator, KnnLinksEachRobotToItsKNearest) {
     }
   }
   EXPECT_TRUE(Connected(net));
+}
+
+// Kruskal over every pair, the rule's links joined first: the least total
+// length of links that connect the rule's components.
+double SpanningLength(const Network& net, const std::set<std::pair<int, int>>& rule) {
+  const int n = static_cast<int>(net.x.size());
+  std::vector<int> parent(n);
+  for (int i = 0; i < n; ++i) parent[i] = i;
+  std::function<int(int)> find = [&](int a) { return parent[a] == a ? a : parent[a] = find(parent[a]); };
+  for (auto [a, b] : rule) parent[find(a)] = find(b);
+  std::vector<std::tuple<double, int, int>> pairs;
+  for (int a = 0; a < n; ++a)
+    for (int b = a + 1; b < n; ++b) pairs.emplace_back(net.Dist(a, b), a, b);
+  std::sort(pairs.begin(), pairs.end());
+  double total = 0;
+  for (auto [d, a, b] : pairs)
+    if (find(a) != find(b)) {
+      parent[find(a)] = find(b);
+      total += d;
+    }
+  return total;
+}
+
+TEST(MasGenerator, KnnLinksThatDoNotConnectAreJoinedByAShortestSpanningTree) {
+  for (std::uint64_t seed : {1, 2, 3}) {
+    SCOPED_TRACE(seed);
+    const Json doc = Make("{layers: 2, robots: [40, 30], box: [0, 0, 20, 20], links: 'knn:1'}")->Generate(seed);
+    const Network net = Read(doc);
+    const int n = static_cast<int>(net.x.size());
+    std::set<std::pair<int, int>> rule;  // each robot and its nearest, by brute force
+    for (int a = 0; a < n; ++a) {
+      int nearest = -1;
+      for (int b = 0; b < n; ++b)
+        if (b != a && (nearest < 0 || net.Dist(a, b) < net.Dist(a, nearest))) nearest = b;
+      rule.insert({std::min(a, nearest), std::max(a, nearest)});
+    }
+    double added = 0;
+    int count = 0;
+    for (const auto& link : net.links) {
+      if (rule.count(link)) continue;
+      added += net.Dist(link.first, link.second);
+      ++count;
+    }
+    for (const auto& link : rule) EXPECT_TRUE(net.links.count(link));
+    EXPECT_TRUE(Connected(net));
+    int components = 0;  // of the rule's graph, counted by BFS from each unseen robot
+    {
+      std::vector<bool> seen(n, false);
+      for (int s = 0; s < n; ++s) {
+        if (seen[s]) continue;
+        ++components;
+        std::queue<int> q;
+        q.push(s);
+        seen[s] = true;
+        while (!q.empty()) {
+          const int u = q.front();
+          q.pop();
+          for (auto [a, b] : rule)
+            for (int v : {a == u ? b : -1, b == u ? a : -1})
+              if (v >= 0 && !seen[v]) {
+                seen[v] = true;
+                q.push(v);
+              }
+        }
+      }
+    }
+    ASSERT_GT(components, 1);  // knn:1 leaves pairs apart
+    EXPECT_EQ(count, components - 1);
+    EXPECT_NEAR(added, SpanningLength(net, rule), 1e-9);
+  }
 }
 
 TEST(MasGenerator, CompleteLinksEveryPair) {
