@@ -16,8 +16,8 @@
 #    (gig_plugin_abi, gig_plugin_manifest and, with KIND, gig_plugin_kinds);
 #  - stamped with the ABI of the gig headers it is compiled against
 #    (GIG_FRAMEWORK_ABI_VERSION, read back by the registry before anything else);
-#  - KIND (follower, player, solver, concept, game, or a family's own kind such
-#    as weight; several allowed) is compiled in, and the registry refuses the
+#  - KIND (follower, player, solver, concept, game, event, generator, or a
+#    family's own kind such as weight; several allowed) is compiled in, and the registry refuses the
 #    library at load if its manifest declares a plugin of another kind;
 #  - its RUNPATH is the same in the build and the install tree: $ORIGIN/../..
 #    (libgig.so beside gig's plugin folder) and the absolute folders of the

@@ -205,8 +205,14 @@ int GenerateCommand(const std::vector<std::string>& args) {
         named && !(named.IsScalar() && named.Scalar() == a.name))
       throw ConfigError("plugin", "the parameters are for generator '" + a.name + "'; leave plugin out",
                         LineOf(named), section.source.file);
-    for (const std::string& key : a.order)
-      ApplyOverride(section, key + "=" + AsYaml(info->schema ? info->schema->Find(key) : nullptr, a.params.at(key)));
+    for (const std::string& key : a.order) {
+      try {
+        ApplyOverride(section, key + "=" + AsYaml(info->schema ? info->schema->Find(key) : nullptr,
+                                                  a.params.at(key)));
+      } catch (const ConfigError& e) {  // a value that is not YAML, beyond the limits: at --key
+        throw ConfigError(key, e.message());
+      }
+    }
     section.root["plugin"] = a.name;
     const SlotSection slot = ValidateSlot(registry, kind::kGenerator, section.root, "", section.source);
     const auto generator = CreateFromSlot<Generator>(registry, kind::kGenerator, slot, nullptr);

@@ -147,6 +147,9 @@ TEST(GenerateCli, BadParametersAreLocatedErrorsWithStatus2) {
   const CommandResult fit = RunGig("generate mas --layers 1 --robots 500 --box [0,0,5,5]");
   EXPECT_EQ(fit.status, 2);
   EXPECT_THAT(fit.output, HasSubstr("--box: the robots cannot fit"));
+  const CommandResult yaml = RunGig("generate mas --box '[0, 0'");
+  EXPECT_EQ(yaml.status, 2);
+  EXPECT_THAT(yaml.output, HasSubstr("gig generate: error: --box: "));
   const CommandResult name = RunGig("generate maz");
   EXPECT_EQ(name.status, 2);
   EXPECT_THAT(name.output, HasSubstr("no generator named 'maz'"));

@@ -145,7 +145,11 @@ std::optional<std::vector<Pair>> RuleLinks(const LinkRule& rule, const std::vect
       return out;
     }
     case LinkRule::Kind::kDisk: out = DiskLinks(rule.radius, points, max_links); break;
-    case LinkRule::Kind::kKnn: out = KnnLinks(rule.k, points); break;
+    case LinkRule::Kind::kKnn:
+      // At least n · K / 2 pairs: refuse before drawing them.
+      if (static_cast<std::size_t>(n) * rule.k / 2 > max_links) return std::nullopt;
+      out = KnnLinks(rule.k, points);
+      break;
   }
   std::sort(out.begin(), out.end());
   out.erase(std::unique(out.begin(), out.end()), out.end());
