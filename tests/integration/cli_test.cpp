@@ -303,6 +303,8 @@ TEST(Cli, HelpDocumentsEachSubcommand) {
   EXPECT_THAT(RunGig("--help").output, HasSubstr("run [FILE]"));
   EXPECT_THAT(RunGig("run --help").output, HasSubstr("--set"));
   EXPECT_THAT(RunGig("plugins --help").output, HasSubstr("parameters"));
+  EXPECT_THAT(RunGig("--help").output, HasSubstr("generate [NAME]"));
+  EXPECT_THAT(RunGig("generate --help").output, HasSubstr("--seed S"));
 }
 
 TEST(Registry, BuiltInPluginsAreExactlyTheExpectedSet) {
@@ -315,7 +317,8 @@ TEST(Registry, BuiltInPluginsAreExactlyTheExpectedSet) {
                                           "jamming-greedy-iterative", "jamming", "gps-spoofing",
                                           "robot-failure",
                                           "finite", "finite-player", "finite-follower",
-                                          "fictitious-play", "all-equilibria"}));
+                                          "fictitious-play", "all-equilibria",
+                                          "mas", "markets"}));
   EXPECT_TRUE(BuiltRegistry().problems().empty());
 }
 
