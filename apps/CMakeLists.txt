@@ -39,6 +39,7 @@ set(GIG_MPI_FOUND ${GIG_MPI_FOUND} PARENT_SCOPE)
 
 add_executable(gig gig/main.cpp gig/cmd_run.cpp gig/cmd_sweep.cpp gig/stop_signals.cpp gig/cmd_plugins.cpp gig/config_snippet.cpp
   gig/cmd_plot.cpp gig/cmd_report.cpp gig/cmd_designs.cpp gig/cmd_explore.cpp gig/cmd_verify.cpp gig/certificate_table.cpp gig/plot_options.cpp gig/progress.cpp
+  gig/cmd_generate.cpp gig/yaml_text.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/embedded_case1.cpp)
 target_include_directories(gig PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/gig)
 target_link_libraries(gig PRIVATE gig::framework gig_plot gig_sweep Boost::program_options)
@@ -49,4 +50,5 @@ if(GIG_MPI_FOUND)
 endif()
 target_compile_definitions(gig PRIVATE GIG_APP_VERSION="${PROJECT_VERSION}")
 # The plugins are loaded at run time, but `gig run` needs them built.
-add_dependencies(gig gig_csdp gig_sdpa gig_auto gig_concepts gig_mas_connectivity gig_jamming gig_events)
+add_dependencies(gig gig_csdp gig_sdpa gig_auto gig_concepts gig_mas_connectivity gig_jamming gig_events
+  gig_mas_generator gig_markets_generator)

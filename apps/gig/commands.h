@@ -8,6 +8,10 @@
 #include <string>
 #include <vector>
 
+namespace gig {
+class Registry;
+}
+
 namespace gig::app {
 
 inline constexpr int kExitOk = 0;
@@ -26,5 +30,10 @@ int ReportCommand(const std::vector<std::string>& args);
 int DesignsCommand(const std::vector<std::string>& args);
 int ExploreCommand(const std::vector<std::string>& args);
 int VerifyCommand(const std::vector<std::string>& args);
+int GenerateCommand(const std::vector<std::string>& args);
+
+// What `gig plugins NAME` prints: the plugin, its parameters and an example
+// section. Exit status 2 when there is no plugin of that name.
+int DescribePlugin(const Registry& registry, const std::string& name);
 
 }  // namespace gig::app

@@ -121,5 +121,6 @@ Event::~Event() = default;
 TeamComposition::~TeamComposition() = default;
 Exploration::~Exploration() = default;
 Generator::~Generator() = default;
+GenerationNotes::~GenerationNotes() = default;
 
 }  // namespace gig
