@@ -5,6 +5,9 @@
 // that fails or disagrees with its index.
 #include <boost/program_options.hpp>
 #include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <iomanip>
 #include <iostream>
 #include <sstream>
@@ -30,6 +33,19 @@ std::string DefaultText(const ParamSpec& p) {
   return text;
 }
 
+// A bound as a user would write it: 1 for an integer, 0.5 or 1e-06 for a
+// number (the shortest text that reads back as the same double).
+std::string BoundText(const ParamSpec& p, double bound) {
+  if (p.type == ParamType::kInt && std::abs(bound) < 1e15 && bound == std::floor(bound))
+    return std::to_string(static_cast<long long>(bound));
+  char buf[32];
+  for (int precision = 6; precision <= 17; ++precision) {
+    std::snprintf(buf, sizeof buf, "%.*g", precision, bound);
+    if (std::strtod(buf, nullptr) == bound) break;
+  }
+  return buf;
+}
+
 std::string TypeText(const ParamSpec& p) {
   std::string t = ToString(p.type);
   if (p.type == ParamType::kEnum) {
@@ -39,7 +55,7 @@ std::string TypeText(const ParamSpec& p) {
   }
   if (p.min || p.max) {
     t += " in " + std::string(p.min ? (p.min_exclusive ? "(" : "[") : "(") +
-         (p.min ? std::to_string(*p.min) : "-inf") + ", " + (p.max ? std::to_string(*p.max) : "inf") +
+         (p.min ? BoundText(p, *p.min) : "-inf") + ", " + (p.max ? BoundText(p, *p.max) : "inf") +
          (p.max ? "]" : ")");
   }
   return t;
@@ -91,7 +107,9 @@ int Describe(const Registry& registry, const std::string& name) {
   if (!info) {
     std::string known;
     for (const auto& i : registry.List()) known += (known.empty() ? "" : ", ") + i.name;
-    std::cerr << "gig plugins: no plugin named '" << name << "'; available: " << known << "\n";
+    std::cerr << "gig plugins: no plugin named '" << name << "'; available: " << known
+              << "\n(plugins are found in the build tree, the install prefix and the folders of "
+                 "GIG_PLUGIN_PATH, a colon-separated list; set it to the folder of an out-of-tree plugin)\n";
     return kExitBadInput;
   }
   std::cout << info->name << " (" << info->kind

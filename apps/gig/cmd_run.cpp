@@ -98,6 +98,7 @@ int RunCommand(const std::vector<std::string>& args) {
   std::string output;
   std::string resume;
   std::vector<std::string> overrides;
+  std::vector<std::string> unsets;
   opts.add_options()("help,h", "show this help")(
       "output,o", po::value<std::string>(&output)->default_value("out"),
       "folder for run.json and steps.csv (locked while the run writes there)")(
@@ -106,6 +107,9 @@ int RunCommand(const std::vector<std::string>& args) {
       "--set game.schedule.max_steps=N may be given, to raise the limit)")(
       "set", po::value<std::vector<std::string>>(&overrides)->composing(),
       "override a config value: --set game.players[0].max_move=0.1 (repeatable)")(
+      "unset", po::value<std::vector<std::string>>(&unsets)->composing(),
+      "remove a key or list item before the --set overrides, so its default applies: --unset "
+      "assess, --unset game.players[1] (repeatable)")(
       "quiet,q", "no progress display; print nothing but errors and the final summary")(
       "log-level", po::value<std::string>(),
       "messages on stderr: error, warning (solver failures; the default), info (every update), debug "
@@ -137,6 +141,10 @@ int RunCommand(const std::vector<std::string>& args) {
 
   const bool resuming = vm.count("resume") > 0;
   if (resuming) {
+    if (!unsets.empty()) {
+      std::cerr << "gig run: --resume keeps the run's config as run; --unset cannot be given\n";
+      return kExitBadInput;
+    }
     if (vm.count("config")) {
       std::cerr << "gig run: --resume continues the run recorded in DIR with its own config; give "
                    "no FILE\n";
@@ -177,6 +185,7 @@ int RunCommand(const std::vector<std::string>& args) {
     } else {
       Document doc = vm.count("config") ? LoadDocumentFile(vm["config"].as<std::string>())
                                         : LoadDocumentString(kEmbeddedCase1, "<embedded case1>");
+      for (const auto& u : unsets) RemoveKey(doc, u);
       for (const auto& o : overrides) ApplyOverride(doc, o);
       report = RunDocument(registry, doc, options);
     }

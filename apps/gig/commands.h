@@ -21,6 +21,7 @@ extern const char* const kEmbeddedCase1;
 int RunCommand(const std::vector<std::string>& args);
 int SweepCommand(const std::vector<std::string>& args);
 int PluginsCommand(const std::vector<std::string>& args);
+int ConfigCommand(const std::vector<std::string>& args);
 int PlotCommand(const std::vector<std::string>& args);
 int ReportCommand(const std::vector<std::string>& args);
 int DesignsCommand(const std::vector<std::string>& args);

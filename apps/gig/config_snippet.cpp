@@ -118,7 +118,10 @@ std::string ConfigSnippet(const Registry& registry, const PluginInfo& info) {
     out << "model:\n  game: " << info.name << "\n";
     WriteKeys(out, registry, schema, "  ", "  ", open);
   } else if (info.kind == kind::kPlayer) {
-    out << "game:\n  players:\n    - name: P1\n      plugin: " << info.name << "\n";
+    out << "game:\n  players:\n    - name: P1\n      plugin: " << info.name << "\n"
+        << "      period: 1  # framework key: the player updates at steps that are multiples of this\n"
+        << "      anticipates: none  # framework key: none, or {concept: stackelberg, follower: "
+           "{plugin: <follower>, ...}}\n";
     WriteKeys(out, registry, schema, "      ", "      ", open);
   } else if (info.kind == kind::kFollower) {
     out << "game:\n  players:\n    - name: P1\n      # ... the player's own keys\n"

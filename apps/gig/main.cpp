@@ -15,6 +15,7 @@ Commands:
   run [FILE]         run a composed game (default: the paper's case 1, embedded)
   sweep SWEEP.yaml   run every point of a sweep (grids, seeds) into one folder; under mpirun, over its ranks
   plugins [NAME]     list the plugins found, or show one plugin's parameters
+  config [FILE]      check a config and print it with every default filled in
   plot RUN.json      draw a run's figures (SVG, PNG, GIF) with gnuplot
   report RUN.json    write a run's self-contained HTML report
   designs [FILE]     compare the secure, naive and team designs of a game
@@ -41,6 +42,7 @@ int main(int argc, char** argv) {
   if (command == "run") return gig::app::RunCommand(args);
   if (command == "sweep") return gig::app::SweepCommand(args);
   if (command == "plugins") return gig::app::PluginsCommand(args);
+  if (command == "config") return gig::app::ConfigCommand(args);
   if (command == "plot") return gig::app::PlotCommand(args);
   if (command == "report") return gig::app::ReportCommand(args);
   if (command == "designs") return gig::app::DesignsCommand(args);

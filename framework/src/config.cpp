@@ -156,18 +156,11 @@ Document LoadDocumentString(const std::string& text, const std::string& name) {
   return Parse(text, name);
 }
 
-void ApplyOverride(Document& doc, const std::string& assignment) {
-  const std::string where = "--set " + assignment;
-  auto fail = [&](const std::string& message) -> void {
-    throw ConfigError(where, message, -1, "");
-  };
-  size_t eq = assignment.find('=');
-  if (eq == std::string::npos) fail("expected key.path=value (no '=' found)");
-  const std::string path_text = Trim(assignment.substr(0, eq));
-  const std::string value_text = assignment.substr(eq + 1);
-  if (path_text.empty()) fail("empty key path before '='");
+namespace {
 
-  // Parse the path into steps.
+// The steps of a key path such as game.players[0].max_move; `fail` throws.
+template <typename Fail>
+std::vector<Step> ParseKeyPath(const std::string& path_text, const Fail& fail) {
   std::vector<Step> steps;
   std::string so_far;
   size_t i = 0;
@@ -216,6 +209,24 @@ void ApplyOverride(Document& doc, const std::string& assignment) {
     }
   }
   if (expect_key) fail("empty key at the end of '" + path_text + "'");
+  return steps;
+}
+
+}  // namespace
+
+void ApplyOverride(Document& doc, const std::string& assignment) {
+  const std::string where = "--set " + assignment;
+  auto fail = [&](const std::string& message) -> void {
+    throw ConfigError(where, message, -1, "");
+  };
+  size_t eq = assignment.find('=');
+  if (eq == std::string::npos) fail("expected key.path=value (no '=' found)");
+  const std::string path_text = Trim(assignment.substr(0, eq));
+  const std::string value_text = assignment.substr(eq + 1);
+  if (path_text.empty()) fail("empty key path before '='");
+
+  // Parse the path into steps.
+  const std::vector<Step> steps = ParseKeyPath(path_text, fail);
 
   // Parse the value.
   YAML::Node value;
@@ -265,6 +276,49 @@ void ApplyOverride(Document& doc, const std::string& assignment) {
         return;
       }
       if (!cur[step.key].IsDefined()) cur[step.key] = YAML::Node(YAML::NodeType::Map);
+      YAML::Node next = cur[step.key];
+      cur.reset(next);
+    }
+    parent_path = step.path;
+  }
+}
+
+void RemoveKey(Document& doc, const std::string& path) {
+  const std::string where = "--unset " + path;
+  auto fail = [&](const std::string& message) -> void {
+    throw ConfigError(where, message, -1, "");
+  };
+  const std::string path_text = Trim(path);
+  if (path_text.empty()) fail("expected a key path, e.g. game.players[1].anticipates");
+  const std::vector<Step> steps = ParseKeyPath(path_text, fail);
+  YAML::Node cur;
+  cur.reset(doc.root);
+  std::string parent_path = "the document";
+  for (size_t s = 0; s < steps.size(); ++s) {
+    const Step& step = steps[s];
+    const bool last = s + 1 == steps.size();
+    if (step.is_index) {
+      if (!cur.IsSequence()) fail(parent_path + " is " + Kind(cur) + ", not a list");
+      if (step.index >= cur.size())
+        fail(step.path + ": index " + std::to_string(step.index) + " out of range (the list has " +
+             std::to_string(cur.size()) + (cur.size() == 1 ? " item)" : " items)"));
+      if (last) {
+        YAML::Node kept(YAML::NodeType::Sequence);
+        for (size_t k = 0; k < cur.size(); ++k)
+          if (k != step.index) kept.push_back(cur[k]);
+        kept.SetStyle(cur.Style());
+        cur = kept;  // rewrites the list in place
+        return;
+      }
+      YAML::Node next = cur[step.index];
+      cur.reset(next);
+    } else {
+      if (!cur.IsMap() || !cur[step.key].IsDefined())
+        fail(step.path + ": no such key to remove");
+      if (last) {
+        cur.remove(step.key);
+        return;
+      }
       YAML::Node next = cur[step.key];
       cur.reset(next);
     }

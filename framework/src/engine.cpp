@@ -96,6 +96,9 @@ std::vector<std::string> CheckControl(const Game& game, const std::vector<Player
   }
   std::vector<std::string> notes;
   for (const PlayerNode& p : players)
+    if (const auto* own = dynamic_cast<const PlayerNotes*>(p.player.get()))
+      for (const std::string& note : own->Notes()) notes.push_back("player '" + p.name + "': " + note);
+  for (const PlayerNode& p : players)
     if (!p.control)
       notes.push_back("player '" + p.name +
                       "' does not declare which parts of the state it controls "

@@ -115,6 +115,7 @@ SubgameConcept::~SubgameConcept() = default;
 RunObserver::~RunObserver() = default;
 DynamicsConcept::~DynamicsConcept() = default;
 Event::~Event() = default;
+PlayerNotes::~PlayerNotes() = default;
 TeamComposition::~TeamComposition() = default;
 Exploration::~Exploration() = default;
 Generator::~Generator() = default;

@@ -560,6 +560,10 @@ std::vector<PluginInfo> Registry::List(const std::string& kind) const {
   return out;
 }
 
+// Said when a name matches nothing: where an out-of-tree plugin must be.
+constexpr const char* kPluginPathHint =
+    "an out-of-tree plugin is found when its folder is on GIG_PLUGIN_PATH (colon-separated folders)";
+
 const PluginInfo* Registry::Find(const std::string& name) const {
   auto found = entries_.find(name);
   if (found == entries_.end()) return nullptr;
@@ -606,6 +610,7 @@ const PluginSpec& Registry::Require(const std::string& name,
       for (std::size_t i = 0; i < problems_.size(); ++i)
         message += (i ? "; " : "") + problems_[i];
     }
+    if (suggestion.empty()) message += std::string("; ") + kPluginPathHint;
     throw ConfigError(path, message, line);
   }
   const Entry& entry = *found->second;

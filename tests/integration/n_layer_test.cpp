@@ -434,6 +434,25 @@ TEST_P(NLayer, UnderPaperEveryPlayerWhoseFixedRobotsSpan3DIsFrozen) {
     }
   EXPECT_GE(updates, static_cast<int>(players));
   EXPECT_EQ(r["steps"].back()["positions"], start["positions"]);
+  // Said before the run, once per frozen player, with the fix.
+  for (const auto& [player, mine] : owners) {
+    int warned = 0;
+    for (const Json& note : r["notes"])
+      if (note.get<std::string>().find("player '" + player + "': warning: cannot move") == 0 &&
+          note.get<std::string>().find("formulation: linearized") != std::string::npos)
+        ++warned;
+    EXPECT_EQ(warned, 1) << player << "\n" << r["notes"].dump(1);
+  }
+}
+
+TEST_P(NLayer, AsGivenNoPlayerIsWarnedThatItCannotMove) {
+  const Json r = RunDocument(BuiltRegistry(), [&] {
+    Document doc = LoadDocumentFile(ExamplePath(GetParam()));
+    ApplyOverride(doc, "game.schedule.max_steps=1");
+    return doc;
+  }(), {}).result;
+  for (const Json& note : r["notes"])
+    EXPECT_EQ(note.get<std::string>().find("cannot move"), std::string::npos) << note;
 }
 
 INSTANTIATE_TEST_SUITE_P(Examples, NLayer, ::testing::ValuesIn(kExamples),

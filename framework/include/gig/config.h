@@ -71,6 +71,11 @@ Document LoadDocumentString(const std::string& text, const std::string& name);
 // something that is not a list, and for a value that breaks the limits above. The values set carry no line (-1).
 void ApplyOverride(Document& doc, const std::string& assignment);
 
+// Removes the key or list item at `path` (`--unset game.players[1]`, same
+// path syntax as ApplyOverride), so that its default applies again. Throws
+// ConfigError at "--unset <path>" when there is no such key or item.
+void RemoveKey(Document& doc, const std::string& path);
+
 // The node as block-style YAML (lists of scalars stay on one line: [3, 1]).
 std::string EmitYaml(const YAML::Node& node);
 

@@ -75,6 +75,15 @@ class GIG_API AnticipationModel {
                                                   const Response& response) const = 0;
 };
 
+// Capability: what a player wants said once before the run (stderr and
+// run.json "notes"), e.g. that it cannot move from its start, why, and what
+// to change. Queried once at composition.
+class GIG_API PlayerNotes {
+ public:
+  virtual ~PlayerNotes();
+  virtual std::vector<std::string> Notes() const = 0;
+};
+
 // The state `model` anticipates, or (model null) the true state after the move.
 std::unique_ptr<State> AnticipatedStateOf(const AnticipationModel* model, const State& state,
                                           const Response& response);

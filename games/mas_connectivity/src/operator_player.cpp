@@ -2,6 +2,7 @@
 
 #include "gig/error.h"
 #include "gig/mas/network.h"
+#include "gig/mas/operator_program.h"
 #include "gig/slot.h"
 
 namespace gig::mas {
@@ -116,8 +117,9 @@ Schema OperatorPlayer::ParamSchema() {
       .AsName();
   s.Double("max_move", "dᵧ: the farthest a robot may move in one update").Default(0.2).Min(0.0, true).Max(kMaxCoordinate);
   s.Enum("formulation", {"paper", "linearized"},
-         "paper: Q̄ᵧᵏ with the EDM constraint (facially reduced); linearized: without it")
-      .Default("paper");
+         "paper: Q̄ᵧᵏ with the EDM constraint (facially reduced; can freeze a player whose fixed "
+         "robots span 3-D); linearized: without it, works for every network")
+      .Default("linearized");
   s.Enum("recovery", {"relax", "restore"},
          "when its robots violate a minimum distance: relax = the SDP as usual; restore = "
          "first the least exact move that restores every distance (an NLP)")
@@ -149,9 +151,19 @@ std::unique_ptr<PluginObject> OperatorPlayer::Create(const CreateContext& ctx) {
                             "a nonlinear solver, e.g. {plugin: ipopt}",
                         LineOf(ctx.params.Raw("restore_solver")), ctx.params.source().file);
   }
-  return std::make_unique<OperatorPlayer>(game.shared_model(), robots,
-                                          ctx.params.GetDouble("max_move"), f,
-                                          std::move(restore_solver));
+  auto player = std::make_unique<OperatorPlayer>(game.shared_model(), robots,
+                                                 ctx.params.GetDouble("max_move"), f,
+                                                 std::move(restore_solver));
+  // Under `paper` the EDM constraint can leave no move at all (docs/model.md
+  // §3, §11); such a run "converges" at once, which looks like a result.
+  if (f == Formulation::kPaper &&
+      ReduceEdm(game.model().initial_positions(), robots).basis.cols() == 0)
+    player->AddNote(
+        "warning: cannot move from the start: under formulation: paper the EDM constraint "
+        "leaves its robots no free dimension (the robots it sees as fixed span 3-D, "
+        "docs/model.md §3 and §11); use formulation: linearized (" +
+        JoinPath(ctx.params.path(), "formulation") + ")");
+  return player;
 }
 
 }  // namespace gig::mas

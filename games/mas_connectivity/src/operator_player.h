@@ -16,7 +16,10 @@
 
 namespace gig::mas {
 
-class OperatorPlayer : public Player, public StateControl, public AnticipationModel {
+class OperatorPlayer : public Player,
+                       public StateControl,
+                       public AnticipationModel,
+                       public PlayerNotes {
  public:
   OperatorPlayer(std::shared_ptr<const Model> model, std::vector<int> controlled, double max_move,
                  Formulation formulation,
@@ -28,6 +31,10 @@ class OperatorPlayer : public Player, public StateControl, public AnticipationMo
   std::unique_ptr<State> AnticipatedState(const State& state,
                                           const Response& response) const override;
   std::vector<std::string> Controls() const override { return ids_; }
+  // A warning when it cannot move from the start (formulation paper with
+  // fixed robots spanning 3-D): set by Create.
+  std::vector<std::string> Notes() const override { return notes_; }
+  void AddNote(std::string note) { notes_.push_back(std::move(note)); }
 
   static Schema ParamSchema();
   static std::unique_ptr<PluginObject> Create(const CreateContext& ctx);
@@ -36,6 +43,7 @@ class OperatorPlayer : public Player, public StateControl, public AnticipationMo
   std::shared_ptr<const Model> model_;
   std::vector<int> controlled_;
   std::vector<std::string> ids_;
+  std::vector<std::string> notes_;
   double max_move_;
   Formulation formulation_;
   std::shared_ptr<NonlinearSolver> restore_solver_;  // null: recovery relax

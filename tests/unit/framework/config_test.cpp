@@ -343,5 +343,27 @@ TEST(FromJson, ReadsBackAsTheSameJsonWithItsTypes) {
   EXPECT_EQ(ToJson(doc.root).dump(), j.dump());
 }
 
+TEST(RemoveKey, RemovesAKeyOrAListItemSoTheDefaultApplies) {
+  Document doc = LoadDocumentString("a: {b: 1, c: 2}\nlist: [x, y, z]\n", "<t>");
+  RemoveKey(doc, "a.b");
+  RemoveKey(doc, "list[1]");
+  EXPECT_EQ(ToJson(doc.root).dump(), R"({"a":{"c":2},"list":["x","z"]})");
+  RemoveKey(doc, "list");
+  EXPECT_FALSE(doc.root["list"].IsDefined());
+}
+
+TEST(RemoveKey, AMissingKeyOrIndexIsAnErrorNamingIt) {
+  Document doc = LoadDocumentString("a: {b: 1}\nlist: [x]\n", "<t>");
+  for (const char* path : {"a.nope", "nope.b", "list[3]", "a.b.c", "list.x", "a[0]", "a..b", ""}) {
+    try {
+      RemoveKey(doc, path);
+      ADD_FAILURE() << path;
+    } catch (const ConfigError& e) {
+      EXPECT_EQ(e.path(), std::string("--unset ") + path) << e.what();
+    }
+  }
+  EXPECT_EQ(ToJson(doc.root).dump(), R"({"a":{"b":1},"list":["x"]})");  // untouched
+}
+
 }  // namespace
 }  // namespace gig

@@ -255,7 +255,8 @@ TEST(RegistryTest, UnknownNameFarFromEveryPluginSuggestsNothing) {
   } catch (const ConfigError& e) {
     EXPECT_EQ(e.message(),
               "unknown solver plugin 'csdp'; available solver plugins: "
-              "test-echo-solver");
+              "test-echo-solver; an out-of-tree plugin is found when its folder is on "
+              "GIG_PLUGIN_PATH (colon-separated folders)");
   }
 }
 
@@ -272,7 +273,9 @@ TEST(RegistryTest, KindWithoutPluginsSaysWhereItSearched) {
               "plugins: none found (searched: " +
                   kPluginDir + ", " + dir.str() +
                   "/missing); plugin files that could not be used: " +
-                  registry.problems()[0] + "; " + registry.problems()[1]);
+                  registry.problems()[0] + "; " + registry.problems()[1] +
+                  "; an out-of-tree plugin is found when its folder is on GIG_PLUGIN_PATH "
+                  "(colon-separated folders)");
   }
 }
 
