@@ -19,7 +19,8 @@ namespace gig::mas {
 class OperatorPlayer : public Player,
                        public StateControl,
                        public AnticipationModel,
-                       public CertifiableValue {
+                       public CertifiableValue,
+                       public PlayerNotes {
  public:
   OperatorPlayer(std::shared_ptr<const Model> model, std::vector<int> controlled, double max_move,
                  Formulation formulation,
@@ -34,6 +35,10 @@ class OperatorPlayer : public Player,
   // λ₂ of the state's network (its weights: exact, or the linearised ones of
   // an anticipated state) after the follower's cut: the reply's value.
   double ValueAt(const State& state, const FollowerResponse* reply) const override;
+  // A warning when it cannot move from the start (formulation paper with
+  // fixed robots spanning 3-D): set by Create.
+  std::vector<std::string> Notes() const override { return notes_; }
+  void AddNote(std::string note) { notes_.push_back(std::move(note)); }
 
   static Schema ParamSchema();
   static std::unique_ptr<PluginObject> Create(const CreateContext& ctx);
@@ -42,6 +47,7 @@ class OperatorPlayer : public Player,
   std::shared_ptr<const Model> model_;
   std::vector<int> controlled_;
   std::vector<std::string> ids_;
+  std::vector<std::string> notes_;
   double max_move_;
   Formulation formulation_;
   std::shared_ptr<NonlinearSolver> restore_solver_;  // null: recovery relax
