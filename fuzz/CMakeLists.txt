@@ -34,7 +34,8 @@ function(gig_fuzz_target target)
     endif()
     list(APPEND inputs ${F_SEEDS})
     add_test(NAME FuzzRegressions.${target} COMMAND gig_fuzz_replay_${target} ${inputs})
-    set_tests_properties(FuzzRegressions.${target} PROPERTIES ENVIRONMENT "GIG_PLUGIN_PATH=")
+    # A hang (an input that never returns) fails by the timeout.
+    set_tests_properties(FuzzRegressions.${target} PROPERTIES ENVIRONMENT "GIG_PLUGIN_PATH=" TIMEOUT 300)
   endif()
 endfunction()
 

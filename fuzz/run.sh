@@ -27,7 +27,11 @@ for target in config run_json; do
   echo "== fuzz $target for $seconds s (corpus $corpus)"
   # -fork with -ignore_crashes: one crash does not end the run, so that one
   # run reports every kind of crash it meets.
-  GIG_PLUGIN_PATH= "$build/bin/gig_fuzz_$target" "$corpus" \
+  # The outer timeout (process group, then SIGKILL) bounds the run when a job
+  # deadlocks: libFuzzer's -timeout handler allocates, and a timeout that
+  # fires inside ASan's allocator waits for its lock for ever (seen once: a
+  # job stuck for 20 min, which the fork-mode parent waited for).
+  GIG_PLUGIN_PATH= timeout -k 10 $((seconds + 60)) "$build/bin/gig_fuzz_$target" "$corpus" \
     -dict="$source/fuzz/$target.dict" -max_total_time="$seconds" -max_len=16384 \
     -timeout=20 -rss_limit_mb=4096 -fork=1 -ignore_crashes=1 -ignore_timeouts=1 -ignore_ooms=1 \
     -artifact_prefix="$crashes/" > "$build/fuzz/$target.log" 2>&1 || true

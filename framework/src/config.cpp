@@ -2,7 +2,12 @@
 
 #include "document_limits.h"
 #include "scalar_text.h"
+#include "gig/text.h"
 
+#include <yaml-cpp/eventhandler.h>
+#include <yaml-cpp/parser.h>
+
+#include <algorithm>
 #include <cctype>
 #include <cerrno>
 #include <charconv>
@@ -13,12 +18,66 @@
 #include <filesystem>
 #include <fstream>
 #include <optional>
+#include <sstream>
 #include <vector>
 
 namespace gig {
 namespace {
 
 const char* kNotAMap = "the document must be a map of sections (model, game, solver, ...)";
+
+// Where each document of a YAML stream starts, read with a handler that
+// builds nothing. This replaces YAML::LoadAll, which in yaml-cpp 0.7 never
+// returns on some malformed input (a stray ',' or ':' where a node should
+// start, e.g. "key:\n  , x"): its parser then reports an empty document
+// without consuming the token, again and again, and LoadAll collects them
+// until memory runs out (fixed upstream in yaml-cpp 0.8, jbeder/yaml-cpp#1319).
+class DocumentStarts : public YAML::EventHandler {
+ public:
+  const YAML::Mark& start() const { return start_; }
+  void OnDocumentStart(const YAML::Mark& mark) override { start_ = mark; }
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnAlias(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnScalar(const YAML::Mark&, const std::string&, YAML::anchor_t, const std::string&) override {}
+  void OnSequenceStart(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                       YAML::EmitterStyle::value) override {}
+  void OnSequenceEnd() override {}
+  void OnMapStart(const YAML::Mark&, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {}
+  void OnMapEnd() override {}
+
+ private:
+  YAML::Mark start_ = YAML::Mark::null_mark();
+};
+
+int MarkLine(const YAML::Mark& mark) { return mark.is_null() || mark.line < 0 ? -1 : mark.line + 1; }
+
+// The first document of `text`, after checking that it is the only one.
+// Every document but a stuck one consumes at least one token, so a document
+// that starts where the one before started is the parser going round.
+std::optional<YAML::Node> OnlyDocument(const std::string& text, const std::string& file) {
+  std::istringstream in(text);
+  YAML::Parser parser(in);
+  std::vector<YAML::Mark> starts;
+  for (DocumentStarts handler; parser.HandleNextDocument(handler); handler = DocumentStarts()) {
+    const YAML::Mark& mark = handler.start();
+    if (!starts.empty() && mark.pos == starts.back().pos) {
+      const std::size_t pos = static_cast<std::size_t>(std::max(mark.pos, 0));
+      const std::string at = pos < text.size() ? " '" + Printable(text.substr(pos, 1)) + "'" : "";
+      throw ConfigError("", "invalid YAML: unexpected" + at + " at column " + std::to_string(mark.column + 1) +
+                                ", where a value should start",
+                        MarkLine(mark), file);
+    }
+    starts.push_back(mark);
+  }
+  if (starts.size() > 1) {
+    throw ConfigError("", "invalid YAML: the file holds " + std::to_string(starts.size()) +
+                              " documents (separated by ---); expected one",
+                      MarkLine(starts[1]), file);
+  }
+  if (starts.empty()) return std::nullopt;
+  return YAML::Load(text);  // one document: Load reads just that one
+}
 
 Document Parse(const std::string& text, const std::string& file) {
   if (text.size() > kMaxConfigBytes) {
@@ -27,27 +86,21 @@ Document Parse(const std::string& text, const std::string& file) {
                       -1, file);
   }
   internal::CheckUtf8Text(text, file);
-  std::vector<YAML::Node> documents;
+  std::optional<YAML::Node> document;
   try {
-    documents = YAML::LoadAll(text);
+    document = OnlyDocument(text, file);
   } catch (const YAML::ParserException& e) {
-    int line = e.mark.is_null() || e.mark.line < 0 ? -1 : e.mark.line + 1;
-    throw ConfigError("", "invalid YAML: " + e.msg, line, file);
+    throw ConfigError("", "invalid YAML: " + e.msg, MarkLine(e.mark), file);
   } catch (const YAML::Exception& e) {
     throw ConfigError("", std::string("invalid YAML: ") + e.what(), -1, file);
   }
-  if (documents.size() > 1) {
-    throw ConfigError("", "invalid YAML: the file holds " + std::to_string(documents.size()) +
-                              " documents (separated by ---); expected one",
-                      LineOf(documents[1]), file);
-  }
   Document doc;
   doc.source.file = file;
-  if (documents.empty() || !documents[0].IsMap()) {
-    throw ConfigError("", kNotAMap, documents.empty() ? -1 : LineOf(documents[0]), file);
+  if (!document || !document->IsMap()) {
+    throw ConfigError("", kNotAMap, document ? LineOf(*document) : -1, file);
   }
-  internal::CheckDocumentTree(documents[0], "", file);
-  doc.root.reset(documents[0]);
+  internal::CheckDocumentTree(*document, "", file);
+  doc.root.reset(*document);
   return doc;
 }
 

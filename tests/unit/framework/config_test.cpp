@@ -118,6 +118,21 @@ TEST(LoadString, MoreThanOneDocument) {
   EXPECT_THAT(err.message(), HasSubstr("2 documents"));
 }
 
+// yaml-cpp 0.7's LoadAll never returns on these (found by fuzz/config_fuzzer):
+// its parser reports an empty document at the stray token without consuming it.
+TEST(LoadString, AStrayTokenWhereAValueShouldStartIsALocatedErrorNotAHang) {
+  struct Case {
+    std::string text;
+    int line;
+  };
+  for (const Case& c : {Case{"\n,\n", 2}, Case{"# a comment\n  , word\n", 2},
+                        Case{"model: {plugin: mas}\ngame:\n  , x\n", 3}}) {
+    ConfigError err = Catch([&] { LoadDocumentString(c.text, "x"); });
+    EXPECT_THAT(err.message(), HasSubstr("invalid YAML: unexpected ','")) << c.text;
+    EXPECT_EQ(err.line(), c.line) << c.text;
+  }
+}
+
 TEST(LoadString, ErrorsFromValidationCarryTheFile) {
   Document doc = LoadDocumentString(kCase, "<embedded case1>");
   Schema s;
