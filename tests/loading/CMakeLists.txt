@@ -6,6 +6,15 @@ add_library(gig_test_cwd_fake SHARED cwd_fake.c)
 set_target_properties(gig_test_cwd_fake PROPERTIES
   LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests/cwd-fake
   INSTALL_RPATH "")  # it needs only libc
+# Never sanitized: it is also preloaded into /bin/true, where a fake that
+# needs the ASan runtime would fail ("ASan runtime does not come first").
+foreach(property COMPILE_OPTIONS LINK_OPTIONS)
+  get_target_property(options gig_test_cwd_fake ${property})
+  if(options)
+    list(FILTER options EXCLUDE REGEX "^-fsanitize|^-fno-sanitize")
+    set_target_properties(gig_test_cwd_fake PROPERTIES ${property} "${options}")
+  endif()
+endforeach()
 
 add_test(NAME Loading.BuildTreeRunpathHasNoEmptyOrRelativeEntry
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_runpath.sh
