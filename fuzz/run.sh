@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # make fuzz: runs every fuzz target for a bounded time.
 #
-# Usage: fuzz/run.sh <fuzz build dir> <seconds per target>
+# Usage: fuzz/run.sh <fuzz build dir> <seconds per target> [target...]
+# (targets: config run_json; default both)
 #
 # Each target's working corpus, <build>/fuzz/corpus/<target>, is kept between
 # runs and seeded every time from the examples (config), from the run.json
@@ -11,9 +12,11 @@
 # docs/reliability.md for what to do with it).
 set -euo pipefail
 build=$(cd "$1" && pwd) seconds=$2
+shift 2
+targets=${*:-config run_json}
 source=$(cd "$(dirname "$0")/.." && pwd)
 status=0
-for target in config run_json; do
+for target in $targets; do
   corpus=$build/fuzz/corpus/$target crashes=$build/fuzz/crashes/$target
   mkdir -p "$corpus" "$crashes"
   # Seeds, named after their path so that examples of the same name differ.
