@@ -3,6 +3,7 @@
 #include <boost/program_options.hpp>
 #include <iostream>
 
+#include "command_failure.h"
 #include "commands.h"
 #include "gig/config.h"
 #include "gig/engine.h"
@@ -52,15 +53,8 @@ int ConfigCommand(const std::vector<std::string>& args) {
               << EmitYaml(FromJson(composition.config));
     for (const auto& note : composition.notes) std::cerr << "gig config: note: " << note << "\n";
     return kExitOk;
-  } catch (const ConfigError& e) {
-    std::cerr << "gig config: error: " << e.what() << "\n";
-    return kExitBadInput;
-  } catch (const PluginError& e) {
-    std::cerr << "gig config: plugin error: " << e.what() << "\n";
-    return kExitBadInput;
-  } catch (const std::exception& e) {
-    std::cerr << "gig config: error: " << e.what() << "\n";
-    return kExitError;
+  } catch (...) {
+    return ExitForCurrentException("gig config");
   }
 }
 

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <iostream>
 
+#include "command_failure.h"
 #include "commands.h"
 #include "gig/config.h"
 #include "gig/designs.h"
@@ -107,18 +108,8 @@ int DesignsCommand(const std::vector<std::string>& args) {
       return kExitSolverFailures;
     }
     return kExitOk;
-  } catch (const ConfigError& e) {
-    std::cerr << "gig designs: error: " << e.what() << "\n";
-    return kExitBadInput;
-  } catch (const OutputError& e) {
-    std::cerr << "gig designs: error: " << e.what() << "\n";
-    return kExitBadInput;
-  } catch (const PluginError& e) {
-    std::cerr << "gig designs: plugin error: " << e.what() << "\n";
-    return kExitBadInput;
-  } catch (const std::exception& e) {
-    std::cerr << "gig designs: error: " << e.what() << "\n";
-    return kExitError;
+  } catch (...) {
+    return ExitForCurrentException("gig designs");
   }
 }
 

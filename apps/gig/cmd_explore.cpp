@@ -8,6 +8,7 @@
 #include <iostream>
 #include <unistd.h>
 
+#include "command_failure.h"
 #include "commands.h"
 #include "gig/config.h"
 #include "gig/error.h"
@@ -129,18 +130,9 @@ int ExploreCommand(const std::vector<std::string>& args) {
       return kExitSolverFailures;
     }
     return kExitOk;
-  } catch (const ConfigError& e) {
-    std::cerr << "\ngig explore: error: " << e.what() << "\n";
-    return kExitBadInput;
-  } catch (const OutputError& e) {
-    std::cerr << "\ngig explore: error: " << e.what() << "\n";
-    return kExitBadInput;
-  } catch (const PluginError& e) {
-    std::cerr << "\ngig explore: plugin error: " << e.what() << "\n";
-    return kExitBadInput;
-  } catch (const std::exception& e) {
-    std::cerr << "\ngig explore: error: " << e.what() << "\n";
-    return kExitError;
+  } catch (...) {
+    std::cerr << "\n";
+    return ExitForCurrentException("gig explore");
   }
 }
 
