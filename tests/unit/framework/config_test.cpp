@@ -126,7 +126,7 @@ TEST(LoadString, AStrayTokenWhereAValueShouldStartIsALocatedErrorNotAHang) {
     int line;
   };
   for (const Case& c : {Case{"\n,\n", 2}, Case{"# a comment\n  , word\n", 2},
-                        Case{"model: {plugin: mas}\ngame:\n  , x\n", 3}}) {
+                        Case{"a: 1\n---\n,\n", 3}}) {
     ConfigError err = Catch([&] { LoadDocumentString(c.text, "x"); });
     EXPECT_THAT(err.message(), HasSubstr("invalid YAML: unexpected ','")) << c.text;
     EXPECT_EQ(err.line(), c.line) << c.text;
