@@ -5,6 +5,7 @@
 
 #include "command_failure.h"
 #include "commands.h"
+#include "config_argument.h"
 #include "gig/config.h"
 #include "gig/engine.h"
 #include "gig/error.h"
@@ -43,10 +44,7 @@ int ConfigCommand(const std::vector<std::string>& args) {
   try {
     Registry registry;
     registry.Discover();
-    Document doc = vm.count("config") ? LoadDocumentFile(vm["config"].as<std::string>())
-                                      : LoadDocumentString(kEmbeddedCase1, "<embedded case1>");
-    for (const auto& u : unsets) RemoveKey(doc, u);
-    for (const auto& o : overrides) ApplyOverride(doc, o);
+    Document doc = LoadConfigArgument(vm, unsets, overrides);
     const Composition composition = Compose(registry, doc);
     std::cout << "# the config as run: " << (doc.source.file.empty() ? "<embedded case1>" : doc.source.file)
               << ", every default filled in\n"

@@ -7,6 +7,7 @@
 
 #include "command_failure.h"
 #include "commands.h"
+#include "config_argument.h"
 #include "gig/config.h"
 #include "gig/designs.h"
 #include "gig/error.h"
@@ -88,9 +89,7 @@ int DesignsCommand(const std::vector<std::string>& args) {
     registry.Discover();
     for (const auto& problem : registry.problems())
       std::cerr << "gig designs: warning: " << problem << "\n";
-    Document doc = vm.count("config") ? LoadDocumentFile(vm["config"].as<std::string>())
-                                      : LoadDocumentString(kEmbeddedCase1, "<embedded case1>");
-    for (const auto& o : overrides) ApplyOverride(doc, o);
+    Document doc = LoadConfigArgument(vm, {}, overrides);
     DesignsOptions options;
     options.output_dir = output;
     options.run.stop = &StopRequest();

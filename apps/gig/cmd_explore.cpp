@@ -10,6 +10,7 @@
 
 #include "command_failure.h"
 #include "commands.h"
+#include "config_argument.h"
 #include "gig/config.h"
 #include "gig/error.h"
 #include "gig/explore.h"
@@ -97,9 +98,7 @@ int ExploreCommand(const std::vector<std::string>& args) {
     registry.Discover();
     for (const auto& problem : registry.problems())
       std::cerr << "gig explore: warning: " << problem << "\n";
-    Document doc = vm.count("config") ? LoadDocumentFile(vm["config"].as<std::string>())
-                                      : LoadDocumentString(kEmbeddedCase1, "<embedded case1>");
-    for (const auto& o : overrides) ApplyOverride(doc, o);
+    Document doc = LoadConfigArgument(vm, {}, overrides);
     options.output_dir = output;
     options.run.stop = &StopRequest();
     options.run.on_note = [](const std::string&) {};  // said once by the first run is enough

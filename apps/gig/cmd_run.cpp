@@ -9,6 +9,7 @@
 
 #include "certificate_table.h"
 #include "commands.h"
+#include "config_argument.h"
 #include "gig/engine.h"
 #include "progress.h"
 #include "stop_signals.h"
@@ -184,10 +185,7 @@ int RunCommand(const std::vector<std::string>& args) {
     if (resuming) {
       report = ResumeRun(registry, overrides, options);
     } else {
-      Document doc = vm.count("config") ? LoadDocumentFile(vm["config"].as<std::string>())
-                                        : LoadDocumentString(kEmbeddedCase1, "<embedded case1>");
-      for (const auto& u : unsets) RemoveKey(doc, u);
-      for (const auto& o : overrides) ApplyOverride(doc, o);
+      Document doc = LoadConfigArgument(vm, unsets, overrides);
       report = RunDocument(registry, doc, options);
     }
     progress.Finish();
