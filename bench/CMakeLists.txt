@@ -22,7 +22,7 @@ endif()
 add_executable(gig_bench_solvers bench_solvers.cpp)
 target_link_libraries(gig_bench_solvers PRIVATE gig::framework gig_mas gig_jamming_impl
   benchmark::benchmark benchmark::benchmark_main)
-add_dependencies(gig_bench_solvers gig_csdp gig_sdpa gig_auto gig_concepts gig_mas_connectivity gig_jamming)
+add_dependencies(gig_bench_solvers gig_csdp gig_sdpa gig_auto gig_subspace gig_concepts gig_mas_connectivity gig_jamming)
 # The exact attacker and its eigen-solves at swarm scale (docs/performance.md).
 add_executable(gig_bench_spectral bench_spectral.cpp)
 target_link_libraries(gig_bench_spectral PRIVATE gig::framework gig_mas gig_jamming_impl

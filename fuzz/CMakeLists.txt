@@ -5,7 +5,7 @@
 #  - the normal build: gig_fuzz_replay_<target>, which ctest runs on every
 #    input kept in fuzz/regressions/<target>/ and on its seeds (fuzz/corpus/<target>/,
 #    the examples for config).
-set(GIG_FUZZ_PLUGINS gig_csdp gig_sdpa gig_auto gig_concepts gig_mas_connectivity gig_jamming
+set(GIG_FUZZ_PLUGINS gig_csdp gig_sdpa gig_auto gig_subspace gig_concepts gig_mas_connectivity gig_jamming
     gig_events)
 foreach(p gig_ipopt gig_markets)
   if(TARGET ${p})

@@ -60,7 +60,7 @@ set_target_properties(gig_python_module PROPERTIES
   BUILD_WITH_INSTALL_RPATH ON
   INSTALL_RPATH "$ORIGIN/../../lib;$ORIGIN/${to_libdir}")
 # A run needs the plugins built.
-add_dependencies(gig_python_module gig gig_csdp gig_sdpa gig_auto gig_concepts gig_mas_connectivity
+add_dependencies(gig_python_module gig gig_csdp gig_sdpa gig_auto gig_subspace gig_concepts gig_mas_connectivity
   gig_jamming gig_events)
 install(TARGETS gig_python_module LIBRARY DESTINATION ${GIG_PYTHON_INSTALL_DIR}/gig)
 install(FILES ${gig_python_sources} DESTINATION ${GIG_PYTHON_INSTALL_DIR}/gig)

@@ -27,20 +27,20 @@ add_subdirectory(plugins)
 gig_add_test_suite(gig_framework_tests unit/framework LIBS Boost::filesystem)
 add_dependencies(gig_framework_tests gig_concepts)  # the nash dynamics test loads it
 if(TARGET gig_csdp_impl)
-  gig_add_test_suite(gig_solver_tests unit/solvers LIBS gig_csdp_impl gig_sdpa_impl gig_auto_impl)
+  gig_add_test_suite(gig_solver_tests unit/solvers LIBS gig_csdp_impl gig_sdpa_impl gig_auto_impl gig_subspace_impl)
   # The auto solver's tests load the csdp and sdpa plugins.
-  add_dependencies(gig_solver_tests gig_csdp gig_sdpa gig_auto)
+  add_dependencies(gig_solver_tests gig_csdp gig_sdpa gig_auto gig_subspace)
 endif()
 if(TARGET gig_ipopt_impl)
   gig_add_test_suite(gig_ipopt_tests unit/ipopt LIBS gig_ipopt_impl)
 endif()
 if(TARGET gig_mas)
-  gig_add_test_suite(gig_mas_tests unit/mas LIBS gig_mas gig_csdp_impl gig_sdpa_impl gig_jamming_impl
+  gig_add_test_suite(gig_mas_tests unit/mas LIBS gig_mas gig_csdp_impl gig_sdpa_impl gig_subspace_impl gig_jamming_impl
     gig_events_impl gig_mas_generator_impl)
   target_include_directories(gig_mas_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/unit/solvers)
   gig_add_test_suite(gig_integration_tests integration LIBS gig_mas)
   # The integration tests run the gig program and load the real plugins.
-  add_dependencies(gig_integration_tests gig gig_csdp gig_sdpa gig_auto gig_concepts gig_mas_connectivity gig_jamming)
+  add_dependencies(gig_integration_tests gig gig_csdp gig_sdpa gig_auto gig_subspace gig_concepts gig_mas_connectivity gig_jamming)
   add_dependencies(gig_integration_tests gig_events gig_mas_generator)
   if(TARGET gig_python)  # the python: plugin provider, built with the Python module
     add_dependencies(gig_integration_tests gig_python)
@@ -49,7 +49,7 @@ if(TARGET gig_mas)
   # The built-in plugins against the conformance kits (gig/testing), by name.
   gig_add_test_suite(gig_conformance_tests conformance LIBS gig::testing_mas gig::testing_markets
     gig::testing_finite)
-  add_dependencies(gig_conformance_tests gig_csdp gig_sdpa gig_auto gig_mas_connectivity gig_jamming)
+  add_dependencies(gig_conformance_tests gig_csdp gig_sdpa gig_auto gig_subspace gig_mas_connectivity gig_jamming)
   if(TARGET gig_markets)
     add_dependencies(gig_conformance_tests gig_markets)
   endif()

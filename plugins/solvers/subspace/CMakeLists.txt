@@ -1,0 +1,13 @@
+# The "subspace" solver plugin (libgig-subspace.so): creates its inner solver
+# through the registry; links LAPACK for dsyevr (lowest_eigenpairs.h).
+find_package(LAPACK REQUIRED)
+add_library(gig_subspace_impl STATIC subspace_solver.cpp restricted_program.cpp lowest_eigenpairs.cpp
+            basis_memory.cpp)
+target_include_directories(gig_subspace_impl PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(gig_subspace_impl PUBLIC gig::framework PRIVATE gig_block_form LAPACK::LAPACK)
+set_target_properties(gig_subspace_impl PROPERTIES
+  POSITION_INDEPENDENT_CODE ON
+  CXX_VISIBILITY_PRESET hidden
+  VISIBILITY_INLINES_HIDDEN ON)
+
+gig_add_plugin(NAME gig_subspace KIND solver SOURCES subspace_plugin.cpp LIBS gig_subspace_impl)

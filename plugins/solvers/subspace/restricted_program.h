@@ -1,0 +1,27 @@
+// The restriction of a ConvexProgram's large LMI blocks to subspaces: each
+// block F(y) = F0 + Σᵢ yᵢFᵢ of side n with a basis P (n × k, orthonormal
+// columns) becomes PᵀF(y)P of side k; everything else is copied. F(y) ⪰ 0
+// implies PᵀF(y)P ⪰ 0, so the restricted program is a relaxation: its
+// optimum is at least the program's (docs/model.md, "The subspace solver").
+#pragma once
+
+#include <Eigen/Dense>
+#include <vector>
+
+#include "gig/convex_program.h"
+
+namespace gig::sdp {
+
+// `bases[k]` restricts block k; an empty basis (0 columns) keeps it whole.
+// bases.size() equals program.lmis().size().
+ConvexProgram RestrictedProgram(const ConvexProgram& program,
+                                const std::vector<Eigen::MatrixXd>& bases);
+
+// F0 + Σᵢ yᵢFᵢ as a dense matrix.
+Eigen::MatrixXd BlockAt(const LmiBlock& block, const Eigen::VectorXd& y);
+
+// [basis, added] with the added columns orthonormalised against the basis
+// and each other; a column (almost) in the span already is dropped.
+Eigen::MatrixXd ExtendBasis(const Eigen::MatrixXd& basis, const Eigen::MatrixXd& added);
+
+}  // namespace gig::sdp

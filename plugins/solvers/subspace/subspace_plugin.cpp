@@ -1,0 +1,86 @@
+// The manifest of the subspace solver plugin library (libgig-subspace.so): one
+// conic solver, "subspace", which solves programs with large LMI blocks by
+// restricting them to growing subspaces (subspace_solver.h).
+// Example:  solver: {plugin: subspace, inner: {plugin: sdpa}, min_block: 300}
+#include <memory>
+#include <string>
+
+#include "gig/error.h"
+#include "gig/plugin.h"
+#include "gig/registry.h"
+#include "gig/slot.h"
+#include "subspace_solver.h"
+
+namespace {
+
+gig::Schema SubspaceSchema() {
+  const gig::SubspaceOptions d;
+  gig::Schema s;
+  s.Slot("inner", gig::kind::kSolver, "the conic solver of the restricted programs")
+      .DefaultNode(YAML::Load("{plugin: sdpa}"));
+  s.Int("min_block", "LMI blocks of this side or more are restricted to subspaces")
+      .Default(d.min_block).Min(2);
+  s.Int("initial_vectors", "the start: this many lowest eigenvectors of each large block at y = 0")
+      .Default(d.initial_vectors).Min(1);
+  s.Int("added_vectors", "at most this many violated eigenvectors added per block and round")
+      .Default(d.added_vectors).Min(1);
+  s.Double("tolerance", "done when λ_min(F(y)) ≥ −tolerance · max(1, max |F0|) for every block")
+      .Default(d.tolerance).Min(0.0, true).Max(1e-2);
+  s.Int("max_rounds", "rounds before the whole program is solved instead").Default(d.max_rounds).Min(1);
+  s.Double("max_fraction", "a basis past this share of its block's side: the whole program is solved")
+      .Default(d.max_fraction).Min(0.0, true).Max(1.0);
+  s.Bool("remember", "start from the subspaces the last solve of the same program family ended with")
+      .Default(d.remember);
+  s.Int("remembered_vectors", "at most this many remembered vectors per block (the lowest Ritz vectors)")
+      .Default(d.remembered_vectors).Min(1);
+  return s;
+}
+
+std::shared_ptr<gig::ConicSolver> MakeInner(const gig::CreateContext& ctx, std::string* name) {
+  const gig::Params& p = ctx.params;
+  gig::SlotSection slot = gig::ValidateSlot(*ctx.registry, gig::kind::kSolver, p.Raw("inner"),
+                                            gig::JoinPath(p.path(), "inner"), p.source());
+  if (slot.spec->name == "subspace") throw p.Error("inner", "must name a solver other than 'subspace'");
+  *name = slot.spec->name;
+  auto conic = std::dynamic_pointer_cast<gig::ConicSolver>(
+      gig::CreateFromSlot<gig::Solver>(*ctx.registry, gig::kind::kSolver, slot, nullptr));
+  if (!conic)
+    throw p.Error("inner", "'" + slot.spec->name + "' is not a conic solver (the restricted programs "
+                           "are SDPs: name csdp or sdpa)");
+  return conic;
+}
+
+gig::Manifest BuildManifest() {
+  gig::Manifest manifest;
+  manifest.library = "gig-subspace";
+
+  gig::PluginSpec spec;
+  spec.name = "subspace";
+  spec.kind = gig::kind::kSolver;
+  spec.version = "1.0.0";
+  spec.summary = "large LMI blocks restricted to growing eigen-subspaces, solved by an inner solver";
+  spec.schema = SubspaceSchema();
+  spec.family = "conic";
+  spec.factory = [](const gig::CreateContext& ctx) -> std::unique_ptr<gig::PluginObject> {
+    if (ctx.registry == nullptr) throw gig::PluginError("subspace needs the registry to create its solver");
+    const gig::Params& p = ctx.params;
+    gig::SubspaceOptions o;
+    o.min_block = p.GetInt("min_block");
+    o.initial_vectors = p.GetInt("initial_vectors");
+    o.added_vectors = p.GetInt("added_vectors");
+    o.tolerance = p.GetDouble("tolerance");
+    o.max_rounds = p.GetInt("max_rounds");
+    o.max_fraction = p.GetDouble("max_fraction");
+    o.remember = p.GetBool("remember");
+    o.remembered_vectors = p.GetInt("remembered_vectors");
+    std::string inner_name;
+    auto inner = MakeInner(ctx, &inner_name);
+    return std::make_unique<gig::SubspaceSolver>(std::move(inner), inner_name, o);
+  };
+  manifest.plugins.push_back(std::move(spec));
+  return manifest;
+}
+
+}  // namespace
+
+GIG_PLUGIN_MANIFEST(BuildManifest)

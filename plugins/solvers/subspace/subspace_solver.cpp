@@ -1,0 +1,168 @@
+#include "subspace_solver.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <utility>
+#include <vector>
+
+#include "lowest_eigenpairs.h"
+#include "restricted_program.h"
+
+namespace gig {
+
+namespace {
+
+std::string Number(double v) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.3g", v);
+  return text;
+}
+
+// Families remembered at once: one per player of a game is the common case.
+constexpr size_t kRememberedFamilies = 16;
+
+double SecondsSince(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+double Scale(const LmiBlock& block) {
+  return std::max(1.0, block.constant.cwiseAbs().maxCoeff());
+}
+
+}  // namespace
+
+SubspaceSolver::SubspaceSolver(std::shared_ptr<ConicSolver> inner, std::string inner_name,
+                               SubspaceOptions options)
+    : inner_(std::move(inner)),
+      inner_name_(std::move(inner_name)),
+      options_(options),
+      memory_(std::make_unique<sdp::BasisMemory>(kRememberedFamilies)) {}
+
+std::vector<Eigen::MatrixXd> SubspaceSolver::StartingBases(const ConvexProgram& program,
+                                                           const std::vector<size_t>& large) const {
+  const auto& lmis = program.lmis();
+  std::vector<Eigen::MatrixXd> remembered;
+  if (options_.remember) remembered = memory_->Recall(sdp::FamilyOf(lmis[large.front()]));
+  std::vector<Eigen::MatrixXd> bases(lmis.size());
+  const Eigen::VectorXd origin = Eigen::VectorXd::Zero(program.num_variables());
+  for (size_t j = 0; j < large.size(); ++j) {
+    const LmiBlock& block = lmis[large[j]];
+    Eigen::MatrixXd m = sdp::BlockAt(block, origin);
+    const Eigen::MatrixXd lowest = sdp::LowestEigenpairs(m, options_.initial_vectors).vectors;
+    // A block the last solve did not have (a new attack) starts from the
+    // subspace of the last block it had: they differ by a cut link or two.
+    const Eigen::MatrixXd* before =
+        remembered.empty() ? nullptr : &remembered[std::min(j, remembered.size() - 1)];
+    if (before && before->rows() == block.constant.rows())
+      bases[large[j]] = sdp::ExtendBasis(*before, lowest);
+    else
+      bases[large[j]] = lowest;
+  }
+  return bases;
+}
+
+std::vector<Eigen::MatrixXd> SubspaceSolver::Compressed(const ConvexProgram& program,
+                                                        const std::vector<size_t>& large,
+                                                        const std::vector<Eigen::MatrixXd>& bases,
+                                                        const Eigen::VectorXd& y) const {
+  std::vector<Eigen::MatrixXd> kept;
+  for (size_t b : large) {
+    const Eigen::MatrixXd& p = bases[b];
+    if (p.cols() <= options_.remembered_vectors) {
+      kept.push_back(p);
+      continue;
+    }
+    // The Ritz pairs of F(y) on the subspace; the lowest are the directions
+    // the solution is tight in.
+    Eigen::MatrixXd ritz = p.transpose() * sdp::BlockAt(program.lmis()[b], y) * p;
+    ritz = 0.5 * (ritz + ritz.transpose());
+    const sdp::Eigenpairs pairs = sdp::LowestEigenpairs(ritz, options_.remembered_vectors);
+    kept.push_back(p * pairs.vectors);
+  }
+  return kept;
+}
+
+SolveResult SubspaceSolver::SolveWhole(const ConvexProgram& program, const std::string& why,
+                                       int rounds, int iterations, Clock::time_point start) {
+  SolveResult r = inner_->Solve(program);
+  r.iterations += iterations;
+  r.seconds = SecondsSince(start);
+  r.solver_message = "subspace: the whole program after " + std::to_string(rounds) +
+                     " rounds (" + why + "), " + inner_name_ + ": " + r.solver_message;
+  return r;
+}
+
+SolveResult SubspaceSolver::Solve(const ConvexProgram& program) {
+  const auto start = Clock::now();
+  const auto& lmis = program.lmis();
+  std::vector<size_t> large;
+  for (size_t b = 0; b < lmis.size(); ++b)
+    if (lmis[b].constant.rows() >= options_.min_block) large.push_back(b);
+  if (large.empty()) {
+    SolveResult r = inner_->Solve(program);
+    r.solver_message = "subspace: no block of side " + std::to_string(options_.min_block) +
+                       " or more, " + inner_name_ + ": " + r.solver_message;
+    return r;
+  }
+
+  std::vector<Eigen::MatrixXd> bases = StartingBases(program, large);
+
+  int iterations = 0;
+  for (int round = 1; round <= options_.max_rounds; ++round) {
+    SolveResult r = inner_->Solve(sdp::RestrictedProgram(program, bases));
+    iterations += r.iterations;
+    if (r.status == SolveStatus::kInfeasible) {
+      // A relaxation of the program has no feasible point: neither has it.
+      r.iterations = iterations;
+      r.solver_message = "subspace: the restricted program of round " + std::to_string(round) +
+                         " is infeasible, " + inner_name_ + ": " + r.solver_message;
+      return r;
+    }
+    if (!IsUsable(r.status))
+      return SolveWhole(program, std::string("the restricted program ended ") + ToString(r.status),
+                        round, iterations, start);
+
+    double worst = 0.0;  // the largest violation, relative to each block's scale
+    bool too_large = false, grew = false;
+    for (size_t b : large) {
+      Eigen::MatrixXd m = sdp::BlockAt(lmis[b], r.y);
+      const sdp::Eigenpairs lowest = sdp::LowestEigenpairs(m, options_.added_vectors);
+      const double tol = options_.tolerance * Scale(lmis[b]);
+      worst = std::max(worst, -lowest.values(0) / Scale(lmis[b]));
+      int violated = 0;
+      while (violated < lowest.values.size() && lowest.values(violated) < -tol) ++violated;
+      if (violated == 0) continue;
+      const Eigen::Index before = bases[b].cols();
+      bases[b] = sdp::ExtendBasis(bases[b], lowest.vectors.leftCols(violated));
+      grew = grew || bases[b].cols() > before;
+      if (bases[b].cols() > options_.max_fraction * lmis[b].constant.rows()) too_large = true;
+    }
+    if (worst <= options_.tolerance) {
+      std::string sizes;
+      for (size_t b : large)
+        sizes += (sizes.empty() ? "" : ", ") + std::to_string(bases[b].cols()) + "/" +
+                 std::to_string(lmis[b].constant.rows());
+      if (options_.remember)
+        memory_->Remember(sdp::FamilyOf(lmis[large.front()]), Compressed(program, large, bases, r.y));
+      r.iterations = iterations;
+      r.seconds = SecondsSince(start);
+      r.solver_message = "subspace: " + std::to_string(round) + " rounds, bases " + sizes +
+                         ", largest LMI violation " + Number(std::max(0.0, worst)) + " (relative), " +
+                         inner_name_ + ": " + r.solver_message;
+      return r;
+    }
+    // Violated directions already in the subspace: the restricted solve is
+    // less accurate than the tolerance asks, and more rounds cannot help.
+    if (!grew)
+      return SolveWhole(program, "the violated directions are in the subspace already", round,
+                        iterations, start);
+    if (too_large)
+      return SolveWhole(program, "a basis grew past " + Number(options_.max_fraction) + " of its block",
+                        round, iterations, start);
+  }
+  return SolveWhole(program, "no convergence in " + std::to_string(options_.max_rounds) + " rounds",
+                    options_.max_rounds, iterations, start);
+}
+
+}  // namespace gig

@@ -1,0 +1,63 @@
+// gig::SubspaceSolver: the solver plugin "subspace", for programs with large
+// LMI blocks and few variables (a robot network's eigenvalue program at
+// hundreds of robots). Each LMI block of side at least `min_block` is replaced
+// by its restriction PᵀF(y)P to a subspace (restricted_program.h), a small
+// program the `inner` solver solves; the lowest eigenvectors of F(y) at that
+// solution that F(y) ⪰ 0 violates are added to P, and so on until every block
+// holds at y to the tolerance. Each restriction is a relaxation, so the
+// restricted optimum bounds the program's from above, and y is feasible to
+// the tolerance: the value is the program's to that tolerance. The start is
+// the lowest eigenvectors of F(0), joined by the subspaces the last solve of
+// the same program family ended with (basis_memory.h). A cutting-plane method with matrix cuts
+// (the spectral bundle method without its proximal term; docs/model.md).
+#pragma once
+
+#include <chrono>
+#include <memory>
+#include <string>
+
+#include "basis_memory.h"
+#include "gig/solver.h"
+
+namespace gig {
+
+struct SubspaceOptions {
+  int min_block = 300;         // LMI blocks of this side or more are restricted
+  int initial_vectors = 4;     // the start: lowest eigenvectors of F(0), per block
+  int added_vectors = 12;      // at most this many violated eigenvectors per block and round
+  double tolerance = 1e-8;     // λ_min(F(y)) ≥ −tolerance · max(1, max |F0|)
+  int max_rounds = 60;         // then the whole program is solved
+  double max_fraction = 0.5;   // a basis past this share of its block: the whole program
+  bool remember = true;        // start from the last solve's subspaces of the same family
+  int remembered_vectors = 48; // at most this many of them per block (the lowest Ritz vectors)
+};
+
+class SubspaceSolver : public ConicSolver {
+ public:
+  SubspaceSolver(std::shared_ptr<ConicSolver> inner, std::string inner_name, SubspaceOptions options);
+
+  // Safe from several threads when the inner solver is (it keeps no state).
+  SolveResult Solve(const ConvexProgram& program) override;
+
+ private:
+  // The inner solver on the whole program, saying why.
+  using Clock = std::chrono::steady_clock;
+  SolveResult SolveWhole(const ConvexProgram& program, const std::string& why, int rounds,
+                         int iterations, Clock::time_point start);
+
+  // The start of each large block: the lowest eigenvectors of F(0), after
+  // what the memory holds for the program's family.
+  std::vector<Eigen::MatrixXd> StartingBases(const ConvexProgram& program,
+                                             const std::vector<size_t>& large) const;
+  // What to remember of the final bases at y: the lowest Ritz vectors.
+  std::vector<Eigen::MatrixXd> Compressed(const ConvexProgram& program, const std::vector<size_t>& large,
+                                          const std::vector<Eigen::MatrixXd>& bases,
+                                          const Eigen::VectorXd& y) const;
+
+  std::shared_ptr<ConicSolver> inner_;
+  std::string inner_name_;
+  SubspaceOptions options_;
+  std::unique_ptr<sdp::BasisMemory> memory_;
+};
+
+}  // namespace gig

@@ -1,0 +1,272 @@
+// The subspace solver (plugins/solvers/subspace) on random eigenvalue
+// programs with large blocks, against CSDP on the whole program: the same
+// optimum to 1e-6 and a solution that meets every constraint to 1e-6; the
+// parts it is made of (LAPACK's lowest eigenpairs against Eigen's solver, the
+// basis extension, the restriction as a relaxation); infeasible programs; the
+// fall-back to the whole program; and the plugin's options through the registry.
+#include <gtest/gtest.h>
+
+#include <Eigen/Eigenvalues>
+#include <memory>
+#include <random>
+#include <string>
+
+#include "csdp_solver.h"
+#include "gig/config.h"
+#include "gig/error.h"
+#include "gig/registry.h"
+#include "gig/slot.h"
+#include "lowest_eigenpairs.h"
+#include "restricted_program.h"
+#include "sdp_solvers.h"
+#include "subspace_solver.h"
+#include "test_programs.h"
+
+namespace gig {
+namespace {
+
+// A weighted random graph's Laplacian plus γ11ᵀ on n nodes (edge probability
+// `density`), and p variables, each moving the weights of a few edges:
+//   max α  s.t.  L(w + Σᵢ tᵢ gᵢ) + γ11ᵀ − αI ⪰ 0 (one block per cut edge set),
+//                ‖t‖₂ ≤ 1,  tᵢ ≤ 0.3.
+// It has the structure of the operator's program (few variables, one large
+// block per attack, a cone).
+ConvexProgram RandomConnectivityProgram(unsigned seed, int n, int p, double density, int blocks) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  struct Edge {
+    int a, b;
+    double w;
+    std::vector<std::pair<int, double>> g;
+  };
+  std::vector<Edge> edges;
+  for (int a = 0; a < n; ++a)
+    for (int b = a + 1; b < n; ++b)
+      if (b == a + 1 || unit(rng) < density) edges.push_back({a, b, 0.2 + unit(rng), {}});
+  std::uniform_int_distribution<int> any_edge(0, static_cast<int>(edges.size()) - 1);
+  for (int t = 0; t < p; ++t)
+    for (int k = 0; k < 3; ++k) edges[any_edge(rng)].g.emplace_back(1 + t, 0.4 * (unit(rng) - 0.5));
+  ConvexProgram program(1 + p);
+  program.objective()(0) = 1.0;
+  const double gamma = 4.0;
+  for (int block = 0; block < blocks; ++block) {
+    const int cut = block == 0 ? -1 : any_edge(rng);
+    LmiBlock lmi;
+    lmi.constant = Eigen::MatrixXd::Constant(n, n, gamma / n);
+    std::vector<std::vector<Eigen::Triplet<double>>> entries(1 + p);
+    for (int e = 0; e < static_cast<int>(edges.size()); ++e) {
+      if (e == cut) continue;
+      const Edge& edge = edges[e];
+      lmi.constant(edge.a, edge.a) += edge.w;
+      lmi.constant(edge.b, edge.b) += edge.w;
+      lmi.constant(edge.a, edge.b) -= edge.w;
+      lmi.constant(edge.b, edge.a) -= edge.w;
+      for (const auto& [t, g] : edge.g) {
+        entries[t].emplace_back(edge.a, edge.a, g);
+        entries[t].emplace_back(edge.b, edge.b, g);
+        entries[t].emplace_back(edge.a, edge.b, -g);
+        entries[t].emplace_back(edge.b, edge.a, -g);
+      }
+    }
+    lmi.coefficients.resize(1 + p);
+    SparseMatrix identity(n, n);
+    identity.setIdentity();
+    lmi.coefficients[0] = -identity;
+    for (int t = 1; t <= p; ++t) {
+      lmi.coefficients[t].resize(n, n);
+      lmi.coefficients[t].setFromTriplets(entries[t].begin(), entries[t].end());
+    }
+    lmi.label = "block " + std::to_string(block);
+    program.AddLmi(std::move(lmi));
+  }
+  SecondOrderCone cone;
+  cone.a = Eigen::MatrixXd::Zero(p, 1 + p);
+  cone.a.rightCols(p).setIdentity();
+  cone.b = Eigen::VectorXd::Zero(p);
+  cone.g = Eigen::VectorXd::Zero(1 + p);
+  cone.h = 1.0;
+  program.AddCone(cone);
+  for (int t = 1; t <= p; ++t) program.AddInequality(ConvexProgram::Terms{{t, 1.0}}, 0.3);
+  return program;
+}
+
+SubspaceSolver MakeSubspace(SubspaceOptions options, const std::string& inner = "csdp") {
+  return SubspaceSolver(testing_solvers::MakeSdpSolver(inner), inner, options);
+}
+
+TEST(LowestEigenpairs, AreEigensLowestOnRandomMatrices) {
+  std::mt19937 rng(3);
+  for (int n : {1, 7, 60}) {
+    const Eigen::MatrixXd m = RandomSymmetric(n, rng);
+    const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> want(m);
+    Eigen::MatrixXd copy = m;
+    const int q = std::min(n, 5);
+    const sdp::Eigenpairs got = sdp::LowestEigenpairs(copy, q);
+    ASSERT_EQ(got.values.size(), q);
+    for (int k = 0; k < q; ++k) {
+      EXPECT_NEAR(got.values(k), want.eigenvalues()(k), 1e-10);
+      EXPECT_LT((m * got.vectors.col(k) - got.values(k) * got.vectors.col(k)).norm(), 1e-9);
+    }
+    EXPECT_LT((got.vectors.transpose() * got.vectors - Eigen::MatrixXd::Identity(q, q)).norm(), 1e-10);
+  }
+  Eigen::MatrixXd bad = Eigen::MatrixXd::Identity(3, 3);
+  bad(1, 1) = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_THROW(sdp::LowestEigenpairs(bad, 1), SolverError);
+}
+
+TEST(ExtendBasis, AddsOrthonormalColumnsAndDropsThoseInTheSpan) {
+  std::mt19937 rng(4);
+  const Eigen::MatrixXd q = Eigen::HouseholderQR<Eigen::MatrixXd>(RandomSymmetric(10, rng)).householderQ();
+  const Eigen::MatrixXd basis = q.leftCols(3);
+  Eigen::MatrixXd added(10, 3);
+  added.col(0) = basis * Eigen::Vector3d(1, 2, 3);  // in the span: dropped
+  added.col(1) = q.col(5) + basis.col(0);
+  added.col(2) = q.col(7);
+  const Eigen::MatrixXd out = sdp::ExtendBasis(basis, added);
+  ASSERT_EQ(out.cols(), 5);
+  EXPECT_EQ(out.leftCols(3), basis);
+  EXPECT_LT((out.transpose() * out - Eigen::MatrixXd::Identity(5, 5)).norm(), 1e-12);
+  EXPECT_LT((out.col(3).cwiseAbs() - q.col(5).cwiseAbs()).norm(), 1e-12);
+}
+
+// With a whole basis the restriction is the program (rotated); with part of
+// one, a relaxation: its optimum is at least the program's.
+TEST(RestrictedProgram, IsTheProgramWithAWholeBasisAndARelaxationWithPart) {
+  const ConvexProgram program = RandomConnectivityProgram(5, 30, 6, 0.2, 2);
+  CsdpSolver csdp;
+  const SolveResult whole = csdp.Solve(program);
+  ASSERT_EQ(whole.status, SolveStatus::kOptimal) << whole.solver_message;
+  std::mt19937 rng(6);
+  const Eigen::MatrixXd q = Eigen::HouseholderQR<Eigen::MatrixXd>(RandomSymmetric(30, rng)).householderQ();
+  const SolveResult rotated = csdp.Solve(sdp::RestrictedProgram(program, {q, q}));
+  ASSERT_EQ(rotated.status, SolveStatus::kOptimal) << rotated.solver_message;
+  EXPECT_NEAR(rotated.objective, whole.objective, 1e-7);
+  const SolveResult part = csdp.Solve(sdp::RestrictedProgram(program, {q.leftCols(4), Eigen::MatrixXd()}));
+  ASSERT_EQ(part.status, SolveStatus::kOptimal) << part.solver_message;
+  EXPECT_GE(part.objective, whole.objective - 1e-8);
+}
+
+class SubspaceSolverRandom : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(SubspaceSolverRandom, SameOptimumAsTheWholeProgram) {
+  CsdpSolver csdp;
+  SubspaceOptions options;
+  options.min_block = 20;
+  options.remember = false;
+  SubspaceSolver subspace = MakeSubspace(options, GetParam());
+  int restricted_solves = 0;
+  for (unsigned seed = 1; seed <= 8; ++seed) {
+    const int n = seed % 2 ? 40 : 90;
+    const ConvexProgram program = RandomConnectivityProgram(seed, n, 2 + 3 * static_cast<int>(seed), 0.08,
+                                                            1 + static_cast<int>(seed % 3));
+    SCOPED_TRACE("seed " + std::to_string(seed));
+    const SolveResult want = csdp.Solve(program);
+    const SolveResult got = subspace.Solve(program);
+    ASSERT_EQ(want.status, SolveStatus::kOptimal) << want.solver_message;
+    ASSERT_TRUE(IsUsable(got.status)) << got.solver_message;
+    EXPECT_NEAR(got.objective, want.objective, 1e-6) << got.solver_message;
+    EXPECT_LT(program.MaxViolation(got.y), 1e-6) << got.solver_message;
+    if (got.solver_message.find("whole program") == std::string::npos) ++restricted_solves;
+  }
+  // The method, not its fall-back, solved them.
+  EXPECT_EQ(restricted_solves, 8);
+}
+
+INSTANTIATE_TEST_SUITE_P(InnerSolvers, SubspaceSolverRandom,
+                         ::testing::ValuesIn(testing_solvers::SdpSolverNames()),
+                         testing_solvers::SolverName());
+
+TEST(SubspaceSolver, StartsFromOneVectorAndRemembersTheSubspace) {
+  const ConvexProgram program = RandomConnectivityProgram(21, 80, 12, 0.06, 2);
+  CsdpSolver csdp;
+  const SolveResult want = csdp.Solve(program);
+  ASSERT_EQ(want.status, SolveStatus::kOptimal) << want.solver_message;
+  SubspaceOptions options;
+  options.min_block = 20;
+  options.initial_vectors = 1;
+  SubspaceSolver subspace = MakeSubspace(options);
+  const SolveResult first = subspace.Solve(program);
+  ASSERT_TRUE(IsUsable(first.status)) << first.solver_message;
+  EXPECT_NEAR(first.objective, want.objective, 1e-6);
+  EXPECT_EQ(first.solver_message.find("subspace: 1 rounds"), std::string::npos)
+      << "one vector was enough: the test shows nothing: " << first.solver_message;
+  // The same program again: the remembered subspace holds at once.
+  const SolveResult again = subspace.Solve(program);
+  ASSERT_TRUE(IsUsable(again.status)) << again.solver_message;
+  EXPECT_NEAR(again.objective, want.objective, 1e-6);
+  EXPECT_EQ(again.solver_message.rfind("subspace: 1 rounds", 0), 0u) << again.solver_message;
+}
+
+TEST(SubspaceSolver, AnInfeasibleRestrictionMeansAnInfeasibleProgram) {
+  // −I − y² … : F(y) = −I + y·0 ⪰ 0 has no solution, nor has any restriction.
+  ConvexProgram program(1);
+  program.objective()(0) = 1.0;
+  LmiBlock block;
+  block.constant = -Eigen::MatrixXd::Identity(30, 30);
+  block.coefficients.assign(1, SparseMatrix(30, 30));
+  program.AddLmi(block);
+  program.AddInequality(ConvexProgram::Terms{{0, 1.0}}, 1.0);
+  SubspaceOptions options;
+  options.min_block = 20;
+  SubspaceSolver subspace = MakeSubspace(options);
+  const SolveResult r = subspace.Solve(program);
+  EXPECT_EQ(r.status, SolveStatus::kInfeasible) << r.solver_message;
+  EXPECT_NE(r.solver_message.find("infeasible"), std::string::npos) << r.solver_message;
+}
+
+TEST(SubspaceSolver, SolvesTheWholeProgramWhenTheRoundsRunOut) {
+  const ConvexProgram program = RandomConnectivityProgram(22, 60, 10, 0.08, 1);
+  CsdpSolver csdp;
+  const SolveResult want = csdp.Solve(program);
+  SubspaceOptions options;
+  options.min_block = 20;
+  options.initial_vectors = 1;
+  options.max_rounds = 1;
+  SubspaceSolver subspace = MakeSubspace(options);
+  const SolveResult r = subspace.Solve(program);
+  ASSERT_TRUE(IsUsable(r.status)) << r.solver_message;
+  EXPECT_NE(r.solver_message.find("the whole program after 1 rounds (no convergence"), std::string::npos)
+      << r.solver_message;
+  EXPECT_NEAR(r.objective, want.objective, 1e-7);
+}
+
+TEST(SubspaceSolver, HandsSmallProgramsToTheInnerSolver) {
+  const ConvexProgram program = RandomConnectivityProgram(23, 12, 3, 0.3, 1);
+  SubspaceSolver subspace = MakeSubspace(SubspaceOptions{});
+  const SolveResult r = subspace.Solve(program);
+  ASSERT_TRUE(IsUsable(r.status)) << r.solver_message;
+  EXPECT_EQ(r.solver_message.rfind("subspace: no block of side 300 or more, csdp: ", 0), 0u)
+      << r.solver_message;
+  EXPECT_NEAR(r.objective, CsdpSolver().Solve(program).objective, 1e-9);
+}
+
+const Registry& Plugins() {
+  static Registry* registry = [] {
+    auto* r = new Registry();
+    r->Discover();
+    return r;
+  }();
+  return *registry;
+}
+
+std::shared_ptr<Solver> SolverFromYaml(const std::string& yaml) {
+  Document doc = LoadDocumentString(yaml, "<test>");
+  SlotSection slot = ValidateSlot(Plugins(), kind::kSolver, doc.root["solver"], "solver", doc.source);
+  return CreateFromSlot<Solver>(Plugins(), kind::kSolver, slot, nullptr);
+}
+
+TEST(SubspacePlugin, TakesItsOptionsAndRefusesBadOnes) {
+  auto solver = SolverFromYaml("solver: {plugin: subspace, min_block: 20, inner: {plugin: csdp}}");
+  const ConvexProgram program = RandomConnectivityProgram(24, 40, 5, 0.1, 1);
+  const SolveResult r = AsConic(*solver).Solve(program);
+  ASSERT_TRUE(IsUsable(r.status)) << r.solver_message;
+  EXPECT_NE(r.solver_message.find(", csdp: "), std::string::npos) << r.solver_message;
+  EXPECT_NEAR(r.objective, CsdpSolver().Solve(program).objective, 1e-6);
+  EXPECT_THROW(SolverFromYaml("solver: {plugin: subspace, inner: {plugin: subspace}}"), ConfigError);
+  EXPECT_THROW(SolverFromYaml("solver: {plugin: subspace, tolerance: 0}"), ConfigError);
+  EXPECT_THROW(SolverFromYaml("solver: {plugin: subspace, min_block: 1}"), ConfigError);
+  EXPECT_THROW(SolverFromYaml("solver: {plugin: subspace, inner: {plugin: ipopt}}"), ConfigError);
+}
+
+}  // namespace
+}  // namespace gig
