@@ -15,7 +15,9 @@
 //   BM_CompletePsi2/n       complete graph, 3 layers, ψ = 2 (goal: n = 60 ≤ 0.5 s)
 //   BM_Step1000Disk         1,000 robots, 5 layers, disk (about 12 neighbours),
 //                           ψ = 1: every player once plus the recorded attack
-//                           (goal ≤ 60 s)
+//                           (goal ≤ 60 s); /csdp with the default solver,
+//                           /auto with `solver: auto` (the subspace solver
+//                           for its 1000-row blocks)
 #include <benchmark/benchmark.h>
 
 #include <random>
@@ -127,8 +129,9 @@ void BM_CompletePsi2(benchmark::State& st) { BM_CompletePsi(st, 2); }
 // One whole step of the 1,000-robot instance: every player once (in order,
 // from the same start: the work of one sequential step) and the recorded
 // exact attack.
-void BM_Step1000Disk(benchmark::State& st) {
+void BM_Step1000Disk(benchmark::State& st, const char* solver) {
   bench::ScaleInstance in;
+  in.solver = solver;
   in.robots = 1000;
   in.layers = 5;
   in.disk = true;
@@ -148,11 +151,14 @@ void BM_Step1000Disk(benchmark::State& st) {
   st.counters["links"] = links;
   st.counters["lambda2_attacked"] = worst;
 }
+void BM_Step1000Disk_csdp(benchmark::State& st) { BM_Step1000Disk(st, ""); }
+void BM_Step1000Disk_auto(benchmark::State& st) { BM_Step1000Disk(st, "auto"); }
 
 BENCHMARK(BM_DiskPsi1)->Arg(60)->Arg(100)->Arg(200)->Arg(400)->Unit(benchmark::kMillisecond)->Iterations(1);
 BENCHMARK(BM_CompletePsi1)->Arg(30)->Arg(60)->Arg(100)->Arg(150)->Unit(benchmark::kMillisecond)->Iterations(1);
 BENCHMARK(BM_CompletePsi2)->Arg(30)->Arg(60)->Unit(benchmark::kMillisecond)->Iterations(1);
-BENCHMARK(BM_Step1000Disk)->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK(BM_Step1000Disk_auto)->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK(BM_Step1000Disk_csdp)->Unit(benchmark::kMillisecond)->Iterations(1);
 
 BENCHMARK(BM_ScaleScenarios)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->Iterations(2);
 BENCHMARK(BM_ScaleEnumerate)->Arg(1)->Unit(benchmark::kMillisecond)->Iterations(1);

@@ -26,6 +26,7 @@ struct ScaleInstance {
   // neighbours each); complete graphs use a fixed 4 × 3 box per 10 robots.
   double disk_density = 0.45;
   unsigned seed = 2026;
+  std::string solver;       // the `solver:` section, e.g. "auto"; empty: the default (csdp)
 };
 
 struct Point {
@@ -108,6 +109,7 @@ inline std::string ScaleConfig(const ScaleInstance& in, int* links = nullptr) {
     c << "    - name: P" << l << "\n      plugin: mas-operator\n      controls: [" << kLayerNames[l]
       << "]\n      formulation: linearized\n      anticipates:\n        concept: stackelberg\n"
       << "        follower: {plugin: jamming-exact, budget: " << in.budget << "}\n";
+  if (!in.solver.empty()) c << "solver: {plugin: " << in.solver << "}\n";
   if (links) *links = count;
   return c.str();
 }

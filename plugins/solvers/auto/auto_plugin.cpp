@@ -1,6 +1,6 @@
 // The manifest of the solver-selection plugin library (libgig-auto.so): one
-// solver, "auto", which solves each program with `small` or `large` by the
-// size of its largest matrix block (size_switch_solver.h).
+// solver, "auto", which solves each program with `small`, `large` or `huge`
+// by the size of its largest matrix block (size_switch_solver.h).
 // Example:  solver: {plugin: auto, threshold: 20, large: {plugin: sdpa, epsilonStar: 1e-8}}
 #include <memory>
 #include <string>
@@ -13,8 +13,10 @@
 
 namespace {
 
-// The crossover measured by bench/bench_solvers (docs/performance.md).
+// The crossovers measured by bench/bench_solvers and bench/bench_scale
+// (docs/performance.md): CSDP against SDPA, SDPA against the subspace solver.
 constexpr int kDefaultThreshold = 14;
+constexpr int kDefaultSubspaceFrom = 400;
 
 gig::Schema AutoSchema() {
   gig::Schema s;
@@ -24,6 +26,10 @@ gig::Schema AutoSchema() {
       .DefaultNode(YAML::Load("{plugin: csdp}"));
   s.Slot("large", gig::kind::kSolver, "the solver for programs whose largest block is at least threshold")
       .DefaultNode(YAML::Load("{plugin: sdpa}"));
+  s.Int("subspace_from", "largest matrix block side from which `huge` solves the program")
+      .Default(kDefaultSubspaceFrom).Min(2);
+  s.Slot("huge", gig::kind::kSolver, "the solver for programs whose largest block is at least subspace_from")
+      .DefaultNode(YAML::Load("{plugin: subspace}"));
   return s;
 }
 
@@ -51,16 +57,22 @@ gig::Manifest BuildManifest() {
   spec.name = "auto";
   spec.kind = gig::kind::kSolver;
   spec.version = "1.0.0";
-  spec.summary = "picks a solver per program by block size (CSDP below the threshold, SDPA from it)";
+  spec.summary = "picks a solver per program by block size (CSDP below 14, SDPA from it, subspace from 400)";
   spec.schema = AutoSchema();
   spec.family = "conic";
   spec.factory = [](const gig::CreateContext& ctx) -> std::unique_ptr<gig::PluginObject> {
     if (ctx.registry == nullptr) throw gig::PluginError("auto needs the registry to create its solvers");
-    std::string small_name, large_name;
-    auto small = MakeSolver(ctx, "small", &small_name);
-    auto large = MakeSolver(ctx, "large", &large_name);
-    return std::make_unique<gig::SizeSwitchSolver>(std::move(small), small_name, std::move(large),
-                                                   large_name, ctx.params.GetInt("threshold"));
+    const int threshold = ctx.params.GetInt("threshold");
+    const int subspace_from = ctx.params.GetInt("subspace_from");
+    if (subspace_from <= threshold)
+      throw ctx.params.Error("subspace_from", "must be above threshold (" + std::to_string(threshold) + ")");
+    std::vector<gig::SizeSwitchSolver::Tier> tiers(3);
+    tiers[0].solver = MakeSolver(ctx, "small", &tiers[0].name);
+    tiers[1].solver = MakeSolver(ctx, "large", &tiers[1].name);
+    tiers[1].from = threshold;
+    tiers[2].solver = MakeSolver(ctx, "huge", &tiers[2].name);
+    tiers[2].from = subspace_from;
+    return std::make_unique<gig::SizeSwitchSolver>(std::move(tiers));
   };
   manifest.plugins.push_back(std::move(spec));
   return manifest;

@@ -14,22 +14,18 @@ int LargestMatrixBlock(const ConvexProgram& program) {
   return largest;
 }
 
-SizeSwitchSolver::SizeSwitchSolver(std::shared_ptr<ConicSolver> small, std::string small_name,
-                                   std::shared_ptr<ConicSolver> large, std::string large_name,
-                                   int threshold)
-    : small_(std::move(small)),
-      small_name_(std::move(small_name)),
-      large_(std::move(large)),
-      large_name_(std::move(large_name)),
-      threshold_(threshold) {}
+SizeSwitchSolver::SizeSwitchSolver(std::vector<Tier> tiers) : tiers_(std::move(tiers)) {}
 
 SolveResult SizeSwitchSolver::Solve(const ConvexProgram& program) {
   const int size = LargestMatrixBlock(program);
-  const bool large = size >= threshold_;
-  SolveResult r = (large ? large_ : small_)->Solve(program);
-  r.solver_message = "auto: " + (large ? large_name_ : small_name_) + " (largest block " +
-                     std::to_string(size) + (large ? " >= " : " < ") + "threshold " +
-                     std::to_string(threshold_) + "): " + r.solver_message;
+  size_t tier = 0;
+  while (tier + 1 < tiers_.size() && size >= tiers_[tier + 1].from) ++tier;
+  SolveResult r = tiers_[tier].solver->Solve(program);
+  std::string rule;
+  if (tier > 0) rule += " >= " + std::to_string(tiers_[tier].from);
+  if (tier + 1 < tiers_.size()) rule += std::string(tier > 0 ? "," : "") + " < " + std::to_string(tiers_[tier + 1].from);
+  r.solver_message = "auto: " + tiers_[tier].name + " (largest block " + std::to_string(size) + rule +
+                     "): " + r.solver_message;
   return r;
 }
 

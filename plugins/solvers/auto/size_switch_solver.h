@@ -1,14 +1,16 @@
-// gig::SizeSwitchSolver: the solver plugin "auto". It holds two solvers,
-// created through the registry from its `small` and `large` sections
-// (CSDP and SDPA by default), and hands each program to one of them by size:
-// `large` when the program's largest matrix block (an LMI's side, or m + 1
-// for a cone on m entries, as the block form builds it) is at least
-// `threshold`, `small` otherwise. The threshold comes from bench/bench_solvers
-// (docs/performance.md).
+// gig::SizeSwitchSolver: the solver plugin "auto". It holds three solvers,
+// created through the registry from its `small`, `large` and `huge` sections
+// (CSDP, SDPA and the subspace solver by default), and hands each program to
+// one of them by the size of its largest matrix block (an LMI's side, or
+// m + 1 for a cone on m entries, as the block form builds it): `huge` from
+// `subspace_from` on, `large` from `threshold` on, `small` below. The
+// thresholds are measured (bench/bench_solvers, bench/bench_scale;
+// docs/performance.md).
 #pragma once
 
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "gig/solver.h"
 
@@ -19,18 +21,19 @@ int LargestMatrixBlock(const ConvexProgram& program);
 
 class SizeSwitchSolver : public ConicSolver {
  public:
-  SizeSwitchSolver(std::shared_ptr<ConicSolver> small, std::string small_name,
-                   std::shared_ptr<ConicSolver> large, std::string large_name, int threshold);
+  struct Tier {
+    std::shared_ptr<ConicSolver> solver;
+    std::string name;
+    int from = 0;  // the smallest largest-block side this tier solves
+  };
+  // Tiers in increasing `from`; the first has from 0.
+  explicit SizeSwitchSolver(std::vector<Tier> tiers);
 
   // Safe from several threads when both solvers are (the Solver contract).
   SolveResult Solve(const ConvexProgram& program) override;
 
  private:
-  std::shared_ptr<ConicSolver> small_;
-  std::string small_name_;
-  std::shared_ptr<ConicSolver> large_;
-  std::string large_name_;
-  int threshold_;
+  std::vector<Tier> tiers_;
 };
 
 }  // namespace gig

@@ -93,6 +93,24 @@ TEST(AutoSolverTest, SolversAreConfigurable) {
   EXPECT_EQ(large.status, SolveStatus::kIterationLimit) << large.solver_message;
 }
 
+// The third tier: from `subspace_from` on, the subspace solver (with its own
+// min_block, so that it restricts these small blocks too).
+TEST(AutoSolverTest, HugeProgramsGoToTheSubspaceSolver) {
+  auto solver = SolverFromYaml(
+      "solver: {plugin: auto, threshold: 4, subspace_from: 12, huge: {plugin: subspace, min_block: 12}}");
+  std::mt19937 rng(6);
+  for (int n : {3, 8, 12, 30}) {
+    const Eigen::MatrixXd m = RandomSymmetric(n, rng);
+    const SolveResult r = AsConic(*solver).Solve(MinEigenvalueProgram(m));
+    ASSERT_TRUE(IsUsable(r.status)) << r.solver_message;
+    const char* want = n >= 12 ? "auto: subspace (largest block " : n >= 4 ? "auto: sdpa" : "auto: csdp";
+    EXPECT_TRUE(StartsWith(r.solver_message, want)) << r.solver_message;
+    if (n >= 12) EXPECT_NE(r.solver_message.find("): subspace: "), std::string::npos) << r.solver_message;
+    EXPECT_NEAR(r.y(0), MinEigenvalue(m), 1e-6) << r.solver_message;
+  }
+  EXPECT_THROW(SolverFromYaml("solver: {plugin: auto, threshold: 20, subspace_from: 20}"), ConfigError);
+}
+
 TEST(AutoSolverTest, BadSectionsAreConfigErrors) {
   EXPECT_THROW(SolverFromYaml("solver: {plugin: auto, threshold: 0}"), ConfigError);
   EXPECT_THROW(SolverFromYaml("solver: {plugin: auto, small: {plugin: nosuch}}"), ConfigError);
