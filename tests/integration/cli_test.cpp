@@ -314,7 +314,7 @@ TEST(Registry, BuiltInPluginsAreExactlyTheExpectedSet) {
   EXPECT_EQ(names.erase("python"), 1u);  // the python: plugin provider
 #endif
   EXPECT_EQ(names, (std::set<std::string>{"auto", "csdp", "exponential-decay", "jamming-exact",
-                                          "mas-connectivity", "mas-operator", "nash", "sdpa",
+                                          "mas-connectivity", "mas-operator", "nash", "sdpa", "subspace",
                                           "stackelberg", "ipopt", "market", "market-firm",
                                           "market-follower", "jamming-greedy",
                                           "jamming-greedy-iterative", "jamming", "gps-spoofing",
