@@ -109,6 +109,7 @@ SolveResult SubspaceSolver::Solve(const ConvexProgram& program) {
   std::vector<Eigen::MatrixXd> bases = StartingBases(program, large);
 
   int iterations = 0;
+  double check_seconds = 0.0;  // the eigenvalue checks, for the message
   for (int round = 1; round <= options_.max_rounds; ++round) {
     SolveResult r = inner_->Solve(sdp::RestrictedProgram(program, bases));
     iterations += r.iterations;
@@ -123,6 +124,7 @@ SolveResult SubspaceSolver::Solve(const ConvexProgram& program) {
       return SolveWhole(program, std::string("the restricted program ended ") + ToString(r.status),
                         round, iterations, start);
 
+    const auto checks_start = Clock::now();
     double worst = 0.0;  // the largest violation, relative to each block's scale
     bool too_large = false, grew = false;
     for (size_t b : large) {
@@ -138,6 +140,7 @@ SolveResult SubspaceSolver::Solve(const ConvexProgram& program) {
       grew = grew || bases[b].cols() > before;
       if (bases[b].cols() > options_.max_fraction * lmis[b].constant.rows()) too_large = true;
     }
+    check_seconds += SecondsSince(checks_start);
     if (worst <= options_.tolerance) {
       std::string sizes;
       for (size_t b : large)
@@ -148,7 +151,8 @@ SolveResult SubspaceSolver::Solve(const ConvexProgram& program) {
       r.iterations = iterations;
       r.seconds = SecondsSince(start);
       r.solver_message = "subspace: " + std::to_string(round) + " rounds, bases " + sizes +
-                         ", largest LMI violation " + Number(std::max(0.0, worst)) + " (relative), " +
+                         ", largest LMI violation " + Number(std::max(0.0, worst)) +
+                         " (relative), checks " + Number(check_seconds) + " s, " +
                          inner_name_ + ": " + r.solver_message;
       return r;
     }
