@@ -6,6 +6,7 @@
 #include <utility>
 #include <vector>
 
+#include "gig/error.h"
 #include "lowest_eigenpairs.h"
 #include "restricted_program.h"
 
@@ -95,6 +96,19 @@ SolveResult SubspaceSolver::SolveWhole(const ConvexProgram& program, const std::
 
 SolveResult SubspaceSolver::Solve(const ConvexProgram& program) {
   const auto start = Clock::now();
+  try {
+    return SolveByRounds(program, start);
+  } catch (const SolverError& e) {
+    // A non-finite solution from the inner solver, or LAPACK failing on it.
+    SolveResult r;
+    r.status = SolveStatus::kFailed;
+    r.seconds = SecondsSince(start);
+    r.solver_message = std::string("subspace: ") + e.what();
+    return r;
+  }
+}
+
+SolveResult SubspaceSolver::SolveByRounds(const ConvexProgram& program, Clock::time_point start) {
   const auto& lmis = program.lmis();
   std::vector<size_t> large;
   for (size_t b = 0; b < lmis.size(); ++b)

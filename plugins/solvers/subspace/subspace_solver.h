@@ -42,6 +42,7 @@ class SubspaceSolver : public ConicSolver {
  private:
   // The inner solver on the whole program, saying why.
   using Clock = std::chrono::steady_clock;
+  SolveResult SolveByRounds(const ConvexProgram& program, Clock::time_point start);
   SolveResult SolveWhole(const ConvexProgram& program, const std::string& why, int rounds,
                          int iterations, Clock::time_point start);
 

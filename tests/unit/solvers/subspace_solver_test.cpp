@@ -132,14 +132,20 @@ TEST(ExtendBasis, AddsOrthonormalColumnsAndDropsThoseInTheSpan) {
 // With a whole basis the restriction is the program (rotated); with part of
 // one, a relaxation: its optimum is at least the program's.
 TEST(RestrictedProgram, IsTheProgramWithAWholeBasisAndARelaxationWithPart) {
-  const ConvexProgram program = RandomConnectivityProgram(5, 30, 6, 0.2, 2);
+  ConvexProgram program = RandomConnectivityProgram(5, 30, 6, 0.2, 2);
+  program.AddEquality(ConvexProgram::Terms{{1, 1.0}, {2, -1.0}}, 0.0);  // copied too: t₁ = t₂
   CsdpSolver csdp;
   const SolveResult whole = csdp.Solve(program);
   ASSERT_EQ(whole.status, SolveStatus::kOptimal) << whole.solver_message;
   std::mt19937 rng(6);
   const Eigen::MatrixXd q = Eigen::HouseholderQR<Eigen::MatrixXd>(RandomSymmetric(30, rng)).householderQ();
-  const SolveResult rotated = csdp.Solve(sdp::RestrictedProgram(program, {q, q}));
+  const ConvexProgram restricted = sdp::RestrictedProgram(program, {q, q});
+  EXPECT_EQ(restricted.num_equalities(), 1);
+  EXPECT_EQ(restricted.num_inequalities(), program.num_inequalities());
+  EXPECT_EQ(restricted.cones().size(), program.cones().size());
+  const SolveResult rotated = csdp.Solve(restricted);
   ASSERT_EQ(rotated.status, SolveStatus::kOptimal) << rotated.solver_message;
+  EXPECT_NEAR(rotated.y(1), rotated.y(2), 1e-7);
   EXPECT_NEAR(rotated.objective, whole.objective, 1e-7);
   const SolveResult part = csdp.Solve(sdp::RestrictedProgram(program, {q.leftCols(4), Eigen::MatrixXd()}));
   ASSERT_EQ(part.status, SolveStatus::kOptimal) << part.solver_message;
