@@ -5,10 +5,8 @@
 #include <memory>
 #include <string>
 
-#include "gig/error.h"
+#include "gig/nested_solver.h"
 #include "gig/plugin.h"
-#include "gig/registry.h"
-#include "gig/slot.h"
 #include "size_switch_solver.h"
 
 namespace {
@@ -34,19 +32,9 @@ gig::Schema AutoSchema() {
 }
 
 std::shared_ptr<gig::ConicSolver> MakeSolver(const gig::CreateContext& ctx, const std::string& key,
-                                        std::string* name) {
-  const gig::Params& p = ctx.params;
-  gig::SlotSection slot = gig::ValidateSlot(*ctx.registry, gig::kind::kSolver, p.Raw(key),
-                                            gig::JoinPath(p.path(), key), p.source());
-  if (slot.spec->name == "auto")
-    throw p.Error(key, "must name a solver other than 'auto'");
-  *name = slot.spec->name;
-  auto conic = std::dynamic_pointer_cast<gig::ConicSolver>(
-      gig::CreateFromSlot<gig::Solver>(*ctx.registry, gig::kind::kSolver, slot, nullptr));
-  if (!conic)
-    throw p.Error(key, "'" + slot.spec->name + "' is not a conic solver (auto switches between "
-                       "conic solvers, e.g. csdp and sdpa)");
-  return conic;
+                                             std::string* name) {
+  return gig::CreateNestedConicSolver(ctx, key, "auto",
+                                      "auto switches between conic solvers, e.g. csdp and sdpa", name);
 }
 
 gig::Manifest BuildManifest() {
@@ -61,7 +49,6 @@ gig::Manifest BuildManifest() {
   spec.schema = AutoSchema();
   spec.family = "conic";
   spec.factory = [](const gig::CreateContext& ctx) -> std::unique_ptr<gig::PluginObject> {
-    if (ctx.registry == nullptr) throw gig::PluginError("auto needs the registry to create its solvers");
     const int threshold = ctx.params.GetInt("threshold");
     const int subspace_from = ctx.params.GetInt("subspace_from");
     if (subspace_from <= threshold)

@@ -5,10 +5,8 @@
 #include <memory>
 #include <string>
 
-#include "gig/error.h"
+#include "gig/nested_solver.h"
 #include "gig/plugin.h"
-#include "gig/registry.h"
-#include "gig/slot.h"
 #include "subspace_solver.h"
 
 namespace {
@@ -36,20 +34,6 @@ gig::Schema SubspaceSchema() {
   return s;
 }
 
-std::shared_ptr<gig::ConicSolver> MakeInner(const gig::CreateContext& ctx, std::string* name) {
-  const gig::Params& p = ctx.params;
-  gig::SlotSection slot = gig::ValidateSlot(*ctx.registry, gig::kind::kSolver, p.Raw("inner"),
-                                            gig::JoinPath(p.path(), "inner"), p.source());
-  if (slot.spec->name == "subspace") throw p.Error("inner", "must name a solver other than 'subspace'");
-  *name = slot.spec->name;
-  auto conic = std::dynamic_pointer_cast<gig::ConicSolver>(
-      gig::CreateFromSlot<gig::Solver>(*ctx.registry, gig::kind::kSolver, slot, nullptr));
-  if (!conic)
-    throw p.Error("inner", "'" + slot.spec->name + "' is not a conic solver (the restricted programs "
-                           "are SDPs: name csdp or sdpa)");
-  return conic;
-}
-
 gig::Manifest BuildManifest() {
   gig::Manifest manifest;
   manifest.library = "gig-subspace";
@@ -62,7 +46,6 @@ gig::Manifest BuildManifest() {
   spec.schema = SubspaceSchema();
   spec.family = "conic";
   spec.factory = [](const gig::CreateContext& ctx) -> std::unique_ptr<gig::PluginObject> {
-    if (ctx.registry == nullptr) throw gig::PluginError("subspace needs the registry to create its solver");
     const gig::Params& p = ctx.params;
     gig::SubspaceOptions o;
     o.min_block = p.GetInt("min_block");
@@ -74,7 +57,9 @@ gig::Manifest BuildManifest() {
     o.remember = p.GetBool("remember");
     o.remembered_vectors = p.GetInt("remembered_vectors");
     std::string inner_name;
-    auto inner = MakeInner(ctx, &inner_name);
+    auto inner = gig::CreateNestedConicSolver(ctx, "inner", "subspace",
+                                              "the restricted programs are SDPs: name csdp or sdpa",
+                                              &inner_name);
     return std::make_unique<gig::SubspaceSolver>(std::move(inner), inner_name, o);
   };
   manifest.plugins.push_back(std::move(spec));

@@ -27,19 +27,13 @@
 #include "gig/slot.h"
 #include "ipopt_solver.h"
 #include "sdpa_solver.h"
+#include "solver_from_yaml.h"
 #include "test_programs.h"
 
 namespace gig {
 namespace {
 
-const Registry& Plugins() {
-  static Registry* registry = [] {
-    auto* r = new Registry();
-    r->Discover();
-    return r;
-  }();
-  return *registry;
-}
+using testing_solvers::Plugins;
 
 std::shared_ptr<Solver> PluginSolver(const std::string& name) {
   Document doc = LoadDocumentString("solver: {plugin: " + name + "}", "<test>");

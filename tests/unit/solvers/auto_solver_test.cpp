@@ -15,25 +15,14 @@
 #include "gig/slot.h"
 #include "sdpa_solver.h"
 #include "size_switch_solver.h"
+#include "solver_from_yaml.h"
 #include "test_programs.h"
 
 namespace gig {
 namespace {
 
-const Registry& Plugins() {
-  static Registry* registry = [] {
-    auto* r = new Registry();
-    r->Discover();
-    return r;
-  }();
-  return *registry;
-}
-
-std::shared_ptr<Solver> SolverFromYaml(const std::string& yaml) {
-  Document doc = LoadDocumentString(yaml, "<test>");
-  SlotSection slot = ValidateSlot(Plugins(), kind::kSolver, doc.root["solver"], "solver", doc.source);
-  return CreateFromSlot<Solver>(Plugins(), kind::kSolver, slot, nullptr);
-}
+using testing_solvers::Plugins;
+using testing_solvers::SolverFromYaml;
 
 bool StartsWith(const std::string& text, const std::string& prefix) {
   return text.rfind(prefix, 0) == 0;

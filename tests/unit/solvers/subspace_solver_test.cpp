@@ -20,10 +20,14 @@
 #include "restricted_program.h"
 #include "sdp_solvers.h"
 #include "subspace_solver.h"
+#include "solver_from_yaml.h"
 #include "test_programs.h"
 
 namespace gig {
 namespace {
+
+using testing_solvers::Plugins;
+using testing_solvers::SolverFromYaml;
 
 // A weighted random graph's Laplacian plus γ11ᵀ on n nodes (edge probability
 // `density`), and p variables, each moving the weights of a few edges:
@@ -244,21 +248,6 @@ TEST(SubspaceSolver, HandsSmallProgramsToTheInnerSolver) {
   EXPECT_EQ(r.solver_message.rfind("subspace: no block of side 300 or more, csdp: ", 0), 0u)
       << r.solver_message;
   EXPECT_NEAR(r.objective, CsdpSolver().Solve(program).objective, 1e-9);
-}
-
-const Registry& Plugins() {
-  static Registry* registry = [] {
-    auto* r = new Registry();
-    r->Discover();
-    return r;
-  }();
-  return *registry;
-}
-
-std::shared_ptr<Solver> SolverFromYaml(const std::string& yaml) {
-  Document doc = LoadDocumentString(yaml, "<test>");
-  SlotSection slot = ValidateSlot(Plugins(), kind::kSolver, doc.root["solver"], "solver", doc.source);
-  return CreateFromSlot<Solver>(Plugins(), kind::kSolver, slot, nullptr);
 }
 
 TEST(SubspacePlugin, TakesItsOptionsAndRefusesBadOnes) {
