@@ -26,6 +26,10 @@ GIG_ATTACKER_CONFORMANCE(JammingGreedyIterative, "jamming-greedy-iterative", "{b
                          {.claims_best_response = false})
 GIG_SOLVER_CONFORMANCE(Sdpa, "sdpa", "{}")
 GIG_SOLVER_CONFORMANCE(Auto, "auto", "{}")
+// Every block restricted (the kit's programs are small), with and without a
+// remembered start.
+GIG_SOLVER_CONFORMANCE(Subspace, "subspace", "{min_block: 2}")
+GIG_SOLVER_CONFORMANCE(SubspaceFresh, "subspace", "{min_block: 2, remember: false, inner: {plugin: csdp}}")
 
 // The family-neutral follower kit, on each family's fixture.
 GIG_FOLLOWER_CONFORMANCE(JammingExactOnMas, ::gig::testing::MasFixture(), "jamming-exact",
