@@ -8,8 +8,9 @@
 // restricted optimum bounds the program's from above, and y is feasible to
 // the tolerance: the value is the program's to that tolerance. The start is
 // the lowest eigenvectors of F(0), joined by the subspaces the last solve of
-// the same program family ended with (basis_memory.h). A cutting-plane method with matrix cuts
-// (the spectral bundle method without its proximal term; docs/model.md).
+// the same program family ended with (basis_memory.h). A cutting-plane
+// method with matrix cuts (the spectral bundle method without its proximal
+// term; docs/model.md §2b).
 #pragma once
 
 #include <chrono>
@@ -36,7 +37,8 @@ class SubspaceSolver : public ConicSolver {
  public:
   SubspaceSolver(std::shared_ptr<ConicSolver> inner, std::string inner_name, SubspaceOptions options);
 
-  // Safe from several threads when the inner solver is (it keeps no state).
+  // Safe from several threads when the inner solver is; the only state kept,
+  // the remembered subspaces, is behind a mutex.
   SolveResult Solve(const ConvexProgram& program) override;
 
  private:
