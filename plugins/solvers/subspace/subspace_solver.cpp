@@ -41,15 +41,15 @@ SubspaceSolver::SubspaceSolver(std::shared_ptr<ConicSolver> inner, std::string i
       memory_(std::make_unique<sdp::BasisMemory>(kRememberedFamilies)) {}
 
 std::vector<Eigen::MatrixXd> SubspaceSolver::StartingBases(const ConvexProgram& program,
-                                                           const std::vector<size_t>& large) const {
+                                                           const std::vector<size_t>& large,
+                                                           std::uint64_t family) const {
   const auto& lmis = program.lmis();
   std::vector<Eigen::MatrixXd> remembered;
-  if (options_.remember) remembered = memory_->Recall(sdp::FamilyOf(lmis[large.front()]));
+  if (options_.remember) remembered = memory_->Recall(family);
   std::vector<Eigen::MatrixXd> bases(lmis.size());
-  const Eigen::VectorXd origin = Eigen::VectorXd::Zero(program.num_variables());
   for (size_t j = 0; j < large.size(); ++j) {
     const LmiBlock& block = lmis[large[j]];
-    Eigen::MatrixXd m = sdp::BlockAt(block, origin);
+    Eigen::MatrixXd m = block.constant;  // F(0)
     const Eigen::MatrixXd lowest = sdp::LowestEigenpairs(m, options_.initial_vectors).vectors;
     // A block the last solve did not have (a new attack) starts from the
     // subspace of the last block it had: they differ by a cut link or two.
@@ -120,7 +120,11 @@ SolveResult SubspaceSolver::SolveByRounds(const ConvexProgram& program, Clock::t
     return r;
   }
 
-  std::vector<Eigen::MatrixXd> bases = StartingBases(program, large);
+  // Each block's scale for the tolerance, and the program's family, once.
+  std::vector<double> scale(lmis.size(), 1.0);
+  for (size_t b : large) scale[b] = Scale(lmis[b]);
+  const std::uint64_t family = sdp::FamilyOf(lmis[large.front()]);
+  std::vector<Eigen::MatrixXd> bases = StartingBases(program, large, family);
 
   int iterations = 0;
   double check_seconds = 0.0;  // the eigenvalue checks, for the message
@@ -144,8 +148,8 @@ SolveResult SubspaceSolver::SolveByRounds(const ConvexProgram& program, Clock::t
     for (size_t b : large) {
       Eigen::MatrixXd m = sdp::BlockAt(lmis[b], r.y);
       const sdp::Eigenpairs lowest = sdp::LowestEigenpairs(m, options_.added_vectors);
-      const double tol = options_.tolerance * Scale(lmis[b]);
-      worst = std::max(worst, -lowest.values(0) / Scale(lmis[b]));
+      const double tol = options_.tolerance * scale[b];
+      worst = std::max(worst, -lowest.values(0) / scale[b]);
       int violated = 0;
       while (violated < lowest.values.size() && lowest.values(violated) < -tol) ++violated;
       if (violated == 0) continue;
@@ -161,7 +165,7 @@ SolveResult SubspaceSolver::SolveByRounds(const ConvexProgram& program, Clock::t
         sizes += (sizes.empty() ? "" : ", ") + std::to_string(bases[b].cols()) + "/" +
                  std::to_string(lmis[b].constant.rows());
       if (options_.remember)
-        memory_->Remember(sdp::FamilyOf(lmis[large.front()]), Compressed(program, large, bases, r.y));
+        memory_->Remember(family, Compressed(program, large, bases, r.y));
       r.iterations = iterations;
       r.seconds = SecondsSince(start);
       r.solver_message = "subspace: " + std::to_string(round) + " rounds, bases " + sizes +

@@ -14,6 +14,7 @@
 #pragma once
 
 #include <chrono>
+#include <cstdint>
 #include <memory>
 #include <string>
 
@@ -51,7 +52,8 @@ class SubspaceSolver : public ConicSolver {
   // The start of each large block: the lowest eigenvectors of F(0), after
   // what the memory holds for the program's family.
   std::vector<Eigen::MatrixXd> StartingBases(const ConvexProgram& program,
-                                             const std::vector<size_t>& large) const;
+                                             const std::vector<size_t>& large,
+                                             std::uint64_t family) const;
   // What to remember of the final bases at y: the lowest Ritz vectors.
   std::vector<Eigen::MatrixXd> Compressed(const ConvexProgram& program, const std::vector<size_t>& large,
                                           const std::vector<Eigen::MatrixXd>& bases,
