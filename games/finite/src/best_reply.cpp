@@ -1,13 +1,17 @@
 #include "gig/finite/best_reply.h"
 
 #include <algorithm>
+#include <cmath>
 
 namespace gig::finite {
 
 double PayoffRange(const NormalFormGame& game, int player) {
   const std::vector<double>& t = game.payoff_table(player);
   const auto [lo, hi] = std::minmax_element(t.begin(), t.end());
-  return *hi > *lo ? *hi - *lo : 1.0;
+  if (*hi > *lo) return *hi - *lo;
+  // Constant: its size, so that rounding in expected values still ties.
+  const double size = std::max(std::abs(*lo), std::abs(*hi));
+  return size > 0.0 ? size : 1.0;
 }
 
 std::vector<int> BestReplies(const Eigen::VectorXd& values, double payoff_range) {

@@ -5,9 +5,18 @@
 
 namespace gig::finite {
 
+double PayoffScale(const Eigen::MatrixXd& m) {
+  const double range = m.maxCoeff() - m.minCoeff();
+  if (range > 0.0) return range;
+  const double size = m.cwiseAbs().maxCoeff();
+  return size > 0.0 ? size : 1.0;
+}
+
 Eigen::MatrixXd PositiveUnitPayoffs(const Eigen::MatrixXd& m) {
-  const double lo = m.minCoeff(), hi = m.maxCoeff();
-  return (m.array() - lo + 1.0) / (hi - lo + 1.0);
+  const double lo = m.minCoeff(), range = m.maxCoeff() - lo;
+  if (!(range > 0.0)) return Eigen::MatrixXd::Ones(m.rows(), m.cols());
+  // (M − min M)/range first: in [0, 1] whatever the payoffs' scale.
+  return ((m.array() - lo) / range + 1.0) / 2.0;
 }
 
 BestResponsePolytopes MakeBestResponsePolytopes(const Eigen::MatrixXd& a,

@@ -90,13 +90,13 @@ void InitialTableaux(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b, Tableau
 }
 
 // Every action with positive probability is a best response, to within
-// tol·(payoff range + 1): the check that rounding did not lead astray.
+// tol·(payoff scale): the check that rounding did not lead astray.
 bool IsEquilibrium(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b, const Eigen::VectorXd& x,
                    const Eigen::VectorXd& y, double tol) {
   const Eigen::VectorXd row_values = a * y;
   const Eigen::RowVectorXd column_values = x.transpose() * b;
-  const double ta = tol * (a.maxCoeff() - a.minCoeff() + 1.0);
-  const double tb = tol * (b.maxCoeff() - b.minCoeff() + 1.0);
+  const double ta = tol * PayoffScale(a);
+  const double tb = tol * PayoffScale(b);
   return x.dot(row_values) >= row_values.maxCoeff() - ta &&
          column_values.dot(y) >= column_values.maxCoeff() - tb;
 }

@@ -4,6 +4,7 @@
 #include <string>
 
 #include "gig/error.h"
+#include "gig/finite/best_response_polytope.h"
 #include "gig/finite/polytope_vertices.h"
 
 namespace gig::finite {
@@ -70,13 +71,14 @@ Eigen::RowVectorXd AttackerRow(const SecurityGame& game, int target) {
   return row;
 }
 
-// The compact LP for attacked target t, in the raw payoffs (scaled by the
-// payoff range so that the solver sees numbers of one size).
-ConvexProgram CoverageProgram(const SecurityGame& game, int attacked, double scale) {
+// The compact LP for attacked target t, in the raw payoffs divided by each
+// player's payoff scale so that the solver sees numbers of one size.
+ConvexProgram CoverageProgram(const SecurityGame& game, int attacked, double defender_scale,
+                              double scale) {
   const int t = static_cast<int>(game.targets.size());
   ConvexProgram program(t);
   const SecurityTarget& s = game.targets[attacked];
-  program.objective()[attacked] = (s.defender_covered - s.defender_uncovered) / scale;
+  program.objective()[attacked] = (s.defender_covered - s.defender_uncovered) / defender_scale;
   const Eigen::RowVectorXd mine = AttackerRow(game, attacked);
   for (int k = 0; k < t; ++k) {
     if (k == attacked) continue;
@@ -92,12 +94,16 @@ ConvexProgram CoverageProgram(const SecurityGame& game, int attacked, double sca
   return program;
 }
 
-double PayoffScale(const SecurityGame& game) {
-  double scale = 1.0;
-  for (const SecurityTarget& s : game.targets)
-    scale = std::max({scale, std::abs(s.defender_covered), std::abs(s.defender_uncovered),
-                      std::abs(s.attacker_covered), std::abs(s.attacker_uncovered)});
-  return scale;
+// The range of the defender's (attacker's) payoffs, else their magnitude,
+// else 1: relative, so that the LP does not depend on the payoffs' scale.
+double PayoffScale(const SecurityGame& game, bool defender) {
+  Eigen::MatrixXd payoffs(2, game.targets.size());
+  for (std::size_t k = 0; k < game.targets.size(); ++k) {
+    const SecurityTarget& s = game.targets[k];
+    payoffs(0, k) = defender ? s.defender_covered : s.attacker_covered;
+    payoffs(1, k) = defender ? s.defender_uncovered : s.attacker_uncovered;
+  }
+  return finite::PayoffScale(payoffs);
 }
 
 }  // namespace
@@ -105,10 +111,10 @@ double PayoffScale(const SecurityGame& game) {
 SecurityCommitment SolveSecurityGameCompact(const SecurityGame& game, ConicSolver& solver) {
   ValidateSecurityGame(game);
   const int t = static_cast<int>(game.targets.size());
-  const double scale = PayoffScale(game);
+  const double defender_scale = PayoffScale(game, true), attacker_scale = PayoffScale(game, false);
   SecurityCommitment best;
   for (int attacked = 0; attacked < t; ++attacked) {
-    const ConvexProgram program = CoverageProgram(game, attacked, scale);
+    const ConvexProgram program = CoverageProgram(game, attacked, defender_scale, attacker_scale);
     FollowerReplyLp lp;
     lp.reply = attacked;
     const SolveResult r = SolveReplyLp(

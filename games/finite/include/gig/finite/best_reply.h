@@ -1,7 +1,8 @@
 // Pure best replies with a tie tolerance shared by the finite plugins: two
 // action values closer than kTieTolerance times the player's payoff range
-// (max − min of its table, 1 when constant) are a tie, so that a commitment
-// the LP solver found to 1e-16 still leaves the follower indifferent.
+// (max − min of its table; when constant its magnitude, 1 when all 0) are a
+// tie, so that a commitment the LP solver found to 1e-16 still leaves the
+// follower indifferent, whatever the payoffs' scale.
 #pragma once
 
 #include <Eigen/Dense>
@@ -13,7 +14,7 @@ namespace gig::finite {
 
 inline constexpr double kTieTolerance = 1e-9;
 
-// max − min of `player`'s payoffs (1 when they are all equal).
+// max − min of `player`'s payoffs (all equal: their magnitude, or 1 when 0).
 double PayoffRange(const NormalFormGame& game, int player);
 
 // The actions whose value is within the tie tolerance of the best, in

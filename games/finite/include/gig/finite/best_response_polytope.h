@@ -1,8 +1,9 @@
 // The best-response polytopes of a bimatrix game (A, B), m × n, with the
 // payoffs first made positive and of unit size,
-//     A⁺ = (A − min A + 1) / (max A − min A + 1)   (B⁺ likewise),
-// which changes neither best responses nor equilibria (a positive affine map
-// of each player's payoffs):
+//     A⁺ = ((A − min A) / (max A − min A) + 1) / 2   (B⁺ likewise; all 1 when
+// A is constant), which changes neither best responses nor equilibria (a
+// positive affine map of each player's payoffs) and does not depend on the
+// payoffs' scale: A and 10ᵏA give the same A⁺ up to rounding. Then
 //     P = {x ∈ ℝᵐ : x ≥ 0, B⁺ᵀx ≤ 1},   Q = {y ∈ ℝⁿ : A⁺y ≤ 1, y ≥ 0}.
 // Labels 0..m−1 are the row player's actions, m..m+n−1 the column player's.
 // Constraint r of either polytope carries label r: in P, row i < m is
@@ -17,8 +18,13 @@
 
 namespace gig::finite {
 
-// (M − min M + 1) / (max M − min M + 1): entries in (0, 1], the largest 1.
+// ((M − min M) / (max M − min M) + 1) / 2: entries in [½, 1], the largest 1
+// (all 1 when M is constant).
 Eigen::MatrixXd PositiveUnitPayoffs(const Eigen::MatrixXd& m);
+
+// The size of M's payoffs that tolerances are relative to: max M − min M,
+// else (M constant) max |M|, else 1 (M = 0).
+double PayoffScale(const Eigen::MatrixXd& m);
 
 struct BestResponsePolytopes {
   Eigen::MatrixXd p_matrix;  // P = {x : p_matrix x ≤ p_rhs}, (m+n) × m
