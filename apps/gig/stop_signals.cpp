@@ -2,7 +2,9 @@
 
 #include <pthread.h>
 
+#include <atomic>
 #include <csignal>
+#include <cstdlib>
 #include <mutex>
 #include <thread>
 
@@ -10,23 +12,41 @@ namespace gig::app {
 
 namespace {
 
-StopFlag g_stop{0};
+// Set before the handlers are installed; read by the signal thread.
+std::atomic<StopCleanup> g_cleanup{nullptr};
+
+[[noreturn]] void EndWith(int signal) {
+  std::signal(signal, SIG_DFL);
+  sigset_t just;
+  sigemptyset(&just);
+  sigaddset(&just, signal);
+  pthread_sigmask(SIG_UNBLOCK, &just, nullptr);
+  std::raise(signal);
+  std::_Exit(128 + signal);  // not reached: the signal ends the process
+}
 
 // The first stop signal sets the flag; a second one ends the process at once,
 // with that signal.
 void Take(int signal) {
   int none = 0;
-  if (!g_stop.compare_exchange_strong(none, signal)) {
-    std::signal(signal, SIG_DFL);
-    sigset_t just;
-    sigemptyset(&just);
-    sigaddset(&just, signal);
-    pthread_sigmask(SIG_UNBLOCK, &just, nullptr);
-    std::raise(signal);
-  }
+  if (!ProcessStopFlag().compare_exchange_strong(none, signal)) EndWith(signal);
 }
 
-extern "C" void OnStopSignal(int signal) { Take(signal); }
+// In a handler (a thread that does not block the signals): only the flag, or
+// the end; the clean-up of a command that ends at once needs a normal thread.
+extern "C" void OnStopSignal(int signal) {
+  if (g_cleanup.load() != nullptr) EndWith(signal);
+  Take(signal);
+}
+
+// On the signal thread: a command that ends at once cleans up first.
+void TakeOnThread(int signal) {
+  if (const StopCleanup cleanup = g_cleanup.load()) {
+    cleanup();
+    EndWith(signal);
+  }
+  Take(signal);
+}
 
 sigset_t StopSignals() {
   sigset_t set;
@@ -38,7 +58,7 @@ sigset_t StopSignals() {
 
 }  // namespace
 
-StopFlag& StopRequest() { return g_stop; }
+StopFlag& StopRequest() { return ProcessStopFlag(); }
 
 // A process-directed signal goes to any thread that does not block it, and
 // gig has threads of its own and of the libraries it loads (OpenBLAS starts
@@ -49,8 +69,7 @@ StopFlag& StopRequest() { return g_stop; }
 // thread created after (they inherit the mask), and one thread takes them in
 // the order the kernel hands them out (lower numbers first when both are
 // pending). The handler stays for threads created before, which do not block
-// them (none in gig run and gig sweep, which call this before loading any
-// plugin).
+// them (none: main calls this first thing).
 void CatchStopSignals() {
   static std::once_flag once;
   std::call_once(once, [] {
@@ -65,10 +84,15 @@ void CatchStopSignals() {
     std::thread([set] {
       for (;;) {
         int signal = 0;
-        if (sigwait(&set, &signal) == 0) Take(signal);
+        if (sigwait(&set, &signal) == 0) TakeOnThread(signal);
       }
     }).detach();
   });
+}
+
+void EndOnStopSignals(StopCleanup cleanup) {
+  g_cleanup.store(cleanup);
+  CatchStopSignals();
 }
 
 const char* SignalName(int signal) { return signal == SIGINT ? "SIGINT" : signal == SIGTERM ? "SIGTERM" : "a signal"; }

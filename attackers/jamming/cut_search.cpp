@@ -9,6 +9,7 @@
 
 #include "gig/error.h"
 #include "gig/mas/network.h"
+#include "gig/stopping.h"
 #include "spectral_bounds.h"
 
 namespace gig::mas {
@@ -190,6 +191,7 @@ class BranchAndBound {
 
   // Children of `partial` (|partial| = k − r): one more candidate at position ≥ first.
   void Expand(const ProjectedSpectrum& s, std::vector<int>& partial, int first, CutResult& r) {
+    ThrowIfStopRequested();  // a search can take hours: a stop request ends it here
     const int m = static_cast<int>(g_.candidates.size());
     const int rem = k_ - static_cast<int>(partial.size());
     if (rem == 1) {
@@ -202,6 +204,7 @@ class BranchAndBound {
       }
       std::sort(order.begin(), order.end());
       for (const auto& [ub, p] : order) {
+        ThrowIfStopRequested();
         const int f = g_.candidates[p];
         const Link& l = (*g_.links)[f];
         ++r.bound_evaluations;
@@ -309,6 +312,7 @@ CutResult ExactCut(const CutGraph& g, int budget, CutSearch search) {
   const Eigen::MatrixXd full = FullLaplacian(g);
   TieKeeper keep;
   ForEachSubset(g.candidates, r.cut_size, [&](const std::vector<int>& s) {
+    ThrowIfStopRequested();
     keep.Offer(s, AlgebraicConnectivity(Without(g, full, s)));
     ++r.eigen_solves;
     ++r.subsets_evaluated;

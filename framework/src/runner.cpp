@@ -44,6 +44,8 @@ void Publish(const RunRecorder& recorder, const OutputFolder& folder, const Json
 Json CertificateOf(const Registry& registry, const Json& result) {
   try {
     return CertifyRun(registry, Json::parse(result.dump()), "run.json", CertificateOptions{});
+  } catch (const Interrupted&) {
+    throw;  // a stop request, not a certificate's failure
   } catch (const std::exception& e) {
     return Json{{"epsilon", nullptr},
                 {"nash_conv", nullptr},
@@ -104,7 +106,20 @@ RunReport Execute(const Registry& registry, Composition& composition, const Outp
                              : report.outcome.converged         ? "converged"
                                                                 : "step-limit";
   report.result = recorder.Result(report.outcome, elapsed(), status);
-  if (composition.verify) report.result["certificate"] = CertificateOf(registry, report.result);
+  if (composition.verify) {
+    try {
+      report.result["certificate"] = CertificateOf(registry, report.result);
+    } catch (const Interrupted& e) {  // the run is whole; its certificate was not finished
+      report.stopped_by = e.signal();
+      report.result["certificate"] = Json{{"epsilon", nullptr},
+                                          {"nash_conv", nullptr},
+                                          {"certified", false},
+                                          {"verdict", "not certified: stopped by signal " +
+                                                          std::to_string(e.signal()) +
+                                                          " before the certificate was computed"},
+                                          {"players", Json::array()}};
+    }
+  }
   if (folder) Publish(recorder, *folder, report.result);
   return report;
 }

@@ -36,6 +36,17 @@ void ThrowIfStopRequested(const StopFlag* flag) {
   if (signal != 0) throw Interrupted(signal);
 }
 
+namespace {
+// Constant-initialised: a signal handler may be the first to touch it.
+constinit StopFlag g_process_stop{0};
+}  // namespace
+
+StopFlag& ProcessStopFlag() { return g_process_stop; }
+
+bool StopRequested() { return g_process_stop.load(std::memory_order_relaxed) != 0; }
+
+void ThrowIfStopRequested() { ThrowIfStopRequested(&ProcessStopFlag()); }
+
 std::shared_ptr<Solver> StoppableSolver(std::shared_ptr<Solver> solver, const StopFlag* flag) {
   if (flag == nullptr) return solver;
   if (solver->Family() == ProgramClass::kConic)

@@ -5,6 +5,7 @@
 
 #include "gig/error.h"
 #include "gig/finite/best_response_polytope.h"
+#include "gig/stopping.h"
 
 namespace gig::finite {
 namespace {
@@ -35,6 +36,7 @@ std::vector<BimatrixEquilibrium> EnumerateExtremeEquilibria(const Eigen::MatrixX
 
   std::vector<BimatrixEquilibrium> equilibria;
   for (const PolytopeVertex& x : p) {
+    ThrowIfStopRequested();
     const std::uint64_t x_bits = LabelBits(x);
     if (x_bits == p_zero) continue;
     for (std::size_t k = 0; k < q.size(); ++k) {

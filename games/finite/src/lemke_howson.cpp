@@ -6,6 +6,7 @@
 #include "gig/error.h"
 #include "gig/finite/best_response_polytope.h"
 #include "gig/finite/normal_form.h"
+#include "gig/stopping.h"
 
 namespace gig::finite {
 namespace {
@@ -119,6 +120,7 @@ LemkeHowsonResult LemkeHowson(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b
   Tableau* other = label < m ? &q : &p;
   int entering = label;
   for (;;) {
+    ThrowIfStopRequested();  // a path can be exponentially long
     if (result.pivots >= options.max_pivots)
       throw Error("Lemke–Howson: no equilibrium after " + std::to_string(options.max_pivots) +
                   " pivots from label " + std::to_string(label));

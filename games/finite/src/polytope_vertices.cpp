@@ -6,6 +6,7 @@
 #include <string>
 
 #include "gig/error.h"
+#include "gig/stopping.h"
 
 namespace gig::finite {
 
@@ -46,6 +47,7 @@ std::vector<PolytopeVertex> EnumerateVertices(const Eigen::MatrixXd& g, const Ei
   Eigen::MatrixXd square(d, d);
   Eigen::VectorXd rhs(d);
   for (;;) {
+    ThrowIfStopRequested();  // up to max_subsets of them
     for (int i = 0; i < d; ++i) {
       square.row(i) = g.row(subset[i]);
       rhs[i] = h[subset[i]];

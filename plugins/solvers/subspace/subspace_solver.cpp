@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "gig/error.h"
+#include "gig/stopping.h"
 #include "lowest_eigenpairs.h"
 #include "restricted_program.h"
 
@@ -129,6 +130,7 @@ SolveResult SubspaceSolver::SolveByRounds(const ConvexProgram& program, Clock::t
   int iterations = 0;
   double check_seconds = 0.0;  // the eigenvalue checks, for the message
   for (int round = 1; round <= options_.max_rounds; ++round) {
+    ThrowIfStopRequested();  // rounds of inner solves: a stop request ends them here
     SolveResult r = inner_->Solve(sdp::RestrictedProgram(program, bases));
     iterations += r.iterations;
     if (r.status == SolveStatus::kInfeasible) {

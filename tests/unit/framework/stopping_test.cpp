@@ -39,5 +39,22 @@ TEST(StoppableSolver, WithoutAFlagIsTheSolverItself) {
   EXPECT_EQ(StoppableSolver(inner, nullptr), inner);
 }
 
+// The flag a plugin's search asks (gig/stopping.h): one for the process,
+// set by the signal handlers.
+TEST(ProcessStop, ASearchAskingTheProcessFlagThrowsTheSignalOnceItIsSet) {
+  ASSERT_FALSE(StopRequested());
+  ThrowIfStopRequested();  // not asked: nothing
+  ProcessStopFlag() = SIGINT;
+  EXPECT_TRUE(StopRequested());
+  try {
+    ThrowIfStopRequested();
+    ADD_FAILURE() << "no stop";
+  } catch (const Interrupted& e) {
+    EXPECT_EQ(e.signal(), SIGINT);
+  }
+  ProcessStopFlag() = 0;
+  EXPECT_FALSE(StopRequested());
+}
+
 }  // namespace
 }  // namespace gig
