@@ -29,16 +29,16 @@ std::string FollowerCell(const Json& p) {
 
 void PrintCertificate(const Json& c, std::ostream& out) {
   char line[512];
-  std::snprintf(line, sizeof line, "%-12s %12s %12s %12s %12s %12s %9s  %s\n", "player", "epsilon",
-                "value_now", "value_best", "true_now", "true_best", "work_set", "follower");
+  std::snprintf(line, sizeof line, "%-12s %12s %12s %12s %12s %12s %12s %9s  %s\n", "player", "epsilon",
+                "gain/value", "value_now", "value_best", "true_now", "true_best", "work_set", "follower");
   out << line;
   for (const auto& p : c.value("players", Json::array())) {
     const Json response = p.value("response", Json::object());
     const std::string work =
         response.contains("working_set") ? response["working_set"].dump() : std::string("-");
-    std::snprintf(line, sizeof line, "%-12s %12s %12s %12s %12s %12s %9s  %s\n",
+    std::snprintf(line, sizeof line, "%-12s %12s %12s %12s %12s %12s %12s %9s  %s\n",
                   p.value("name", std::string("?")).c_str(), Cell(p, "epsilon").c_str(),
-                  Cell(p, "value_now").c_str(), Cell(p, "value_best").c_str(),
+                  Cell(p, "relative_gain").c_str(), Cell(p, "value_now").c_str(), Cell(p, "value_best").c_str(),
                   Cell(p, "true_value_now").c_str(), Cell(p, "true_value_best").c_str(), work.c_str(),
                   FollowerCell(p).c_str());
     out << line;
@@ -47,7 +47,8 @@ void PrintCertificate(const Json& c, std::ostream& out) {
           << response["status"].get<std::string>() << "\n";
   }
   out << "NashConv: " << Cell(c, "nash_conv") << "   epsilon: " << Cell(c, "epsilon")
-      << "   (" << Cell(c, "seconds") << " s)\n"
+      << "   largest gain/value: " << Cell(c, "relative_epsilon") << " (threshold "
+      << Cell(c, "epsilon_threshold") << ")   (" << Cell(c, "seconds") << " s)\n"
       << "verdict: " << c.value("verdict", std::string("-")) << "\n";
 }
 

@@ -88,6 +88,7 @@ int DesignsCommand(const std::vector<std::string>& args) {
     return kExitBadInput;
   }
   try {
+    CheckOutputFolderPath(output);  // before any run
     Registry registry;
     registry.Discover();
     for (const auto& problem : registry.problems())

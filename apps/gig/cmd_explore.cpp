@@ -3,6 +3,8 @@
 // (gig/explore.h).
 #include <boost/program_options.hpp>
 #include <algorithm>
+#include <charconv>
+#include <cstdint>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -60,11 +62,12 @@ int ExploreCommand(const std::vector<std::string>& args) {
       "Writes DIR/starts/<k>/run.json,\nDIR/explore.json and each equilibrium's configuration figure "
       "in DIR/equilibria/<id>/.\n\nOptions");
   ExploreOptions options;
-  std::string output;
+  std::string output, seed;
   std::vector<std::string> overrides;
   opts.add_options()("help,h", "show this help")(
       "starts", po::value<int>(&options.starts)->default_value(8), "perturbed starts, besides the given one")(
-      "seed", po::value<std::uint64_t>(&options.seed)->default_value(1), "start k uses seed + k")(
+      "seed", po::value<std::string>(&seed)->default_value("1"),
+      "start k uses seed + k (a whole number from 0 to 2^63 - 1)")(
       "scale", po::value<double>(&options.scale)->default_value(0.5),
       "how far each robot's start may move (MAS: within a disc of this radius)")(
       "distance-tolerance", po::value<double>(&options.distance_tolerance)->default_value(1e-3),
@@ -96,7 +99,19 @@ int ExploreCommand(const std::vector<std::string>& args) {
     std::cerr << "gig explore: error: -o: expected a folder name, got an empty one\n";
     return kExitBadInput;
   }
+  // Read as text: a number type would take -1 as 2^64 - 1.
+  {
+    std::int64_t parsed = -1;
+    const auto [end, ec] = std::from_chars(seed.data(), seed.data() + seed.size(), parsed);
+    if (ec != std::errc() || end != seed.data() + seed.size() || parsed < 0 || seed[0] == '+') {
+      std::cerr << "gig explore: error: --seed: expected a whole number from 0 to 2^63 - 1, got '" << seed
+                << "'\n";
+      return kExitBadInput;
+    }
+    options.seed = static_cast<std::uint64_t>(parsed);
+  }
   try {
+    CheckOutputFolderPath(output);  // before any run
     Registry registry;
     registry.Discover();
     for (const auto& problem : registry.problems())
@@ -116,6 +131,7 @@ int ExploreCommand(const std::vector<std::string>& args) {
     PrintEquilibria(report.result);
     if (!vm.count("no-figures") && report.stopped_by == 0) {
       for (const Json& e : report.result["equilibria"]) {
+        if (StopRequest().load() != 0) break;  // asked to stop while drawing
         const std::string dir = output + "/equilibria/" + std::to_string(e["id"].get<int>());
         const int status = PlotCommand({output + "/" + e["run"].get<std::string>(), "-o", dir,
                                         "--figures", "configuration"});
@@ -123,9 +139,10 @@ int ExploreCommand(const std::vector<std::string>& args) {
       }
     }
     std::cout << "results: " << output << "/explore.json\n";
-    if (report.stopped_by != 0) {
-      std::cerr << "gig explore: stopped by " << SignalName(report.stopped_by) << "\n";
-      return 128 + report.stopped_by;
+    const int stopped_by = report.stopped_by != 0 ? report.stopped_by : StopRequest().load();
+    if (stopped_by != 0) {
+      std::cerr << "gig explore: stopped by " << SignalName(stopped_by) << "\n";
+      return 128 + stopped_by;
     }
     if (!report.complete) {
       std::cerr << "gig explore: warning: some runs had solver failures; see their run.json\n";

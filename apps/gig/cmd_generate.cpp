@@ -166,6 +166,7 @@ int GenerateCommand(const std::vector<std::string>& args) {
     return kExitOk;
   }
   try {
+    if (!a.output.empty()) CheckOutputFile(a.output);  // before anything is generated
     Registry registry;
     registry.Discover();
     if (a.name.empty()) {

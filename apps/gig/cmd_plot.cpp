@@ -5,6 +5,7 @@
 #include <iostream>
 
 #include "commands.h"
+#include "gig/output_folder.h"
 #include "plot/gnuplot.h"
 #include "plot/render.h"
 #include "plot/run_data.h"
@@ -24,6 +25,7 @@ int PlotCommand(const std::vector<std::string>& args) {
     return *done;
   const auto start = std::chrono::steady_clock::now();
   try {
+    CheckOutputFolderPath(a.output);  // before anything is drawn
     std::vector<std::string> notes;
     // A sweep's sweep.json: each metric against an axis and per group.
     std::vector<plot::FigureScript> scripts;
@@ -54,6 +56,12 @@ int PlotCommand(const std::vector<std::string>& args) {
     std::cerr << "gig plot: error: " << e.what() << "\n";
     return kExitBadInput;
   } catch (const plot::SweepSelectionError& e) {
+    std::cerr << "gig plot: error: " << e.what() << "\n";
+    return kExitBadInput;
+  } catch (const plot::NothingToPlotError& e) {
+    std::cerr << "gig plot: error: " << e.what() << "\n";
+    return kExitBadInput;
+  } catch (const OutputError& e) {
     std::cerr << "gig plot: error: " << e.what() << "\n";
     return kExitBadInput;
   } catch (const plot::PlotError& e) {

@@ -1,12 +1,15 @@
 // `gig report RUN.json [-o report.html]`: one self-contained HTML page of a
 // run (summary, events, figures, config as run).
+#include <cerrno>
 #include <chrono>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <optional>
 
 #include "commands.h"
+#include "gig/output_folder.h"
 #include "plot/gnuplot.h"
 #include "plot/render.h"
 #include "plot/report_html.h"
@@ -26,6 +29,7 @@ int ReportCommand(const std::vector<std::string>& args) {
     return *done;
   const auto start = std::chrono::steady_clock::now();
   try {
+    CheckOutputFile(a.output, /*folder_must_exist=*/false);  // before anything is drawn; the folder is made
     a.figure.png = false;  // the page embeds the SVGs
     std::vector<std::string> notes;
     std::optional<plot::RunData> run;
@@ -47,10 +51,13 @@ int ReportCommand(const std::vector<std::string>& args) {
     const std::string html =
         sweep ? plot::SweepReportHtml(*sweep, drawn, staging.path()) : plot::ReportHtml(*run, drawn, staging.path());
     {
+      errno = 0;
       std::ofstream out(std::filesystem::path(staging.path()) / "report.html", std::ios::binary);
       out << html;
       out.flush();
-      if (!out) throw plot::PlotError("cannot write the report into " + staging.path());
+      if (!out)
+        throw plot::PlotError("cannot write the report into " + staging.path() + ": " +
+                              (errno != 0 ? std::strerror(errno) : "write failed"));
     }
     staging.CommitAs("report.html", a.output);
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -64,6 +71,12 @@ int ReportCommand(const std::vector<std::string>& args) {
     std::cerr << "gig report: error: " << e.what() << "\n";
     return kExitBadInput;
   } catch (const plot::SweepSelectionError& e) {
+    std::cerr << "gig report: error: " << e.what() << "\n";
+    return kExitBadInput;
+  } catch (const plot::NothingToPlotError& e) {
+    std::cerr << "gig report: error: " << e.what() << "\n";
+    return kExitBadInput;
+  } catch (const OutputError& e) {
     std::cerr << "gig report: error: " << e.what() << "\n";
     return kExitBadInput;
   } catch (const plot::PlotError& e) {

@@ -2,7 +2,8 @@
 // 0 success, 2 bad input (config, arguments, output folder), 3 the run
 // finished with solver failures, 1 any other error, 128 + n stopped by
 // signal n (SIGINT 130, SIGTERM 143; see docs/reliability.md); `gig sweep`
-// also 4: some points failed (the others ran).
+// also 4: some points failed (the others ran); `gig verify` also 5: a
+// player gains more than the threshold (not an equilibrium).
 #pragma once
 
 #include <string>
@@ -19,6 +20,7 @@ inline constexpr int kExitError = 1;
 inline constexpr int kExitBadInput = 2;
 inline constexpr int kExitSolverFailures = 3;
 inline constexpr int kExitSomePointsFailed = 4;
+inline constexpr int kExitNotAnEquilibrium = 5;
 
 extern const char* const kEmbeddedCase1;
 

@@ -4,6 +4,8 @@
 #include <vector>
 
 #include "commands.h"
+#include "plot/render.h"
+#include "stop_signals.h"
 
 namespace {
 
@@ -31,6 +33,17 @@ Plugins are searched in the build tree, the install prefix, and GIG_PLUGIN_PATH.
 }  // namespace
 
 int main(int argc, char** argv) {
+  // The signal handlers before anything else (a signal in the first moments
+  // must not be lost, nor end a run without its record): the commands that
+  // keep what they did stop when asked; plot and report, which have nothing
+  // to keep, end at once and remove their staging folders.
+  if (argc > 1) {
+    const std::string first = argv[1];
+    if (first == "run" || first == "sweep" || first == "designs" || first == "explore" || first == "verify")
+      gig::app::CatchStopSignals();
+    else if (first == "plot" || first == "report")
+      gig::app::EndOnStopSignals(gig::plot::RemoveStagingFolders);
+  }
   std::vector<std::string> args(argv + 1, argv + argc);
   if (args.empty() || args[0] == "--help" || args[0] == "-h" || args[0] == "help") {
     std::cout << kUsage;

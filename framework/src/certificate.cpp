@@ -7,6 +7,8 @@
 #include <cstdio>
 #include <optional>
 
+#include "gig/stopping.h"
+
 namespace gig {
 
 namespace {
@@ -43,6 +45,7 @@ CheckedReply Reply(const FollowerNode& follower, const State& state, const Certi
   double least = std::numeric_limits<double>::infinity();
   std::shared_ptr<const Action> argmin;
   for (const auto& a : actions) {
+    ThrowIfStopRequested();
     const double v = follower.evaluation->ValueAfter(state, *a);
     if (v < least) least = v, argmin = a;
   }
@@ -153,6 +156,15 @@ Json CertifyPlayer(PlayerNode& node, const State& state, Solver& solver,
     if (!own_best.exact) why.push_back("at the deviation: " + own_best.why);
     const double open = r->value - own_best.value;
     j["working_set_gap"] = open;
+    // The most any move it may make gains: the program's optimum bounds every
+    // deviation; relative to the values' magnitude, so that the verdict does
+    // not depend on the payoffs' unit. A gain within the certificate's
+    // resolution (the tolerance) is none: at a value near 0 rounding alone
+    // would be a large share of it.
+    const double gain = std::max(own_best.value, r->value) - own_now.value;
+    const double scale = std::max({std::abs(own_now.value), std::abs(own_best.value), std::abs(r->value)});
+    j["gain_bound"] = gain;
+    j["relative_gain"] = gain <= Slack(o.tolerance, scale) || scale == 0 ? 0.0 : gain / scale;
     if (open > Slack(o.tolerance, r->value))
       why.push_back("the working set is not closed: the program's value exceeds the deviation's "
                     "robust value by " + std::to_string(open));
@@ -178,17 +190,35 @@ std::string Number(double v) {
   return text;
 }
 
+// "by a move of at most 0.2" when the player's config bounds its move.
+std::string MoveBound(const Json& config, const std::string& player) {
+  const Json players = config.is_object() && config.contains("game") && config["game"].is_object()
+                           ? config["game"].value("players", Json::array())
+                           : Json::array();
+  for (const auto& p : players)
+    if (p.is_object() && p.value("name", Json()) == player && p.contains("max_move") && p["max_move"].is_number())
+      return "by a move of at most " + Number(p["max_move"].get<double>());
+  return "by deviating";
+}
+
+std::string Percent(double fraction) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.3g %%", 100 * fraction);
+  return text;
+}
+
 }  // namespace
 
 Json Certify(Composition& composition, const State& state, const CertificateOptions& options) {
   const auto start = std::chrono::steady_clock::now();
   Json players = Json::array();
   double epsilon = -std::numeric_limits<double>::infinity();
-  double true_epsilon = epsilon;
+  double true_epsilon = epsilon, relative = epsilon;
   double nash_conv = 0.0;
-  bool computed_any = false, all_certified = true, approximate = false;
-  std::string uncertified;
+  bool computed_any = false, all_exact = true, approximate = false;
+  std::string inexact, above;
   for (PlayerNode& node : composition.players) {
+    ThrowIfStopRequested();
     Json p = CertifyPlayer(node, state, *composition.solver, options);
     approximate = approximate || node.anticipation_model != nullptr;
     if (p.contains("epsilon")) {
@@ -196,30 +226,46 @@ Json Certify(Composition& composition, const State& state, const CertificateOpti
       epsilon = std::max(epsilon, p["epsilon"].get<double>());
       true_epsilon = std::max(true_epsilon, p["true_gain"].get<double>());
       nash_conv += p["epsilon"].get<double>();
+      const double rel = p["relative_gain"].get<double>();
+      relative = std::max(relative, rel);
+      p["within_threshold"] = rel <= options.epsilon;
+      if (rel > options.epsilon)
+        above += (above.empty() ? "" : "; ") + node.name + " gains up to " + Number(p["gain_bound"].get<double>()) +
+                 " (" + Percent(rel) + " of its value " + Number(p["value_now"].get<double>()) + ") " +
+                 MoveBound(composition.config, node.name);
     }
     if (!p["certified"].get<bool>()) {
-      all_certified = false;
-      uncertified += (uncertified.empty() ? "" : "; ") + node.name + ": " + p["reason"].get<std::string>();
+      all_exact = false;
+      inexact += (inexact.empty() ? "" : "; ") + node.name + ": " + p["reason"].get<std::string>();
     }
     players.push_back(std::move(p));
   }
+  const bool exact = all_exact && computed_any;
+  const bool within = computed_any && relative <= options.epsilon;
   Json c = Json::object();
   c["epsilon"] = computed_any ? Json(epsilon) : Json(nullptr);
   c["nash_conv"] = computed_any ? Json(nash_conv) : Json(nullptr);
   c["true_epsilon"] = computed_any ? Json(true_epsilon) : Json(nullptr);
-  c["certified"] = all_certified && computed_any;
+  c["relative_epsilon"] = computed_any ? Json(relative) : Json(nullptr);
+  c["epsilon_threshold"] = options.epsilon;
+  c["exact"] = exact;
+  c["certified"] = exact && within;
   c["tolerance"] = options.tolerance;
   const std::string game = approximate ? "the linearised game" : "the game";
   std::string verdict;
-  if (all_certified && computed_any) {
-    verdict = "an ε-meta-equilibrium of " + game + " with ε = " + Number(epsilon);
+  if (!exact) {
+    verdict = "not certified: " + inexact;
+    if (computed_any)
+      verdict += "; the gains as computed give ε = " + Number(epsilon) + ", not certified";
+  } else if (!within) {
+    verdict = "not an equilibrium: " + above + "; more than the threshold " + Number(options.epsilon) +
+              " (--epsilon) of its value";
+  } else {
+    verdict = "an ε-meta-equilibrium of " + game + " with ε = " + Number(epsilon) + " (at most " +
+              Percent(std::max(relative, 0.0)) + " of a player's value; threshold " + Number(options.epsilon) + ")";
     if (epsilon <= options.tolerance) verdict += " (a meta-equilibrium to tolerance)";
     if (approximate)
       verdict += "; with exact weights these deviations gain at most " + Number(true_epsilon);
-  } else {
-    verdict = "not certified: " + uncertified;
-    if (computed_any)
-      verdict += "; the gains as computed give ε = " + Number(epsilon) + ", not certified";
   }
   c["verdict"] = verdict;
   c["players"] = players;

@@ -1,4 +1,5 @@
 #include "gig/config.h"
+#include "gig/file_kind.h"
 
 #include "document_limits.h"
 #include "scalar_text.h"
@@ -189,19 +190,14 @@ Document LoadDocumentFile(const std::string& path) {
   if (std::filesystem::is_directory(path, ec)) {
     throw ConfigError("", "cannot read config file: it is a directory", -1, path);
   }
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    throw ConfigError("", std::string("cannot read config file: ") + std::strerror(errno), -1,
-                      path);
+  // A regular file only (a FIFO would block the open, a device never ends),
+  // read at most one byte past the limit.
+  std::string text;
+  try {
+    text = ReadRegularFile(path, kMaxConfigBytes);
+  } catch (const InputFileError& e) {
+    throw ConfigError("", "cannot read config file: " + e.reason(), -1, path);
   }
-  // Read at most one byte past the limit (a FIFO or /dev/zero has no size).
-  std::string text(kMaxConfigBytes + 1, '\0');
-  in.read(text.data(), static_cast<std::streamsize>(text.size()));
-  if (in.bad()) {
-    throw ConfigError("", std::string("cannot read config file: ") + std::strerror(errno), -1,
-                      path);
-  }
-  text.resize(static_cast<std::size_t>(in.gcount()));
   return Parse(text, path);
 }
 

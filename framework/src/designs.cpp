@@ -95,7 +95,7 @@ DesignDocuments MakeDesignDocuments(const Registry& registry, const Document& do
 DesignsReport RunDesigns(const Registry& registry, const Document& document,
                          const DesignsOptions& options) {
   const DesignDocuments designs = MakeDesignDocuments(registry, document);
-  if (!options.output_dir.empty()) std::filesystem::create_directories(options.output_dir);
+  if (!options.output_dir.empty()) MakeOutputFolder(options.output_dir);
 
   DesignsReport report;
   Json& result = report.result;

@@ -72,7 +72,7 @@ ExploreReport RunExplore(const Registry& registry, const Document& document,
     }
     starts.push_back(Document(FromJson(perturbed), source));
   }
-  if (!options.output_dir.empty()) std::filesystem::create_directories(options.output_dir);
+  if (!options.output_dir.empty()) MakeOutputFolder(options.output_dir);
 
   ExploreReport report;
   Json& result = report.result;

@@ -12,6 +12,7 @@
 #include <filesystem>
 #include <thread>
 
+#include "gig/file_kind.h"
 #include "gig/result_pair.h"
 
 namespace gig {
@@ -133,7 +134,43 @@ void WriteAll(int fd, const std::string& data, const std::string& name) {
   }
 }
 
+void CheckOutputFile(const std::string& path, bool folder_must_exist) {
+  if (path.empty()) throw OutputError("output file: expected a file name, got an empty one");
+  if (const std::string kind = NonRegularKind(path); !kind.empty())
+    throw OutputError("output file " + path + ": it is " + kind +
+                      "; expected a regular file (replaced) or a name that does not exist yet");
+  const std::string parent = ParentOf(path);
+  std::error_code ec;
+  const fs::file_status st = fs::status(parent, ec);
+  if (!fs::exists(st)) {
+    if (!folder_must_exist) return;
+    throw OutputError("output file " + path + ": its folder " + parent + " does not exist");
+  }
+  if (!fs::is_directory(st))
+    throw OutputError("output file " + path + ": " + parent + " is not a folder");
+}
+
+void CheckOutputFolderPath(const std::string& path) {
+  if (path.empty()) throw OutputError("output folder: expected a folder name, got an empty one");
+  std::error_code ec;
+  const fs::file_status st = fs::status(path, ec);
+  if (!fs::exists(st) || fs::is_directory(st)) return;
+  const std::string kind = NonRegularKind(path);
+  throw OutputError("output folder " + path + ": not a folder (it is " + (kind.empty() ? "a file" : kind) +
+                    "); expected a folder or a name that does not exist yet");
+}
+
+void MakeOutputFolder(const std::string& path) {
+  CheckOutputFolderPath(path);
+  std::error_code ec;
+  fs::create_directories(path, ec);
+  if (ec) throw OutputError("cannot create output folder " + path + ": " + ec.message());
+}
+
 void WriteFileAtomically(const std::string& path, const std::string& content) {
+  if (const std::string kind = NonRegularKind(path); !kind.empty())
+    throw OutputError("cannot write " + path + ": it is " + kind +
+                      "; expected a regular file (replaced) or a name that does not exist yet");
   TemporaryFile file(ParentOf(path), path);
   file.Write(content);
   file.Commit();

@@ -78,17 +78,22 @@ solver: {plugin: sdpa}
   const double gain = 2.0 * (-slope) * 2.0 * d * r;
 
   const Json cert = Certify(c, *c.game->InitialState(), CertificateOptions{});
-  ASSERT_TRUE(cert["certified"].get<bool>()) << cert.dump(2);
+  ASSERT_TRUE(cert["exact"].get<bool>()) << cert.dump(2);
   for (const char* name : {"A", "B"}) {
     const Json& p = PlayerRow(cert, name);
     EXPECT_NEAR(p["value_now"].get<double>(), 2 * f(Z), 1e-12) << name;
     EXPECT_NEAR(p["epsilon"].get<double>(), gain, 1e-6) << name;
     EXPECT_NEAR(p["value_best"].get<double>(), 2 * f(Z) + gain, 1e-6) << name;
     EXPECT_NEAR(p["true_value_best"].get<double>(), 2 * f((r - d) * (r - d)), 1e-6) << name;
+    // The share of its value the move gains: of the value at the deviation, the larger.
+    EXPECT_NEAR(p["relative_gain"].get<double>(), gain / (2 * f(Z) + gain), 1e-6) << name;
   }
   EXPECT_NEAR(cert["nash_conv"].get<double>(), 2 * gain, 2e-6);
   ExpectNashConvIsTheSum(cert);
-  EXPECT_THAT(cert["verdict"].get<std::string>(), HasSubstr("ε-meta-equilibrium of the linearised game"));
+  // A gain of a third of the value is no equilibrium.
+  EXPECT_FALSE(cert["certified"].get<bool>());
+  EXPECT_THAT(cert["verdict"].get<std::string>(), HasSubstr("not an equilibrium: A gains up to"));
+  EXPECT_THAT(cert["verdict"].get<std::string>(), HasSubstr("by a move of at most 0.2"));
 }
 
 struct Cournot {
@@ -140,7 +145,7 @@ TEST(Certificate, PerturbedCournotPointGainEqualsTheClosedForm) {
   q[2] += 0.2;
   Composition c = m.Compose();
   const Json cert = Certify(c, *Restore(c, Quantities(kFirms, q)), CertificateOptions{});
-  ASSERT_TRUE(cert["certified"].get<bool>()) << cert.dump(2);
+  ASSERT_TRUE(cert["exact"].get<bool>()) << cert.dump(2);
   double total = 0;
   for (double x : q) total += x;
   for (std::size_t i = 0; i < q.size(); ++i) {
@@ -148,10 +153,16 @@ TEST(Certificate, PerturbedCournotPointGainEqualsTheClosedForm) {
     const double best = (m.a - m.costs[i] - m.b * rest) / (2 * m.b);
     ASSERT_GT(best, 0);
     const Json& p = PlayerRow(cert, kFirms[i]);
-    EXPECT_NEAR(p["epsilon"].get<double>(), m.b * (best - q[i]) * (best - q[i]), 1e-9) << kFirms[i];
-    EXPECT_NEAR(p["value_now"].get<double>(), (m.a - m.b * total - m.costs[i]) * q[i], 1e-9);
+    const double gain = m.b * (best - q[i]) * (best - q[i]);
+    const double now = (m.a - m.b * total - m.costs[i]) * q[i];
+    EXPECT_NEAR(p["epsilon"].get<double>(), gain, 1e-9) << kFirms[i];
+    EXPECT_NEAR(p["value_now"].get<double>(), now, 1e-9);
+    if (gain > 1e-6 * std::max(1.0, std::abs(now) + gain))
+      EXPECT_NEAR(p["relative_gain"].get<double>(), gain / std::max(std::abs(now), std::abs(now + gain)), 1e-9)
+          << kFirms[i];
   }
   ExpectNashConvIsTheSum(cert);
+  EXPECT_FALSE(cert["certified"].get<bool>());  // F1 gains 4.5 of about 330
 }
 
 // A leader L anticipating F: with F's reply (a − c_F − b(R₋ + q))/(2b), L's
@@ -164,7 +175,7 @@ TEST(Certificate, PerturbedStackelbergLeaderGainEqualsTheClosedForm) {
   const double ql_star = (a + cf - 2 * cl) / (2 * b);
   const double ql = ql_star - 1.25, qf = 3.0;  // F off its reply too
   const Json cert = Certify(c, *Restore(c, Quantities({"L", "F"}, {ql, qf})), CertificateOptions{});
-  ASSERT_TRUE(cert["certified"].get<bool>()) << cert.dump(2);
+  ASSERT_TRUE(cert["exact"].get<bool>()) << cert.dump(2);
   const Json& leader = PlayerRow(cert, "L");
   const double reply = (a - cf - b * ql) / (2 * b);
   EXPECT_NEAR(leader["value_now"].get<double>(), (a - b * (ql + reply) - cl) * ql, 1e-9);
@@ -183,7 +194,7 @@ TEST(Certificate, MasOperatorsGainAtLeastMinusToleranceAtThePaperStarts) {
     Composition c = ComposeExample(example);
     const CertificateOptions options;
     const Json cert = Certify(c, *c.game->InitialState(), options);
-    ASSERT_TRUE(cert["certified"].get<bool>()) << cert.dump(2);
+    ASSERT_TRUE(cert["exact"].get<bool>()) << cert.dump(2);
     for (const auto& p : cert["players"]) {
       EXPECT_GE(p["epsilon"].get<double>(), -options.tolerance) << p.dump(2);
       EXPECT_TRUE(p["follower"]["enumerated"].get<bool>());
@@ -246,8 +257,9 @@ TEST(Certificate, VerifyTrueRecordsWhatGigVerifyComputesFromTheRunJson) {
   ASSERT_TRUE(recorded.contains("certificate"));
   EXPECT_TRUE(recorded["certificate"]["epsilon"].is_number());
 
+  // After 8 steps case 1 is not at rest: computed exactly, not an equilibrium.
   const CommandResult verify = RunGig("verify " + dir + "/run.json -o " + dir + "/cert.json");
-  ASSERT_EQ(verify.status, 0) << verify.output;
+  ASSERT_EQ(verify.status, 5) << verify.output;
   EXPECT_THAT(verify.output, HasSubstr("NashConv"));
   const Json computed = ReadJson(dir + "/cert.json");
   EXPECT_EQ(WithoutSeconds(computed), WithoutSeconds(recorded["certificate"]));
@@ -295,6 +307,107 @@ TEST(Certificate, GigVerifyReadsAFormat3Result) {
   const CommandResult r = RunGig("verify " + dir + "/v3.json");
   EXPECT_EQ(r.status, 0) << r.output;
   EXPECT_THAT(r.output, HasSubstr("a meta-equilibrium to tolerance"));
+  std::filesystem::remove_all(dir);
+}
+
+// ---- the verdict: a threshold on each player's gain, relative to its value ----
+
+// The relative gain of each player, from the certificate's own values: the
+// most any move gains (the program's optimum bounds every deviation) over
+// the values' magnitude.
+void ExpectRelativeGainsFromTheValues(const Json& c) {
+  for (const auto& p : c["players"]) {
+    const double now = p["value_now"].get<double>(), best = p["value_best"].get<double>();
+    const double optimum = p["response"]["value"].get<double>();
+    const double gain = std::max(best, optimum) - now;
+    const double scale = std::max({std::abs(now), std::abs(best), std::abs(optimum)});
+    EXPECT_NEAR(p["gain_bound"].get<double>(), gain, 1e-15 * scale) << p["name"];
+    if (gain > 1e-6 * std::max(1.0, scale))
+      EXPECT_NEAR(p["relative_gain"].get<double>(), gain / scale, 1e-12) << p["name"];
+  }
+}
+
+TEST(CertificateVerdict, AFirstStepOfCase1IsExit5NamingWhoGainsAndHowMuch) {
+  const std::string dir = TempDir("verdict-first-step");
+  ASSERT_EQ(RunGig("run " + ExamplePath("paper/case1.yaml") + " -q -o " + dir +
+                   " --set game.schedule.max_steps=1").status,
+            0);
+  const CommandResult r = RunGig("verify " + dir + "/run.json");
+  EXPECT_EQ(r.status, 5) << r.output;
+  EXPECT_THAT(r.output, HasSubstr("verdict: not an equilibrium: "));
+  EXPECT_THAT(r.output, HasSubstr("by a move of at most 0.2"));
+  const Json c = ReadJson(dir + "/certificate.json");
+  EXPECT_TRUE(c["exact"].get<bool>());
+  EXPECT_FALSE(c["certified"].get<bool>());
+  ExpectRelativeGainsFromTheValues(c);
+  // Independently of the linearised program: with exact weights and the
+  // exact worst cut, the deviation found gains more than 0.1 % of the value.
+  double most = 0;
+  for (const auto& p : c["players"])
+    most = std::max(most, p["true_gain"].get<double>() / p["true_value_now"].get<double>());
+  EXPECT_GT(most, 1e-3);
+  EXPECT_GT(c["relative_epsilon"].get<double>(), 1e-3);
+  // A threshold above the largest relative gain accepts it.
+  const CommandResult loose = RunGig("verify " + dir + "/run.json --epsilon 0.5 -o " + dir + "/loose.json");
+  EXPECT_EQ(loose.status, 0) << loose.output;
+  EXPECT_THAT(loose.output, HasSubstr("an ε-meta-equilibrium"));
+  std::filesystem::remove_all(dir);
+}
+
+TEST(CertificateVerdict, ConvergedRunsAreExit0) {
+  const std::string dir = TempDir("verdict-converged");
+  for (const std::string example : {"markets/cournot.yaml", "paper/case2.yaml"}) {
+    const std::string out = dir + "/" + std::filesystem::path(example).stem().string();
+    ASSERT_EQ(RunGig("run " + ExamplePath(example) + " -q -o " + out).status, 0) << example;
+    const CommandResult r = RunGig("verify " + out + "/run.json");
+    EXPECT_EQ(r.status, 0) << example << ": " << r.output;
+    const Json c = ReadJson(out + "/certificate.json");
+    EXPECT_TRUE(c["certified"].get<bool>()) << example;
+    EXPECT_LE(c["relative_epsilon"].get<double>(), 1e-3) << example;
+    ExpectRelativeGainsFromTheValues(c);
+  }
+  std::filesystem::remove_all(dir);
+}
+
+// The Cournot closed form: after one step firm i's gain is b(qᵢ* − qᵢ)²
+// (perturbed points above); its share of the firm's value is unit-free, so
+// scaling every price by 1000 changes no verdict.
+TEST(CertificateVerdict, TheVerdictDoesNotDependOnThePayoffsUnit) {
+  const std::string dir = TempDir("verdict-scale");
+  Json shares[2];
+  for (int k = 0; k < 2; ++k) {
+    const std::string out = dir + "/" + std::to_string(k);
+    std::string args = "run " + ExamplePath("markets/cournot.yaml") + " -q -o " + out +
+                       " --set game.schedule.max_steps=1";
+    if (k == 1) {
+      const Json config = ReadJson(dir + "/0/run.json")["config"];
+      args += " --set model.a=" + std::to_string(1000 * config["model"]["a"].get<double>()) +
+              " --set model.b=" + std::to_string(1000 * config["model"]["b"].get<double>());
+      for (std::size_t i = 0; i < config["model"]["firms"].size(); ++i)
+        args += " --set model.firms[" + std::to_string(i) +
+                "].cost=" + std::to_string(1000 * config["model"]["firms"][i]["cost"].get<double>());
+    }
+    ASSERT_EQ(RunGig(args).status, 0) << args;
+    const CommandResult r = RunGig("verify " + out + "/run.json");
+    EXPECT_EQ(r.status, 5) << r.output;
+    shares[k] = ReadJson(out + "/certificate.json")["relative_epsilon"];
+  }
+  EXPECT_GT(shares[0].get<double>(), 1e-3);
+  EXPECT_NEAR(shares[1].get<double>(), shares[0].get<double>(), 1e-6 * shares[0].get<double>());
+  std::filesystem::remove_all(dir);
+}
+
+TEST(CertificateVerdict, ABadEpsilonIsExit2BeforeAnythingIsComputed) {
+  const std::string dir = TempDir("verdict-bad-epsilon");
+  ASSERT_EQ(RunGig("run " + ExamplePath("paper/case1.yaml") + " -q -o " + dir +
+                   " --set game.schedule.max_steps=1").status,
+            0);
+  for (const std::string bad : {"-1", "nan", "inf", "abc", "1e-3x", "''"}) {
+    const CommandResult r = RunGig("verify " + dir + "/run.json --epsilon " + bad);
+    EXPECT_EQ(r.status, 2) << bad << ": " << r.output;
+    EXPECT_THAT(r.output, HasSubstr("--epsilon: expected a finite number >= 0")) << bad;
+  }
+  EXPECT_FALSE(std::filesystem::exists(dir + "/certificate.json"));
   std::filesystem::remove_all(dir);
 }
 

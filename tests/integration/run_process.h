@@ -69,6 +69,16 @@ class GigProcess {
     return true;
   }
   void Signal(int signal) const { ::kill(pid_, signal); }
+  // Waits at most `seconds` for the end (reading nothing): the raw wait
+  // status, or -1 when it is still running.
+  int WaitAtMost(double seconds) {
+    const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
+    while (::waitpid(pid_, &status_, WNOHANG) == 0) {
+      if (std::chrono::steady_clock::now() > end) return status_ = -1;
+      ::usleep(10000);
+    }
+    return status_;
+  }
   // Reads the rest and waits for the end; the raw wait status.
   int Wait() {
     ReadUntil(std::string(1, '\0'), 600);  // to the end of the output

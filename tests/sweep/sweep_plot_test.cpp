@@ -87,5 +87,44 @@ TEST(SweepPlot, AnAxisNameIsNeverGnuplotCode) {
   EXPECT_NE(bad.output.find("points[1].value"), std::string::npos) << bad.output;
 }
 
+// A sweep where no point finished has nothing to plot: said plainly (exit 2,
+// counting the points by status), not gnuplot's complaint about NaN.
+TEST(SweepPlot, ASweepWithNoFinishedPointHasNothingToPlotExit2) {
+  const std::string dir = TempDir("sweep-plot-nothing");
+  ASSERT_EQ(RunGig("sweep " + GeneratorSweep(dir, 2) + " -o " + dir + "/out -q", kTestPlugins).status, 0);
+  Json doc = Json::parse(ReadText(dir + "/out/sweep.json"));
+  ASSERT_EQ(doc["points"].size(), 4u);
+  for (std::size_t i = 0; i < doc["points"].size(); ++i) {
+    doc["points"][i]["status"] = i == 0 ? "interrupted" : "failed";
+    for (const char* m : {"value", "steps"}) doc["points"][i][m] = nullptr;
+  }
+  WriteText(dir + "/none.json", doc.dump());
+  for (const std::string command : {"plot", "report"}) {
+    const CommandResult r = RunGig(command + " " + dir + "/none.json -o " + dir + "/out-" + command);
+    EXPECT_EQ(r.status, 2) << command << ": " << r.output;
+    EXPECT_NE(r.output.find("nothing to plot: no point of " + dir + "/none.json finished with a value of value, steps "
+                            "(4 points: 1 interrupted, 3 failed)"),
+              std::string::npos)
+        << r.output;
+    EXPECT_EQ(r.output.find("gnuplot"), std::string::npos) << r.output;
+    EXPECT_FALSE(fs::exists(dir + "/out-" + command));
+  }
+}
+
+TEST(SweepPlot, APointStatusGigSweepNeverWritesIsRefusedNamingTheFileAndTheValue) {
+  const std::string dir = TempDir("sweep-plot-status");
+  ASSERT_EQ(RunGig("sweep " + GeneratorSweep(dir, 2) + " -o " + dir + "/out -q", kTestPlugins).status, 0);
+  Json doc = Json::parse(ReadText(dir + "/out/sweep.json"));
+  doc["points"][2]["status"] = "converged!";
+  WriteText(dir + "/odd.json", doc.dump());
+  const CommandResult r = RunGig("plot " + dir + "/odd.json -o " + dir + "/fig");
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_NE(r.output.find(dir + "/odd.json: points[2].status: expected converged, step-limit, solver-failures, "
+                                "aborted, failed, interrupted or pending, got 'converged!'"),
+            std::string::npos)
+      << r.output;
+  EXPECT_FALSE(fs::exists(dir + "/fig"));
+}
+
 }  // namespace
 }  // namespace gig::testing

@@ -1,14 +1,22 @@
 #include "render.h"
 
+#include <signal.h>
+#include <sys/statvfs.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cctype>
+#include <cerrno>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <mutex>
 #include <set>
 #include <sstream>
 
+#include "gig/file_kind.h"
+#include "gig/output_folder.h"
 #include "gnuplot.h"
 #include "style.h"
 #include "svg_text.h"
@@ -27,9 +35,55 @@ std::string ReadText(const fs::path& p) {
 }
 
 void WriteText(const fs::path& p, const std::string& text) {
+  errno = 0;
   std::ofstream out(p, std::ios::binary | std::ios::trunc);
   out << text;
-  if (!out) throw PlotError("cannot write " + p.string());
+  out.flush();
+  if (!out) throw PlotError("cannot write " + p.string() + ": " + (errno ? std::strerror(errno) : "write failed"));
+}
+
+// A rename replaces what is at `path`: a regular file, never a device, a
+// FIFO or a folder (a rename onto /dev/full would replace the device node).
+void RefuseToReplace(const std::string& path) {
+  if (const std::string kind = NonRegularKind(path); !kind.empty())
+    throw OutputError("cannot write " + path + ": it is " + kind +
+                      "; expected a regular file (replaced) or a name that does not exist yet");
+}
+
+// gnuplot says nothing when a disk is full: "" or ": No space left on device".
+std::string FullDisk(const std::string& folder) {
+  struct statvfs fs {};
+  if (::statvfs(folder.c_str(), &fs) != 0 || fs.f_bavail > 0) return "";
+  return std::string(": ") + std::strerror(ENOSPC);
+}
+
+// The staging folders of this process that exist now.
+std::mutex g_staging_mutex;
+std::set<std::string> g_staging;
+
+// A staging folder name "<base>" or "<base>-<n>" whose base ends in
+// ".tmp-<pid>": the pid, or 0 when `name` is not one for `prefix`.
+long StagingPid(const std::string& name, const std::string& prefix) {
+  if (name.rfind(prefix, 0) != 0) return 0;
+  const std::string rest = name.substr(prefix.size());
+  const std::size_t digits = std::min(rest.find_first_not_of("0123456789"), rest.size());
+  if (digits == 0 || digits > 9) return 0;
+  if (digits < rest.size() && (rest[digits] != '-' || rest.size() == digits + 1 ||
+                               rest.find_first_not_of("0123456789", digits + 1) != std::string::npos))
+    return 0;
+  return std::stol(rest.substr(0, digits));
+}
+
+// Staging folders for the same destination left by processes that are gone.
+void RemoveStaleStaging(const fs::path& parent, const std::string& prefix) {
+  std::error_code ec;
+  for (const auto& entry : fs::directory_iterator(parent, ec)) {
+    const long pid = StagingPid(entry.path().filename().string(), prefix);
+    if (pid <= 0 || pid == ::getpid()) continue;
+    if (::kill(static_cast<pid_t>(pid), 0) == 0 || errno != ESRCH) continue;  // alive, or not ours to ask
+    std::error_code ignored;
+    if (entry.is_directory(ignored) && !entry.is_symlink(ignored)) fs::remove_all(entry.path(), ignored);
+  }
 }
 
 std::string Joined(const std::vector<std::string>& names) {
@@ -136,7 +190,8 @@ std::vector<DrawnFigure> DrawFigures(const std::vector<FigureScript>& figures, c
   for (std::size_t i = 0; i < figures.size(); ++i) {
     for (const auto& file : drawn[i].files) {
       const fs::path p = fs::path(folder) / file;
-      if (!fs::exists(p) || fs::file_size(p) == 0) throw PlotError("gnuplot wrote no " + file);
+      std::error_code ec;
+      if (!fs::exists(p, ec) || fs::file_size(p, ec) == 0) throw PlotError("gnuplot wrote no " + file + FullDisk(folder));
     }
     if (!figures[i].animation) {
       const fs::path svg = fs::path(folder) / (figures[i].name + ".svg");
@@ -153,19 +208,34 @@ Staging::Staging(const std::string& destination) {
   std::error_code ec;
   fs::create_directories(parent, ec);
   if (ec) throw PlotError("cannot create " + parent.string() + ": " + ec.message());
-  const std::string base = "." + dest.filename().string() + ".tmp-" + std::to_string(::getpid());
+  const std::string prefix = "." + dest.filename().string() + ".tmp-";
+  RemoveStaleStaging(parent, prefix);
+  const std::string base = prefix + std::to_string(::getpid());
   fs::path p = parent / base;
   for (int n = 1; fs::exists(p); ++n) p = parent / (base + "-" + std::to_string(n));
+  std::lock_guard<std::mutex> lock(g_staging_mutex);
   fs::create_directory(p, ec);
   if (ec) throw PlotError("cannot create " + p.string() + ": " + ec.message());
   path_ = p.string();
+  g_staging.insert(path_);
 }
 
 Staging::~Staging() {
+  std::lock_guard<std::mutex> lock(g_staging_mutex);
+  g_staging.erase(path_);
   // GIG_PLOT_KEEP_STAGING=1 keeps the scripts and data for a look at gnuplot's input.
   if (const char* keep = std::getenv("GIG_PLOT_KEEP_STAGING"); keep && *keep == '1') return;
   std::error_code ec;
   fs::remove_all(path_, ec);
+}
+
+void RemoveStagingFolders() {
+  std::lock_guard<std::mutex> lock(g_staging_mutex);
+  for (const auto& path : g_staging) {
+    std::error_code ec;
+    fs::remove_all(path, ec);
+  }
+  g_staging.clear();
 }
 
 void Staging::CommitInto(const std::vector<std::string>& files, const std::string& folder) {
@@ -173,12 +243,14 @@ void Staging::CommitInto(const std::vector<std::string>& files, const std::strin
   fs::create_directories(folder, ec);
   if (ec) throw PlotError("cannot create " + folder + ": " + ec.message());
   for (const auto& f : files) {
+    RefuseToReplace((fs::path(folder) / f).string());
     fs::rename(fs::path(path_) / f, fs::path(folder) / f, ec);
     if (ec) throw PlotError("cannot move " + f + " into " + folder + ": " + ec.message());
   }
 }
 
 void Staging::CommitAs(const std::string& file, const std::string& destination) {
+  RefuseToReplace(destination);
   std::error_code ec;
   fs::rename(fs::path(path_) / file, destination, ec);
   if (ec) throw PlotError("cannot write " + destination + ": " + ec.message());

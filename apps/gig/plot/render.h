@@ -41,10 +41,14 @@ struct DrawnFigure {
 std::vector<DrawnFigure> DrawFigures(const std::vector<FigureScript>& figures, const std::string& folder,
                                      const FigureOptions& opt);
 
-// A temporary folder next to a destination; removed unless committed.
+// A temporary folder next to a destination, ".<name>.tmp-<pid>[-n]";
+// removed when done with, and by RemoveStagingFolders when the process is
+// ended by a signal. Those of a process that no longer exists (killed
+// harder) are removed by the next Staging for the same destination.
 class Staging {
  public:
   // For a destination path (folder or file): a fresh hidden sibling folder.
+  // Throws PlotError with the system's reason when it cannot be made.
   explicit Staging(const std::string& destination);
   ~Staging();
   Staging(const Staging&) = delete;
@@ -59,5 +63,9 @@ class Staging {
  private:
   std::string path_;
 };
+
+// Removes every staging folder of this process still there (for the signal
+// thread: takes a lock, throws nothing).
+void RemoveStagingFolders();
 
 }  // namespace gig::plot

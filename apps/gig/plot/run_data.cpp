@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "gig/file_kind.h"
 #include "safe_text.h"
 
 namespace gig::plot {
@@ -472,17 +473,14 @@ std::string AssessedAction(const RunData& run) {
 }
 
 RunData LoadRun(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw RunFileError(Kind::kUnreadable, path + ": cannot read the file");
-  // Read at most one byte past the limit, so that neither a huge file nor a
-  // device without end (/dev/zero) is read whole.
+  // A regular file only (a FIFO would block, a device never ends), read at
+  // most one byte past the limit.
   std::string text;
-  std::vector<char> chunk(1 << 20);
-  while (in && text.size() <= kMaxRunFileBytes) {
-    in.read(chunk.data(), static_cast<std::streamsize>(chunk.size()));
-    text.append(chunk.data(), static_cast<std::size_t>(in.gcount()));
+  try {
+    text = ReadRegularFile(path, kMaxRunFileBytes);
+  } catch (const InputFileError& e) {
+    throw RunFileError(Kind::kUnreadable, path + ": cannot read the file: " + e.reason());
   }
-  if (in.bad()) throw RunFileError(Kind::kUnreadable, path + ": cannot read the file");
   if (text.size() > kMaxRunFileBytes)
     throw RunFileError(Kind::kUnreadable, path + ": larger than " + std::to_string(kMaxRunFileBytes >> 20) +
                                               " MiB, the most a run.json may hold");

@@ -1,5 +1,6 @@
 #include "sweep_figures.h"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -8,6 +9,7 @@
 
 #include "figure.h"
 #include "gig/bounded_json.h"
+#include "gig/file_kind.h"
 #include "point_run.h"
 #include "style.h"
 #include "svg_text.h"
@@ -19,11 +21,12 @@ namespace gig::plot {
 namespace {
 
 std::string ReadAtMost(const std::string& path, std::size_t limit, bool& too_large) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw RunFileError(RunFileError::Kind::kUnreadable, path + ": cannot read the file");
-  std::string text(limit + 1, '\0');
-  in.read(text.data(), static_cast<std::streamsize>(text.size()));
-  text.resize(static_cast<std::size_t>(in.gcount()));
+  std::string text;
+  try {
+    text = ReadRegularFile(path, limit);  // a FIFO would block, a device never ends
+  } catch (const InputFileError& e) {
+    throw RunFileError(RunFileError::Kind::kUnreadable, path + ": cannot read the file: " + e.reason());
+  }
   too_large = text.size() > limit;
   return text;
 }
@@ -87,6 +90,28 @@ std::string ValuesText(const Json& group) {
   return out.empty() ? "all points" : out;
 }
 
+// The statuses gig sweep writes (point_run.h).
+bool IsPointStatus(const std::string& s) {
+  return sweep::IsFinished(s) || sweep::IsFailed(s) || s == "interrupted" || s == "pending";
+}
+
+// "3 points: 2 failed, 1 interrupted", in the order first seen.
+std::string StatusCounts(const std::vector<Json>& rows) {
+  std::vector<std::pair<std::string, int>> counts;
+  for (const auto& r : rows) {
+    const std::string status = r["status"].get<std::string>();
+    auto it = std::find_if(counts.begin(), counts.end(), [&](const auto& c) { return c.first == status; });
+    if (it == counts.end())
+      counts.emplace_back(status, 1);
+    else
+      ++it->second;
+  }
+  std::string out = std::to_string(rows.size()) + (rows.size() == 1 ? " point" : " points");
+  for (std::size_t i = 0; i < counts.size(); ++i)
+    out += (i == 0 ? ": " : ", ") + std::to_string(counts[i].second) + " " + counts[i].first;
+  return out;
+}
+
 std::string Joined(const std::vector<std::string>& names) {
   std::string out;
   for (const auto& n : names) out += (out.empty() ? "" : ", ") + n;
@@ -135,6 +160,10 @@ SweepData LoadSweep(const std::string& path) {
     const Json& p = points[i];
     if (!p.is_object() || !p.value("status", Json()).is_string() || !p.value("axes", Json()).is_object())
       Bad(path, key, "expected a row {status, axes, ...}");
+    if (const std::string status = p["status"].get<std::string>(); !IsPointStatus(status))
+      Bad(path, key + ".status",
+          "expected converged, step-limit, solver-failures, aborted, failed, interrupted or pending, got '" +
+              Shown(status) + "'");
     for (const auto& a : s.axes)
       if (!p["axes"].contains(a)) Bad(path, key + ".axes", "no value of axis '" + Shown(a) + "'");
     for (const auto& m : sweep::RowMetrics()) {
@@ -171,6 +200,15 @@ std::vector<FigureScript> SweepFigures(const SweepData& s, const FigureOptions&)
   const std::string axis = Axis(s);
   const auto by_axis = sweep::Aggregate(Grouping(s, axis.empty() ? std::vector<std::string>{} : std::vector<std::string>{axis}), rows);
   const auto by_group = sweep::Aggregate(Grouping(s, s.group_by), rows);
+  // gnuplot given nothing but NaN fails with a message of its own: say it here.
+  const bool any_value = std::any_of(rows.begin(), rows.end(), [&](const Json& r) {
+    return sweep::IsFinished(r["status"].get<std::string>()) &&
+           std::any_of(s.metrics.begin(), s.metrics.end(), [&](const std::string& m) { return r.value(m, Json()).is_number(); });
+  });
+  if (!any_value)
+    throw NothingToPlotError("nothing to plot: no point of " + s.path + " finished with a value of " +
+                             (s.metrics.empty() ? std::string("any metric (it aggregates none)") : Joined(s.metrics)) +
+                             " (" + StatusCounts(rows) + ")");
   std::vector<FigureScript> out;
   for (const auto& metric : s.metrics) {
     // Mean and band per value of the axis, at positions 0, 1, ... labelled by the values.
@@ -195,12 +233,14 @@ std::vector<FigureScript> SweepFigures(const SweepData& s, const FigureOptions&)
         if (st.low) band.push_back(std::to_string(x) + " " + Num(*st.low) + " " + Num(*st.high));
         ++x;
       }
+      bool any_mean = false;
+      for (const auto& st : by_axis) any_mean = any_mean || (st.metric == metric && st.mean);
       for (const auto& r : rows)
         if (sweep::IsFinished(r["status"].get<std::string>()) && r.value(metric, Json()).is_number()) {
           const Json value = axis.empty() ? Json("all") : r["axes"][axis];
           dots.push_back(std::to_string(position[value.dump()]) + " " + Num(r[metric].get<double>()));
         }
-      if (means.empty()) continue;
+      if (!any_mean) continue;  // no finished point has this metric
       if (!band.empty()) {
         fig.data += b.Block("band", band);
         b.Element("$band using 1:2:3 with filledcurves fs transparent solid 0.25 noborder lc rgb '#0072b2' "
@@ -257,7 +297,9 @@ std::vector<FigureScript> SweepFigures(const SweepData& s, const FigureOptions&)
       out.push_back(std::move(fig));
     }
   }
-  if (out.empty()) throw PlotError("nothing to draw: no finished point of " + s.path + " recorded a metric");
+  if (out.empty())
+    throw NothingToPlotError("nothing to plot: no finished point of " + s.path + " recorded a metric (" +
+                             StatusCounts(rows) + ")");
   return out;
 }
 

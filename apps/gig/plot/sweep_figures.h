@@ -35,12 +35,20 @@ void SelectInSweep(SweepData& sweep, const std::string& axis, const std::vector<
 
 // True when the file's JSON says `format: gig-sweep` (a run.json is not).
 bool IsSweepFile(const std::string& path);
-// Throws RunFileError (exit status 2) naming the file and key path.
+// Throws RunFileError (exit status 2) naming the file and key path (a point's
+// status must be one gig sweep writes).
 SweepData LoadSweep(const std::string& path);
+
+// A sweep with nothing to draw: no point finished with a value of a metric
+// asked for (exit status 2; the message counts the points by status).
+struct NothingToPlotError : PlotError {
+  using PlotError::PlotError;
+};
 
 // Per metric: `<metric>-vs-axis` (the mean per value of the first group_by
 // axis, or the first axis, with its interval band; points as dots) and
-// `<metric>-per-group` (every finished point's value per group).
+// `<metric>-per-group` (every finished point's value per group). Throws
+// NothingToPlotError when no finished point recorded any of the metrics.
 std::vector<FigureScript> SweepFigures(const SweepData& sweep, const FigureOptions& opt);
 
 std::string SweepReportHtml(const SweepData& sweep, const std::vector<DrawnFigure>& figures, const std::string& folder);

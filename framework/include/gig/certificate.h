@@ -10,6 +10,12 @@
 // through the roles only: the player's gig::CertifiableValue, its subgame
 // concept, its follower (exact, enumerated where its action set is small).
 // See docs/model.md, "The certificate".
+//
+// The verdict: a player's gain is bounded by max(εᵢ, epsilon_upper) (the
+// program's optimum bounds every deviation it may make, e.g. every move of
+// at most max_move), taken relative to the magnitude of its value
+// (relative_gain); the state is certified when every player's gain is
+// computed exactly and none exceeds CertificateOptions::epsilon.
 #pragma once
 
 #include <string>
@@ -26,6 +32,11 @@ struct CertificateOptions {
   // A follower's action set is enumerated (an independent check of its
   // reply) when it has at most this many actions; 0: never.
   long enumerate_up_to = 100000;
+  // The verdict's threshold: the largest gain a player may have, as a
+  // fraction of its value, for the state to be certified an equilibrium.
+  // 1e-3: three orders above the certificate's own resolution (`tolerance`)
+  // and two below the gain of a first step (docs/model.md §13).
+  double epsilon = 1e-3;
 };
 
 // The certificate of `state` for the players of `composition` (fresh

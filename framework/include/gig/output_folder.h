@@ -53,7 +53,21 @@ inline constexpr const char* kLockFileName = ".gig-run.lock";
 
 // Writes `content` to `path` via a temporary file (unique to this process)
 // and a rename; the temporary file is gone afterwards, whatever happened.
+// Throws OutputError, before anything is written, when `path` is neither a
+// regular file nor missing (CheckOutputFile): a rename would replace a
+// device, a FIFO or a symbolic link to one.
 GIG_API void WriteFileAtomically(const std::string& path, const std::string& content);
+
+// For a command's -o FILE, before any work: throws OutputError naming `path`
+// and what it is when it is neither a regular file nor missing, or when its
+// folder is not a folder, or missing (unless the command makes it).
+GIG_API void CheckOutputFile(const std::string& path, bool folder_must_exist = true);
+// For a command's -o DIR, before any work: throws OutputError naming `path`
+// when it is neither a folder nor missing.
+GIG_API void CheckOutputFolderPath(const std::string& path);
+// CheckOutputFolderPath, then makes the folder (and its parents) when
+// missing; OutputError with the system's reason when it cannot.
+GIG_API void MakeOutputFolder(const std::string& path);
 
 // Writes all of `data` to the open file `fd`; `name` names it in errors,
 // which carry the system's reason. Throws Error.
