@@ -49,7 +49,8 @@ foreach(source ${gig_python_sources})
 endforeach()
 
 pybind11_add_module(gig_python_module MODULE NO_EXTRAS
-  src/module.cpp src/errors.cpp src/convert.cpp src/document.cpp src/run_binding.cpp src/mas_binding.cpp)
+  src/module.cpp src/errors.cpp src/convert.cpp src/link_indices.cpp src/document.cpp src/run_binding.cpp
+  src/mas_binding.cpp)
 target_link_libraries(gig_python_module PRIVATE gig::framework gig_mas gig_jamming_impl)
 # libgig.so from both trees without a rewrite at install: build/python/gig
 # -> build/lib, and <prefix>/<GIG_PYTHON_INSTALL_DIR>/gig -> <prefix>/<libdir>.
@@ -67,8 +68,10 @@ install(FILES ${gig_python_sources} DESTINATION ${GIG_PYTHON_INSTALL_DIR}/gig)
 
 add_subdirectory(plugin)
 
-# The pytest suites, one ctest entry per file, with the interpreter found
-# above and the build tree's package.
+# The pytest suites as one pytest session (one ctest entry), as a user runs
+# them: tests that share the session's fixtures must leave them as they found
+# them. The interpreter found above and the build tree's package. Its COST
+# starts it first, beside the C++ tests, so that it does not end the run alone.
 if(GIG_BUILD_TESTS)
   execute_process(COMMAND ${Python3_EXECUTABLE} -c "import pytest, numpy, networkx, scipy"
     RESULT_VARIABLE missing OUTPUT_QUIET ERROR_QUIET)
@@ -76,15 +79,12 @@ if(GIG_BUILD_TESTS)
     message(WARNING "Python tests not registered: ${Python3_EXECUTABLE} lacks pytest, numpy, "
                     "networkx or scipy (Debian python3-pytest python3-numpy python3-networkx python3-scipy)")
   else()
-    file(GLOB gig_python_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_*.py)
-    foreach(test ${gig_python_tests})
-      get_filename_component(name ${test} NAME_WE)
-      add_test(NAME Python.${name}
-        COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${test}
-        WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/tests)
-      set_tests_properties(Python.${name} PROPERTIES
-        TIMEOUT 300
-        ENVIRONMENT "PYTHONPATH=${GIG_PYTHON_BUILD_DIR};GIG_PLUGIN_PATH=;GIG_BINARY_DIR=${CMAKE_BINARY_DIR};GIG_SOURCE_DIR=${PROJECT_SOURCE_DIR};MPLBACKEND=Agg")
-    endforeach()
+    add_test(NAME Python.suite
+      COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/tests
+      WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/tests)
+    set_tests_properties(Python.suite PROPERTIES
+      TIMEOUT 600
+      COST 10000
+      ENVIRONMENT "PYTHONPATH=${GIG_PYTHON_BUILD_DIR};GIG_PLUGIN_PATH=;GIG_BINARY_DIR=${CMAKE_BINARY_DIR};GIG_SOURCE_DIR=${PROJECT_SOURCE_DIR};MPLBACKEND=Agg")
   endif()
 endif()

@@ -18,13 +18,15 @@ from .run import Run, Step, run
 
 def plugins(kind=None):
     """Every plugin found (dicts: name, kind, version, summary, library), by
-    kind then name; only those of ``kind`` when given."""
+    kind then name; only those of ``kind`` when given (an unknown kind raises
+    ConfigError, listing the kinds)."""
     return _plugins(kind or "")
 
 
 def describe(name):
     """A plugin's description and parameters (a dict); raises ConfigError
-    for an unknown name (with "did you mean")."""
+    for an unknown name (with "did you mean"). "python:<module>.<Class>"
+    describes a Python class as the follower or player its methods make it."""
     return _describe(name)
 
 

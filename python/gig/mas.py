@@ -16,8 +16,10 @@ lambda2(positions, links, weight=None) -> float
 worst_attack(positions, links, budget, targets=None, method="exact",
              weight=None, protected=None) -> dict
     The jamming attacker's best cut: at most ``budget`` links among
-    ``targets`` (link indices; None: all) that are not ``protected`` and have
-    weight > 0, minimising λ₂ of what remains. ``method``: "exact" (branch
+    ``targets`` (None: all) that are not ``protected`` and have weight > 0,
+    minimising λ₂ of what remains. ``targets`` and ``protected`` are link
+    indices (integers) or masks (one bool per link, as a state's
+    ``protected``); a bool is never read as an index. ``method``: "exact" (branch
     and bound), "enumerate" (every subset; the same cut), "greedy" or
     "greedy-iterative" (the paper's heuristics). The dict: cut (link indices,
     ascending), pairs (robot index pairs), value (λ₂ after the cut),

@@ -39,16 +39,17 @@ class PythonProvider : public PluginProvider {
  public:
   PluginSpec Provide(const std::string& target, const std::string& kind, const std::string& path,
                      int line) const override {
-    const bool follower = kind == kind::kFollower;
-    if (!follower && kind != kind::kPlayer)
+    // No kind: a name looked up alone (gig.describe); the class's methods say.
+    const std::string role = kind.empty() ? KindOfClass(target, path, line) : kind;
+    const bool follower = role == kind::kFollower;
+    if (!follower && role != kind::kPlayer)
       throw ConfigError(path, "python:" + target + ": a Python class can be a follower (an attacker "
-                              "of the MAS game) or a player, not " + (kind.empty() ? "a plugin of no kind" : "a " + kind),
-                        line);
+                              "of the MAS game) or a player, not a " + role, line);
     const Schema keys = follower ? FollowerKeys() : PlayerKeys();
     auto cls = std::make_shared<PythonClass>(
-        ImportClass(target, kind, follower ? "best_response" : "update", keys, path, line));
+        ImportClass(target, role, follower ? "best_response" : "update", keys, path, line));
     PluginSpec spec;
-    spec.kind = kind;
+    spec.kind = role;
     spec.version = cls->version;
     spec.summary = cls->summary;
     spec.schema = keys;

@@ -4,9 +4,13 @@
 #include <pybind11/stl.h>
 
 #include <algorithm>
+#include <cmath>
+#include <optional>
 
 #include "gig/error.h"
+#include "link_indices.h"
 #include "model_dict.h"
+#include "returned_details.h"
 
 namespace gig::python {
 
@@ -37,15 +41,24 @@ namespace {
 
 // The model link a returned item names: an index, or a pair of robot ids.
 int LinkOf(const mas::Model& model, py::handle item, const std::string& who) {
-  if (py::isinstance<py::str>(item)) throw Error(who + ": a cut item is a link index or a pair of robot ids, got a string");
-  if (py::hasattr(item, "__index__")) {
-    const long k = py::reinterpret_borrow<py::object>(item).attr("__index__")().cast<long>();
-    if (k < 0 || k >= static_cast<long>(model.links().size()))
-      throw Error(who + ": link index " + std::to_string(k) + " is not in [0, " +
-                  std::to_string(model.links().size()) + ")");
-    return static_cast<int>(k);
+  const auto links = static_cast<long>(model.links().size());
+  const std::string got = who + " returned " + ShortRepr(item) + " in its cut: ";
+  const std::string form = "a cut item is a link index (an integer) or a pair of robot ids";
+  if (IsBool(item)) throw Error(got + "a bool is not a link index (" + form + "; or return a mask of " +
+                                std::to_string(links) + " bools as the whole cut)");
+  if (const std::optional<long long> k = IntegerOf(item)) {
+    if (*k < 0 || *k >= links)
+      throw Error(got + "link index " + py::str(item).cast<std::string>() + " is out of range [0, " +
+                  std::to_string(links) + ")");
+    return static_cast<int>(*k);
   }
-  if (py::len(item) != 2) throw Error(who + ": a pair of robot ids has two entries");
+  if (py::isinstance<py::float_>(item) || py::isinstance(item, py::module_::import("numpy").attr("floating"))) {
+    const double x = item.cast<double>();
+    throw Error(got + (std::isnan(x) ? "NaN is not a link index" : "a float is not a link index") + " (" + form + ")");
+  }
+  if (py::isinstance<py::str>(item)) throw Error(got + form + ", not a string");
+  if (!py::hasattr(item, "__len__") || !py::isinstance<py::iterable>(item) || py::len(item) != 2)
+    throw Error(got + form);
   std::vector<int> robots;
   for (auto id : item) {
     const std::string text = py::str(id).cast<std::string>();
@@ -56,6 +69,26 @@ int LinkOf(const mas::Model& model, py::handle item, const std::string& who) {
   const int k = model.FindLink(robots[0], robots[1]);
   if (k < 0) throw Error(who + ": robots " + py::str(item).cast<std::string>() + " are not linked");
   return k;
+}
+
+// The cut returned: a mask of the model's links, or its items (LinkOf).
+std::vector<int> CutOf(const mas::Model& model, py::handle items, const std::string& who) {
+  const auto links = static_cast<long>(model.links().size());
+  std::vector<int> cut;
+  try {
+    if (const auto mask = MaskOf(items, who + " returned a cut", links)) {
+      for (long k = 0; k < links; ++k)
+        if ((*mask)[k]) cut.push_back(static_cast<int>(k));
+      return cut;
+    }
+  } catch (const py::value_error& e) {
+    throw Error(std::string(e.what()));
+  }
+  if (IsBool(items) || py::isinstance<py::str>(items) || !py::isinstance<py::iterable>(items))
+    throw Error(who + " returned " + ShortRepr(items) + ": expected a cut (link indices, robot-id pairs or "
+                "a mask of " + std::to_string(links) + " bools) or a dict {\"cut\": ..., \"details\": {...}}");
+  for (auto item : items) cut.push_back(LinkOf(model, item, who));
+  return cut;
 }
 
 }  // namespace
@@ -69,6 +102,7 @@ AttackResponse PythonAttacker::Answer(const mas::CutGraph& graph, const mas::Mas
   Json details;
   {
     py::gil_scoped_acquire gil;
+    py::object answer;
     try {
       py::dict state = ms ? StateDict(model(), *ms) : py::dict();
       if (!ms) {
@@ -78,22 +112,21 @@ AttackResponse PythonAttacker::Answer(const mas::CutGraph& graph, const mas::Mas
       }
       state["candidates"] = candidates;
       state["budget"] = budget();
-      py::object answer = instance_->get().attr("best_response")(state);
+      PythonCall call;
+      answer = instance_->get().attr("best_response")(state);
+    } catch (const py::error_already_set& e) {
+      RethrowPythonError(e, who + " raised ");
+    }
+    try {
       py::object items = answer;
       if (py::isinstance<py::dict>(answer)) {
         const py::dict d = py::reinterpret_borrow<py::dict>(answer);
         items = d.contains("cut") ? py::object(d["cut"]) : py::object(py::none());
-        if (d.contains("details"))
-          details = Json::parse(py::module_::import("json").attr("dumps")(d["details"]).cast<std::string>());
+        if (d.contains("details")) details = DetailsOf(d["details"], who);
       }
-      if (!items.is_none())
-        for (auto item : items) cut.push_back(LinkOf(model(), item, who));
+      if (!items.is_none()) cut = CutOf(model(), items, who);
     } catch (const py::error_already_set& e) {
-      throw Error(who + " raised " + Describe(e));
-    } catch (const py::cast_error& e) {
-      throw Error(who + " returned something that is not a cut: " + e.what());
-    } catch (const Json::exception& e) {
-      throw Error(who + ": its details are not JSON data: " + e.what());
+      RethrowPythonError(e, who + " returned a value gig cannot read: ");
     }
   }
   std::sort(cut.begin(), cut.end());

@@ -45,19 +45,13 @@ void AddParameter(Schema& schema, const std::string& key, const py::handle value
 
 }  // namespace
 
-PythonClass ImportClass(const std::string& target, const std::string& kind,
-                        const std::string& method, const Schema& reserved,
-                        const std::string& path, int line) {
-  if (!IsDottedName(target))
-    throw ConfigError(path, "python:" + target + ": expected python:<module>.<Class>, the module "
-                            "and the class as Python identifiers joined by dots", line);
-  EnsureInterpreter();
-  py::gil_scoped_acquire gil;
+namespace {
+
+// The class `target` names, imported (needs the GIL).
+py::object ImportTarget(const std::string& target, const std::string& path, int line) {
   const std::size_t dot = target.rfind('.');
   const std::string module_name = target.substr(0, dot), class_name = target.substr(dot + 1);
   const std::string where = "python:" + target;
-  PythonClass out;
-  out.target = target;
   py::object cls;
   try {
     const py::object module = py::module_::import("importlib").attr("import_module")(module_name);
@@ -72,7 +66,47 @@ PythonClass ImportClass(const std::string& target, const std::string& kind,
   }
   if (!py::isinstance<py::type>(cls))
     throw ConfigError(path, where + ": '" + class_name + "' is not a class", line);
-  if (!py::hasattr(cls, method.c_str()) || !PyCallable_Check(cls.attr(method.c_str()).ptr()))
+  return cls;
+}
+
+void CheckName(const std::string& target, const std::string& path, int line) {
+  if (!IsDottedName(target))
+    throw ConfigError(path, "python:" + target + ": expected python:<module>.<Class>, the module "
+                            "and the class as Python identifiers joined by dots", line);
+}
+
+bool HasMethod(const py::object& cls, const char* method) {
+  return py::hasattr(cls, method) && PyCallable_Check(cls.attr(method).ptr());
+}
+
+}  // namespace
+
+std::string KindOfClass(const std::string& target, const std::string& path, int line) {
+  CheckName(target, path, line);
+  EnsureInterpreter();
+  py::gil_scoped_acquire gil;
+  const py::object cls = ImportTarget(target, path, line);
+  const bool follower = HasMethod(cls, "best_response"), player = HasMethod(cls, "update");
+  if (follower && player)
+    throw ConfigError(path, "python:" + target + " has both best_response (a follower's method) and update "
+                            "(a player's): which it is depends on where a config names it", line);
+  if (!follower && !player)
+    throw ConfigError(path, "python:" + target + " is neither a follower (a method best_response(self, state)) "
+                            "nor a player (a method update(self, state)); docs/python.md", line);
+  return follower ? kind::kFollower : kind::kPlayer;
+}
+
+PythonClass ImportClass(const std::string& target, const std::string& kind,
+                        const std::string& method, const Schema& reserved,
+                        const std::string& path, int line) {
+  CheckName(target, path, line);
+  EnsureInterpreter();
+  py::gil_scoped_acquire gil;
+  const std::string where = "python:" + target;
+  PythonClass out;
+  out.target = target;
+  const py::object cls = ImportTarget(target, path, line);
+  if (!HasMethod(cls, method.c_str()))
     throw ConfigError(path, where + ": a Python " + kind + " needs a method " + method +
                                 "(self, state) (docs/python.md)", line);
   if (py::hasattr(cls, "version")) out.version = py::str(cls.attr("version")).cast<std::string>();

@@ -30,6 +30,11 @@ PythonClass ImportClass(const std::string& target, const std::string& kind,
                         const std::string& method, const Schema& reserved,
                         const std::string& path, int line);
 
+// The kind a class is by its methods: "follower" (best_response) or
+// "player" (update); a ConfigError for a class with both or neither. For a
+// name given without a kind (gig.describe). Takes the GIL.
+std::string KindOfClass(const std::string& target, const std::string& path, int line);
+
 // An instance: cls(params, model), params the validated section as a dict
 // and model the game's model (model_dict.h). An exception is a ConfigError
 // at the section. Takes the GIL.

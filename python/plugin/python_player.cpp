@@ -10,6 +10,7 @@
 #include "gig/mas/network.h"
 #include "gig/mas/state.h"
 #include "model_dict.h"
+#include "returned_details.h"
 
 namespace gig::python {
 
@@ -68,24 +69,27 @@ Response PythonPlayer::BestResponse(const State& state,
   Json details;
   {
     py::gil_scoped_acquire gil;
+    py::object answer;
     try {
       py::dict d = StateDict(*model_, ms);
       d["controls"] = movable;
       d["anticipated"] = cuts;
-      py::object answer = instance_->get().attr("update")(d);
+      PythonCall call;
+      answer = instance_->get().attr("update")(d);
+    } catch (const py::error_already_set& e) {
+      RethrowPythonError(e, who + " raised ");
+    }
+    try {
       py::object move = answer;
       if (py::isinstance<py::dict>(answer)) {
         const py::dict r = py::reinterpret_borrow<py::dict>(answer);
         if (!r.contains("move")) throw Error(who + " returned a dict without 'move'");
         move = r["move"];
-        if (r.contains("details"))
-          details = Json::parse(py::module_::import("json").attr("dumps")(r["details"]).cast<std::string>());
+        if (r.contains("details")) details = DetailsOf(r["details"], who);
       }
       deltas = ReadMove(move, movable.size(), who);
     } catch (const py::error_already_set& e) {
-      throw Error(who + " raised " + Describe(e));
-    } catch (const Json::exception& e) {
-      throw Error(who + ": its details are not JSON data: " + e.what());
+      RethrowPythonError(e, who + " returned a value gig cannot read: ");
     }
   }
   Response response;

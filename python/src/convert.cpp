@@ -116,18 +116,4 @@ Eigen::VectorXd FiniteVector(py::handle value, const std::string& what, long siz
   return Eigen::Map<const Eigen::VectorXd>(a.data(), a.shape(0));
 }
 
-std::vector<int> IndexVector(py::handle value, const std::string& what, long bound) {
-  std::vector<int> out;
-  const py::array_t<double> a = AsDoubles(value, what);
-  if (a.ndim() != 1 && !(a.ndim() == 2 && a.size() == 0)) BadValue(what + ": expected a 1-D list of indices");
-  for (py::ssize_t k = 0; k < a.size(); ++k) {
-    const double x = a.data()[k];
-    if (!std::isfinite(x) || x != std::floor(x) || x < 0 || x >= static_cast<double>(bound))
-      BadValue(what + ": entry " + std::to_string(k) + " must be an integer in [0, " +
-               std::to_string(bound) + "), got " + py::repr(py::float_(x)).cast<std::string>());
-    out.push_back(static_cast<int>(x));
-  }
-  return out;
-}
-
 }  // namespace gig::python

@@ -30,8 +30,6 @@ Eigen::MatrixXd FiniteMatrix(py::handle value, const std::string& what, long row
                              const std::vector<long>& columns);
 // A 1-D float array of length `size` (< 0: any), finite.
 Eigen::VectorXd FiniteVector(py::handle value, const std::string& what, long size);
-// A 1-D integer array (a list of ints or an integer NumPy array), each in [0, bound).
-std::vector<int> IndexVector(py::handle value, const std::string& what, long bound);
 
 // Raises ValueError (as pybind11's value_error) with `message`.
 [[noreturn]] void BadValue(const std::string& message);

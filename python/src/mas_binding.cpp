@@ -5,6 +5,8 @@
 #include <pybind11/stl.h>
 
 #include <algorithm>
+#include <limits>
+#include <optional>
 #include <set>
 
 #include "bindings.h"
@@ -18,6 +20,7 @@
 #include "gig/mas/state.h"
 #include "gig/mas/weight_function.h"
 #include "gig/slot.h"
+#include "link_indices.h"
 
 namespace gig::python {
 
@@ -118,19 +121,31 @@ double Lambda2(py::handle positions, py::handle links, py::handle weight) {
   return Lambda2Of(static_cast<int>(net.positions.rows()), net.links, net.weights);
 }
 
-py::dict WorstAttack(py::handle positions, py::handle links, int budget, py::handle targets,
+// ψ: an integer (not a bool) in [0, 2³¹).
+int ReadBudget(py::handle value) {
+  const std::optional<long long> budget = IntegerOf(value);
+  if (!budget || *budget < 0)
+    BadValue("budget: expected an integer ≥ 0, got " + ShortRepr(value));
+  if (*budget > std::numeric_limits<int>::max())
+    BadValue("budget: " + py::str(value).cast<std::string>() + " is out of range (at most " +
+             std::to_string(std::numeric_limits<int>::max()) + ")");
+  return static_cast<int>(*budget);
+}
+
+py::dict WorstAttack(py::handle positions, py::handle links, py::handle budget_value, py::handle targets,
                      const std::string& method, py::handle weight, py::handle protected_links) {
   const Network net = ReadNetwork(positions, links, weight);
   const auto m = static_cast<long>(net.links.size());
-  if (budget < 0) BadValue("budget: expected an integer ≥ 0, got " + std::to_string(budget));
+  const int budget = ReadBudget(budget_value);
+  // Link indices or a mask (a state's `protected` as gig hands it over).
   std::vector<bool> is_protected(m, false);
   if (!protected_links.is_none())
-    for (int k : IndexVector(protected_links, "protected", m)) is_protected[k] = true;
+    for (int k : LinkIndices(protected_links, "protected", m)) is_protected[k] = true;
   std::vector<int> candidates;
   if (targets.is_none()) {
     for (int k = 0; k < m; ++k) candidates.push_back(k);
   } else {
-    candidates = IndexVector(targets, "targets", m);
+    candidates = LinkIndices(targets, "targets", m);
     std::sort(candidates.begin(), candidates.end());
     if (std::adjacent_find(candidates.begin(), candidates.end()) != candidates.end())
       BadValue("targets: a link is listed twice");
@@ -178,8 +193,9 @@ py::dict WorstAttack(py::handle positions, py::handle links, int budget, py::han
 
 // The player's node in the composition: by name or by index.
 const PlayerNode& FindPlayer(const Composition& c, py::handle player) {
-  if (py::isinstance<py::int_>(player)) {
-    const long i = player.cast<long>();
+  if (IsBool(player)) BadValue("player: expected a name or an index, got " + ShortRepr(player));
+  if (const std::optional<long long> index = IntegerOf(player)) {
+    const long long i = *index;
     if (i < 0 || i >= static_cast<long>(c.players.size()))
       BadValue("player: expected an index in [0, " + std::to_string(c.players.size()) + ")");
     return c.players[i];

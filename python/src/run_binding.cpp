@@ -2,6 +2,7 @@
 #include <pybind11/stl.h>
 
 #include <csignal>
+#include <set>
 
 #include "bindings.h"
 #include "convert.h"
@@ -67,11 +68,29 @@ py::dict InfoDict(const PluginInfo& info) {
   return d;
 }
 
+// The kinds a plugin can be: the framework's and those of the plugins found
+// (a game family may add its own, e.g. the MAS game's "weight").
+std::set<std::string> KindsOf(const std::vector<PluginInfo>& infos) {
+  std::set<std::string> kinds = {kind::kGame,    kind::kPlayer,    kind::kFollower, kind::kSolver,
+                                 kind::kConcept, kind::kEvent,     kind::kGenerator, kind::kProvider};
+  for (const PluginInfo& info : infos) kinds.insert(info.kind);
+  return kinds;
+}
+
 py::list Plugins(const std::string& kind) {
   std::vector<PluginInfo> infos;
   {
     py::gil_scoped_release release;
-    infos = DiscoveredRegistry()->List(kind);
+    infos = DiscoveredRegistry()->List("");
+  }
+  if (!kind.empty()) {
+    const std::set<std::string> kinds = KindsOf(infos);
+    if (!kinds.count(kind)) {
+      std::string known;
+      for (const std::string& k : kinds) known += (known.empty() ? "" : ", ") + k;
+      throw ConfigError("kind", "no plugin kind '" + kind + "'; the kinds: " + known);
+    }
+    std::erase_if(infos, [&kind](const PluginInfo& info) { return info.kind != kind; });
   }
   py::list out;
   for (const PluginInfo& info : infos) out.append(InfoDict(info));

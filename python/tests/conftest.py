@@ -1,5 +1,6 @@
 """Shared fixtures: where the build tree and the sources are (set by ctest)."""
 
+import json
 import os
 import pathlib
 import subprocess
@@ -31,10 +32,15 @@ def run_cli(config, out, env_extra=None, *extra):
 
 
 @pytest.fixture(scope="session")
-def cli_case1(tmp_path_factory):
-    """run.json of `gig run case1.yaml`, as the CLI writes it."""
-    import json
+def cli_case1_text(tmp_path_factory):
+    """run.json of `gig run case1.yaml` as the CLI writes it (the text: run once a session)."""
     out = tmp_path_factory.mktemp("cli") / "case1"
     done = run_cli(CASE1, out)
     assert done.returncode == 0, done.stderr
-    return json.loads((out / "run.json").read_text())
+    return (out / "run.json").read_text()
+
+
+@pytest.fixture
+def cli_case1(cli_case1_text):
+    """run.json of `gig run case1.yaml`, a fresh dict for each test (a test may change it)."""
+    return json.loads(cli_case1_text)

@@ -70,6 +70,20 @@ class TowardsCentre:
         return {"move": self.step * towards / norm, "details": {"cuts": len(state["anticipated"])}}
 
 
+class Drifts:
+    """moves its robots a fixed step along y: every distance between them stays"""
+
+    parameters = {"step": 0.1}
+
+    def __init__(self, params, model):
+        self.step = params["step"]
+
+    def update(self, state):
+        move = np.zeros((len(state["controls"]), 2))
+        move[:, 1] = self.step
+        return {"move": move, "details": {"cuts": len(state["anticipated"])}}
+
+
 class NotAClassHolder:
     pass
 
@@ -84,3 +98,84 @@ class Chatty(ExactAttacker):
         answer = super().best_response(state)
         print("chatty cut", answer["cut"])
         return answer
+
+
+class MaskAttacker(ExactAttacker):
+    """ExactAttacker's cut, returned as a mask of the model's links; it hands
+    gig's own mask state["protected"] to worst_attack as it is"""
+
+    def best_response(self, state):
+        found = gig.mas.worst_attack(state["positions"], state["links"], state["budget"],
+                                     targets=state["candidates"], weight=state["weights"],
+                                     protected=state["protected"])
+        mask = np.zeros(len(state["links"]), dtype=bool)
+        mask[found["cut"]] = True
+        return mask
+
+
+class ReturnsBadCut:
+    """returns parameters["cut"] (or, when it is "nan", "huge" or "mask3",
+    NaN, 2**70 or a mask of three links) as its cut"""
+
+    parameters = {"cut": None}
+
+    def __init__(self, params, model):
+        special = {"nan": [float("nan")], "huge": [2 ** 70], "mask3": [True, False, True]}
+        self.cut = special.get(params["cut"], params["cut"]) if isinstance(params["cut"], str) else params["cut"]
+
+    def best_response(self, state):
+        return self.cut
+
+
+class BadDetails:
+    """cuts nothing, with details that are not JSON data (a NaN)"""
+
+    def __init__(self, params, model):
+        pass
+
+    def best_response(self, state):
+        return {"cut": [], "details": {"seen": 1, "gap": float("nan")}}
+
+
+class Both:
+    """has both a follower's and a player's method"""
+
+    def best_response(self, state):
+        return []
+
+    def update(self, state):
+        return np.zeros((len(state["controls"]), 2))
+
+
+class Interrupts:
+    """a player that is sent SIGINT while it works (Ctrl-C), then works on for
+    at most two seconds"""
+
+    def __init__(self, params, model):
+        pass
+
+    def update(self, state):
+        import signal
+        import time
+        signal.raise_signal(signal.SIGINT)
+        for _ in range(40):
+            time.sleep(0.05)
+        return np.zeros((len(state["controls"]), 2))
+
+
+class Sleeps:
+    """a player whose update says so on stdout and then never returns (it
+    gives up after parameters["seconds"])"""
+
+    parameters = {"seconds": 30.0}
+
+    def __init__(self, params, model):
+        self.seconds = params["seconds"]
+
+    def update(self, state):
+        import time
+        print("sleeping", flush=True)
+        end = time.monotonic() + self.seconds
+        while time.monotonic() < end:
+            time.sleep(0.05)
+        return np.zeros((len(state["controls"]), 2))

@@ -103,3 +103,19 @@ def test_bad_attack_arguments():
         gig.mas.worst_attack(TRIANGLE, LINKS, 1, targets=[5])
     with pytest.raises(ValueError, match="protected"):
         gig.mas.worst_attack(TRIANGLE, LINKS, 1, targets=[0], protected=[0])
+
+
+def test_an_unknown_plugin_kind_is_refused_with_the_kinds():
+    with pytest.raises(gig.ConfigError) as e:
+        gig.plugins("nonsense")
+    assert e.value.path == "kind"
+    assert "no plugin kind 'nonsense'" in str(e.value)
+    for kind in ("follower", "player", "solver", "weight"):
+        assert kind in str(e.value)
+    # A kind with plugins lists them; a kind of the framework with none found lists none.
+    assert gig.plugins("weight") and all(p["kind"] == "weight" for p in gig.plugins("weight"))
+
+
+def test_a_bool_is_not_a_player_index():
+    with pytest.raises(ValueError, match="player: expected a name or an index, got True"):
+        gig.mas.best_response(CASE1, True)

@@ -38,3 +38,17 @@ def test_installed_package_runs(tmp_path):
                           capture_output=True, text=True, env=env, cwd=tmp_path, timeout=240)
     assert done.returncode == 0, done.stderr
     assert done.stdout.strip() == "ok"
+    # The installed gig program runs a python: plugin that imports gig, with
+    # only the plugin's folder on PYTHONPATH: it finds the prefix's package.
+    env["PYTHONPATH"] = str(pathlib.Path(__file__).parent)
+    probe = tmp_path / "probe.py"
+    probe.write_text("import gig\nprint('gig from', gig.__file__, flush=True)\n"
+                     "from python_plugins import ExactAttacker\n")
+    (tmp_path / "probe.yaml").write_text(
+        (tmp_path / "py.yaml").read_text().replace("python:python_plugins.ExactAttacker", "python:probe.ExactAttacker"))
+    env["PYTHONPATH"] += os.pathsep + str(tmp_path)
+    done = subprocess.run([str(prefix / "bin" / "gig"), "run", str(tmp_path / "probe.yaml"), "-o", str(tmp_path / "out"),
+                           "-q", "--set", "game.schedule.max_steps=2"],
+                          capture_output=True, text=True, env=env, cwd=tmp_path, timeout=240)
+    assert done.returncode == 0, done.stderr
+    assert f"gig from {site}/gig/__init__.py" in done.stdout

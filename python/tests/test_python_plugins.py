@@ -2,6 +2,7 @@
 plugins from gig.run and from the gig program, checked like them."""
 
 import json
+import os
 
 import numpy as np
 import pytest
@@ -41,23 +42,24 @@ def test_python_attacker_reproduces_jamming_exact(cli_case1, tmp_path):
     assert run.steps[1].record["follower_details"]["method"] == EXACT
 
 
+# The gig program's PYTHONPATH: the tests' folder alone, as a user's would
+# be; gig's own package (imported by python_plugins) it must find itself.
+PLUGINS_ONLY = {"PYTHONPATH": os.path.dirname(os.path.abspath(__file__))}
+
+
 def test_the_gig_program_runs_a_python_attacker(cli_case1, tmp_path):
-    import os
     config = tmp_path / "case1_python.yaml"
     # Unquoted: a plain YAML scalar with a colon inside.
     config.write_text(case1_with(EXACT))
-    path = os.pathsep.join([os.environ["PYTHONPATH"], os.path.dirname(__file__)])
-    done = run_cli(config, tmp_path / "out", {"PYTHONPATH": path})
+    done = run_cli(config, tmp_path / "out", PLUGINS_ONLY)
     assert done.returncode == 0, done.stderr
     same_game(json.loads((tmp_path / "out" / "run.json").read_text()), cli_case1)
 
 
 def test_what_python_prints_in_the_gig_program_is_flushed(tmp_path):
-    import os
     config = tmp_path / "chatty.yaml"
     config.write_text(case1_with("python:python_plugins.Chatty"))
-    path = os.pathsep.join([os.environ["PYTHONPATH"], os.path.dirname(__file__)])
-    done = run_cli(config, tmp_path / "out", {"PYTHONPATH": path}, "--set", "game.schedule.max_steps=2")
+    done = run_cli(config, tmp_path / "out", PLUGINS_ONLY, "--set", "game.schedule.max_steps=2")
     assert done.returncode == 0, done.stderr
     assert done.stdout.count("chatty cut") >= 2
 
@@ -83,13 +85,21 @@ def test_cut_by_robot_ids_and_declared_parameters(tmp_path):
     assert abs(cut - step.follower_value) < 1e-12
 
 
-def test_python_player(tmp_path):
-    text = CASE1.read_text().replace("plugin: mas-operator\n      controls: [ugv]\n      period: 4\n      max_move: 0.2\n      formulation: paper",
-                                     "plugin: python:python_plugins.TowardsCentre\n      controls: [ugv]\n      period: 4\n      step: 0.05")
-    assert "TowardsCentre" in text
+P2 = "plugin: mas-operator\n      controls: [ugv]\n      period: 4\n      max_move: 0.2\n      formulation: paper"
+
+
+def case1_with_p2(tmp_path, player, **extra):
+    text = CASE1.read_text()
+    assert text.count(P2) == 1
     config = tmp_path / "player.yaml"
-    config.write_text(text)
-    run = gig.run(config, {"game.schedule.max_steps": 8})
+    config.write_text(text.replace(P2, "plugin: " + player + "\n      controls: [ugv]\n      period: 4"
+                                  + "".join(f"\n      {k}: {v}" for k, v in extra.items())))
+    return config
+
+
+def test_python_player(tmp_path):
+    run = gig.run(case1_with_p2(tmp_path, "python:python_plugins.Drifts", step=0.05),
+                  {"game.schedule.max_steps": 8})
     moves = [m for s in run.steps for m in s.moves if m["player"] == "P2"]
     assert moves
     for m in moves:
@@ -140,3 +150,49 @@ def test_a_cut_gig_refuses_is_a_run_error(tmp_path):
     with pytest.raises(gig.RunError) as e:
         gig.run(follower_error(tmp_path, "python:python_plugins.ProtectedCutter"))
     assert "not one of its candidates" in str(e.value)
+
+
+def test_a_mask_of_links_is_a_cut_and_gigs_own_masks_go_back_as_they_are(cli_case1, tmp_path):
+    config = tmp_path / "mask.yaml"
+    config.write_text(case1_with("python:python_plugins.MaskAttacker"))
+    same_game(gig.run(config).result, cli_case1)
+
+
+@pytest.mark.parametrize("cut, words", [
+    ("[True]", "a mask of 1 bools, but there are"),
+    ("[0, True]", "a bool is not a link index"),
+    ("mask3", "a mask of 3 bools, but there are"),
+    ("nan", "NaN is not a link index"),
+    ("[1.0]", "a float is not a link index"),
+    ("huge", "link index 1180591620717411303424 is out of range [0, "),
+    ("[-1]", "link index -1 is out of range"),
+    ("7", "expected a cut"),
+])
+def test_a_cut_that_is_not_link_indices_is_refused_clearly(tmp_path, cut, words):
+    with pytest.raises(gig.RunError) as e:
+        gig.run(follower_error(tmp_path, "python:python_plugins.ReturnsBadCut", cut=cut))
+    assert "python:python_plugins.ReturnsBadCut.best_response returned" in str(e.value)
+    assert words in str(e.value)
+
+
+def test_details_that_are_not_json_name_their_key(tmp_path):
+    with pytest.raises(gig.RunError) as e:
+        gig.run(follower_error(tmp_path, "python:python_plugins.BadDetails"))
+    assert "python:python_plugins.BadDetails.best_response returned details that are not JSON data" in str(e.value)
+    assert "details.gap" in str(e.value) and "finite" in str(e.value)
+
+
+def test_describe_a_python_class():
+    d = gig.describe("python:python_plugins.PairAttacker")
+    assert d["kind"] == "follower" and d["name"] == "python:python_plugins.PairAttacker"
+    assert d["summary"] == "cuts the first candidate, named by its robot ids"
+    keys = {p["key"]: p for p in d["parameters"]}
+    assert keys["shift"]["default"] == 0 and "budget" in keys
+    d = gig.describe("python:python_plugins.TowardsCentre")
+    assert d["kind"] == "player"
+    assert {"controls", "step"} <= {p["key"] for p in d["parameters"]}
+    with pytest.raises(gig.ConfigError, match="has both best_response .* and update"):
+        gig.describe("python:python_plugins.Both")
+    with pytest.raises(gig.ConfigError, match="is neither a follower"):
+        gig.describe("python:python_plugins.NotAClassHolder")
+
