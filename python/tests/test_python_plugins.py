@@ -196,3 +196,18 @@ def test_describe_a_python_class():
     with pytest.raises(gig.ConfigError, match="is neither a follower"):
         gig.describe("python:python_plugins.NotAClassHolder")
 
+
+def test_a_python_players_move_that_breaks_a_minimum_distance_is_refused(tmp_path):
+    """The game checks every move, whoever computed it: TowardsCentre brings
+    ugv.1 and ugv.3, which start at their minimum distance 1, closer."""
+    run = gig.run(case1_with_p2(tmp_path, "python:python_plugins.TowardsCentre", step=0.05),
+                  {"game.schedule.max_steps": 8})
+    moves = [m for s in run.steps for m in s.moves if m["player"] == "P2"]
+    assert moves
+    for m in moves:
+        assert m["status"] == "failed" and not m["move"]
+        assert "minimum distance" in m["solver_message"]
+    # So the UGVs, which P2 alone moves, never leave their start.
+    ugvs = [k for k, r in enumerate(run.robots) if r.startswith("ugv.")]
+    for step in run.steps:
+        assert np.array_equal(step.positions[ugvs], run.steps[0].positions[ugvs])
