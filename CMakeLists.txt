@@ -77,3 +77,11 @@ add_subdirectory(fuzz)
 if(GIG_BUILD_BENCH)
   add_subdirectory(bench)
 endif()
+
+# gig_runtime (make run): the gig program and every plugin, with what they
+# link; not the tests, benchmarks or the Python module. The plugins are the
+# ones gig_add_plugin recorded (the tests' own plugins take themselves off the
+# list), so a plugin added later is in it without being named here.
+get_property(gig_runtime_plugins GLOBAL PROPERTY GIG_PLUGIN_TARGETS)
+add_custom_target(gig_runtime)
+add_dependencies(gig_runtime gig ${gig_runtime_plugins})

@@ -1,6 +1,6 @@
 # The two commands of the README, and the steps they share.
-#   make run    install what is missing, build (Release), run the paper's case 1
-#   make test   install what is missing, build (Release), run the test suite
+#   make run    install what gig needs, build gig and its plugins (Release), run the paper's case 1
+#   make test   install what the tests need too, build everything (Release), run the test suite
 # and, for reliability (docs/reliability.md):
 #   make test-sanitize  the whole suite built with ASan and UBSan, in build-asan
 #   make test-tsan      the native numerics lock test under ThreadSanitizer, in build-tsan
@@ -9,16 +9,24 @@ BUILD ?= build
 JOBS ?= 2
 OUT ?= out/case1
 
-.PHONY: run test deps build bench clean test-sanitize test-tsan fuzz
+.PHONY: run test deps deps-run build bench clean test-sanitize test-tsan fuzz
 
-run: build
+# Only what the run needs: gig_runtime is the gig program and every plugin
+# (with what they link), not the tests, benchmarks or the Python module.
+run: deps-run
+	cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release
+	cmake --build $(BUILD) -j $(JOBS) --target gig_runtime
 	$(BUILD)/bin/gig run -o $(OUT)
 
 test: build
 	ctest --test-dir $(BUILD) --output-on-failure -j $(JOBS)
 
+# The packages of make run, and those and the tests' (Chromium, pytest, ...).
+deps-run:
+	bash .ci/install-deps run
+
 deps:
-	bash .ci/install-deps
+	bash .ci/install-deps test
 
 build: deps
 	cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release
