@@ -170,7 +170,7 @@ void RequireMemory(const MemoryPlan& plan, const std::string& key, int line,
                     "this run would need about " + FormatBytes(total) + " of memory (" + parts +
                         "), more than the limit of " + FormatBytes(limit.bytes) + " (" +
                         limit.source +
-                        "): make the network smaller or sparser, or raise the limit with "
+                        "): make the model smaller, or raise the limit with "
                         "--max-memory SIZE (or GIG_MAX_MEMORY) if the estimate is too high "
                         "(docs/reliability.md, \"Memory\")",
                     line, file);

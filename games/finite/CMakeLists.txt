@@ -7,7 +7,7 @@ add_library(gig_finite SHARED
   src/normal_form.cpp src/game_generators.cpp src/textbook_games.cpp
   src/mixed_profile.cpp src/polytope_vertices.cpp src/best_response_polytope.cpp
   src/equilibrium_enumeration.cpp src/lemke_howson.cpp src/lp_polish.cpp src/stackelberg_commitment.cpp
-  src/security_game.cpp src/learning_dynamics.cpp
+  src/security_game.cpp src/learning_dynamics.cpp src/memory_plan.cpp
   # The game as composed from YAML (its state, moves and replies are public,
   # so that out-of-tree plugins of the family can use them).
   src/finite_game.cpp src/finite_model_reader.cpp src/best_reply.cpp)

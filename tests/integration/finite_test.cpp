@@ -460,6 +460,12 @@ TEST(FiniteBadInput, IsExitTwoWithTheKeyPathAndNothingWritten) {
        "numbers must be finite"},
       {"overflowing payoff", "[[2, 4], [1, 3]]", "[[2, 1e999], [1, 3]]", "model.payoffs.row[0][1]",
        7, "numbers must be finite"},
+      {"payoff beyond 1e150", "[[2, 4], [1, 3]]", "[[2, 4], [-1e308, 3]]", "model.payoffs.row[1][0]",
+       7, "expected a payoff within ±1e150 (larger ones could overflow the arithmetic: rescale the "
+          "game), got -1e+308"},
+      {"payoffs differing by less than 1e-150", "col: [[1, 0], [0, 1]]",
+       "col: [[1e-200, 0], [0, 1e-200]]", "model.payoffs.col", 8,
+       "the payoffs of 'col' differ by at most 1e-200, less than 1e-150"},
       {"unknown textbook", kTable, "  textbook: matching-penny\n", "model.textbook", 3, "did you mean 'matching-pennies'?"},
       {"unknown player's table", "col: [[1, 0]", "cl: [[1, 0]", "model.payoffs.cl", 8,
        "no player 'cl' (players: row, col)"},
@@ -586,6 +592,9 @@ TEST(FiniteBadInput, SecurityGameKeys) {
       {"non-finite payoff", "    targets: [{name: a, defender_covered: .inf, defender_uncovered: 0, "
        "attacker_covered: 0, attacker_uncovered: 0}]\n", "", "model.security.targets[0].defender_covered", 4,
        "numbers must be finite"},
+      {"payoff beyond 1e150", "    targets: [{name: a, defender_covered: 1, defender_uncovered: 0, "
+       "attacker_covered: 0, attacker_uncovered: 2e150}]\n", "",
+       "model.security.targets[0].attacker_uncovered", 4, "1e+150"},
       {"too many allocations", "    resources: 10\n    targets: [" + [&] {
          std::string list;
          for (int i = 0; i < 22; ++i)

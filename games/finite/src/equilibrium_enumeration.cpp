@@ -10,11 +10,26 @@
 namespace gig::finite {
 namespace {
 
-// The labels of a vertex as a bit set (m + n ≤ 64 is checked by the caller).
-std::uint64_t LabelBits(const PolytopeVertex& v) {
-  std::uint64_t bits = 0;
-  for (int r : v.tight) bits |= std::uint64_t{1} << r;
+// A set of labels 0..count−1 as bits, 64 to a word: any number of actions.
+using LabelSet = std::vector<std::uint64_t>;
+
+LabelSet Labels(const std::vector<int>& labels, int count) {
+  LabelSet bits((count + 63) / 64, 0);
+  for (int r : labels) bits[r / 64] |= std::uint64_t{1} << (r % 64);
   return bits;
+}
+
+std::vector<int> Range(int first, int end) {
+  std::vector<int> r;
+  for (int k = first; k < end; ++k) r.push_back(k);
+  return r;
+}
+
+// x ∪ y is every label.
+bool CoversAll(const LabelSet& x, const LabelSet& y, const LabelSet& all) {
+  for (std::size_t w = 0; w < all.size(); ++w)
+    if ((x[w] | y[w]) != all[w]) return false;
+  return true;
 }
 
 }  // namespace
@@ -24,23 +39,22 @@ std::vector<BimatrixEquilibrium> EnumerateExtremeEquilibria(const Eigen::MatrixX
                                                             const VertexOptions& options) {
   const BestResponsePolytopes polytopes = MakeBestResponsePolytopes(a, b);
   const int m = static_cast<int>(a.rows()), n = static_cast<int>(a.cols());
-  if (m + n > 64) throw Error("equilibrium enumeration: more than 64 actions in all");
   const std::vector<PolytopeVertex> p = EnumerateVertices(polytopes.p_matrix, polytopes.p_rhs, options);
   const std::vector<PolytopeVertex> q = EnumerateVertices(polytopes.q_matrix, polytopes.q_rhs, options);
-  const std::uint64_t all = (m + n == 64) ? ~std::uint64_t{0} : (std::uint64_t{1} << (m + n)) - 1;
+  const LabelSet all = Labels(Range(0, m + n), m + n);
   // The zero vertex of P carries exactly the labels 0..m−1 and that of Q
   // exactly m..m+n−1: excluding them by label set excludes (0, 0) only.
-  const std::uint64_t p_zero = (std::uint64_t{1} << m) - 1, q_zero = all & ~p_zero;
-  std::vector<std::uint64_t> q_bits;
-  for (const PolytopeVertex& v : q) q_bits.push_back(LabelBits(v));
+  const LabelSet p_zero = Labels(Range(0, m), m + n), q_zero = Labels(Range(m, m + n), m + n);
+  std::vector<LabelSet> q_bits;
+  for (const PolytopeVertex& v : q) q_bits.push_back(Labels(v.tight, m + n));
 
   std::vector<BimatrixEquilibrium> equilibria;
   for (const PolytopeVertex& x : p) {
     ThrowIfStopRequested();
-    const std::uint64_t x_bits = LabelBits(x);
+    const LabelSet x_bits = Labels(x.tight, m + n);
     if (x_bits == p_zero) continue;
     for (std::size_t k = 0; k < q.size(); ++k) {
-      if ((x_bits | q_bits[k]) != all || q_bits[k] == q_zero) continue;
+      if (!CoversAll(x_bits, q_bits[k], all) || q_bits[k] == q_zero) continue;
       BimatrixEquilibrium e;
       e.row = ToProbabilities(x.point);
       e.column = ToProbabilities(q[k].point);

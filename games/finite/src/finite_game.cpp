@@ -1,7 +1,11 @@
 #include "gig/finite/finite_game.h"
 
 #include <algorithm>
+#include <cmath>
+#include <string_view>
 
+#include "gig/finite/memory_plan.h"
+#include "gig/fnv1a.h"
 #include "gig/text.h"
 
 namespace gig::finite {
@@ -101,6 +105,20 @@ Json FiniteGame::DescribeModel() const {
   Json players = Json::array();
   for (std::size_t p = 0; p < named_.players.size(); ++p)
     players.push_back(Json{{"name", named_.players[p]}, {"actions", named_.actions[p]}});
+  const std::size_t entries = named_.players.size() * named_.game.num_profiles();
+  if (entries > kMaxRecordedPayoffs) {
+    // A table of millions of payoffs would make run.json hundreds of MB (and
+    // its JSON several times that in memory); the config rebuilds it.
+    Json digests = Json::object();
+    for (std::size_t p = 0; p < named_.players.size(); ++p) {
+      const std::vector<double>& t = named_.game.payoff_table(static_cast<int>(p));
+      digests[named_.players[p]] = Fnv1a64Hex(
+          std::string_view(reinterpret_cast<const char*>(t.data()), t.size() * sizeof(double)));
+    }
+    return Json{{"players", players},
+                {"payoff_tables",
+                 {{"entries", entries}, {"fnv1a64", digests}, {"source", "config." + named_.source}}}};
+  }
   Json payoffs = Json::object();
   for (std::size_t p = 0; p < named_.players.size(); ++p)
     payoffs[named_.players[p]] = named_.game.payoff_table(static_cast<int>(p));
@@ -118,7 +136,10 @@ std::vector<std::pair<std::string, double>> FiniteGame::Columns(const State& sta
 }
 
 double FiniteGame::Value(const State& state) const {
-  return NashConv(named_.game, AsFinite(state, "finite").profile());
+  const double value = NashConv(named_.game, AsFinite(state, "finite").profile());
+  // Bounded payoffs (normal_form.h) keep it finite; a run never converges on an infinite one.
+  if (!std::isfinite(value)) throw Error("finite: NashConv is not a finite number");
+  return value;
 }
 
 std::vector<std::string> FiniteGame::UncontrolledNotes(

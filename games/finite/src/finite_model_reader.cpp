@@ -5,6 +5,7 @@
 #include <set>
 
 #include "gig/finite/game_generators.h"
+#include "gig/finite/memory_plan.h"
 #include "gig/finite/security_game.h"
 #include "gig/finite/textbook_games.h"
 #include "gig/text.h"
@@ -55,6 +56,12 @@ void ReadNested(const YAML::Node& node, const std::vector<std::vector<std::strin
                     "expected " + std::to_string(count) + " payoffs, " + what + ", got " +
                         std::to_string(numbers.size()),
                     source);
+    for (std::size_t i = 0; i < numbers.size(); ++i)
+      if (std::abs(numbers[i]) > kMaxPayoff)
+        throw ErrorAt(JoinPath(path, static_cast<int>(i)), node[i],
+                      "expected a payoff within ±1e150 (larger ones could overflow the "
+                      "arithmetic: rescale the game), got " + detail::ShortestDouble(numbers[i]),
+                      source);
     out.insert(out.end(), numbers.begin(), numbers.end());
     return;
   }
@@ -122,6 +129,10 @@ void ReadGiven(const Params& p, NamedGame& g) {
       throw ErrorAt(path, payoffs, "missing the table of player '" + player + "'", p.source());
     tables.emplace_back();
     ReadNested(table, g.actions, g.players, 0, JoinPath(path, player), p.source(), tables.back());
+    const auto [lo, hi] = std::minmax_element(tables.back().begin(), tables.back().end());
+    if (const std::string problem = PayoffRangeProblem(*lo, *hi); !problem.empty())
+      throw ErrorAt(JoinPath(path, player), table, "the payoffs of '" + player + "' " + problem,
+                    p.source());
   }
   g.game = NormalFormGame(counts, std::move(tables));
 }
@@ -164,6 +175,10 @@ void ReadGenerated(const Params& p, NamedGame& g) {
   } catch (const Error& e) {
     throw gen.Error("actions", e.what());
   }
+  // Refused before the tables are drawn when they could not be held.
+  MemoryPlan plan = TableMemory(counts);
+  plan.push_back({ResidentBytes(), "already held by gig and its plugins"});
+  RequireMemory(plan, JoinPath(path, "actions"), LineOf(gen.Raw("actions")), p.source().file);
   if (kind == "random") {
     g.game = RandomIntegerGame(counts, low, high, seed);
   } else if (kind == "zero-sum") {
@@ -206,13 +221,21 @@ Schema SecuritySchema() {
   auto target = std::make_shared<Schema>();
   target->String("name", "the target's name (the attacker's action)").Required().AsName();
   target->Double("defender_covered", "the defender's payoff when this target is attacked and covered")
-      .Required();
+      .Required()
+      .Min(-kMaxPayoff)
+      .Max(kMaxPayoff);
   target->Double("defender_uncovered", "the defender's payoff when it is attacked uncovered")
-      .Required();
+      .Required()
+      .Min(-kMaxPayoff)
+      .Max(kMaxPayoff);
   target->Double("attacker_covered", "the attacker's payoff when it attacks this target covered")
-      .Required();
+      .Required()
+      .Min(-kMaxPayoff)
+      .Max(kMaxPayoff);
   target->Double("attacker_uncovered", "the attacker's payoff when it attacks it uncovered")
-      .Required();
+      .Required()
+      .Min(-kMaxPayoff)
+      .Max(kMaxPayoff);
   Schema security;
   security.Int("resources", "the defender's identical resources, each covering one target")
       .Default(1)
@@ -248,9 +271,13 @@ void ReadSecurity(const Params& p, NamedGame& g) {
   std::vector<std::vector<int>> sets;
   try {
     sets = DefenderAllocations(game);
-    g.game = SecurityNormalForm(game);
   } catch (const Error& e) {
     throw sec.Error("resources", e.what());
+  }
+  try {
+    g.game = SecurityNormalForm(game);
+  } catch (const Error& e) {  // payoffs the normal form refuses (normal_form.h)
+    throw sec.Error("targets", e.what());
   }
   std::vector<std::string> allocations;
   std::set<std::string> seen;
@@ -349,6 +376,7 @@ NamedGame ReadFiniteModel(const Params& p) {
   if (given[0] != "players" && p.Has("payoffs"))
     throw p.Error("payoffs", "payoffs belong with players, not with " + given[0]);
   NamedGame g{NormalFormGame({1}, {{0.0}}), {}, {}, {}};
+  g.source = JoinPath(p.path(), given[0] == "players" ? "payoffs" : given[0]);
   if (given[0] == "players") ReadGiven(p, g);
   else if (given[0] == "generate") ReadGenerated(p, g);
   else if (given[0] == "security") ReadSecurity(p, g);

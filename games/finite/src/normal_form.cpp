@@ -1,12 +1,30 @@
 #include "gig/finite/normal_form.h"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 #include <utility>
 
 #include "gig/error.h"
+#include "gig/params.h"
 
 namespace gig::finite {
+
+std::string PayoffProblem(double v) {
+  if (!std::isfinite(v)) return "is not a finite number";
+  if (std::abs(v) > kMaxPayoff)
+    return "is " + detail::ShortestDouble(v) + ", beyond ±1e150 (larger payoffs could overflow "
+           "the arithmetic: rescale them)";
+  return "";
+}
+
+std::string PayoffRangeProblem(double lo, double hi) {
+  const double range = hi - lo;
+  if (range > 0.0 && range < kMinPayoffRange)
+    return "differ by at most " + detail::ShortestDouble(range) +
+           ", less than 1e-150 (so small a difference would be lost to rounding: rescale them)";
+  return "";
+}
 
 std::size_t CountProfiles(const std::vector<int>& action_counts) {
   if (action_counts.empty()) throw Error("normal-form game: at least one player is needed");
@@ -38,9 +56,12 @@ NormalFormGame::NormalFormGame(std::vector<int> action_counts,
                   std::to_string(payoffs_[p].size()) + " entries, expected " +
                   std::to_string(num_profiles_));
     for (std::size_t k = 0; k < num_profiles_; ++k)
-      if (!std::isfinite(payoffs_[p][k]))
-        throw Error("normal-form game: player " + std::to_string(p) +
-                    "'s payoff at profile " + std::to_string(k) + " is not a finite number");
+      if (const std::string problem = PayoffProblem(payoffs_[p][k]); !problem.empty())
+        throw Error("normal-form game: player " + std::to_string(p) + "'s payoff at profile " +
+                    std::to_string(k) + " " + problem);
+    const auto [lo, hi] = std::minmax_element(payoffs_[p].begin(), payoffs_[p].end());
+    if (const std::string problem = PayoffRangeProblem(*lo, *hi); !problem.empty())
+      throw Error("normal-form game: player " + std::to_string(p) + "'s payoffs " + problem);
   }
 }
 
@@ -51,8 +72,17 @@ void ValidateBimatrix(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b, const 
     throw Error(std::string(what) + ": A is " + std::to_string(a.rows()) + "×" +
                 std::to_string(a.cols()) + " but B is " + std::to_string(b.rows()) + "×" +
                 std::to_string(b.cols()));
-  if (!a.allFinite() || !b.allFinite())
-    throw Error(std::string(what) + ": a payoff is not a finite number");
+  for (const Eigen::MatrixXd* m : {&a, &b}) {
+    const char* player = m == &a ? "the row player's" : "the column player's";
+    for (Eigen::Index j = 0; j < m->cols(); ++j)
+      for (Eigen::Index i = 0; i < m->rows(); ++i)
+        if (const std::string problem = PayoffProblem((*m)(i, j)); !problem.empty())
+          throw Error(std::string(what) + ": " + player + " payoff at (" + std::to_string(i) +
+                      ", " + std::to_string(j) + ") " + problem);
+    if (const std::string problem = PayoffRangeProblem(m->minCoeff(), m->maxCoeff());
+        !problem.empty())
+      throw Error(std::string(what) + ": " + player + " payoffs " + problem);
+  }
 }
 
 NormalFormGame NormalFormGame::Bimatrix(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) {

@@ -145,5 +145,16 @@ TEST(FiniteLrsnashTest, StructuredDegenerateGamesEqualLrsnash) {
   EXPECT_EQ(ExpectEqualsLrsnash(rps, -rps).equilibria, 1);
 }
 
+// More than 64 actions in all (labels are no longer one 64-bit word): 2 × 70
+// and 1 × 66 games, payoffs from [0, 4] (degenerate), equal lrsnash's.
+TEST(FiniteLrsnashTest, MoreThanSixtyFourActionsEqualLrsnash) {
+  ASSERT_FALSE(LrsnashPath().empty()) << "lrsnash not found: apt-get install lrslib";
+  for (const auto& [m, n] : std::vector<std::pair<int, int>>{{2, 70}, {1, 66}}) {
+    SCOPED_TRACE(std::to_string(m) + "×" + std::to_string(n));
+    const NormalFormGame game = RandomIntegerGame({m, n}, 0, 4, 5);
+    EXPECT_GT(ExpectEqualsLrsnash(game.RowPayoffs(), game.ColumnPayoffs()).equilibria, 0);
+  }
+}
+
 }  // namespace
 }  // namespace gig::finite

@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <limits>
+#include <string>
 
 #include "gig/error.h"
 #include "gig/finite/game_generators.h"
@@ -50,6 +51,35 @@ TEST(FiniteNormalFormTest, RejectsBadShapesAndNonFiniteNumbers) {
   EXPECT_THROW(NormalFormGame::Bimatrix(a, b), Error);
   const NormalFormGame three = RandomIntegerGame({2, 2, 2}, 0, 1, 3);
   EXPECT_THROW(three.RowPayoffs(), Error);
+}
+
+// Payoffs beyond ±1e150, or a player's payoffs that differ by less than
+// 1e-150, are refused by the game and by every bimatrix algorithm's check;
+// the bounds themselves and equal payoffs of any size are accepted.
+TEST(FiniteNormalFormTest, RejectsPayoffsBeyondTheArithmeticsRange) {
+  const auto message = [](const auto& make) {
+    try {
+      make();
+    } catch (const Error& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_NE(message([] { NormalFormGame({2}, {{1, -1e308}}); }).find("beyond ±1e150"),
+            std::string::npos);
+  EXPECT_NE(message([] { NormalFormGame({2}, {{1e-200, 2e-200}}); }).find("less than 1e-150"),
+            std::string::npos);
+  EXPECT_NO_THROW(NormalFormGame({2}, {{1e150, -1e150}}));
+  EXPECT_NO_THROW(NormalFormGame({2}, {{1e-150, 0}}));
+  EXPECT_NO_THROW(NormalFormGame({2}, {{1e-300, 1e-300}}));
+  Eigen::MatrixXd a = Eigen::MatrixXd::Zero(2, 2), b = Eigen::MatrixXd::Zero(2, 2);
+  b(1, 0) = 2e150;
+  EXPECT_NE(message([&] { ValidateBimatrix(a, b, "test"); })
+                .find("test: the column player's payoff at (1, 0) is 2e+150, beyond ±1e150"),
+            std::string::npos);
+  b(1, 0) = 1e-151;
+  EXPECT_NE(message([&] { ValidateBimatrix(a, b, "test"); }).find("less than 1e-150"),
+            std::string::npos);
 }
 
 // The C++ standard fixes std::mt19937_64's 10000th output (N4861

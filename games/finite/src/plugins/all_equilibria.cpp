@@ -2,6 +2,7 @@
 
 #include "equilibrium_step.h"
 #include "gig/finite/equilibrium_enumeration.h"
+#include "gig/finite/memory_plan.h"
 #include "gig/finite/polytope_vertices.h"
 
 namespace gig::finite {
@@ -40,6 +41,7 @@ std::unique_ptr<PluginObject> AllEquilibria::Create(const CreateContext& ctx) {
                 " game is too large to enumerate (" + std::to_string(subsets) +
                 " constraint subsets per polytope, at most " +
                 std::to_string(VertexOptions{}.max_subsets) + ")");
+  RequireConceptMemory(ctx, EnumerationMemory(m, n));
   return std::make_unique<AllEquilibria>(std::static_pointer_cast<const FiniteGame>(ctx.game));
 }
 

@@ -1,5 +1,8 @@
 #include "equilibrium_step.h"
 
+#include "gig/finite/best_reply.h"
+#include "gig/text.h"
+
 namespace gig::finite {
 
 Json EquilibriumJson(const NamedGame& g, const BimatrixEquilibrium& e) {
@@ -55,8 +58,19 @@ RunOutcome EquilibriumStep(const FiniteGame& game, const char* plugin,
   events.Apply(1, EventPhase::kAfterUpdates, state);
   outcome.steps = 1;
   observer.OnStep(1, state, moves);
-  outcome.converged = game.Value(state) <= 1e-9;
+  // An equilibrium to 1e-9 of the payoffs' scale (best_reply.h), whatever that scale.
+  double scale = 0.0;
+  for (int p = 0; p < g.game.num_players(); ++p) scale += PayoffRange(g.game, p);
+  outcome.converged = game.Value(state) <= kTieTolerance * scale;
   return outcome;
+}
+
+void RequireConceptMemory(const CreateContext& ctx, MemoryPlan work) {
+  // The game's tables are built by now: resident.
+  MemoryPlan plan{{ResidentBytes(), "already held by gig, its plugins and the payoff tables"}};
+  for (MemoryItem& item : work) plan.push_back(std::move(item));
+  RequireMemory(plan, JoinPath(ctx.params.path(), "concept"), LineOf(ctx.params.node()["concept"]),
+                ctx.params.source().file);
 }
 
 }  // namespace gig::finite

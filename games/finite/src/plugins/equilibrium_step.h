@@ -13,6 +13,8 @@
 #include "gig/concept.h"
 #include "gig/finite/equilibrium_enumeration.h"
 #include "gig/finite/finite_game.h"
+#include "gig/memory_estimate.h"
+#include "gig/plugin.h"
 
 namespace gig::finite {
 
@@ -31,10 +33,17 @@ Json EquilibriumJson(const NamedGame& g, const BimatrixEquilibrium& e);
 // player moved to its strategy in finding.chosen, the events after step 1
 // applied and step 1 recorded. Throws gig::Error naming `plugin` when a
 // player does not control exactly one game player (use finite-player). The
-// run converges when the state is then an equilibrium (NashConv ≤ 1e-9).
+// run converges when the state is then an equilibrium (NashConv ≤ 1e-9 of
+// the sum of the players' payoff ranges, best_reply.h).
 RunOutcome EquilibriumStep(const FiniteGame& game, const char* plugin,
                            std::vector<PlayerNode>& players, State& state,
                            const EventSchedule& events, RunObserver& observer,
                            const std::function<EquilibriumFinding()>& find);
+
+// Throws ConfigError at `game.concept` (the concept's section `ctx`) when
+// what the process holds (the game's tables included) and `work` (the
+// concept's working set, gig/finite/memory_plan.h) exceed the memory limit.
+// The engine's own check at composition does not count concepts.
+void RequireConceptMemory(const CreateContext& ctx, MemoryPlan work);
 
 }  // namespace gig::finite

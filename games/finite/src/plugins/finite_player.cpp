@@ -1,7 +1,10 @@
 #include "finite_player.h"
 
+#include <algorithm>
+
 #include "gig/finite/best_reply.h"
 #include "gig/finite/finite_reply.h"
+#include "gig/finite/memory_plan.h"
 #include "gig/finite/mixed_profile.h"
 #include "gig/finite/stackelberg_commitment.h"
 #include "gig/text.h"
@@ -10,6 +13,15 @@ namespace gig::finite {
 
 std::vector<std::string> FinitePlayer::Controls() const {
   return {game_->named().players[player_]};
+}
+
+MemoryPlan FinitePlayer::PlannedMemory() const {
+  if (!leads_) return {};
+  const NormalFormGame& game = game_->game();
+  int follower_actions = 1;
+  for (int p = 0; p < game.num_players(); ++p)
+    if (p != player_) follower_actions = std::max(follower_actions, game.num_actions(p));
+  return CommitmentMemory(game.num_actions(player_), follower_actions);
 }
 
 std::shared_ptr<const Move> FinitePlayer::MoveTo(const FiniteState& state,
@@ -146,8 +158,9 @@ std::unique_ptr<PluginObject> FinitePlayer::Create(const CreateContext& ctx) {
       throw ctx.params.Error("favour", "a player breaks its ties in another player's favour");
   }
   game.NoteController(player, ctx.params.path());
+  const bool leads = ctx.params.node()["anticipates"].IsMap();
   return std::make_unique<FinitePlayer>(std::static_pointer_cast<const FiniteGame>(ctx.game),
-                                        player, favour);
+                                        player, favour, leads);
 }
 
 }  // namespace gig::finite

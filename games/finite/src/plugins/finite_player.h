@@ -24,20 +24,24 @@
 #include <memory>
 
 #include "gig/finite/finite_game.h"
+#include "gig/memory_estimate.h"
 #include "gig/player.h"
 
 namespace gig::finite {
 
-class FinitePlayer : public Player, public StateControl {
+class FinitePlayer : public Player, public StateControl, public MemoryEstimate {
  public:
-  FinitePlayer(std::shared_ptr<const FiniteGame> game, int player, int favour)
-      : game_(std::move(game)), player_(player), favour_(favour) {}
+  FinitePlayer(std::shared_ptr<const FiniteGame> game, int player, int favour, bool leads = false)
+      : game_(std::move(game)), player_(player), favour_(favour), leads_(leads) {}
   Response BestResponse(const State& state,
                         const std::vector<std::shared_ptr<const Action>>& anticipated,
                         Solver& solver) override;
   // Conic (its commitment LPs); a follower's finite action set only.
   PlayerProperties Properties() const override { return {}; }
   std::vector<std::string> Controls() const override;
+  // As a leader (its section anticipates a follower): one commitment LP
+  // against the largest other player, while it is solved.
+  MemoryPlan PlannedMemory() const override;
 
   static Schema ParamSchema();
   static std::unique_ptr<PluginObject> Create(const CreateContext& ctx);
@@ -50,6 +54,7 @@ class FinitePlayer : public Player, public StateControl {
   std::shared_ptr<const FiniteGame> game_;
   int player_;
   int favour_;  // −1: ties go to the lowest index
+  bool leads_;  // it anticipates a follower: it solves commitment LPs
 };
 
 }  // namespace gig::finite

@@ -4,6 +4,7 @@
 
 #include "equilibrium_step.h"
 #include "gig/finite/lemke_howson.h"
+#include "gig/finite/memory_plan.h"
 #include "gig/text.h"
 
 namespace gig::finite {
@@ -97,6 +98,7 @@ std::unique_ptr<PluginObject> LemkeHowsonConcept::Create(const CreateContext& ct
   }
   if (chosen.empty())
     for (int k = 0; k < labels; ++k) chosen.push_back(k);
+  RequireConceptMemory(ctx, LemkeHowsonMemory(g.game.num_actions(0), g.game.num_actions(1)));
   return std::make_unique<LemkeHowsonConcept>(
       std::static_pointer_cast<const FiniteGame>(ctx.game), std::move(chosen));
 }

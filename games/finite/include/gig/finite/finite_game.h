@@ -27,6 +27,9 @@ struct NamedGame {
   std::vector<std::string> players;
   std::vector<std::vector<std::string>> actions;  // per player
   MixedProfile start;                             // the initial profile
+  // The config key the tables come from, e.g. "model.generate" (run.json's
+  // model names it when the tables are too large to record).
+  std::string source = "model";
 
   int PlayerIndex(const std::string& name) const;  // −1: none
   std::string PlayerList() const;                  // "row, col"
@@ -85,6 +88,10 @@ class FiniteGame : public Game, public ControlNotes {
   }
   std::unique_ptr<State> InitialState() const override;
   Json Describe(const State& state) const override;
+  // The players, their actions and the payoff tables (flat, player 0's
+  // action most significant); above kMaxRecordedPayoffs payoffs in all
+  // (gig/finite/memory_plan.h), instead of the tables their digest and the
+  // config key they come from (docs/finite.md).
   Json DescribeModel() const override;
   std::vector<std::pair<std::string, double>> Columns(const State& state) const override;
   std::string ValueName() const override { return "nash_conv"; }

@@ -6,6 +6,7 @@
 
 #include <Eigen/Dense>
 #include <cstddef>
+#include <string>
 #include <vector>
 
 namespace gig::finite {
@@ -13,6 +14,20 @@ namespace gig::finite {
 // Largest number of pure profiles a game may have (the payoff tables are
 // dense: N doubles per profile). Larger games are refused, not truncated.
 inline constexpr std::size_t kMaxProfiles = std::size_t{1} << 24;
+
+// Payoffs are at most kMaxPayoff in magnitude, and a player's payoffs that
+// are not all equal differ somewhere by at least kMinPayoffRange: then every
+// sum, difference and expectation the algorithms form stays far inside the
+// normal range of doubles (1e-308 .. 1e308), and every tolerance, relative
+// to the payoffs' scale, means the same at every scale in between.
+inline constexpr double kMaxPayoff = 1e150;
+inline constexpr double kMinPayoffRange = 1e-150;
+
+// Why payoff v cannot be used ("" when it can): not finite, or beyond ±kMaxPayoff.
+std::string PayoffProblem(double v);
+// Why a player's payoffs from lo to hi cannot be used ("" when they can):
+// they differ, but by less than kMinPayoffRange.
+std::string PayoffRangeProblem(double lo, double hi);
 
 // The number of pure profiles of a game with these action counts; throws
 // gig::Error unless there is a player, every count is ≥ 1 and the product is
@@ -24,7 +39,7 @@ class NormalFormGame {
   // payoffs[p][k]: player p's payoff at the profile of flat index k. Throws
   // gig::Error unless there is at least one player, every action count is
   // ≥ 1, the profiles number at most kMaxProfiles, every table has one entry
-  // per profile and every payoff is finite.
+  // per profile and every payoff is usable (PayoffProblem, PayoffRangeProblem).
   NormalFormGame(std::vector<int> action_counts, std::vector<std::vector<double>> payoffs);
 
   // The two-player game where the row player gets a(i, j) and the column
@@ -60,7 +75,8 @@ class NormalFormGame {
 };
 
 // Throws gig::Error naming `what` unless a and b are nonempty, of one shape,
-// with finite entries: the checks every bimatrix algorithm starts with.
+// with usable entries (as NormalFormGame): the checks every bimatrix
+// algorithm starts with.
 void ValidateBimatrix(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b, const char* what);
 
 }  // namespace gig::finite

@@ -1,0 +1,87 @@
+#include "gig/finite/memory_plan.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <limits>
+#include <string>
+
+#include "gig/finite/polytope_vertices.h"
+
+namespace gig::finite {
+namespace {
+
+constexpr double kDouble = 8.0;
+// A sparse LP coefficient as a triplet (row, column, value).
+constexpr double kTriplet = 16.0;
+// One recorded probability as JSON: a map node keyed by the action's name.
+constexpr double kJsonEntry = 120.0;
+// A vertex's bookkeeping beyond its coordinates and labels: the vector
+// headers, the node of the set of tight sets, allocation overhead.
+constexpr double kVertexOverhead = 200.0;
+
+std::string Count(double x) {
+  char out[32];
+  std::snprintf(out, sizeof out, x < 1e7 ? "%.0f" : "%.3g", x);
+  return out;
+}
+
+std::string Shape(int m, int n) { return Count(m) + "×" + Count(n); }
+
+double Saturated(std::size_t x) {
+  return x == std::numeric_limits<std::size_t>::max() ? std::numeric_limits<double>::infinity()
+                                                      : static_cast<double>(x);
+}
+
+}  // namespace
+
+std::size_t MostVertices(int d, int k) {
+  if (d < 1 || k <= d) return 0;
+  const int floor_half = d / 2, ceil_half = d - d / 2;
+  const std::size_t a = BinomialSaturating(k - ceil_half, floor_half);
+  const std::size_t b = BinomialSaturating(k - floor_half - 1, ceil_half - 1);
+  return a > std::numeric_limits<std::size_t>::max() - b ? std::numeric_limits<std::size_t>::max()
+                                                         : a + b;
+}
+
+MemoryPlan TableMemory(const std::vector<int>& action_counts) {
+  double profiles = 1.0;
+  for (int k : action_counts) profiles *= k;
+  const double players = static_cast<double>(action_counts.size());
+  return {{kDouble * players * profiles,
+           "for the payoff tables (" + Count(players) + " of " + Count(profiles) + " profiles)"}};
+}
+
+MemoryPlan LemkeHowsonMemory(int m, int n) {
+  const double mn = static_cast<double>(m) * n, labels = static_cast<double>(m) + n;
+  return {{kDouble * 3.0 * mn, "for Lemke–Howson's copies of the " + Shape(m, n) + " payoffs"},
+          {kDouble * labels * (labels + 1.0),
+           "for its two tableaux of " + Count(labels + 1.0) + " columns"}};
+}
+
+MemoryPlan EnumerationMemory(int m, int n) {
+  const int k = m + n;
+  const double p = std::min(Saturated(BinomialSaturating(k, m)), Saturated(MostVertices(m, k)));
+  const double q = std::min(Saturated(BinomialSaturating(k, n)), Saturated(MostVertices(n, k)));
+  const double per_label = kDouble + 4.0;  // a coordinate and a tight constraint
+  const double vertices = p * (per_label * m + 4.0 * n + kVertexOverhead) +
+                          q * (per_label * n + 4.0 * m + kVertexOverhead);
+  const double equilibria = std::min(p, q) * (k * (2.0 * kDouble + kJsonEntry) + kVertexOverhead);
+  return {{vertices, "for the vertices of the best-response polytopes (at most " + Count(p) +
+                         " and " + Count(q) + ")"},
+          {equilibria, "for up to " + Count(std::min(p, q)) + " equilibria and their record"}};
+}
+
+MemoryPlan CommitmentMemory(int m, int n) {
+  const double md = m, nd = n, mn = md * nd, rows = nd - 1.0 + md;
+  // Twice what is counted here: the solver's own copies of the rows and its
+  // workspace (measured: 2.7 MB above gig's own at 100×100 with CSDP, 1.5 MB counted).
+  constexpr double kSolverCopies = 2.0;
+  return {{kSolverCopies * (kDouble * 4.0 * mn + kTriplet * rows * md + kDouble * md * md * 3.0 +
+                            kDouble * 4.0 * rows * md),
+           "for a commitment LP of " + Count(md) + " variables and " + Count(rows) +
+               " inequalities (the pair game, the LP's rows, the solver's Schur complement, "
+               "the polishing's dense rows and SVD)",
+           /*transient=*/true}};
+}
+
+}  // namespace gig::finite
