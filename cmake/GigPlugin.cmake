@@ -33,7 +33,10 @@
 #    executables only (a plugin's references to them are resolved at load).
 # LIBS are linked privately: gig::mas for plugins of the MAS game, say
 # (docs/plugin_guide.md lists which each kind needs).
-include_guard(GLOBAL)
+# Once per directory, not per CMake run: plugin projects added side by side
+# to one build (add_subdirectory), each with its find_package(gig), each get
+# the defaults below in their own directory scope.
+include_guard(DIRECTORY)
 include(GNUInstallDirs)
 
 if(NOT DEFINED GIG_PLUGIN_OUTPUT_DIR)

@@ -1,7 +1,8 @@
 # Sourced by the tests that build projects against an installed gig
-# (out_of_tree_test.sh, templates_test.sh): gig installed into a prefix, and a
-# project configured and built against it the way a user would, with the
-# compiler, compiler launcher and sanitizer flags of the gig build under test.
+# (projects_setup.sh, and templates_test.sh and out_of_tree_test.sh, which
+# read what it made): gig installed into a prefix, and a project configured
+# and built against it the way a user would, with the compiler, compiler
+# launcher and sanitizer flags of the gig build under test.
 #
 # Set before sourcing: build (gig's build dir), and optionally cxx, launcher,
 # sanitize (a ;-list of flags, from a GIG_SANITIZE build: a project linking
@@ -9,6 +10,19 @@
 sanitize=${sanitize:-}
 sanitize=${sanitize//;/ }
 step() { echo "== $*"; }
+
+# projects_folder BUILD: where projects_setup.sh installs gig and builds the projects.
+projects_folder() { echo "$1/tests/install/projects"; }
+
+# template_kinds: the kinds `gig new` has templates of, as the installed gig
+# ($gig) says ("gig new attacker|concept|... NAME [DIR]"), so that a new kind
+# is built and tested without being named here.
+template_kinds() {
+  local kinds
+  kinds=$("$gig" new --help | sed -n 's/^gig new \([a-z|]*\) NAME .*/\1/p' | tr '|' ' ')
+  [ -n "$kinds" ] || { echo "gig new --help names no kinds" >&2; return 1; }
+  echo "$kinds"
+}
 
 # install_gig PREFIX: cmake --install of gig's build into PREFIX.
 install_gig() {

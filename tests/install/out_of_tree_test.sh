@@ -1,26 +1,21 @@
 #!/usr/bin/env bash
-# gig as a user gets it: install into a temporary prefix, build
-# examples/out_of_tree_plugin against it with a separate CMake invocation,
-# run its conformance tests, then move the prefix (the installed files find
-# each other relatively) and run its config with the installed gig, the
-# example's plugins found through GIG_PLUGIN_PATH.
+# gig as a user gets it: examples/out_of_tree_plugin, built against a
+# temporary install with a separate CMake invocation (projects_setup.sh);
+# the installed package's kit targets; the example's plugins (their exports,
+# indexes, RUNPATHs) and conformance tests; then the prefix moved (the
+# installed files find each other relatively) and the example's configs run
+# with the installed gig, its plugins found through GIG_PLUGIN_PATH.
 #
 # Usage: out_of_tree_test.sh <gig build dir> <gig source dir> <run checker>
-#        [<C++ compiler> [<compiler launcher> [<sanitizer flags>]]]
-# A gig built with sanitizers (GIG_SANITIZE) passes its flags (a ;-list), so
-# that the example, which links that libgig, is built with the same runtime.
-# Works in <gig build dir>/tests/install/out-of-tree, emptied first: a fixed
-# folder, so that a compiler cache sees the same paths every time.
+# (after projects_setup.sh; run after templates_test.sh, which uses the
+# prefix this test moves).
 set -euo pipefail
-build=$1 source=$2 checker=$3 cxx=${4:-} launcher=${5:-} sanitize=${6:-}
+build=$1 source=$2 checker=$3
 source "$(dirname "$0")/against_installed_gig.sh"
 
-work=$build/tests/install/out-of-tree
-rm -rf "$work"
-mkdir -p "$work"
-
-step "install gig into $work/prefix"
-install_gig "$work/prefix"
+work=$(projects_folder "$build")
+[ -x "$work/prefix/bin/gig" ] && [ -d "$work/build/out-of-tree" ] ||
+  { echo "no installed gig and example in $work: run projects_setup.sh first"; exit 1; }
 
 step "the exported kit targets: gig::testing links libgig only, each family's kit its family"
 targets=$(cat "$work"/prefix/lib*/cmake/gig/gigTargets.cmake)
@@ -40,11 +35,9 @@ for expected in "gig::testing=gig::framework" "gig::testing_mas=gig::testing;gig
   echo "$target links $got"
 done
 
-step "build the example against it"
-configure_project "$source/examples/out_of_tree_plugin" "$work/example" "$work/prefix"
-build_project "$work/example"
-echo "configured and built ($SECONDS s)"
-plugins=$work/example/lib/gig/plugins
+step "the example's plugins"
+example=$work/build/out-of-tree
+plugins=$example/lib/gig/plugins
 for f in libgig-random-jammer.so libgig-huddle.so libgig-logit.so; do
   [ -f "$plugins/$f" ] || { echo "missing $plugins/$f"; exit 1; }
   # Hidden visibility: the manifest symbols are its only exported functions
@@ -61,10 +54,12 @@ bash "$source/tests/loading/check_runpath.sh" \
   --expect libgig-random-jammer.so --expect libgig-huddle.so --expect libgig-logit.so "$plugins"
 
 step "the example's conformance tests"
-ctest --test-dir "$work/example" --output-on-failure
+ctest --test-dir "$example" --output-on-failure
 
 step "move the prefix; the installed gig finds its libraries and plugins"
+rm -rf "$work/moved"
 mv "$work/prefix" "$work/moved"
+trap 'mv "$work/moved" "$work/prefix"' EXIT  # back where the projects were built against it
 prefix=$work/moved
 gig=$prefix/bin/gig
 listing=$(GIG_PLUGIN_PATH="$plugins" "$gig" plugins 2>&1)

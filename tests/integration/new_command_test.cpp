@@ -1,7 +1,7 @@
 // `gig new KIND NAME [DIR]` on the command line: the files of each kind with
 // every placeholder filled in, and untrusted names and folders refused with
 // exit status 2 and nothing written. (Building and running the projects is
-// tests/install/templates_test.sh.)
+// tests/install/projects_setup.sh and templates_test.sh.)
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
