@@ -22,7 +22,7 @@
 namespace gig::finite {
 
 // The LP for follower reply j (above). The payoffs are first mapped to
-// (0, 1] (gig/finite/best_response_polytope.h: PositiveUnitPayoffs), which
+// [½, 1] (gig/finite/best_response_polytope.h: PositiveUnitPayoffs), which
 // changes no optimiser and keeps the solver's numbers of one size; its
 // objective is therefore not A's value (StrongStackelberg reports that).
 ConvexProgram FollowerReplyProgram(const Eigen::MatrixXd& leader_payoffs,
