@@ -158,7 +158,7 @@ std::unique_ptr<PluginObject> FinitePlayer::Create(const CreateContext& ctx) {
       throw ctx.params.Error("favour", "a player breaks its ties in another player's favour");
   }
   game.NoteController(player, ctx.params.path());
-  const bool leads = ctx.params.node()["anticipates"].IsMap();
+  const bool leads = ctx.params.Has("anticipates") && ctx.params.Raw("anticipates").IsMap();
   return std::make_unique<FinitePlayer>(std::static_pointer_cast<const FiniteGame>(ctx.game),
                                         player, favour, leads);
 }
