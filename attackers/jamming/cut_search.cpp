@@ -7,6 +7,7 @@
 #include <queue>
 #include <utility>
 
+#include "gig/debug_check.h"
 #include "gig/error.h"
 #include "gig/mas/network.h"
 #include "gig/stopping.h"
@@ -116,14 +117,15 @@ std::vector<double> SmallestSumsBeyond(const std::vector<double>& v, int first, 
 //                matrix bounds its largest eigenvalue), also a sort.
 class BranchAndBound {
  public:
-  BranchAndBound(const CutGraph& g, int k) : g_(g), k_(k), full_(FullLaplacian(g)) {
+  BranchAndBound(const CutGraph& g, int k)
+      : g_(g), k_(k), full_(FullLaplacian(g)), weights_finite_(g.weights.allFinite()) {
     const double scale = std::max(1.0, 2.0 * full_.diagonal().maxCoeff());  // ≥ λ_max
     margin_ = 1e-9 * scale;
     resolution_ = 1e-10 * scale;
   }
 
   CutResult Run(CutResult r) {
-    const ProjectedSpectrum root = SpectrumOnOnesComplement(full_);
+    const ProjectedSpectrum root = Checked(SpectrumOnOnesComplement(full_));
     ++r.eigen_solves;
     ++r.nodes;
     // Incumbents evaluated first: the greedy cut, the iterative greedy cut
@@ -179,7 +181,15 @@ class BranchAndBound {
   ProjectedSpectrum SpectrumOf(std::vector<int> cut, CutResult& r) {
     std::sort(cut.begin(), cut.end());
     ++r.eigen_solves;
-    return SpectrumOnOnesComplement(Without(g_, full_, cut));
+    return Checked(SpectrumOnOnesComplement(Without(g_, full_, cut)));
+  }
+
+  // A node's spectrum, from finite weights, is finite; NaN would disable
+  // every bound below it.
+  ProjectedSpectrum Checked(ProjectedSpectrum s) const {
+    GIG_DEBUG_CHECK(!weights_finite_ || s.values.allFinite(),
+                    "non-finite spectrum of a finite cut Laplacian in the exact attacker");
+    return s;
   }
 
   void Evaluate(const std::vector<int>& subset, CutResult& r) {
@@ -234,8 +244,11 @@ class BranchAndBound {
       SecularWeights(s, l.i, l.j, c2_);
       h[p] = DowndatedMinEigenvalue(s.values, c2_, rem * g_.weights(f), resolution_);
       if (trace_test) minus_phi[p] = -SecularFunction(s.values, c2_, g_.weights(f), theta);
-      // A bound that came out non-finite (rounding in a degenerate spectrum)
-      // must never prune: it becomes the weakest bound there is.
+      // The node's spectrum is finite (checked at the node), so a non-finite
+      // bound is a defect: loud in a debug build. In a release build it must
+      // never prune: it becomes the weakest bound there is.
+      GIG_DEBUG_CHECK(!weights_finite_ || (std::isfinite(h[p]) && std::isfinite(minus_phi[p])),
+                      "non-finite bound in the exact attacker's branch and bound");
       if (!std::isfinite(h[p])) h[p] = -kNoBound;
       if (!std::isfinite(minus_phi[p])) minus_phi[p] = -kNoBound;
       ++r.bound_evaluations;
@@ -267,6 +280,7 @@ class BranchAndBound {
   const CutGraph& g_;
   const int k_;
   const Eigen::MatrixXd full_;
+  const bool weights_finite_;  // else every λ₂ is NaN, and the search says so at the end
   double margin_ = 0.0;      // numerical safety of every pruning test
   double resolution_ = 0.0;  // of the bisection for the multi-link bound
   TieKeeper keep_;
@@ -323,6 +337,8 @@ CutResult ExactCut(const CutGraph& g, int budget, CutSearch search) {
 CutResult GreedyCut(const CutGraph& g, int budget) {
   CutResult r = Start(g, budget);
   const ProjectedSpectrum s = SpectrumOnOnesComplement(FullLaplacian(g));
+  GIG_DEBUG_CHECK(!g.weights.allFinite() || s.values.allFinite(),
+                  "non-finite spectrum of a finite Laplacian in the greedy attacker");
   std::vector<int> top = RankByRayleighDrop(g, s, g.candidates);
   top.resize(r.cut_size);
   std::sort(top.begin(), top.end());
@@ -338,6 +354,8 @@ CutResult IterativeGreedyCut(const CutGraph& g, int budget) {
   std::vector<int> cut, left = g.candidates;
   for (int round = 0; round < r.cut_size; ++round) {
     const ProjectedSpectrum s = SpectrumOnOnesComplement(Without(g, full, cut));
+    GIG_DEBUG_CHECK(!g.weights.allFinite() || s.values.allFinite(),
+                    "non-finite spectrum of a finite Laplacian in the iterative greedy attacker");
     ++r.eigen_solves;
     const int pick = RankByRayleighDrop(g, s, left).front();
     cut.push_back(pick);

@@ -1,6 +1,7 @@
 #include "gig/mas/symmetric_eigen.h"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 #include <string>
 #include <vector>
@@ -41,13 +42,24 @@ void Dsyevd(bool vectors, int n, double* a, double* w) {
                 ") failed, info " + std::to_string(info));
 }
 
+// Whether the lower triangle, the only part dsyevd reads, is finite. The
+// strict upper triangle may be uninitialised (callers fill only what is read).
+bool LowerTriangleFinite(const Eigen::MatrixXd& m) {
+  const Eigen::Index n = m.rows();
+  for (Eigen::Index j = 0; j < n; ++j)
+    for (Eigen::Index i = j; i < n; ++i)
+      if (!std::isfinite(m(i, j))) return false;
+  return true;
+}
+
 }  // namespace
 
-// A matrix with a NaN or infinite entry has NaN eigenvalues (and vectors), as
-// with Eigen's solver, rather than whatever LAPACK makes of it.
+// A matrix with a NaN or infinite entry in its lower triangle has NaN
+// eigenvalues (and vectors), as with Eigen's solver, rather than whatever
+// LAPACK makes of it.
 Eigen::VectorXd SymmetricEigenvalues(Eigen::MatrixXd m) {
   Eigen::VectorXd values(m.rows());
-  if (!m.allFinite()) {
+  if (!LowerTriangleFinite(m)) {
     values.setConstant(std::numeric_limits<double>::quiet_NaN());
   } else if (m.rows() > 0) Dsyevd(false, static_cast<int>(m.rows()), m.data(), values.data());
   return values;
@@ -55,7 +67,7 @@ Eigen::VectorXd SymmetricEigenvalues(Eigen::MatrixXd m) {
 
 void SymmetricEigenpairs(Eigen::MatrixXd& m, Eigen::VectorXd& values) {
   values.resize(m.rows());
-  if (!m.allFinite()) {
+  if (!LowerTriangleFinite(m)) {
     values.setConstant(std::numeric_limits<double>::quiet_NaN());
     m.setConstant(std::numeric_limits<double>::quiet_NaN());
   } else if (m.rows() > 0) Dsyevd(true, static_cast<int>(m.rows()), m.data(), values.data());

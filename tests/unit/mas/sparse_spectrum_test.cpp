@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include <limits>
 #include <random>
 
 #include "gig/mas/symmetric_eigen.h"
@@ -156,6 +157,34 @@ TEST(SymmetricEigen, MatchesEigensSolverAndIsNanOnNonFiniteInput) {
   Eigen::MatrixXd bad = Eigen::MatrixXd::Identity(3, 3);
   bad(1, 0) = bad(0, 1) = std::numeric_limits<double>::quiet_NaN();
   EXPECT_TRUE(SymmetricEigenvalues(bad).array().isNaN().all());
+}
+
+// Only the lower triangle is read: whatever the strict upper triangle holds
+// (callers leave it uninitialised) changes neither the values nor the pairs.
+TEST(SymmetricEigen, TheStrictUpperTriangleIsNeverRead) {
+  std::mt19937 rng(11);
+  std::normal_distribution<double> z;
+  for (int n : {2, 6, 25}) {
+    Eigen::MatrixXd a(n, n);
+    for (int i = 0; i < n; ++i)
+      for (int j = 0; j <= i; ++j) a(i, j) = a(j, i) = z(rng);
+    Eigen::MatrixXd garbage = a;
+    for (int j = 1; j < n; ++j)
+      for (int i = 0; i < j; ++i)
+        garbage(i, j) = (i + j) % 2 ? std::numeric_limits<double>::quiet_NaN()
+                                    : std::numeric_limits<double>::infinity();
+    const Eigen::VectorXd values = SymmetricEigenvalues(a);
+    EXPECT_EQ(SymmetricEigenvalues(garbage), values) << n;
+    Eigen::MatrixXd v = a, w = garbage;
+    Eigen::VectorXd pv, pw;
+    SymmetricEigenpairs(v, pv);
+    SymmetricEigenpairs(w, pw);
+    EXPECT_EQ(pw, pv) << n;
+    EXPECT_EQ(w, v) << n;
+  }
+  Eigen::MatrixXd lower_nan = Eigen::MatrixXd::Identity(3, 3);
+  lower_nan(2, 1) = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_TRUE(SymmetricEigenvalues(lower_nan).array().isNaN().all());
 }
 
 }  // namespace

@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <limits>
 #include <random>
 
 #include "test_models.h"
@@ -62,6 +63,32 @@ TEST(SpectralBounds, SpectrumOnOnesComplementIsTheLaplaciansWithoutTheOnesDirect
       EXPECT_NEAR(q.norm(), 1.0, 1e-12);
       EXPECT_NEAR(q.sum(), 0.0, 1e-12);
       EXPECT_LT((l * q - s.values(i) * q).norm(), 1e-10);
+    }
+  }
+}
+
+// Heap memory that held NaNs, freed and handed out again for the spectrum's
+// working matrix (glibc reuses a freed block of the same size first): the
+// spectrum must not depend on what the heap held before. Before the
+// lower-triangle rule, garbage in the unread upper triangle made it NaN.
+TEST(SpectralBounds, SpectrumDoesNotDependOnWhatTheHeapHeld) {
+  std::mt19937 rng(23);
+  for (int n : {5, 8, 13, 30}) {
+    const Graph g = RandomGraph(rng, n, 0.5);
+    const Eigen::MatrixXd l = RefLaplacian(g.n, g.edges, g.w);
+    const ProjectedSpectrum clean = SpectrumOnOnesComplement(l);
+    ASSERT_TRUE(clean.values.allFinite());
+    for (int round = 0; round < 3; ++round) {
+      {
+        Eigen::MatrixXd poison = Eigen::MatrixXd::Constant(
+            n - 1, n - 1, std::numeric_limits<double>::quiet_NaN());
+        volatile double keep = poison(0, 0);  // the fill is not optimised away
+        (void)keep;
+      }
+      const ProjectedSpectrum again = SpectrumOnOnesComplement(l);
+      ASSERT_TRUE(again.values.allFinite()) << "n " << n;
+      EXPECT_EQ(again.values, clean.values) << "n " << n;
+      EXPECT_EQ(again.vectors, clean.vectors) << "n " << n;
     }
   }
 }

@@ -10,11 +10,12 @@
 namespace gig::mas {
 
 // Every eigenvalue of the symmetric matrix m, ascending (only m's lower
-// triangle is read).
+// triangle is read; a non-finite entry there gives NaN values).
 Eigen::VectorXd SymmetricEigenvalues(Eigen::MatrixXd m);
 
 // Every eigenpair: on return `values` ascending and `m` holds the orthonormal
-// eigenvectors as columns, in the same order.
+// eigenvectors as columns, in the same order. Only m's lower triangle is
+// read, so its strict upper triangle may be left uninitialised.
 void SymmetricEigenpairs(Eigen::MatrixXd& m, Eigen::VectorXd& values);
 
 }  // namespace gig::mas
