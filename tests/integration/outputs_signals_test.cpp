@@ -176,10 +176,11 @@ TEST(InputFile, AFifoIsRefusedAtOnceByEveryCommandThatReadsAFile) {
 // ---- signals ----
 
 // A complete 30-robot, 3-layer network whose players anticipate the exact
-// worst cut of 3 links: the branch and bound runs for minutes.
+// worst cut of 4 links: the first step's branch and bound runs for minutes
+// (without a check inside, SIGTERM was still ignored 12 s later).
 std::string LongExactSearch(const std::string& dir) {
   const std::string config = dir + "/long.yaml";
-  const CommandResult g = RunGig("generate mas --layers 3 --robots 10,10,10 --links complete --budget 3 "
+  const CommandResult g = RunGig("generate mas --layers 3 --robots 10,10,10 --links complete --budget 4 "
                                  "--attacker jamming-exact --seed 1 -o " + config);
   EXPECT_EQ(g.status, 0) << g.output;
   return config;
@@ -189,8 +190,8 @@ TEST(RunSignals, SigtermInsideTheExactAttackersSearchStopsTheRunWithinASecond) {
   const std::string dir = TempDir("long-search");
   const std::string config = LongExactSearch(dir);
   GigProcess run({"run", config, "-o", dir + "/out", "-q"});
-  // Composed and searching: the first step's worst cut of 3 among 435 links.
-  std::this_thread::sleep_for(std::chrono::seconds(3));
+  // Composed and searching: the first step's worst cut of 4 among 435 links.
+  std::this_thread::sleep_for(std::chrono::seconds(2));
   ASSERT_EQ(run.WaitAtMost(0), -1) << "ended before the signal";
   const auto sent = std::chrono::steady_clock::now();
   run.Signal(SIGTERM);
