@@ -1,5 +1,6 @@
 #include "gig/engine.h"
 #include "gig/memory_estimate.h"
+#include "gig/move_rules.h"
 
 #include <algorithm>
 #include <cctype>
@@ -396,6 +397,15 @@ Composition Compose(const Registry& registry, const Document& document) {
   CheckFits(c.players, player_slots, *c.solver, solver);
   BuildEvents(registry, event_slots, c, plugins);
   RequireMemory(PlannedMemory(c), "model", LineOf(top["model"]), src.file);
+  // Last, once every capability has been queried from the players themselves:
+  // every response is checked against the game's rules, whoever computed it.
+  if (const auto* rules = dynamic_cast<const MoveRules*>(c.game.get()))
+    for (std::size_t i = 0; i < c.players.size(); ++i) {
+      PlayerNode& node = c.players[i];
+      node.player = WithMoveRules(std::move(node.player), *rules,
+                                  ToJson(player_slots[i].player.normalized),
+                                  node.control ? node.control->Controls() : std::vector<std::string>{});
+    }
 
   // Deduplicate plugin records (several players may use the same plugin).
   Json unique = Json::array();

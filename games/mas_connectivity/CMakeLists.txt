@@ -6,7 +6,8 @@ find_package(LAPACK REQUIRED)  # dsyevd, the dense symmetric eigen-solver (symme
 add_library(gig_mas SHARED
   src/model.cpp src/network.cpp src/topology.cpp src/state.cpp
   src/mas_game.cpp src/state_record.cpp src/operator_program.cpp src/restoration.cpp
-  src/symmetric_eigen.cpp src/sparse_spectrum.cpp src/team_player.cpp src/exploration.cpp src/memory_plan.cpp src/close_pairs.cpp)
+  src/symmetric_eigen.cpp src/sparse_spectrum.cpp src/team_player.cpp src/exploration.cpp src/memory_plan.cpp src/close_pairs.cpp
+  src/move_rules.cpp)
 target_include_directories(gig_mas PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:include>)

@@ -20,6 +20,12 @@ Schema PlayerKeys() {
                   "the layers (by name) or robots (by id, e.g. ugv.3) this player moves")
       .Required()
       .AsName();
+  // The game refuses any move that breaks its rules (gig/move_rules.h); this
+  // is the player's share of them, as for mas-operator.
+  s.Double("max_move", "dᵧ: the farthest a robot may move in one update; a longer move is "
+                       "refused (no limit when absent)")
+      .Min(0.0, true)
+      .Max(mas::kMaxCoordinate);
   return s;
 }
 

@@ -20,6 +20,7 @@
 #include "gig/plugin.h"
 #include "gig/exploration.h"
 #include "gig/memory_estimate.h"
+#include "gig/move_rules.h"
 #include "gig/team_composition.h"
 
 namespace gig::mas {
@@ -29,7 +30,8 @@ class GIG_API MasGame : public Game,
                         public TeamComposition,
                         public Exploration,
                         public StateFromRecord,
-                        public MemoryEstimate {
+                        public MemoryEstimate,
+                        public MoveRules {
  public:
   explicit MasGame(std::shared_ptr<const Model> model) : model_(std::move(model)) {}
 
@@ -58,6 +60,11 @@ class GIG_API MasGame : public Game,
   std::string Symmetries() const override;
   // The model and one λ₂ evaluation (memory_plan.h).
   MemoryPlan PlannedMemory() const override;
+  // Every player's move keeps its layer's plane, the player's own robots, its
+  // max_move (when its config has one) and the minimum distances
+  // (move_rules.cpp).
+  std::string MoveViolation(const State& before, const Move& move, const Json& player_config,
+                            const std::vector<std::string>& controls) const override;
   // The state a recorded step describes (state_record.cpp).
   std::unique_ptr<State> RestoreState(const Json& record, const std::string& path) const override;
 
