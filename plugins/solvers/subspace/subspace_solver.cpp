@@ -2,12 +2,14 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <utility>
 #include <vector>
 
 #include "gig/error.h"
 #include "gig/stopping.h"
+#include "feasible_value.h"
 #include "lowest_eigenpairs.h"
 #include "restricted_program.h"
 
@@ -95,6 +97,33 @@ SolveResult SubspaceSolver::SolveWhole(const ConvexProgram& program, const std::
   return r;
 }
 
+std::string SubspaceSolver::MakeFeasible(const ConvexProgram& program, const std::vector<size_t>& large,
+                                         std::vector<double> deficit, SolveResult& r) const {
+  const auto form = sdp::FindEigenvalueForm(program);
+  const auto bound = [&] {
+    return "the restriction's dual bound " + Number(r.dual_objective) + " (an upper bound on the optimum)";
+  };
+  if (!form)
+    return "the point holds every large block to the tolerance (not an eigenvalue program: its "
+           "value " + Number(r.objective) + " is not lowered to a feasible one), " + bound();
+  // The blocks kept whole were solved by the inner solver to its own
+  // tolerance only: their deficits count too.
+  const auto& lmis = program.lmis();
+  for (size_t b = 0; b < lmis.size(); ++b) {
+    if (std::find(large.begin(), large.end(), b) != large.end()) continue;
+    Eigen::MatrixXd m = sdp::BlockAt(lmis[b], r.y);
+    deficit[b] = std::max(0.0, -sdp::LowestEigenpairs(m, 1).values(0));
+  }
+  const double descent = sdp::DescentForFeasibility(*form, deficit);
+  if (!std::isfinite(descent))
+    return "a violated block does not depend on the objective's variable (its value is not lowered "
+           "to a feasible one), " + bound();
+  r.y(form->variable) -= descent;
+  r.objective = program.objective().dot(r.y);
+  return "value of the point returned " + Number(r.objective) + " (the objective's variable lowered by " +
+         Number(descent) + " so that every block holds), " + bound();
+}
+
 SolveResult SubspaceSolver::Solve(const ConvexProgram& program) {
   const auto start = Clock::now();
   try {
@@ -147,10 +176,12 @@ SolveResult SubspaceSolver::SolveByRounds(const ConvexProgram& program, Clock::t
     const auto checks_start = Clock::now();
     double worst = 0.0;  // the largest violation, relative to each block's scale
     bool too_large = false, grew = false;
+    std::vector<double> deficit(lmis.size(), 0.0);  // −λ_min of each large block at y, when > 0
     for (size_t b : large) {
       Eigen::MatrixXd m = sdp::BlockAt(lmis[b], r.y);
       const sdp::Eigenpairs lowest = sdp::LowestEigenpairs(m, options_.added_vectors);
       const double tol = options_.tolerance * scale[b];
+      deficit[b] = std::max(0.0, -lowest.values(0));
       worst = std::max(worst, -lowest.values(0) / scale[b]);
       int violated = 0;
       while (violated < lowest.values.size() && lowest.values(violated) < -tol) ++violated;
@@ -168,11 +199,12 @@ SolveResult SubspaceSolver::SolveByRounds(const ConvexProgram& program, Clock::t
                  std::to_string(lmis[b].constant.rows());
       if (options_.remember)
         memory_->Remember(family, Compressed(program, large, bases, r.y));
+      const std::string value = MakeFeasible(program, large, deficit, r);
       r.iterations = iterations;
       r.seconds = SecondsSince(start);
       r.solver_message = "subspace: " + std::to_string(round) + " rounds, bases " + sizes +
                          ", largest LMI violation " + Number(std::max(0.0, worst)) +
-                         " (relative), checks " + Number(check_seconds) + " s, " +
+                         " (relative), " + value + ", checks " + Number(check_seconds) + " s, " +
                          inner_name_ + ": " + r.solver_message;
       return r;
     }

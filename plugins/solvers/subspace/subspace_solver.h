@@ -4,9 +4,14 @@
 // by its restriction PᵀF(y)P to a subspace (restricted_program.h), a small
 // program the `inner` solver solves; the lowest eigenvectors of F(y) at that
 // solution that F(y) ⪰ 0 violates are added to P, and so on until every block
-// holds at y to the tolerance. Each restriction is a relaxation, so the
-// restricted optimum bounds the program's from above, and y is feasible to
-// the tolerance: the value is the program's to that tolerance. The start is
+// holds at y to the tolerance. Each restriction is a relaxation, so its dual
+// bound (the inner solver's dual objective, to the inner solver's dual
+// feasibility) bounds the program's optimum from above. For an eigenvalue
+// program (one variable maximised, entering every block as −s·I:
+// feasible_value.h) the variable is then lowered until every block holds, so
+// the value returned is a feasible point's, a lower bound on the optimum;
+// for any other program y holds the large blocks to the tolerance only, and
+// its value is no bound either way (docs/model.md §2b). The start is
 // the lowest eigenvectors of F(0), joined by the subspaces the last solve of
 // the same program family ended with (basis_memory.h). A cutting-plane
 // method with matrix cuts (the spectral bundle method without its proximal
@@ -48,6 +53,12 @@ class SubspaceSolver : public ConicSolver {
   SolveResult SolveByRounds(const ConvexProgram& program, Clock::time_point start);
   SolveResult SolveWhole(const ConvexProgram& program, const std::string& why, int rounds,
                          int iterations, Clock::time_point start);
+
+  // At the final round's point: lowers the objective's variable of an
+  // eigenvalue program (feasible_value.h) until every block holds, so that
+  // the value returned is a feasible point's; says what was done.
+  std::string MakeFeasible(const ConvexProgram& program, const std::vector<size_t>& large,
+                           std::vector<double> deficit, SolveResult& r) const;
 
   // The start of each large block: the lowest eigenvectors of F(0), after
   // what the memory holds for the program's family.

@@ -19,6 +19,7 @@
 #include "lowest_eigenpairs.h"
 #include "restricted_program.h"
 #include "sdp_solvers.h"
+#include "feasible_value.h"
 #include "subspace_solver.h"
 #include "solver_from_yaml.h"
 #include "test_programs.h"
@@ -180,6 +181,59 @@ TEST_P(SubspaceSolverRandom, SameOptimumAsTheWholeProgram) {
   }
   // The method, not its fall-back, solved them.
   EXPECT_EQ(restricted_solves, 8);
+}
+
+// The value returned is a feasible point's: every LMI block holds at the
+// returned y (to rounding, checked with Eigen's solver, not the one the
+// solver used), so its value is at most the optimum, and the restriction's
+// dual bound is at least any feasible value, CSDP's on the whole program
+// among them (to CSDP's own tolerance). Before, y held the blocks only to
+// the stopping tolerance, and its value, the restriction's, could come out
+// below a feasible value (the inner solver's gap).
+TEST_P(SubspaceSolverRandom, ReturnsAFeasiblePointBelowItsDualBound) {
+  CsdpSolver csdp;
+  SubspaceOptions options;
+  options.min_block = 20;
+  options.remember = false;
+  SubspaceSolver subspace = MakeSubspace(options, GetParam());
+  for (unsigned seed = 1; seed <= 8; ++seed) {
+    const int n = seed % 2 ? 40 : 90;
+    const ConvexProgram program = RandomConnectivityProgram(seed, n, 2 + 3 * static_cast<int>(seed), 0.08,
+                                                            1 + static_cast<int>(seed % 3));
+    SCOPED_TRACE("seed " + std::to_string(seed));
+    const SolveResult want = csdp.Solve(program);
+    const SolveResult got = subspace.Solve(program);
+    ASSERT_EQ(want.status, SolveStatus::kOptimal) << want.solver_message;
+    ASSERT_TRUE(IsUsable(got.status)) << got.solver_message;
+    for (const LmiBlock& block : program.lmis()) {
+      const Eigen::MatrixXd f = sdp::BlockAt(block, got.y);
+      const double scale = std::max(1.0, block.constant.cwiseAbs().maxCoeff());
+      Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(f, Eigen::EigenvaluesOnly);
+      EXPECT_GE(eig.eigenvalues()(0), -1e-12 * scale) << block.label << ": " << got.solver_message;
+    }
+    EXPECT_NEAR(got.objective, program.objective().dot(got.y), 1e-15);
+    EXPECT_LE(got.objective, got.dual_objective + 1e-12) << got.solver_message;
+    EXPECT_LE(want.objective, got.dual_objective + 1e-7) << got.solver_message;
+    EXPECT_NEAR(got.objective, want.objective, 1e-6) << got.solver_message;
+  }
+}
+
+// The value is lowered only where that keeps the program's other rows: a
+// program whose maximised variable also enters a cone is not an eigenvalue
+// program.
+TEST(FeasibleValue, FindsTheEigenvalueFormOnlyWhereLoweringKeepsEveryRow) {
+  const ConvexProgram program = RandomConnectivityProgram(3, 30, 4, 0.1, 2);
+  const auto form = sdp::FindEigenvalueForm(program);
+  ASSERT_TRUE(form.has_value());
+  EXPECT_EQ(form->variable, 0);
+  EXPECT_EQ(form->shift_per_unit, std::vector<double>(2, 1.0));
+  EXPECT_DOUBLE_EQ(sdp::DescentForFeasibility(*form, {0.5, 2.0}), 2.0);
+  ConvexProgram with_floor = program;
+  with_floor.AddInequality(ConvexProgram::Terms{{0, -1.0}}, 0.0);  // α ≥ 0: lowering α may break it
+  EXPECT_FALSE(sdp::FindEigenvalueForm(with_floor).has_value());
+  ConvexProgram two_objectives = program;
+  two_objectives.objective()(1) = 1.0;
+  EXPECT_FALSE(sdp::FindEigenvalueForm(two_objectives).has_value());
 }
 
 INSTANTIATE_TEST_SUITE_P(InnerSolvers, SubspaceSolverRandom,
