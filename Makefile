@@ -4,12 +4,13 @@
 # and, for reliability (docs/reliability.md):
 #   make test-sanitize  the whole suite built with ASan and UBSan, in build-asan
 #   make test-tsan      the native numerics lock test under ThreadSanitizer, in build-tsan
+#   make test-memcheck  the paper's cases with every jammer under valgrind memcheck (the build of make test)
 #   make fuzz           each libFuzzer target for FUZZ_SECONDS, built with clang in build-fuzz
 BUILD ?= build
 JOBS ?= 2
 OUT ?= out/case1
 
-.PHONY: run test deps deps-run build bench clean test-sanitize test-tsan fuzz
+.PHONY: run test deps deps-run build bench clean test-sanitize test-tsan test-memcheck fuzz
 
 # Only what the run needs: gig_runtime is the gig program and every plugin
 # (with what they link), not the tests, benchmarks or the Python module.
@@ -52,6 +53,12 @@ test-tsan: deps
 	cmake --build $(TSAN_BUILD) -j $(JOBS) --target gig_native_tests
 	TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1 \
 	  ctest --test-dir $(TSAN_BUILD) --output-on-failure -R '^NativeNumerics'
+
+# valgrind memcheck (reads of uninitialised memory, which ASan cannot see):
+# each paper case for MEMCHECK_STEPS steps with every jammer (tests/memcheck).
+MEMCHECK_STEPS ?= 3
+test-memcheck: build
+	bash tests/memcheck/run.sh $(BUILD) $(MEMCHECK_STEPS)
 
 # Fuzzing with libFuzzer (clang-14): the tree with coverage, ASan and UBSan.
 FUZZ_BUILD ?= build-fuzz
