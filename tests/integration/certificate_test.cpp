@@ -14,6 +14,7 @@
 
 #include "gig/certificate.h"
 #include "gig/engine.h"
+#include "gig/result_pair.h"
 #include "run_helpers.h"
 
 namespace gig::testing {
@@ -253,7 +254,7 @@ TEST(Certificate, VerifyTrueRecordsWhatGigVerifyComputesFromTheRunJson) {
   ASSERT_EQ(run.status, 0) << run.output;
   EXPECT_THAT(run.output, HasSubstr("verdict: "));
   const Json recorded = ReadJson(dir + "/run.json");
-  EXPECT_EQ(recorded["format_version"], 4);
+  EXPECT_EQ(recorded["format_version"], gig::kRunFormatVersion);
   ASSERT_TRUE(recorded.contains("certificate"));
   EXPECT_TRUE(recorded["certificate"]["epsilon"].is_number());
 
