@@ -15,23 +15,15 @@
 #include "gig/config.h"
 #include "gig/file_kind.h"
 #include "gig/output_folder.h"
+#include "temp_files.h"
 
 namespace gig {
 namespace {
 
 namespace fs = std::filesystem;
 
-std::string FreshDir(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("gig-filekind-" + name + "-" + std::to_string(::getpid()));
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir.string();
-}
-
-std::string Read(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  return std::string(std::istreambuf_iterator<char>(in), {});
-}
+std::string FreshDir(const std::string& name) { return testing::FreshDir("filekind", name); }
+std::string Read(const std::string& path) { return testing::ReadFile(path); }
 
 bool IsFifo(const std::string& path) {
   struct stat st {};

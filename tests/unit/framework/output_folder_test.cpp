@@ -13,6 +13,7 @@
 
 #include "gig/fnv1a.h"
 #include "gig/output_folder.h"
+#include "temp_files.h"
 #include "gig/result_pair.h"
 
 namespace gig {
@@ -20,17 +21,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string FreshDir(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("gig-outfolder-" + name + "-" + std::to_string(::getpid()));
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir.string();
-}
-
-std::string Read(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  return std::string(std::istreambuf_iterator<char>(in), {});
-}
+std::string FreshDir(const std::string& name) { return testing::FreshDir("outfolder", name); }
+std::string Read(const std::string& path) { return testing::ReadFile(path); }
 
 std::set<std::string> Names(const std::string& dir) {
   std::set<std::string> names;

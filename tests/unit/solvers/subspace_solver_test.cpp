@@ -159,7 +159,15 @@ TEST(RestrictedProgram, IsTheProgramWithAWholeBasisAndARelaxationWithPart) {
 
 class SubspaceSolverRandom : public ::testing::TestWithParam<std::string> {};
 
-TEST_P(SubspaceSolverRandom, SameOptimumAsTheWholeProgram) {
+// The optimum equals CSDP's on the whole program, and it is a feasible
+// point's: every LMI block holds at the returned y (to rounding, checked with
+// Eigen's solver, not the one the solver used), so its value is at most the
+// optimum, and the restriction's dual bound is at least any feasible value,
+// CSDP's on the whole program among them (to CSDP's own tolerance). Before,
+// y held the blocks only to the stopping tolerance, and its value, the
+// restriction's, could come out below a feasible value (the inner solver's
+// gap).
+TEST_P(SubspaceSolverRandom, SameOptimumAsTheWholeProgramAtAFeasiblePoint) {
   CsdpSolver csdp;
   SubspaceOptions options;
   options.min_block = 20;
@@ -177,34 +185,6 @@ TEST_P(SubspaceSolverRandom, SameOptimumAsTheWholeProgram) {
     ASSERT_TRUE(IsUsable(got.status)) << got.solver_message;
     EXPECT_NEAR(got.objective, want.objective, 1e-6) << got.solver_message;
     EXPECT_LT(program.MaxViolation(got.y), 1e-6) << got.solver_message;
-    if (got.solver_message.find("whole program") == std::string::npos) ++restricted_solves;
-  }
-  // The method, not its fall-back, solved them.
-  EXPECT_EQ(restricted_solves, 8);
-}
-
-// The value returned is a feasible point's: every LMI block holds at the
-// returned y (to rounding, checked with Eigen's solver, not the one the
-// solver used), so its value is at most the optimum, and the restriction's
-// dual bound is at least any feasible value, CSDP's on the whole program
-// among them (to CSDP's own tolerance). Before, y held the blocks only to
-// the stopping tolerance, and its value, the restriction's, could come out
-// below a feasible value (the inner solver's gap).
-TEST_P(SubspaceSolverRandom, ReturnsAFeasiblePointBelowItsDualBound) {
-  CsdpSolver csdp;
-  SubspaceOptions options;
-  options.min_block = 20;
-  options.remember = false;
-  SubspaceSolver subspace = MakeSubspace(options, GetParam());
-  for (unsigned seed = 1; seed <= 8; ++seed) {
-    const int n = seed % 2 ? 40 : 90;
-    const ConvexProgram program = RandomConnectivityProgram(seed, n, 2 + 3 * static_cast<int>(seed), 0.08,
-                                                            1 + static_cast<int>(seed % 3));
-    SCOPED_TRACE("seed " + std::to_string(seed));
-    const SolveResult want = csdp.Solve(program);
-    const SolveResult got = subspace.Solve(program);
-    ASSERT_EQ(want.status, SolveStatus::kOptimal) << want.solver_message;
-    ASSERT_TRUE(IsUsable(got.status)) << got.solver_message;
     for (const LmiBlock& block : program.lmis()) {
       const Eigen::MatrixXd f = sdp::BlockAt(block, got.y);
       const double scale = std::max(1.0, block.constant.cwiseAbs().maxCoeff());
@@ -214,8 +194,10 @@ TEST_P(SubspaceSolverRandom, ReturnsAFeasiblePointBelowItsDualBound) {
     EXPECT_NEAR(got.objective, program.objective().dot(got.y), 1e-15);
     EXPECT_LE(got.objective, got.dual_objective + 1e-12) << got.solver_message;
     EXPECT_LE(want.objective, got.dual_objective + 1e-7) << got.solver_message;
-    EXPECT_NEAR(got.objective, want.objective, 1e-6) << got.solver_message;
+    if (got.solver_message.find("whole program") == std::string::npos) ++restricted_solves;
   }
+  // The method, not its fall-back, solved them.
+  EXPECT_EQ(restricted_solves, 8);
 }
 
 // The value is lowered only where that keeps the program's other rows: a
