@@ -6,6 +6,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -46,13 +47,40 @@ const char* kLemkeHowson =
     "  players: [{name: row, plugin: finite-player}, {name: col, plugin: finite-player}]\n";
 
 struct Refusal {
-  std::string what, config, limit, at, message;
+  std::string what, config;
+  double limit_mib;  // with gig itself holding 15 MiB
+  std::string at, message;
   int line;
 };
 
+// What gig itself holds when the engine checks memory (the plan's "already
+// held by gig and its plugins"), in MiB: about 15 in a release build, several
+// times that under AddressSanitizer, whose shadow memory counts too. Read
+// from a refusal under a limit of one byte.
+double HeldByGigMiB(const std::string& config) {
+  const CommandResult r = RunGig("run " + config + " -q -o /nonexistent/never --max-memory 1", "GIG_PLUGIN_PATH=");
+  const std::string key = " already held by gig";
+  const std::size_t end = r.output.find(key);
+  // The parts are listed largest first, "(A for ...; B already held ...":
+  // this one starts after the last "(" or ";" before it.
+  const std::size_t start = end == std::string::npos ? end : r.output.find_last_of("(;", end);
+  if (end == std::string::npos || start == std::string::npos) {
+    ADD_FAILURE() << "no 'already held' part in: " << r.output;
+    return 15.0;
+  }
+  std::istringstream in(r.output.substr(start + 1, end - start - 1));
+  double value = 0.0;
+  std::string unit;
+  in >> value >> unit;
+  const double scale = unit == "GiB" ? 1024.0 : unit == "KiB" ? 1.0 / 1024 : unit == "B" ? 1.0 / (1 << 20) : 1.0;
+  return value * scale;
+}
+
 // Each is exit 2 under --max-memory, naming the file, line and key, the part
 // that does not fit, and writes nothing. The limits leave room for gig
-// itself (about 15 MiB) and for what each case builds before it is refused.
+// itself (about 15 MiB in a release build; a sanitized gig holds more, and
+// the limits rise by the difference) and for what each case builds before it
+// is refused.
 TEST(FiniteLimits, TooLargeForTheMemoryLimitIsRefusedAtComposition) {
   const std::string dir = TempDir("finite-memory");
   const std::string leader =
@@ -60,30 +88,32 @@ TEST(FiniteLimits, TooLargeForTheMemoryLimitIsRefusedAtComposition) {
       "      anticipates: {concept: stackelberg, follower: {plugin: finite-follower, player: col}}\n";
   const std::vector<Refusal> cases{
       // 2 tables of 16.8M profiles, 256 MiB: refused before they are drawn.
-      {"the tables", Generated("random", 4096, 4096, kLemkeHowson), "100M", "model.generate.actions",
+      {"the tables", Generated("random", 4096, 4096, kLemkeHowson), 100, "model.generate.actions",
        "256.0 MiB for the payoff tables (2 of 1.68e+07 profiles)", 3},
       // Tables of 16 MiB fit; Lemke–Howson's tableaux (32 MiB) do not.
-      {"Lemke–Howson", Generated("coordination", 1024, 1024, kLemkeHowson), "60M", "game.concept",
+      {"Lemke–Howson", Generated("coordination", 1024, 1024, kLemkeHowson), 60, "game.concept",
        "32.0 MiB for its two tableaux of 2049 columns", 5},
       // 2 × 2000 (1M vertices of Q, each of 2000 coordinates): tens of GiB.
       {"all-equilibria", Generated("random", 2, 2000,
                                    "  concept: all-equilibria\n  players: [{name: row, plugin: "
                                    "finite-player}]\n"),
-       "1G", "game.concept", "for the vertices of the best-response polytopes", 5},
+       1024, "game.concept", "for the vertices of the best-response polytopes", 5},
       // The commitment LPs of a 1500 × 1500 game: hundreds of MiB.
-      {"a leader's LPs", Generated("random", 1500, 1500, leader), "200M", "model",
+      {"a leader's LPs", Generated("random", 1500, 1500, leader), 200, "model",
        "for a commitment LP of 1500 variables and 2999 inequalities", 2},
   };
+  const double extra = std::max(0.0, HeldByGigMiB(Write(dir, "probe.yaml", cases[0].config)) - 15.0);
   for (const Refusal& c : cases) {
     SCOPED_TRACE(c.what);
     const std::string config = Write(dir, "game.yaml", c.config);
     const std::string out = dir + "/out";
+    const std::string limit = std::to_string(static_cast<long>(std::ceil(c.limit_mib + extra))) + "M";
     const CommandResult r =
-        RunGig("run " + config + " -q -o " + out + " --max-memory " + c.limit, "GIG_PLUGIN_PATH=");
+        RunGig("run " + config + " -q -o " + out + " --max-memory " + limit, "GIG_PLUGIN_PATH=");
     EXPECT_EQ(r.status, 2) << r.output;
     EXPECT_THAT(r.output, HasSubstr(config + ":" + std::to_string(c.line) + ": " + c.at + ": "));
     EXPECT_THAT(r.output, HasSubstr(c.message));
-    EXPECT_THAT(r.output, HasSubstr("(--max-memory " + c.limit + "): make the model smaller"));
+    EXPECT_THAT(r.output, HasSubstr("(--max-memory " + limit + "): make the model smaller"));
     EXPECT_FALSE(std::filesystem::exists(out));
   }
 }
