@@ -41,7 +41,7 @@ message(STATUS "gig sweep over MPI ranks: ${GIG_MPI_FOUND}")
 set(GIG_MPI_FOUND ${GIG_MPI_FOUND} PARENT_SCOPE)
 
 add_executable(gig gig/main.cpp gig/cmd_run.cpp gig/cmd_sweep.cpp gig/stop_signals.cpp gig/cmd_plugins.cpp gig/config_snippet.cpp
-  gig/cmd_plot.cpp gig/cmd_report.cpp gig/cmd_designs.cpp gig/cmd_explore.cpp gig/cmd_verify.cpp gig/certificate_table.cpp gig/cmd_config.cpp gig/command_failure.cpp gig/config_argument.cpp gig/memory_option.cpp gig/plot_options.cpp gig/progress.cpp
+  gig/cmd_plot.cpp gig/cmd_report.cpp gig/cmd_designs.cpp gig/cmd_explore.cpp gig/cmd_verify.cpp gig/certificate_table.cpp gig/cmd_config.cpp gig/command_failure.cpp gig/plot_command_failure.cpp gig/config_argument.cpp gig/memory_option.cpp gig/plot_options.cpp gig/progress.cpp
   gig/cmd_generate.cpp gig/yaml_text.cpp gig/shell_word.cpp
   gig/cmd_new.cpp gig/project_template.cpp gig/project_writer.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/embedded_case1.cpp ${CMAKE_CURRENT_BINARY_DIR}/embedded_templates.cpp)

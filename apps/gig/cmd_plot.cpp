@@ -10,6 +10,7 @@
 #include "plot/render.h"
 #include "plot/run_data.h"
 #include "plot/sweep_figures.h"
+#include "plot_command_failure.h"
 #include "plot_options.h"
 
 namespace gig::app {
@@ -49,27 +50,8 @@ int PlotCommand(const std::vector<std::string>& args) {
     std::cout << "figures: " << files.size() << " files in " << a.output << " (" << seconds << " s)\n";
     for (const auto& f : files) std::cout << "  " << a.output << "/" << f << "\n";
     return kExitOk;
-  } catch (const plot::RunFileError& e) {
-    std::cerr << "gig plot: error: " << e.what() << "\n";
-    return kExitBadInput;
-  } catch (const plot::FigureNameError& e) {
-    std::cerr << "gig plot: error: " << e.what() << "\n";
-    return kExitBadInput;
-  } catch (const plot::SweepSelectionError& e) {
-    std::cerr << "gig plot: error: " << e.what() << "\n";
-    return kExitBadInput;
-  } catch (const plot::NothingToPlotError& e) {
-    std::cerr << "gig plot: error: " << e.what() << "\n";
-    return kExitBadInput;
-  } catch (const OutputError& e) {
-    std::cerr << "gig plot: error: " << e.what() << "\n";
-    return kExitBadInput;
-  } catch (const plot::PlotError& e) {
-    std::cerr << "gig plot: error: " << e.what() << "\n";
-    return kExitError;
-  } catch (const std::exception& e) {
-    std::cerr << "gig plot: error: " << e.what() << "\n";
-    return kExitError;
+  } catch (...) {
+    return ExitForCurrentPlotException("gig plot");
   }
 }
 

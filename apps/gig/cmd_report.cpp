@@ -15,6 +15,7 @@
 #include "plot/report_html.h"
 #include "plot/run_data.h"
 #include "plot/sweep_figures.h"
+#include "plot_command_failure.h"
 #include "plot_options.h"
 
 namespace gig::app {
@@ -64,27 +65,8 @@ int ReportCommand(const std::vector<std::string>& args) {
     std::cout << "report: " << a.output << " (" << html.size() / 1024 << " KiB, " << drawn.size() << " figures, "
               << seconds << " s)\n";
     return kExitOk;
-  } catch (const plot::RunFileError& e) {
-    std::cerr << "gig report: error: " << e.what() << "\n";
-    return kExitBadInput;
-  } catch (const plot::FigureNameError& e) {
-    std::cerr << "gig report: error: " << e.what() << "\n";
-    return kExitBadInput;
-  } catch (const plot::SweepSelectionError& e) {
-    std::cerr << "gig report: error: " << e.what() << "\n";
-    return kExitBadInput;
-  } catch (const plot::NothingToPlotError& e) {
-    std::cerr << "gig report: error: " << e.what() << "\n";
-    return kExitBadInput;
-  } catch (const OutputError& e) {
-    std::cerr << "gig report: error: " << e.what() << "\n";
-    return kExitBadInput;
-  } catch (const plot::PlotError& e) {
-    std::cerr << "gig report: error: " << e.what() << "\n";
-    return kExitError;
-  } catch (const std::exception& e) {
-    std::cerr << "gig report: error: " << e.what() << "\n";
-    return kExitError;
+  } catch (...) {
+    return ExitForCurrentPlotException("gig report");
   }
 }
 
