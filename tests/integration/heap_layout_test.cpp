@@ -35,15 +35,15 @@ std::vector<std::string> RunExamples() {
 }
 
 // run.json without what is allowed to differ between two runs: times (keys
-// ending in "seconds"), the steps table's checksum (the table holds the
-// solve times) and the output folder.
+// ending in "seconds") and the steps table's checksum (the table holds the
+// solve times). run.json does not record its output folder.
 Json WithoutTimings(Json j) {
   if (j.is_object()) {
     Json out = Json::object();
     for (auto it = j.begin(); it != j.end(); ++it) {
       const std::string& key = it.key();
       const bool timing = key.size() >= 7 && key.compare(key.size() - 7, 7, "seconds") == 0;
-      if (timing || key == "steps_csv" || key == "output") continue;
+      if (timing || key == "steps_csv") continue;
       out[key] = WithoutTimings(it.value());
     }
     return out;
