@@ -1,6 +1,7 @@
 #include "gig/engine.h"
 #include "gig/memory_estimate.h"
 #include "gig/move_rules.h"
+#include "gig/program_memory.h"
 
 #include <algorithm>
 #include <cctype>
@@ -238,6 +239,10 @@ MemoryPlan PlannedMemory(const Composition& c) {
   add(c.game, "model");
   for (const PlayerNode& p : c.players) {
     add(p.player, "player '" + p.name + "'");
+    for (MemoryItem& item : ProgramWorkingMemory(*p.player, *c.solver)) {
+      item.what += " (the solver of player '" + p.name + "')";
+      plan.push_back(std::move(item));
+    }
     if (p.follower) add(p.follower->follower, "the follower of '" + p.name + "'");
   }
   add(c.assessor, "assess");
