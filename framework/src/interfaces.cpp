@@ -10,6 +10,7 @@
 #include "gig/game.h"
 #include "gig/generator.h"
 #include "gig/interface_version.h"
+#include "gig/leader_decisions.h"
 #include "gig/player.h"
 #include "gig/plugin_object.h"
 #include "gig/provider.h"
@@ -125,5 +126,7 @@ Exploration::~Exploration() = default;
 Generator::~Generator() = default;
 GenerationNotes::~GenerationNotes() = default;
 PluginProvider::~PluginProvider() = default;
+FiniteDecisions::~FiniteDecisions() = default;
+ContinuousDecisions::~ContinuousDecisions() = default;
 
 }  // namespace gig
