@@ -5,8 +5,10 @@
 #include <cmath>
 #include <limits>
 #include <cstdio>
+#include <functional>
 #include <optional>
 
+#include "gig/game_node.h"
 #include "gig/stopping.h"
 
 namespace gig {
@@ -98,10 +100,57 @@ std::optional<std::vector<std::shared_ptr<const Action>>> ClosedFormAnticipation
   return std::nullopt;
 }
 
+// A leader of a game (PlayerNode::follower_game): its best decision against
+// staying, each valued where the game's play from the state ends; exact when
+// its decisions are enumerated.
+Json CertifyLeader(PlayerNode& node, const State& state, Solver& solver,
+                   const CertificateOptions& o) {
+  Json j{{"name", node.name}};
+  const Response r = node.subgame->Respond(node, state, solver);
+  const bool enumerated = node.finite_decisions != nullptr &&
+                          r.details.value("subgame", Json::object()).value("response", "") == "enumerate";
+  j["method"] = enumerated ? "enumerated decisions" : "local search";
+  j["response"] = Json{{"status", ToString(r.solve.status)},
+                       {"value", r.value},
+                       {"plays", r.solve.iterations},
+                       {"seconds", r.solve.seconds}};
+  const SubgamePlay stay = PlaySubgame(*node.follower_game, state);
+  std::vector<std::string> why;
+  if (stay.outcome.solver_failures > 0)
+    why.push_back("the game's play from the state had " + std::to_string(stay.outcome.solver_failures) +
+                  " solver failures");
+  const double now = node.certifiable->ValueAt(*stay.state, nullptr);
+  j["value_now"] = now;
+  j["true_value_now"] = now;
+  if (!IsUsable(r.solve.status)) {
+    why.push_back("the best response failed: " + std::string(ToString(r.solve.status)) + " (" +
+                  r.solve.solver_message + ")");
+  } else {
+    const double gain = r.value - now;
+    const double scale = std::max(std::abs(now), std::abs(r.value));
+    j["value_best"] = r.value;
+    j["true_value_best"] = r.value;
+    j["epsilon"] = gain;
+    j["epsilon_upper"] = gain;
+    j["true_gain"] = gain;
+    j["gain_bound"] = gain;
+    j["relative_gain"] = gain <= Slack(o.tolerance, scale) || scale == 0 ? 0.0 : gain / scale;
+    if (!enumerated) why.push_back("its decision was searched locally (response: local), not enumerated");
+  }
+  j["certified"] = why.empty();
+  if (!why.empty()) {
+    std::string reason;
+    for (const auto& w : why) reason += (reason.empty() ? "" : "; ") + w;
+    j["reason"] = reason;
+  }
+  return j;
+}
+
 Json CertifyPlayer(PlayerNode& node, const State& state, Solver& solver,
                    const CertificateOptions& o) {
   Json j = Json::object();
   j["name"] = node.name;
+  if (node.follower_game && node.certifiable) return CertifyLeader(node, state, solver, o);
   if (!node.certifiable) {
     j["certified"] = false;
     j["reason"] = "the player offers no value for the certificate (gig::CertifiableValue)";
@@ -217,9 +266,28 @@ Json Certify(Composition& composition, const State& state, const CertificateOpti
   double nash_conv = 0.0;
   bool computed_any = false, all_exact = true, approximate = false;
   std::string inexact, above;
-  for (PlayerNode& node : composition.players) {
+  // Every player of the tree, each within its own node (with its node's
+  // solver); players inside nested games are named by their node's path.
+  struct Entry {
+    PlayerNode* node;
+    Solver* solver;
+    std::string path;  // "" at the top
+  };
+  std::vector<Entry> entries;
+  std::function<void(std::vector<PlayerNode>&, Solver&, const std::string&)> walk =
+      [&](std::vector<PlayerNode>& nodes, Solver& solver, const std::string& path) {
+        for (PlayerNode& n : nodes) {
+          if (!n.as_game) entries.push_back({&n, n.solver ? n.solver.get() : &solver, path});
+          for (GameNode* g : {n.as_game.get(), n.follower_game.get()})
+            if (g) walk(g->players, *g->solver, g->path);
+        }
+      };
+  walk(composition.players, *composition.solver, "");
+  for (const Entry& entry : entries) {
+    PlayerNode& node = *entry.node;
     ThrowIfStopRequested();
-    Json p = CertifyPlayer(node, state, *composition.solver, options);
+    Json p = CertifyPlayer(node, state, *entry.solver, options);
+    if (!entry.path.empty()) p["node"] = entry.path;
     approximate = approximate || node.anticipation_model != nullptr;
     if (p.contains("epsilon")) {
       computed_any = true;

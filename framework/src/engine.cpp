@@ -2,6 +2,7 @@
 #include "gig/memory_estimate.h"
 #include "gig/move_rules.h"
 #include "gig/program_memory.h"
+#include "compose_tree.h"
 
 #include <algorithm>
 #include <cctype>
@@ -15,27 +16,6 @@
 namespace gig {
 
 namespace {
-
-Schema PlayerKeys() {
-  Schema s;
-  s.String("name", "the player's name, as recorded").Required().AsName();
-  s.Int("period", "the player updates at steps that are multiples of this").Default(1).Min(1);
-  s.Any("anticipates", "none, or {concept: stackelberg, follower: {plugin: <follower>, ...}}")
-      .Default("none");
-  return s;
-}
-
-Schema AnticipationKeys() {
-  Schema s;
-  s.Any("follower", "the follower anticipated: {plugin: <follower>, ...}").Required();
-  return s;
-}
-
-Schema DynamicsKeys() {
-  Schema s;
-  s.Any("players", "the players of the top game").Required();
-  return s;
-}
 
 // The key the framework owns in each `compare` follower slot.
 Schema CompareKeys() {
@@ -53,98 +33,6 @@ Schema EventKeys() {
   s.Int("start", "the first step at which the event acts").Required().Min(1);
   s.Int("duration", "how many steps it lasts (absent: for good)").Min(1);
   return s;
-}
-
-struct PlayerSlots {
-  SlotSection player;
-  std::optional<SlotSection> subgame;
-  std::optional<SlotSection> follower;
-};
-
-// No part of the state may have two players (named by both, at the second
-// one's `controls` key when it has one); the game's notes on what nobody
-// controls.
-std::vector<std::string> CheckControl(const Game& game, const std::vector<PlayerNode>& players,
-                                      const std::vector<PlayerSlots>& slots,
-                                      const SourceInfo& src) {
-  std::map<std::string, std::size_t> owner;
-  std::vector<std::string> controlled;
-  for (std::size_t i = 0; i < players.size(); ++i) {
-    if (!players[i].control) continue;
-    for (const std::string& part : players[i].control->Controls()) {
-      auto [it, fresh] = owner.emplace(part, i);
-      if (fresh) {
-        controlled.push_back(part);
-        continue;
-      }
-      const auto path_of = [&](std::size_t k) {
-        const YAML::Node node = slots[k].player.normalized;
-        const std::string path = JoinPath("game.players", static_cast<int>(k));
-        return node["controls"] ? path + ".controls" : path;
-      };
-      const auto line_of = [&](std::size_t k) {
-        const YAML::Node node = slots[k].player.normalized;
-        return LineOf(node["controls"] ? node["controls"] : node);
-      };
-      const std::size_t first = it->second;
-      std::string where = path_of(first);
-      if (line_of(first) > 0) where += ", line " + std::to_string(line_of(first));
-      throw ConfigError(path_of(i),
-                        "'" + part + "' is controlled by two players, '" + players[first].name +
-                            "' (" + where + ") and '" + players[i].name +
-                            "': each " + game.Language().part +
-                            " (part of the state) must have at most one player",
-                        line_of(i), src.file);
-    }
-  }
-  std::vector<std::string> notes;
-  for (const PlayerNode& p : players)
-    if (const auto* own = dynamic_cast<const PlayerNotes*>(p.player.get()))
-      for (const std::string& note : own->Notes()) notes.push_back("player '" + p.name + "': " + note);
-  for (const PlayerNode& p : players)
-    if (!p.control)
-      notes.push_back("player '" + p.name +
-                      "' does not declare which parts of the state it controls "
-                      "(gig::StateControl): no check that it shares none with another player");
-  if (const auto* game_notes = dynamic_cast<const ControlNotes*>(&game)) {
-    const std::vector<std::string> more = game_notes->UncontrolledNotes(controlled);
-    notes.insert(notes.end(), more.begin(), more.end());
-  }
-  return notes;
-}
-
-// What each player's best response needs against what the solver solves and
-// what its subgame concept and follower offer, as they declare it.
-void CheckFits(const std::vector<PlayerNode>& players, const std::vector<PlayerSlots>& slots,
-               const Solver& solver, const SlotSection& solver_slot) {
-  for (std::size_t i = 0; i < players.size(); ++i) {
-    const PlayerNode& node = players[i];
-    const std::string who = "player '" + node.name + "' (" + slots[i].player.spec->name + ", " +
-                            JoinPath("game.players", static_cast<int>(i)) + ")";
-    const ProgramClass program = node.properties.program;
-    if (solver.Family() != program)
-      throw solver_slot.params.Error(
-          "plugin", "'" + solver_slot.spec->name + "' is a " + FamilyName(solver.Family()) +
-                        " solver; " + who + " solves " + ToString(program) +
-                        " programs for its best responses: choose a " + FamilyName(program) +
-                        " solver (gig plugins lists them by family)");
-    if (!node.follower || !slots[i].subgame) continue;
-    const std::optional<Anticipation> used = node.subgame->Uses();
-    if (!used) continue;
-    const Params& sub = slots[i].subgame->params;
-    const std::string key = sub.Has("anticipation") ? "anticipation" : "concept";
-    const std::string follower = "the follower '" + slots[i].follower->spec->name + "'";
-    const auto fits = [&](Anticipation a) {
-      return node.properties.Understands(a) && node.follower->Offers(a);
-    };
-    if (fits(*used)) continue;
-    std::string message = !node.properties.Understands(*used)
-                              ? who + " cannot anticipate a follower through " + ToString(*used)
-                              : follower + " cannot be anticipated through " + ToString(*used);
-    for (Anticipation other : {Anticipation::kActionSet, Anticipation::kReaction})
-      if (other != *used && fits(other)) message += "; use " + std::string(ToString(other));
-    throw sub.Error(key, message);
-  }
 }
 
 Json PluginRecord(const Registry& registry, const PluginSpec& spec) {
@@ -224,8 +112,8 @@ namespace {
 
 // What the process holds and what every plugin of the tree that says so
 // plans to hold, each object once (RequireMemory counts the kept parts and
-// the largest transient one).
-MemoryPlan PlannedMemory(const Composition& c) {
+// the largest transient one), with each player's solver's working memory.
+MemoryPlan PlannedMemory(Composition& c, std::vector<compose::PlayerSlots>& slots) {
   MemoryPlan plan{{ResidentBytes(), "already held by gig and its plugins"}};
   std::set<const void*> counted;
   const auto add = [&](const auto& object, const std::string& who) {
@@ -237,14 +125,14 @@ MemoryPlan PlannedMemory(const Composition& c) {
     }
   };
   add(c.game, "model");
-  for (const PlayerNode& p : c.players) {
+  compose::ForEachLeaf(c.players, slots, [&](PlayerNode& p, compose::PlayerSlots& ps) {
     add(p.player, "player '" + p.name + "'");
-    for (MemoryItem& item : ProgramWorkingMemory(*p.player, *c.solver)) {
+    for (MemoryItem& item : ProgramWorkingMemory(*p.player, *ps.effective_solver)) {
       item.what += " (the solver of player '" + p.name + "')";
       plan.push_back(std::move(item));
     }
     if (p.follower) add(p.follower->follower, "the follower of '" + p.name + "'");
-  }
+  });
   add(c.assessor, "assess");
   for (const auto& compared : c.compared) add(compared.follower, "compare '" + compared.name + "'");
   return plan;
@@ -258,11 +146,11 @@ Composition Compose(const Registry& registry, const Document& document) {
   Composition c;
   Json plugins = Json::array();
 
-  // 1. Validate every section before any factory runs.
+  // 1. Validate every section, the whole tree of games included, before any
+  // factory runs.
   SlotSection model = ValidateSlot(registry, kind::kGame, top["model"], "model", src, "game");
-  const Schema dyn_keys = DynamicsKeys();
-  SlotSection dynamics =
-      ValidateSlot(registry, kind::kConcept, top["game"], "game", src, "concept", &dyn_keys);
+  compose::GameSlots tree = compose::ValidateGame(registry, top["game"], "game", src, /*top=*/true);
+  SlotSection& dynamics = tree.dynamics;
   std::optional<SlotSection> assess;
   if (top["assess"] && !top["assess"].IsNull())
     assess = ValidateSlot(registry, kind::kFollower, top["assess"], "assess", src);
@@ -299,40 +187,6 @@ Composition Compose(const Registry& registry, const Document& document) {
                                        JoinPath("events", static_cast<int>(i)), src, "plugin",
                                        &event_keys));
 
-  const YAML::Node players = dynamics.normalized["players"];
-  if (!players.IsSequence() || players.size() == 0)
-    throw ConfigError("game.players", "expected a non-empty list of players", LineOf(players),
-                      src.file);
-  std::vector<PlayerSlots> player_slots;
-  const Schema player_keys = PlayerKeys();
-  const Schema anticipation_keys = AnticipationKeys();
-  std::vector<std::string> names;
-  for (std::size_t i = 0; i < players.size(); ++i) {
-    const std::string path = JoinPath("game.players", static_cast<int>(i));
-    PlayerSlots ps{ValidateSlot(registry, kind::kPlayer, players[i], path, src, "plugin",
-                                &player_keys),
-                   std::nullopt, std::nullopt};
-    const std::string name = ps.player.params.GetString("name");
-    for (const auto& other : names)
-      if (other == name) throw ps.player.params.Error("name", "two players are named '" + name + "'");
-    names.push_back(name);
-    const YAML::Node ant = ps.player.normalized["anticipates"];
-    if (!(ant.IsScalar() && ant.Scalar() == "none")) {
-      const std::string apath = JoinPath(path, "anticipates");
-      if (!ant.IsMap())
-        throw ConfigError(apath, "expected none or a map {concept: stackelberg, follower: {...}}",
-                          LineOf(ant), src.file);
-      ps.subgame = ValidateSlot(registry, kind::kConcept, ant, apath, src, "concept",
-                                &anticipation_keys);
-      ps.follower = ValidateSlot(registry, kind::kFollower, ps.subgame->normalized["follower"],
-                                 JoinPath(apath, "follower"), src);
-      ps.subgame->normalized["follower"] = ps.follower->normalized;
-    }
-    dynamics.normalized["players"][i] = ps.player.normalized;
-    if (ps.subgame) dynamics.normalized["players"][i]["anticipates"] = ps.subgame->normalized;
-    player_slots.push_back(std::move(ps));
-  }
-
   // 2. Build. The game first: players and followers are made for it, and
   // its class of programs names the default solver.
   c.game = CreateFromSlot<Game>(registry, kind::kGame, model, nullptr);
@@ -353,64 +207,36 @@ Composition Compose(const Registry& registry, const Document& document) {
                           "' solves a player's subgame, not the top game (use e.g. nash)",
                       LineOf(top["game"]["concept"]), src.file);
   plugins.push_back(PluginRecord(registry, *dynamics.spec));
-  for (auto& ps : player_slots) {
-    PlayerNode node = ComposePlayer(ps.player.params.GetString("name"),
-                                    ps.player.params.GetInt("period"),
-                                    CreateFromSlot<Player>(registry, kind::kPlayer, ps.player, c.game));
-    plugins.push_back(PluginRecord(registry, *ps.player.spec));
-    if (ps.subgame) {
-      node.subgame = std::dynamic_pointer_cast<SubgameConcept>(
-          CreateFromSlot<PluginObject>(registry, kind::kConcept, *ps.subgame, nullptr));
-      if (!node.subgame)
-        throw ps.subgame->params.Error(
-            "concept", "'" + ps.subgame->spec->name +
-                           "' runs a top game, not a player's subgame (use e.g. stackelberg)");
-      node.follower = ComposeFollower(
-          CreateFromSlot<Follower>(registry, kind::kFollower, *ps.follower, c.game),
-          ps.follower->spec->name);
-      plugins.push_back(PluginRecord(registry, *ps.subgame->spec));
-      plugins.push_back(PluginRecord(registry, *ps.follower->spec));
-      if (!c.assessor) c.assessor = node.follower->follower;
-    } else {
-      // A player that anticipates nothing still needs a subgame concept:
-      // plain best response, i.e. the leader alone.
-      struct Alone : SubgameConcept {
-        Response Respond(const PlayerNode& leader, const State& state,
-                         Solver& solver) override {
-          return leader.player->BestResponse(state, {}, solver);
-        }
-      };
-      node.subgame = std::make_shared<Alone>();
-    }
-    c.players.push_back(std::move(node));
-  }
+  // The solver is made before the players (a game inside the tree is handed
+  // it), and recorded where it always was, after the followers.
+  c.solver = CreateFromSlot<Solver>(registry, kind::kSolver, solver, nullptr);
+  compose::TreeBuilder builder(registry, src, c.game, plugins);
+  c.players = builder.BuildPlayers(tree.players, c.solver, solver);
+  c.assessor = builder.first_follower();
   if (assess) {
     // A follower of its own, e.g. to see how a design that anticipates
     // nothing fares under attack.
     c.assessor = CreateFromSlot<Follower>(registry, kind::kFollower, *assess, c.game);
     plugins.push_back(PluginRecord(registry, *assess->spec));
   }
-  c.notes = CheckControl(*c.game, c.players, player_slots, src);
+  c.notes = compose::CheckControl(*c.game, c.players, tree.players, src);
   for (const auto& slot : compare_slots) {
     c.compared.push_back(
         {slot.params.GetString("name"),
          CreateFromSlot<Follower>(registry, kind::kFollower, slot, c.game)});
     plugins.push_back(PluginRecord(registry, *slot.spec));
   }
-  c.solver = CreateFromSlot<Solver>(registry, kind::kSolver, solver, nullptr);
   plugins.push_back(PluginRecord(registry, *solver.spec));
-  CheckFits(c.players, player_slots, *c.solver, solver);
+  compose::CheckFits(c.players, tree.players);
   BuildEvents(registry, event_slots, c, plugins);
-  RequireMemory(PlannedMemory(c), "model", LineOf(top["model"]), src.file);
+  RequireMemory(PlannedMemory(c, tree.players), "model", LineOf(top["model"]), src.file);
   // Last, once every capability has been queried from the players themselves:
   // every response is checked against the game's rules, whoever computed it.
   if (const auto* rules = dynamic_cast<const MoveRules*>(c.game.get()))
-    for (std::size_t i = 0; i < c.players.size(); ++i) {
-      PlayerNode& node = c.players[i];
-      node.player = WithMoveRules(std::move(node.player), *rules,
-                                  ToJson(player_slots[i].player.normalized),
+    compose::ForEachLeaf(c.players, tree.players, [&](PlayerNode& node, compose::PlayerSlots& ps) {
+      node.player = WithMoveRules(std::move(node.player), *rules, ToJson(ps.player.normalized),
                                   node.control ? node.control->Controls() : std::vector<std::string>{});
-    }
+    });
 
   // Deduplicate plugin records (several players may use the same plugin).
   Json unique = Json::array();

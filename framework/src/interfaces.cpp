@@ -65,6 +65,8 @@ PlayerNode ComposePlayer(std::string name, int period, std::shared_ptr<Player> p
   node.control = dynamic_cast<const StateControl*>(player.get());
   node.anticipation_model = dynamic_cast<const AnticipationModel*>(player.get());
   node.certifiable = dynamic_cast<const CertifiableValue*>(player.get());
+  node.finite_decisions = dynamic_cast<const FiniteDecisions*>(player.get());
+  node.continuous_decisions = dynamic_cast<const ContinuousDecisions*>(player.get());
   node.player = std::move(player);
   return node;
 }

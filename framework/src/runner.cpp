@@ -1,5 +1,7 @@
 #include "gig/runner.h"
 
+#include "gig/game_node.h"
+
 #include <chrono>
 #include <filesystem>
 #include <iostream>
@@ -76,6 +78,10 @@ RunReport Execute(const Registry& registry, Composition& composition, const Outp
   if (options.on_step_limit) options.on_step_limit(composition.dynamics->StepLimit());
   if (options.on_language) options.on_language(composition.game->Language());
   const std::shared_ptr<Solver> solver = StoppableSolver(composition.solver, options.stop);
+  // Solvers of nodes inside the tree stop as the top one does.
+  ForEachNestedSolver(composition.players, [&](std::shared_ptr<Solver>& nested) {
+    nested = StoppableSolver(nested, options.stop);
+  });
   StopAfterStep observer(recorder, options.stop);
 
   const auto start = std::chrono::steady_clock::now();

@@ -9,54 +9,14 @@
 
 #include <algorithm>
 #include <filesystem>
-#include <fstream>
 #include <string>
-#include <vector>
 
-#include "gig/config.h"
-#include "run_helpers.h"
+#include "example_runs.h"
 
 namespace gig::testing {
 namespace {
 
 namespace fs = std::filesystem;
-
-// The run configs among the examples: the paper's cases, N layers, markets,
-// finite games (sweep files and the out-of-tree configs, which need plugins
-// built elsewhere, are not run configs of this tree).
-std::vector<std::string> RunExamples() {
-  std::vector<std::string> out;
-  for (const char* folder : {"paper", "n_layer", "markets", "finite"})
-    for (const auto& e : fs::directory_iterator(ExamplePath(folder)))
-      if (e.path().extension() == ".yaml")
-        out.push_back(std::string(folder) + "/" + e.path().filename().string());
-  std::sort(out.begin(), out.end());
-  return out;
-}
-
-// run.json without what is allowed to differ between two runs: times (keys
-// ending in "seconds") and the steps table's checksum (the table holds the
-// solve times). run.json does not record its output folder.
-Json WithoutTimings(Json j) {
-  if (j.is_object()) {
-    Json out = Json::object();
-    for (auto it = j.begin(); it != j.end(); ++it) {
-      const std::string& key = it.key();
-      const bool timing = key.size() >= 7 && key.compare(key.size() - 7, 7, "seconds") == 0;
-      if (timing || key == "steps_csv") continue;
-      out[key] = WithoutTimings(it.value());
-    }
-    return out;
-  }
-  if (j.is_array())
-    for (auto& e : j) e = WithoutTimings(e);
-  return j;
-}
-
-Json ReadRun(const std::string& dir) {
-  std::ifstream in(dir + "/run.json");
-  return Json::parse(in);
-}
 
 class HeapLayout : public ::testing::TestWithParam<std::string> {};
 
@@ -90,10 +50,7 @@ TEST_P(HeapLayout, RunJsonDoesNotDependOnTheHeap) {
 
 INSTANTIATE_TEST_SUITE_P(Examples, HeapLayout, ::testing::ValuesIn(RunExamples()),
                          [](const ::testing::TestParamInfo<std::string>& info) {
-                           std::string n = info.param;
-                           for (char& ch : n)
-                             if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
-                           return n;
+                           return ExampleTestName(info.param);
                          });
 
 }  // namespace

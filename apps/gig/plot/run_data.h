@@ -1,4 +1,4 @@
-// A run result (run.json, format_version 3 to 5) read for drawing: the game's
+// A run result (run.json, format_version 3 to 6) read for drawing: the game's
 // value and the follower's at every step, the players' values, the realised
 // events, the words the game's results are spoken in and, for a run whose
 // model has robots (the MAS game), the robots' positions, weights and links.

@@ -19,6 +19,9 @@
 namespace gig {
 
 struct PlayerNode;
+struct GameNode;
+class FiniteDecisions;
+class ContinuousDecisions;
 
 class GIG_API SubgameConcept : public PluginObject {
  public:
@@ -32,6 +35,9 @@ class GIG_API SubgameConcept : public PluginObject {
   // How this concept anticipates a follower (nothing: it does not, or it
   // declares nothing); checked against leader and follower at composition.
   virtual std::optional<Anticipation> Uses() const { return std::nullopt; }
+  // Whether it can lead a follower that is a game (PlayerNode::follower_game);
+  // composition refuses such a follower otherwise.
+  virtual bool LeadsGames() const { return false; }
 };
 
 // One player of the top game with its subgame, its declared properties and
@@ -45,7 +51,18 @@ struct PlayerNode {
   const AnticipationModel* anticipation_model = nullptr;
   const CertifiableValue* certifiable = nullptr;
   std::shared_ptr<SubgameConcept> subgame;  // how its response is computed
-  std::optional<FollowerNode> follower;     // empty: anticipates nothing
+  std::optional<FollowerNode> follower;     // empty: anticipates nothing, or a game
+  // The follower when it is a game (gig/game_node.h): the player leads it
+  // through its decisions (gig/leader_decisions.h). Null: no such follower.
+  std::shared_ptr<GameNode> follower_game;
+  // The game this player is, when its slot holds a game node (its player is
+  // then gig::GameAsPlayer of it). Null: a plugin's player.
+  std::shared_ptr<GameNode> as_game;
+  const FiniteDecisions* finite_decisions = nullptr;
+  const ContinuousDecisions* continuous_decisions = nullptr;
+  // Its own solver, when its node names one other than its game's (the
+  // engine hands it to the subgame concept). Null: the one its game passes.
+  std::shared_ptr<Solver> solver;
 
   const Follower* follower_object() const { return follower ? follower->follower.get() : nullptr; }
 };

@@ -12,11 +12,13 @@
 namespace gig {
 
 // The version of run.json's layout (see docs/config.md, "run.json versions").
+// Version 6: games inside games (a leader's or a game player's
+// `details.subgame`, certificate entries per nested player with `node`).
 // Version 5: the certificate's verdict (its threshold and each player's
 // relative gain) and, for finite games with large tables, their digest in
 // `model`; version 4 added the top-level `certificate`; versions 3 and 4 are
 // read as well.
-inline constexpr int kRunFormatVersion = 5;
+inline constexpr int kRunFormatVersion = 6;
 inline constexpr int kOldestRunFormatVersion = 3;
 inline bool IsReadableRunFormat(const Json& version) {
   return version.is_number_integer() && version.get<long long>() >= kOldestRunFormatVersion &&

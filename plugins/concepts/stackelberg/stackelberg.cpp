@@ -6,6 +6,7 @@
 #include <string>
 
 #include "gig/error.h"
+#include "stackelberg/lead_game.h"
 #include "stackelberg/reaction.h"
 
 namespace gig::concepts {
@@ -31,6 +32,11 @@ class WorkingSet {
 }  // namespace
 
 Response Stackelberg::Respond(const PlayerNode& leader, const State& state, Solver& solver) {
+  if (leader.follower_game) {
+    const bool local = response_ == GameResponse::kLocal ||
+                       (response_ == GameResponse::kByDecisions && !leader.finite_decisions);
+    return LeadGame(leader, state, LeadOptions{local, tolerance_, max_rounds_});
+  }
   if (anticipation_ == Anticipation::kReaction) {
     const auto reaction = AnticipateReaction(leader.follower ? &*leader.follower : nullptr, state);
     Response r = leader.player->BestResponse(state, reaction, solver);
@@ -142,6 +148,15 @@ Schema Stackelberg::ParamSchema() {
   s.Int("max_rounds", "scenarios: the most solves per response; more is a recorded failure")
       .Default(50)
       .Min(1);
+  // No defaults: absent, they are not echoed (runs of followers that are
+  // plugins record exactly what they always did).
+  s.Enum("response", {"enumerate", "local"},
+         "a follower that is a game: enumerate = try every decision the leader lists; local = "
+         "search its continuous decision (absent: enumerate when the leader lists decisions, "
+         "else local)");
+  s.Enum("selection", {"dynamics", "pessimistic", "optimistic"},
+         "a follower that is a game: which of its equilibria the leader evaluates; dynamics = "
+         "the one its dynamics reaches from the state after the decision (absent: dynamics)");
   return s;
 }
 
@@ -150,8 +165,15 @@ std::unique_ptr<PluginObject> Stackelberg::Create(const CreateContext& ctx) {
   const Anticipation a = mode == "enumerate" ? Anticipation::kEnumerate
                          : mode == "reaction" ? Anticipation::kReaction
                                               : Anticipation::kScenarios;
+  if (ctx.params.Has("selection") && ctx.params.GetString("selection") != "dynamics")
+    throw ctx.params.Error("selection", "'" + ctx.params.GetString("selection") +
+                                            "' is not available yet: only selection: dynamics "
+                                            "(the equilibrium the subgame's dynamics reaches)");
+  const GameResponse response = !ctx.params.Has("response") ? GameResponse::kByDecisions
+                            : ctx.params.GetString("response") == "local" ? GameResponse::kLocal
+                                                                           : GameResponse::kEnumerate;
   return std::make_unique<Stackelberg>(a, ctx.params.GetDouble("tolerance"),
-                                       ctx.params.GetInt("max_rounds"));
+                                       ctx.params.GetInt("max_rounds"), response);
 }
 
 }  // namespace gig::concepts

@@ -14,6 +14,9 @@
 // The working set starts from the follower's best response now and the
 // actions that bound the leader's previous optimum (one object per player,
 // so this warm start is the player's own).
+//
+// A follower that is a game (gig/game_node.h) is led instead: `response:
+// enumerate | local` and `selection: dynamics` (lead_game.h).
 #pragma once
 
 #include <memory>
@@ -27,10 +30,18 @@ namespace gig::concepts {
 class Stackelberg : public SubgameConcept {
  public:
   enum class Anticipation { kEnumerate, kScenarios, kReaction };
-  Stackelberg(Anticipation anticipation, double tolerance, int max_rounds)
-      : anticipation_(anticipation), tolerance_(tolerance), max_rounds_(max_rounds) {}
+  // How a leader whose follower is a game responds (lead_game.h): by its
+  // decisions' kind (kByDecisions: enumerate when it lists them, else local).
+  enum class GameResponse { kByDecisions, kEnumerate, kLocal };
+  Stackelberg(Anticipation anticipation, double tolerance, int max_rounds,
+              GameResponse response = GameResponse::kByDecisions)
+      : anticipation_(anticipation),
+        tolerance_(tolerance),
+        max_rounds_(max_rounds),
+        response_(response) {}
 
   Response Respond(const PlayerNode& leader, const State& state, Solver& solver) override;
+  bool LeadsGames() const override { return true; }
   std::optional<gig::Anticipation> Uses() const override {
     return anticipation_ == Anticipation::kReaction ? gig::Anticipation::kReaction
                                                     : gig::Anticipation::kActionSet;
@@ -45,6 +56,7 @@ class Stackelberg : public SubgameConcept {
   Anticipation anticipation_;
   double tolerance_;
   int max_rounds_;
+  GameResponse response_;
   std::vector<std::shared_ptr<const Action>> binding_;  // warm start for the next call
 };
 

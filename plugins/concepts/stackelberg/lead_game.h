@@ -1,0 +1,35 @@
+// A Stackelberg leader over a follower that is a game (gig/game_node.h):
+// the leader tries decisions, plays the subgame after each from the state it
+// is given, values each end by its own CertifiableValue, and commits to the
+// best. Its move is the decision followed by the subgame's play (the
+// subgame's players exist in this node only, so their play is the node's
+// outcome); details.subgame records the candidates and the equilibrium.
+//
+//   response: enumerate — every decision of gig::FiniteDecisions, in its
+//     order; ties go to the first (a later decision must be better by more
+//     than `tolerance` relative to max(1, |value|));
+//   response: local — gig::ContinuousDecisions: cyclic coordinate search,
+//     each coordinate by Newton steps on the parabola through three plays
+//     (spacing 5 % of the box's side, at least 0.1 %), safeguarded by
+//     keeping the best play found; exact for a value quadratic in the
+//     decision, a local maximiser otherwise; at most `max_rounds` rounds.
+//   selection: dynamics — the equilibrium that the subgame's own dynamics
+//     reaches from the state after the decision.
+// A candidate whose play has solver failures is never chosen (its value is
+// recorded as null); when every candidate fails, the leader stays and the
+// response is a failure.
+#pragma once
+
+#include "gig/concept.h"
+
+namespace gig::concepts {
+
+struct LeadOptions {
+  bool local = false;  // response: local (else enumerate)
+  double tolerance = 1e-7;
+  int max_rounds = 50;
+};
+
+Response LeadGame(const PlayerNode& leader, const State& state, const LeadOptions& options);
+
+}  // namespace gig::concepts
