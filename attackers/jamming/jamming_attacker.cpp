@@ -18,16 +18,18 @@ std::vector<int> JammingAttacker::Targets(const Eigen::MatrixXd& positions) cons
   return TargetsGiven(LinkWeights(*model_, positions));
 }
 
-std::vector<int> JammingAttacker::TargetsGiven(const Eigen::VectorXd& w) const {
-  return targets_.Candidates(*model_, w);
+std::vector<int> JammingAttacker::TargetsGiven(const Eigen::VectorXd& w,
+                                               const std::vector<bool>& is_protected) const {
+  return targets_.Candidates(*model_, w, is_protected);
 }
 
-CutGraph JammingAttacker::GraphGiven(const Eigen::VectorXd& w) const {
+CutGraph JammingAttacker::GraphGiven(const Eigen::VectorXd& w,
+                                     const std::vector<bool>& is_protected) const {
   CutGraph g;
   g.num_robots = model_->num_robots();
   g.links = &model_->links();
   g.weights = w;
-  g.candidates = TargetsGiven(w);
+  g.candidates = TargetsGiven(w, is_protected);
   return g;
 }
 
@@ -42,7 +44,8 @@ std::shared_ptr<const LinkCut> JammingAttacker::MakeCut(const std::vector<int>& 
 
 std::vector<std::shared_ptr<const Action>> JammingAttacker::Actions(const State& state) const {
   std::vector<std::shared_ptr<const Action>> out;
-  const std::vector<int> targets = TargetsGiven(LinkWeights(*model_, AsMas(state)));
+  const NetworkOf net = StateNetwork(*model_, AsMas(state));
+  const std::vector<int> targets = TargetsGiven(net.weights, net.is_protected);
   ForEachSubset(targets, std::min<int>(budget_, targets.size()),
                 [&](const std::vector<int>& s) { out.push_back(MakeCut(s)); });
   return out;
@@ -58,7 +61,7 @@ AttackResponse JammingAttacker::BestResponseGiven(const Eigen::VectorXd& w) cons
 
 CutGraph JammingAttacker::GraphOf(const MasState& state) const {
   const NetworkOf net = StateNetwork(*model_, state);
-  CutGraph full = GraphGiven(net.weights);
+  CutGraph full = GraphGiven(net.weights, net.is_protected);
   if (static_cast<int>(net.alive.size()) == model_->num_robots()) return full;
   // Lost robots: the network of the others, so that λ₂ is theirs and not the
   // 0 of an isolated vertex.

@@ -26,8 +26,9 @@ class JammingAttacker : public Attacker, public ActionEvaluation, public MemoryE
   // (ψ lowered to the number of candidates when fewer).
   std::vector<std::shared_ptr<const Action>> Actions(const State& state) const override;
   // Both see the state's network (StateNetwork): realised cuts and lost
-  // robots removed, and a leader's anticipated state judged with the weights
-  // its program uses.
+  // robots removed, the state's protected links (the model's and those a
+  // designer hardened) never cut, and a leader's anticipated state judged
+  // with the weights its program uses.
   AttackResponse BestResponse(const State& state) const override;
   double ValueAfter(const State& state, const Action& action) const override;
   // The best response when the links have these weights (one per model link).
@@ -37,9 +38,11 @@ class JammingAttacker : public Attacker, public ActionEvaluation, public MemoryE
   virtual AttackResponse BestResponseOn(const CutGraph& graph) const = 0;
 
   // The links this attacker may cut at `positions` (weight > 0, not
-  // protected, in the target set), ascending.
+  // protected, in the target set), ascending. `is_protected`: per model link,
+  // a state's protected set (NetworkOf::is_protected); empty: the model's.
   std::vector<int> Targets(const Eigen::MatrixXd& positions) const;
-  std::vector<int> TargetsGiven(const Eigen::VectorXd& link_weights) const;
+  std::vector<int> TargetsGiven(const Eigen::VectorXd& link_weights,
+                                const std::vector<bool>& is_protected = {}) const;
   int budget() const { return budget_; }
   // The dense spectra of its search (memory_plan.h), SpectraHeldAtOnce at a time.
   MemoryPlan PlannedMemory() const override;
@@ -48,8 +51,10 @@ class JammingAttacker : public Attacker, public ActionEvaluation, public MemoryE
   const Model& model() const { return *model_; }
 
  protected:
-  CutGraph GraphGiven(const Eigen::VectorXd& link_weights) const;
-  // The network of `state`; with lost robots, that of the others, renumbered.
+  CutGraph GraphGiven(const Eigen::VectorXd& link_weights,
+                      const std::vector<bool>& is_protected = {}) const;
+  // The network of `state` (its protected set honoured); with lost robots,
+  // that of the others, renumbered.
   CutGraph GraphOf(const MasState& state) const;
   std::shared_ptr<const LinkCut> MakeCut(const std::vector<int>& links) const;
   // The model's link indices of a cut found on `graph`.

@@ -14,9 +14,14 @@ TargetSpec TargetSpec::List(std::vector<int> links) {
   return t;
 }
 
-std::vector<int> TargetSpec::Candidates(const Model& model, const Eigen::VectorXd& w) const {
+std::vector<int> TargetSpec::Candidates(const Model& model, const Eigen::VectorXd& w,
+                                        const std::vector<bool>& is_protected) const {
   std::vector<int> out;
-  auto usable = [&](int k) { return !model.links()[k].is_protected && w(k) > 0.0; };
+  auto protected_link = [&](int k) {
+    return is_protected.empty() ? model.links()[k].is_protected
+                                : static_cast<bool>(is_protected[static_cast<std::size_t>(k)]);
+  };
+  auto usable = [&](int k) { return !protected_link(k) && w(k) > 0.0; };
   if (set == TargetSet::kList) {
     for (int k : links)
       if (usable(k)) out.push_back(k);

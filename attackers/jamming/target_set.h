@@ -3,7 +3,8 @@
 // `targets:` is one of
 //   all | cross-layer | in-layer     every link of that kind, or
 //   [[id, id], ...]                  an explicit list of links by robot id.
-// Protected links are never targets (listing one is an error), and a link of
+// Protected links are never targets (listing one of the model's is an error;
+// one a designer hardened in the state is skipped while it is), and a link of
 // weight 0 (possible with `cutoff_beyond_c2`) is not a candidate while its
 // weight is 0: cutting it would change nothing.
 #pragma once
@@ -24,8 +25,11 @@ struct TargetSpec {
   static TargetSpec List(std::vector<int> links);
 
   // The links that may be cut given the link weights: in the set, not
-  // protected, weight > 0; ascending link indices.
-  std::vector<int> Candidates(const Model& model, const Eigen::VectorXd& weights) const;
+  // protected, weight > 0; ascending link indices. `is_protected` is per
+  // model link, the state's protected set (NetworkOf::is_protected); empty:
+  // the model's protected_links.
+  std::vector<int> Candidates(const Model& model, const Eigen::VectorXd& weights,
+                              const std::vector<bool>& is_protected = {}) const;
   // "all", "cross-layer", "in-layer" or "the 3 listed links", for messages.
   std::string Describe() const;
 

@@ -78,7 +78,7 @@ py::dict StateDict(const mas::Model& model, const mas::MasState& state) {
   d["removed"] = Flags(net.removed);
   d["lambda2"] = mas::Lambda2(model, net);
   d["links"] = Links(model);
-  d["protected"] = Flags(ProtectedFlags(model));
+  d["protected"] = Flags(net.is_protected);  // the model's and those hardened in the state
   d["robots"] = model.robot_ids();
   d["alive"] = net.alive;
   d["jammed"] = std::vector<int>(state.jammed().begin(), state.jammed().end());

@@ -31,12 +31,13 @@ class RandomJammer : public gig::Attacker {
     return p;
   }
 
-  // The links it may cut in `network`, ascending: not protected, not
-  // already removed (jammed, or of a lost robot), of weight > 0.
+  // The links it may cut in `network`, ascending: not protected (by the
+  // model or a designer), not already removed (jammed, or of a lost robot),
+  // of weight > 0.
   std::vector<int> Targets(const gig::mas::NetworkOf& network) const {
     std::vector<int> out;
     for (int k = 0; k < static_cast<int>(model_->links().size()); ++k)
-      if (!model_->links()[k].is_protected && !network.removed[k] && network.weights(k) > 0.0)
+      if (!network.is_protected[k] && !network.removed[k] && network.weights(k) > 0.0)
         out.push_back(k);
     return out;
   }
@@ -110,9 +111,9 @@ gig::Manifest BuildManifest() {
     const int budget = ctx.params.GetInt("budget");
     auto jammer = std::make_unique<RandomJammer>(game.shared_model(), budget,
                                                  static_cast<unsigned>(ctx.params.GetInt("seed")));
-    // At the start nothing is jammed or lost: the links of the initial positions.
-    const Eigen::VectorXd start = gig::mas::LinkWeights(game.model(), game.model().initial_positions());
-    const gig::mas::NetworkOf initial{start, std::vector<bool>(start.size(), false), {}};
+    // At the start nothing is jammed, lost or hardened: the network of the initial positions.
+    const gig::mas::NetworkOf initial =
+        gig::mas::StateNetwork(game.model(), gig::mas::MasState(game.model().initial_positions()));
     const int available = static_cast<int>(jammer->Targets(initial).size());
     if (budget > available)
       throw ctx.params.Error("budget", "expected an integer ≤ " + std::to_string(available) +

@@ -70,6 +70,13 @@ Json MasGame::Describe(const State& state) const {
   j["spoofed"] = spoofed;
   j["jammed"] = jammed;
   j["failed"] = failed;
+  // Links a designer protected beyond the model's: only when there are some,
+  // so that the records of runs without a designer are what they were.
+  if (!ms.hardened().empty()) {
+    Json hardened = Json::array();
+    for (int k : ms.hardened()) hardened.push_back(LinkName(k));
+    j["hardened"] = hardened;
+  }
   return j;
 }
 

@@ -2,11 +2,13 @@
 // it: robots move only in their layer's plane, only the player's own robots
 // move and none of them is lost or pinned, no robot moves farther than the
 // player's max_move, and no moved robot ends closer to another than their
-// minimum distance (unless it was already that close and got no closer).
+// minimum distance (unless it was already that close and got no closer);
+// only a player controlling the protected links (mas-designer) changes them.
 // The operator's own programs keep these rules to the solver's tolerance
 // (its linearised distance constraints are conservative, docs/model.md §2),
 // so the slack below is a few orders of magnitude above that tolerance and
 // far below any meaningful violation.
+#include <algorithm>
 #include <cmath>
 #include <memory>
 #include <optional>
@@ -43,6 +45,12 @@ std::string MasGame::MoveViolation(const State& before, const Move& move, const 
     return "the move changes the number of robots";
   if (t.jammed() != s.jammed() || t.failed() != s.failed() || t.pinned() != s.pinned())
     return "the move changes which links are jammed or which robots are lost or pinned";
+  // Which links are protected is a part of the state of its own (a
+  // designer's, mas-designer); a player that does not control it leaves it.
+  if (t.hardened() != s.hardened() && !controls.empty() &&
+      std::find(controls.begin(), controls.end(), kProtectedLinksPart) == controls.end())
+    return "the move changes which links are protected, which this player does not control ('" +
+           std::string(kProtectedLinksPart) + "')";
   std::set<int> mine;
   for (const std::string& id : controls)
     if (const int r = m.FindRobot(id); r >= 0) mine.insert(r);

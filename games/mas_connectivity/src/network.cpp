@@ -37,7 +37,15 @@ NetworkOf StateNetwork(const Model& model, const MasState& state) {
   }
   for (int i = 0; i < model.num_robots(); ++i)
     if (!state.failed().count(i)) net.alive.push_back(i);
+  net.is_protected = ProtectedLinks(model, state);
   return net;
+}
+
+std::vector<bool> ProtectedLinks(const Model& model, const MasState& state) {
+  std::vector<bool> out(model.links().size(), false);
+  for (size_t k = 0; k < model.links().size(); ++k)
+    out[k] = model.links()[k].is_protected || state.hardened().count(static_cast<int>(k)) > 0;
+  return out;
 }
 
 Eigen::VectorXd LinkWeights(const Model& model, const MasState& state) {

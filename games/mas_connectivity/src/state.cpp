@@ -11,7 +11,7 @@ double MasState::DistanceTo(const State& other) const {
   const auto& o = m.positions();
   // A changed network is a different state however close the positions are.
   if (o.rows() != positions_.rows() || m.jammed_ != jammed_ || m.failed_ != failed_ ||
-      m.pinned_ != pinned_)
+      m.pinned_ != pinned_ || m.hardened_ != hardened_)
     return std::numeric_limits<double>::infinity();
   return (o - positions_).cwiseAbs().maxCoeff();
 }
@@ -29,6 +29,8 @@ MasState& AsMas(State& state) {
 }
 
 LinkCut::~LinkCut() = default;
+
+void LinkProtection::ApplyTo(State& state) const { AsMas(state).hardened() = links_; }
 
 void Displacement::ApplyTo(State& state) const {
   MasState& s = AsMas(state);

@@ -1,5 +1,5 @@
 // MasGame::RestoreState: the state a recorded step describes (positions,
-// jammed links, lost and spoofed robots, as Describe writes them), checked
+// jammed and hardened links, lost and spoofed robots, as Describe writes them), checked
 // as untrusted input.
 #include <cmath>
 #include <string>
@@ -38,6 +38,24 @@ std::vector<int> Robots(const Model& model, const Json& record, const std::strin
   return robots;
 }
 
+// A list of links [id, id], absent meaning none.
+std::vector<int> Links(const Model& model, const Json& record, const std::string& path,
+                       const char* key) {
+  std::vector<int> links;
+  if (!record.contains(key)) return links;
+  const Json& list = record[key];
+  const std::string where = path + "." + key;
+  if (!list.is_array()) throw ConfigError(where, "expected a list of links [id, id]");
+  for (std::size_t k = 0; k < list.size(); ++k) {
+    const std::string at = At(where, k);
+    if (!list[k].is_array() || list[k].size() != 2) throw ConfigError(at, "expected a link [id, id]");
+    const int link = model.FindLink(Robot(model, list[k][0], At(at, 0)), Robot(model, list[k][1], At(at, 1)));
+    if (link < 0) throw ConfigError(at, "there is no such link in the model");
+    links.push_back(link);
+  }
+  return links;
+}
+
 }  // namespace
 
 std::unique_ptr<State> MasGame::RestoreState(const Json& record, const std::string& path) const {
@@ -65,17 +83,8 @@ std::unique_ptr<State> MasGame::RestoreState(const Json& record, const std::stri
                                        detail::ShortestDouble(altitude));
   }
   auto state = std::make_unique<MasState>(x);
-  if (record.contains("jammed")) {
-    const Json& jammed = record["jammed"];
-    if (!jammed.is_array()) throw ConfigError(path + ".jammed", "expected a list of links [id, id]");
-    for (std::size_t k = 0; k < jammed.size(); ++k) {
-      const std::string at = At(path + ".jammed", k);
-      if (!jammed[k].is_array() || jammed[k].size() != 2) throw ConfigError(at, "expected a link [id, id]");
-      const int link = m.FindLink(Robot(m, jammed[k][0], At(at, 0)), Robot(m, jammed[k][1], At(at, 1)));
-      if (link < 0) throw ConfigError(at, "there is no such link in the model");
-      state->jammed().insert(link);
-    }
-  }
+  for (int link : Links(m, record, path, "jammed")) state->jammed().insert(link);
+  for (int link : Links(m, record, path, "hardened")) state->hardened().insert(link);
   for (int r : Robots(m, record, path, "failed")) state->failed().insert(r);
   for (int r : Robots(m, record, path, "spoofed")) state->pinned().insert(r);
   return state;

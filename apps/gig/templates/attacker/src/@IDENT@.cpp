@@ -55,11 +55,12 @@ class @CLASS@ : public gig::Attacker {
   // Its cut at `state` and the λ₂ the leader is left with.
   gig::AttackResponse BestResponse(const gig::State& state) const override {
     // The network the state leaves (never weights from positions alone: the
-    // leader's anticipated weights, jammed links and lost robots count).
+    // leader's anticipated weights, jammed links and lost robots count, and
+    // the state's protected links, the model's and those a designer hardened).
     gig::mas::NetworkOf network = gig::mas::StateNetwork(*model_, gig::mas::AsMas(state));
     std::vector<int> candidates;
     for (int k = 0; k < static_cast<int>(model_->links().size()); ++k)
-      if (!model_->links()[k].is_protected && !network.removed[k]) candidates.push_back(k);
+      if (!network.is_protected[k] && !network.removed[k]) candidates.push_back(k);
     std::vector<int> cut = ChooseCut(*model_, network, candidates, budget_);
     std::sort(cut.begin(), cut.end());
 

@@ -18,15 +18,20 @@ Eigen::VectorXd LinkWeights(const Model& model, const Eigen::MatrixXd& positions
 // operators, attackers): links cut by realised jamming and the links of lost
 // robots are removed (weight 0); λ₂ is that of the robots still there. The
 // weights are the state's override when it has one (a leader's anticipated
-// state, Player::AnticipatedState), else those of its positions.
+// state, Player::AnticipatedState), else those of its positions. A link is
+// protected (no attacker may cut it) when the model protects it or the state
+// hardened it (MasState::hardened).
 struct NetworkOf {
   Eigen::VectorXd weights;    // per model link, 0 when removed
   std::vector<bool> removed;  // per model link
   std::vector<int> alive;     // robots not lost, ascending
+  std::vector<bool> is_protected;  // per model link (empty: the model's protected_links)
 };
 NetworkOf StateNetwork(const Model& model, const MasState& state);
 Eigen::VectorXd LinkWeights(const Model& model, const MasState& state);
 double Lambda2(const Model& model, const MasState& state);
+// Per model link: protected by the model or hardened in `state`.
+std::vector<bool> ProtectedLinks(const Model& model, const MasState& state);
 // Of StateNetwork's result; by Lanczos for large sparse networks (sparse_spectrum.h).
 double Lambda2(const Model& model, const NetworkOf& network);
 // λ₂ of `network` without the links of `cut` (model link indices), of the

@@ -2,7 +2,9 @@
 // controls). Besides the positions, a state holds what realised attacks did
 // to the network: links cut by jamming, robots lost, and robots pinned (their
 // operator cannot move them: a spoofed GPS); network.h turns it into weights
-// and λ₂ for everyone (game, operators, attackers).
+// and λ₂ for everyone (game, operators, attackers). It also holds the links a
+// designer protected (hardened) beyond the model's protected_links: which
+// links no attacker may cut is a property of the state, not of the model.
 #pragma once
 
 #include <Eigen/Dense>
@@ -39,6 +41,13 @@ class GIG_API MasState : public State {
   const std::set<int>& pinned() const { return pinned_; }
   std::set<int>& pinned() { return pinned_; }
   bool Movable(int robot) const { return !pinned_.count(robot) && !failed_.count(robot); }
+  // Links (indices into Model::links()) protected beyond the model's
+  // protected_links, by a designer's move (LinkProtection). The state's
+  // protected set is the model's ∪ these; empty at the start of every run.
+  // Kept as the difference so that a state made from positions alone still
+  // has the model's protection.
+  const std::set<int>& hardened() const { return hardened_; }
+  std::set<int>& hardened() { return hardened_; }
 
  private:
   Eigen::MatrixXd positions_;
@@ -46,6 +55,7 @@ class GIG_API MasState : public State {
   std::set<int> jammed_;
   std::set<int> failed_;
   std::set<int> pinned_;
+  std::set<int> hardened_;
 };
 
 // Casts with a clear error when a state of another game is handed over.
@@ -80,6 +90,28 @@ class GIG_API LinkCut : public Action {
 
  private:
   std::vector<int> links_;
+  Json description_;
+};
+
+// The part of the state (StateControl) that is which links are protected,
+// beside the robots: a designer controls it, no operator does.
+inline constexpr const char* kProtectedLinksPart = "protected-links";
+
+// A designer's decision: the state's protected set becomes the model's
+// protected_links ∪ `links` (absolute: the same whatever state it is applied
+// to, so that it can be merged with other players' moves). Moves no robot.
+class GIG_API LinkProtection : public Move {
+ public:
+  LinkProtection(std::set<int> links, Json description)
+      : links_(std::move(links)), description_(std::move(description)) {}
+  void ApplyTo(State& state) const override;
+  // 1 when it protects a link (a change of the network), else 0.
+  double Size() const override { return links_.empty() ? 0.0 : 1.0; }
+  Json ToJson() const override { return description_; }
+  const std::set<int>& links() const { return links_; }
+
+ private:
+  std::set<int> links_;
   Json description_;
 };
 
