@@ -15,14 +15,16 @@ option(GIG_BUILD_FUZZERS "Build the libFuzzer targets (clang; see fuzz/)" OFF)
 
 # A sanitizer build (make test-sanitize, make test-tsan): every target of the
 # tree, plugins included, built with -fsanitize=<list> (address,undefined or
-# thread; the two cannot be combined) at -O1 with debug information.
+# thread; the two cannot be combined) at -O1 with line tables (-g1: file and
+# line in every report's stack, without the full debug information, which
+# the reports do not need and which makes the build slower).
 set(GIG_SANITIZE "" CACHE STRING "sanitizers to build with: address,undefined or thread (empty: none)")
 if(GIG_SANITIZE)
   set(GIG_SANITIZE_FLAGS -fsanitize=${GIG_SANITIZE} -fno-omit-frame-pointer)
   if(GIG_SANITIZE MATCHES "undefined")
     list(APPEND GIG_SANITIZE_FLAGS -fno-sanitize-recover=undefined)
   endif()
-  add_compile_options(-O1 -g ${GIG_SANITIZE_FLAGS})
+  add_compile_options(-O1 -g1 ${GIG_SANITIZE_FLAGS})
   add_link_options(-fsanitize=${GIG_SANITIZE})
 endif()
 

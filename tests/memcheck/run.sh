@@ -22,25 +22,30 @@ vg=(valgrind --tool=memcheck --error-exitcode=99 --leak-check=full --errors-for-
     --show-leak-kinds=definite --track-origins=yes --num-callers=30
     --suppressions="$here/system.supp" -q)
 
-failures=0
-runs=0
+# Runs go JOBS at a time (MEMCHECK_JOBS, default 2: each run is one
+# process on one core); each writes its verdict to a file, printed in order.
+jobs=${MEMCHECK_JOBS:-2}
+names=()
 check() {  # name, then gig's arguments
   local name=$1; shift
-  local log="$work/$name.log"
-  runs=$((runs + 1))
-  if "${vg[@]}" --log-file="$log" "$gig" "$@" -o "$work/out-$name" --quiet >"$work/$name.stdout" 2>&1; then
-    printf 'memcheck: %-40s clean\n' "$name"
-  else
-    local status=$?
-    # 3: some solves failed, which is a result, not a memory error.
-    if [ "$status" -eq 3 ] && [ ! -s "$log" ]; then
-      printf 'memcheck: %-40s clean (exit 3)\n' "$name"
-      return
+  names+=("$name")
+  while [ "$(jobs -rp | wc -l)" -ge "$jobs" ]; do wait -n || true; done
+  (
+    log="$work/$name.log"
+    if "${vg[@]}" --log-file="$log" "$gig" "$@" -o "$work/out-$name" --quiet >"$work/$name.stdout" 2>&1; then
+      printf 'memcheck: %-40s clean\n' "$name" >"$work/$name.verdict"
+    else
+      status=$?
+      # 3: some solves failed, which is a result, not a memory error.
+      if [ "$status" -eq 3 ] && [ ! -s "$log" ]; then
+        printf 'memcheck: %-40s clean (exit 3)\n' "$name" >"$work/$name.verdict"
+      else
+        { printf 'memcheck: %-40s FAILED (exit %s)\n' "$name" "$status"
+          cat "$log" "$work/$name.stdout" | head -120; } >"$work/$name.verdict"
+        touch "$work/$name.failed"
+      fi
     fi
-    failures=$((failures + 1))
-    printf 'memcheck: %-40s FAILED (exit %s)\n' "$name" "$status"
-    cat "$log" "$work/$name.stdout" | head -120
-  fi
+  ) &
 }
 
 jammers=(jamming-exact jamming-greedy jamming-greedy-iterative)
@@ -62,5 +67,11 @@ for config in "$root"/examples/paper/*.yaml; do
     check "$case_name-$jammer" run "$config" "${sets[@]}"
   done
 done
-echo "memcheck: $runs runs, $failures with errors"
+wait
+failures=0
+for name in "${names[@]}"; do
+  cat "$work/$name.verdict" 2>/dev/null || { echo "memcheck: $name: no verdict"; touch "$work/$name.failed"; }
+  if [ -e "$work/$name.failed" ]; then failures=$((failures + 1)); fi
+done
+echo "memcheck: ${#names[@]} runs, $failures with errors"
 [ "$failures" -eq 0 ]
