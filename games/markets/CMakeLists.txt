@@ -1,12 +1,12 @@
 # The markets game family: the library gig::markets (libgig-markets-family.so:
-# model, game, firm player, follower firm; installed with its headers, so that
-# an out-of-tree market plugin links it) and the plugin library
+# model, game, firm player, follower firm, regulator; installed with its
+# headers, so that an out-of-tree market plugin links it) and the plugin library
 # libgig-markets.so (the manifest). Best responses are solved by the
 # configured nonlinear solver (the family's default: ipopt).
 add_library(gig_markets_family SHARED
   src/market.cpp src/market_game.cpp src/firm_program.cpp src/firm_player.cpp
-  src/firm_certificate.cpp
-  src/market_follower.cpp)
+  src/firm_certificate.cpp src/firm_decisions.cpp
+  src/market_follower.cpp src/regulator.cpp)
 target_include_directories(gig_markets_family PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:include>)

@@ -50,6 +50,8 @@ GIG_PLAYER_CONFORMANCE_ON(MarketFirm, ::gig::testing::MarketsFixture(), "market-
 GIG_PLAYER_CONFORMANCE_ON(MarketFirmLeader, ::gig::testing::MarketsFixture(), "market-firm",
                           "{firm: F1}", {.follower = "market-follower",
                                          .follower_params = "{firm: F2}"})
+GIG_PLAYER_CONFORMANCE_ON(MarketRegulator, ::gig::testing::MarketsFixture(), "market-regulator",
+                          "{tax: {min: -5, max: 5}}")
 GIG_PLAYER_CONFORMANCE_ON(FinitePlayer, ::gig::testing::FiniteFixture(), "finite-player",
                           "{player: row}")
 GIG_PLAYER_CONFORMANCE_ON(FinitePlayerLeader, ::gig::testing::FiniteFixture(), "finite-player",

@@ -1,6 +1,7 @@
 // The firm's capability for the certificate (gig::CertifiableValue): its
 // profit where it stands and its best response in closed form
-// (docs/markets.md), alone or as a Stackelberg leader.
+// (docs/markets.md), alone or as a Stackelberg leader, every cost under the
+// state's tax (cᵢ + t).
 #include <algorithm>
 
 #include "gig/error.h"
@@ -28,7 +29,7 @@ double FirmPlayer::ValueAt(const State& state, const FollowerResponse* reply) co
       if (f >= 0) s.set_quantity(f, q->quantity());
     }
   }
-  return (m.Price(s.Total()) - m.firms[firm_].cost) * s.quantity(firm_);
+  return (m.Price(s.Total()) - UnitCost(m, s, firm_)) * s.quantity(firm_);
 }
 
 std::optional<Response> FirmPlayer::ClosedFormResponse(
@@ -42,17 +43,17 @@ std::optional<Response> FirmPlayer::ClosedFormResponse(
     if (reaction == nullptr || follower >= 0) return std::nullopt;  // not a market leader's
     follower = reaction->firm();
   }
-  const double a = m.a, b = m.b, c = m.firms[firm_].cost;
+  const double a = m.a, b = m.b, c = UnitCost(m, s, firm_);
   Response r;
   double q = 0.0;
   if (follower < 0) {
     const double rest = s.TotalExcept(firm_);
-    q = BestResponseQuantity(m, firm_, rest);
+    q = BestResponseQuantity(m, firm_, rest, s.tax());
     r.value = (a - b * (rest + q) - c) * q;
   } else {
     // F's reply to q: max(0, (a − c_F − b(R₋ + q))/(2b)); it produces for q < T.
     const double rest = s.TotalExcept(firm_, follower);
-    const double cf = m.firms[follower].cost;
+    const double cf = UnitCost(m, s, follower);
     const double threshold = std::max(0.0, (a - cf - b * rest) / b);
     auto profit = [&](double x) {
       const double qf = std::max(0.0, (a - cf - b * (rest + x)) / (2 * b));

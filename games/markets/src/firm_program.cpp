@@ -4,7 +4,8 @@ namespace gig::markets {
 
 NonlinearProgram FirmProgram(const MarketModel& model, const MarketState& state, int firm,
                              int follower, FollowerBranch branch) {
-  const double a = model.a, b = model.b, c = model.firms.at(firm).cost;
+  // The tax t is a cost of every unit sold: each firm's margin is P − cᵢ − t.
+  const double a = model.a, b = model.b, c = UnitCost(model, state, firm);
   if (follower < 0) {
     const double rest = state.TotalExcept(firm);
     NonlinearProgram p(1);
@@ -20,7 +21,7 @@ NonlinearProgram FirmProgram(const MarketModel& model, const MarketState& state,
     p.SetObjective(std::move(f));
     return p;
   }
-  const double cf = model.firms.at(follower).cost;
+  const double cf = UnitCost(model, state, follower);
   const double rest = state.TotalExcept(firm, follower);
   NonlinearProgram p(2);
   p.SetBounds(0, 0.0, kInfinity);

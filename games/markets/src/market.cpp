@@ -19,7 +19,7 @@ double MarketState::DistanceTo(const State& other) const {
   const auto* o = dynamic_cast<const MarketState*>(&other);
   if (o == nullptr || o->quantities_.size() != quantities_.size())
     throw Error("market: compared with a state of another game");
-  double d = 0.0;
+  double d = std::abs(tax_ - o->tax_);
   for (std::size_t i = 0; i < quantities_.size(); ++i)
     d = std::max(d, std::abs(quantities_[i] - o->quantities_[i]));
   return d;
@@ -48,8 +48,30 @@ double QuantityMove::Size() const { return std::abs(to_ - from_); }
 
 Json QuantityMove::ToJson() const { return Json{{name_, to_}}; }
 
-double BestResponseQuantity(const MarketModel& model, int firm, double others_total) {
-  const double c = model.firms.at(firm).cost;
+void TaxMove::ApplyTo(State& state) const {
+  auto* s = dynamic_cast<MarketState*>(&state);
+  if (s == nullptr) throw Error("market: a tax applied to a state of another game");
+  s->set_tax(to_);
+}
+
+double TaxMove::Size() const { return std::abs(to_ - from_); }
+
+Json TaxMove::ToJson() const { return Json{{"tax", to_}}; }
+
+double UnitCost(const MarketModel& model, const MarketState& state, int firm) {
+  return model.firms.at(firm).cost + state.tax();
+}
+
+double Welfare(const MarketModel& model, const MarketState& state) {
+  const double q = state.Total();
+  double costs = 0.0;
+  for (std::size_t i = 0; i < model.firms.size(); ++i)
+    costs += model.firms[i].cost * state.quantity(static_cast<int>(i));
+  return model.a * q - model.b * q * q / 2.0 - costs;
+}
+
+double BestResponseQuantity(const MarketModel& model, int firm, double others_total, double tax) {
+  const double c = model.firms.at(firm).cost + tax;
   return std::max(0.0, (model.a - c - model.b * others_total) / (2.0 * model.b));
 }
 

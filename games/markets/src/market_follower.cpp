@@ -9,7 +9,7 @@ FollowerResponse MarketFollower::BestResponse(const State& state) const {
   if (s == nullptr) throw Error("market-follower: given a state of another game");
   const MarketModel& m = game_->model();
   const double rest = s->TotalExcept(firm_);
-  const double q = BestResponseQuantity(m, firm_, rest);
+  const double q = BestResponseQuantity(m, firm_, rest, s->tax());
   FollowerResponse r;
   r.action = std::make_shared<QuantityAction>(m.firms[firm_].name, q);
   r.value = m.Price(rest + q);

@@ -43,9 +43,15 @@ std::unique_ptr<State> MarketGame::InitialState() const {
                         "another firm",
                         f.at.line(), f.at.file());
   }
+  if (regulators_.size() > 1)
+    throw ConfigError(regulators_[1].at.path(),
+                      "the market has one tax, already set by the regulator at " +
+                          regulators_[0].section,
+                      regulators_[1].at.line(), regulators_[1].at.file());
   std::vector<double> q;
   for (const Firm& f : model_.firms) q.push_back(f.quantity);
-  return std::make_unique<MarketState>(std::move(q));
+  const double tax = regulators_.empty() ? 0.0 : regulators_[0].start;
+  return std::make_unique<MarketState>(std::move(q), tax);
 }
 
 void MarketGame::NoteController(int firm, const Params& where, const std::string& key) const {
@@ -58,18 +64,30 @@ void MarketGame::NoteFollower(int firm, const Params& where, const std::string& 
   followers_.push_back({firm, where.Error(key, ""), where.path()});
 }
 
+void MarketGame::NoteRegulator(double min, double max, double start, const Params& where) const {
+  std::lock_guard<std::mutex> lock(notes_mutex_);
+  regulators_.push_back({min, max, start, where.Error("tax", ""), where.path()});
+  taxed_ = true;
+}
+
 Json MarketGame::Describe(const State& state) const {
   const MarketState& s = AsMarket(state);
   const double price = model_.Price(s.Total());
   Json quantities = Json::object(), profits = Json::object();
   for (std::size_t i = 0; i < model_.firms.size(); ++i) {
     quantities[model_.firms[i].name] = s.quantities()[i];
-    profits[model_.firms[i].name] = (price - model_.firms[i].cost) * s.quantities()[i];
+    profits[model_.firms[i].name] = (price - UnitCost(model_, s, static_cast<int>(i))) *
+                                    s.quantities()[i];
   }
-  return Json{{"price", price},
-              {"total_quantity", s.Total()},
-              {"quantities", quantities},
-              {"profits", profits}};
+  Json d{{"price", price},
+         {"total_quantity", s.Total()},
+         {"quantities", quantities},
+         {"profits", profits}};
+  if (Taxed()) {  // only then: untaxed runs record what they always did
+    d["tax"] = s.tax();
+    d["welfare"] = Welfare(model_, s);
+  }
+  return d;
 }
 
 Json MarketGame::DescribeModel() const {
@@ -85,7 +103,11 @@ std::vector<std::pair<std::string, double>> MarketGame::Columns(const State& sta
   for (std::size_t i = 0; i < model_.firms.size(); ++i) {
     columns.emplace_back(model_.firms[i].name + ".q", s.quantities()[i]);
     columns.emplace_back(model_.firms[i].name + ".profit",
-                         (price - model_.firms[i].cost) * s.quantities()[i]);
+                         (price - UnitCost(model_, s, static_cast<int>(i))) * s.quantities()[i]);
+  }
+  if (Taxed()) {
+    columns.emplace_back("tax", s.tax());
+    columns.emplace_back("welfare", Welfare(model_, s));
   }
   return columns;
 }
@@ -107,7 +129,17 @@ std::unique_ptr<State> MarketGame::RestoreState(const Json& record, const std::s
   if (given.size() != model_.firms.size())
     throw ConfigError(where, "expected exactly the model's " + std::to_string(model_.firms.size()) +
                                  " firms");
-  return std::make_unique<MarketState>(std::move(q));
+  double tax = 0.0;
+  if (Taxed()) {
+    std::lock_guard<std::mutex> lock(notes_mutex_);
+    const RegulatorNote& r = regulators_.front();
+    if (!record.contains("tax") || !record["tax"].is_number() ||
+        !(record["tax"].get<double>() >= r.min && record["tax"].get<double>() <= r.max))
+      throw ConfigError(path + ".tax", "expected the tax, a number in the regulator's [" +
+                                           Text(r.min) + ", " + Text(r.max) + "]");
+    tax = record["tax"].get<double>();
+  }
+  return std::make_unique<MarketState>(std::move(q), tax);
 }
 
 double MarketGame::Value(const State& state) const {

@@ -1,8 +1,9 @@
-// The markets plugin library: the market game, the firm player and the
-// market follower.
+// The markets plugin library: the market game, the firm player, the market
+// follower and the regulator.
 #include "gig/markets/firm_player.h"
 #include "gig/markets/market_game.h"
 #include "gig/markets/market_follower.h"
+#include "gig/markets/regulator.h"
 
 namespace {
 
@@ -22,6 +23,10 @@ gig::Manifest BuildManifest() {
                                  "a follower firm, anticipated by its reaction to its leader",
                                  markets::MarketFollower::ParamSchema(),
                                  markets::MarketFollower::Create});
+  m.plugins.push_back(PluginSpec{"market-regulator", kind::kPlayer, "1.0.0",
+                                 "a per-unit tax on every firm, set to maximise total welfare "
+                                 "(it leads a subgame of the firms)",
+                                 markets::Regulator::ParamSchema(), markets::Regulator::Create});
   return m;
 }
 

@@ -6,6 +6,8 @@
 // is a Stackelberg leader: it maximises its profit with F's best response
 // embedded, both of its branches (F produces; F is kept out) solved and the
 // better taken. A failed solve of either is recorded and the firm stays.
+// Leading a subgame (a follower that is a game, response: local), its
+// decision is its quantity in [0, (a − cᵢ − t)/b] (firm_decisions.cpp).
 //
 //   {name: L, plugin: market-firm, firm: L}     (firm defaults to the player's name)
 #pragma once
@@ -13,12 +15,16 @@
 #include <memory>
 #include <string>
 
+#include "gig/leader_decisions.h"
 #include "gig/markets/market_game.h"
 #include "gig/player.h"
 
 namespace gig::markets {
 
-class FirmPlayer : public Player, public StateControl, public CertifiableValue {
+class FirmPlayer : public Player,
+                   public StateControl,
+                   public CertifiableValue,
+                   public ContinuousDecisions {
  public:
   FirmPlayer(std::shared_ptr<const MarketGame> game, int firm)
       : game_(std::move(game)), firm_(firm) {}
@@ -41,6 +47,15 @@ class FirmPlayer : public Player, public StateControl, public CertifiableValue {
   std::optional<Response> ClosedFormResponse(
       const State& state,
       const std::vector<std::shared_ptr<const Action>>& anticipated) const override;
+
+  // As the leader of a subgame: its quantity, in [0, upper] with upper =
+  // max(0, (a − cᵢ − t)/b), beyond which its margin P − cᵢ − t is negative
+  // whatever the others produce (P ≤ a − bqᵢ), or its current quantity if
+  // that is larger (the box holds where it stands).
+  Box Bounds(const State& state) const override;
+  std::vector<double> Current(const State& state) const override;
+  std::shared_ptr<const Move> MoveTo(const State& state,
+                                     const std::vector<double>& x) const override;
 
   static Schema ParamSchema();
   static std::unique_ptr<PluginObject> Create(const CreateContext& ctx);

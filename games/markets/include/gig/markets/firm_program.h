@@ -1,4 +1,5 @@
-// The nonlinear program of a firm's best response (solved by an NLP solver):
+// The nonlinear program of a firm's best response (solved by an NLP solver),
+// every cost cᵢ below being the firm's unit cost under the state's tax, cᵢ + t:
 //
 //   alone:      maximise (a − b(R + qᵢ) − cᵢ) qᵢ           over qᵢ ≥ 0,
 //               R the others' total, held fixed;

@@ -1,8 +1,10 @@
 // The market model shared by the market game, its firms and its followers:
 // a homogeneous good with linear inverse demand P(Q) = a − bQ, Q the total
 // quantity, and firms with constant marginal costs cᵢ (profit (P − cᵢ) qᵢ).
-// The state is the vector of quantities; a firm's move sets its quantity.
-// See docs/markets.md for the equilibria and their closed forms.
+// The state is the vector of quantities and a per-unit tax t on every firm
+// (0 unless a regulator sets it; negative: a subsidy), so that firm i's
+// margin is P − cᵢ − t. A firm's move sets its quantity, the regulator's the
+// tax. See docs/markets.md for the equilibria and their closed forms.
 #pragma once
 
 #include <memory>
@@ -28,11 +30,21 @@ struct MarketModel {
   double Price(double total_quantity) const { return a - b * total_quantity; }
 };
 
+class MarketState;
+
+// What firm i pays per unit: its cost and the tax, cᵢ + t.
+double UnitCost(const MarketModel& model, const MarketState& state, int firm);
+
+// Total welfare, consumer surplus + profits + tax revenue (the tax is a
+// transfer): bQ²/2 + Σ (P − cᵢ − t) qᵢ + tQ = aQ − bQ²/2 − Σ cᵢ qᵢ.
+double Welfare(const MarketModel& model, const MarketState& state);
+
 class MarketState : public State {
  public:
-  explicit MarketState(std::vector<double> quantities) : quantities_(std::move(quantities)) {}
+  explicit MarketState(std::vector<double> quantities, double tax = 0.0)
+      : quantities_(std::move(quantities)), tax_(tax) {}
   std::unique_ptr<State> Clone() const override;
-  double DistanceTo(const State& other) const override;  // ∞-norm of quantity changes
+  double DistanceTo(const State& other) const override;  // ∞-norm of quantity and tax changes
 
   const std::vector<double>& quantities() const { return quantities_; }
   double quantity(int firm) const { return quantities_.at(firm); }
@@ -40,9 +52,12 @@ class MarketState : public State {
   double Total() const;
   // Σ qⱼ over every firm but those listed.
   double TotalExcept(int firm, int other = -1) const;
+  double tax() const { return tax_; }
+  void set_tax(double t) { tax_ = t; }
 
  private:
   std::vector<double> quantities_;
+  double tax_;
 };
 
 // A firm sets its quantity (from `from`, as seen when it decided, to `to`).
@@ -58,6 +73,20 @@ class QuantityMove : public Move {
  private:
   int firm_;
   std::string name_;
+  double from_;
+  double to_;
+};
+
+// The regulator sets the per-unit tax (from `from`, as seen when it decided, to `to`).
+class TaxMove : public Move {
+ public:
+  TaxMove(double from, double to) : from_(from), to_(to) {}
+  void ApplyTo(State& state) const override;
+  double Size() const override;
+  Json ToJson() const override;
+  double tax() const { return to_; }
+
+ private:
   double from_;
   double to_;
 };
@@ -90,8 +119,9 @@ class FollowerReaction : public Action {
   std::string name_;
 };
 
-// The best response of firm i to the others' total R: argmax_{q ≥ 0} (a − b(R + q) − cᵢ) q
-// = max(0, (a − cᵢ − bR)/(2b)). Closed form, used for recording only.
-double BestResponseQuantity(const MarketModel& model, int firm, double others_total);
+// The best response of firm i to the others' total R under the tax t:
+// argmax_{q ≥ 0} (a − b(R + q) − cᵢ − t) q = max(0, (a − cᵢ − t − bR)/(2b)).
+// Closed form, used for recording and certificates only.
+double BestResponseQuantity(const MarketModel& model, int firm, double others_total, double tax);
 
 }  // namespace gig::markets

@@ -10,9 +10,13 @@
 // made; InitialState then checks the composition as a whole (each firm has at
 // most one player; each anticipated follower is a firm some player controls,
 // so that the reaction a leader anticipates is actually played; no firm is its
-// own follower) and throws ConfigError naming the key path and line if not.
+// own follower; at most one regulator) and throws ConfigError naming the key
+// path and line if not. With a regulator (market-regulator) the state's tax
+// starts where the regulator says and every recorded step also says the tax
+// and the welfare; without one the tax is 0 and is not recorded.
 #pragma once
 
+#include <atomic>
 #include <mutex>
 #include <string>
 #include <vector>
@@ -47,6 +51,9 @@ class MarketGame : public Game, public StateFromRecord {
   // (`where` is the plugin's section; `key` the key naming the firm).
   void NoteController(int firm, const Params& where, const std::string& key) const;
   void NoteFollower(int firm, const Params& where, const std::string& key) const;
+  // A regulator sets the tax within [min, max], starting at `start`.
+  void NoteRegulator(double min, double max, double start, const Params& where) const;
+  bool Taxed() const { return taxed_; }
 
  private:
   struct Note {
@@ -58,6 +65,13 @@ class MarketGame : public Game, public StateFromRecord {
   mutable std::mutex notes_mutex_;
   mutable std::vector<Note> controllers_;
   mutable std::vector<Note> followers_;
+  struct RegulatorNote {
+    double min, max, start;
+    ConfigError at;
+    std::string section;
+  };
+  mutable std::vector<RegulatorNote> regulators_;
+  mutable std::atomic<bool> taxed_{false};
 };
 
 Schema MarketGameSchema();
