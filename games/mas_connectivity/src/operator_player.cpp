@@ -1,5 +1,7 @@
 #include "operator_player.h"
 
+#include <algorithm>
+
 #include "gig/error.h"
 #include "gig/memory_estimate.h"
 #include "gig/mas/network.h"
@@ -56,10 +58,14 @@ Response OperatorPlayer::BestResponse(const State& state,
   problem.alive = net.alive;
   problem.max_move = max_move_;
   problem.formulation = formulation_;
+  // A cut of a link protected in this state cannot happen (a designer may
+  // have hardened it since the attack was anticipated, e.g. in a warm start).
   for (const auto& action : anticipated) {
     auto* cut = dynamic_cast<const LinkCut*>(action.get());
     if (!cut) throw Error("mas-operator can anticipate only link cuts (jamming attackers)");
-    problem.attacks.push_back(cut->links());
+    if (std::none_of(cut->links().begin(), cut->links().end(),
+                     [&](int k) { return net.is_protected[static_cast<std::size_t>(k)]; }))
+      problem.attacks.push_back(cut->links());
   }
   const OperatorProgram& built = ProgramFor(problem);
 
