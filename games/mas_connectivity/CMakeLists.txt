@@ -1,6 +1,7 @@
 # The MAS connectivity game: a shared library with the model (so that its
 # types are shared by the game, player and attacker plugins) and the plugin
-# library with the game, the weight functions and the operator player.
+# library with the game, the weight functions, the operator player and the
+# network designer.
 find_package(Boost 1.74 REQUIRED)  # Boost.Graph is header-only
 find_package(LAPACK REQUIRED)  # dsyevd, the dense symmetric eigen-solver (symmetric_eigen.h)
 add_library(gig_mas SHARED
@@ -21,6 +22,7 @@ add_library(gig::mas ALIAS gig_mas)  # the name plugins link, in the tree and in
 
 gig_add_plugin(NAME gig_mas_connectivity KIND game player weight
   SOURCES src/plugin_manifest.cpp src/exponential_decay.cpp src/operator_player.cpp
+    src/designer_player.cpp
   LIBS gig_mas)
 
 # The instance generator `mas` (kind generator): random networks written as

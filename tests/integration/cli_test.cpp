@@ -314,9 +314,9 @@ TEST(Registry, BuiltInPluginsAreExactlyTheExpectedSet) {
   EXPECT_EQ(names.erase("python"), 1u);  // the python: plugin provider
 #endif
   EXPECT_EQ(names, (std::set<std::string>{"auto", "csdp", "exponential-decay", "jamming-exact",
-                                          "mas-connectivity", "mas-operator", "nash", "sdpa", "subspace",
+                                          "mas-connectivity", "mas-operator", "mas-designer", "nash", "sdpa", "subspace",
                                           "stackelberg", "ipopt", "market", "market-firm",
-                                          "market-follower", "jamming-greedy",
+                                          "market-follower", "market-regulator", "jamming-greedy",
                                           "jamming-greedy-iterative", "jamming", "gps-spoofing",
                                           "robot-failure",
                                           "finite", "finite-player", "finite-follower",

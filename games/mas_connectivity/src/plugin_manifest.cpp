@@ -1,5 +1,6 @@
-// The MAS connectivity plugin library: the game, its weight functions and
-// its operator player.
+// The MAS connectivity plugin library: the game, its weight functions, its
+// operator player and its network designer.
+#include "designer_player.h"
 #include "exponential_decay.h"
 #include "gig/mas/mas_game.h"
 #include "operator_player.h"
@@ -40,6 +41,9 @@ gig::Manifest BuildManifest() {
   m.plugins.push_back(PluginSpec{"mas-operator", kind::kPlayer, "1.0.0",
                                  "layer operator: robust best response by the SDP Q̄ᵧᵏ (paper eq. ap2)",
                                  mas::OperatorPlayer::ParamSchema(), mas::OperatorPlayer::Create});
+  m.plugins.push_back(PluginSpec{"mas-designer", kind::kPlayer, "1.0.0",
+                                 "network designer: which k links to protect, leading the operators' game",
+                                 mas::DesignerPlayer::ParamSchema(), mas::DesignerPlayer::Create});
   return m;
 }
 
