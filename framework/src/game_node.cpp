@@ -1,5 +1,6 @@
 #include "gig/game_node.h"
 
+#include <limits>
 #include <map>
 #include <set>
 #include <utility>
@@ -103,7 +104,9 @@ class GamePlayer : public Player, public StateControl {
       r.solve.solver_message = std::to_string(play.outcome.solver_failures) +
                                " of its players' updates failed (subgame at " + node_->path + ")";
     }
-    r.robust = false;  // no single value of its own to check
+    // No value of its own (recorded as null): its players' values are in details.
+    r.value = std::numeric_limits<double>::quiet_NaN();
+    r.robust = false;
     r.details["subgame"] = std::move(play.record);
     return r;
   }

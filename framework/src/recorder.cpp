@@ -100,7 +100,8 @@ void RunRecorder::OnStep(int step, const State& state, const std::vector<MoveRec
       j["reason"] = "nothing moved since its last update";
     } else {
       const Response& r = m.response;
-      j["value"] = r.value;
+      // No value (NaN, e.g. a player that is a game): null, as a failed solve may leave.
+      j["value"] = std::isfinite(r.value) ? Json(r.value) : Json(nullptr);
       j["status"] = ToString(r.solve.status);
       j["solver_code"] = r.solve.solver_code;
       j["solver_message"] = r.solve.solver_message;
