@@ -17,7 +17,8 @@ function(gig_add_test_suite name folder)
     GIG_TEST_PLUGIN_DIR="${CMAKE_BINARY_DIR}/tests/plugins"
     GIG_TEST_TRAP_PLUGIN_DIR="${CMAKE_BINARY_DIR}/tests/trap-plugins"
     GIG_TEST_STALE_PLUGIN_DIR="${CMAKE_BINARY_DIR}/tests/stale-plugins"
-    GIG_BINARY_DIR="${CMAKE_BINARY_DIR}")
+    GIG_BINARY_DIR="${CMAKE_BINARY_DIR}"
+    GIG_TEST_SANITIZE="${GIG_SANITIZE}")
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60
     PROPERTIES ENVIRONMENT "GIG_PLUGIN_PATH=")
 endfunction()
@@ -40,7 +41,8 @@ if(TARGET gig_mas)
   target_include_directories(gig_mas_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/unit/solvers)
   gig_add_test_suite(gig_integration_tests integration LIBS gig_mas)
   # The integration tests run the gig program and load the real plugins.
-  add_dependencies(gig_integration_tests gig gig_csdp gig_sdpa gig_auto gig_subspace gig_concepts gig_mas_connectivity gig_jamming)
+  add_dependencies(gig_integration_tests gig gig_csdp gig_sdpa gig_auto gig_subspace gig_concepts gig_mas_connectivity gig_jamming
+    gig_coalition)
   add_dependencies(gig_integration_tests gig_events gig_mas_generator)
   if(TARGET gig_python)  # the python: plugin provider, built with the Python module
     add_dependencies(gig_integration_tests gig_python)
@@ -49,7 +51,8 @@ if(TARGET gig_mas)
   # The built-in plugins against the conformance kits (gig/testing), by name.
   gig_add_test_suite(gig_conformance_tests conformance LIBS gig::testing_mas gig::testing_markets
     gig::testing_finite)
-  add_dependencies(gig_conformance_tests gig_csdp gig_sdpa gig_auto gig_subspace gig_mas_connectivity gig_jamming)
+  add_dependencies(gig_conformance_tests gig_csdp gig_sdpa gig_auto gig_subspace gig_mas_connectivity gig_jamming
+    gig_coalition)
   if(TARGET gig_markets)
     add_dependencies(gig_conformance_tests gig_markets)
   endif()

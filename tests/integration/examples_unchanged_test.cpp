@@ -54,6 +54,10 @@ Json Comparable(Json run) {
 class Unchanged : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(Unchanged, RunJsonIsAsBeforeGamesCouldBeNested) {
+  // The digests are of a release build's results; a sanitizer build is
+  // optimised otherwise (-O1), and its last digits may differ.
+  if (std::string(GIG_TEST_SANITIZE) != "")
+    GTEST_SKIP() << "the baseline is a release build's; this build has GIG_SANITIZE=" << GIG_TEST_SANITIZE;
   const std::string example = GetParam();
   const std::string dir = TempDir("unchanged-" + ExampleTestName(example));
   const CommandResult r = RunGig("run " + ExamplePath(example) + " -o " + dir + "/out --quiet");
