@@ -54,5 +54,5 @@ if(GIG_MPI_FOUND)
 endif()
 target_compile_definitions(gig PRIVATE GIG_APP_VERSION="${PROJECT_VERSION}")
 # The plugins are loaded at run time, but `gig run` needs them built.
-add_dependencies(gig gig_csdp gig_sdpa gig_auto gig_subspace gig_concepts gig_mas_connectivity gig_jamming gig_events
+add_dependencies(gig gig_csdp gig_sdpa gig_auto gig_subspace gig_concepts gig_mas_connectivity gig_jamming gig_coalition gig_events
   gig_mas_generator gig_markets_generator)

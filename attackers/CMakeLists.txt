@@ -1,1 +1,2 @@
 add_subdirectory(jamming)
+add_subdirectory(coalition)
