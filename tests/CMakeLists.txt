@@ -17,8 +17,7 @@ function(gig_add_test_suite name folder)
     GIG_TEST_PLUGIN_DIR="${CMAKE_BINARY_DIR}/tests/plugins"
     GIG_TEST_TRAP_PLUGIN_DIR="${CMAKE_BINARY_DIR}/tests/trap-plugins"
     GIG_TEST_STALE_PLUGIN_DIR="${CMAKE_BINARY_DIR}/tests/stale-plugins"
-    GIG_BINARY_DIR="${CMAKE_BINARY_DIR}"
-    GIG_TEST_SANITIZE="${GIG_SANITIZE}")
+    GIG_BINARY_DIR="${CMAKE_BINARY_DIR}")
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60
     PROPERTIES ENVIRONMENT "GIG_PLUGIN_PATH=")
 endfunction()
@@ -40,6 +39,9 @@ if(TARGET gig_mas)
     gig_events_impl gig_mas_generator_impl)
   target_include_directories(gig_mas_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/unit/solvers)
   gig_add_test_suite(gig_integration_tests integration LIBS gig_mas)
+  # The unchanged-examples test compares with a release build's results.
+  set_source_files_properties(integration/examples_unchanged_test.cpp PROPERTIES
+    COMPILE_DEFINITIONS "GIG_TEST_SANITIZE=\"${GIG_SANITIZE}\"")
   # The integration tests run the gig program and load the real plugins.
   add_dependencies(gig_integration_tests gig gig_csdp gig_sdpa gig_auto gig_subspace gig_concepts gig_mas_connectivity gig_jamming
     gig_coalition)
