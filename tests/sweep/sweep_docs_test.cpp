@@ -1,7 +1,10 @@
-// docs/config.md documents every key of a sweep file (its schema).
+// docs/config.md documents every key of a sweep file (its schema, compare's
+// keys) and the columns summary.csv gains with pairing.
 #include <gtest/gtest.h>
 
+#include "paired_stats.h"
 #include "sweep_file.h"
+#include "sweep_pairing.h"
 #include "sweep_test_helpers.h"
 
 namespace gig::testing {
@@ -20,6 +23,11 @@ TEST(SweepDoc, DocumentsEveryKeyOfTheSweepFile) {
         EXPECT_NE(doc.find("| `" + spec.key + "." + sub.key + "` |", section), std::string::npos)
             << "no row for '" << spec.key << "." << sub.key << "'";
   }
+  // compare's map form, a key of type any, has its own rows.
+  for (const auto& spec : sweep::CompareSchema().specs())
+    EXPECT_NE(doc.find("| `compare." + spec.key + "` |", section), std::string::npos) << "no row for 'compare." << spec.key << "'";
+  for (const auto& column : sweep::PairedColumns())
+    EXPECT_NE(doc.find("`" + column + "`", section), std::string::npos) << "summary.csv column " << column;
   for (const auto& metric : sweep::RowMetrics())
     EXPECT_NE(doc.find("`" + metric + "`", section), std::string::npos) << metric;
 }

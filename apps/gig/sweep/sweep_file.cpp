@@ -4,6 +4,7 @@
 #include <set>
 
 #include "gig/config.h"
+#include "sweep_pairing.h"
 
 namespace gig::sweep {
 
@@ -39,6 +40,8 @@ Schema SweepSchema() {
   s.Int("repeat", "runs of every combination (an axis named `repeat`, 0 .. repeat-1)").Default(1).Min(1).Max(10000);
   s.ListOfScalars("group_by", ParamType::kString, "axes the statistics are grouped by (default: the `set` axes)");
   s.ListOfScalars("metrics", ParamType::kString, "the metrics aggregated (default: value, follower_value, steps, wall_seconds)");
+  s.String("pair_by", "the axis whose equal values make a pair (e.g. seed); with `compare`");
+  s.Any("compare", "paired comparisons: [[a, b], ...] or {axis: NAME, pairs: [[a, b], ...], resamples, seed}");
   return s;
 }
 
@@ -197,6 +200,20 @@ SweepFile LoadSweepFile(const std::string& path) {
   }
   sweep.as_run["group_by"] = sweep.group_by;
   sweep.as_run["metrics"] = sweep.metrics;
+  sweep.pairing = ReadPairing(doc.root, sweep.axes, path);
+  if (sweep.pairing.enabled()) {
+    const Axis* axis = nullptr;
+    for (const auto& a : sweep.axes)
+      if (a.name == sweep.pairing.axis) axis = &a;
+    Json pairs = Json::array();
+    for (const auto& c : sweep.pairing.comparisons)
+      pairs.push_back(Json::array({ToJson(axis->values[c.a]), ToJson(axis->values[c.b])}));
+    sweep.as_run["compare"] = {{"axis", sweep.pairing.axis},
+                               {"names", sweep.pairing.names},
+                               {"pairs", pairs},
+                               {"resamples", sweep.pairing.resamples},
+                               {"seed", sweep.pairing.seed}};
+  }
   return sweep;
 }
 

@@ -29,6 +29,26 @@ struct Axis {
   int line = -1;
 };
 
+// A paired comparison: two values of the compare axis, sides a and b; its
+// differences are a − b, one per value of the pair_by axis.
+struct Comparison {
+  std::size_t a = 0, b = 0;  // indices of the sides among the compare axis's values
+  std::string where;         // its key path in the sweep file (compare.pairs[0])
+  int line = -1;
+};
+
+// Paired designs (`pair_by`, `compare`); off when pair_by is empty.
+struct Pairing {
+  std::string pair_by;    // the axis whose equal values make a pair (seed)
+  int pair_by_line = -1;
+  std::string axis;       // the axis whose values the comparisons name
+  std::vector<std::string> names;  // a short name per value of the axis (compare.names), or none
+  std::vector<Comparison> comparisons;
+  int resamples = 10000;  // bootstrap resamples of the median difference
+  std::uint64_t seed = 1; // the bootstrap's mt19937_64 seed
+  bool enabled() const { return !pair_by.empty(); }
+};
+
 struct SweepFile {
   std::string file;           // the sweep file as given
   std::string config;         // the base config, resolved against the sweep file's folder ("" with a generator)
@@ -39,6 +59,7 @@ struct SweepFile {
   int repeat = 1;
   std::vector<std::string> group_by;  // axis names
   std::vector<std::string> metrics;   // row metrics aggregated
+  Pairing pairing;
   Json as_run;                // the sweep file as read, defaults filled in
 };
 

@@ -5,6 +5,7 @@
 #include "gig/engine.h"
 #include "gig/fnv1a.h"
 #include "gig/slot.h"
+#include "sweep_pairing.h"
 
 namespace gig::sweep {
 
@@ -64,6 +65,7 @@ SweepPlan MakePlan(SweepFile file) {
     p.id = "p" + Padded(i, width) + "-" + Fnv1a64Hex(p.axes.dump()).substr(0, 8);
     plan.points.push_back(std::move(p));
   }
+  CheckPairing(plan);
   return plan;
 }
 

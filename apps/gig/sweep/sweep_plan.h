@@ -27,7 +27,8 @@ struct SweepPlan {
 };
 
 // Expands the axes (product: the last axis varies fastest; zip: the i-th
-// values together; repeat innermost).
+// values together; repeat innermost), and checks that every comparison's
+// pairs have a point of either side (CheckPairing, sweep_pairing.h).
 SweepPlan MakePlan(SweepFile file);
 
 // Makes points' documents. Holds the base config (read once) or the generator.

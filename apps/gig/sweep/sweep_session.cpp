@@ -54,7 +54,16 @@ int SweepSession::Finish(int stopped_by) {
   const std::size_t failed = ledger_->Count(IsFailed), finished = ledger_->Count(IsFinished);
   const std::size_t with_failures = ledger_->CountStatus("solver-failures");
   const std::size_t pending = rows.size() - failed - finished;
-  out_ << "\n" << SummaryTable(plan_.file, Aggregate(plan_.file, rows));
+  const SweepLedger::Summary summary = ledger_->Summarise();
+  out_ << "\n" << SummaryTable(plan_.file, summary.stats);
+  if (plan_.file.pairing.enabled()) out_ << PairedTable(plan_.file, summary.paired);
+  // At most kShownWarnings lines here; sweep.json has them all.
+  constexpr std::size_t kShownWarnings = 10;
+  for (std::size_t i = 0; i < summary.warnings.size() && i < kShownWarnings; ++i)
+    std::cerr << "gig sweep: warning: " << summary.warnings[i] << "\n";
+  if (summary.warnings.size() > kShownWarnings)
+    std::cerr << "gig sweep: warning: and " << summary.warnings.size() - kShownWarnings
+              << " more (sweep.json, warnings)\n";
   out_ << "points: " << rows.size() << ", finished " << finished << " (" << with_failures
        << " with solver failures), failed " << failed << ", not run " << pending << "\n"
        << "results: " << options_.dir << "/sweep.csv, " << options_.dir << "/summary.csv, " << options_.dir

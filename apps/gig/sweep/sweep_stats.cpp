@@ -11,8 +11,6 @@
 
 namespace gig::sweep {
 
-namespace {
-
 std::string Shortest(double v) {
   char buffer[64];
   auto r = std::to_chars(buffer, buffer + sizeof buffer, v, std::chars_format::general, 6);
@@ -21,7 +19,20 @@ std::string Shortest(double v) {
 
 std::string Opt(const std::optional<double>& v) { return v ? Shortest(*v) : ""; }
 
-}  // namespace
+std::string AlignedTable(const std::vector<std::vector<std::string>>& lines) {
+  std::vector<std::size_t> width;
+  for (const auto& l : lines) {
+    if (width.size() < l.size()) width.resize(l.size(), 0);
+    for (std::size_t c = 0; c < l.size(); ++c) width[c] = std::max(width[c], l[c].size());
+  }
+  std::string out;
+  for (const auto& l : lines) {
+    for (std::size_t c = 0; c < l.size(); ++c)
+      out += l[c] + (c + 1 < l.size() ? std::string(width[c] - l[c].size() + 2, ' ') : "");
+    out += "\n";
+  }
+  return out;
+}
 
 double StudentT975(int df) {
   const boost::math::students_t_distribution<double> t(df);
@@ -76,20 +87,37 @@ std::vector<Statistic> Aggregate(const SweepFile& file, const std::vector<Json>&
   return out;
 }
 
-std::string SummaryCsv(const SweepFile& file, const std::vector<Statistic>& stats) {
+std::vector<std::string> SummaryColumns(const SweepFile& file) {
   std::vector<std::string> header = file.group_by;
   for (const char* c : {"metric", "n", "mean", "median", "std", "ci95_low", "ci95_high", "interval"}) header.push_back(c);
-  std::string out = CsvLine(header);
-  for (const auto& s : stats) {
-    std::vector<std::string> cells;
-    for (const auto& axis : file.group_by) cells.push_back(CellText(s.group[axis]));
-    cells.push_back(s.metric);
-    cells.push_back(std::to_string(s.n));
-    for (const auto& v : {s.mean, s.median, s.stddev, s.low, s.high}) cells.push_back(Opt(v));
-    // The method and its sample size, only where there is an interval.
-    cells.push_back(s.low ? std::string(kIntervalMethod) + ", n=" + std::to_string(s.n) : "");
-    out += CsvLine(cells);
-  }
+  return header;
+}
+
+std::vector<std::string> SummaryCells(const SweepFile& file, const Statistic& s) {
+  std::vector<std::string> cells;
+  for (const auto& axis : file.group_by) cells.push_back(CellText(s.group[axis]));
+  cells.push_back(s.metric);
+  cells.push_back(std::to_string(s.n));
+  for (const auto& v : {s.mean, s.median, s.stddev, s.low, s.high}) cells.push_back(Opt(v));
+  // The method and its sample size, only where there is an interval.
+  cells.push_back(s.low ? std::string(kIntervalMethod) + ", n=" + std::to_string(s.n) : "");
+  return cells;
+}
+
+std::string SummaryCsv(const SweepFile& file, const std::vector<Statistic>& stats) {
+  std::string out = CsvLine(SummaryColumns(file));
+  for (const auto& s : stats) out += CsvLine(SummaryCells(file, s));
+  return out;
+}
+
+std::vector<std::string> ZeroWidthWarnings(const std::vector<Statistic>& stats) {
+  std::vector<std::string> out;
+  for (const auto& s : stats)
+    if (s.n >= 2 && s.stddev && *s.stddev == 0)
+      out.push_back((s.group.empty() ? std::string("all points") : "group " + s.group.dump()) + ", " + s.metric +
+                    ": all " + std::to_string(s.n) + " values are " + Shortest(*s.mean) +
+                    ", so the 95% interval has zero width (a metric that does not vary, or repeats of a "
+                    "deterministic config)");
   return out;
 }
 
@@ -109,16 +137,7 @@ std::string SummaryTable(const SweepFile& file, const std::vector<Statistic>& st
     cells.push_back(s.low ? "[" + Shortest(*s.low) + ", " + Shortest(*s.high) + "]" : s.n == 1 ? "- (n=1)" : "-");
     lines.push_back(cells);
   }
-  std::vector<std::size_t> width(header.size(), 0);
-  for (const auto& l : lines)
-    for (std::size_t c = 0; c < l.size(); ++c) width[c] = std::max(width[c], l[c].size());
-  std::string out;
-  for (const auto& l : lines) {
-    for (std::size_t c = 0; c < l.size(); ++c)
-      out += l[c] + (c + 1 < l.size() ? std::string(width[c] - l[c].size() + 2, ' ') : "");
-    out += "\n";
-  }
-  return out;
+  return AlignedTable(lines);
 }
 
 Json StatisticsJson(const std::vector<Statistic>& stats) {

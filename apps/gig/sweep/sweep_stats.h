@@ -30,6 +30,16 @@ std::vector<Statistic> Aggregate(const SweepFile& file, const std::vector<Json>&
 
 // summary.csv: the group columns, metric, n, mean, median, std, ci95_low, ci95_high, interval.
 std::string SummaryCsv(const SweepFile& file, const std::vector<Statistic>& stats);
+std::vector<std::string> SummaryColumns(const SweepFile& file);
+std::vector<std::string> SummaryCells(const SweepFile& file, const Statistic& s);
+// One message per group and metric whose n ≥ 2 values are all equal (a zero-width interval).
+std::vector<std::string> ZeroWidthWarnings(const std::vector<Statistic>& stats);
+
+// A number as the tables write it (6 significant digits), "" for none.
+std::string Shortest(double v);
+std::string Opt(const std::optional<double>& v);
+// Rows of cells as columns aligned by spaces, one line each.
+std::string AlignedTable(const std::vector<std::vector<std::string>>& lines);
 // The same as an aligned text table for the terminal.
 std::string SummaryTable(const SweepFile& file, const std::vector<Statistic>& stats);
 Json StatisticsJson(const std::vector<Statistic>& stats);

@@ -86,10 +86,26 @@ std::size_t SweepLedger::CountStatus(const std::string& status) const {
   return n;
 }
 
+SweepLedger::Summary SweepLedger::Summarise() const {
+  Summary s;
+  s.stats = Aggregate(plan_.file, rows_);
+  s.warnings = ZeroWidthWarnings(s.stats);
+  if (plan_.file.pairing.enabled()) {
+    std::vector<Json> configs;
+    for (const auto& c : checked_) configs.push_back(c.config);
+    s.paired = AggregatePaired(plan_, rows_, configs);
+    for (auto& w : PairedWarnings(plan_.file, s.paired)) s.warnings.push_back(std::move(w));
+  }
+  return s;
+}
+
 void SweepLedger::WriteAll() const {
-  const auto stats = Aggregate(plan_.file, rows_);
+  const Summary summary = Summarise();
+  const auto& stats = summary.stats;
+  const bool paired = plan_.file.pairing.enabled();
   WriteCsv();
-  WriteFileAtomically(dir_ + "/summary.csv", SummaryCsv(plan_.file, stats));
+  WriteFileAtomically(dir_ + "/summary.csv", paired ? PairedSummaryCsv(plan_.file, stats, summary.paired)
+                                                    : SummaryCsv(plan_.file, stats));
   Json doc = Json::object();
   doc["format"] = "gig-sweep";
   doc["sweep_format_version"] = kSweepFormatVersion;
@@ -124,6 +140,12 @@ void SweepLedger::WriteAll() const {
   doc["counts"] = counts;
   doc["statistics"] = StatisticsJson(stats);
   doc["interval_method"] = std::string(kIntervalMethod) + " interval of the mean (t quantile 0.975, n-1 degrees of freedom); none for n < 2";
+  if (paired) {
+    doc["pairing"] = PairingJson(plan_.file);
+    doc["paired_statistics"] = PairedStatisticsJson(summary.paired);
+  }
+  // Only when there is something to warn about (zero-width intervals, pairs left out).
+  if (!summary.warnings.empty()) doc["warnings"] = summary.warnings;
   Json points = Json::array();
   for (std::size_t i = 0; i < rows_.size(); ++i) {
     Json p = rows_[i];

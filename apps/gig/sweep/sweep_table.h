@@ -9,7 +9,9 @@
 #include <string>
 #include <vector>
 
+#include "paired_stats.h"
 #include "sweep_plan.h"
+#include "sweep_stats.h"
 
 namespace gig::sweep {
 
@@ -32,6 +34,13 @@ class SweepLedger {
   SweepLedger(const SweepPlan& plan, std::string dir, std::vector<Json> rows, std::vector<CheckedPoint> checked,
               std::chrono::milliseconds interval = std::chrono::milliseconds(1000));
   void Record(Json row);
+  // The statistics of the rows so far, and what to warn about.
+  struct Summary {
+    std::vector<Statistic> stats;
+    std::vector<PairedStatistic> paired;  // none without pairing
+    std::vector<std::string> warnings;
+  };
+  Summary Summarise() const;
   // sweep.csv, summary.csv and sweep.json. Throws Error when a file cannot be written.
   void WriteAll() const;
   void WriteCsv() const;
