@@ -87,8 +87,10 @@ void Progress::OnStep(const Json& step) {
     const std::string status = m.value("status", "");
     if (status == "optimal" || status == "reduced-accuracy") {
       char buf[160];
+      // A player that is a game has no value of its own (null).
+      const double value = m.contains("value") && m["value"].is_number() ? m["value"].get<double>() : NAN;
       std::snprintf(buf, sizeof buf, "step %d: %s updated (%s, value %.5g, %d iterations, %.3f s, move %.3g)", k,
-                    player.c_str(), status.c_str(), m.value("value", 0.0), m.value("iterations", 0),
+                    player.c_str(), status.c_str(), value, m.value("iterations", 0),
                     m.value("seconds", 0.0), m.value("move_size", 0.0));
       Message(LogLevel::kInfo, buf);
     } else {

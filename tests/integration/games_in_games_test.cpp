@@ -7,6 +7,9 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <string>
 
 #include "gig/error.h"
@@ -80,6 +83,30 @@ TEST(GamesInGames, DepthFourOfNestedNashGamesIsTheirCournotEquilibrium) {
   const Json& leaf = r.result["config"]["game"]["players"][1]["players"][1]["players"][0]["players"][0];
   EXPECT_EQ(leaf["solver"]["plugin"], "ipopt");
   EXPECT_EQ(leaf["solver"]["tol"], 1e-10);
+}
+
+// The command line (its progress lines read every move's value, and a game
+// has none) and the certificate, which certifies every player within its
+// own node.
+TEST(GamesInGames, TheCommandLineRunsAndCertifiesEveryLevel) {
+  const std::string dir = TempDir("tree-cli");
+  {
+    std::ofstream(dir + "/tree.yaml") << kMarket << kDepthFour << "verify: true\n";
+  }
+  const CommandResult r = RunGig("run " + dir + "/tree.yaml -o " + dir + "/out");
+  ASSERT_EQ(r.status, 0) << r.output;
+  std::ifstream in(dir + "/out/run.json");
+  const Json run = Json::parse(in);
+  const Json& c = run["certificate"];
+  EXPECT_EQ(c["certified"], true) << c["verdict"];
+  ASSERT_EQ(c["players"].size(), 3u);
+  EXPECT_EQ(c["players"][0]["name"], "F1");
+  EXPECT_FALSE(c["players"][0].contains("node"));
+  EXPECT_EQ(c["players"][1]["node"], "game.players[1]");
+  EXPECT_EQ(c["players"][2]["node"], "game.players[1].players[1].players[0]");
+  for (const Json& p : c["players"]) EXPECT_LE(std::abs(p["epsilon"].get<double>()), 1e-6) << p.dump();
+  EXPECT_TRUE(run["steps"][1]["moves"][1]["value"].is_null());  // G1 has no value of its own
+  std::filesystem::remove_all(dir);
 }
 
 // A fault at the deepest node is a config error naming its key path.
