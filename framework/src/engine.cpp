@@ -1,5 +1,6 @@
 #include "gig/engine.h"
 #include "gig/memory_estimate.h"
+#include "gig/leader_decisions.h"
 #include "gig/move_rules.h"
 #include "gig/program_memory.h"
 #include "compose_tree.h"
@@ -236,6 +237,11 @@ Composition Compose(const Registry& registry, const Document& document) {
     compose::ForEachLeaf(c.players, tree.players, [&](PlayerNode& node, compose::PlayerSlots& ps) {
       node.player = WithMoveRules(std::move(node.player), *rules, ToJson(ps.player.normalized),
                                   node.control ? node.control->Controls() : std::vector<std::string>{});
+      // A leader's decisions are checked by the same rules (the wrapper
+      // offers them only as the player does).
+      if (node.finite_decisions) node.finite_decisions = dynamic_cast<const FiniteDecisions*>(node.player.get());
+      if (node.continuous_decisions)
+        node.continuous_decisions = dynamic_cast<const ContinuousDecisions*>(node.player.get());
     });
 
   // Deduplicate plugin records (several players may use the same plugin).

@@ -2,13 +2,19 @@
 
 #include <utility>
 
+#include "gig/error.h"
+#include "gig/leader_decisions.h"
+
 namespace gig {
 
 MoveRules::~MoveRules() = default;
 
 namespace {
 
-class RuleCheckedPlayer : public Player {
+// Also the decisions of a leader of a game (gig/leader_decisions.h), when
+// the player offers them: a decision its game's rules forbid is a defect of
+// the player, reported loudly, never tried.
+class RuleCheckedPlayer : public Player, public FiniteDecisions, public ContinuousDecisions {
  public:
   RuleCheckedPlayer(std::shared_ptr<Player> inner, const MoveRules& rules, Json config,
                     std::vector<std::string> controls)
@@ -18,6 +24,23 @@ class RuleCheckedPlayer : public Player {
         controls_(std::move(controls)) {}
 
   PlayerProperties Properties() const override { return inner_->Properties(); }
+
+  std::vector<std::shared_ptr<const Move>> Decisions(const State& state) const override {
+    const auto* finite = dynamic_cast<const FiniteDecisions*>(inner_.get());
+    if (!finite) return {};
+    std::vector<std::shared_ptr<const Move>> decisions = finite->Decisions(state);
+    for (const auto& d : decisions) Check(state, d);
+    return decisions;
+  }
+  Box Bounds(const State& state) const override { return Continuous().Bounds(state); }
+  std::vector<double> Current(const State& state) const override {
+    return Continuous().Current(state);
+  }
+  std::shared_ptr<const Move> MoveTo(const State& state, const std::vector<double>& x) const override {
+    std::shared_ptr<const Move> move = Continuous().MoveTo(state, x);
+    Check(state, move);
+    return move;
+  }
 
   Response BestResponse(const State& state,
                         const std::vector<std::shared_ptr<const Action>>& anticipated,
@@ -35,6 +58,19 @@ class RuleCheckedPlayer : public Player {
   }
 
  private:
+  const ContinuousDecisions& Continuous() const {
+    const auto* c = dynamic_cast<const ContinuousDecisions*>(inner_.get());
+    if (!c) throw Error("the player offers no continuous decision (gig::ContinuousDecisions)");
+    return *c;
+  }
+  void Check(const State& state, const std::shared_ptr<const Move>& decision) const {
+    if (!decision) return;
+    const std::string broken = rules_.MoveViolation(state, *decision, config_, controls_);
+    if (!broken.empty())
+      throw Error("a decision the player offers breaks the game's rules: " + broken + " (" +
+                  decision->ToJson().dump() + ")");
+  }
+
   std::shared_ptr<Player> inner_;
   const MoveRules& rules_;
   const Json config_;
