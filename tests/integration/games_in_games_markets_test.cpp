@@ -66,7 +66,7 @@ INSTANTIATE_TEST_SUITE_P(N, LeaderOverCournotFollowers, ::testing::Range(1, 6),
                            return "N" + std::to_string(info.param);
                          });
 
-TEST(Regulator, OptimalTaxOverALeaderAndItsFollowerMatchesTheClosedForm) {
+TEST(RegulatorOverALeader, OptimalTaxMatchesTheClosedForm) {
   const RunReport r = RunExample("games_in_games/regulator.yaml");
   ExpectConvergedWithoutFailures(r);
   const int n = 1;
