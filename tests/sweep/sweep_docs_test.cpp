@@ -24,7 +24,8 @@ TEST(SweepDoc, DocumentsEveryKeyOfTheSweepFile) {
             << "no row for '" << spec.key << "." << sub.key << "'";
   }
   // compare's map form, a key of type any, has its own rows.
-  for (const auto& spec : sweep::CompareSchema().specs())
+  const Schema compare = sweep::CompareSchema();
+  for (const auto& spec : compare.specs())
     EXPECT_NE(doc.find("| `compare." + spec.key + "` |", section), std::string::npos) << "no row for 'compare." << spec.key << "'";
   for (const auto& column : sweep::PairedColumns())
     EXPECT_NE(doc.find("`" + column + "`", section), std::string::npos) << "summary.csv column " << column;

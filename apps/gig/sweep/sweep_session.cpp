@@ -49,12 +49,11 @@ void SweepSession::Record(const Json& row) {
 }
 
 int SweepSession::Finish(int stopped_by) {
-  ledger_->WriteAll();
+  const SweepLedger::Summary summary = ledger_->WriteAll();
   const auto& rows = ledger_->rows();
   const std::size_t failed = ledger_->Count(IsFailed), finished = ledger_->Count(IsFinished);
   const std::size_t with_failures = ledger_->CountStatus("solver-failures");
   const std::size_t pending = rows.size() - failed - finished;
-  const SweepLedger::Summary summary = ledger_->Summarise();
   out_ << "\n" << SummaryTable(plan_.file, summary.stats);
   if (plan_.file.pairing.enabled()) out_ << PairedTable(plan_.file, summary.paired);
   // At most kShownWarnings lines here; sweep.json has them all.

@@ -99,7 +99,7 @@ SweepLedger::Summary SweepLedger::Summarise() const {
   return s;
 }
 
-void SweepLedger::WriteAll() const {
+SweepLedger::Summary SweepLedger::WriteAll() const {
   const Summary summary = Summarise();
   const auto& stats = summary.stats;
   const bool paired = plan_.file.pairing.enabled();
@@ -154,6 +154,7 @@ void SweepLedger::WriteAll() const {
   }
   doc["points"] = points;
   WriteFileAtomically(dir_ + "/sweep.json", doc.dump(1) + "\n");
+  return summary;
 }
 
 }  // namespace gig::sweep

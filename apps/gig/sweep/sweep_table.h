@@ -41,8 +41,9 @@ class SweepLedger {
     std::vector<std::string> warnings;
   };
   Summary Summarise() const;
-  // sweep.csv, summary.csv and sweep.json. Throws Error when a file cannot be written.
-  void WriteAll() const;
+  // sweep.csv, summary.csv and sweep.json; returns the statistics written.
+  // Throws Error when a file cannot be written.
+  Summary WriteAll() const;
   void WriteCsv() const;
   const std::vector<Json>& rows() const { return rows_; }
   std::size_t Count(bool (*pred)(const std::string&)) const;
