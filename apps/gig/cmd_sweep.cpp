@@ -20,8 +20,8 @@ int SweepCommand(const std::vector<std::string>& args) {
   po::options_description opts(
       "gig sweep SWEEP.yaml -o DIR [options]\n\nRuns every point of a sweep file (a base config or a generator, and "
       "axes) as\n`gig run` would, into DIR/points/<id>/; writes DIR/sweep.csv (one row per point),\nDIR/summary.csv "
-      "(statistics by group) and DIR/sweep.json. A finished point is\nnever run again: run the same command to "
-      "continue an interrupted sweep.\nUnder `mpirun -np K`, the points are spread over K ranks.\n\nOptions");
+      "(statistics by group; with pair_by and compare, paired\ndifferences too) and DIR/sweep.json. A finished point is never run again:\nrun the same "
+      "command to continue an interrupted sweep.\nUnder `mpirun -np K`, the points are spread over K ranks.\n\nOptions");
   sweep::SweepOptions options;
   opts.add_options()("help,h", "show this help")(
       "output,o", po::value<std::string>(&options.dir), "the sweep's folder (required; locked while the sweep runs)")(
