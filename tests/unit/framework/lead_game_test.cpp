@@ -158,6 +158,44 @@ TEST(LeadGame, LocalSearchFindsTheMaximiserOfAQuadraticValue) {
   }
 }
 
+// Its solve fails whenever x is above `limit`.
+class FailingAbove : public Follower {
+ public:
+  explicit FailingAbove(double limit) : limit_(limit) {}
+  Response BestResponse(const State& s, const std::vector<std::shared_ptr<const Action>>& a,
+                        Solver& solver) override {
+    Response r = Follower::BestResponse(s, a, solver);
+    if (dynamic_cast<const Line&>(s).v[0] > limit_) {
+      r.move = nullptr;
+      r.solve.status = SolveStatus::kFailed;
+    }
+    return r;
+  }
+
+ private:
+  double limit_;
+};
+
+TEST(LeadGame, ADecisionWhoseGameFailsIsNeverChosenAndAllFailingIsAFailure) {
+  const std::vector<double> choices{1, 3, 4};  // 3 is the best, but its play fails
+  PlayerNode node = LeaderOverGame(std::make_shared<Leader>(choices), "{concept: stackelberg, response: enumerate}");
+  node.follower_game->players[0].player = std::make_shared<FailingAbove>(2.5);
+  Line state({0.0, 0.0});
+  NoSolver solver;
+  Response r = node.subgame->Respond(node, state, solver);
+  ASSERT_EQ(r.solve.status, SolveStatus::kOptimal);
+  EXPECT_EQ(r.details["subgame"]["chosen"], 0);
+  EXPECT_TRUE(r.details["subgame"]["values"][1].is_null());
+  EXPECT_TRUE(r.details["subgame"]["values"][2].is_null());
+  EXPECT_NEAR(r.value, V(1.0), 1e-12);
+
+  node.follower_game->players[0].player = std::make_shared<FailingAbove>(-1.0);
+  r = node.subgame->Respond(node, state, solver);
+  EXPECT_EQ(r.solve.status, SolveStatus::kFailed);
+  EXPECT_EQ(r.move, nullptr);  // the leader stays
+  EXPECT_NE(r.solve.solver_message.find("had solver failures"), std::string::npos) << r.solve.solver_message;
+}
+
 // x may not exceed 3.5 (a rule of the toy game).
 struct AtMostThreeAndAHalf : MoveRules {
   std::string MoveViolation(const State& before, const Move& move, const Json&,
