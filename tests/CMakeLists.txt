@@ -38,6 +38,9 @@ if(TARGET gig_mas)
   gig_add_test_suite(gig_mas_tests unit/mas LIBS gig_mas gig_csdp_impl gig_sdpa_impl gig_subspace_impl gig_jamming_impl
     gig_events_impl gig_mas_generator_impl)
   target_include_directories(gig_mas_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/unit/solvers)
+  # The attack coalition's rules, with exact jammers as members.
+  gig_add_test_suite(gig_coalition_tests unit/coalition LIBS gig_coalition_impl gig_jamming_impl)
+  target_include_directories(gig_coalition_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/unit/mas)
   gig_add_test_suite(gig_integration_tests integration LIBS gig_mas)
   # The unchanged-examples test compares with a release build's results.
   set_source_files_properties(integration/examples_unchanged_test.cpp PROPERTIES
