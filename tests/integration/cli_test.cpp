@@ -317,7 +317,7 @@ TEST(Registry, BuiltInPluginsAreExactlyTheExpectedSet) {
                                           "mas-connectivity", "mas-operator", "mas-designer", "nash", "sdpa", "subspace",
                                           "stackelberg", "ipopt", "market", "market-firm",
                                           "market-follower", "market-regulator", "jamming-greedy",
-                                          "jamming-greedy-iterative", "jamming", "gps-spoofing",
+                                          "jamming-greedy-iterative", "attack-coalition", "jamming", "gps-spoofing",
                                           "robot-failure",
                                           "finite", "finite-player", "finite-follower",
                                           "fictitious-play", "all-equilibria", "lemke-howson",
