@@ -136,6 +136,10 @@ Json CertifyLeader(PlayerNode& node, const State& state, Solver& solver,
     j["gain_bound"] = gain;
     j["relative_gain"] = gain <= Slack(o.tolerance, scale) || scale == 0 ? 0.0 : gain / scale;
     if (!enumerated) why.push_back("its decision was searched locally (response: local), not enumerated");
+    const std::string selection = r.details.value("subgame", Json::object()).value("selection", "dynamics");
+    if (selection != "dynamics")
+      why.push_back("selection: " + selection + " values each decision over equilibria from perturbed "
+                    "starts, and staying is valued at the dynamics' own equilibrium only");
   }
   j["certified"] = why.empty();
   if (!why.empty()) {

@@ -215,6 +215,7 @@ std::shared_ptr<GameNode> TreeBuilder::BuildGame(GameSlots& slots,
     mine_slot = &*slots.solver;
   }
   g->solver = mine;
+  g->perturbation = dynamic_cast<const StatePerturbation*>(game_.get());
   g->players = BuildPlayers(slots.players, mine, *mine_slot);
   return g;
 }
@@ -308,6 +309,11 @@ void CheckLeads(const PlayerNode& node, const PlayerSlots& ps, const std::string
   if (!node.certifiable)
     throw sub.Error("follower", who + " leads a game but offers no value of a state to compare "
                                       "its decisions by (gig::CertifiableValue)");
+  if (sub.Has("selection") && sub.GetString("selection") != "dynamics" &&
+      !node.follower_game->perturbation)
+    throw sub.Error("selection", "selection: " + sub.GetString("selection") +
+                                     " plays the game from perturbed states, and this game offers "
+                                     "no perturbation of a state (gig::StatePerturbation)");
 }
 
 }  // namespace

@@ -15,6 +15,7 @@
 #include "gig/plugin_object.h"
 #include "gig/provider.h"
 #include "gig/solver.h"
+#include "gig/state_perturbation.h"
 #include "gig/team_composition.h"
 
 namespace gig {
@@ -130,5 +131,6 @@ GenerationNotes::~GenerationNotes() = default;
 PluginProvider::~PluginProvider() = default;
 FiniteDecisions::~FiniteDecisions() = default;
 ContinuousDecisions::~ContinuousDecisions() = default;
+StatePerturbation::~StatePerturbation() = default;
 
 }  // namespace gig

@@ -4,7 +4,7 @@
 # libgig-markets.so (the manifest). Best responses are solved by the
 # configured nonlinear solver (the family's default: ipopt).
 add_library(gig_markets_family SHARED
-  src/market.cpp src/market_game.cpp src/firm_program.cpp src/firm_player.cpp
+  src/market.cpp src/market_game.cpp src/market_perturbation.cpp src/firm_program.cpp src/firm_player.cpp
   src/firm_certificate.cpp src/firm_decisions.cpp
   src/market_follower.cpp src/regulator.cpp)
 target_include_directories(gig_markets_family PUBLIC

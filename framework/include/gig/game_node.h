@@ -17,6 +17,7 @@
 
 #include "gig/concept.h"
 #include "gig/solver.h"
+#include "gig/state_perturbation.h"
 
 namespace gig {
 
@@ -26,6 +27,9 @@ struct GameNode {
   std::shared_ptr<DynamicsConcept> dynamics;
   std::vector<PlayerNode> players;
   std::shared_ptr<Solver> solver;  // what its players solve with (its own or inherited)
+  // The game's perturbation of states (null: it offers none), for leaders
+  // that evaluate more than one of this node's equilibria.
+  const StatePerturbation* perturbation = nullptr;
 };
 
 // One play of a game node from a state: its dynamics run from a copy of

@@ -1,11 +1,13 @@
 // MasGame's Exploration: perturbed starts and distances modulo the rigid
 // motions of the plane, for `gig explore`.
 #include <Eigen/SVD>
+#include <algorithm>
 #include <cmath>
 #include <random>
 
 #include "gig/error.h"
 #include "gig/mas/mas_game.h"
+#include "gig/mas/state.h"
 
 namespace gig::mas {
 
@@ -65,6 +67,44 @@ Json MasGame::PerturbedModel(const Json& model, std::uint64_t seed, double scale
       const int i = layer.robots[k];
       out["layers"][l]["robots"][k] = Json::array({x(i, 0), x(i, 1)});
     }
+  }
+  return out;
+}
+
+std::unique_ptr<State> MasGame::PerturbedState(const State& state, const std::vector<std::string>& parts,
+                                               std::uint64_t seed, double scale) const {
+  if (!(std::isfinite(scale) && scale >= 0))
+    throw Error("a perturbation's scale must be a finite number >= 0, got " + std::to_string(scale));
+  const Model& m = *model_;
+  auto out = std::make_unique<MasState>(AsMas(state));
+  Eigen::MatrixXd& x = out->positions();
+  const Eigen::MatrixXd start = x;
+  std::mt19937_64 rng(seed);
+  constexpr int kAttempts = 1000;
+  for (const std::string& id : parts) {
+    const auto it = std::find(m.robot_ids().begin(), m.robot_ids().end(), id);
+    if (it == m.robot_ids().end()) continue;  // not a robot (e.g. protected-links)
+    const int i = static_cast<int>(it - m.robot_ids().begin());
+    if (!out->Movable(i)) continue;
+    bool placed = false;
+    for (int attempt = 0; attempt < kAttempts && !placed; ++attempt) {
+      const double r = scale * std::sqrt(Uniform(rng));
+      const double angle = 2 * M_PI * Uniform(rng);
+      Eigen::RowVector3d candidate = start.row(i);
+      candidate(0) += r * std::cos(angle);
+      candidate(1) += r * std::sin(angle);
+      placed = true;
+      for (int j = 0; j < m.num_robots() && placed; ++j) {
+        if (j == i || out->failed().count(j)) continue;
+        const double rho = m.MinDistance(i, j);
+        const bool kept = (start.row(i) - start.row(j)).norm() >= rho;
+        if (kept && (candidate - x.row(j)).norm() < rho) placed = false;
+      }
+      if (placed) x.row(i) = candidate;
+    }
+    if (!placed)
+      throw Error("no perturbation within " + std::to_string(scale) + " keeps " + id +
+                  "'s minimum distances after " + std::to_string(kAttempts) + " draws; give a smaller scale");
   }
   return out;
 }

@@ -16,14 +16,16 @@ namespace {
 // One candidate decision and the subgame's play after it.
 struct Candidate {
   std::shared_ptr<const Move> decision;
-  SubgamePlay play;
+  SubgamePlay play;  // the subgame's dynamics from the state after the decision
   double value = -std::numeric_limits<double>::infinity();
   bool ok = false;  // the play had no solver failure and the value is finite
+  Json starts;      // pessimistic, optimistic: each start's {value, converged}
 };
 
 class Plays {
  public:
-  Plays(const PlayerNode& leader, const State& state) : leader_(leader), state_(state) {}
+  Plays(const PlayerNode& leader, const State& state, const LeadOptions& options)
+      : leader_(leader), state_(state), options_(options), parts_(ControlledBy(*leader.follower_game)) {}
 
   Candidate Play(std::shared_ptr<const Move> decision) {
     std::unique_ptr<State> start = state_.Clone();
@@ -32,17 +34,57 @@ class Plays {
     c.decision = std::move(decision);
     c.play = PlaySubgame(*leader_.follower_game, *start);
     ++count_;
-    if (c.play.outcome.solver_failures > 0) return c;
-    const double v = leader_.certifiable->ValueAt(*c.play.state, nullptr);
-    c.ok = std::isfinite(v);
-    if (c.ok) c.value = v;
+    const std::optional<double> v = ValueOf(c.play);
+    if (options_.selection == Selection::kDynamics) {
+      c.ok = v.has_value();
+      if (c.ok) c.value = *v;
+      return c;
+    }
+    // More ends: the subgame from perturbations of its players' parts.
+    struct End {
+      double value;
+      bool converged;
+    };
+    std::vector<End> ends;
+    c.starts = Json::array();
+    const auto add = [&](const SubgamePlay& play, const std::optional<double>& value) {
+      c.starts.push_back(Json{{"value", value ? Json(*value) : Json(nullptr)},
+                              {"converged", play.outcome.converged}});
+      if (value) ends.push_back({*value, play.outcome.converged});
+    };
+    add(c.play, v);
+    for (int k = 1; k <= options_.starts; ++k) {
+      const std::unique_ptr<State> perturbed = leader_.follower_game->perturbation->PerturbedState(
+          *start, parts_, options_.seed + static_cast<std::uint64_t>(k), options_.scale);
+      const SubgamePlay play = PlaySubgame(*leader_.follower_game, *perturbed);
+      ++count_;
+      add(play, ValueOf(play));
+    }
+    const bool any_converged =
+        std::any_of(ends.begin(), ends.end(), [](const End& e) { return e.converged; });
+    for (const End& e : ends) {
+      if (any_converged && !e.converged) continue;
+      const bool better = options_.selection == Selection::kPessimistic ? e.value < c.value : e.value > c.value;
+      if (!c.ok || better) c.value = e.value;
+      c.ok = true;
+    }
     return c;
   }
   int count() const { return count_; }
 
  private:
+  // The leader's value where a play ended (none after a solver failure).
+  std::optional<double> ValueOf(const SubgamePlay& play) const {
+    if (play.outcome.solver_failures > 0) return std::nullopt;
+    const double v = leader_.certifiable->ValueAt(*play.state, nullptr);
+    if (!std::isfinite(v)) return std::nullopt;
+    return v;
+  }
+
   const PlayerNode& leader_;
   const State& state_;
+  const LeadOptions& options_;
+  std::vector<std::string> parts_;
   int count_ = 0;
 };
 
@@ -156,14 +198,26 @@ std::optional<Candidate> Search(const PlayerNode& leader, const State& state, Pl
 
 }  // namespace
 
+const char* ToString(Selection selection) {
+  switch (selection) {
+    case Selection::kPessimistic: return "pessimistic";
+    case Selection::kOptimistic: return "optimistic";
+    case Selection::kDynamics: break;
+  }
+  return "dynamics";
+}
+
 Response LeadGame(const PlayerNode& leader, const State& state, const LeadOptions& options) {
   const auto start = std::chrono::steady_clock::now();
   if (!leader.follower_game || !leader.certifiable ||
       (options.local ? !leader.continuous_decisions : !leader.finite_decisions))
     throw Error("stackelberg: player '" + leader.name +
                 "' cannot lead its game (composition checks this; a direct caller may not)");
-  Plays plays(leader, state);
-  Json record{{"response", options.local ? "local" : "enumerate"}, {"selection", "dynamics"}};
+  if (options.selection != Selection::kDynamics && !leader.follower_game->perturbation)
+    throw Error("stackelberg: selection: " + std::string(ToString(options.selection)) +
+                " needs the game's perturbation of states (composition checks this)");
+  Plays plays(leader, state, options);
+  Json record{{"response", options.local ? "local" : "enumerate"}, {"selection", ToString(options.selection)}};
   std::optional<Candidate> best = options.local ? Search(leader, state, plays, options, record)
                                                 : Enumerate(leader, state, plays, options.tolerance, record);
   record["plays"] = plays.count();
@@ -184,6 +238,7 @@ Response LeadGame(const PlayerNode& leader, const State& state, const LeadOption
   r.value = best->value;
   record["value"] = best->value;
   if (best->decision) record["decision"] = best->decision->ToJson();
+  if (!best->starts.is_null()) record["starts"] = best->starts;
   record["equilibrium"] = best->play.record;
   std::vector<std::shared_ptr<const Move>> moves;
   if (best->decision) moves.push_back(best->decision);

@@ -14,21 +14,37 @@
 //     keeping the best play found; exact for a value quadratic in the
 //     decision, a local maximiser otherwise; at most `max_rounds` rounds.
 //   selection: dynamics — the equilibrium that the subgame's own dynamics
-//     reaches from the state after the decision.
+//     reaches from the state after the decision;
+//   selection: pessimistic | optimistic — the worst (best) for the leader of
+//     the ends of the subgame's plays from the state after the decision and
+//     from `starts` perturbations of its players' parts (seeds seed + 1 ...,
+//     the same for every decision; gig::StatePerturbation), counting the
+//     plays that reached a fixed point (all plays when none did). The
+//     subgame is still realised by its dynamics from the state itself.
 // A candidate whose play has solver failures is never chosen (its value is
 // recorded as null); when every candidate fails, the leader stays and the
 // response is a failure.
 #pragma once
 
+#include <cstdint>
+
 #include "gig/concept.h"
 
 namespace gig::concepts {
+
+enum class Selection { kDynamics, kPessimistic, kOptimistic };
 
 struct LeadOptions {
   bool local = false;  // response: local (else enumerate)
   double tolerance = 1e-7;
   int max_rounds = 50;
+  Selection selection = Selection::kDynamics;
+  int starts = 4;        // perturbed starts (pessimistic, optimistic)
+  double scale = 0.5;    // how far a start moves, in the game's units
+  std::uint64_t seed = 1;
 };
+
+const char* ToString(Selection selection);
 
 Response LeadGame(const PlayerNode& leader, const State& state, const LeadOptions& options);
 

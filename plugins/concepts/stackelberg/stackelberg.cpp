@@ -35,7 +35,11 @@ Response Stackelberg::Respond(const PlayerNode& leader, const State& state, Solv
   if (leader.follower_game) {
     const bool local = response_ == GameResponse::kLocal ||
                        (response_ == GameResponse::kByDecisions && !leader.finite_decisions);
-    return LeadGame(leader, state, LeadOptions{local, tolerance_, max_rounds_});
+    LeadOptions options = lead_;
+    options.local = local;
+    options.tolerance = tolerance_;
+    options.max_rounds = max_rounds_;
+    return LeadGame(leader, state, options);
   }
   if (anticipation_ == Anticipation::kReaction) {
     const auto reaction = AnticipateReaction(leader.follower ? &*leader.follower : nullptr, state);
@@ -156,7 +160,14 @@ Schema Stackelberg::ParamSchema() {
          "else local)");
   s.Enum("selection", {"dynamics", "pessimistic", "optimistic"},
          "a follower that is a game: which of its equilibria the leader evaluates; dynamics = "
-         "the one its dynamics reaches from the state after the decision (absent: dynamics)");
+         "the one its dynamics reaches from the state after the decision; pessimistic "
+         "(optimistic) = the worst (best) for the leader of those reached from that state and "
+         "from `starts` perturbations of the game's players' parts (absent: dynamics)");
+  s.Int("starts", "pessimistic, optimistic: perturbed starts per decision (absent: 4)").Min(1).Max(1000);
+  s.Double("scale", "pessimistic, optimistic: how far a start moves, in the game's units (absent: 0.5)")
+      .Min(0.0, true);
+  s.Int("seed", "pessimistic, optimistic: start k uses seed + k, the same for every decision (absent: 1)")
+      .Min(0);
   return s;
 }
 
@@ -165,15 +176,24 @@ std::unique_ptr<PluginObject> Stackelberg::Create(const CreateContext& ctx) {
   const Anticipation a = mode == "enumerate" ? Anticipation::kEnumerate
                          : mode == "reaction" ? Anticipation::kReaction
                                               : Anticipation::kScenarios;
-  if (ctx.params.Has("selection") && ctx.params.GetString("selection") != "dynamics")
-    throw ctx.params.Error("selection", "'" + ctx.params.GetString("selection") +
-                                            "' is not available yet: only selection: dynamics "
-                                            "(the equilibrium the subgame's dynamics reaches)");
+  LeadOptions lead;
+  if (ctx.params.Has("selection")) {
+    const std::string selection = ctx.params.GetString("selection");
+    lead.selection = selection == "pessimistic" ? Selection::kPessimistic
+                     : selection == "optimistic" ? Selection::kOptimistic
+                                                 : Selection::kDynamics;
+  }
+  for (const char* key : {"starts", "scale", "seed"})
+    if (ctx.params.Has(key) && lead.selection == Selection::kDynamics)
+      throw ctx.params.Error(key, std::string(key) + " applies to selection: pessimistic or optimistic");
+  if (ctx.params.Has("starts")) lead.starts = ctx.params.GetInt("starts");
+  if (ctx.params.Has("scale")) lead.scale = ctx.params.GetDouble("scale");
+  if (ctx.params.Has("seed")) lead.seed = static_cast<std::uint64_t>(ctx.params.GetInt("seed"));
   const GameResponse response = !ctx.params.Has("response") ? GameResponse::kByDecisions
                             : ctx.params.GetString("response") == "local" ? GameResponse::kLocal
                                                                            : GameResponse::kEnumerate;
   return std::make_unique<Stackelberg>(a, ctx.params.GetDouble("tolerance"),
-                                       ctx.params.GetInt("max_rounds"), response);
+                                       ctx.params.GetInt("max_rounds"), response, lead);
 }
 
 }  // namespace gig::concepts

@@ -24,6 +24,7 @@
 
 #include "gig/concept.h"
 #include "gig/plugin.h"
+#include "stackelberg/lead_game.h"
 
 namespace gig::concepts {
 
@@ -34,11 +35,12 @@ class Stackelberg : public SubgameConcept {
   // decisions' kind (kByDecisions: enumerate when it lists them, else local).
   enum class GameResponse { kByDecisions, kEnumerate, kLocal };
   Stackelberg(Anticipation anticipation, double tolerance, int max_rounds,
-              GameResponse response = GameResponse::kByDecisions)
+              GameResponse response = GameResponse::kByDecisions, LeadOptions lead = {})
       : anticipation_(anticipation),
         tolerance_(tolerance),
         max_rounds_(max_rounds),
-        response_(response) {}
+        response_(response),
+        lead_(lead) {}
 
   Response Respond(const PlayerNode& leader, const State& state, Solver& solver) override;
   bool LeadsGames() const override { return true; }
@@ -57,6 +59,7 @@ class Stackelberg : public SubgameConcept {
   double tolerance_;
   int max_rounds_;
   GameResponse response_;
+  LeadOptions lead_;  // selection and its starts (lead_game.h)
   std::vector<std::shared_ptr<const Action>> binding_;  // warm start for the next call
 };
 

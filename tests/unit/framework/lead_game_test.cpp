@@ -8,6 +8,7 @@
 
 #include <cmath>
 #include <limits>
+#include <tuple>
 
 #include "gig/concept.h"
 #include "gig/config.h"
@@ -17,6 +18,7 @@
 #include "gig/move_rules.h"
 #include "gig/registry.h"
 #include "gig/slot.h"
+#include "gig/state_perturbation.h"
 #include "line_game.h"
 
 namespace gig {
@@ -194,6 +196,91 @@ TEST(LeadGame, ADecisionWhoseGameFailsIsNeverChosenAndAllFailingIsAFailure) {
   EXPECT_EQ(r.solve.status, SolveStatus::kFailed);
   EXPECT_EQ(r.move, nullptr);  // the leader stays
   EXPECT_NE(r.solve.solver_message.find("had solver failures"), std::string::npos) << r.solve.solver_message;
+}
+
+// A coordination game with two equilibria, y = (1, 1) and (−1, −1): each of
+// its players takes the sign of the other's coordinate.
+class SignOf : public Player, public StateControl {
+ public:
+  SignOf(int mine, int other, std::string part) : mine_(mine), other_(other), part_(std::move(part)) {}
+  Response BestResponse(const State& s, const std::vector<std::shared_ptr<const Action>>&, Solver&) override {
+    const auto& v = dynamic_cast<const Line&>(s).v;
+    Response r;
+    r.move = std::make_shared<Shift>(mine_, (v[other_] >= 0 ? 1.0 : -1.0) - v[mine_]);
+    r.solve.status = SolveStatus::kOptimal;
+    return r;
+  }
+  std::vector<std::string> Controls() const override { return {part_}; }
+
+ private:
+  int mine_, other_;
+  std::string part_;
+};
+
+// Odd seeds start the coordination game at (−0.5, −0.5), even ones at (0.5, 0.5).
+struct SeedSign : StatePerturbation {
+  std::unique_ptr<State> PerturbedState(const State& s, const std::vector<std::string>& parts,
+                                        std::uint64_t seed, double) const override {
+    seen = parts;
+    auto out = std::make_unique<Line>(dynamic_cast<const Line&>(s));
+    out->v[1] = out->v[2] = seed % 2 ? -0.5 : 0.5;
+    return out;
+  }
+  mutable std::vector<std::string> seen;
+};
+
+// x = 0 is worth 5y, x = 1 is worth 1.5 + 0.5y: from (0.1, 0.1) the dynamics
+// reach y = 1, so dynamics and optimistic choose x = 0 (5 > 2), pessimistic
+// x = 1 (min(2, 1) = 1 > min(5, −5) = −5).
+class Chooser : public Player, public FiniteDecisions, public CertifiableValue {
+ public:
+  Response BestResponse(const State&, const std::vector<std::shared_ptr<const Action>>&, Solver&) override {
+    Response r;
+    r.solve.status = SolveStatus::kOptimal;
+    return r;
+  }
+  std::vector<std::shared_ptr<const Move>> Decisions(const State& s) const override {
+    const double x = dynamic_cast<const Line&>(s).v[0];
+    return {std::make_shared<Shift>(0, 0.0 - x), std::make_shared<Shift>(0, 1.0 - x)};
+  }
+  double ValueAt(const State& s, const FollowerResponse*) const override {
+    const auto& v = dynamic_cast<const Line&>(s).v;
+    return v[0] < 0.5 ? 5 * v[1] : 1.5 + 0.5 * v[1];
+  }
+};
+
+TEST(LeadGame, SelectionRangesOverTheEquilibriaFromPerturbedStarts) {
+  static SeedSign perturbation;
+  const auto run = [&](const std::string& selection) {
+    PlayerNode node = LeaderOverGame(std::make_shared<Chooser>(),
+                                     "{concept: stackelberg, response: enumerate" + selection + "}");
+    node.follower_game->players.clear();
+    for (auto [mine, other, part] : {std::tuple{1, 2, "a"}, std::tuple{2, 1, "b"}}) {
+      PlayerNode f = ComposePlayer(part, 1, std::make_shared<SignOf>(mine, other, part));
+      f.subgame = std::make_shared<Alone>();
+      node.follower_game->players.push_back(std::move(f));
+    }
+    node.follower_game->perturbation = &perturbation;
+    Line state({0.5, 0.1, 0.1});
+    NoSolver solver;
+    Response r = node.subgame->Respond(node, state, solver);
+    r.move->ApplyTo(state);
+    return std::make_pair(r, state);
+  };
+  const auto [dynamics, after_dynamics] = run("");
+  EXPECT_EQ(dynamics.details["subgame"]["chosen"], 0);
+  EXPECT_DOUBLE_EQ(dynamics.value, 5.0);
+  const auto [optimistic, after_optimistic] = run(", selection: optimistic, starts: 2");
+  EXPECT_EQ(optimistic.details["subgame"]["chosen"], 0);
+  EXPECT_DOUBLE_EQ(optimistic.value, 5.0);
+  const auto [pessimistic, after_pessimistic] = run(", selection: pessimistic, starts: 2");
+  EXPECT_EQ(pessimistic.details["subgame"]["chosen"], 1);
+  EXPECT_DOUBLE_EQ(pessimistic.value, 1.0);
+  EXPECT_EQ(pessimistic.details["subgame"]["starts"].size(), 3u);  // the state and 2 perturbations
+  EXPECT_EQ(perturbation.seen, (std::vector<std::string>{"a", "b"}));
+  // Whatever it evaluated, the game is realised by its dynamics from the state.
+  EXPECT_DOUBLE_EQ(after_pessimistic.v[0], 1.0);
+  EXPECT_DOUBLE_EQ(after_pessimistic.v[1], 1.0);
 }
 
 // x may not exceed 3.5 (a rule of the toy game).

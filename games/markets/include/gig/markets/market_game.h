@@ -24,11 +24,12 @@
 #include "gig/game.h"
 #include "gig/markets/market.h"
 #include "gig/params.h"
+#include "gig/state_perturbation.h"
 #include "gig/plugin.h"
 
 namespace gig::markets {
 
-class MarketGame : public Game, public StateFromRecord {
+class MarketGame : public Game, public StateFromRecord, public StatePerturbation {
  public:
   explicit MarketGame(MarketModel model) : model_(std::move(model)) {}
   const MarketModel& model() const { return model_; }
@@ -46,6 +47,10 @@ class MarketGame : public Game, public StateFromRecord {
   double Value(const State& state) const override;
   // The quantities of a recorded step (Describe's "quantities").
   std::unique_ptr<State> RestoreState(const Json& record, const std::string& path) const override;
+  // The quantities of the firms among `parts` (names), each moved by at most
+  // `scale` and kept ≥ 0 (market_perturbation.cpp).
+  std::unique_ptr<State> PerturbedState(const State& state, const std::vector<std::string>& parts,
+                                        std::uint64_t seed, double scale) const override;
 
   // Where in the document a firm's player or an anticipated follower was made
   // (`where` is the plugin's section; `key` the key naming the firm).

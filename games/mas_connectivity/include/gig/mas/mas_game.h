@@ -19,6 +19,7 @@
 #include "gig/params.h"
 #include "gig/plugin.h"
 #include "gig/exploration.h"
+#include "gig/state_perturbation.h"
 #include "gig/memory_estimate.h"
 #include "gig/move_rules.h"
 #include "gig/team_composition.h"
@@ -29,6 +30,7 @@ class GIG_API MasGame : public Game,
                         public ControlNotes,
                         public TeamComposition,
                         public Exploration,
+                        public StatePerturbation,
                         public StateFromRecord,
                         public MemoryEstimate,
                         public MoveRules {
@@ -56,6 +58,10 @@ class GIG_API MasGame : public Game,
   // final states compared after the rigid motion of the plane (translation,
   // rotation, reflection) that aligns them best, robots matched by id.
   Json PerturbedModel(const Json& model, std::uint64_t seed, double scale) const override;
+  // The robots among `parts` (ids) that can move, each displaced in the
+  // plane by at most `scale`, keeping every minimum distance the state kept.
+  std::unique_ptr<State> PerturbedState(const State& state, const std::vector<std::string>& parts,
+                                        std::uint64_t seed, double scale) const override;
   double DistanceModuloSymmetry(const Json& step_a, const Json& step_b) const override;
   std::string Symmetries() const override;
   // The model and one λ₂ evaluation (memory_plan.h).
