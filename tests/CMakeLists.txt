@@ -25,7 +25,8 @@ endfunction()
 add_subdirectory(plugins)
 
 gig_add_test_suite(gig_framework_tests unit/framework LIBS Boost::filesystem)
-add_dependencies(gig_framework_tests gig_concepts)  # the nash dynamics test loads it
+# The nash dynamics test loads the concepts, the BLAS thread test the CSDP plugin.
+add_dependencies(gig_framework_tests gig_concepts gig_csdp)
 if(TARGET gig_csdp_impl)
   gig_add_test_suite(gig_solver_tests unit/solvers LIBS gig_csdp_impl gig_sdpa_impl gig_auto_impl gig_subspace_impl)
   # The auto solver's tests load the csdp and sdpa plugins.

@@ -12,8 +12,7 @@ add_library(gig_mas SHARED
 target_include_directories(gig_mas PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:include>)
-target_link_libraries(gig_mas PUBLIC gig::framework PRIVATE Boost::boost LAPACK::LAPACK
-  gig_block_form)  # SingleThreadedBlas around each dense eigen-solve
+target_link_libraries(gig_mas PUBLIC gig::framework PRIVATE Boost::boost LAPACK::LAPACK)
 # Spectra (header-only, on Eigen): Lanczos for λ₂ of large sparse Laplacians.
 find_path(SPECTRA_INCLUDE_DIR Spectra/SymEigsShiftSolver.h REQUIRED)
 target_include_directories(gig_mas PRIVATE ${SPECTRA_INCLUDE_DIR})

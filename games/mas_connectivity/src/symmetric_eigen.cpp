@@ -8,7 +8,7 @@
 
 #include "gig/error.h"
 #include "gig/native_lock.h"
-#include "single_threaded_blas.h"
+#include "gig/single_threaded_blas.h"
 
 extern "C" void dsyevd_(const char* jobz, const char* uplo, const int* n, double* a,
                         const int* lda, double* w, double* work, const int* lwork, int* iwork,
@@ -25,7 +25,7 @@ void Dsyevd(bool vectors, int n, double* a, double* w) {
   // time on a busy machine (docs/performance.md). Its thread count is process
   // wide, so it is changed only under the native numerics lock.
   const NativeNumericsLock lock;
-  const sdp::SingleThreadedBlas one_thread(lock);
+  const SingleThreadedBlas one_thread(lock);
   const char jobz = vectors ? 'V' : 'N', uplo = 'L';
   const int lda = std::max(1, n);
   int info = 0, lwork = -1, liwork = -1, iwork_query = 0;

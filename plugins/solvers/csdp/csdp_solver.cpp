@@ -16,7 +16,7 @@
 #include "block_form.h"
 #include "gig/error.h"
 #include "gig/native_lock.h"
-#include "single_threaded_blas.h"
+#include "gig/single_threaded_blas.h"
 
 extern "C" {
 #include <csdp/declarations.h>
@@ -359,7 +359,7 @@ SolveResult CsdpSolver::Solve(const ConvexProgram& program) {
     const auto before_lock = Clock::now();
     const NativeNumericsLock lock;
     waited = Clock::now() - before_lock;
-    const sdp::SingleThreadedBlas single_thread(lock);
+    const SingleThreadedBlas single_thread(lock);
     run = RunCsdp(form.blocks, a, options_);
   }
 

@@ -14,7 +14,7 @@
 #include "block_form.h"
 #include "gig/error.h"
 #include "gig/native_lock.h"
-#include "single_threaded_blas.h"
+#include "gig/single_threaded_blas.h"
 
 // SDPA's headers declare `using namespace std` and short macros: keep them
 // after everything else and in this file only.
@@ -193,7 +193,7 @@ SolveResult SdpaSolver::Solve(const ConvexProgram& program) {
     const auto before_lock = Clock::now();
     const NativeNumericsLock lock;
     waited = Clock::now() - before_lock;
-    const sdp::SingleThreadedBlas single_thread(lock);
+    const SingleThreadedBlas single_thread(lock);
     run = RunSdpa(form, options_);
   }
 

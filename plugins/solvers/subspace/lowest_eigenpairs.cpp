@@ -6,7 +6,7 @@
 
 #include "gig/error.h"
 #include "gig/native_lock.h"
-#include "single_threaded_blas.h"
+#include "gig/single_threaded_blas.h"
 
 extern "C" void dsyevr_(const char* jobz, const char* range, const char* uplo, const int* n,
                         double* a, const int* lda, const double* vl, const double* vu,
@@ -32,7 +32,7 @@ Eigenpairs LowestEigenpairs(Eigen::MatrixXd& matrix, int q) {
   double work_query = 0.0;
   std::vector<int> isuppz(2 * static_cast<size_t>(q));
   // As for the other dense solves: one BLAS thread, under the native lock
-  // (single_threaded_blas.h).
+  // (gig/single_threaded_blas.h).
   const NativeNumericsLock lock;
   const SingleThreadedBlas one_thread(lock);
   dsyevr_(&jobz, &range, &uplo, &n, matrix.data(), &lda, &vl, &vu, &il, &iu, &abstol, &found,
