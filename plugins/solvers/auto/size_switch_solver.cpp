@@ -16,6 +16,19 @@ int LargestMatrixBlock(const ConvexProgram& program) {
 
 SizeSwitchSolver::SizeSwitchSolver(std::vector<Tier> tiers) : tiers_(std::move(tiers)) {}
 
+const SizeSwitchSolver::Tier& SizeSwitchSolver::TierFor(double size) const {
+  size_t tier = 0;
+  while (tier + 1 < tiers_.size() && size >= tiers_[tier + 1].from) ++tier;
+  return tiers_[tier];
+}
+
+MemoryPlan SizeSwitchSolver::WorkingMemory(const ProgramShape& shape) const {
+  const Tier& chosen = TierFor(shape.LargestMatrixBlock());
+  MemoryPlan plan = SolverWorkingMemory(*chosen.solver, shape);
+  for (MemoryItem& item : plan) item.what += " (auto: " + chosen.name + ")";
+  return plan;
+}
+
 SolveResult SizeSwitchSolver::Solve(const ConvexProgram& program) {
   const int size = LargestMatrixBlock(program);
   size_t tier = 0;

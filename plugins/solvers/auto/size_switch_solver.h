@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "gig/program_memory.h"
 #include "gig/solver.h"
 
 namespace gig {
@@ -19,7 +20,7 @@ namespace gig {
 // The largest matrix block the block form of `program` has (0 if none).
 int LargestMatrixBlock(const ConvexProgram& program);
 
-class SizeSwitchSolver : public ConicSolver {
+class SizeSwitchSolver : public ConicSolver, public WorkingMemoryEstimate {
  public:
   struct Tier {
     std::shared_ptr<ConicSolver> solver;
@@ -31,8 +32,12 @@ class SizeSwitchSolver : public ConicSolver {
 
   // Safe from several threads when both solvers are (the Solver contract).
   SolveResult Solve(const ConvexProgram& program) override;
+  // What the tier that would solve a program of `shape` plans for it.
+  MemoryPlan WorkingMemory(const ProgramShape& shape) const override;
 
  private:
+  // The tier for a largest matrix block of side `size`.
+  const Tier& TierFor(double size) const;
   std::vector<Tier> tiers_;
 };
 

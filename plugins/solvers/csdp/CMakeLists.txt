@@ -14,7 +14,7 @@ endif()
 find_package(BLAS QUIET)
 find_package(LAPACK QUIET)
 
-add_library(gig_csdp_impl STATIC csdp_solver.cpp csdp_options.cpp)
+add_library(gig_csdp_impl STATIC csdp_solver.cpp csdp_options.cpp csdp_memory.cpp)
 target_include_directories(gig_csdp_impl
   PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
   PRIVATE ${CSDP_INCLUDE_DIR})

@@ -26,6 +26,7 @@
 #pragma once
 
 #include "gig/option_binding.h"
+#include "gig/program_memory.h"
 #include "gig/solver.h"
 
 namespace gig {
@@ -53,7 +54,7 @@ struct CsdpOptions {
 // Its keys, meanings, ranges and rules, once (csdp_options.cpp).
 const OptionBinding<CsdpOptions>& CsdpOptionBinding();
 
-class CsdpSolver : public ConicSolver {
+class CsdpSolver : public ConicSolver, public WorkingMemoryEstimate {
  public:
   // Throws SolverError when an option is out of its meaningful range.
   explicit CsdpSolver(const CsdpOptions& options = {});
@@ -62,6 +63,8 @@ class CsdpSolver : public ConicSolver {
 
   // Thread-safe: concurrent calls are serialised around the CSDP call itself.
   SolveResult Solve(const ConvexProgram& program) override;
+  // Its block form and CSDP's dense copies of each block (csdp_memory.cpp).
+  MemoryPlan WorkingMemory(const ProgramShape& shape) const override;
 
  private:
   CsdpOptions options_;

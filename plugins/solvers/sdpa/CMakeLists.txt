@@ -18,7 +18,7 @@ endif()
 find_package(LAPACK REQUIRED)
 find_package(BLAS REQUIRED)
 
-add_library(gig_sdpa_impl STATIC sdpa_solver.cpp sdpa_options.cpp)
+add_library(gig_sdpa_impl STATIC sdpa_solver.cpp sdpa_options.cpp sdpa_memory.cpp)
 target_include_directories(gig_sdpa_impl
   PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
   PRIVATE ${SDPA_INCLUDE_DIR})

@@ -28,6 +28,7 @@
 #pragma once
 
 #include "gig/option_binding.h"
+#include "gig/program_memory.h"
 #include "gig/solver.h"
 
 namespace gig {
@@ -51,7 +52,7 @@ struct SdpaOptions {
 // Its keys, meanings, ranges and rules, once (sdpa_options.cpp).
 const OptionBinding<SdpaOptions>& SdpaOptionBinding();
 
-class SdpaSolver : public ConicSolver {
+class SdpaSolver : public ConicSolver, public WorkingMemoryEstimate {
  public:
   // Throws SolverError when an option is out of its meaningful range.
   explicit SdpaSolver(const SdpaOptions& options = {});
@@ -60,6 +61,8 @@ class SdpaSolver : public ConicSolver {
 
   // Thread-safe: concurrent calls are serialised around the SDPA call itself.
   SolveResult Solve(const ConvexProgram& program) override;
+  // Its block form and SDPA's dense copies of each block (sdpa_memory.cpp).
+  MemoryPlan WorkingMemory(const ProgramShape& shape) const override;
 
  private:
   SdpaOptions options_;

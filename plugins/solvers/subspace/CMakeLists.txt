@@ -3,7 +3,7 @@
 find_package(LAPACK REQUIRED)
 add_library(gig_subspace_impl STATIC subspace_solver.cpp restricted_program.cpp lowest_eigenpairs.cpp
             feasible_value.cpp
-            basis_memory.cpp)
+            basis_memory.cpp subspace_memory.cpp)
 target_include_directories(gig_subspace_impl PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(gig_subspace_impl PUBLIC gig::framework PRIVATE gig_block_form LAPACK::LAPACK)
 set_target_properties(gig_subspace_impl PROPERTIES

@@ -24,6 +24,7 @@
 #include <string>
 
 #include "basis_memory.h"
+#include "gig/program_memory.h"
 #include "gig/solver.h"
 
 namespace gig {
@@ -39,13 +40,17 @@ struct SubspaceOptions {
   int remembered_vectors = 48; // at most this many of them per block (the lowest Ritz vectors)
 };
 
-class SubspaceSolver : public ConicSolver {
+class SubspaceSolver : public ConicSolver, public WorkingMemoryEstimate {
  public:
   SubspaceSolver(std::shared_ptr<ConicSolver> inner, std::string inner_name, SubspaceOptions options);
 
   // Safe from several threads when the inner solver is; the only state kept,
   // the remembered subspaces, is behind a mutex.
   SolveResult Solve(const ConvexProgram& program) override;
+  // The bases, the eigenvalue checks' dense copy of a large block, and the
+  // restricted programs with what the inner solver holds for them; not the
+  // inner solver on the whole program, a fallback (subspace_memory.cpp).
+  MemoryPlan WorkingMemory(const ProgramShape& shape) const override;
 
  private:
   // The inner solver on the whole program, saying why.
