@@ -46,19 +46,38 @@ TEST(MemoryLimit, ACompleteNetworkTooLargeIsRefusedAtTheModelBeforeItsLinksAreMa
   std::filesystem::remove_all(dir);
 }
 
-TEST(MemoryLimit, AnOperatorWhoseBlocksAreTooLargeIsRefusedAtComposition) {
-  const std::string dir = TempDir("gig-memory-blocks");
-  // 20,000 robots in a path: the model is small, the operator's dense
-  // 20000×20000 SDP blocks are not (2 blocks, 16 copies each: 95 GiB).
+// 20,000 robots in a path: the model is small, the operator's dense
+// 20000×20000 SDP blocks are not.
+std::string PathNetwork(const std::string& dir) {
   std::string path_links = "[";
   for (int k = 1; k < 20000; ++k) path_links += (k > 1 ? ", [" : "[") + std::to_string(k) + ", " + std::to_string(k + 1) + "]";
   path_links += "]";
-  const std::string config = GridNetwork(dir, 20000, path_links);
-  const CommandResult r = RunGig("run " + config + " --max-memory 16G -q -o " + dir + "/out");
+  return GridNetwork(dir, 20000, path_links);
+}
+
+TEST(MemoryLimit, AnOperatorWhoseBlocksAreTooLargeIsRefusedAtComposition) {
+  const std::string dir = TempDir("gig-memory-blocks");
+  // Its own program: 2 blocks, each with 40,001 sparse coefficients of
+  // 20,000 columns, and the builder's L(w): about 18 GiB.
+  const CommandResult r = RunGig("run " + PathNetwork(dir) + " --max-memory 16G -q -o " + dir + "/out");
   EXPECT_EQ(r.status, 2) << r.output;
   EXPECT_TRUE(Has(r.output, "game.players[0].controls: this run would need about")) << r.output;
-  EXPECT_TRUE(Has(r.output, "for the SDP solver's dense copies of 2 blocks of 20000×20000")) << r.output;
+  EXPECT_TRUE(Has(r.output, "for its program at the first scenario round (2 blocks of 20000×20000")) << r.output;
   EXPECT_TRUE(Has(r.output, "--max-memory SIZE")) << r.output;
+  EXPECT_FALSE(std::filesystem::exists(dir + "/out/run.json"));
+  std::filesystem::remove_all(dir);
+}
+
+TEST(MemoryLimit, TheSolversCopiesOfTheBlocksAreRefusedAtTheModelAsTheSolverPlansThem) {
+  const std::string dir = TempDir("gig-memory-solver");
+  // The program fits in 64 GiB; CSDP's working copies of its blocks (more
+  // than ten dense 20000×20000 matrices per block) do not.
+  const CommandResult r =
+      RunGig("run " + PathNetwork(dir) + " --set solver.plugin=csdp --max-memory 64G -q -o " + dir + "/out");
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_TRUE(Has(r.output, "model: this run would need about")) << r.output;
+  EXPECT_TRUE(Has(r.output, "for CSDP's working copies of 2 blocks of 20000×20000")) << r.output;
+  EXPECT_TRUE(Has(r.output, "(the solver of player 'op')")) << r.output;
   EXPECT_FALSE(std::filesystem::exists(dir + "/out/run.json"));
   std::filesystem::remove_all(dir);
 }

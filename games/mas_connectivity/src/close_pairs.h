@@ -1,13 +1,14 @@
-// The first pair of robots closer than their minimum distance, found in
-// about linear time (a grid in the plane), for checking start positions of
-// networks of many robots; the double loop it replaces was quadratic (5·10⁹
-// pairs, 15 s, at 100,000 robots).
+// Pairs of robots near each other, found in about linear time (a grid in the
+// plane), for checking start positions of networks of many robots and for
+// counting an operator's minimum-distance rows; the double loop it replaces
+// was quadratic (5·10⁹ pairs, 15 s, at 100,000 robots).
 #pragma once
 
 #include <Eigen/Dense>
 #include <functional>
 #include <optional>
 #include <utility>
+#include <vector>
 
 namespace gig::mas {
 
@@ -19,5 +20,11 @@ namespace gig::mas {
 std::optional<std::pair<int, int>> FirstTooClosePair(
     const Eigen::MatrixXd& positions, double reach,
     const std::function<double(int, int)>& min_distance);
+
+// Calls visit(a, b) once for every pair with a in `from` (distinct robots)
+// and b in the same or a neighbouring cell of side at least `reach`: every
+// pair closer than `reach` in the plane, and some farther ones.
+void ForEachPairNear(const Eigen::MatrixXd& positions, double reach, const std::vector<int>& from,
+                     const std::function<void(int, int)>& visit);
 
 }  // namespace gig::mas

@@ -26,19 +26,18 @@ constexpr double kDenseSpectrumCopies = 4.0;
 // basis of up to 60 vectors.
 constexpr double kLanczosFill = 8.0;
 constexpr double kKrylovVectors = 60.0;
-// Dense n×n copies an interior-point SDP solver keeps per block (CSDP: C,
-// X, Z, their steps, the inverse of Z, the Cholesky factor and work
-// matrices; SDPA holds about as many); measured in docs/performance.md.
-constexpr double kSolverCopiesPerBlock = 16.0;
 // Blocks of the first scenario round: the reply at the current state and
 // one more (the warm start or the first generated attack).
 constexpr double kFirstRoundBlocks = 2.0;
-// Sparse coefficient entries a link adds per block: 4 entries for each of
-// up to 4 move variables, 12 bytes each (value and index).
-constexpr double kCoefficientBytesPerLink = 4.0 * 4.0 * 12.0;
-// A minimum-distance row of a pair with a moved robot: up to 4 terms as
-// triplets, before rows implied by the move limits are left out.
-constexpr double kBytesPerRow = 4.0 * 16.0 + 16.0;
+// Coefficient entries a link adds to an attack block: 4 entries for each of
+// up to 4 move variables.
+constexpr double kCoefficientsPerLink = 4.0 * 4.0;
+// What the builder keeps beside the program, per link: its LinkTerm (indices,
+// weight and a gradient of up to 4 entries) and its index.
+constexpr double kLinkTermBytes = 120.0;
+// A sparse n×n coefficient: the Eigen::SparseMatrix object and its column
+// index allocation, beside 4 bytes per column.
+constexpr double kSparseMatrixBytes = 96.0;
 
 std::string Count(double x) {
   char out[32];
@@ -78,19 +77,39 @@ MemoryPlan SpectrumMemory(const NetworkSize& size) {
            "for λ₂ by the dense eigen-solver (" + Square(n) + " matrices)", /*transient=*/true}};
 }
 
-MemoryPlan OperatorMemory(const NetworkSize& size, long controlled, Formulation formulation) {
+ProgramShape OperatorProgramShape(const NetworkSize& size, long controlled,
+                                  Formulation formulation, double distance_rows) {
+  const double n = static_cast<double>(size.robots);
+  const double moves = 2.0 * static_cast<double>(controlled);  // (x, y) per robot: at most
+  ProgramShape shape;
+  shape.variables = 1.0 + moves;
+  // Each attack block: −α I and the link terms of the moved robots.
+  shape.lmis.push_back({n, n + kCoefficientsPerLink * size.links, kFirstRoundBlocks});
+  // The reduced EDM block: r×r, r ≤ 3, dense in every move variable.
+  if (formulation == Formulation::kPaper) shape.lmis.push_back({3.0, 9.0 * moves, 1.0});
+  // ‖δᵢ‖ ≤ dᵧ: 2 rows, in the robot's 2 moves (paper: in every basis column).
+  const double cone_entries = formulation == Formulation::kPaper ? 2.0 * moves : 2.0;
+  shape.cones.push_back({2.0, cone_entries, 0.0, static_cast<double>(controlled)});
+  shape.inequalities = distance_rows;
+  shape.inequality_nonzeros = (formulation == Formulation::kPaper ? moves : 4.0) * distance_rows;
+  return shape;
+}
+
+MemoryPlan OperatorMemory(const NetworkSize& size, long controlled, Formulation formulation,
+                          double distance_rows) {
   const double n = static_cast<double>(size.robots);
   const double m = static_cast<double>(controlled);
+  const ProgramShape shape = OperatorProgramShape(size, controlled, formulation, distance_rows);
+  const double moves = shape.variables - 1.0;
   MemoryPlan plan{
-      {kSolverCopiesPerBlock * kFirstRoundBlocks * Dense(n),
-       "for the SDP solver's dense copies of " + Count(kFirstRoundBlocks) + " blocks of " +
-           Square(n),
-       /*transient=*/true},
-      {(kFirstRoundBlocks + 1.0) * Dense(n), "for the program's dense constants (" + Square(n) +
-                                                 ", per block and once more)"},
-      {(kFirstRoundBlocks + 1.0) * kCoefficientBytesPerLink * size.links,
-       "for the program's link coefficients"},
-      {kBytesPerRow * m * n, "for the minimum-distance rows of its " + Count(m) + " robots"}};
+      {ProgramBytes(shape), "for its program at the first scenario round (" +
+                                Count(kFirstRoundBlocks) + " blocks of " + Square(n) + ", " +
+                                Count(distance_rows) + " minimum-distance rows)"},
+      // The builder's state part: L(w) + γ11ᵀ over all links, the summed link
+      // coefficients per move variable, and the link terms.
+      {Dense(n) + moves * (kSparseMatrixBytes + 4.0 * (n + 1.0)) +
+           (12.0 * kCoefficientsPerLink + kLinkTermBytes) * size.links,
+       "for the program's state part (" + Square(n) + " and the link terms)"}};
   if (formulation == Formulation::kPaper)
     plan.push_back({8.0 * (2.0 * Dense(n) + 6.0 * n * m + 4.0 * m * m),
                     "for the EDM constraint's reduction (formulation: paper)"});

@@ -26,6 +26,7 @@ OperatorPlayer::OperatorPlayer(std::shared_ptr<const Model> model, std::vector<i
       controlled_(std::move(controlled)),
       max_move_(max_move),
       formulation_(formulation),
+      distance_rows_(CountDistanceRows(*model_, model_->initial_positions(), controlled_, max_move)),
       restore_solver_(std::move(restore_solver)) {
   for (int r : controlled_) ids_.push_back(model_->robot_ids()[r]);
 }
@@ -134,7 +135,13 @@ const OperatorProgram& OperatorPlayer::ProgramFor(const OperatorProblem& problem
 }
 
 MemoryPlan OperatorPlayer::PlannedMemory() const {
-  return OperatorMemory(SizeOf(*model_), static_cast<long>(controlled_.size()), formulation_);
+  return OperatorMemory(SizeOf(*model_), static_cast<long>(controlled_.size()), formulation_,
+                        distance_rows_);
+}
+
+ProgramShape OperatorPlayer::LargestProgram() const {
+  return OperatorProgramShape(SizeOf(*model_), static_cast<long>(controlled_.size()), formulation_,
+                              distance_rows_);
 }
 
 std::unique_ptr<State> OperatorPlayer::AnticipatedState(const State& state,

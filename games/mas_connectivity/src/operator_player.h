@@ -14,6 +14,7 @@
 #include "gig/mas/operator_program.h"
 #include "gig/mas/restoration.h"
 #include "gig/player.h"
+#include "gig/program_memory.h"
 
 namespace gig::mas {
 
@@ -22,7 +23,8 @@ class OperatorPlayer : public Player,
                        public AnticipationModel,
                        public CertifiableValue,
                        public PlayerNotes,
-                       public MemoryEstimate {
+                       public MemoryEstimate,
+                       public ProgramShapeEstimate {
  public:
   OperatorPlayer(std::shared_ptr<const Model> model, std::vector<int> controlled, double max_move,
                  Formulation formulation,
@@ -41,8 +43,11 @@ class OperatorPlayer : public Player,
   // fixed robots spanning 3-D): set by Create.
   std::vector<std::string> Notes() const override { return notes_; }
   void AddNote(std::string note) { notes_.push_back(std::move(note)); }
-  // Its program at the first scenario round and the solver's copies (memory_plan.h).
+  // Its program at the first scenario round, kept between its turns
+  // (memory_plan.h); the solver plans its own copies of it for the shape
+  // LargestProgram describes (gig/program_memory.h).
   MemoryPlan PlannedMemory() const override;
+  ProgramShape LargestProgram() const override;
 
   static Schema ParamSchema();
   static std::unique_ptr<PluginObject> Create(const CreateContext& ctx);
@@ -54,6 +59,7 @@ class OperatorPlayer : public Player,
   std::vector<std::string> notes_;
   double max_move_;
   Formulation formulation_;
+  double distance_rows_;  // its program's minimum-distance rows at the start
   std::shared_ptr<NonlinearSolver> restore_solver_;  // null: recovery relax
 
   // The program for `problem`: the last one extended by the attacks added

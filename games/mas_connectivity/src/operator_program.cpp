@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "close_pairs.h"
 #include "gig/error.h"
 #include "gig/mas/network.h"
 
@@ -110,7 +111,40 @@ namespace {
 // kKeepEveryRowUpTo robots, operator_program.h).
 constexpr double kImpliedRowMargin = 1.01;
 
+// Whether the pair at squared distance z (planar distance `planar`) with
+// minimum distance rho gets a row, when the two may move by `reach_sum`
+// together: Z′ ≥ min(ρ², Z), unless the move limits imply it.
+bool KeepsDistanceRow(double z, double planar, double rho, double reach_sum,
+                      bool drop_implied_rows) {
+  const double bound = std::min(rho * rho, z);
+  const double largest_change = 2.0 * planar * reach_sum;
+  return !drop_implied_rows || z - bound <= kImpliedRowMargin * largest_change;
+}
+
 }  // namespace
+
+double CountDistanceRows(const Model& model, const Eigen::MatrixXd& x,
+                         const std::vector<int>& controlled, double max_move) {
+  const double n = static_cast<double>(x.rows());
+  const double m = static_cast<double>(controlled.size());
+  if (x.rows() <= kKeepEveryRowUpTo) return m * (m - 1.0) / 2.0 + m * (n - m);
+  std::vector<bool> moves(static_cast<size_t>(x.rows()), false);
+  for (int r : controlled) moves[r] = true;
+  // A kept row's pair is at most this far apart in the plane: with Z > ρ²,
+  // D² − ρ² ≤ 1.01 · 2 D · 2 dᵧ solved for the distance D.
+  double rho = model.cross_layer_min_distance();
+  for (const Layer& layer : model.layers()) rho = std::max(rho, layer.min_distance);
+  const double c = kImpliedRowMargin * 2.0 * max_move;
+  const double reach = c + std::sqrt(c * c + rho * rho);
+  double rows = 0.0;
+  ForEachPairNear(x, reach, controlled, [&](int i, int j) {
+    const double z = (x.row(i) - x.row(j)).squaredNorm();
+    const double planar = (x.row(i) - x.row(j)).head<2>().norm();
+    const double reach_sum = max_move * ((moves[i] ? 1.0 : 0.0) + (moves[j] ? 1.0 : 0.0));
+    if (KeepsDistanceRow(z, planar, model.MinDistance(i, j), reach_sum, true)) rows += 1.0;
+  });
+  return rows;
+}
 
 OperatorProgramBuilder::OperatorProgramBuilder(const OperatorProblem& pb) {
   const Model& model = *pb.model;
@@ -221,8 +255,8 @@ OperatorProgramBuilder::OperatorProgramBuilder(const OperatorProblem& pb) {
       const double z = (x.row(i) - x.row(j)).squaredNorm();
       // Z′ ≥ min(ρ², Z): a pair already too close may not get closer.
       const double bound = std::min(rho * rho, z);
-      const double largest_change = 2.0 * (x.row(i) - x.row(j)).head<2>().norm() * (reach(i) + reach(j));
-      if (drop_implied_rows && z - bound > kImpliedRowMargin * largest_change)
+      const double planar = (x.row(i) - x.row(j)).head<2>().norm();
+      if (!KeepsDistanceRow(z, planar, rho, reach(i) + reach(j), drop_implied_rows))
         continue;  // implied by the move limits
       const Eigen::RowVectorXd grad = distance_gradient(i, j);
       if (grad.cwiseAbs().maxCoeff() < 1e-14) continue;  // this move cannot change it

@@ -5,6 +5,7 @@
 #pragma once
 
 #include "gig/memory_estimate.h"
+#include "gig/program_memory.h"
 #include "gig/mas/model.h"
 #include "gig/mas/operator_program.h"
 
@@ -25,12 +26,18 @@ MemoryPlan ModelMemory(const NetworkSize& size);
 MemoryPlan SpectrumMemory(const NetworkSize& size);
 // What the game itself holds: the model and one λ₂.
 MemoryPlan NetworkMemory(const NetworkSize& size);
-// One robust best response of an operator moving `controlled` robots: its
-// program with the first scenario round's blocks and the interior-point
-// solver's dense working copies of them. Each further scenario round adds
-// one block of the same size (not counted: how many there will be is known
-// only when the rounds run).
-MemoryPlan OperatorMemory(const NetworkSize& size, long controlled, Formulation formulation);
+// The shape of an operator's program (operator_program.h) at the first
+// scenario round: 2 attack blocks of the network's side, the move limits, and
+// `distance_rows` minimum-distance rows. Each further scenario round adds one
+// block of the same size (not described: how many there will be is known
+// only when the rounds run). The solver plans its own working memory for it
+// (gig/program_memory.h).
+ProgramShape OperatorProgramShape(const NetworkSize& size, long controlled,
+                                  Formulation formulation, double distance_rows);
+// What an operator moving `controlled` robots keeps between its turns: that
+// program and its builder's state part.
+MemoryPlan OperatorMemory(const NetworkSize& size, long controlled, Formulation formulation,
+                          double distance_rows);
 // A jamming attacker that keeps `spectra` dense spectra at once (branch and
 // bound: one per level of its search, ψ + 1), its dense Laplacian and a copy.
 MemoryPlan JammingMemory(const NetworkSize& size, int spectra);

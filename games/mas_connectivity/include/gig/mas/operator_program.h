@@ -85,6 +85,13 @@ inline constexpr int kKeepEveryRowUpTo = 30;
 // block for no attack).
 OperatorProgram BuildOperatorProgram(const OperatorProblem& problem);
 
+// The minimum-distance rows the program keeps for `controlled` robots at
+// `positions` (every robot in the network), in about linear time: the pairs
+// the move limits do not imply. An upper bound: a row that no move can change
+// is left out too.
+double CountDistanceRows(const Model& model, const Eigen::MatrixXd& positions,
+                         const std::vector<int>& controlled, double max_move);
+
 // The same, built in two parts so that scenario generation can grow the set of
 // attacks without rebuilding: what depends only on the state (links, weights
 // and their gradients, the full Laplacian terms, distances, move limits) is
