@@ -157,7 +157,8 @@ TEST(Designer, EveryJammerSkipsAProtectedLink) {
     EXPECT_NE(dynamic_cast<const LinkCut&>(*best.action).links(), std::vector<int>{link});
     EXPECT_NEAR(best.value, RefWorstSingleCut(*f.model, x, {link}), 1e-10);
     for (const GreedyJammer* g : {&greedy, &iterative}) {
-      const auto& cut = dynamic_cast<const LinkCut&>(*g->BestResponse(s).action).links();
+      const auto reply = g->BestResponse(s);  // kept: the cut lives in its action
+      const auto& cut = dynamic_cast<const LinkCut&>(*reply.action).links();
       EXPECT_EQ(std::count(cut.begin(), cut.end(), link), 0);
     }
   }
