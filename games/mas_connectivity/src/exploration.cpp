@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <random>
+#include <set>
 
 #include "gig/error.h"
 #include "gig/mas/mas_game.h"
@@ -27,6 +28,34 @@ Eigen::MatrixX2d PlanePositions(const Json& step, const std::string& which) {
   return xy;
 }
 
+constexpr int kAttempts = 1000;
+
+// Moves robot i of `x` to a random point within `scale` of its place in
+// `start`, in the plane, keeping every minimum distance `start` kept to the
+// robots not `absent` (a start may violate one). False when no draw does.
+bool PlaceNear(const Model& m, const Eigen::MatrixXd& start, Eigen::MatrixXd& x, int i, double scale,
+               std::mt19937_64& rng, const std::set<int>& absent = {}) {
+  for (int attempt = 0; attempt < kAttempts; ++attempt) {
+    const double r = scale * std::sqrt(Uniform(rng));
+    const double angle = 2 * M_PI * Uniform(rng);
+    Eigen::RowVector3d candidate = start.row(i);
+    candidate(0) += r * std::cos(angle);
+    candidate(1) += r * std::sin(angle);
+    bool placed = true;
+    for (int j = 0; j < m.num_robots() && placed; ++j) {
+      if (j == i || absent.count(j)) continue;
+      const double rho = m.MinDistance(i, j);
+      const bool kept = (start.row(i) - start.row(j)).norm() >= rho;
+      if (kept && (candidate - x.row(j)).norm() < rho) placed = false;
+    }
+    if (placed) {
+      x.row(i) = candidate;
+      return true;
+    }
+  }
+  return false;
+}
+
 }  // namespace
 
 Json MasGame::PerturbedModel(const Json& model, std::uint64_t seed, double scale) const {
@@ -36,30 +65,11 @@ Json MasGame::PerturbedModel(const Json& model, std::uint64_t seed, double scale
   Eigen::MatrixXd x = m.initial_positions();
   const Eigen::MatrixXd start = x;
   std::mt19937_64 rng(seed);
-  constexpr int kAttempts = 1000;
-  for (int i = 0; i < m.num_robots(); ++i) {
-    bool placed = false;
-    for (int attempt = 0; attempt < kAttempts && !placed; ++attempt) {
-      const double r = scale * std::sqrt(Uniform(rng));
-      const double angle = 2 * M_PI * Uniform(rng);
-      Eigen::RowVector3d candidate = start.row(i);
-      candidate(0) += r * std::cos(angle);
-      candidate(1) += r * std::sin(angle);
-      placed = true;
-      for (int j = 0; j < m.num_robots() && placed; ++j) {
-        if (j == i) continue;
-        const double rho = m.MinDistance(i, j);
-        // Only the distances the start kept are kept (a start may violate one).
-        const bool kept = (start.row(i) - start.row(j)).norm() >= rho;
-        if (kept && (candidate - x.row(j)).norm() < rho) placed = false;
-      }
-      if (placed) x.row(i) = candidate;
-    }
-    if (!placed)
+  for (int i = 0; i < m.num_robots(); ++i)
+    if (!PlaceNear(m, start, x, i, scale, rng))
       throw ConfigError("scale", "no start within " + std::to_string(scale) + " of the given one keeps " +
                                      m.robot_ids()[i] + "'s minimum distances after " +
                                      std::to_string(kAttempts) + " draws; give a smaller scale");
-  }
   Json out = model;
   for (size_t l = 0; l < m.layers().size(); ++l) {
     const Layer& layer = m.layers()[l];
@@ -80,29 +90,12 @@ std::unique_ptr<State> MasGame::PerturbedState(const State& state, const std::ve
   Eigen::MatrixXd& x = out->positions();
   const Eigen::MatrixXd start = x;
   std::mt19937_64 rng(seed);
-  constexpr int kAttempts = 1000;
   for (const std::string& id : parts) {
     const auto it = std::find(m.robot_ids().begin(), m.robot_ids().end(), id);
     if (it == m.robot_ids().end()) continue;  // not a robot (e.g. protected-links)
     const int i = static_cast<int>(it - m.robot_ids().begin());
     if (!out->Movable(i)) continue;
-    bool placed = false;
-    for (int attempt = 0; attempt < kAttempts && !placed; ++attempt) {
-      const double r = scale * std::sqrt(Uniform(rng));
-      const double angle = 2 * M_PI * Uniform(rng);
-      Eigen::RowVector3d candidate = start.row(i);
-      candidate(0) += r * std::cos(angle);
-      candidate(1) += r * std::sin(angle);
-      placed = true;
-      for (int j = 0; j < m.num_robots() && placed; ++j) {
-        if (j == i || out->failed().count(j)) continue;
-        const double rho = m.MinDistance(i, j);
-        const bool kept = (start.row(i) - start.row(j)).norm() >= rho;
-        if (kept && (candidate - x.row(j)).norm() < rho) placed = false;
-      }
-      if (placed) x.row(i) = candidate;
-    }
-    if (!placed)
+    if (!PlaceNear(m, start, x, i, scale, rng, out->failed()))
       throw Error("no perturbation within " + std::to_string(scale) + " keeps " + id +
                   "'s minimum distances after " + std::to_string(kAttempts) + " draws; give a smaller scale");
   }
