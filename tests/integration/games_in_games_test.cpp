@@ -36,6 +36,17 @@ Document Doc(const std::string& game) {
   return LoadDocumentString(std::string(kMarket) + game, "tree.yaml");
 }
 
+// The ConfigError composing `game` gives (a test failure when it composes).
+std::string RefusalOf(const std::string& game) {
+  try {
+    Compose(BuiltRegistry(), Doc(game));
+  } catch (const ConfigError& e) {
+    return e.what();
+  }
+  ADD_FAILURE() << "composed, though it should be refused:\n" << game;
+  return "";
+}
+
 double Quantity(const RunReport& r, const std::string& firm) {
   return r.result["steps"].back()["quantities"][firm].get<double>();
 }
@@ -114,21 +125,17 @@ TEST(GamesInGames, AnErrorAtDepthFourNamesItsKeyPath) {
   std::string game = kDepthFour;
   const std::string leaf = "{name: F3, plugin: market-firm, solver: {plugin: ipopt, tol: 1e-10}}";
   game.replace(game.find(leaf), leaf.size(), "{name: F3, plugin: market-firm, solver: {plugin: csdp}}");
-  try {
-    Compose(BuiltRegistry(), Doc(game));
-    FAIL() << "a conic solver for a market firm composed";
-  } catch (const ConfigError& e) {
-    EXPECT_THAT(e.what(), HasSubstr("game.players[1].players[1].players[0].players[0].solver.plugin"));
-    EXPECT_THAT(e.what(), HasSubstr("'csdp' is a conic solver"));
+  {
+    const std::string refusal = RefusalOf(game);
+    EXPECT_THAT(refusal, HasSubstr("game.players[1].players[1].players[0].players[0].solver.plugin"));
+    EXPECT_THAT(refusal, HasSubstr("'csdp' is a conic solver"));
   }
   game = kDepthFour;
   game.replace(game.find(leaf), leaf.size(), "{name: F3, plugin: no-such-firm}");
-  try {
-    Compose(BuiltRegistry(), Doc(game));
-    FAIL() << "an unknown plugin composed";
-  } catch (const ConfigError& e) {
-    EXPECT_THAT(e.what(), HasSubstr("game.players[1].players[1].players[0].players[0]"));
-    EXPECT_THAT(e.what(), HasSubstr("no-such-firm"));
+  {
+    const std::string refusal = RefusalOf(game);
+    EXPECT_THAT(refusal, HasSubstr("game.players[1].players[1].players[0].players[0]"));
+    EXPECT_THAT(refusal, HasSubstr("no-such-firm"));
   }
 }
 
@@ -145,12 +152,10 @@ game:
         - {name: F1, plugin: market-firm}
         - {name: F2, plugin: market-firm}
 )";
-  try {
-    Compose(BuiltRegistry(), Doc(game));
-    FAIL() << "two players of F2 composed";
-  } catch (const ConfigError& e) {
-    EXPECT_THAT(e.what(), HasSubstr("game.players[1].players[1]"));
-    EXPECT_THAT(e.what(), HasSubstr("controlled by two players"));
+  {
+    const std::string refusal = RefusalOf(game);
+    EXPECT_THAT(refusal, HasSubstr("game.players[1].players[1]"));
+    EXPECT_THAT(refusal, HasSubstr("controlled by two players"));
   }
 }
 
@@ -161,12 +166,10 @@ game:
   players:
     - {name: G, plugin: market-firm, concept: nash, players: [{name: F1, plugin: market-firm}]}
 )";
-  try {
-    Compose(BuiltRegistry(), Doc(game));
-    FAIL();
-  } catch (const ConfigError& e) {
-    EXPECT_THAT(e.what(), HasSubstr("game.players[0]"));
-    EXPECT_THAT(e.what(), HasSubstr("not both"));
+  {
+    const std::string refusal = RefusalOf(game);
+    EXPECT_THAT(refusal, HasSubstr("game.players[0]"));
+    EXPECT_THAT(refusal, HasSubstr("not both"));
   }
 }
 
@@ -174,11 +177,9 @@ TEST(GamesInGames, NestingIsBounded) {
   std::string game = "{name: F1, plugin: market-firm}";
   for (int i = 0; i < 20; ++i)
     game = "{name: G" + std::to_string(i) + ", concept: nash, players: [" + game + "]}";
-  try {
-    Compose(BuiltRegistry(), Doc("game: {concept: nash, players: [" + game + "]}\n"));
-    FAIL();
-  } catch (const ConfigError& e) {
-    EXPECT_THAT(e.what(), HasSubstr("nested more than 16 levels"));
+  {
+    const std::string refusal = RefusalOf("game: {concept: nash, players: [" + game + "]}\n");
+    EXPECT_THAT(refusal, HasSubstr("nested more than 16 levels"));
   }
 }
 
@@ -198,12 +199,10 @@ game:
           concept: nash
           players: [{name: F2, plugin: market-firm}, {name: F3, plugin: market-firm}]
 )";
-  try {
-    Compose(BuiltRegistry(), Doc(game));
-    FAIL();
-  } catch (const ConfigError& e) {
-    EXPECT_THAT(e.what(), HasSubstr("game.players[0].anticipates.response"));
-    EXPECT_THAT(e.what(), HasSubstr("lists no decisions to enumerate"));
+  {
+    const std::string refusal = RefusalOf(game);
+    EXPECT_THAT(refusal, HasSubstr("game.players[0].anticipates.response"));
+    EXPECT_THAT(refusal, HasSubstr("lists no decisions to enumerate"));
   }
 }
 
@@ -221,11 +220,9 @@ game:
         follower: {plugin: market-follower, firm: F2}
     - {name: F2, plugin: market-firm}
 )";
-  try {
-    Compose(BuiltRegistry(), Doc(game));
-    FAIL();
-  } catch (const ConfigError& e) {
-    EXPECT_THAT(e.what(), HasSubstr("game.players[0].anticipates.response"));
+  {
+    const std::string refusal = RefusalOf(game);
+    EXPECT_THAT(refusal, HasSubstr("game.players[0].anticipates.response"));
   }
 }
 
