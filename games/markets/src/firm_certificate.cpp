@@ -9,19 +9,9 @@
 
 namespace gig::markets {
 
-namespace {
-
-const MarketState& AsMarketState(const State& state, const std::string& name) {
-  const auto* s = dynamic_cast<const MarketState*>(&state);
-  if (s == nullptr) throw Error("market-firm '" + name + "': given a state of another game");
-  return *s;
-}
-
-}  // namespace
-
 double FirmPlayer::ValueAt(const State& state, const FollowerResponse* reply) const {
   const MarketModel& m = game_->model();
-  MarketState s = AsMarketState(state, m.firms[firm_].name);
+  MarketState s = AsMarketState(state, "market-firm '" + m.firms[firm_].name + "'");
   // The follower's reply replaces its quantity.
   if (reply) {
     if (const auto* q = dynamic_cast<const QuantityAction*>(reply->action.get())) {
@@ -36,7 +26,7 @@ std::optional<Response> FirmPlayer::ClosedFormResponse(
     const State& state, const std::vector<std::shared_ptr<const Action>>& anticipated) const {
   const MarketModel& m = game_->model();
   const std::string& name = m.firms[firm_].name;
-  const MarketState& s = AsMarketState(state, name);
+  const MarketState& s = AsMarketState(state, "market-firm '" + name + "'");
   int follower = -1;
   for (const auto& action : anticipated) {
     const auto* reaction = dynamic_cast<const FollowerReaction*>(action.get());

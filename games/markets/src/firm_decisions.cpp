@@ -9,32 +9,22 @@
 
 namespace gig::markets {
 
-namespace {
-
-const MarketState& AsMarketState(const State& state, const std::string& name) {
-  const auto* s = dynamic_cast<const MarketState*>(&state);
-  if (s == nullptr) throw Error("market-firm '" + name + "': given a state of another game");
-  return *s;
-}
-
-}  // namespace
-
 ContinuousDecisions::Box FirmPlayer::Bounds(const State& state) const {
   const MarketModel& m = game_->model();
-  const MarketState& s = AsMarketState(state, m.firms[firm_].name);
+  const MarketState& s = AsMarketState(state, "market-firm '" + m.firms[firm_].name + "'");
   // Beyond (a − cᵢ − t)/b its margin is negative even if no one else sells.
   const double unprofitable = std::max(0.0, (m.a - UnitCost(m, s, firm_)) / m.b);
   return Box{{0.0}, {std::max(unprofitable, s.quantity(firm_))}};
 }
 
 std::vector<double> FirmPlayer::Current(const State& state) const {
-  return {AsMarketState(state, game_->model().firms[firm_].name).quantity(firm_)};
+  return {AsMarketState(state, "market-firm '" + game_->model().firms[firm_].name + "'").quantity(firm_)};
 }
 
 std::shared_ptr<const Move> FirmPlayer::MoveTo(const State& state,
                                                const std::vector<double>& x) const {
   const std::string& name = game_->model().firms[firm_].name;
-  const MarketState& s = AsMarketState(state, name);
+  const MarketState& s = AsMarketState(state, "market-firm '" + name + "'");
   if (x.size() != 1 || !std::isfinite(x[0]) || x[0] < 0.0)
     throw Error("market-firm '" + name + "': a decision is one quantity ≥ 0, got " +
                 std::to_string(x.size()) + " number(s)" +

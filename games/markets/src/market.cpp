@@ -7,6 +7,12 @@
 
 namespace gig::markets {
 
+const MarketState& AsMarketState(const State& state, const std::string& who) {
+  const auto* s = dynamic_cast<const MarketState*>(&state);
+  if (s == nullptr) throw Error(who + ": given a state of another game");
+  return *s;
+}
+
 int MarketModel::FirmIndex(const std::string& name) const {
   for (std::size_t i = 0; i < firms.size(); ++i)
     if (firms[i].name == name) return static_cast<int>(i);

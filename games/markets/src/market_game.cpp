@@ -7,11 +7,7 @@
 namespace gig::markets {
 
 namespace {
-const MarketState& AsMarket(const State& state) {
-  const auto* s = dynamic_cast<const MarketState*>(&state);
-  if (s == nullptr) throw Error("market: given a state of another game");
-  return *s;
-}
+const MarketState& AsMarket(const State& state) { return AsMarketState(state, "market"); }
 std::string Text(double v) { return detail::ShortestDouble(v); }
 }  // namespace
 

@@ -22,9 +22,7 @@ std::unique_ptr<State> MarketGame::PerturbedState(const State& state,
                                                   std::uint64_t seed, double scale) const {
   if (!(std::isfinite(scale) && scale >= 0))
     throw Error("a perturbation's scale must be a finite number >= 0, got " + std::to_string(scale));
-  const auto* market = dynamic_cast<const MarketState*>(&state);
-  if (!market) throw Error("market: a perturbation was handed the state of another game");
-  auto out = std::make_unique<MarketState>(*market);
+  auto out = std::make_unique<MarketState>(AsMarketState(state, "market"));
   std::mt19937_64 rng(seed);
   for (const std::string& part : parts) {
     const int firm = model_.FirmIndex(part);

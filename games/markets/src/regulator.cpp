@@ -8,9 +8,7 @@
 namespace gig::markets {
 
 const MarketState& Regulator::AsMarketState(const State& state) const {
-  const auto* s = dynamic_cast<const MarketState*>(&state);
-  if (s == nullptr) throw Error("market-regulator '" + name_ + "': given a state of another game");
-  return *s;
+  return markets::AsMarketState(state, "market-regulator '" + name_ + "'");
 }
 
 Response Regulator::BestResponse(const State& state,

@@ -32,6 +32,9 @@ struct MarketModel {
 
 class MarketState;
 
+// `state` as the market's, or an Error "<who>: given a state of another game".
+const MarketState& AsMarketState(const State& state, const std::string& who);
+
 // What firm i pays per unit: its cost and the tax, cᵢ + t.
 double UnitCost(const MarketModel& model, const MarketState& state, int firm);
 
