@@ -5,7 +5,7 @@
 find_package(Boost 1.74 REQUIRED)  # Boost.Graph is header-only
 find_package(LAPACK REQUIRED)  # dsyevd, the dense symmetric eigen-solver (symmetric_eigen.h)
 add_library(gig_mas SHARED
-  src/model.cpp src/network.cpp src/topology.cpp src/state.cpp
+  src/model.cpp src/network.cpp src/attack.cpp src/topology.cpp src/state.cpp
   src/mas_game.cpp src/state_record.cpp src/operator_program.cpp src/restoration.cpp
   src/symmetric_eigen.cpp src/sparse_spectrum.cpp src/team_player.cpp src/exploration.cpp src/memory_plan.cpp src/close_pairs.cpp
   src/move_rules.cpp)

@@ -22,13 +22,18 @@ using AttackResponse = FollowerResponse;
 class GIG_API Attacker : public Follower, public FiniteActionSet {
  public:
   ~Attacker() override;
-  // Finite actions, zero-sum; exact unless the attacker says otherwise
-  // (a heuristic overrides Properties with exact = false).
+  // Finite actions, zero-sum, link cuts valued by the remaining network;
+  // exact unless the attacker says otherwise (a heuristic overrides
+  // Properties with exact = false).
   FollowerProperties Properties() const override {
     FollowerProperties p;
     p.finite_actions = true;
     p.minimises_leader_value = true;
     p.exact = true;
+    // A jammer's: it cuts links, and its value is λ₂ of the network that
+    // remains (a robot or cost attacker declares its own, gig/mas/attack.h).
+    p.action.items = {"links"};
+    p.action.value_rule = "remaining-network";
     return p;
   }
 };

@@ -22,6 +22,17 @@
 
 namespace gig {
 
+// What a follower's actions are made of and how the value it reports follows
+// from the state and its action: declared, so that the framework, the kits,
+// the recorder, `gig verify` and the bridges use the declaration instead of
+// guessing from an action's C++ type or recomputing a value under a rule the
+// follower never chose. The game names its items and rules (the MAS game:
+// gig/mas/attack.h: items "links" and "robots", rule "remaining-network").
+struct ActionDeclaration {
+  std::vector<std::string> items;  // what an action holds, e.g. {"links"}; empty: the game's own kind
+  std::string value_rule;          // empty: the follower's own value, never recomputed
+};
+
 // What a follower declares about itself; checked against the capability
 // interfaces it implements and against what its leader needs at composition.
 struct FollowerProperties {
@@ -29,6 +40,7 @@ struct FollowerProperties {
   bool reaction = false;                // implements ReactionFunction
   bool minimises_leader_value = false;  // zero-sum with its leader (an adversary)
   bool exact = false;                   // BestResponse is a true optimum, not a heuristic
+  ActionDeclaration action;             // what its actions are, how its value is computed
 };
 
 // One line for messages and `gig plugins`, e.g. "finite actions, zero-sum, exact".

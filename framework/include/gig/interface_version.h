@@ -14,7 +14,7 @@ namespace gig::interface_version {
 
 inline constexpr int kGame = 4;      // game.h: Game, State, Move, Action (4: StateFromRecord)
 inline constexpr int kPlayer = 4;    // player.h (4: CertifiableValue)
-inline constexpr int kFollower = 3;  // follower.h, attacker.h
+inline constexpr int kFollower = 4;  // follower.h, attacker.h (4: ActionDeclaration)
 inline constexpr int kSolver = 3;    // solver.h, convex_program.h, nonlinear_program.h
 inline constexpr int kConcept = 5;   // concept.h (5: PlayerNode::follower_game, decisions, solver)
 inline constexpr int kEvent = 3;     // event.h

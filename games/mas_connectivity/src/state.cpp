@@ -28,6 +28,7 @@ MasState& AsMas(State& state) {
   return *s;
 }
 
+NetworkAttack::~NetworkAttack() = default;
 LinkCut::~LinkCut() = default;
 
 void LinkProtection::ApplyTo(State& state) const { AsMas(state).hardened() = links_; }

@@ -79,18 +79,31 @@ class GIG_API Displacement : public Move, public ScalableMove {
   std::vector<std::string> ids_;
 };
 
-// A jamming action: the links (indices into Model::links()) that are cut.
-class GIG_API LinkCut : public Action {
+// An attack on the network: links cut (indices into Model::links()) and
+// robots removed (indices into Model::robot_ids(): captured, destroyed, out
+// of battery). What remains is the network of the other robots without the
+// cut links (gig/mas/attack.h: the "remaining-network" value rule).
+class GIG_API NetworkAttack : public Action {
  public:
-  ~LinkCut() override;
-  LinkCut(std::vector<int> links, Json description)
-      : links_(std::move(links)), description_(std::move(description)) {}
+  ~NetworkAttack() override;
+  NetworkAttack(std::vector<int> links, std::vector<int> robots, Json description)
+      : links_(std::move(links)), robots_(std::move(robots)), description_(std::move(description)) {}
   const std::vector<int>& links() const { return links_; }
+  const std::vector<int>& robots() const { return robots_; }
   Json ToJson() const override { return description_; }
 
  private:
   std::vector<int> links_;
+  std::vector<int> robots_;
   Json description_;
+};
+
+// A jamming action: links cut, no robot removed.
+class GIG_API LinkCut : public NetworkAttack {
+ public:
+  ~LinkCut() override;
+  LinkCut(std::vector<int> links, Json description)
+      : NetworkAttack(std::move(links), {}, std::move(description)) {}
 };
 
 // The part of the state (StateControl) that is which links are protected,
