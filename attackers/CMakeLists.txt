@@ -1,2 +1,3 @@
 add_subdirectory(jamming)
 add_subdirectory(coalition)
+add_subdirectory(node)

@@ -28,6 +28,9 @@ add_executable(gig_bench_spectral bench_spectral.cpp)
 target_link_libraries(gig_bench_spectral PRIVATE gig::framework gig_mas gig_jamming_impl
   benchmark::benchmark benchmark::benchmark_main)
 add_dependencies(gig_bench_spectral gig_csdp gig_concepts gig_mas_connectivity gig_jamming)
+# The robot and cost attackers' searches at swarm scale (docs/performance.md).
+add_executable(gig_bench_node_attack bench_node_attack.cpp)
+target_link_libraries(gig_bench_node_attack PRIVATE gig_node_attack_impl benchmark::benchmark benchmark::benchmark_main)
 # Finite games: equilibrium enumeration and Lemke–Howson (docs/finite.md).
 add_executable(gig_bench_finite bench_finite.cpp)
 target_link_libraries(gig_bench_finite PRIVATE gig_finite benchmark::benchmark benchmark::benchmark_main)

@@ -42,6 +42,8 @@ if(TARGET gig_mas)
   # The attack coalition's rules, with exact jammers as members.
   gig_add_test_suite(gig_coalition_tests unit/coalition LIBS gig_coalition_impl gig_jamming_impl)
   target_include_directories(gig_coalition_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/unit/mas)
+  # The robot and cost attackers' searches and plugins against brute force.
+  gig_add_test_suite(gig_node_attack_tests unit/attackers/node LIBS gig_node_attack_impl)
   gig_add_test_suite(gig_integration_tests integration LIBS gig_mas)
   # The unchanged-examples test compares with a release build's results.
   set_source_files_properties(integration/examples_unchanged_test.cpp PROPERTIES

@@ -1,0 +1,74 @@
+// The robot attacker's searches (robot_search.h) against brute force on
+// random multi-layer networks of 6–30 robots: continuous weights, weights in
+// {1, 2} (ties), sparse networks that removals disconnect, a cut vertex;
+// ψ = 1, 2, 3, every robot or a random part of them a candidate. The branch
+// and bound returns enumeration's set and value; the value is the least λ₂
+// over every ψ-subset by the test's own Laplacian and eigen-solver, and the
+// returned set achieves it; greedy is never better.
+#include "robot_search.h"
+
+#include <gtest/gtest.h>
+
+#include <limits>
+
+#include "cut_search.h"
+#include "random_networks.h"
+
+namespace gig::mas {
+namespace {
+
+double ReferenceBest(const AttackGraph& g, int k) {
+  double best = std::numeric_limits<double>::infinity();
+  ForEachSubset(g.robot_candidates, k, [&](const std::vector<int>& s) {
+    best = std::min(best, testing::ReferenceRemaining(g, {}, s));
+  });
+  return best;
+}
+
+TEST(RobotSearch, BranchAndBoundAndEnumerationFindTheBruteForceOptimumOnRandomNetworks) {
+  std::mt19937 rng(2424);
+  int networks = 0, cases = 0, disconnected = 0, greedy_worse = 0;
+  for (int trial = 0; trial < 120; ++trial) {
+    const testing::RandomNetwork net = testing::MakeRandomNetwork(rng, trial % 4);
+    AttackGraph g = testing::GraphOf(net);
+    if (trial % 3 == 1) {  // a random part of the robots are candidates
+      std::vector<int> part;
+      for (int r : g.robot_candidates)
+        if (rng() % 3 != 0) part.push_back(r);
+      g.robot_candidates = part;
+    }
+    ++networks;
+    for (int budget = 1; budget <= 3; ++budget) {
+      const int m = static_cast<int>(g.robot_candidates.size());
+      // ψ = 3 where the brute force stays small (C(m, 3) ≤ 1,500): the suite stays fast.
+      if (m < budget || (budget == 3 && Binomial(m, 3) > 1500)) continue;
+      SCOPED_TRACE("trial " + std::to_string(trial) + " n " + std::to_string(net.n) + " ψ " +
+                   std::to_string(budget));
+      const RemovalResult enumerated = ExactRobotRemoval(g, budget, RemovalSearch::kEnumerate);
+      const RemovalResult bb = ExactRobotRemoval(g, budget);
+      const RemovalResult greedy = GreedyRobotRemoval(g, budget);
+      const double reference = ReferenceBest(g, budget);
+      EXPECT_NEAR(enumerated.value, reference, 1e-9);
+      EXPECT_NEAR(bb.value, reference, 1e-9);
+      EXPECT_EQ(bb.attack.robots, enumerated.attack.robots);
+      EXPECT_EQ(bb.subsets_evaluated + bb.subsets_pruned, bb.subsets);
+      ASSERT_EQ(static_cast<int>(bb.attack.robots.size()), budget);
+      // The returned set achieves the value, recomputed independently.
+      EXPECT_NEAR(testing::ReferenceRemaining(g, {}, bb.attack.robots), bb.value, 1e-9);
+      EXPECT_NEAR(testing::ReferenceRemaining(g, {}, greedy.attack.robots), greedy.value, 1e-9);
+      EXPECT_GE(greedy.value, bb.value - 1e-12);
+      greedy_worse += greedy.value > bb.value + 1e-9;
+      disconnected += reference < 1e-9;
+      ++cases;
+    }
+  }
+  EXPECT_GE(networks, 100);
+  EXPECT_GT(cases, 300);
+  EXPECT_GT(disconnected, 20);   // some attacks disconnect what remains
+  EXPECT_GT(greedy_worse, 0);    // and greedy is not always optimal
+  std::printf("networks %d, cases %d, disconnected %d, greedy worse %d\n", networks, cases,
+              disconnected, greedy_worse);
+}
+
+}  // namespace
+}  // namespace gig::mas
