@@ -1,3 +1,4 @@
 add_subdirectory(jamming)
 add_subdirectory(coalition)
+add_subdirectory(random_failures)
 add_subdirectory(node)

@@ -44,6 +44,8 @@ if(TARGET gig_mas)
   target_include_directories(gig_coalition_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/unit/mas)
   # The robot and cost attackers' searches and plugins against brute force.
   gig_add_test_suite(gig_node_attack_tests unit/attackers/node LIBS gig_node_attack_impl)
+  # Random failures (attackers/random_failures) against an own enumeration.
+  gig_add_test_suite(gig_random_failures_tests unit/random_failures LIBS gig_random_failures_impl)
   gig_add_test_suite(gig_integration_tests integration LIBS gig_mas)
   # The unchanged-examples test compares with a release build's results.
   set_source_files_properties(integration/examples_unchanged_test.cpp PROPERTIES
@@ -52,6 +54,7 @@ if(TARGET gig_mas)
   add_dependencies(gig_integration_tests gig gig_csdp gig_sdpa gig_auto gig_subspace gig_concepts gig_mas_connectivity gig_jamming
     gig_coalition)
   add_dependencies(gig_integration_tests gig_events gig_mas_generator)
+  add_dependencies(gig_integration_tests gig_random_failures)
   if(TARGET gig_python)  # the python: plugin provider, built with the Python module
     add_dependencies(gig_integration_tests gig_python)
     target_compile_definitions(gig_integration_tests PRIVATE GIG_TEST_HAVE_PYTHON_PROVIDER=1)
