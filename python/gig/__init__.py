@@ -5,6 +5,8 @@
     run.summary["lambda2"], run.steps[-1].positions
     gig.plugins(), gig.describe("jamming-exact")
     gig.mas.lambda2(positions, links)
+    study = gig.sweep("examples/sweep/paired.yaml", out="out/paired")
+    study.points, study.paired          # pandas DataFrames (gig.load(dir) too)
 
 See docs/python.md.
 """
@@ -14,6 +16,8 @@ from ._gig import describe as _describe
 from ._gig import plugins as _plugins
 from .errors import ConfigError, GigError, RunError
 from .run import Run, Step, run
+from .study import GigWarning, sweep
+from .sweep_folder import Study, load
 
 
 def plugins(kind=None):
@@ -30,5 +34,5 @@ def describe(name):
     return _describe(name)
 
 
-__all__ = ["run", "Run", "Step", "plugins", "describe", "mas",
-           "ConfigError", "RunError", "GigError"]
+__all__ = ["run", "Run", "Step", "sweep", "load", "Study", "plugins", "describe", "mas",
+           "ConfigError", "RunError", "GigError", "GigWarning"]
