@@ -234,7 +234,74 @@ class Search {
   TieKeeper keep_;
 };
 
+// The feasible sets, as Search::Enumerate walks them.
+class FeasibleSets {
+ public:
+  FeasibleSets(const CostedGraph& g, long limit, const std::function<void(const AttackSet&)>& visit)
+      : g_(g), items_(ItemsOf(g)), limit_(limit), visit_(visit) {
+    removed_.assign(static_cast<std::size_t>(g.graph.num_robots), false);
+    touched_.assign(static_cast<std::size_t>(g.graph.num_robots), 0);
+  }
+  long Run() {
+    Visit();
+    Walk(0, 0.0);
+    return count_;
+  }
+
+ private:
+  void Visit() {
+    if (++count_ > limit_) return;
+    AttackSet sorted = set_;
+    std::sort(sorted.links.begin(), sorted.links.end());
+    std::sort(sorted.robots.begin(), sorted.robots.end());
+    visit_(sorted);
+  }
+  void Walk(int first, double cost) {
+    for (int i = first; i < static_cast<int>(items_.size()) && count_ <= limit_; ++i) {
+      const Item& it = items_[static_cast<std::size_t>(i)];
+      if (!WithinBudget(cost + it.cost, g_.budget)) continue;
+      const Link* l = it.robot ? nullptr : &(*g_.graph.links)[static_cast<std::size_t>(it.index)];
+      if (it.robot ? touched_[static_cast<std::size_t>(it.index)] > 0
+                   : removed_[static_cast<std::size_t>(l->i)] || removed_[static_cast<std::size_t>(l->j)])
+        continue;
+      ThrowIfStopRequested();
+      if (it.robot) {
+        removed_[static_cast<std::size_t>(it.index)] = true;
+        set_.robots.push_back(it.index);
+      } else {
+        ++touched_[static_cast<std::size_t>(l->i)];
+        ++touched_[static_cast<std::size_t>(l->j)];
+        set_.links.push_back(it.index);
+      }
+      Visit();
+      Walk(i + 1, cost + it.cost);
+      if (it.robot) {
+        removed_[static_cast<std::size_t>(it.index)] = false;
+        set_.robots.pop_back();
+      } else {
+        --touched_[static_cast<std::size_t>(l->i)];
+        --touched_[static_cast<std::size_t>(l->j)];
+        set_.links.pop_back();
+      }
+    }
+  }
+
+  const CostedGraph& g_;
+  const std::vector<Item> items_;
+  const long limit_;
+  const std::function<void(const AttackSet&)>& visit_;
+  std::vector<bool> removed_;
+  std::vector<int> touched_;
+  AttackSet set_;
+  long count_ = 0;
+};
+
 }  // namespace
+
+long ForEachFeasibleAttack(const CostedGraph& g, long limit,
+                           const std::function<void(const AttackSet&)>& visit) {
+  return FeasibleSets(g, limit, visit).Run();
+}
 
 MixedResult ExactMixedAttack(const CostedGraph& g, RemovalSearch search) {
   return Search(g, search == RemovalSearch::kBranchAndBound).Run();

@@ -19,6 +19,7 @@
 #pragma once
 
 #include <algorithm>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -49,6 +50,12 @@ struct MixedResult {
 
 MixedResult ExactMixedAttack(const CostedGraph& g,
                              RemovalSearch search = RemovalSearch::kBranchAndBound);
+
+// Calls visit(attack) for every feasible set (the empty one first), in the
+// search's order, while there are at most `limit`; returns how many there
+// are, or limit + 1 when there are more (then visit saw only the first).
+long ForEachFeasibleAttack(const CostedGraph& g, long limit,
+                           const std::function<void(const AttackSet&)>& visit);
 
 // Whether a total `cost` fits `budget` (the tolerance above).
 inline bool WithinBudget(double cost, double budget) {
