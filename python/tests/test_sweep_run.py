@@ -163,3 +163,21 @@ def test_two_ranks_give_the_serial_frames(paired, tmp_path):
     assert ranks.points[columns].equals(paired.points[columns])
     metrics = ranks.paired["metric"] != "wall_seconds"
     assert ranks.paired[metrics].equals(paired.paired[metrics])
+
+
+def test_a_relative_config_is_found_from_a_dict_and_from_a_file_with_set(tmp_path, monkeypatch):
+    # Both are written anew elsewhere: a dict's config is relative to the
+    # working folder, a file's to its own folder. The bad axis value is then
+    # the error, not a config that cannot be found.
+    monkeypatch.chdir(CASE1.parent.parent)
+    bad = {"game.schedule.max_steps": ["many"]}
+    with pytest.raises(gig.ConfigError) as caught:
+        gig.sweep({"config": "paper/case1.yaml"}, out=tmp_path / "a", set=bad)
+    assert caught.value.path == "set.game.schedule.max_steps[0]"
+    (tmp_path / "sub").mkdir()
+    file = tmp_path / "sub" / "s.yaml"
+    file.write_text(f"config: {os.path.relpath(CASE1, file.parent)}\n")
+    monkeypatch.chdir(tmp_path)
+    with pytest.raises(gig.ConfigError) as caught:
+        gig.sweep(file, out=tmp_path / "b", set=bad)
+    assert (caught.value.path, caught.value.file, caught.value.line) == ("set.game.schedule.max_steps[0]", str(file), None)
