@@ -146,13 +146,18 @@ def _group_cells(texts, group_axes, group):
     return {a: _text_of(texts, a, group[a]) if a in group else None for a in group_axes}
 
 
+NUMBERS = {"mean", "median", "std", "ci95_low", "ci95_high", "median_ci95_low", "median_ci95_high",
+           "range_low", "range_high", "wilcoxon_w", "wilcoxon_p"}
+
+
 def _frame(pd, records, columns, integers=()):
+    """int64 for counts, float64 (NaN for null) for numbers, the rest as it is."""
     frame = pd.DataFrame(records, columns=columns)
     for c in columns:
         if c in integers:
             frame[c] = frame[c].astype("int64")
-        elif frame[c].dtype == object and all(v is None or isinstance(v, float) for v in frame[c]):
-            frame[c] = frame[c].astype("float64")  # a column of numbers and nulls
+        elif c in NUMBERS:
+            frame[c] = frame[c].astype("float64")
     return frame
 
 

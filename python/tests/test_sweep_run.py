@@ -68,8 +68,15 @@ def test_summary_and_paired_frames_are_sweep_json_in_full(paired):
         assert row["metric"] == s["metric"] and row["n"] == s["n"]
         for key in ("mean", "median", "std", "ci95_low", "ci95_high"):
             assert (math.isnan(row[key]) and s[key] is None) or row[key] == s[key]
+    assert paired.summary["n"].dtype == "int64" and paired.summary["interval"].dtype == object
     rows = document["paired_statistics"]
     assert len(paired.paired) == len(rows) == 4  # one comparison × 4 metrics
+    for column in ("mean", "ci95_low", "median_ci95_high", "range_low", "wilcoxon_w", "wilcoxon_p"):
+        assert paired.paired[column].dtype == "float64", column
+    for column in ("n", "a_better", "b_better", "ties", "incomplete", "wilcoxon_n"):
+        assert paired.paired[column].dtype == "int64", column
+    steps = paired.paired[paired.paired["metric"] == "steps"].iloc[0]
+    assert (steps["range_low"], steps["range_high"]) == (-3, 3)  # ± max_steps
     for (_, row), p in zip(paired.paired.iterrows(), rows):
         assert (row["side_a"], row["side_b"]) == ("secure", "naive")
         assert row["metric"] == p["metric"] and row["n"] == p["pairs"] == 4
