@@ -32,8 +32,8 @@ def study_sweep(sweep_file, networks, steps):
     """The sweep file as a dict, over `networks` seeds from its first one
     and, when given, `steps` steps per run."""
     document = yaml.safe_load(sweep_file.read_text())
-    if isinstance(document.get("config"), str):  # relative to the sweep file, not to here
-        document["config"] = str((sweep_file.parent / document["config"]).resolve())
+    if "seeds" not in document or "generator" not in document:
+        raise SystemExit(f"{sweep_file}: expected a sweep over a generator's seeds (generator, seeds)")
     first = document["seeds"]["from"]
     document["seeds"] = {"from": first, "to": first + networks - 1}
     if steps is not None:
