@@ -44,6 +44,8 @@ if(TARGET gig_mas)
   target_include_directories(gig_coalition_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/unit/mas)
   # The robot and cost attackers' searches and plugins against brute force.
   gig_add_test_suite(gig_node_attack_tests unit/attackers/node LIBS gig_node_attack_impl)
+  # Its examples run in the test, with the real plugins.
+  add_dependencies(gig_node_attack_tests gig_node_attack gig_mas_connectivity gig_csdp gig_concepts gig_jamming)
   # Random failures (attackers/random_failures) against an own enumeration.
   gig_add_test_suite(gig_random_failures_tests unit/random_failures LIBS gig_random_failures_impl)
   gig_add_test_suite(gig_integration_tests integration LIBS gig_mas)
@@ -63,7 +65,10 @@ if(TARGET gig_mas)
   gig_add_test_suite(gig_conformance_tests conformance LIBS gig::testing_mas gig::testing_markets
     gig::testing_finite)
   add_dependencies(gig_conformance_tests gig_csdp gig_sdpa gig_auto gig_subspace gig_mas_connectivity gig_jamming
-    gig_coalition)
+    gig_coalition gig_node_attack)
+  if(TARGET gig_python)  # a Python attacker against the kit (skipped without it)
+    add_dependencies(gig_conformance_tests gig_python gig_python_module)
+  endif()
   if(TARGET gig_markets)
     add_dependencies(gig_conformance_tests gig_markets)
   endif()

@@ -24,6 +24,23 @@ GIG_ATTACKER_CONFORMANCE(JammingGreedy, "jamming-greedy", "{budget: 2}",
                          {.claims_best_response = false})
 GIG_ATTACKER_CONFORMANCE(JammingGreedyIterative, "jamming-greedy-iterative", "{budget: 2}",
                          {.claims_best_response = false})
+// The robot attackers declare robots valued by the remaining network: the
+// kit checks their robots (alive, not protected) and their values by that
+// rule, and compares the exact one with greedy over robots.
+GIG_ATTACKER_CONFORMANCE(NodeExactBudget1, "node-exact", "{budget: 1}")
+GIG_ATTACKER_CONFORMANCE(NodeExactBudget2, "node-exact", "{budget: 2}")
+GIG_ATTACKER_CONFORMANCE(NodeExactProtected, "node-exact", "{budget: 2, protected_robots: [uav.1, ugv.2]}")
+GIG_ATTACKER_CONFORMANCE(NodeExactEnumerate, "node-exact", "{budget: 2, search: enumerate}")
+GIG_ATTACKER_CONFORMANCE(NodeGreedy, "node-greedy", "{budget: 2}", {.claims_best_response = false})
+// Links and robots under one cost budget: with every item costing 1, at most
+// 2 of them (its budget is a cost, not a count, so the kit takes this rule).
+GIG_ATTACKER_CONFORMANCE(MixedExact, "mixed-exact", "{budget: 2.0}",
+                         {.action_rule = [](const gig::mas::Model&, const gig::mas::MasState&,
+                                            const gig::mas::NetworkAttack& a) -> std::string {
+                           const std::size_t items = a.links().size() + a.robots().size();
+                           return items <= 2 ? "" : "it takes " + std::to_string(items) +
+                                                        " items of cost 1, the budget is 2";
+                         }})
 GIG_SOLVER_CONFORMANCE(Sdpa, "sdpa", "{}")
 GIG_SOLVER_CONFORMANCE(Auto, "auto", "{}")
 // Every block restricted (the kit's programs are small), with and without a

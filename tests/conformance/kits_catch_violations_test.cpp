@@ -4,6 +4,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 
 #include "gig/testing/attacker_kit.h"
@@ -75,6 +76,89 @@ TEST(ConformanceKits, AttackerActionRuleReplacesTheLinkBudget) {
   const Failures f = CheckAttacker("test-short-cutter", "{budget: 2}", fail);
   ASSERT_FALSE(f.empty());
   EXPECT_THAT(f[0], HasSubstr("not 2 links"));
+}
+
+// Robot attackers (tests/plugins/robot_attackers.cpp): the kit holds each to
+// the items and the value rule it declares, computed from the state.
+Failures CheckRobotAttacker(const std::string& name, const std::string& params,
+                            AttackerKitOptions options = {}) {
+  options.registry = &BuiltAndTestPlugins();
+  return CheckAttacker(name, params, options);
+}
+
+// On every instance (the kit's 4), a failure says `what`.
+void ExpectEveryFailureSays(const Failures& f, const std::string& what) {
+  ASSERT_FALSE(f.empty()) << "the kit accepted it";
+  for (int instance = 1; instance <= AttackerKitOptions{}.instances; ++instance) {
+    const std::string on = "random instance " + std::to_string(instance) + ": ";
+    EXPECT_TRUE(std::any_of(f.begin(), f.end(), [&](const std::string& failure) {
+      return failure.find(on) != std::string::npos && failure.find(what) != std::string::npos;
+    })) << "no failure on instance " << instance << " says \"" << what << "\": " << All(f);
+  }
+}
+
+TEST(ConformanceKits, RobotAttackerDeclaringItsRuleAndKeepingItPasses) {
+  for (const char* params : {"{budget: 1}", "{budget: 2}", "{budget: 2, protected_robots: [uav.1, ugv.2]}"})
+    EXPECT_TRUE(CheckRobotAttacker("test-robot-exact", params).empty())
+        << params << ": " << All(CheckRobotAttacker("test-robot-exact", params));
+}
+
+// The two wrong node attackers of a new user: one that reports 0 for every
+// robot (and so takes the first), one that values a removal as λ₂ with the
+// robot still there, its links cut (an isolated vertex, λ₂ = 0).
+TEST(ConformanceKits, RobotAttackerReportingZeroForEveryRobotFails) {
+  ExpectEveryFailureSays(CheckRobotAttacker("test-zero-robot-attacker", "{budget: 1}"),
+                         "its declared rule (remaining-network) gives");
+}
+
+TEST(ConformanceKits, RobotAttackerValuingAnIsolatedVertexFails) {
+  ExpectEveryFailureSays(CheckRobotAttacker("test-isolating-robot-attacker", "{budget: 1}"),
+                         "removed robots gone, not isolated vertices");
+}
+
+TEST(ConformanceKits, AttackerWhoseActionsAreNotWhatItDeclaresFails) {
+  // Declares robots, cuts a robot's links instead (a LinkCut).
+  ExpectEveryFailureSays(CheckRobotAttacker("test-links-for-robot-attacker", "{budget: 1}"),
+                         "it cuts links, but declares that its actions are robots only");
+  // Declares links (the jammer's default), removes robots.
+  ExpectEveryFailureSays(CheckRobotAttacker("test-undeclared-robot-attacker", "{budget: 1}"),
+                         "it removes robots, but declares that its actions are links only");
+}
+
+TEST(ConformanceKits, RobotAttackerRemovingAProtectedRobotFails) {
+  ExpectEveryFailureSays(
+      CheckRobotAttacker("test-unprotecting-robot-attacker", "{budget: 1, protected_robots: [uav]}",
+                         {.claims_best_response = false}),
+      "one of its protected_robots");
+}
+
+// Greedy over robots: removing, one at a time, the robot whose loss lowers
+// λ₂ most. An attacker keeping the least harmful removal is worse than that.
+TEST(ConformanceKits, RobotAttackerWorseThanGreedyOverRobotsFailsOnlyWhenItClaimsBestResponse) {
+  const Failures claimed = CheckRobotAttacker("test-poor-robot-attacker", "{budget: 2}");
+  ExpectEveryFailureSays(claimed, "greedy over the same robots leaves");
+  EXPECT_TRUE(CheckRobotAttacker("test-poor-robot-attacker", "{budget: 2}",
+                                 {.claims_best_response = false})
+                  .empty());
+}
+
+// A rule given the state: what the attack removes, judged in the state it
+// answers; a rule written for link cuts refuses an attack on robots.
+TEST(ConformanceKits, ActionRuleSeesTheStateAndTheRobots) {
+  const AttackerKitOptions two{
+      .action_rule = [](const mas::Model&, const mas::MasState& state,
+                        const mas::NetworkAttack& attack) -> std::string {
+        for (int r : attack.robots())
+          if (state.failed().count(r)) return "it removes a robot already lost";
+        return attack.robots().size() == 2 ? "" : "not 2 robots";
+      }};
+  EXPECT_TRUE(CheckRobotAttacker("test-robot-exact", "{budget: 2}", two).empty())
+      << All(CheckRobotAttacker("test-robot-exact", "{budget: 2}", two));
+  const AttackerKitOptions links_only{
+      .claims_best_response = false,
+      .action_rule = [](const mas::Model&, const mas::LinkCut&) -> std::string { return ""; }};
+  ExpectEveryFailureSays(CheckRobotAttacker("test-robot-exact", "{budget: 1}", links_only),
+                         "its action rule judges link cuts only");
 }
 
 TEST(ConformanceKits, FollowerDeclaringACapabilityItLacksFails) {
