@@ -122,7 +122,9 @@ def error_from(status, stderr, command_name, file, shown_file):
     errors = [l[len(marker):] for l in lines if l.startswith(marker)]
     if status == 2 and errors and file and errors[0].startswith(file + ":"):
         return located_error(errors[0], file, shown_file)
-    message = "\n".join(l for l in lines if l.strip()) or f"{command_name} stopped with exit status {status}"
+    # Its warnings were reported as such: the message is what went wrong.
+    said = [l for l in lines if l.strip() and not l.startswith(f"{command_name}: warning: ")]
+    message = "\n".join(said) or f"{command_name} stopped with exit status {status}"
     error = RunError(message)
     error.status = status
     return error

@@ -85,6 +85,10 @@ def _finish(status, stderr, file, shown, out):
     error = program.error_from(status, stderr, "gig sweep", file, shown)
     if status == 4 and (pathlib.Path(out) / "sweep.json").is_file():
         error.study = load(out)  # the points that ran, and the failed ones' errors
+        failed = error.study.points.dropna(subset=["error"])
+        if len(failed):
+            first = failed.iloc[0]
+            error.args = (f"{error}\nfirst failed point {first['id']}: {first['error']}",)
     raise error
 
 

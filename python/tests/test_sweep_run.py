@@ -7,6 +7,7 @@ import json
 import math
 import os
 import shutil
+import warnings
 
 import pytest
 import yaml
@@ -188,3 +189,25 @@ def test_a_relative_config_is_found_from_a_dict_and_from_a_file_with_set(tmp_pat
     with pytest.raises(gig.ConfigError) as caught:
         gig.sweep(file, out=tmp_path / "b", set=bad)
     assert (caught.value.path, caught.value.file, caught.value.line) == ("set.game.schedule.max_steps[0]", str(file), None)
+
+
+def test_failed_points_raise_with_the_study_and_retry_failed_runs_them(tmp_path):
+    sweep = paired_sweep(seeds=1, steps=1)
+    first = gig.sweep(sweep, out=tmp_path / "s")
+    blocked = tmp_path / "s" / "points" / first.points["id"][0]
+    shutil.rmtree(blocked)
+    blocked.write_text("a file where the point's folder goes")
+    with warnings.catch_warnings(record=True) as said, pytest.raises(gig.RunError) as caught:
+        warnings.simplefilter("always")
+        gig.sweep(sweep, out=tmp_path / "s")
+    left_out = "secure − naive, follower_value: 1 pair(s) left out (seed 1)"
+    assert any(w.category is gig.GigWarning and str(w.message).startswith(left_out) for w in said)
+    e = caught.value
+    assert e.status == 4 and str(e).startswith("gig sweep: 1 of 2 points failed")
+    assert f"first failed point {blocked.name}: output folder {blocked}: not a folder" in str(e)
+    assert "warning" not in str(e)  # gig's warnings came as GigWarning, not in the message
+    assert e.study.points["status"].tolist() == ["failed", first.points["status"][1]]
+    blocked.unlink()
+    again = gig.sweep(sweep, out=tmp_path / "s", retry_failed=True)
+    columns = [c for c in POINT_COLUMNS if c != "wall_seconds"]
+    assert again.points[columns].equals(first.points[columns])
