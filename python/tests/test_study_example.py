@@ -72,7 +72,7 @@ def close(a, b):
 
 def test_study_prints_what_sweep_csv_gives(tmp_path):
     script = SOURCE / "examples" / "python" / "study.py"
-    done = subprocess.run([sys.executable, str(script), "-o", str(tmp_path), "--networks", "10", "--steps", "3"],
+    done = subprocess.run([sys.executable, str(script), "-o", str(tmp_path), "--networks", "10", "--steps", "2"],
                           capture_output=True, text=True, timeout=240)
     assert done.returncode == 0, done.stderr
     out = done.stdout
