@@ -106,3 +106,14 @@ def test_import_gig_without_pandas(tmp_path):
                           capture_output=True, text=True, timeout=60)
     assert done.returncode == 0, done.stderr
     assert "gig.load needs pandas: install Debian's python3-pandas" in done.stdout
+
+
+def test_an_axis_of_integers_and_decimals_is_float_and_booleans_are_text(tmp_path):
+    header = "index,id,model.x,model.flag,status,error\n"
+    rows = ["0,p0000-aaaaaaaa,1,true,pending,\n", "1,p0001-bbbbbbbb,2.5,false,pending,\n"]
+    axes = [{"name": "model.x", "kind": "set", "path": "model.x", "values": [1, 2.5]},
+            {"name": "model.flag", "kind": "set", "path": "model.flag", "values": [True, False]}]
+    study = gig.load(write_folder(tmp_path / "s", header, rows, axes))
+    assert study.points["model.x"].dtype == "float64" and study.points["model.x"].tolist() == [1.0, 2.5]
+    assert study.points["model.flag"].tolist() == ["true", "false"]
+    assert study.to_csv() == header + rows[0].replace(",1,", ",1.0,") + rows[1]
