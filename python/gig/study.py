@@ -63,7 +63,8 @@ def _document(source, axes):
 
 
 def _command(file, out, ranks, retry_failed, progress, env):
-    command = [program.find_program(), "sweep", file, "-o", out]
+    # One token per option, so that a path starting with "-" is not read as an option.
+    command = [program.find_program(), "sweep", f"--sweep={file}", f"--output={out}"]
     if retry_failed:
         command.append("--retry-failed")
     if not progress:

@@ -102,24 +102,27 @@ def test_a_second_sweep_of_the_folder_runs_nothing(paired):
     assert again.points.equals(paired.points)  # wall_seconds too: read from the points' run.json
 
 
-def test_a_file_with_shell_characters_and_an_added_axis(tmp_path):
+def test_a_file_with_shell_characters_and_an_added_axis(tmp_path, monkeypatch):
     folder = tmp_path / "a b;$(touch pwned)'"
     folder.mkdir()
-    file = folder / "s w.yaml"
-    file.write_text(yaml.safe_dump(paired_sweep(seeds=1, steps=2), sort_keys=False))
-    study = gig.sweep(file, out=folder / "out `x`", set={"game.schedule.max_steps": [1]})
+    monkeypatch.chdir(folder)
+    file = "-s w.yaml"  # relative, and starting with "-" as an option would
+    (folder / file).write_text(yaml.safe_dump(paired_sweep(seeds=1, steps=2), sort_keys=False))
+    study = gig.sweep(file, out="-out `x`", set={"game.schedule.max_steps": [1]})
+    assert (folder / "-out `x`" / "sweep.csv").is_file()
     assert list(study.points["game.schedule.max_steps"]) == [1, 1]
     assert (study.points["steps"] <= 1).all()
     assert not list(tmp_path.rglob("pwned")) and not (tmp_path / "x").exists()
 
 
-def test_a_bad_axis_in_a_file_names_its_line(tmp_path):
-    file = tmp_path / "s.yaml"
-    file.write_text(f"config: {os.fspath(CASE1)}\nset:\n  game.players[0].max_mvoe: [0.1]\n")
+def test_a_bad_axis_in_a_file_names_its_line(tmp_path, monkeypatch):
+    monkeypatch.chdir(tmp_path)
+    file = "-s.yaml"  # given to gig as it is: relative, and starting with "-"
+    (tmp_path / file).write_text(f"config: {os.fspath(CASE1)}\nset:\n  game.players[0].max_mvoe: [0.1]\n")
     with pytest.raises(gig.ConfigError) as caught:
         gig.sweep(file, out=tmp_path / "out")
     e = caught.value
-    assert (e.file, e.line, e.path) == (str(file), 3, "set.game.players[0].max_mvoe[0]")
+    assert (e.file, e.line, e.path) == (file, 3, "set.game.players[0].max_mvoe[0]")
     assert "did you mean 'max_move'?" in e.message and str(e).startswith(f"{file}:3: set.game.players[0]")
     assert not (tmp_path / "out").exists()
 
