@@ -6,10 +6,12 @@
 //   BM_NodeExact/N/ψ        node-exact's branch and bound (the goals:
 //                           ψ = 2 on 200 robots ≤ 2 s, ψ = 1 on 1,000 ≤ 5 s;
 //                           N = 201 and 1,002: whole layers of 67 and 334)
+//   BM_NodeEnumerate/N/ψ    the same optimum by enumeration, for comparison
 //   BM_NodeGreedy/N/ψ       node-greedy: one exact single removal per robot
 //   BM_MixedExact/N/budget  mixed-exact, links cost 1 (cross-layer 1.5),
 //                           robots 2, total budget as given
-// CPU time of the calling thread (one BLAS thread): the machine is shared.
+// Time is wall time, CPU the process's CPU time (one BLAS thread): the
+// machine is shared, so the CPU time is the better measure of the work.
 #include <benchmark/benchmark.h>
 
 #include <cmath>
@@ -96,6 +98,18 @@ void BM_NodeExact(benchmark::State& st) {
   st.counters["pruned"] = static_cast<double>(r.subsets_pruned);
 }
 
+// The same optimum by enumerating every ψ-subset (same value and robots).
+void BM_NodeEnumerate(benchmark::State& st) {
+  const DiskNetwork d = MakeDisk(static_cast<int>(st.range(0)));
+  const mas::AttackGraph g = GraphOf(d);
+  mas::RemovalResult r;
+  for (auto _ : st) {
+    r = mas::ExactRobotRemoval(g, static_cast<int>(st.range(1)), mas::RemovalSearch::kEnumerate);
+    benchmark::DoNotOptimize(r.value);
+  }
+  Report(st, d, r);
+}
+
 void BM_NodeGreedy(benchmark::State& st) {
   const DiskNetwork d = MakeDisk(static_cast<int>(st.range(0)));
   const mas::AttackGraph g = GraphOf(d);
@@ -127,6 +141,8 @@ BENCHMARK(BM_NodeExact)
     ->Args({30, 1})->Args({30, 2})->Args({30, 3})->Args({60, 2})->Args({201, 1})->Args({201, 2})
     ->Args({1002, 1})
     ->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->Iterations(1);
+BENCHMARK(BM_NodeEnumerate)->Args({60, 2})->Args({201, 1})->Unit(benchmark::kMillisecond)
+    ->MeasureProcessCPUTime()->Iterations(1);
 BENCHMARK(BM_NodeGreedy)->Args({201, 2})->Unit(benchmark::kMillisecond)->Iterations(1);
 BENCHMARK(BM_MixedExact)->Args({30, 2})->Args({30, 3})->Unit(benchmark::kMillisecond)->Iterations(1);
 
