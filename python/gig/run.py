@@ -7,11 +7,29 @@ import numpy as np
 from . import _gig
 
 
+def _attack_items(action):
+    """The links (id pairs) and robots (ids) of a recorded MAS attack: a list
+    of links, or {"links": [...], "robots": [...]}; ([], []) for anything
+    else (no follower, another game's action)."""
+    if isinstance(action, dict):
+        if "robots" not in action and "links" not in action:
+            return [], []
+        return ([tuple(link) for link in action.get("links", [])],
+                list(action.get("robots", [])))
+    if isinstance(action, list) and all(isinstance(l, list) and len(l) == 2 for l in action):
+        return [tuple(link) for link in action], []
+    return [], []
+
+
 class Step:
     """One recorded step: ``positions`` (n × 3 array, rows in ``Run.robots``
     order; None for games without robots), ``value`` (the game's value, e.g.
     λ₂), ``follower_value`` and ``follower_action`` (the assessed follower's
-    best response; None when there is none), ``moves`` (the players' updates,
+    best response as run.json records it; None when there is none),
+    ``follower_links`` and ``follower_robots`` (the MAS game: the links that
+    action cuts, as id pairs, and the robots it removes, as ids; run.json
+    version 7 records an attack on robots as {"links": ..., "robots": ...},
+    a link cut as the list of its links), ``moves`` (the players' updates,
     as run.json has them) and ``record`` (the step's whole dict)."""
 
     def __init__(self, record, value_name):
@@ -20,6 +38,7 @@ class Step:
         self.value = record.get(value_name)
         self.follower_value = record.get("follower_value")
         self.follower_action = record.get("follower_action")
+        self.follower_links, self.follower_robots = _attack_items(self.follower_action)
         self.moves = record.get("moves", [])
         positions = record.get("positions")
         self.positions = None if positions is None else np.asarray(positions, dtype=float)

@@ -12,6 +12,7 @@ target_compile_definitions(gig_python PRIVATE GIG_PYTHON_LIBRARY="${gig_libpytho
 
 add_library(gig_python_bridge MODULE
   provider.cpp interpreter.cpp python_class.cpp model_dict.cpp returned_details.cpp python_attacker.cpp
+  python_network_attacker.cpp returned_items.cpp declared_action.cpp
   python_player.cpp ../src/convert.cpp ../src/link_indices.cpp)
 target_include_directories(gig_python_bridge PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../src)
 target_link_libraries(gig_python_bridge PRIVATE pybind11::module gig::framework gig_mas gig_jamming_impl)

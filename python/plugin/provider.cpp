@@ -3,10 +3,15 @@
 // (PythonPlayer) of the MAS game.
 #include "gig/provider.h"
 
+#include <set>
+
 #include "gig/error.h"
 #include "gig/mas/mas_game.h"
+#include "declared_action.h"
+#include "gig/mas/attack.h"
 #include "jamming_attacker.h"
 #include "python_attacker.h"
+#include "python_network_attacker.h"
 #include "python_class.h"
 #include "python_player.h"
 
@@ -59,10 +64,34 @@ class PythonProvider : public PluginProvider {
     spec.version = cls->version;
     spec.summary = cls->summary;
     spec.schema = keys;
+    const ActionDeclaration declared =
+        follower ? DeclaredAction(*cls, path, line) : ActionDeclaration{};
+    const bool robots = mas::DeclaresItem(declared, mas::kRobotsItem);
+    if (robots)
+      spec.schema.ListOfScalars("protected_robots", ParamType::kString,
+                                "robots it may not remove (layer names or robot ids)");
     spec.schema.Merge(cls->schema);
     spec.family = "mas";
     const std::string name = "python:" + target;
-    if (follower) {
+    if (follower && !IsLinkDefault(declared)) {
+      // It declares robots or its own value rule (declared_action.h).
+      spec.factory = [cls, name, declared, robots](const CreateContext& ctx) -> std::unique_ptr<PluginObject> {
+        const mas::MasGame& game = mas::AsMasGame(ctx.game, name);
+        mas::JammingParams p = mas::ParseJammingParams(ctx, game);
+        std::set<int> protected_robots;
+        if (robots && ctx.params.Has("protected_robots"))
+          for (int r : game.ResolveRobots(ctx.params, "protected_robots")) protected_robots.insert(r);
+        auto instance = Instantiate(*cls, ctx.params, game);
+        const bool exact = ClassFlag(*instance, "exact");
+        if (declared.value_rule.empty())
+          return std::make_unique<PythonNetworkAttacker>(game.shared_model(), p.budget, std::move(p.targets),
+                                                         std::move(protected_robots), declared,
+                                                         std::move(instance), name, exact);
+        return std::make_unique<PythonRuledNetworkAttacker>(game.shared_model(), p.budget,
+                                                            std::move(p.targets), std::move(protected_robots),
+                                                            declared, std::move(instance), name, exact);
+      };
+    } else if (follower) {
       spec.factory = [cls, name](const CreateContext& ctx) -> std::unique_ptr<PluginObject> {
         const mas::MasGame& game = mas::AsMasGame(ctx.game, name);
         mas::JammingParams p = mas::ParseJammingParams(ctx, game);

@@ -9,6 +9,7 @@
 
 #include "gig/error.h"
 #include "link_indices.h"
+#include "returned_items.h"
 #include "model_dict.h"
 #include "returned_details.h"
 
@@ -36,62 +37,6 @@ AttackResponse PythonAttacker::BestResponse(const State& state) const {
 AttackResponse PythonAttacker::BestResponseOn(const mas::CutGraph& graph) const {
   return Answer(graph, nullptr);
 }
-
-namespace {
-
-// The model link a returned item names: an index, or a pair of robot ids.
-int LinkOf(const mas::Model& model, py::handle item, const std::string& who) {
-  const auto links = static_cast<long>(model.links().size());
-  const std::string got = who + " returned " + ShortRepr(item) + " in its cut: ";
-  const std::string form = "a cut item is a link index (an integer) or a pair of robot ids";
-  if (IsBool(item)) throw Error(got + "a bool is not a link index (" + form + "; or return a mask of " +
-                                std::to_string(links) + " bools as the whole cut)");
-  if (const std::optional<long long> k = IntegerOf(item)) {
-    if (*k < 0 || *k >= links)
-      throw Error(got + "link index " + py::str(item).cast<std::string>() + " is out of range [0, " +
-                  std::to_string(links) + ")");
-    return static_cast<int>(*k);
-  }
-  if (py::isinstance<py::float_>(item) || py::isinstance(item, py::module_::import("numpy").attr("floating"))) {
-    const double x = item.cast<double>();
-    throw Error(got + (std::isnan(x) ? "NaN is not a link index" : "a float is not a link index") + " (" + form + ")");
-  }
-  if (py::isinstance<py::str>(item)) throw Error(got + form + ", not a string");
-  if (!py::hasattr(item, "__len__") || !py::isinstance<py::iterable>(item) || py::len(item) != 2)
-    throw Error(got + form);
-  std::vector<int> robots;
-  for (auto id : item) {
-    const std::string text = py::str(id).cast<std::string>();
-    const int r = model.FindRobot(text);
-    if (r < 0) throw Error(who + ": no robot '" + text + "'");
-    robots.push_back(r);
-  }
-  const int k = model.FindLink(robots[0], robots[1]);
-  if (k < 0) throw Error(who + ": robots " + py::str(item).cast<std::string>() + " are not linked");
-  return k;
-}
-
-// The cut returned: a mask of the model's links, or its items (LinkOf).
-std::vector<int> CutOf(const mas::Model& model, py::handle items, const std::string& who) {
-  const auto links = static_cast<long>(model.links().size());
-  std::vector<int> cut;
-  try {
-    if (const auto mask = MaskOf(items, who + " returned a cut", links)) {
-      for (long k = 0; k < links; ++k)
-        if ((*mask)[k]) cut.push_back(static_cast<int>(k));
-      return cut;
-    }
-  } catch (const py::value_error& e) {
-    throw Error(std::string(e.what()));
-  }
-  if (IsBool(items) || py::isinstance<py::str>(items) || !py::isinstance<py::iterable>(items))
-    throw Error(who + " returned " + ShortRepr(items) + ": expected a cut (link indices, robot-id pairs or "
-                "a mask of " + std::to_string(links) + " bools) or a dict {\"cut\": ..., \"details\": {...}}");
-  for (auto item : items) cut.push_back(LinkOf(model, item, who));
-  return cut;
-}
-
-}  // namespace
 
 AttackResponse PythonAttacker::Answer(const mas::CutGraph& graph, const mas::MasState* ms) const {
   const std::string who = name_ + ".best_response";
@@ -121,6 +66,10 @@ AttackResponse PythonAttacker::Answer(const mas::CutGraph& graph, const mas::Mas
       py::object items = answer;
       if (py::isinstance<py::dict>(answer)) {
         const py::dict d = py::reinterpret_borrow<py::dict>(answer);
+        // Robots are an action of their own, which this class did not declare.
+        if (d.contains("robots"))
+          throw Error(who + " returned robots, but its class declares no action_items (a link attacker); "
+                      "declare action_items = [\"robots\"] (or [\"links\", \"robots\"]) to remove robots");
         items = d.contains("cut") ? py::object(d["cut"]) : py::object(py::none());
         if (d.contains("details")) details = DetailsOf(d["details"], who);
       }

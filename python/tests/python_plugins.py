@@ -179,3 +179,65 @@ class Sleeps:
         while time.monotonic() < end:
             time.sleep(0.05)
         return np.zeros((len(state["controls"]), 2))
+
+
+def _lambda2_without(state, robot):
+    """λ₂ of the state's network without `robot` (the others, the links
+    already removed gone): what the remaining-network rule values."""
+    keep = [q for q in state["alive"] if q != robot]
+    index = {q: p for p, q in enumerate(keep)}
+    links = [k for k, (i, j) in enumerate(state["links"])
+             if i in index and j in index and not state["removed"][k]]
+    ends = np.array([[index[state["links"][k][0]], index[state["links"][k][1]]]
+                     for k in links]).reshape(-1, 2)
+    return gig.mas.lambda2(state["positions"][keep], ends, weight=state["weights"][links])
+
+
+class WorstRobot:
+    """removes the robot whose loss leaves the least λ₂ (docs/python.md)"""
+
+    exact = True
+    action_items = ["robots"]
+
+    def __init__(self, params, model):
+        pass
+
+    def best_response(self, state):
+        best = min(state["candidate_robots"], key=lambda r: _lambda2_without(state, r))
+        return {"robots": [best], "value": _lambda2_without(state, best)}
+
+
+class IsolatingRobot(WorstRobot):
+    """removes the first robot and values it as an isolated vertex (λ₂ = 0)"""
+
+    def best_response(self, state):
+        return {"robots": [state["candidate_robots"][0]], "value": 0.0}
+
+
+class OwnValueRobot:
+    """removes the first candidate robot and reports its own value, 0.125"""
+
+    action_items = ["robots"]
+    value_rule = None
+
+    def __init__(self, params, model):
+        pass
+
+    def best_response(self, state):
+        return {"robots": [state["candidate_robots"][0]], "value": 0.125}
+
+
+class UndeclaredRobots:
+    """a link attacker (no declaration) that returns robots"""
+
+    def __init__(self, params, model):
+        pass
+
+    def best_response(self, state):
+        return {"robots": ["ugv.1"]}
+
+
+class BadItems(WorstRobot):
+    """declares an item the MAS game does not know"""
+
+    action_items = ["nodes"]
