@@ -14,8 +14,9 @@ namespace {
 
 constexpr const char* kWho = "node attacker";
 
-// A network this large gets Z = (L − t)⁺ by blocks, never whole.
-constexpr int kWholeResolventMaxRobots = 600;
+// Pairs are tested from the whole Z = (L − t)⁺ (n² numbers, 50 MB at this
+// size: as much as the node's eigenvectors); beyond, from blocks of rows.
+constexpr int kWholeResolventMaxRobots = 2500;
 // Z is recomputed at the lower threshold after this many tests.
 constexpr long kTestsPerResolvent = 256;
 
