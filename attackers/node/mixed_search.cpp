@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <limits>
+#include <queue>
 
 #include "gig/stopping.h"
 #include "removal_bounds.h"
@@ -64,6 +66,7 @@ class Search {
       margin_ = 1e-9 * scale;
       resolution_ = 1e-10 * scale;
       Offer(none, r);
+      Warm(root, r);
       Expand(root, none, 0, r);
     } else {
       Offer(none, r);
@@ -154,6 +157,107 @@ class Search {
     return std::isfinite(h) ? h - margin_ : kNoBound;
   }
 
+  // An incumbent before the search: items added one at a time, each the
+  // affordable one whose Rayleigh bound at the root (the root's Fiedler
+  // vector restricted to what remains) is least, until none fits. It only
+  // lowers the first threshold; the tie rule still sees every set.
+  void Warm(const SearchNode& root, MixedResult& r) {
+    Partial p;
+    std::vector<int> robots, links;  // the root's local indices
+    std::vector<std::size_t> chosen;
+    while (true) {
+      double best = std::numeric_limits<double>::infinity();
+      std::size_t pick = items_.size();
+      for (std::size_t i = 0; i < items_.size(); ++i) {
+        const Item& it = items_[i];
+        if (std::find(chosen.begin(), chosen.end(), i) != chosen.end() || !Fits(p, it)) continue;
+        std::vector<int> rs = robots, ls = links;
+        if (it.robot) {
+          rs.push_back(root.net.local[static_cast<std::size_t>(it.index)]);
+        } else {
+          const auto& ml = root.net.model_link;
+          const auto at = std::find(ml.begin(), ml.end(), it.index);
+          if (at == ml.end()) continue;
+          ls.push_back(static_cast<int>(at - ml.begin()));
+        }
+        const double ub = RayleighAfter(root, rs, ls);
+        if (ub < best) {
+          best = ub;
+          pick = i;
+        }
+      }
+      if (pick == items_.size()) break;
+      const Item& it = items_[pick];
+      if (it.robot) {
+        robots.push_back(root.net.local[static_cast<std::size_t>(it.index)]);
+      } else {
+        const auto& ml = root.net.model_link;
+        links.push_back(static_cast<int>(std::find(ml.begin(), ml.end(), it.index) - ml.begin()));
+      }
+      chosen.push_back(pick);
+      Push(p, it);
+    }
+    if (chosen.empty()) return;
+    Partial sorted;
+    for (std::size_t i : chosen) {
+      const Item& it = items_[i];
+      (it.robot ? sorted.attack.robots : sorted.attack.links).push_back(it.index);
+      sorted.keys.push_back(it.key);
+    }
+    std::sort(sorted.attack.links.begin(), sorted.attack.links.end());
+    std::sort(sorted.attack.robots.begin(), sorted.attack.robots.end());
+    std::sort(sorted.keys.begin(), sorted.keys.end());
+    keep_.Offer(sorted.keys, Lambda2Remaining(g_.graph, sorted.attack));
+    ++r.eigen_solves;
+    // Undo the marks Push left (the search starts from the empty set).
+    for (auto i = chosen.rbegin(); i != chosen.rend(); ++i) Pop(p, items_[*i], 0.0);
+  }
+
+  // The trace bound at θ = the threshold (< μ₁): with Z = (L − θ)⁺ on 1⊥,
+  // λ₂(G − R − F) ≥ λ_min(L − E) on 1⊥ (x_R = 0 relaxed) is above θ when
+  // trace(Z E) = Σ_f w_f b_fᵀZb_f + Σ_{r∈R} Σ_u w_ur Z_uu < 1 (E ⪰ 0), a sum
+  // of one term φ per item (docs/model.md §20). settled[i]: φ_i plus the
+  // most − 1 largest φ beyond i (all of them when fewer) is below 1.
+  std::vector<bool> TraceSettled(const SearchNode& node, int first, int most, MixedResult& r) const {
+    const int m = static_cast<int>(items_.size());
+    std::vector<bool> settled(static_cast<std::size_t>(m), false);
+    const double theta = keep_.Threshold(margin_);
+    if (node.size() < 3 || !(theta < node.lambda2() - margin_)) return settled;
+    const Eigen::VectorXd g = (node.spectrum.values.array() - theta).inverse().matrix();
+    const Eigen::MatrixXd& q = node.spectrum.by_robot;  // column a: every qᵢ(a)
+    const Eigen::VectorXd diag = (q.cwiseAbs2().transpose() * g);  // Z_aa
+    std::vector<double> phi(static_cast<std::size_t>(m), 0.0);
+    for (int i = first; i < m; ++i) {
+      const Item& it = items_[static_cast<std::size_t>(i)];
+      ++r.bound_evaluations;
+      if (it.robot) {
+        const int v = node.net.local[static_cast<std::size_t>(it.index)];
+        if (v < 0) continue;
+        for (const auto& [u, w] : node.neighbours[static_cast<std::size_t>(v)]) phi[static_cast<std::size_t>(i)] += w * diag(u);
+      } else {
+        const Link& l = (*g_.graph.links)[static_cast<std::size_t>(it.index)];
+        const int a = node.net.local[static_cast<std::size_t>(l.i)];
+        const int b = node.net.local[static_cast<std::size_t>(l.j)];
+        if (a < 0 || b < 0) continue;  // not in the node: never added
+        phi[static_cast<std::size_t>(i)] = g_.graph.weights(it.index) * (q.col(a) - q.col(b)).cwiseAbs2().dot(g);
+      }
+      if (!std::isfinite(phi[static_cast<std::size_t>(i)])) return std::vector<bool>(static_cast<std::size_t>(m), false);
+    }
+    // The most − 1 largest φ beyond i, scanning from the end (a min-heap).
+    std::priority_queue<double, std::vector<double>, std::greater<double>> largest;
+    double sum = 0.0;
+    for (int i = m - 1; i >= first; --i) {
+      settled[static_cast<std::size_t>(i)] = phi[static_cast<std::size_t>(i)] + sum < 1.0 - 1e-9;
+      largest.push(phi[static_cast<std::size_t>(i)]);
+      sum += phi[static_cast<std::size_t>(i)];
+      if (static_cast<int>(largest.size()) > most - 1) {
+        sum -= largest.top();
+        largest.pop();
+      }
+    }
+    return settled;
+  }
+
   // Children of the node's set p: one more item at position ≥ first. A
   // child's subtree holds sets of j = 1, 2, … items beyond p (as many as the
   // cheapest costs allow); each is bounded by the concavity bound.
@@ -172,9 +276,15 @@ class Search {
       ++most;
     }
     if (most == 0) return;
-    // bound[i]: the least bound over every j of the subtree through item i.
+    // The trace bound first (cheap): every set through item i is above the
+    // threshold when φ_i plus the most − 1 largest φ beyond i is below 1.
+    const std::vector<bool> settled = TraceSettled(node, first, most, r);
+    bool open = false;
+    for (int i = first; i < m; ++i)
+      open = open || (!settled[static_cast<std::size_t>(i)] && Fits(p, items_[static_cast<std::size_t>(i)]));
+    // bound[i]: the concavity bound, the least over every j, of the subtree through item i.
     std::vector<double> bound(static_cast<std::size_t>(m), std::numeric_limits<double>::infinity());
-    for (int j = 1; j <= most; ++j) {
+    for (int j = 1; open && j <= most; ++j) {
       std::vector<double> h(static_cast<std::size_t>(m), 0.0);
       for (int i = first; i < m; ++i) h[static_cast<std::size_t>(i)] = Term(node, items_[static_cast<std::size_t>(i)], j, r);
       const std::vector<double> rest = SmallestSumsBeyond(h, first, j - 1);
@@ -186,7 +296,7 @@ class Search {
     for (int i = first; i < m; ++i) {
       const Item& it = items_[static_cast<std::size_t>(i)];
       if (!Fits(p, it)) continue;
-      if (bound[static_cast<std::size_t>(i)] > keep_.Threshold(margin_)) {
+      if (settled[static_cast<std::size_t>(i)] || bound[static_cast<std::size_t>(i)] > keep_.Threshold(margin_)) {
         ++r.sets_pruned_at;
         continue;
       }
