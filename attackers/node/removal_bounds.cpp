@@ -127,7 +127,7 @@ bool CertainlyAbove(const SearchNode& node, const Resolvent& z, const std::vecto
 double RemovalLowerValue(const SearchNode& node, int robot, double scale, double margin,
                          double resolution) {
   constexpr double kNone = -1e300;  // no bound: prunes nothing, stays finite in sums
-  if (node.size() - 1 < 2) return 0.0;
+  if (node.size() - 1 < 2) return kNone;  // λ₂ is 0 by convention there: no term to bound
   double heaviest = 0.0;
   for (const auto& [u, w] : node.neighbours[static_cast<std::size_t>(robot)]) {
     (void)u;

@@ -72,3 +72,28 @@ TEST(RobotSearch, BranchAndBoundAndEnumerationFindTheBruteForceOptimumOnRandomNe
 
 }  // namespace
 }  // namespace gig::mas
+
+namespace gig::mas {
+namespace {
+
+// Tiny networks, up to removing every robot: fewer than two robots left
+// have λ₂ = 0 by convention, and the searches agree with brute force there.
+TEST(RobotSearch, TinyNetworksUpToRemovingEveryRobot) {
+  std::mt19937 rng(31);
+  for (int trial = 0; trial < 40; ++trial) {
+    testing::RandomNetwork net = testing::MakeRandomNetwork(rng, trial % 4, 2, 5);
+    const AttackGraph g = testing::GraphOf(net);
+    for (int budget = 0; budget <= net.n; ++budget) {
+      SCOPED_TRACE("trial " + std::to_string(trial) + " n " + std::to_string(net.n) + " ψ " +
+                   std::to_string(budget));
+      const RemovalResult bb = ExactRobotRemoval(g, budget);
+      const RemovalResult en = ExactRobotRemoval(g, budget, RemovalSearch::kEnumerate);
+      EXPECT_EQ(bb.attack.robots, en.attack.robots);
+      EXPECT_NEAR(bb.value, ReferenceBest(g, budget), 1e-9);
+      EXPECT_GE(GreedyRobotRemoval(g, budget).value, bb.value - 1e-12);
+    }
+  }
+}
+
+}  // namespace
+}  // namespace gig::mas
