@@ -138,7 +138,7 @@ void BM_MixedExact(benchmark::State& st) {
 }
 
 BENCHMARK(BM_NodeExact)
-    ->Args({30, 1})->Args({30, 2})->Args({30, 3})->Args({60, 2})->Args({201, 1})->Args({201, 2})
+    ->Args({30, 1})->Args({30, 2})->Args({30, 3})->Args({60, 2})->Args({60, 3})->Args({201, 1})->Args({201, 2})
     ->Args({1002, 1})
     ->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->Iterations(1);
 BENCHMARK(BM_NodeEnumerate)->Args({60, 2})->Args({201, 1})->Unit(benchmark::kMillisecond)
