@@ -62,7 +62,7 @@ class Search {
       const SearchNode root = MakeNode(g_.graph, {});
       ++r.nodes;
       ++r.eigen_solves;
-      const double scale = std::max(1.0, 2.0 * root.laplacian.diagonal().maxCoeff());
+      const double scale = MaxDegreeScale(root);
       margin_ = 1e-9 * scale;
       resolution_ = 1e-10 * scale;
       Offer(none, r);

@@ -16,6 +16,7 @@
 #pragma once
 
 #include <Eigen/Dense>
+#include <algorithm>
 #include <vector>
 
 #include "attack_graph.h"
@@ -35,6 +36,10 @@ struct SearchNode {
   double lambda2() const { return size() < 2 ? 0.0 : spectrum.lambda2(); }
 };
 SearchNode MakeNode(const AttackGraph& g, AttackSet attack);
+// max(1, 2 maxᵢ Lᵢᵢ) ≥ λ_max: the scale of the searches' numerical margins.
+inline double MaxDegreeScale(const SearchNode& node) {
+  return node.size() == 0 ? 1.0 : std::max(1.0, 2.0 * node.laplacian.diagonal().maxCoeff());
+}
 
 // Z = (L − t)⁺ on 1⊥ of a node, for t < μ₁: its entries on demand, from the
 // whole matrix (`whole`: one n×n product, for many tests at one t) or from

@@ -23,7 +23,7 @@ constexpr long kTestsPerResolvent = 256;
 class RobotBranchAndBound {
  public:
   RobotBranchAndBound(const AttackGraph& g, int k) : g_(g), k_(k), root_(MakeNode(g, {})) {
-    const double scale = std::max(1.0, 2.0 * root_.laplacian.diagonal().maxCoeff());
+    const double scale = MaxDegreeScale(root_);
     margin_ = 1e-9 * scale;
     resolution_ = 1e-10 * scale;
   }

@@ -12,6 +12,7 @@
 #include <limits>
 
 #include "cut_search.h"
+#include "mixed_search.h"
 #include "random_networks.h"
 
 namespace gig::mas {
@@ -92,6 +93,33 @@ TEST(RobotSearch, TinyNetworksUpToRemovingEveryRobot) {
       EXPECT_NEAR(bb.value, ReferenceBest(g, budget), 1e-9);
       EXPECT_GE(GreedyRobotRemoval(g, budget).value, bb.value - 1e-12);
     }
+  }
+}
+
+}  // namespace
+}  // namespace gig::mas
+
+namespace gig::mas {
+namespace {
+
+// A network with one robot or none left (the others lost before): every
+// search returns λ₂ = 0 and removes what it can.
+TEST(RobotSearch, NetworksWithOneRobotOrNoneLeft) {
+  std::mt19937 rng(3);
+  const testing::RandomNetwork net = testing::MakeRandomNetwork(rng, 0, 6, 6);
+  for (int left = 0; left <= 1; ++left) {
+    AttackGraph g = testing::GraphOf(net);
+    g.present.resize(static_cast<std::size_t>(left));
+    g.robot_candidates = g.present;
+    for (std::size_t k = 0; k < net.links.size(); ++k)
+      if (net.links[k].i >= left || net.links[k].j >= left) g.weights(static_cast<Eigen::Index>(k)) = 0.0;
+    for (int budget = 0; budget <= 2; ++budget) {
+      EXPECT_EQ(ExactRobotRemoval(g, budget).value, 0.0);
+      EXPECT_EQ(ExactRobotRemoval(g, budget).attack.robots.size(), static_cast<std::size_t>(std::min(budget, left)));
+      EXPECT_EQ(GreedyRobotRemoval(g, budget).value, 0.0);
+    }
+    CostedGraph c{g, std::vector<double>(net.links.size(), 1.0), std::vector<double>(6, 1.0), 2.0};
+    EXPECT_EQ(ExactMixedAttack(c).value, 0.0);
   }
 }
 
