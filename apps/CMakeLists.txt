@@ -23,7 +23,8 @@ add_library(gig_plot STATIC
   gig/plot/run_data.cpp gig/plot/safe_text.cpp gig/plot/gnuplot.cpp gig/plot/figure.cpp gig/plot/style.cpp
   gig/plot/top_view.cpp gig/plot/fig_configuration.cpp gig/plot/fig_network.cpp
   gig/plot/fig_value.cpp gig/plot/fig_players.cpp gig/plot/fig_animation.cpp gig/plot/fig_resilience.cpp
-  gig/plot/svg_text.cpp gig/plot/render.cpp gig/plot/report_html.cpp gig/plot/sweep_figures.cpp)
+  gig/plot/svg_text.cpp gig/plot/render.cpp gig/plot/report_html.cpp gig/plot/sweep_figures.cpp
+  gig/plot/text_extent.cpp gig/plot/sweep_frame.cpp gig/plot/sweep_words.cpp gig/plot/sweep_paired_figures.cpp)
 target_include_directories(gig_plot PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/gig)
 target_link_libraries(gig_plot PUBLIC gig::framework nlohmann_json::nlohmann_json gig_sweep)
 

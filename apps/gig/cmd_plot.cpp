@@ -20,7 +20,7 @@ int PlotCommand(const std::vector<std::string>& args) {
   if (const auto done = ParsePlotCommandLine(args, "plot",
       "gig plot RUN.json|SWEEP.json [options]\n\nDraws the figures of a run result (run.json) with gnuplot: value, players "
       "(SVG and PNG),\nresilience-<event> (SVG and PNG, one per event) and, for a run with robots,\n"
-      "configuration, network (SVG and PNG), animation (GIF); of a sweep (DIR/sweep.json),\n<metric>-vs-axis and <metric>-per-group for each aggregated metric. Needs gnuplot (Debian\npackage gnuplot-nox).\n\n"
+      "configuration, network (SVG and PNG), animation (GIF); of a sweep (DIR/sweep.json),\n<metric>-vs-axis and <metric>-per-group for each aggregated metric and, with\npair_by and compare, <metric>-slope-<a>-vs-<b> and <metric>-differences (each\nas SVG, PNG and PDF). Needs gnuplot (Debian package gnuplot-nox).\n\n"
       "Options",
                                              "folder for the figures (default: figures/ next to RUN.json)", "figures", a))
     return *done;

@@ -1,5 +1,6 @@
-// `gig report RUN.json [-o report.html]`: one self-contained HTML page of a
-// run (summary, events, figures, config as run).
+// `gig report RUN.json|SWEEP.json [-o report.html]`: one self-contained HTML
+// page of a run (summary, events, figures, config as run) or of a sweep
+// (points, axes, statistics, the paired comparisons, figures).
 #include <cerrno>
 #include <chrono>
 #include <cstring>
@@ -23,8 +24,9 @@ namespace gig::app {
 int ReportCommand(const std::vector<std::string>& args) {
   PlotArgs a;
   if (const auto done = ParsePlotCommandLine(args, "report",
-      "gig report RUN.json [options]\n\nWrites one self-contained HTML page of a run result: the summary, the "
-      "events and\ntheir resilience, the figures of `gig plot` embedded, the config as run.\nNeeds gnuplot "
+      "gig report RUN.json|SWEEP.json [options]\n\nWrites one self-contained HTML page of a run result: the summary, "
+      "the events and\ntheir resilience, the figures of `gig plot` embedded, the config as run; of a sweep\n"
+      "(DIR/sweep.json): the points, axes, statistics, the paired comparisons and the\nfigures. Needs gnuplot "
       "(Debian package gnuplot-nox).\n\nOptions",
                                              "the HTML file (default: report.html next to RUN.json)", "report.html", a))
     return *done;
@@ -32,6 +34,7 @@ int ReportCommand(const std::vector<std::string>& args) {
   try {
     CheckOutputFile(a.output, /*folder_must_exist=*/false);  // before anything is drawn; the folder is made
     a.figure.png = false;  // the page embeds the SVGs
+    a.figure.pdf = false;
     std::vector<std::string> notes;
     std::optional<plot::RunData> run;
     std::optional<plot::SweepData> sweep;

@@ -41,8 +41,8 @@ TEST(SweepPlot, AxisAndMetricChooseWhatIsDrawnAndAreCheckedAgainstTheSweep) {
     if (e.path().extension() == ".svg") svgs.push_back(e.path().filename().string());
   std::sort(svgs.begin(), svgs.end());
   EXPECT_EQ(svgs, (std::vector<std::string>{"value-per-group.svg", "value-vs-axis.svg"}));
-  // Drawn against the seed: its label is on the x axis.
-  EXPECT_NE(ReadText(dir + "/fig/value-vs-axis.svg").find(">seed<"), std::string::npos);
+  // Drawn against the seed: its name is the x label, with n.
+  EXPECT_NE(ReadText(dir + "/fig/value-vs-axis.svg").find(">seed · n = 2 per value<"), std::string::npos);
 
   CommandResult bad = RunGig("plot " + sweep + " --axis sed -o " + dir + "/fig2");
   EXPECT_EQ(bad.status, 2) << bad.output;

@@ -17,6 +17,7 @@ struct FigureOptions {
   int frame_delay_ms = 150;                 // per animation frame
   std::string length_unit = "m";            // axis labels
   bool png = true;                          // also PNG next to each SVG (the report needs none)
+  bool pdf = true;                          // also PDF, for the figures that ask for it (FigureScript::pdf)
 };
 
 struct FigureScript {
@@ -26,6 +27,7 @@ struct FigureScript {
   std::string body;    // settings and plot commands, drawn after `reset`
   std::vector<std::string> labels;  // one per plot element, in drawing order
   bool animation = false;           // a GIF of many frames, no SVG/PNG
+  bool pdf = false;                 // also NAME.pdf (with FigureOptions::pdf): the sweep's figures for a paper
 };
 
 // Builds a data block and the plot elements that draw from it.

@@ -181,6 +181,10 @@ std::vector<DrawnFigure> DrawFigures(const std::vector<FigureScript>& figures, c
         d.files.push_back(f.name + ".png");
         script += PngTerminal(f.name + ".png", opt) + "reset\n" + f.body + "unset output\n";
       }
+      if (f.pdf && opt.pdf) {
+        d.files.push_back(f.name + ".pdf");
+        script += PdfTerminal(f.name + ".pdf") + "reset\n" + f.body + "unset output\n";
+      }
     }
     drawn.push_back(std::move(d));
   }

@@ -65,9 +65,11 @@ std::string Figure(const DrawnFigure& f, const std::string& folder, int index) {
   return out + "<figcaption>" + XmlEscape(f.title) + "</figcaption>\n</figure>\n";
 }
 
+}  // namespace
+
 // Marks the page with how many figures rendered (data-figures-shown on
 // <body>), and says on the console which did not.
-const char* kCheckScript = R"(<script>
+const char* const kFigureCheckScript = R"(<script>
 window.addEventListener('load', function () {
   var figures = document.querySelectorAll('figure.gig-figure');
   var shown = 0;
@@ -82,8 +84,6 @@ window.addEventListener('load', function () {
 });
 </script>
 )";
-
-}  // namespace
 
 std::string ReportHtml(const RunData& run, const std::vector<DrawnFigure>& figures, const std::string& folder) {
   const SummaryInfo& s = run.summary;
@@ -145,7 +145,7 @@ std::string ReportHtml(const RunData& run, const std::vector<DrawnFigure>& figur
   for (const auto& f : figures)
     if (f.name.rfind("resilience-", 0) != 0) html += Figure(f, folder, index++);
   html += "<h2>Config as run</h2>\n<p>Every default filled in.</p>\n<pre id=\"config\">" + XmlEscape(run.config_json) +
-          "</pre>\n" + kCheckScript + "</body>\n</html>\n";
+          "</pre>\n" + kFigureCheckScript + "</body>\n</html>\n";
   return html;
 }
 

@@ -11,6 +11,11 @@
 
 namespace gig::plot {
 
+// A script for a report page: once loaded, <body> says how many of its
+// figures (figure.gig-figure) rendered (data-figures-shown="shown/all"),
+// and the console names each that did not.
+extern const char* const kFigureCheckScript;
+
 // `folder` holds the drawn figures' files.
 std::string ReportHtml(const RunData& run, const std::vector<DrawnFigure>& figures, const std::string& folder);
 

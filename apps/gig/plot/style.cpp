@@ -7,9 +7,7 @@ namespace gig::plot {
 
 namespace {
 
-// The logical canvas of every SVG: shown at a paper column's width (3.5 in),
-// its 11 pt text reads at about 7 pt.
-constexpr int kSvgWidth = 400, kSvgHeight = 300;
+constexpr int kSvgWidth = kCanvasWidth, kSvgHeight = kCanvasHeight;
 
 }  // namespace
 
@@ -55,6 +53,17 @@ std::string PngTerminal(const std::string& file, const FigureOptions& opt) {
                 opt.png_width, opt.png_height, scale * 0.8, scale * 0.8);
   // Markers grow with the picture, as the lines and text do.
   return buf + std::string("psc = ") + std::to_string(0.6 * scale) + "\nset output " + GpString(file) + "\n";
+}
+
+std::string PdfTerminal(const std::string& file) {
+  // 400 canvas units on 3.5 in: a unit is 0.63 pt, so 11-unit text is 6.9 pt.
+  constexpr double kScale = 3.5 * 72 / kSvgWidth;
+  char buf[256];
+  std::snprintf(buf, sizeof buf,
+                "set terminal pdfcairo size 3.5in,%.4fin noenhanced font 'DejaVu Sans,11' fontscale %.4f "
+                "linewidth %.4f background '#ffffff'\n",
+                3.5 * kSvgHeight / kSvgWidth, kScale, kScale);
+  return buf + std::string("psc = ") + std::to_string(0.6 * kScale) + "\nset output " + GpString(file) + "\n";
 }
 
 std::string GifTerminal(const std::string& file, const FigureOptions& opt) {

@@ -7,6 +7,11 @@
 
 namespace gig::plot {
 
+// The logical canvas of every SVG (PNG and PDF scale it): shown at a paper
+// column's width (3.5 in), its 11 pt text reads at about 7 pt.
+inline constexpr int kCanvasWidth = 400, kCanvasHeight = 300;
+inline constexpr double kCanvasFont = 11;
+
 // Colour of layer `index` (colour-blind safe; red is kept for attacks).
 std::string LayerColour(int index);
 inline constexpr const char* kAttackColour = "#d62728";
@@ -27,6 +32,8 @@ std::string CommonSettings();
 // Terminal lines for each output.
 std::string SvgTerminal(const std::string& file);
 std::string PngTerminal(const std::string& file, const FigureOptions& opt);
+// The same layout as the SVG on a paper column (3.5 in × 2.625 in), fonts scaled with it.
+std::string PdfTerminal(const std::string& file);
 std::string GifTerminal(const std::string& file, const FigureOptions& opt);
 
 }  // namespace gig::plot

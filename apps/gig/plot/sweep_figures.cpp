@@ -5,14 +5,17 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <optional>
 #include <sstream>
 
 #include "figure.h"
+#include "report_html.h"
 #include "gig/bounded_json.h"
 #include "gig/file_kind.h"
 #include "point_run.h"
 #include "style.h"
 #include "svg_text.h"
+#include "sweep_figure_parts.h"
 #include "sweep_stats.h"
 #include "sweep_table.h"
 
@@ -61,9 +64,6 @@ std::vector<std::string> Names(const SweepData& s, const Json& list, const std::
   return out;
 }
 
-// The label of an axis value: a short text, whatever the value is.
-std::string ValueText(const Json& v) { return v.is_string() ? v.get<std::string>() : v.dump(); }
-
 sweep::SweepFile Grouping(const SweepData& s, std::vector<std::string> group_by) {
   sweep::SweepFile f;
   f.group_by = std::move(group_by);
@@ -75,19 +75,6 @@ std::string Axis(const SweepData& s) {
   if (!s.plot_axis.empty()) return s.plot_axis;
   if (!s.group_by.empty()) return s.group_by.front();
   return s.axes.empty() ? "" : s.axes.front();
-}
-
-std::string GroupText(const Json& group) {
-  std::string out;
-  for (auto it = group.begin(); it != group.end(); ++it) out += (out.empty() ? "" : ", ") + it.key() + "=" + ValueText(*it);
-  return out.empty() ? "all points" : out;
-}
-
-// The group's values alone, for a tick label (the axes are the x label).
-std::string ValuesText(const Json& group) {
-  std::string out;
-  for (auto it = group.begin(); it != group.end(); ++it) out += (out.empty() ? "" : ", ") + ValueText(*it);
-  return out.empty() ? "all points" : out;
 }
 
 // The statuses gig sweep writes (point_run.h).
@@ -195,6 +182,180 @@ void SelectInSweep(SweepData& s, const std::string& axis, const std::vector<std:
   s.metrics = metrics;
 }
 
+namespace {
+
+// The axis entry of sweep.json named `axis`, or null.
+const Json* AxisEntryOf(const SweepData& s, const std::string& axis) {
+  for (const auto& a : s.doc["axes"])
+    if (a["name"] == axis) return &a;
+  return nullptr;
+}
+
+// A set axis of two or more numbers is drawn as numbers; seeds, repeats and
+// anything else as categories.
+bool IsNumericAxis(const SweepData& s, const std::string& axis) {
+  const Json* a = AxisEntryOf(s, axis);
+  if (!a || a->value("kind", "") != "set") return false;
+  const Json values = a->value("values", Json::array());
+  if (!values.is_array() || values.size() < 2) return false;
+  for (const auto& v : values)
+    if (!v.is_number()) return false;
+  return true;
+}
+
+void Widen(double& lo, double& hi, double v) { lo = std::min(lo, v), hi = std::max(hi, v); }
+
+// The mean of `metric` per value of the axis with its Student-t interval,
+// and every point: a line and band over a numeric axis, a point with its
+// interval bar at each category otherwise (never joined: categories have no order to join).
+std::optional<FigureScript> AxisFigure(const SweepData& s, const std::vector<Json>& rows, const std::string& axis,
+                                       const std::vector<sweep::Statistic>& by_axis, const std::string& metric,
+                                       const SweepLanguage& language) {
+  // Numeric when the axis says so and every point agrees (sweep.json is untrusted).
+  const bool numeric = !axis.empty() && IsNumericAxis(s, axis) &&
+                       std::all_of(by_axis.begin(), by_axis.end(),
+                                   [&](const sweep::Statistic& st) { return st.group[axis].is_number(); });
+  FrameSpec frame;
+  frame.ylabel = PlainText(MetricWords(metric, language));
+  frame.x_log = true;  // when the values are positive and span two decades or more
+  double lo = HUGE_VAL, hi = -HUGE_VAL;
+  std::vector<std::string> means, dots, band;
+  std::vector<std::size_t> counts;
+  std::map<std::string, double> position;
+  bool any_mean = false;
+  for (const auto& st : by_axis) {
+    if (st.metric != metric) continue;
+    const Json value = axis.empty() ? Json("all") : st.group[axis];
+    const double x = numeric ? value.get<double>() : static_cast<double>(frame.categories.size());
+    position[value.dump()] = x;
+    if (numeric) frame.x_values.push_back(x);
+    else frame.categories.push_back(PlainText(axis.empty() ? std::string("all points") : AxisValueText(s, axis, value)));
+    counts.push_back(st.n);
+    if (!st.mean) continue;
+    any_mean = true;
+    Widen(lo, hi, *st.mean);
+    if (st.low) Widen(lo, hi, *st.low), Widen(lo, hi, *st.high);
+    if (numeric) {
+      means.push_back(Num(x) + " " + Num(*st.mean));
+      if (st.low) band.push_back(Num(x) + " " + Num(*st.low) + " " + Num(*st.high));
+    } else {
+      means.push_back(Num(x) + " " + Num(*st.mean) + " " + Num(st.low ? *st.low : *st.mean) + " " +
+                      Num(st.high ? *st.high : *st.mean));
+    }
+  }
+  if (!any_mean) return std::nullopt;  // no finished point has this metric
+  std::map<double, int> seen;
+  for (const auto& r : rows)
+    if (HasValue(r, metric)) {
+      const double x = position[(axis.empty() ? Json("all") : r["axes"][axis]).dump()];
+      const double v = r[metric].get<double>();
+      Widen(lo, hi, v);
+      dots.push_back(Num(numeric ? x : x + Jitter(seen[x]++)) + " " + Num(v));
+    }
+  frame.ymin = lo, frame.ymax = hi;
+  const std::string lead = DropCommonLead(frame.categories);
+  frame.xlabel = PlainText(axis.empty() ? std::string("all points") : axis) + (lead.empty() ? "" : ": " + lead + " …") +
+                 " · " + CountText(counts, "value");
+  ScriptBuilder b;
+  std::string data;
+  if (numeric && band.size() >= 2) {
+    data += b.Block("band", band);
+    b.Element("$band using 1:2:3 with filledcurves fs transparent solid 0.25 noborder lc rgb '#0072b2' "
+              "title '95 % interval'",
+              "interval band");
+    frame.key.push_back("95 % interval");
+  }
+  data += b.Block("points", dots);
+  b.Element("$points using 1:2 with points pt 7 ps 0.7*psc lc rgb '#7f7f7f' title 'each point'", "points");
+  frame.key.push_back("each point");
+  data += b.Block("means", means);
+  if (numeric) {
+    b.Element("$means using 1:2 with linespoints lw 2 pt 7 ps 1.1*psc lc rgb '#0072b2' title 'mean'", "mean");
+    frame.key.push_back("mean");
+  } else {
+    b.Element("$means using 1:2:3:4 with yerrorbars lw 2 pt 7 ps 1.1*psc lc rgb '#0072b2' title 'mean, 95 % interval'",
+              "mean and interval");
+    frame.key.push_back("mean, 95 % interval");
+  }
+  return FramedFigure(FileStem(metric) + "-vs-axis",
+                      MetricWords(metric, language) + " against " + (axis.empty() ? std::string("the points") : axis) +
+                          ": mean and 95 % Student-t interval, n = " + CountText(counts, "value").substr(4),
+                      frame, data, b);
+}
+
+// Every finished point's value per group, with the group's median.
+std::optional<FigureScript> GroupFigure(const SweepData& s, const std::vector<Json>& rows,
+                                        const std::vector<sweep::Statistic>& by_group, const std::string& metric,
+                                        const SweepLanguage& language) {
+  FrameSpec frame;
+  frame.ylabel = PlainText(MetricWords(metric, language));
+  double lo = HUGE_VAL, hi = -HUGE_VAL;
+  std::map<std::string, int> position;
+  std::vector<std::string> medians, dots;
+  std::vector<std::size_t> counts;
+  for (const auto& st : by_group) {
+    if (st.metric != metric) continue;
+    const int x = static_cast<int>(frame.categories.size());
+    position[st.group.dump()] = x;
+    frame.categories.push_back(PlainText(GroupValuesText(s, st.group)));
+    counts.push_back(st.n);
+    if (st.median) medians.push_back(std::to_string(x) + " " + Num(*st.median) + " 0.3");
+  }
+  std::map<int, int> seen;
+  for (const auto& r : rows) {
+    if (!HasValue(r, metric)) continue;
+    Json g = Json::object();
+    for (const auto& a : s.group_by) g[a] = r["axes"][a];
+    const int at = position[g.dump()];
+    const double v = r[metric].get<double>();
+    Widen(lo, hi, v);
+    dots.push_back(Num(at + Jitter(seen[at]++)) + " " + Num(v));
+  }
+  if (dots.empty()) return std::nullopt;
+  frame.ymin = lo, frame.ymax = hi;
+  std::string groups;
+  for (const auto& g : s.group_by) groups += (groups.empty() ? "" : ", ") + g;
+  const std::string lead = DropCommonLead(frame.categories);
+  frame.xlabel = PlainText(groups.empty() ? std::string("all points") : groups) + (lead.empty() ? "" : ": " + lead + " …") +
+                 " · " + CountText(counts, "group");
+  frame.key = {"each point", "median"};
+  ScriptBuilder b;
+  std::string data = b.Block("dots", dots);
+  b.Element("$dots using 1:2 with points pt 7 ps 0.9*psc lc rgb '#0072b2' title 'each point'", "points");
+  data += b.Block("medians", medians);
+  b.Element("$medians using 1:2:3 with xerrorbars pt 0 lw 2 lc rgb '#d55e00' title 'median'", "median");
+  return FramedFigure(FileStem(metric) + "-per-group",
+                      MetricWords(metric, language) + " per group: every finished point, and the median", frame, data, b);
+}
+
+}  // namespace
+
+bool HasValue(const Json& row, const std::string& metric) {
+  return sweep::IsFinished(row["status"].get<std::string>()) && row.value(metric, Json()).is_number();
+}
+
+double Jitter(int k) { return 0.3 * (static_cast<double>((k * 37) % 21) / 20.0 - 0.5); }
+
+std::string CountText(const std::vector<std::size_t>& counts, const std::string& per) {
+  if (counts.empty()) return "n = 0";
+  const auto [lo, hi] = std::minmax_element(counts.begin(), counts.end());
+  const std::string n = *lo == *hi ? std::to_string(*lo) : std::to_string(*lo) + " to " + std::to_string(*hi);
+  if (per == "pair") return "n = " + n + (*hi == 1 ? " pair" : " pairs") + (counts.size() > 1 ? " per comparison" : "");
+  return "n = " + n + (counts.size() > 1 ? " per " + per : "");
+}
+
+FigureScript FramedFigure(const std::string& name, const std::string& title, const FrameSpec& frame,
+                          const std::string& data, const ScriptBuilder& builder) {
+  FigureScript fig;
+  fig.name = name;
+  fig.title = title;
+  fig.data = data;
+  fig.body = CommonSettings() + FrameCommands(LayOutFrame(frame), frame) + builder.Command("plot");
+  fig.labels = builder.labels();
+  fig.pdf = true;
+  return fig;
+}
+
 std::vector<FigureScript> SweepFigures(const SweepData& s, const FigureOptions&) {
   std::vector<Json> rows(s.doc["points"].begin(), s.doc["points"].end());
   const std::string axis = Axis(s);
@@ -202,106 +363,87 @@ std::vector<FigureScript> SweepFigures(const SweepData& s, const FigureOptions&)
   const auto by_group = sweep::Aggregate(Grouping(s, s.group_by), rows);
   // gnuplot given nothing but NaN fails with a message of its own: say it here.
   const bool any_value = std::any_of(rows.begin(), rows.end(), [&](const Json& r) {
-    return sweep::IsFinished(r["status"].get<std::string>()) &&
-           std::any_of(s.metrics.begin(), s.metrics.end(), [&](const std::string& m) { return r.value(m, Json()).is_number(); });
+    return std::any_of(s.metrics.begin(), s.metrics.end(), [&](const std::string& m) { return HasValue(r, m); });
   });
   if (!any_value)
     throw NothingToPlotError("nothing to plot: no point of " + s.path + " finished with a value of " +
                              (s.metrics.empty() ? std::string("any metric (it aggregates none)") : Joined(s.metrics)) +
                              " (" + StatusCounts(rows) + ")");
+  const SweepLanguage language = ReadSweepLanguage(s);
   std::vector<FigureScript> out;
   for (const auto& metric : s.metrics) {
-    // Mean and band per value of the axis, at positions 0, 1, ... labelled by the values.
-    {
-      FigureScript fig;
-      fig.name = FileStem(metric) + "-vs-axis";
-      fig.title = metric + " against " + (axis.empty() ? std::string("the points") : axis) +
-                  ": mean and 95 % Student-t interval";
-      ScriptBuilder b;
-      std::vector<std::string> band, means, dots;
-      std::map<std::string, int> position;
-      int x = 0;
-      for (const auto& st : by_axis) {
-        if (st.metric != metric) continue;
-        const Json value = axis.empty() ? Json("all") : st.group[axis];
-        position[value.dump()] = x;
-        if (st.mean)
-          means.push_back(std::to_string(x) + " " + Num(*st.mean) + " " + DataText(ValueText(value)) + " " +
-                          std::to_string(st.n));
-        else
-          means.push_back(std::to_string(x) + " NaN " + DataText(ValueText(value)) + " 0");
-        if (st.low) band.push_back(std::to_string(x) + " " + Num(*st.low) + " " + Num(*st.high));
-        ++x;
-      }
-      bool any_mean = false;
-      for (const auto& st : by_axis) any_mean = any_mean || (st.metric == metric && st.mean);
-      for (const auto& r : rows)
-        if (sweep::IsFinished(r["status"].get<std::string>()) && r.value(metric, Json()).is_number()) {
-          const Json value = axis.empty() ? Json("all") : r["axes"][axis];
-          dots.push_back(std::to_string(position[value.dump()]) + " " + Num(r[metric].get<double>()));
-        }
-      if (!any_mean) continue;  // no finished point has this metric
-      if (!band.empty()) {
-        fig.data += b.Block("band", band);
-        b.Element("$band using 1:2:3 with filledcurves fs transparent solid 0.25 noborder lc rgb '#0072b2' "
-                  "title '95 % interval (Student t)'",
-                  "interval band");
-      }
-      if (!dots.empty()) {
-        fig.data += b.Block("points", dots);
-        b.Element("$points using 1:2 with points pt 7 ps 0.4 lc rgb '#7f7f7f' title 'points'", "points");
-      }
-      fig.data += b.Block("means", means);
-      b.Element("$means using 1:2:xtic(3) with linespoints lw 2 pt 7 lc rgb '#0072b2' title 'mean'", "mean");
-      fig.body = CommonSettings() + "set xrange [-0.5:" + Num(x - 0.5) + "]\nset xlabel " +
-                 GpString(axis.empty() ? std::string("points") : axis) + "\nset ylabel " + GpString(metric) +
-                 "\nset key outside top center horizontal\n" + b.Command("plot");
-      fig.labels = b.labels();
-      out.push_back(std::move(fig));
-    }
-    // The distribution per group: every finished point, spread a little across its group's position.
-    {
-      FigureScript fig;
-      fig.name = FileStem(metric) + "-per-group";
-      fig.title = metric + " per group: every finished point, and the median";
-      ScriptBuilder b;
-      std::map<std::string, int> position;
-      std::vector<std::string> medians;
-      int x = 0;
-      for (const auto& st : by_group) {
-        if (st.metric != metric) continue;
-        position[st.group.dump()] = x;
-        medians.push_back(std::to_string(x) + " " + (st.median ? Num(*st.median) : "NaN") + " " +
-                          DataText(ValuesText(st.group)));
-        ++x;
-      }
-      std::vector<std::string> dots;
-      std::map<int, int> seen;
-      for (const auto& r : rows) {
-        if (!sweep::IsFinished(r["status"].get<std::string>()) || !r.value(metric, Json()).is_number()) continue;
-        Json g = Json::object();
-        for (const auto& a : s.group_by) g[a] = r["axes"][a];
-        const int at = position[g.dump()];
-        const int k = seen[at]++;
-        const double jitter = 0.3 * (static_cast<double>((k * 37) % 21) / 20.0 - 0.5);  // deterministic spread
-        dots.push_back(Num(at + jitter) + " " + Num(r[metric].get<double>()));
-      }
-      if (dots.empty()) continue;
-      fig.data += b.Block("dots", dots);
-      b.Element("$dots using 1:2 with points pt 7 ps 0.8 lc rgb '#0072b2' title 'points'", "points");
-      fig.data += b.Block("medians", medians);
-      b.Element("$medians using 1:2:(0.3):xtic(3) with xerrorbars pt 0 lw 2 lc rgb '#d55e00' title 'median'", "median");
-      fig.body = CommonSettings() + "set xrange [-0.5:" + Num(x - 0.5) + "]\nset xtics rotate by -20\nset ylabel " +
-                 GpString(metric) + "\nset key outside top center horizontal\n" + b.Command("plot");
-      fig.labels = b.labels();
-      out.push_back(std::move(fig));
-    }
+    if (auto f = AxisFigure(s, rows, axis, by_axis, metric, language)) out.push_back(std::move(*f));
+    if (auto f = GroupFigure(s, rows, by_group, metric, language)) out.push_back(std::move(*f));
   }
   if (out.empty())
     throw NothingToPlotError("nothing to plot: no finished point of " + s.path + " recorded a metric (" +
                              StatusCounts(rows) + ")");
+  for (auto& f : PairedFigures(s, rows, language)) out.push_back(std::move(f));
   return out;
 }
+
+namespace {
+
+std::string Cell(const std::string& text) { return "<td>" + XmlEscape(text) + "</td>"; }
+
+std::string OptNum(const Json& j, const char* key) {
+  const Json v = j.value(key, Json());
+  return v.is_number() ? Num(v.get<double>()) : std::string("–");
+}
+
+std::string Interval(const Json& j, const char* low, const char* high) {
+  const Json l = j.value(low, Json()), h = j.value(high, Json());
+  return l.is_number() && h.is_number() ? "[" + Num(l.get<double>()) + ", " + Num(h.get<double>()) + "]" : "–";
+}
+
+// sweep.json's paired_statistics as a table: per comparison, stratum and
+// metric, the differences a − b and how often each side is better.
+std::string PairedTable(const SweepData& s, const SweepLanguage& language) {
+  const Json pairing = s.doc.value("pairing", Json());
+  const Json paired = s.doc.value("paired_statistics", Json());
+  if (!pairing.is_object() || !paired.is_array()) return "";
+  std::string h = "<h2>Paired comparisons</h2>\n<p>Paired by " + XmlEscape(pairing.value("pair_by", "")) +
+                  ": the differences a − b of each pair (" + XmlEscape(pairing.value("axis", "")) +
+                  "), their mean with the paired Student-t 95 % interval, their median with a bootstrap 95 % "
+                  "interval, the two-sided Wilcoxon signed-rank p-value, and how many pairs each side does better "
+                  "on.</p>\n<table id=\"paired\">\n<tr><th>a − b</th><th>group</th><th>metric</th><th>pairs</th>"
+                  "<th>mean difference</th><th>95 % interval (t)</th><th>median difference</th>"
+                  "<th>95 % interval (bootstrap)</th><th>Wilcoxon p</th><th>a better</th><th>b better</th>"
+                  "<th>ties</th><th>notes</th></tr>\n";
+  for (const auto& st : paired) {
+    if (!st.is_object()) continue;
+    const Json cmp = st.value("comparison", Json::object());
+    const Json names = cmp.value("names", Json::array());
+    const auto name = [&](std::size_t i, const char* side) {
+      return names.is_array() && names.size() == 2 && names[i].is_string() ? names[i].get<std::string>()
+                                                                             : ShortValueText(cmp.value(side, Json()));
+    };
+    const Json w = st.value("wilcoxon", Json::object());
+    const std::string metric = st.value("metric", "");
+    std::string notes;
+    const Json clipped = st.value("clipped", Json::array());
+    if (clipped.is_array() && !clipped.empty()) {
+      std::string ends;
+      for (const auto& c : clipped) ends += (ends.empty() ? "" : ", ") + ShortValueText(c);
+      notes += "clipped to the range of d: " + ends;
+    }
+    const Json incomplete = st.value("incomplete", Json::array());
+    if (incomplete.is_array() && !incomplete.empty())
+      notes += std::string(notes.empty() ? "" : "; ") + std::to_string(incomplete.size()) + " incomplete pair" +
+               (incomplete.size() == 1 ? "" : "s") + " left out";
+    const Json group = st.value("group", Json::object());
+    h += "<tr>" + Cell(name(0, "a") + " − " + name(1, "b")) +
+         Cell(group.is_object() ? GroupText(s, group) : std::string("all points")) +
+         Cell(MetricWords(metric, language) + " (" + metric + ")") + Cell(OptNum(st, "pairs")) + Cell(OptNum(st, "mean")) +
+         Cell(Interval(st, "ci95_low", "ci95_high")) + Cell(OptNum(st, "median")) +
+         Cell(Interval(st, "median_ci95_low", "median_ci95_high")) +
+         Cell(OptNum(w, "p") + (w.value("method", Json()).is_string() ? " (" + w["method"].get<std::string>() + ")" : "")) +
+         Cell(OptNum(st, "a_better")) + Cell(OptNum(st, "b_better")) + Cell(OptNum(st, "ties")) + Cell(notes) + "</tr>\n";
+  }
+  return h + "</table>\n";
+}
+
+}  // namespace
 
 std::string SweepReportHtml(const SweepData& s, const std::vector<DrawnFigure>& figures, const std::string& folder) {
   auto read = [](const std::filesystem::path& p) {
@@ -310,22 +452,28 @@ std::string SweepReportHtml(const SweepData& s, const std::vector<DrawnFigure>& 
     t << in.rdbuf();
     return t.str();
   };
+  const SweepLanguage language = ReadSweepLanguage(s);
   std::vector<Json> rows(s.doc["points"].begin(), s.doc["points"].end());
   const auto stats = sweep::Aggregate(Grouping(s, s.group_by), rows);
   std::string h = "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>gig sweep " +
                   XmlEscape(s.path) +
-                  "</title>\n<style>\nbody{font-family:sans-serif;max-width:1100px;margin:auto}"
+                  "</title>\n<style>\nbody{font-family:'DejaVu Sans',sans-serif;max-width:1100px;margin:auto}"
                   "table{border-collapse:collapse}td,th{border:1px solid #ccc;padding:2px 6px;text-align:left}\n"
+                  "figure svg{max-width:100%;height:auto;display:block}\n"
                   "</style>\n</head>\n<body>\n<h1>gig sweep</h1>\n<p>" +
                   XmlEscape(s.path) + "</p>\n";
   const Json counts = s.doc.value("counts", Json::object());
   h += "<h2>Points</h2>\n<table>\n";
   for (const char* k : {"points", "finished", "failed", "solver_failures", "pending"})
     h += "<tr><th>" + std::string(k) + "</th><td>" + XmlEscape(counts.value(k, Json()).dump()) + "</td></tr>\n";
+  // Each value as the figures name it; a long list is cut (a sweep may have thousands of seeds).
   h += "</table>\n<h2>Axes</h2>\n<table>\n<tr><th>axis</th><th>values</th></tr>\n";
   for (const auto& a : s.doc["axes"]) {
     std::string values;
-    for (const auto& v : a.value("values", Json::array())) values += (values.empty() ? "" : ", ") + ValueText(v);
+    const Json list = a.value("values", Json::array());
+    for (std::size_t i = 0; i < list.size() && i < 50; ++i)
+      values += (values.empty() ? "" : ", ") + AxisValueText(s, a["name"].get<std::string>(), list[i]);
+    if (list.size() > 50) values += ", … (" + std::to_string(list.size()) + " values)";
     h += "<tr><td>" + XmlEscape(a["name"].get<std::string>()) + "</td><td>" + XmlEscape(values) + "</td></tr>\n";
   }
   h += "</table>\n<h2>Statistics</h2>\n<p>Over the finished points of each group: mean, median, sample standard "
@@ -333,15 +481,15 @@ std::string SweepReportHtml(const SweepData& s, const std::vector<DrawnFigure>& 
        "<th>metric</th><th>n</th><th>mean</th><th>median</th><th>std</th><th>95 % interval</th></tr>\n";
   auto opt = [](const std::optional<double>& v) { return v ? Num(*v) : std::string("–"); };
   for (const auto& st : stats)
-    h += "<tr><td>" + XmlEscape(GroupText(st.group)) + "</td><td>" + XmlEscape(st.metric) + "</td><td>" +
-         std::to_string(st.n) + "</td><td>" + opt(st.mean) + "</td><td>" + opt(st.median) + "</td><td>" +
-         opt(st.stddev) + "</td><td>" +
+    h += "<tr><td>" + XmlEscape(GroupText(s, st.group)) + "</td><td>" +
+         XmlEscape(MetricWords(st.metric, language) + " (" + st.metric + ")") + "</td><td>" + std::to_string(st.n) +
+         "</td><td>" + opt(st.mean) + "</td><td>" + opt(st.median) + "</td><td>" + opt(st.stddev) + "</td><td>" +
          (st.low ? "[" + Num(*st.low) + ", " + Num(*st.high) + "] (Student t, n=" + std::to_string(st.n) + ")" : "–") +
          "</td></tr>\n";
-  h += "</table>\n<h2>Figures</h2>\n";
+  h += "</table>\n" + PairedTable(s, language) + "<h2>Figures</h2>\n";
   int index = 0;
   for (const auto& f : figures) {
-    h += "<figure id=\"figure-" + XmlEscape(f.name) + "\">\n";
+    h += "<figure class=\"gig-figure\" id=\"figure-" + XmlEscape(f.name) + "\">\n";
     for (const auto& file : f.files)
       if (std::filesystem::path(file).extension() == ".svg")
         h += InlineSvg(read(std::filesystem::path(folder) / file), "f" + std::to_string(index) + "-") + "\n";
@@ -350,14 +498,18 @@ std::string SweepReportHtml(const SweepData& s, const std::vector<DrawnFigure>& 
   }
   std::string failed;
   for (const auto& r : rows)
-    if (sweep::IsFailed(r["status"].get<std::string>()))
-      failed += "<tr><td>" + XmlEscape(ValueText(r.value("id", Json()))) + "</td><td>" + XmlEscape(r["axes"].dump()) +
+    if (sweep::IsFailed(r["status"].get<std::string>())) {
+      std::string axes;
+      for (auto it = r["axes"].begin(); it != r["axes"].end(); ++it)
+        axes += (axes.empty() ? "" : ", ") + it.key() + "=" + AxisValueText(s, it.key(), *it);
+      failed += "<tr><td>" + XmlEscape(ShortValueText(r.value("id", Json()))) + "</td><td>" + XmlEscape(axes) +
                 "</td><td>" + XmlEscape(r["status"].get<std::string>()) + "</td><td>" +
-                XmlEscape(ValueText(r.value("error", Json()))) + "</td></tr>\n";
+                XmlEscape(ShortValueText(r.value("error", Json()), 2000)) + "</td></tr>\n";
+    }
   if (!failed.empty())
     h += "<h2>Failed points</h2>\n<table>\n<tr><th>id</th><th>axes</th><th>status</th><th>error</th></tr>\n" + failed +
          "</table>\n";
-  h += "</body>\n</html>\n";
+  h += std::string(kFigureCheckScript) + "</body>\n</html>\n";
   return h;
 }
 
