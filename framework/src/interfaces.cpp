@@ -35,6 +35,16 @@ std::string Describe(const FollowerProperties& p) {
   if (p.reaction) add("reaction");
   add(p.minimises_leader_value ? "zero-sum" : "own objective");
   add(p.exact ? "exact" : "heuristic");
+  // What it acts on, when not a jammer's links (whose text stays as it was).
+  const ActionDeclaration& a = p.action;
+  if (!a.items.empty() && a.items != std::vector<std::string>{"links"}) {
+    std::string items;
+    for (std::size_t k = 0; k < a.items.size(); ++k)
+      items += (k == 0 ? "" : k + 1 == a.items.size() ? " and " : ", ") + a.items[k];
+    s += ", acts on " + items;
+  }
+  if (!a.items.empty() && a.value_rule.empty()) add("its own value rule");
+  if (!a.value_rule.empty() && a.value_rule != "remaining-network") s += ", value rule " + a.value_rule;
   return s;
 }
 
