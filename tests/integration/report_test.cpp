@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 #include <regex>
 
+#include "chromium.h"
 #include "figure_checks.h"
 #include "run_helpers.h"
 
@@ -101,52 +102,6 @@ TEST_F(Report, SpeaksTheRunsLanguage) {
   EXPECT_THAT(html_, HasSubstr("<th>λ₂ before</th><th>lowest λ₂</th>"));
   EXPECT_THAT(html_, HasSubstr("<tr><th>robots / layers / links</th><td>" +
                                std::to_string(run_["model"]["robots"].size()) + " / "));
-}
-
-std::string FindChromium() {
-  for (const char* name : {"chromium", "chromium-browser", "google-chrome"}) {
-    const CommandResult r = [&] {
-      CommandResult c;
-      std::unique_ptr<FILE, int (*)(FILE*)> pipe(popen((std::string("command -v ") + name + " 2>/dev/null").c_str(), "r"),
-                                                 pclose);
-      std::array<char, 512> buf;
-      while (pipe && std::fgets(buf.data(), buf.size(), pipe.get())) c.output += buf.data();
-      return c;
-    }();
-    std::string path = r.output.substr(0, r.output.find('\n'));
-    if (!path.empty()) return path;
-  }
-  return "";
-}
-
-struct BrowserRun {
-  int status = -1;
-  std::string out, log;  // stdout; stderr (the browser's log, with console messages)
-};
-
-BrowserRun RunChromium(const std::string& chromium, const std::string& args, const std::string& dir) {
-  const std::string log = dir + "/chromium.log";
-  // A fresh profile; no sandbox (tests may run as root in a container); the
-  // virtual time budget lets the page's load handler run before the dump.
-  const std::string cmd = chromium + " --headless --no-sandbox --disable-gpu --no-first-run --user-data-dir=" + dir +
-                          "/profile --enable-logging=stderr --v=0 --virtual-time-budget=5000 " + args + " 2>" + log;
-  BrowserRun r;
-  std::unique_ptr<FILE, int (*)(FILE*)> pipe(popen(cmd.c_str(), "r"), pclose);
-  std::array<char, 4096> buf;
-  while (pipe && std::fgets(buf.data(), buf.size(), pipe.get())) r.out += buf.data();
-  const int raw = pclose(pipe.release());
-  r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-  r.log = ReadBinary(log);
-  return r;
-}
-
-// Console messages as Chromium logs them: `...:CONSOLE:<line>] "<message>", source: ...`.
-std::vector<std::string> ConsoleMessages(const std::string& log) {
-  std::vector<std::string> out;
-  std::istringstream in(log);
-  for (std::string line; std::getline(in, line);)
-    if (line.find(":CONSOLE") != std::string::npos) out.push_back(line);
-  return out;
 }
 
 TEST_F(Report, OpensInHeadlessChromiumShowingEveryFigureWithoutConsoleErrors) {

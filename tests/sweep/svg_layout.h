@@ -5,6 +5,7 @@
 // element's transform says), the plot's border, and each plot element's paths.
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <fstream>
@@ -197,6 +198,17 @@ inline SvgLayout ReadSvgLayout(const std::string& svg, const FontMetrics& font) 
     l.elements.push_back(std::move(e));
   }
   return l;
+}
+
+// The y label: the upright texts left of the plot, their lines left to right.
+inline std::string YLabelText(const SvgLayout& l) {
+  std::vector<const SvgText*> lines;
+  for (const auto& t : l.texts)
+    if (t.rotate != 0 && t.box.x1 < l.border.x0) lines.push_back(&t);
+  std::sort(lines.begin(), lines.end(), [](const SvgText* a, const SvgText* b) { return a->x < b->x; });
+  std::string out;
+  for (const auto* t : lines) out += (out.empty() ? "" : " ") + t->text;
+  return out;
 }
 
 }  // namespace gig::testing

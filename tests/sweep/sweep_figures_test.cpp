@@ -103,17 +103,6 @@ double WidestPath(const SvgLayout& l, const std::string& label) {
   return widest;
 }
 
-// The y label: the upright texts left of the y tick texts, left to right.
-std::string YLabel(const SvgLayout& l) {
-  std::vector<const SvgText*> lines;
-  for (const auto& t : l.texts)
-    if (t.rotate != 0 && t.box.x1 < l.border.x0) lines.push_back(&t);
-  std::sort(lines.begin(), lines.end(), [](const SvgText* a, const SvgText* b) { return a->x < b->x; });
-  std::string out;
-  for (const auto* t : lines) out += (out.empty() ? "" : " ") + t->text;
-  return out;
-}
-
 class SweepFigures : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
@@ -188,9 +177,9 @@ TEST_F(SweepFigures, TheYLabelSpeaksTheGamesLanguageAndNIsShown) {
   std::string expected = symbol + " (" + name + ")";
   // An ASCII apostrophe is drawn as a typographic one.
   for (std::size_t at = expected.find('\''); at != std::string::npos; at = expected.find('\'')) expected.replace(at, 1, "’");
-  EXPECT_EQ(YLabel(Layout("value-vs-axis.svg")), expected);
-  EXPECT_EQ(YLabel(Layout("value-differences.svg")), "Δ " + symbol);
-  EXPECT_EQ(YLabel(Layout("steps-per-group.svg")), "steps run");
+  EXPECT_EQ(YLabelText(Layout("value-vs-axis.svg")), expected);
+  EXPECT_EQ(YLabelText(Layout("value-differences.svg")), "Δ " + symbol);
+  EXPECT_EQ(YLabelText(Layout("steps-per-group.svg")), "steps run");
   // n: 4 points per tolerance, 4 pairs per comparison.
   auto has = [&](const std::string& file, const std::string& text) {
     for (const auto& t : Layout(file).texts)

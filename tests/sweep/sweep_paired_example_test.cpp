@@ -13,6 +13,7 @@
 
 #include "gig/game.h"
 #include "paired_truth.h"
+#include "svg_layout.h"
 #include "sweep_test_helpers.h"
 
 namespace gig::testing {
@@ -127,6 +128,28 @@ TEST(SweepPairedExample, NaiveAgainstSecureRecomputedFromTheRows) {
     EXPECT_EQ(cell("b_better"), std::to_string(t.naive_better));
     EXPECT_EQ(cell("ties"), std::to_string(t.ties));
     if (t.wilcoxon.n > 0) EXPECT_TRUE(Near(std::stod(cell("wilcoxon_p")), t.wilcoxon.p, 1e-5)) << m;
+  }
+
+  // The figures speak the MAS game's language as its run.json states it:
+  // follower_value is "λ₂ under the worst anticipated attack", never the raw key.
+  const char* kFont = "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf";
+  if (std::system("command -v gnuplot > /dev/null 2>&1") == 0 && std::filesystem::exists(kFont)) {
+    const CommandResult plot = RunGig("plot " + dir + "/out/sweep.json --metric follower_value -o " + dir + "/fig");
+    ASSERT_EQ(plot.status, 0) << plot.output;
+    const auto point = *std::filesystem::directory_iterator(dir + "/out/points");
+    const Json run = Json::parse(ReadText(point.path().string() + "/run.json"));
+    const std::string key = run["value_name"], symbol = run["language"]["value_symbol"];
+    std::string outcome = run["language"]["follower_outcome"];
+    ASSERT_EQ(outcome.rfind(key + " ", 0), 0u) << outcome;
+    outcome = symbol + outcome.substr(key.size());
+    const FontMetrics font(kFont);
+    for (const char* figure : {"follower_value-vs-axis", "follower_value-per-group", "follower_value-slope-secure-vs-naive"}) {
+      const SvgLayout l = ReadSvgLayout(ReadText(dir + "/fig/" + figure + ".svg"), font);
+      EXPECT_EQ(YLabelText(l), outcome) << figure;
+    }
+    const std::string differences = ReadText(dir + "/fig/follower_value-differences.svg");
+    EXPECT_EQ(YLabelText(ReadSvgLayout(differences, font)), "Δ " + outcome);
+    EXPECT_NE(differences.find(">secure − naive<"), std::string::npos);
   }
   std::filesystem::remove_all(dir);
 }

@@ -6,6 +6,7 @@
 #include <fstream>
 #include <map>
 #include <optional>
+#include <set>
 #include <sstream>
 
 #include "figure.h"
@@ -330,6 +331,12 @@ std::optional<FigureScript> GroupFigure(const SweepData& s, const std::vector<Js
 
 }  // namespace
 
+static std::string Lowercase(std::string s) {
+  for (char& c : s)
+    if (c >= 'A' && c <= 'Z') c = static_cast<char>(c - 'A' + 'a');
+  return s;
+}
+
 bool HasValue(const Json& row, const std::string& metric) {
   return sweep::IsFinished(row["status"].get<std::string>()) && row.value(metric, Json()).is_number();
 }
@@ -379,6 +386,12 @@ std::vector<FigureScript> SweepFigures(const SweepData& s, const FigureOptions&)
     throw NothingToPlotError("nothing to plot: no finished point of " + s.path + " recorded a metric (" +
                              StatusCounts(rows) + ")");
   for (auto& f : PairedFigures(s, rows, language)) out.push_back(std::move(f));
+  // Two comparisons may share names (or stems, or differ in case only): later ones get -2, -3, ...
+  std::set<std::string> taken;
+  for (auto& f : out) {
+    const std::string stem = f.name;
+    for (int n = 2; !taken.insert(Lowercase(f.name)).second; ++n) f.name = stem + "-" + std::to_string(n);
+  }
   return out;
 }
 

@@ -16,11 +16,21 @@ constexpr std::uint16_t kAscii[95] = {
     1024, 1255, 1300, 1126, 1300, 1260, 721,  1300, 1298, 569,  569,  1186, 569,  1995, 1298, 1253,  // '`' … 'o'
     1300, 1300, 842,  1067, 803,  1298, 1212, 1675, 1212, 1212, 1075, 1303, 690,  1303, 1716};       // 'p' … '~'
 
-// A character's width in em: ASCII from the table; others wide (1 em for
-// scripts whose glyphs are square, 0.8 em else), never narrower than drawn.
+// The characters gig writes itself beyond ASCII, with their DejaVu Sans advances (1/2048 em).
+struct Advance {
+  char32_t cp;
+  std::uint16_t width;
+};
+constexpr Advance kWritten[] = {{0x00B7, 651},  {0x0394, 1401}, {0x03B5, 1107}, {0x03BB, 1212}, {0x2019, 651},
+                                {0x2026, 2048}, {0x2082, 821},  {0x2212, 1716}};
+
+// A character's width in em: ASCII and the characters gig writes from the
+// font's table; others wide (1 em for scripts whose glyphs are square, 0.8
+// em else), so that an estimate errs wide.
 double CharEm(char32_t cp) {
   if (cp >= 32 && cp <= 126) return kAscii[cp - 32] / 2048.0;
-  if (cp == 0x2026) return 1.0;  // …
+  for (const auto& a : kWritten)
+    if (a.cp == cp) return a.width / 2048.0;
   if (cp >= 0x1100) return 1.0;
   return 0.8;
 }
