@@ -33,8 +33,10 @@ std::shared_ptr<const NetworkAttack> RandomFailures::ActionOf(const std::vector<
     }
     return std::make_shared<LinkCut>(failed, description);
   }
+  // As the robot attackers' actions are recorded: {"robots": [id, ...]}.
   for (int r : failed) description.push_back(ids[static_cast<std::size_t>(r)]);
-  return std::make_shared<NetworkAttack>(std::vector<int>{}, failed, description);
+  return std::make_shared<NetworkAttack>(std::vector<int>{}, failed,
+                                         Json{{"robots", description}});
 }
 
 FailureDistribution RandomFailures::Distribution(const State& state) const {

@@ -74,7 +74,7 @@ class RandomFailures : public Follower {
   FailureDistribution Distribution(const State& state) const;
   // A pattern as the game's action: a LinkCut of the failed links, or a
   // NetworkAttack of the failed robots; described as a jammer's cut
-  // ([[id, id], ...]) or as robot ids ([id, ...]).
+  // ([[id, id], ...]) or as the robot attackers' ({"robots": [id, ...]}).
   std::shared_ptr<const NetworkAttack> ActionOf(const std::vector<int>& failed) const;
 
   const RandomFailuresOptions& options() const { return options_; }

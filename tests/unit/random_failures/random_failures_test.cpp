@@ -130,6 +130,8 @@ TEST(RandomFailures, TheQuantilesActionIsAPatternThatLeavesItsValue) {
     auto* attack = dynamic_cast<const NetworkAttack*>(r.action.get());
     ASSERT_NE(attack, nullptr);
     EXPECT_EQ(links, attack->robots().empty());
+    // Described as the jammers' cuts ([[id, id], ...]) or the robot attackers' ({"robots": [...]}).
+    EXPECT_EQ(!links, attack->ToJson().is_object() && attack->ToJson().contains("robots"));
     const double left = Lambda2AfterAttack(*model, StateNetwork(*model, state), attack->links(),
                                            attack->robots());
     EXPECT_NEAR(left, r.value, 1e-12);
