@@ -246,6 +246,21 @@ TEST_F(SweepFigures, LongAndManyCategoryLabelsStayReadable) {
   }
 }
 
+// The comparisons' names reach gnuplot as text only, and the page escaped.
+TEST_F(SweepFigures, ComparisonNamesAreNeverGnuplotCode) {
+  Json doc = Json::parse(ReadText(dir_ + "/out/sweep.json"));
+  const std::string evil_a = "x'\nset output '" + dir_ + "/PWNED'\n", evil_b = "`touch " + dir_ + "/PWNED2` <b>";
+  doc["pairing"]["comparisons"][0]["names"] = {evil_a, evil_b};
+  for (auto& st : doc["paired_statistics"]) st["comparison"]["names"] = {evil_a, evil_b};
+  WriteText(dir_ + "/evil.json", doc.dump());
+  const CommandResult plot = RunGig("plot " + dir_ + "/evil.json -o " + dir_ + "/evil-fig");
+  EXPECT_EQ(plot.status, 0) << plot.output;
+  const CommandResult report = RunGig("report " + dir_ + "/evil.json -o " + dir_ + "/evil.html");
+  EXPECT_EQ(report.status, 0) << report.output;
+  for (const char* f : {"PWNED", "PWNED2"}) EXPECT_FALSE(fs::exists(dir_ + "/" + f)) << f;
+  EXPECT_EQ(ReadText(dir_ + "/evil.html").find("<b>"), std::string::npos);
+}
+
 TEST_F(SweepFigures, TheReportShowsThePairedTableAndRendersInChromiumWithoutConsoleMessages) {
   const CommandResult r = RunGig("report " + dir_ + "/out/sweep.json -o " + dir_ + "/report.html");
   ASSERT_EQ(r.status, 0) << r.output;
