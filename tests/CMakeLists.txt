@@ -66,6 +66,7 @@ if(TARGET gig_mas)
     gig::testing_finite)
   add_dependencies(gig_conformance_tests gig_csdp gig_sdpa gig_auto gig_subspace gig_mas_connectivity gig_jamming
     gig_coalition gig_node_attack)
+  add_dependencies(gig_conformance_tests gig_random_failures)
   if(TARGET gig_python)  # a Python attacker against the kit (skipped without it)
     add_dependencies(gig_conformance_tests gig_python gig_python_module)
   endif()
