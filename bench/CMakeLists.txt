@@ -41,3 +41,9 @@ target_compile_definitions(gig_bench_sweep PRIVATE GIG_SOURCE_DIR="${PROJECT_SOU
 add_dependencies(gig_bench_sweep gig_csdp gig_concepts gig_mas_connectivity gig_jamming)
 # Prints the seeded scaled instances of bench_scale.cpp as configs for `gig run`.
 add_executable(gig_scale_config scale_config_main.cpp)
+# random-failures: enumeration and Monte Carlo on case 1 (docs/performance.md).
+add_executable(gig_bench_random_failures bench_random_failures.cpp)
+target_link_libraries(gig_bench_random_failures PRIVATE gig::framework gig_random_failures_impl
+  benchmark::benchmark benchmark::benchmark_main)
+target_compile_definitions(gig_bench_random_failures PRIVATE GIG_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(gig_bench_random_failures gig_mas_connectivity)
