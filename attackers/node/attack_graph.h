@@ -23,6 +23,10 @@ struct AttackGraph {
   std::vector<int> present;                 // robots still there, ascending
   std::vector<int> robot_candidates;        // robots the attacker may remove, ascending, present
   std::vector<int> link_candidates;         // links it may cut, ascending, weight > 0
+  // Robots the exact robot search evaluates first (e.g. the previous
+  // response's); ignored unless they are distinct candidates, as many as it
+  // removes. It can only make the search faster, never change its result.
+  std::vector<int> hint;
 };
 
 // A set of attacked items, each list ascending (model indices).

@@ -32,8 +32,16 @@ std::vector<std::shared_ptr<const Action>> RobotAttacker::Actions(const State& s
 
 AttackResponse RobotAttacker::BestResponse(const State& state) const {
   const NetworkOf net = StateNetwork(model(), AsMas(state));
-  const AttackGraph g = GraphOf(net);
+  AttackGraph g = GraphOf(net);
+  if (!greedy_) {
+    std::lock_guard<std::mutex> lock(last_mutex_);
+    g.hint = last_robots_;
+  }
   const RemovalResult r = greedy_ ? GreedyRobotRemoval(g, budget_) : ExactRobotRemoval(g, budget_, search_);
+  if (!greedy_) {
+    std::lock_guard<std::mutex> lock(last_mutex_);
+    last_robots_ = r.attack.robots;
+  }
   Json d = Json::object();
   d["method"] = greedy_ ? std::string("greedy") : std::string("exact, ") + ToString(search_);
   d["budget"] = r.budget;

@@ -8,8 +8,11 @@
 //   node-greedy  one robot at a time, each the best single removal (a
 //                heuristic: exact = false); report_gap: also the exact attack.
 // Actions: every ψ-subset of the candidates (ψ lowered to their number),
-// listed up to kMaxListedAttacks.
+// listed up to kMaxListedAttacks. node-exact's branch and bound evaluates
+// its previous best robots first (a warm start: the same result, faster).
 #pragma once
+
+#include <mutex>
 
 #include "network_attacker.h"
 #include "robot_search.h"
@@ -39,6 +42,10 @@ class RobotAttacker : public NetworkAttacker {
   bool greedy_;
   RemovalSearch search_;
   bool report_gap_;
+  // The previous best robots (model indices): the next search's first
+  // incumbent (a leader asks for responses at nearby states in turn).
+  mutable std::mutex last_mutex_;
+  mutable std::vector<int> last_robots_;
 };
 
 }  // namespace gig::mas

@@ -42,6 +42,7 @@ class RobotBranchAndBound {
     for (int i = 0; i < k_; ++i) top.push_back(single[static_cast<std::size_t>(i)].second);
     Warm(top, r);
     Warm(IterativeRayleigh(r), r);
+    if (ValidHint()) Warm(g_.hint, r);
     Expand(root_, 0, r);
     const auto& [robots, value] = keep_.Winner(kWho);
     r.attack.robots = robots;
@@ -78,6 +79,16 @@ class RobotBranchAndBound {
       }
     }
     return chosen;
+  }
+
+  bool ValidHint() const {
+    if (static_cast<int>(g_.hint.size()) != k_) return false;
+    std::vector<int> h = g_.hint;
+    std::sort(h.begin(), h.end());
+    if (std::adjacent_find(h.begin(), h.end()) != h.end()) return false;
+    return std::all_of(h.begin(), h.end(), [&](int v) {
+      return std::binary_search(g_.robot_candidates.begin(), g_.robot_candidates.end(), v);
+    });
   }
 
   void Warm(std::vector<int> robots, RemovalResult& r) {

@@ -2,9 +2,9 @@
 // random multi-layer networks of 6–30 robots: continuous weights, weights in
 // {1, 2} (ties), sparse networks that removals disconnect, a cut vertex;
 // ψ = 1, 2, 3, every robot or a random part of them a candidate. The branch
-// and bound returns enumeration's set and value; the value is the least λ₂
-// over every ψ-subset by the test's own Laplacian and eigen-solver, and the
-// returned set achieves it; greedy is never better.
+// and bound, with or without a hint, returns enumeration's set and value;
+// the value is the least λ₂ over every ψ-subset by the test's own Laplacian
+// and eigen-solver, and the returned set achieves it; greedy is never better.
 #include "robot_search.h"
 
 #include <gtest/gtest.h>
@@ -53,6 +53,17 @@ TEST(RobotSearch, BranchAndBoundAndEnumerationFindTheBruteForceOptimumOnRandomNe
       EXPECT_NEAR(bb.value, reference, 1e-9);
       EXPECT_EQ(bb.attack.robots, enumerated.attack.robots);
       EXPECT_EQ(bb.subsets_evaluated + bb.subsets_pruned, bb.subsets);
+      // A random hint (any ψ candidates) and a nonsense one change nothing.
+      AttackGraph hinted = g, bad = g;
+      std::vector<int> pool = g.robot_candidates;
+      std::shuffle(pool.begin(), pool.end(), rng);
+      hinted.hint.assign(pool.begin(), pool.begin() + budget);
+      bad.hint = {-1, 1000};
+      for (const AttackGraph* search : {&hinted, &bad}) {
+        const RemovalResult h = ExactRobotRemoval(*search, budget);
+        EXPECT_EQ(h.attack.robots, bb.attack.robots);
+        EXPECT_EQ(h.value, bb.value);
+      }
       ASSERT_EQ(static_cast<int>(bb.attack.robots.size()), budget);
       // The returned set achieves the value, recomputed independently.
       EXPECT_NEAR(testing::ReferenceRemaining(g, {}, bb.attack.robots), bb.value, 1e-9);
