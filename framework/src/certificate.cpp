@@ -107,9 +107,16 @@ Json CertifyLeader(PlayerNode& node, const State& state, Solver& solver,
                    const CertificateOptions& o) {
   Json j{{"name", node.name}};
   const Response r = node.subgame->Respond(node, state, solver);
-  const bool enumerated = node.finite_decisions != nullptr &&
-                          r.details.value("subgame", Json::object()).value("response", "") == "enumerate";
-  j["method"] = enumerated ? "enumerated decisions" : "local search";
+  const Json subgame = r.details.value("subgame", Json::object());
+  const std::string response = subgame.value("response", "");
+  // The leader's own decision (response: plugin) when it declares it exact,
+  // e.g. a finite leader's multiple LPs.
+  const bool own_exact = response == "plugin" && subgame.value("exact", false);
+  const bool enumerated = (node.finite_decisions != nullptr && response == "enumerate") || own_exact;
+  j["method"] = own_exact ? "the leader's own exact decision"
+                : enumerated ? "enumerated decisions"
+                : response == "plugin" ? "the leader's own decision"
+                : "local search";
   j["response"] = Json{{"status", ToString(r.solve.status)},
                        {"value", r.value},
                        {"plays", r.solve.iterations},
@@ -135,7 +142,10 @@ Json CertifyLeader(PlayerNode& node, const State& state, Solver& solver,
     j["true_gain"] = gain;
     j["gain_bound"] = gain;
     j["relative_gain"] = gain <= Slack(o.tolerance, scale) || scale == 0 ? 0.0 : gain / scale;
-    if (!enumerated) why.push_back("its decision was searched locally (response: local), not enumerated");
+    if (!enumerated)
+      why.push_back(response == "plugin"
+                        ? "its own decision (response: plugin) is not declared exact"
+                        : "its decision was searched locally (response: local), not enumerated");
     const std::string selection = r.details.value("subgame", Json::object()).value("selection", "dynamics");
     if (selection != "dynamics")
       why.push_back("selection: " + selection + " values each decision over equilibria from perturbed "

@@ -4,6 +4,7 @@
 #include <utility>
 
 #include "gig/error.h"
+#include "gig/subgame_decision.h"
 
 namespace gig::compose {
 
@@ -306,6 +307,15 @@ void CheckLeads(const PlayerNode& node, const PlayerSlots& ps, const std::string
     throw sub.Error(key, who + " leads a game but has no continuous decision to search "
                                "(gig::ContinuousDecisions)" +
                                std::string(node.finite_decisions ? "; use response: enumerate" : ""));
+  if (response == "plugin") {
+    const auto* own = dynamic_cast<const SubgameDecision*>(node.player.get());
+    if (!own)
+      throw sub.Error("response", who + " leads a game but computes no decision of its own "
+                                        "(gig::SubgameDecision); use response: enumerate or local");
+    if (const std::string why = own->Refuses(*node.follower_game); !why.empty())
+      throw sub.Error("follower", who + " cannot lead the game at " + node.follower_game->path +
+                                      ": " + why);
+  }
   if (!node.certifiable)
     throw sub.Error("follower", who + " leads a game but offers no value of a state to compare "
                                       "its decisions by (gig::CertifiableValue)");

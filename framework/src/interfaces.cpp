@@ -16,6 +16,7 @@
 #include "gig/provider.h"
 #include "gig/solver.h"
 #include "gig/state_perturbation.h"
+#include "gig/subgame_decision.h"
 #include "gig/team_composition.h"
 
 namespace gig {
@@ -142,5 +143,6 @@ PluginProvider::~PluginProvider() = default;
 FiniteDecisions::~FiniteDecisions() = default;
 ContinuousDecisions::~ContinuousDecisions() = default;
 StatePerturbation::~StatePerturbation() = default;
+SubgameDecision::~SubgameDecision() = default;
 
 }  // namespace gig

@@ -9,6 +9,7 @@
 #include "gig/error.h"
 #include "gig/game_node.h"
 #include "gig/leader_decisions.h"
+#include "gig/subgame_decision.h"
 
 namespace gig::concepts {
 namespace {
@@ -196,6 +197,25 @@ std::optional<Candidate> Search(const PlayerNode& leader, const State& state, Pl
   return best;
 }
 
+// response: plugin. The leader's decision, then the subgame's play after it.
+// A decision that failed is returned in `failed` (the leader stays).
+std::optional<Candidate> Own(const PlayerNode& leader, const State& state, Plays& plays,
+                             Solver& solver, Json& record, std::optional<Response>& failed) {
+  const auto* own = dynamic_cast<const SubgameDecision*>(leader.player.get());
+  if (!own)  // composition checks this; a direct caller may not
+    throw Error("stackelberg: player '" + leader.name +
+                "' computes no decision of its own (gig::SubgameDecision)");
+  Response d = own->Decide(*leader.follower_game, state, solver);
+  record["exact"] = own->Exact();
+  if (!d.details.is_null()) record["plugin"] = d.details;
+  if (!IsUsable(d.solve.status)) {
+    failed = std::move(d);
+    return std::nullopt;
+  }
+  record["claimed_value"] = d.value;
+  return plays.Play(d.move);
+}
+
 }  // namespace
 
 const char* ToString(Selection selection) {
@@ -207,24 +227,37 @@ const char* ToString(Selection selection) {
   return "dynamics";
 }
 
-Response LeadGame(const PlayerNode& leader, const State& state, const LeadOptions& options) {
+Response LeadGame(const PlayerNode& leader, const State& state, const LeadOptions& options,
+                  Solver* solver) {
   const auto start = std::chrono::steady_clock::now();
-  if (!leader.follower_game || !leader.certifiable ||
-      (options.local ? !leader.continuous_decisions : !leader.finite_decisions))
+  if (!leader.follower_game || !leader.certifiable || (options.own && !solver) ||
+      (!options.own && (options.local ? !leader.continuous_decisions : !leader.finite_decisions)))
     throw Error("stackelberg: player '" + leader.name +
                 "' cannot lead its game (composition checks this; a direct caller may not)");
   if (options.selection != Selection::kDynamics && !leader.follower_game->perturbation)
     throw Error("stackelberg: selection: " + std::string(ToString(options.selection)) +
                 " needs the game's perturbation of states (composition checks this)");
   Plays plays(leader, state, options);
-  Json record{{"response", options.local ? "local" : "enumerate"}, {"selection", ToString(options.selection)}};
-  std::optional<Candidate> best = options.local ? Search(leader, state, plays, options, record)
-                                                : Enumerate(leader, state, plays, options.tolerance, record);
+  Json record{{"response", options.own ? "plugin" : options.local ? "local" : "enumerate"},
+              {"selection", ToString(options.selection)}};
+  std::optional<Response> failed;  // response: plugin: the leader's decision failed
+  std::optional<Candidate> best = options.own     ? Own(leader, state, plays, *solver, record, failed)
+                                  : options.local ? Search(leader, state, plays, options, record)
+                                                  : Enumerate(leader, state, plays, options.tolerance, record);
   record["plays"] = plays.count();
   Response r;
   r.solve.iterations = plays.count();
   r.solve.seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  if (failed) {
+    r.solve.status = failed->solve.status;
+    r.solve.solver_code = failed->solve.solver_code;
+    r.solve.solver_message = "the leader's own decision failed: the leader stays (" +
+                             failed->solve.solver_message + ")";
+    r.solve.iterations += failed->solve.iterations;
+    r.details["subgame"] = std::move(record);
+    return r;
+  }
   if (!best || !best->ok) {
     r.solve.status = SolveStatus::kFailed;
     r.solve.solver_message = "every one of the " + std::to_string(plays.count()) +

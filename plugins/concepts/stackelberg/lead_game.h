@@ -13,6 +13,11 @@
 //     (spacing 5 % of the box's side, at least 0.1 %), safeguarded by
 //     keeping the best play found; exact for a value quadratic in the
 //     decision, a local maximiser otherwise; at most `max_rounds` rounds.
+//   response: plugin — the leader's own decision (gig::SubgameDecision,
+//     solved with the solver the concept is given), then the subgame's play
+//     after it as after an enumerated decision; the leader's value is where
+//     that play ends (details.subgame.plugin: what the leader recorded,
+//     claimed_value: the value it expected);
 //   selection: dynamics — the equilibrium that the subgame's own dynamics
 //     reaches from the state after the decision;
 //   selection: pessimistic | optimistic — the worst (best) for the leader of
@@ -36,6 +41,7 @@ enum class Selection { kDynamics, kPessimistic, kOptimistic };
 
 struct LeadOptions {
   bool local = false;  // response: local (else enumerate)
+  bool own = false;    // response: plugin (then `local` is not used)
   double tolerance = 1e-7;
   int max_rounds = 50;
   Selection selection = Selection::kDynamics;
@@ -46,6 +52,8 @@ struct LeadOptions {
 
 const char* ToString(Selection selection);
 
-Response LeadGame(const PlayerNode& leader, const State& state, const LeadOptions& options);
+// `solver`: what a leader's own decision (response: plugin) is solved with.
+Response LeadGame(const PlayerNode& leader, const State& state, const LeadOptions& options,
+                  Solver* solver = nullptr);
 
 }  // namespace gig::concepts

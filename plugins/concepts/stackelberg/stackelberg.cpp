@@ -37,9 +37,10 @@ Response Stackelberg::Respond(const PlayerNode& leader, const State& state, Solv
                        (response_ == GameResponse::kByDecisions && !leader.finite_decisions);
     LeadOptions options = lead_;
     options.local = local;
+    options.own = response_ == GameResponse::kPlugin;
     options.tolerance = tolerance_;
     options.max_rounds = max_rounds_;
-    return LeadGame(leader, state, options);
+    return LeadGame(leader, state, options, &solver);
   }
   if (anticipation_ == Anticipation::kReaction) {
     const auto reaction = AnticipateReaction(leader.follower ? &*leader.follower : nullptr, state);
@@ -154,10 +155,10 @@ Schema Stackelberg::ParamSchema() {
       .Min(1);
   // No defaults: absent, they are not echoed (runs of followers that are
   // plugins record exactly what they always did).
-  s.Enum("response", {"enumerate", "local"},
+  s.Enum("response", {"enumerate", "local", "plugin"},
          "a follower that is a game: enumerate = try every decision the leader lists; local = "
-         "search its continuous decision (absent: enumerate when the leader lists decisions, "
-         "else local)");
+         "search its continuous decision; plugin = the leader's plugin computes its decision "
+         "(gig::SubgameDecision) (absent: enumerate when the leader lists decisions, else local)");
   s.Enum("selection", {"dynamics", "pessimistic", "optimistic"},
          "a follower that is a game: which of its equilibria the leader evaluates; dynamics = "
          "the one its dynamics reaches from the state after the decision; pessimistic "
@@ -190,7 +191,8 @@ std::unique_ptr<PluginObject> Stackelberg::Create(const CreateContext& ctx) {
   if (ctx.params.Has("scale")) lead.scale = ctx.params.GetDouble("scale");
   if (ctx.params.Has("seed")) lead.seed = static_cast<std::uint64_t>(ctx.params.GetInt("seed"));
   const GameResponse response = !ctx.params.Has("response") ? GameResponse::kByDecisions
-                            : ctx.params.GetString("response") == "local" ? GameResponse::kLocal
+                            : ctx.params.GetString("response") == "local"  ? GameResponse::kLocal
+                            : ctx.params.GetString("response") == "plugin" ? GameResponse::kPlugin
                                                                            : GameResponse::kEnumerate;
   return std::make_unique<Stackelberg>(a, ctx.params.GetDouble("tolerance"),
                                        ctx.params.GetInt("max_rounds"), response, lead);

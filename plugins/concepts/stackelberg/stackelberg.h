@@ -32,8 +32,9 @@ class Stackelberg : public SubgameConcept {
  public:
   enum class Anticipation { kEnumerate, kScenarios, kReaction };
   // How a leader whose follower is a game responds (lead_game.h): by its
-  // decisions' kind (kByDecisions: enumerate when it lists them, else local).
-  enum class GameResponse { kByDecisions, kEnumerate, kLocal };
+  // decisions' kind (kByDecisions: enumerate when it lists them, else local;
+  // kPlugin: the leader's own decision, gig/subgame_decision.h).
+  enum class GameResponse { kByDecisions, kEnumerate, kLocal, kPlugin };
   Stackelberg(Anticipation anticipation, double tolerance, int max_rounds,
               GameResponse response = GameResponse::kByDecisions, LeadOptions lead = {})
       : anticipation_(anticipation),
