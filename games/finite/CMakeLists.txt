@@ -8,6 +8,8 @@ add_library(gig_finite SHARED
   src/mixed_profile.cpp src/polytope_vertices.cpp src/best_response_polytope.cpp
   src/equilibrium_enumeration.cpp src/lemke_howson.cpp src/lp_polish.cpp src/stackelberg_commitment.cpp
   src/security_game.cpp src/learning_dynamics.cpp src/memory_plan.cpp
+  # A leader over a game of followers: their pure equilibria, its commitment.
+  src/pure_equilibria.cpp src/followers_commitment.cpp
   # The game as composed from YAML (its state, moves and replies are public,
   # so that out-of-tree plugins of the family can use them).
   src/finite_game.cpp src/finite_model_reader.cpp src/best_reply.cpp)
@@ -22,7 +24,8 @@ add_library(gig::finite ALIAS gig_finite)  # the name users link, in the tree an
 # (a static library that tests may link) and libgig-finite-plugins.so.
 add_library(gig_finite_plugins_impl STATIC
   src/plugins/finite_player.cpp src/plugins/finite_follower.cpp src/plugins/fictitious_play.cpp
-  src/plugins/all_equilibria.cpp src/plugins/lemke_howson_concept.cpp src/plugins/equilibrium_step.cpp)
+  src/plugins/all_equilibria.cpp src/plugins/lemke_howson_concept.cpp src/plugins/equilibrium_step.cpp
+  src/plugins/pure_nash_concept.cpp src/plugins/finite_leader.cpp)
 target_include_directories(gig_finite_plugins_impl PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src/plugins)
 target_link_libraries(gig_finite_plugins_impl PUBLIC gig_finite gig::framework)
 set_target_properties(gig_finite_plugins_impl PROPERTIES
