@@ -4,6 +4,7 @@
 #include <utility>
 
 #include "gig/error.h"
+#include "gig/follower_check.h"
 #include "gig/subgame_decision.h"
 
 namespace gig::compose {
@@ -342,6 +343,10 @@ void CheckFits(std::vector<PlayerNode>& players, std::vector<PlayerSlots>& slots
                         " solver (gig plugins lists them by family)");
     if (ps.follower_game) return CheckLeads(node, ps, who);
     if (!node.follower || !ps.subgame) return;
+    if (const auto* check = dynamic_cast<const FollowerCheck*>(node.player.get()))
+      if (const std::optional<std::string> why = check->CannotAnticipate(node.follower->properties))
+        throw ps.follower->params.Error("plugin", who + " cannot anticipate the follower '" +
+                                                      ps.follower->spec->name + "': " + *why);
     const std::optional<Anticipation> used = node.subgame->Uses();
     if (!used) return;
     const Params& sub = ps.subgame->params;

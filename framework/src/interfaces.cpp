@@ -7,6 +7,7 @@
 #include "gig/event.h"
 #include "gig/exploration.h"
 #include "gig/follower.h"
+#include "gig/follower_check.h"
 #include "gig/game.h"
 #include "gig/generator.h"
 #include "gig/interface_version.h"
@@ -135,6 +136,7 @@ RunObserver::~RunObserver() = default;
 DynamicsConcept::~DynamicsConcept() = default;
 Event::~Event() = default;
 PlayerNotes::~PlayerNotes() = default;
+FollowerCheck::~FollowerCheck() = default;
 TeamComposition::~TeamComposition() = default;
 Exploration::~Exploration() = default;
 Generator::~Generator() = default;

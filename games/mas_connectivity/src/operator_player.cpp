@@ -4,6 +4,7 @@
 
 #include "gig/error.h"
 #include "gig/memory_estimate.h"
+#include "gig/mas/attack.h"
 #include "gig/mas/network.h"
 #include "gig/mas/operator_program.h"
 #include "gig/slot.h"
@@ -62,11 +63,13 @@ Response OperatorPlayer::BestResponse(const State& state,
   // A cut of a link protected in this state cannot happen (a designer may
   // have hardened it since the attack was anticipated, e.g. in a warm start).
   for (const auto& action : anticipated) {
-    auto* cut = dynamic_cast<const LinkCut*>(action.get());
-    if (!cut) throw Error("mas-operator can anticipate only link cuts (jamming attackers)");
-    if (std::none_of(cut->links().begin(), cut->links().end(),
+    auto* attack = dynamic_cast<const NetworkAttack*>(action.get());
+    if (!attack)
+      throw Error("mas-operator can anticipate only attacks on the network (links cut, robots "
+                  "removed: gig::mas::NetworkAttack)");
+    if (std::none_of(attack->links().begin(), attack->links().end(),
                      [&](int k) { return net.is_protected[static_cast<std::size_t>(k)]; }))
-      problem.attacks.push_back(cut->links());
+      problem.attacks.emplace_back(attack->links(), attack->robots());
   }
   const OperatorProgram& built = ProgramFor(problem);
 
@@ -109,8 +112,8 @@ bool SameStatePart(const OperatorProblem& a, const OperatorProblem& b) {
 }
 
 // `prefix` (nonempty) is where `attacks` starts.
-bool StartsWith(const std::vector<std::vector<int>>& attacks,
-                const std::vector<std::vector<int>>& prefix) {
+bool StartsWith(const std::vector<AnticipatedAttack>& attacks,
+                const std::vector<AnticipatedAttack>& prefix) {
   return !prefix.empty() && prefix.size() <= attacks.size() &&
          std::equal(prefix.begin(), prefix.end(), attacks.begin());
 }
@@ -142,6 +145,20 @@ MemoryPlan OperatorPlayer::PlannedMemory() const {
 ProgramShape OperatorPlayer::LargestProgram() const {
   return OperatorProgramShape(SizeOf(*model_), static_cast<long>(controlled_.size()), formulation_,
                               distance_rows_);
+}
+
+std::optional<std::string> OperatorPlayer::CannotAnticipate(
+    const FollowerProperties& follower) const {
+  const ActionDeclaration& d = follower.action;
+  if (IsMasAttackDeclaration(d) && d.value_rule == kRemainingNetworkRule) return std::nullopt;
+  std::string items;
+  for (const std::string& item : d.items) items += (items.empty() ? "\"" : ", \"") + item + "\"";
+  return "mas-operator anticipates attacks on the network, whose actions are links and/or "
+         "robots (items \"links\", \"robots\") valued by λ₂ of the network that remains (value "
+         "rule \"remaining-network\", gig/mas/attack.h); this follower declares items [" +
+         items + "] and value rule \"" + d.value_rule +
+         "\" (FollowerProperties::action): declare what its actions are, or anticipate it "
+         "another way";
 }
 
 std::unique_ptr<State> OperatorPlayer::AnticipatedState(const State& state,

@@ -2,6 +2,9 @@
 // maximise λ₂ robustly against the anticipated attacks, by solving the
 // paper's problem Q̄ᵧᵏ (eq. ap2) as the SDP of operator_program.h.
 //
+// It anticipates any attack on the network (NetworkAttack, state.h): links
+// cut and robots removed, each attack one LMI over the robots that remain.
+//
 // Parameters: controls (layers or robot ids), max_move (dᵧ), formulation
 // (paper: with the EDM constraint, facially reduced; linearized: without),
 // recovery (what to do when the current positions violate a minimum distance
@@ -13,6 +16,7 @@
 #include "gig/mas/memory_plan.h"
 #include "gig/mas/operator_program.h"
 #include "gig/mas/restoration.h"
+#include "gig/follower_check.h"
 #include "gig/player.h"
 #include "gig/program_memory.h"
 
@@ -24,7 +28,8 @@ class OperatorPlayer : public Player,
                        public CertifiableValue,
                        public PlayerNotes,
                        public MemoryEstimate,
-                       public ProgramShapeEstimate {
+                       public ProgramShapeEstimate,
+                       public FollowerCheck {
  public:
   OperatorPlayer(std::shared_ptr<const Model> model, std::vector<int> controlled, double max_move,
                  Formulation formulation,
@@ -48,6 +53,10 @@ class OperatorPlayer : public Player,
   // LargestProgram describes (gig/program_memory.h).
   MemoryPlan PlannedMemory() const override;
   ProgramShape LargestProgram() const override;
+  // Its program anticipates attacks on the network (gig/mas/attack.h): a
+  // follower must declare links and/or robots, valued by the network that
+  // remains; anything else would be read as a cut it is not.
+  std::optional<std::string> CannotAnticipate(const FollowerProperties& follower) const override;
 
   static Schema ParamSchema();
   static std::unique_ptr<PluginObject> Create(const CreateContext& ctx);

@@ -155,7 +155,8 @@ OperatorProgramBuilder::OperatorProgramBuilder(const OperatorProblem& pb) {
   std::vector<int> alive = pb.alive;
   if (alive.empty())
     for (int i = 0; i < n; ++i) alive.push_back(i);
-  std::vector<int> index_in_alive(n, -1);
+  std::vector<int>& index_in_alive = row_of_robot_;
+  index_in_alive.assign(n, -1);
   for (size_t a = 0; a < alive.size(); ++a) index_in_alive[alive[a]] = static_cast<int>(a);
   auto removed = [&](int k) { return !pb.removed_links.empty() && pb.removed_links[k]; };
   const int na = static_cast<int>(alive.size());
@@ -218,7 +219,8 @@ OperatorProgramBuilder::OperatorProgramBuilder(const OperatorProblem& pb) {
         if (g(t) != 0.0) term.gradient.emplace_back(t, g(t));
     }
     const double planar = (x.row(i) - x.row(j)).head<2>().norm();
-    sum_abs_weight += std::abs(term.weight) + std::abs(slope) * 2.0 * planar * (reach(i) + reach(j));
+    term.bound = std::abs(term.weight) + std::abs(slope) * 2.0 * planar * (reach(i) + reach(j));
+    sum_abs_weight += term.bound;
     link_term_of_[k] = static_cast<int>(terms_.size());
     terms_.push_back(std::move(term));
   }
@@ -300,17 +302,35 @@ void OperatorProgramBuilder::AddLinkTerm(
   }
 }
 
-void OperatorProgramBuilder::AddAttack(const std::vector<int>& cut_links) {
+void OperatorProgramBuilder::AddAttack(const AnticipatedAttack& attack) {
+  const std::vector<int>& cut_links = attack.links;
+  for (int k : cut_links)
+    if (k < 0 || k >= static_cast<int>(link_term_of_.size()))
+      throw SolverError("an anticipated attack cuts link " + std::to_string(k) + ", which is no link");
+  // Robots the attack removes that are still in the network (one already
+  // lost is gone anyway): none, and the block is the link attack's.
+  std::vector<bool> gone(static_cast<std::size_t>(block_size_), false);
+  bool removes_robots = false;
+  for (int r : attack.robots) {
+    if (r < 0 || r >= static_cast<int>(row_of_robot_.size()))
+      throw SolverError("an anticipated attack removes robot " + std::to_string(r) +
+                        ", which is no robot");
+    if (row_of_robot_[r] >= 0) gone[static_cast<std::size_t>(row_of_robot_[r])] = removes_robots = true;
+  }
+  if (removes_robots) {
+    std::vector<bool> cut(terms_.size(), false);
+    for (int k : cut_links)
+      if (link_term_of_[k] >= 0) cut[static_cast<std::size_t>(link_term_of_[k])] = true;
+    return AddRobotAttack(cut, gone);
+  }
+
   const int p = num_variables_ - 1;
   LmiBlock block;
   block.constant = full_constant_;
   // The full terms minus the cut links' (`cut` collects the negated terms).
   std::vector<std::vector<Eigen::Triplet<double>>> cut(p);
-  for (int k : cut_links) {
-    if (k < 0 || k >= static_cast<int>(link_term_of_.size()))
-      throw SolverError("an anticipated attack cuts link " + std::to_string(k) + ", which is no link");
+  for (int k : cut_links)
     if (link_term_of_[k] >= 0) AddLinkTerm(terms_[link_term_of_[k]], -1.0, block.constant, cut);
-  }
   block.coefficients.resize(num_variables_);
   SparseMatrix identity(block_size_, block_size_);
   identity.setIdentity();
@@ -326,6 +346,54 @@ void OperatorProgramBuilder::AddAttack(const std::vector<int>& cut_links) {
     block.coefficients[1 + t].prune(0.0, 0.0);  // entries the cut leaves at exactly 0
   }
   block.label = "attack";
+  out_.program.AddLmi(std::move(block));
+  ++out_.attack_blocks;
+}
+
+void OperatorProgramBuilder::AddRobotAttack(const std::vector<bool>& cut,
+                                            const std::vector<bool>& gone) {
+  const int p = num_variables_ - 1;
+  // Rows of the robots that remain, renumbered.
+  std::vector<int> row(gone.size(), -1);
+  int size = 0;
+  for (std::size_t a = 0; a < gone.size(); ++a)
+    if (!gone[a]) row[a] = size++;
+  if (size < 2) {
+    // No network is left: λ₂ = 0 by convention (network.h), i.e. α ≤ 0, a
+    // row rather than a 1×1 block.
+    out_.program.AddInequality(ConvexProgram::Terms{{0, 1.0}}, 0.0);
+    ++out_.attack_blocks;
+    return;
+  }
+  LmiBlock block;
+  block.label = "attack";
+  block.coefficients.resize(num_variables_);
+  // The links that remain: neither cut nor of a removed robot; γ from their
+  // bounds over the robots that remain (docs/model.md, "Anticipating robot
+  // attacks": the bound of §2a with n′ robots).
+  std::vector<LinkTerm> kept;
+  double sum_bound = 0.0;
+  for (std::size_t k = 0; k < terms_.size(); ++k) {
+    const LinkTerm& term = terms_[k];
+    if (cut[k] || gone[static_cast<std::size_t>(term.a)] || gone[static_cast<std::size_t>(term.b)])
+      continue;
+    LinkTerm moved = term;
+    moved.a = row[static_cast<std::size_t>(term.a)];
+    moved.b = row[static_cast<std::size_t>(term.b)];
+    sum_bound += term.bound;
+    kept.push_back(std::move(moved));
+  }
+  const double gamma = (2.0 * (2.0 * sum_bound / (size - 1)) + 1.0) / size;
+  block.constant = Eigen::MatrixXd::Constant(size, size, gamma);
+  std::vector<std::vector<Eigen::Triplet<double>>> entries(p);
+  for (const LinkTerm& term : kept) AddLinkTerm(term, 1.0, block.constant, entries);
+  SparseMatrix identity(size, size);
+  identity.setIdentity();
+  block.coefficients[0] = -identity;
+  for (int t = 0; t < p; ++t) {
+    block.coefficients[1 + t].resize(size, size);
+    block.coefficients[1 + t].setFromTriplets(entries[t].begin(), entries[t].end());
+  }
   out_.program.AddLmi(std::move(block));
   ++out_.attack_blocks;
 }

@@ -1,6 +1,8 @@
 // The reference dense assembly (dense_operator_program.h), as it was.
 #include "dense_operator_program.h"
 
+#include <algorithm>
+
 namespace gig::mas::reference {
 
 OperatorProgram BuildDenseOperatorProgram(const OperatorProblem& pb) {
@@ -75,14 +77,49 @@ OperatorProgram BuildDenseOperatorProgram(const OperatorProblem& pb) {
     full_constant += weight(k) * link_outer[k];
     for (int t = 0; t < p; ++t) full_terms[t] += weight_gradient[k](t) * link_outer[k];
   }
-  std::vector<std::vector<int>> attacks = pb.attacks;
+  std::vector<AnticipatedAttack> attacks = pb.attacks;
   if (attacks.empty()) attacks.push_back({});
   for (const auto& attack : attacks) {
+    std::vector<int> remaining;  // the robots still there after the attack
+    for (int r : alive)
+      if (std::find(attack.robots.begin(), attack.robots.end(), r) == attack.robots.end())
+        remaining.push_back(r);
+    if (static_cast<int>(remaining.size()) < na) {
+      // Robots removed: Vₑᵀ Lₑ Vₑ − α I with Vₑ a basis of 1⊥ over the robots
+      // that remain and Lₑ the Laplacian of the links among them, built anew.
+      const int ne = static_cast<int>(remaining.size());
+      if (ne < 2) {  // no network left: λ₂ = 0
+        out.program.AddInequality(ConvexProgram::Terms{{0, 1.0}}, 0.0);
+        ++out.attack_blocks;
+        continue;
+      }
+      const Eigen::MatrixXd ve_small = OrthogonalComplementOfOnes(ne);
+      Eigen::MatrixXd ve = Eigen::MatrixXd::Zero(n, ne - 1);
+      std::vector<bool> stays(n, false);
+      for (int e = 0; e < ne; ++e) {
+        ve.row(remaining[e]) = ve_small.row(e);
+        stays[remaining[e]] = true;
+      }
+      Eigen::MatrixXd constant = Eigen::MatrixXd::Zero(ne - 1, ne - 1);
+      std::vector<Eigen::MatrixXd> coefficients(nv, Eigen::MatrixXd::Zero(ne - 1, ne - 1));
+      coefficients[0] = -Eigen::MatrixXd::Identity(ne - 1, ne - 1);
+      for (int k = 0; k < nl; ++k) {
+        if (removed(k) || !stays[links[k].i] || !stays[links[k].j]) continue;
+        if (std::find(attack.links.begin(), attack.links.end(), k) != attack.links.end()) continue;
+        const Eigen::VectorXd b = ve.row(links[k].i) - ve.row(links[k].j);
+        const Eigen::MatrixXd outer = b * b.transpose();
+        constant += weight(k) * outer;
+        for (int t = 0; t < p; ++t) coefficients[1 + t] += weight_gradient[k](t) * outer;
+      }
+      out.program.AddLmi(LmiBlock::FromDense(std::move(constant), coefficients, "attack"));
+      ++out.attack_blocks;
+      continue;
+    }
     Eigen::MatrixXd constant = full_constant;
     std::vector<Eigen::MatrixXd> coefficients(nv);
     coefficients[0] = -Eigen::MatrixXd::Identity(na - 1, na - 1);
     for (int t = 0; t < p; ++t) coefficients[1 + t] = full_terms[t];
-    for (int k : attack) {
+    for (int k : attack.links) {
       constant -= weight(k) * link_outer[k];
       for (int t = 0; t < p; ++t) coefficients[1 + t] -= weight_gradient[k](t) * link_outer[k];
     }

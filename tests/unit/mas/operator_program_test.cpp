@@ -105,7 +105,7 @@ OperatorProgram BuildCase1Program(const Case1Setup& s, const Param& param, doubl
   pb.controlled = param.controlled;
   pb.max_move = max_move;
   pb.formulation = param.formulation;
-  pb.attacks = s.attacks;
+  pb.attacks.assign(s.attacks.begin(), s.attacks.end());  // link cuts
   return BuildOperatorProgram(pb);
 }
 

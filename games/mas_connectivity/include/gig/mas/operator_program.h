@@ -33,6 +33,7 @@
 #pragma once
 
 #include <Eigen/Dense>
+#include <initializer_list>
 #include <vector>
 
 #include "gig/convex_program.h"
@@ -42,13 +43,30 @@ namespace gig::mas {
 
 enum class Formulation { kPaper, kLinearized };
 
+// One attack the operator anticipates (a NetworkAttack's content): links cut
+// and robots removed. A removed robot is gone in this attack's LMI only: the
+// block is the attack LMI over the robots that remain (docs/model.md,
+// "Anticipating robot attacks"); its move still enters every other block and
+// its distances and move limit hold as ever.
+struct AnticipatedAttack {
+  std::vector<int> links;   // model link indices
+  std::vector<int> robots;  // model robot indices
+  AnticipatedAttack() = default;
+  // A link cut (jamming): implicit, so that a list of cuts is a list of attacks.
+  AnticipatedAttack(std::vector<int> cut_links) : links(std::move(cut_links)) {}  // NOLINT
+  AnticipatedAttack(std::initializer_list<int> cut_links) : links(cut_links) {}    // NOLINT
+  AnticipatedAttack(std::vector<int> cut_links, std::vector<int> removed_robots)
+      : links(std::move(cut_links)), robots(std::move(removed_robots)) {}
+  bool operator==(const AnticipatedAttack&) const = default;
+};
+
 struct OperatorProblem {
   const Model* model = nullptr;
   Eigen::MatrixXd positions;               // n×3, current
   std::vector<int> controlled;             // robots this player moves
   double max_move = 0.2;                   // dᵧ
   Formulation formulation = Formulation::kPaper;
-  std::vector<std::vector<int>> attacks;   // link sets anticipated; {} = none
+  std::vector<AnticipatedAttack> attacks;  // attacks anticipated; {} = none
   std::vector<bool> removed_links;         // per model link; empty = none removed
   std::vector<int> alive;                  // robots in the network; empty = all
 };
@@ -70,7 +88,7 @@ Eigen::MatrixXd EdmMatrix(const Eigen::MatrixXd& positions, const Eigen::MatrixX
 struct OperatorProgram {
   ConvexProgram program{1};
   Eigen::MatrixXd basis;  // 2m × p; δ (x, y per controlled robot) = basis · t
-  int attack_blocks = 0;  // LMI blocks for anticipated attacks
+  int attack_blocks = 0;  // anticipated attacks: one LMI block each (a row α ≤ 0 for one that leaves no network)
 };
 
 // Networks up to this many robots keep every minimum-distance row, implied or
@@ -101,7 +119,10 @@ class OperatorProgramBuilder {
   // problem.attacks is ignored here: no attack block yet.
   explicit OperatorProgramBuilder(const OperatorProblem& problem);
 
-  void AddAttack(const std::vector<int>& cut_links);
+  void AddAttack(const AnticipatedAttack& attack);
+  void AddAttack(const std::vector<int>& cut_links, const std::vector<int>& removed_robots) {
+    AddAttack(AnticipatedAttack(cut_links, removed_robots));
+  }
   // The program so far; one attack block at least must have been added.
   const OperatorProgram& built() const { return out_; }
 
@@ -113,7 +134,11 @@ class OperatorProgramBuilder {
     int a = 0, b = 0;    // rows in the block (index among the robots still there)
     double weight = 0.0;  // w at the current positions
     std::vector<std::pair<int, double>> gradient;  // nonzero ∂w′/∂tₖ (k: index into t)
+    double bound = 0.0;   // Wₖ ≥ |w′| over every move within the limits (γ's bound)
   };
+  // The block of an attack that removes robots (`gone`: per row of the full
+  // block): the attack LMI over the robots that remain, with its own γ.
+  void AddRobotAttack(const std::vector<bool>& cut, const std::vector<bool>& gone);
   // Adds sign · (the link's rank-one Laplacian term) to the matrices.
   static void AddLinkTerm(const LinkTerm& term, double sign, Eigen::MatrixXd& constant,
                           std::vector<std::vector<Eigen::Triplet<double>>>& coefficient_entries);
@@ -123,6 +148,7 @@ class OperatorProgramBuilder {
   int num_variables_ = 0;
   double gamma_ = 0.0;
   std::vector<int> link_term_of_;  // per model link: index into terms_, -1 if it is not in the network
+  std::vector<int> row_of_robot_;  // per model robot: its row in the full block, -1 if lost
   std::vector<LinkTerm> terms_;
   Eigen::MatrixXd full_constant_;                     // L(w) + γ 11ᵀ over all links
   std::vector<SparseMatrix> full_coefficients_;  // Σ over all links of ∂w′/∂tₖ (eₐ − e_b)(eₐ − e_b)ᵀ
