@@ -319,8 +319,8 @@ TEST(Registry, BuiltInPluginsAreExactlyTheExpectedSet) {
                                           "market-follower", "market-regulator", "jamming-greedy",
                                           "jamming-greedy-iterative", "attack-coalition", "jamming", "gps-spoofing",
                                           "robot-failure",
-                                          "finite", "finite-player", "finite-follower",
-                                          "fictitious-play", "all-equilibria", "lemke-howson",
+                                          "finite", "finite-player", "finite-follower", "finite-leader",
+                                          "fictitious-play", "all-equilibria", "lemke-howson", "pure-nash",
                                           "mas", "markets"}));
   EXPECT_TRUE(BuiltRegistry().problems().empty());
 }
