@@ -136,7 +136,10 @@ TEST_F(SweepFigures, EveryFigureIsSvgPngAndPdfWithReadableLabels) {
                                             "value-per-group", "value-slope-middle-vs-loose",
                                             "value-slope-tight-vs-loose", "value-vs-axis"}));
   for (const auto& name : svgs) {
-    EXPECT_EQ(ReadText(dir_ + "/fig/" + name + ".pdf").rfind("%PDF-", 0), 0u) << name;
+    // A PDF on a paper column: 3.5 in × 2.625 in (252 × 189 pt).
+    const std::string pdf = ReadText(dir_ + "/fig/" + name + ".pdf");
+    EXPECT_EQ(pdf.rfind("%PDF-", 0), 0u) << name;
+    EXPECT_NE(pdf.find("/MediaBox [ 0 0 252 189 ]"), std::string::npos) << name;
     EXPECT_TRUE(fs::exists(dir_ + "/fig/" + name + ".png")) << name;
     ExpectReadableLayout(Layout(name + ".svg"), name);
   }
@@ -244,6 +247,25 @@ TEST_F(SweepFigures, LongAndManyCategoryLabelsStayReadable) {
       }
     }
   }
+}
+
+// Values that differ in the seventh digit get tick numbers that differ too.
+TEST_F(SweepFigures, NearlyEqualValuesHaveDistinctTickNumbers) {
+  Json doc = Json::parse(ReadText(dir_ + "/out/sweep.json"));
+  doc.erase("pairing");
+  doc.erase("paired_statistics");
+  doc["metrics"] = {"value"};
+  for (std::size_t i = 0; i < doc["points"].size(); ++i) doc["points"][i]["value"] = 1.0 + 1e-7 * static_cast<double>(i % 4);
+  WriteText(dir_ + "/near.json", doc.dump());
+  const CommandResult r = RunGig("plot " + dir_ + "/near.json -o " + dir_ + "/near");
+  ASSERT_EQ(r.status, 0) << r.output;
+  const SvgLayout l = ReadSvgLayout(ReadText(dir_ + "/near/value-per-group.svg"), FontMetrics(kFontPath));
+  ExpectReadableLayout(l, "nearly equal values");
+  std::vector<std::string> y_ticks;  // right of the y label, left of the plot
+  for (const auto& t : l.texts)
+    if (t.rotate == 0 && t.box.x1 < l.border.x0) y_ticks.push_back(t.text);
+  ASSERT_GE(y_ticks.size(), 3u);
+  EXPECT_EQ(std::set<std::string>(y_ticks.begin(), y_ticks.end()).size(), y_ticks.size());
 }
 
 // The comparisons' names reach gnuplot as text only, and the page escaped.

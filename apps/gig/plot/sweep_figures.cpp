@@ -237,11 +237,11 @@ std::optional<FigureScript> AxisFigure(const SweepData& s, const std::vector<Jso
     Widen(lo, hi, *st.mean);
     if (st.low) Widen(lo, hi, *st.low), Widen(lo, hi, *st.high);
     if (numeric) {
-      means.push_back(Num(x) + " " + Num(*st.mean));
-      if (st.low) band.push_back(Num(x) + " " + Num(*st.low) + " " + Num(*st.high));
+      means.push_back(Coordinate(x) + " " + Coordinate(*st.mean));
+      if (st.low) band.push_back(Coordinate(x) + " " + Coordinate(*st.low) + " " + Coordinate(*st.high));
     } else {
-      means.push_back(Num(x) + " " + Num(*st.mean) + " " + Num(st.low ? *st.low : *st.mean) + " " +
-                      Num(st.high ? *st.high : *st.mean));
+      means.push_back(Coordinate(x) + " " + Coordinate(*st.mean) + " " + Coordinate(st.low ? *st.low : *st.mean) + " " +
+                      Coordinate(st.high ? *st.high : *st.mean));
     }
   }
   if (!any_mean) return std::nullopt;  // no finished point has this metric
@@ -251,7 +251,7 @@ std::optional<FigureScript> AxisFigure(const SweepData& s, const std::vector<Jso
       const double x = position[(axis.empty() ? Json("all") : r["axes"][axis]).dump()];
       const double v = r[metric].get<double>();
       Widen(lo, hi, v);
-      dots.push_back(Num(numeric ? x : x + Jitter(seen[x]++)) + " " + Num(v));
+      dots.push_back(Coordinate(numeric ? x : x + Jitter(seen[x]++)) + " " + Coordinate(v));
     }
   frame.ymin = lo, frame.ymax = hi;
   const std::string lead = DropCommonLead(frame.categories);
@@ -300,7 +300,7 @@ std::optional<FigureScript> GroupFigure(const SweepData& s, const std::vector<Js
     position[st.group.dump()] = x;
     frame.categories.push_back(PlainText(GroupValuesText(s, st.group)));
     counts.push_back(st.n);
-    if (st.median) medians.push_back(std::to_string(x) + " " + Num(*st.median) + " 0.3");
+    if (st.median) medians.push_back(std::to_string(x) + " " + Coordinate(*st.median) + " 0.3");
   }
   std::map<int, int> seen;
   for (const auto& r : rows) {
@@ -310,7 +310,7 @@ std::optional<FigureScript> GroupFigure(const SweepData& s, const std::vector<Js
     const int at = position[g.dump()];
     const double v = r[metric].get<double>();
     Widen(lo, hi, v);
-    dots.push_back(Num(at + Jitter(seen[at]++)) + " " + Num(v));
+    dots.push_back(Coordinate(at + Jitter(seen[at]++)) + " " + Coordinate(v));
   }
   if (dots.empty()) return std::nullopt;
   frame.ymin = lo, frame.ymax = hi;

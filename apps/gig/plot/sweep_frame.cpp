@@ -40,6 +40,15 @@ std::vector<double> Multiples(double lo, double hi, double step) {
   return out;
 }
 
+// A tick's number with the digits its step needs (%.6g alone would write
+// 1.0000001 and 1.0000002 both as "1").
+std::string TickNumber(double v, double step, double magnitude) {
+  const int digits = std::clamp(static_cast<int>(std::ceil(std::log10(std::max(magnitude, step) / step))) + 1, 6, 15);
+  char buf[40];
+  std::snprintf(buf, sizeof buf, "%.*g", digits, v);
+  return buf;
+}
+
 double Widest(const std::vector<TickText>& ticks, double font) {
   double w = 0;
   for (const auto& t : ticks)
@@ -75,7 +84,8 @@ void LayOutY(const FrameSpec& s, FrameLayout& l) {
   const double step = NiceStep(hi - lo, 5);
   l.ylow = std::floor(lo / step + 1e-9) * step;
   l.yhigh = std::ceil(hi / step - 1e-9) * step;
-  for (double v : Multiples(l.ylow, l.yhigh, step)) l.y_ticks.push_back({v, {Num(v)}});
+  const double magnitude = std::max(std::fabs(l.ylow), std::fabs(l.yhigh));
+  for (double v : Multiples(l.ylow, l.yhigh, step)) l.y_ticks.push_back({v, {TickNumber(v, step, magnitude)}});
 }
 
 // Category texts in slots of `slot` from `left`; with stride k, every k-th
@@ -149,15 +159,18 @@ void LayOutNumericX(const FrameSpec& s, FrameLayout& l, double left) {
   }
   for (int max_ticks = 8; max_ticks >= 1; --max_ticks) {
     std::vector<double> ticks;
+    double step = 0;
     if (l.x_log) {
       const int first = static_cast<int>(std::ceil(std::log10(l.xlow))), last = static_cast<int>(std::floor(std::log10(l.xhigh)));
       const int stride = std::max(1, (last - first + max_ticks) / max_ticks);
       for (int k = first; k <= last; k += stride) ticks.push_back(std::pow(10.0, k));
     } else {
-      ticks = Multiples(l.xlow, l.xhigh, NiceStep(l.xhigh - l.xlow, max_ticks));
+      step = NiceStep(l.xhigh - l.xlow, max_ticks);
+      ticks = Multiples(l.xlow, l.xhigh, step);
     }
     std::vector<TickText> texts;
-    for (double v : ticks) texts.push_back({v, {Num(v)}});
+    const double magnitude = std::max(std::fabs(l.xlow), std::fabs(l.xhigh));
+    for (double v : ticks) texts.push_back({v, {step > 0 ? TickNumber(v, step, magnitude) : Num(v)}});
     const double right_room = texts.empty() ? 14 : TextWidth(texts.back().lines[0], kFont) / 2 + kPad;
     l.right = kW - std::max(14.0, right_room);
     const double width = l.right - left;
@@ -231,6 +244,13 @@ static FrameLayout LayOutFrameWithKeyRows(const FrameSpec& s, int key_rows) {
   return l;
 }
 
+std::string Coordinate(double v) {
+  if (!std::isfinite(v)) return "NaN";
+  char buf[40];
+  std::snprintf(buf, sizeof buf, "%.17g", v);
+  return buf;
+}
+
 double CanvasX(const FrameLayout& l, double x) { return AxisX(l, x, l.left, l.right - l.left); }
 
 std::string FrameCommands(const FrameLayout& l, const FrameSpec& s) {
@@ -239,11 +259,11 @@ std::string FrameCommands(const FrameLayout& l, const FrameSpec& s) {
   auto sy = [](double y) { return Screen(1 - y / kH); };
   std::string out = "set lmargin at screen " + sx(l.left) + "\nset rmargin at screen " + sx(l.right) +
                     "\nset tmargin at screen " + sy(l.top) + "\nset bmargin at screen " + sy(l.bottom) + "\n";
-  out += "set xrange [" + Num(l.xlow) + ":" + Num(l.xhigh) + "]\nset yrange [" + Num(l.ylow) + ":" + Num(l.yhigh) + "]\n";
+  out += "set xrange [" + Coordinate(l.xlow) + ":" + Coordinate(l.xhigh) + "]\nset yrange [" + Coordinate(l.ylow) + ":" + Coordinate(l.yhigh) + "]\n";
   if (l.x_log) out += "set logscale x\n";
   auto marks = [](const std::vector<double>& at) {
     std::string list;
-    for (double v : at) list += (list.empty() ? "" : ", ") + std::string("'' ") + Num(v);
+    for (double v : at) list += (list.empty() ? "" : ", ") + std::string("'' ") + Coordinate(v);
     return "(" + list + ")";
   };
   std::vector<double> y_at;
@@ -254,16 +274,16 @@ std::string FrameCommands(const FrameLayout& l, const FrameSpec& s) {
   for (const auto& t : l.x_ticks) {
     for (std::size_t i = 0; i < t.lines.size(); ++i) {
       if (l.x_upright)  // reading upwards, ending just under the tick
-        out += "set label " + GpString(t.lines[i]) + " at first " + Num(t.at) + ", screen " + sy(first_line) +
+        out += "set label " + GpString(t.lines[i]) + " at first " + Coordinate(t.at) + ", screen " + sy(first_line) +
                " right rotate by 90 front\n";
       else
-        out += "set label " + GpString(t.lines[i]) + " at first " + Num(t.at) + ", screen " +
+        out += "set label " + GpString(t.lines[i]) + " at first " + Coordinate(t.at) + ", screen " +
                sy(first_line + kAscent - kCentreShift + i * LineStep(kFont)) + " center front\n";
     }
   }
   const double tick_text_right = l.left - kTick - kGap;
   for (const auto& t : l.y_ticks)
-    out += "set label " + GpString(t.lines[0]) + " at screen " + sx(tick_text_right) + ", first " + Num(t.at) +
+    out += "set label " + GpString(t.lines[0]) + " at screen " + sx(tick_text_right) + ", first " + Coordinate(t.at) +
            " right front\n";
   // The y label's lines, upright, left to right from the canvas's edge.
   for (std::size_t i = 0; i < l.ylabel.size(); ++i)

@@ -49,6 +49,11 @@ FrameLayout LayOutFrame(const FrameSpec& spec);
 // screen positions, ranges, tick marks, every text through GpString.
 std::string FrameCommands(const FrameLayout& layout, const FrameSpec& spec);
 
+// A coordinate with every digit (%.17g; "NaN" when not finite): ranges,
+// positions and data that Num's 6 digits would collapse (1.0000001 and
+// 1.0000002 are one number to Num).
+std::string Coordinate(double v);
+
 // Where a category's x position is on the canvas (for the layout's tests).
 double CanvasX(const FrameLayout& layout, double x);
 

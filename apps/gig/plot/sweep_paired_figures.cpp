@@ -83,8 +83,8 @@ FigureScript SlopeFigure(const SweepData& s, const Json& pairing, const std::str
   for (const auto& p : stratum.pairs) {
     auto& to = p.a == p.b ? ties : ((p.a > p.b) == higher ? a_better : b_better);
     if (!to.empty()) to.emplace_back();  // a blank line: the next pair is a line of its own
-    to.push_back("0 " + Num(p.b));
-    to.push_back("1 " + Num(p.a));
+    to.push_back("0 " + Coordinate(p.b));
+    to.push_back("1 " + Coordinate(p.a));
     lo = std::min({lo, p.a, p.b}), hi = std::max({hi, p.a, p.b});
   }
   frame.ymin = lo, frame.ymax = hi;
@@ -148,7 +148,7 @@ std::vector<FigureScript> PairedFigures(const SweepData& s, const std::vector<Js
         counts.push_back(strata[g].pairs.size());
         int k = 0;
         for (const auto& p : strata[g].pairs) {
-          dots.push_back(Num(x - 0.12 + 0.5 * Jitter(k++)) + " " + Num(p.a - p.b));
+          dots.push_back(Coordinate(x - 0.12 + 0.5 * Jitter(k++)) + " " + Coordinate(p.a - p.b));
           lo = std::min(lo, p.a - p.b), hi = std::max(hi, p.a - p.b);
         }
         for (const auto& st : paired) {
@@ -158,11 +158,11 @@ std::vector<FigureScript> PairedFigures(const SweepData& s, const std::vector<Js
           const auto mean = Number(st, "mean"), low = Number(st, "ci95_low"), high = Number(st, "ci95_high");
           const auto median = Number(st, "median"), mlow = Number(st, "median_ci95_low"), mhigh = Number(st, "median_ci95_high");
           if (mean && low && high) {
-            means.push_back(Num(x + 0.12) + " " + Num(*mean) + " " + Num(*low) + " " + Num(*high));
+            means.push_back(Coordinate(x + 0.12) + " " + Coordinate(*mean) + " " + Coordinate(*low) + " " + Coordinate(*high));
             lo = std::min(lo, *low), hi = std::max(hi, *high);
           }
           if (median && mlow && mhigh) {
-            medians.push_back(Num(x + 0.24) + " " + Num(*median) + " " + Num(*mlow) + " " + Num(*mhigh));
+            medians.push_back(Coordinate(x + 0.24) + " " + Coordinate(*median) + " " + Coordinate(*mlow) + " " + Coordinate(*mhigh));
             lo = std::min(lo, *mlow), hi = std::max(hi, *mhigh);
           }
           if (const auto p = Number(st.value("wilcoxon", Json::object()), "p")) {
