@@ -8,6 +8,7 @@
 #include <functional>
 #include <optional>
 
+#include "gig/action_rules.h"
 #include "gig/game_node.h"
 #include "gig/stopping.h"
 
@@ -17,10 +18,14 @@ namespace {
 
 double Slack(double tolerance, double value) { return tolerance * std::max(1.0, std::abs(value)); }
 
-// The follower's reply to `state`, checked: for a zero-sum follower whose
-// action set is small, every action is evaluated (enumeration certifies the
-// reply, and replaces it if the follower's own search missed a better
-// action); otherwise the follower's declaration (exact or heuristic) stands.
+// The follower's reply to `state`, checked: its value against the value
+// rule it declared, when the game computes that rule (a reply whose value the
+// rule contradicts is never certified, and counts at the rule's value; a
+// follower's own rule is never recomputed); then, for a zero-sum follower
+// whose action set is small, every action is evaluated (enumeration
+// certifies the reply, and replaces it if the follower's own search missed a
+// better action); otherwise the follower's declaration (exact or heuristic)
+// stands.
 struct CheckedReply {
   FollowerResponse reply;
   Json record = Json::object();
@@ -28,11 +33,28 @@ struct CheckedReply {
   std::string why;    // when not
 };
 
-CheckedReply Reply(const FollowerNode& follower, const State& state, const CertificateOptions& o) {
+std::string Number(double v);
+
+CheckedReply Reply(const Game& game, const FollowerNode& follower, const State& state,
+                   const CertificateOptions& o) {
   CheckedReply c;
   c.reply = follower.follower->BestResponse(state);
   c.record["value"] = c.reply.value;
-  c.record["action"] = c.reply.action ? c.reply.action->ToJson() : Json(nullptr);
+  c.record["action"] = c.reply.action ? RecordedAction(game, c.reply.action.get()) : Json(nullptr);
+  const ActionDeclaration& declared = follower.properties.action;
+  if (const auto ruled = DeclaredRuleValue(game, declared, state, c.reply.action.get());
+      ruled && !(std::abs(c.reply.value - *ruled) <= Slack(o.tolerance, *ruled))) {
+    c.record["value"] = *ruled;
+    c.record["value_reported"] = c.reply.value;
+    c.record["value_rule"] = declared.value_rule;
+    c.record["exact"] = follower.properties.exact;
+    c.record["enumerated"] = false;
+    c.exact = false;
+    c.why = "the follower reports " + Number(c.reply.value) + " for its reply, but the rule it declares (" +
+            declared.value_rule + ") gives " + Number(*ruled) + " for that action";
+    c.reply.value = *ruled;
+    return c;
+  }
   c.record["exact"] = follower.properties.exact;
   c.record["enumerated"] = false;
   if (!c.reply.details.is_null()) c.record["details"] = c.reply.details;
@@ -75,13 +97,14 @@ struct Valued {
   std::string why;
 };
 
-Valued ValueOf(const PlayerNode& node, const State& state, const CertificateOptions& o) {
+Valued ValueOf(const Game& game, const PlayerNode& node, const State& state,
+               const CertificateOptions& o) {
   Valued v;
   if (!node.follower) {
     v.value = node.certifiable->ValueAt(state, nullptr);
     return v;
   }
-  CheckedReply c = Reply(*node.follower, state, o);
+  CheckedReply c = Reply(game, *node.follower, state, o);
   v.value = node.certifiable->ValueAt(state, &c.reply);
   v.follower = c.record;
   v.exact = c.exact;
@@ -160,7 +183,7 @@ Json CertifyLeader(PlayerNode& node, const State& state, Solver& solver,
   return j;
 }
 
-Json CertifyPlayer(PlayerNode& node, const State& state, Solver& solver,
+Json CertifyPlayer(const Game& game, PlayerNode& node, const State& state, Solver& solver,
                    const CertificateOptions& o) {
   Json j = Json::object();
   j["name"] = node.name;
@@ -192,8 +215,9 @@ Json CertifyPlayer(PlayerNode& node, const State& state, Solver& solver,
   // Staying, under the player's own formulation and in truth.
   Response stay;
   stay.move = ScaledOrStay(r->move, 0.0);
-  const Valued own_now = ValueOf(node, *AnticipatedStateOf(node.anticipation_model, state, stay), o);
-  const Valued true_now = ValueOf(node, state, o);
+  const Valued own_now =
+      ValueOf(game, node, *AnticipatedStateOf(node.anticipation_model, state, stay), o);
+  const Valued true_now = ValueOf(game, node, state, o);
   j["value_now"] = own_now.value;
   j["true_value_now"] = true_now.value;
   if (!own_now.exact) why.push_back("now: " + own_now.why);
@@ -207,8 +231,8 @@ Json CertifyPlayer(PlayerNode& node, const State& state, Solver& solver,
     const std::unique_ptr<State> anticipated = AnticipatedStateOf(node.anticipation_model, state, *r);
     std::unique_ptr<State> after = state.Clone();
     if (r->move) r->move->ApplyTo(*after);
-    const Valued own_best = ValueOf(node, *anticipated, o);
-    const Valued true_best = ValueOf(node, *after, o);
+    const Valued own_best = ValueOf(game, node, *anticipated, o);
+    const Valued true_best = ValueOf(game, node, *after, o);
     j["value_best"] = own_best.value;
     j["true_value_best"] = true_best.value;
     j["epsilon"] = own_best.value - own_now.value;
@@ -231,6 +255,17 @@ Json CertifyPlayer(PlayerNode& node, const State& state, Solver& solver,
     if (open > Slack(o.tolerance, r->value))
       why.push_back("the working set is not closed: the program's value exceeds the deviation's "
                     "robust value by " + std::to_string(open));
+    // Its working set is of the follower's actions, so the program's optimum
+    // can only exceed the follower's reply: far below it (beyond the
+    // verdict's threshold), the program values the follower's actions
+    // otherwise than the follower does (e.g. a lost robot as an isolated
+    // vertex), and it bounds nothing.
+    if (node.follower && -open > std::max(Slack(o.tolerance, own_best.value),
+                                          o.epsilon * std::abs(own_best.value)))
+      why.push_back("the best response's program values the follower's reply at " + Number(r->value) +
+                    ", the follower at " + Number(own_best.value) +
+                    ": the program does not anticipate the follower's actions as the follower values "
+                    "them (its declared value rule)");
     if (node.follower) {
       j["follower"] = own_best.follower;
       j["follower"]["now"] = own_now.follower;
@@ -300,7 +335,7 @@ Json Certify(Composition& composition, const State& state, const CertificateOpti
   for (const Entry& entry : entries) {
     PlayerNode& node = *entry.node;
     ThrowIfStopRequested();
-    Json p = CertifyPlayer(node, state, *entry.solver, options);
+    Json p = CertifyPlayer(*composition.game, node, state, *entry.solver, options);
     if (!entry.path.empty()) p["node"] = entry.path;
     approximate = approximate || node.anticipation_model != nullptr;
     if (p.contains("epsilon")) {

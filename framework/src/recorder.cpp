@@ -6,6 +6,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "gig/action_rules.h"
 #include "gig/error.h"
 #include "gig/resilience.h"
 #include "gig/result_pair.h"
@@ -70,15 +71,15 @@ void RunRecorder::OnStep(int step, const State& state, const std::vector<MoveRec
   if (composition_.assessor) {
     const FollowerResponse reply = composition_.assessor->BestResponse(state);
     s["follower_value"] = reply.value;
-    s["follower_action"] = reply.action ? reply.action->ToJson() : Json::array();
+    // Typed by the game (an attack that removes robots names them apart).
+    s["follower_action"] = RecordedAction(game, reply.action.get());
     if (!reply.details.is_null()) s["follower_details"] = reply.details;
   }
   if (!composition_.compared.empty()) {
     Json compared = Json::object();
     for (const auto& c : composition_.compared) {
       const FollowerResponse r = c.follower->BestResponse(state);
-      compared[c.name] = Json{{"value", r.value},
-                              {"action", r.action ? r.action->ToJson() : Json::array()}};
+      compared[c.name] = Json{{"value", r.value}, {"action", RecordedAction(game, r.action.get())}};
     }
     s["compared"] = compared;
   }

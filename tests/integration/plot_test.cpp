@@ -353,7 +353,7 @@ std::string WriteBadRun(const std::string& name, const std::string& dir) {
     text = good.substr(0, good.size() / 2);
   } else if (name == "other_version") {
     Json j = Json::parse(good);
-    j["format_version"] = 7;
+    j["format_version"] = 8;
     j["gig_version"] = "9.0.0";
     text = j.dump();
   } else if (name == "version_2") {
@@ -488,10 +488,10 @@ INSTANTIATE_TEST_SUITE_P(
     Runs, PlotBadInput,
     ::testing::Values(BadRun{"truncated", "truncated: the JSON ends early"},
                       BadRun{"other_version", "a result of another gig version: written by gig 9.0.0 with "
-                                              "format_version 7; this gig reads format_version 3 to 6 (re-run the "
+                                              "format_version 8; this gig reads format_version 3 to 7 (re-run the "
                                               "config with this gig; see docs/config.md, \"run.json versions\")"},
                       BadRun{"version_2", "a result of another gig version: written by gig 0.1.0 with "
-                                          "format_version 2; this gig reads format_version 3 to 6; version 3 renamed "
+                                          "format_version 2; this gig reads format_version 3 to 7; version 3 renamed "
                                           "version 2's keys (lambda2_attacked, worst_attack, alpha, ...: the "
                                           "mapping is in docs/config.md, \"run.json versions\")"},
                       BadRun{"value_name_missing", "value_name: missing"},

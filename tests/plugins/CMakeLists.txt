@@ -60,7 +60,7 @@ gig_add_test_plugin(test-finite-generator finite_generator.cpp KIND generator)  
 if(TARGET gig_mas)
   gig_add_test_plugin(test-misbehaving misbehaving.cpp KIND follower player concept
     LIBS gig_mas)                                        # break the conformance rules
-  gig_add_test_plugin(test-robot-attackers robot_attackers.cpp KIND follower
+  gig_add_test_plugin(test-robot-attackers robot_attackers.cpp KIND follower player
     LIBS gig_mas)                                        # remove robots, rightly and wrongly
 endif()
 if(TARGET gig_finite)

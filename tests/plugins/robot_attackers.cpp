@@ -20,7 +20,11 @@
 //   test-unprotecting-robot-attacker
 //                              test-robot-exact that ignores protected_robots;
 //   test-poor-robot-attacker   valued rightly, but removes the robots whose
-//                              loss leaves the most λ₂ (worse than greedy).
+//                              loss leaves the most λ₂ (worse than greedy);
+// and a player (for `gig verify`):
+//   test-isolating-operator    stays, and its program values every attack it
+//                              anticipates at 0, as if a removed robot were
+//                              an isolated vertex, whatever its follower says.
 #include <algorithm>
 #include <limits>
 #include <memory>
@@ -31,6 +35,7 @@
 #include "gig/mas/mas_game.h"
 #include "gig/mas/network.h"
 #include "gig/mas/state.h"
+#include "gig/player.h"
 #include "gig/plugin.h"
 
 namespace {
@@ -161,6 +166,28 @@ class RobotAttacker : public Attacker, public ActionEvaluation {
   Fault fault_;
 };
 
+class Stay : public Move {
+ public:
+  void ApplyTo(State&) const override {}
+  double Size() const override { return 0.0; }
+  Json ToJson() const override { return Json::object(); }
+};
+
+class IsolatingOperator : public Player, public CertifiableValue {
+ public:
+  Response BestResponse(const State&, const std::vector<std::shared_ptr<const Action>>&,
+                        Solver&) override {
+    Response r;
+    r.move = std::make_shared<Stay>();
+    r.value = 0.0;  // its program's α: every anticipated removal as an isolated vertex
+    r.solve.status = SolveStatus::kOptimal;
+    return r;
+  }
+  double ValueAt(const State&, const FollowerResponse* reply) const override {
+    return reply ? reply->value : 0.0;
+  }
+};
+
 PluginSpec Spec(const char* name, Fault fault) {
   PluginSpec spec;
   spec.name = name;
@@ -191,6 +218,15 @@ Manifest BuildManifest() {
   m.plugins.push_back(Spec("test-undeclared-robot-attacker", Fault::kUndeclared));
   m.plugins.push_back(Spec("test-unprotecting-robot-attacker", Fault::kUnprotecting));
   m.plugins.push_back(Spec("test-poor-robot-attacker", Fault::kPoor));
+  PluginSpec player;
+  player.name = "test-isolating-operator";
+  player.kind = kind::kPlayer;
+  player.version = "1.0.0";
+  player.summary = "stays; its program values every anticipated attack at 0";
+  player.factory = [](const CreateContext&) -> std::unique_ptr<PluginObject> {
+    return std::make_unique<IsolatingOperator>();
+  };
+  m.plugins.push_back(std::move(player));
   return m;
 }
 

@@ -282,8 +282,15 @@ class Parser {
   // The MAS game's part of a step: the follower's cut, positions, weights,
   // what the events did.
   void RobotsOfStep(const Json& s, const std::string& path, StepData& step) const {
-    if (const Json* w = r_.Optional(s, path, "follower_action", kArray))
+    // A list of links, or (an attack that removes robots) {links, robots}.
+    if (s.contains("follower_action") && s["follower_action"].is_object()) {
+      const Json& a = s["follower_action"];
+      const std::string at = path + ".follower_action";
+      if (const Json* w = r_.Optional(a, at, "links", kArray)) step.follower_cut = Pairs(*w, at + ".links");
+      if (const Json* v = r_.Optional(a, at, "robots", kArray)) step.follower_robots = Robots(*v, at + ".robots");
+    } else if (const Json* w = r_.Optional(s, path, "follower_action", kArray)) {
       step.follower_cut = Pairs(*w, path + ".follower_action");
+    }
     const Json& pos = r_.Get(s, path, "positions", kArray);
     if (pos.size() != run_.robots.size())
       r_.Fail(path + ".positions", "expected " + std::to_string(run_.robots.size()) + " positions (one per robot), got " +

@@ -96,6 +96,7 @@ struct StepData {
   std::vector<std::string> active_events;
   // The MAS game only (RunData::has_robots).
   std::vector<LinkEnds> follower_cut;     // the follower's action: the links it cuts
+  std::vector<int> follower_robots;       // and the robots it removes (run.json version 7)
   std::vector<Point3> positions;          // one per robot
   std::vector<double> weights;            // one per link (may be empty)
   std::vector<int> spoofed, failed;       // robot indices

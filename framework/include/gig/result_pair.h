@@ -12,13 +12,16 @@
 namespace gig {
 
 // The version of run.json's layout (see docs/config.md, "run.json versions").
+// Version 7: a follower's action may remove robots: follower_action (and a
+// compared follower's action) is then {links, robots} instead of a list of
+// links (a link cut is recorded as before).
 // Version 6: games inside games (a leader's or a game player's
 // `details.subgame`, certificate entries per nested player with `node`).
 // Version 5: the certificate's verdict (its threshold and each player's
 // relative gain) and, for finite games with large tables, their digest in
 // `model`; version 4 added the top-level `certificate`; versions 3 and 4 are
 // read as well.
-inline constexpr int kRunFormatVersion = 6;
+inline constexpr int kRunFormatVersion = 7;
 inline constexpr int kOldestRunFormatVersion = 3;
 inline bool IsReadableRunFormat(const Json& version) {
   return version.is_number_integer() && version.get<long long>() >= kOldestRunFormatVersion &&

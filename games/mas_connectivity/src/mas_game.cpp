@@ -7,6 +7,7 @@
 
 #include "close_pairs.h"
 #include "gig/error.h"
+#include "gig/mas/attack.h"
 #include "gig/memory_estimate.h"
 #include "gig/mas/memory_plan.h"
 #include "gig/mas/network.h"
@@ -92,6 +93,24 @@ std::vector<std::pair<std::string, double>> MasGame::Columns(const State& state)
 Json MasGame::LinkName(int link) const {
   const Link& l = model_->links()[link];
   return Json::array({model_->robot_ids()[l.i], model_->robot_ids()[l.j]});
+}
+
+Json MasGame::RecordAction(const Action& action) const {
+  const auto* attack = dynamic_cast<const NetworkAttack*>(&action);
+  // A link cut keeps the record it always had (its own description).
+  if (!attack || attack->robots().empty()) return action.ToJson();
+  Json links = Json::array(), robots = Json::array();
+  for (int k : attack->links()) links.push_back(LinkName(k));
+  for (int r : attack->robots()) robots.push_back(model_->robot_ids()[static_cast<std::size_t>(r)]);
+  return Json{{"links", links}, {"robots", robots}};
+}
+
+std::optional<double> MasGame::ValueUnderRule(const std::string& rule, const State& state,
+                                              const Action& action) const {
+  const auto* attack = dynamic_cast<const NetworkAttack*>(&action);
+  if (rule != kRemainingNetworkRule || !attack) return std::nullopt;
+  return Lambda2AfterAttack(*model_, StateNetwork(*model_, AsMas(state)), attack->links(),
+                            attack->robots());
 }
 
 Json MasGame::DescribeModel() const {

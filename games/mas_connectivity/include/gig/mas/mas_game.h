@@ -13,6 +13,7 @@
 
 #include <memory>
 
+#include "gig/action_rules.h"
 #include "gig/game.h"
 #include "gig/mas/model.h"
 #include "gig/mas/state.h"
@@ -33,7 +34,8 @@ class GIG_API MasGame : public Game,
                         public StatePerturbation,
                         public StateFromRecord,
                         public MemoryEstimate,
-                        public MoveRules {
+                        public MoveRules,
+                        public ActionRules {
  public:
   explicit MasGame(std::shared_ptr<const Model> model) : model_(std::move(model)) {}
 
@@ -73,6 +75,13 @@ class GIG_API MasGame : public Game,
                             const std::vector<std::string>& controls) const override;
   // The state a recorded step describes (state_record.cpp).
   std::unique_ptr<State> RestoreState(const Json& record, const std::string& path) const override;
+  // An attack as run.json records it: a link cut as its links' names (as
+  // ever), an attack that removes robots as {links: [...], robots: [ids]}.
+  Json RecordAction(const Action& action) const override;
+  // "remaining-network" (gig/mas/attack.h): λ₂ of the state's network after
+  // a NetworkAttack, removed robots gone.
+  std::optional<double> ValueUnderRule(const std::string& rule, const State& state,
+                                       const Action& action) const override;
 
   const Model& model() const { return *model_; }
   std::shared_ptr<const Model> shared_model() const { return model_; }
