@@ -12,7 +12,7 @@ add_library(gig_finite SHARED
   src/pure_equilibria.cpp src/followers_commitment.cpp
   # The game as composed from YAML (its state, moves and replies are public,
   # so that out-of-tree plugins of the family can use them).
-  src/finite_game.cpp src/finite_model_reader.cpp src/best_reply.cpp)
+  src/finite_game.cpp src/finite_model_reader.cpp src/best_reply.cpp src/finite_state_record.cpp)
 target_include_directories(gig_finite PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:include>)

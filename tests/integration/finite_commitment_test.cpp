@@ -10,11 +10,14 @@
 //     three the best vertex of every profile's region; the realised profile
 //     is an equilibrium at the realised x;
 //   - gig verify: the leader's ε is exact (enumerated, or its own exact
-//     decision) and equals the brute-force best minus the value now.
+//     decision) and equals the brute-force best minus the value now; the
+//     example's run certified at every level.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <sstream>
 #include <string>
 
@@ -231,6 +234,30 @@ TEST(FiniteCommitment, VerifyGivesTheExactEpsilon) {
     }
   }
   EXPECT_GT(checked, 8);
+}
+
+// gig verify on the example's run.json: every level certified, ε = 0 for L
+// (its own exact decision: the optimum, where the run ended) and for F1 and
+// F2 (at the selected equilibrium neither gains alone, every pure
+// deviation tried).
+TEST(FiniteCommitment, GigVerifyCertifiesTheExample) {
+  const std::string dir = TempDir("finite-commitment-verify");
+  ASSERT_EQ(RunGig("run " + ExamplePath("games_in_games/finite_commitment.yaml") + " -o " + dir +
+                   "/out --quiet").status,
+            0);
+  const CommandResult v = RunGig("verify " + dir + "/out/run.json");
+  EXPECT_EQ(v.status, 0) << v.output;
+  std::ifstream in(dir + "/out/certificate.json");
+  const Json cert = Json::parse(in);
+  EXPECT_TRUE(cert["certified"].get<bool>()) << cert.dump(2);
+  ASSERT_EQ(cert["players"].size(), 3u);
+  EXPECT_EQ(cert["players"][0]["method"], "the leader's own exact decision");
+  for (const Json& p : cert["players"]) {
+    EXPECT_TRUE(p["certified"].get<bool>()) << p.dump(2);
+    EXPECT_NEAR(p["epsilon"].get<double>(), 0.0, 1e-9) << p.dump(2);
+  }
+  EXPECT_DOUBLE_EQ(cert["players"][0]["value_now"].get<double>(), 2.0);
+  std::filesystem::remove_all(dir);
 }
 
 std::string RefusalOf(const std::string& yaml) {

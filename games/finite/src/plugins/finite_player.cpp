@@ -24,6 +24,11 @@ MemoryPlan FinitePlayer::PlannedMemory() const {
   return CommitmentMemory(game.num_actions(player_), follower_actions);
 }
 
+double FinitePlayer::ValueAt(const State& state, const FollowerResponse* reply) const {
+  if (reply) return reply->value;
+  return ExpectedPayoffs(game_->game(), AsFinite(state, "finite-player").profile())[player_];
+}
+
 std::shared_ptr<const Move> FinitePlayer::MoveTo(const FiniteState& state,
                                                  const Eigen::VectorXd& to) const {
   const NamedGame& g = game_->named();

@@ -16,6 +16,8 @@
 // its own follower, play Nash among themselves. It always solves the LPs of every
 // reply of the follower, whichever of them the concept hands it (a reply
 // outside a scenario working set may be the one worth inducing).
+// Its value for gig verify (gig::CertifiableValue) is its expected payoff,
+// or as a leader the follower's reply's value (finite_follower.h).
 // response.value is the leader's commitment value; every LP's status is in
 // details.lps; an LP ending neither usable nor infeasible makes the response
 // a stay whose solve.status is that LP's status.
@@ -29,7 +31,7 @@
 
 namespace gig::finite {
 
-class FinitePlayer : public Player, public StateControl, public MemoryEstimate {
+class FinitePlayer : public Player, public StateControl, public MemoryEstimate, public CertifiableValue {
  public:
   FinitePlayer(std::shared_ptr<const FiniteGame> game, int player, int favour, bool leads = false)
       : game_(std::move(game)), player_(player), favour_(favour), leads_(leads) {}
@@ -42,6 +44,9 @@ class FinitePlayer : public Player, public StateControl, public MemoryEstimate {
   // As a leader (its section anticipates a follower): one commitment LP
   // against the largest other player, while it is solved.
   MemoryPlan PlannedMemory() const override;
+  // For gig verify: its expected payoff in `state`; after a finite-follower's
+  // `reply`, that reply's value (the leader's payoff once it replied).
+  double ValueAt(const State& state, const FollowerResponse* reply) const override;
 
   static Schema ParamSchema();
   static std::unique_ptr<PluginObject> Create(const CreateContext& ctx);

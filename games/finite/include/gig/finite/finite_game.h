@@ -72,7 +72,7 @@ class StrategyMove : public Move, public ScalableMove {
 // {action name: probability} of one player's strategy.
 Json StrategyJson(const std::vector<std::string>& actions, const Eigen::VectorXd& strategy);
 
-class FiniteGame : public Game, public ControlNotes {
+class FiniteGame : public Game, public ControlNotes, public StateFromRecord {
  public:
   explicit FiniteGame(NamedGame named) : named_(std::move(named)) {}
   const NamedGame& named() const { return named_; }
@@ -98,6 +98,10 @@ class FiniteGame : public Game, public ControlNotes {
   double Value(const State& state) const override;
   std::vector<std::string> UncontrolledNotes(
       const std::vector<std::string>& controlled) const override;
+  // A recorded step's `profile` ({player: {action: probability}}, as
+  // Describe writes it) as a state, for gig verify (finite_state_record.cpp);
+  // ConfigError at <path>.profile... when a strategy is missing or not one.
+  std::unique_ptr<State> RestoreState(const Json& record, const std::string& path) const override;
 
   // Where a follower of game player `player` (following `leader`) was made,
   // and where each player that controls a game player sits (`section`, e.g.
