@@ -318,7 +318,8 @@ TEST(Registry, BuiltInPluginsAreExactlyTheExpectedSet) {
                                           "stackelberg", "ipopt", "market", "market-firm",
                                           "market-follower", "market-regulator", "jamming-greedy",
                                           "jamming-greedy-iterative", "attack-coalition", "jamming", "gps-spoofing",
-                                          "robot-failure",
+                                          "robot-failure", "node-exact", "node-greedy", "mixed-exact",
+                                          "random-failures",
                                           "finite", "finite-player", "finite-follower", "finite-leader",
                                           "fictitious-play", "all-equilibria", "lemke-howson", "pure-nash",
                                           "mas", "markets"}));
