@@ -5,6 +5,7 @@
 
 #include "figure.h"
 #include "style.h"
+#include "top_view.h"
 
 namespace gig::plot {
 
@@ -43,6 +44,20 @@ FigureScript ConfigurationFigure(const RunData& run, const FigureOptions& opt) {
   b.Element("keyentry with points pt 6 ps 1.6*psc lc rgb '#444444' title 'start'", "key start");
   b.Element("$end using 1:2:3:4 with points pt 7 ps 1.6*psc lc rgb variable notitle", "end markers");
   b.Element("keyentry with points pt 7 ps 1.6*psc lc rgb '#444444' title 'end'", "key end");
+  // The robots the follower's last action removes, at their end points.
+  if (!run.steps.back().follower_robots.empty()) {
+    std::vector<std::string> attacked;
+    for (int r : run.steps.back().follower_robots) {
+      const Point3& z = run.steps.back().positions[r];
+      attacked.push_back(Num(z.x) + " " + Num(z.y) + " " + Num(z.z));
+    }
+    fig.data += b.Block("attacked", attacked);
+    const std::string marker = "with points pt " + std::to_string(kAttackedRobotPoint) +
+                               " ps 2.6*psc lw 2 lc rgb '" + std::string(kAttackColour) + "'";
+    b.Element("$attacked using 1:2:3 " + marker + " notitle", "attacked robots");
+    b.Element("keyentry " + marker + " title " + GpString("removed robots"),
+              "key attacked robots");
+  }
   // Robot ids at the end points, while they stay readable.
   if (robots <= 16)
     b.Element("$names using 1:2:3:4 with labels offset char 0.8,0.6 font ',9' tc rgb '#333333' notitle",

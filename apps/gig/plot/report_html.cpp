@@ -52,6 +52,15 @@ std::string Links(const RunData& run, const std::vector<LinkEnds>& links) {
   return out;
 }
 
+// A step's follower action: its links, then the robots it removes.
+std::string Attack(const RunData& run, const StepData& step) {
+  std::string out = Links(run, step.follower_cut);
+  if (step.follower_robots.empty()) return out;
+  std::string robots;
+  for (int r : step.follower_robots) robots += (robots.empty() ? "" : ", ") + run.robots[r];
+  return out + (out.empty() ? "" : "; ") + "robots removed: " + robots;
+}
+
 std::string Figure(const DrawnFigure& f, const std::string& folder, int index) {
   std::string out = "<figure class=\"gig-figure\" id=\"figure-" + XmlEscape(f.name) + "\">\n";
   for (const auto& file : f.files) {
@@ -104,7 +113,7 @@ std::string ReportHtml(const RunData& run, const std::vector<DrawnFigure>& figur
       Row("final " + lang.value_symbol + " (" + lang.value_name + ")", Opt(s.value)) +
       Row("final " + lang.value_symbol + " with " + AssessedAction(run), Opt(s.follower_value)) +
       Row(AssessedAction(run) + " at the end",
-          run.has_robots ? Links(run, run.steps.back().follower_cut) : s.follower_action_text) +
+          run.has_robots ? Attack(run, run.steps.back()) : s.follower_action_text) +
       Row("solves", std::to_string(s.solves)) + Row("solver time (s)", Opt(s.solve_seconds)) +
       Row("wall time (s)", Opt(s.wall_seconds)) + Row("solver failures", std::to_string(s.solver_failures)) +
       Row("players", players) +

@@ -16,6 +16,12 @@ bool Contains(const std::vector<LinkEnds>& list, const RunData& run, int link) {
   return false;
 }
 
+// Whether `link` goes with a robot of `removed` (the follower removes it).
+bool RemovedWith(const std::vector<int>& removed, const LinkInfo& link) {
+  return std::find(removed.begin(), removed.end(), link.robots.first) != removed.end() ||
+         std::find(removed.begin(), removed.end(), link.robots.second) != removed.end();
+}
+
 }  // namespace
 
 Bounds PlaneBounds(const RunData& run, std::size_t first, std::size_t last) {
@@ -55,7 +61,8 @@ void AddTopView(const RunData& run, std::size_t step_index, const std::string& t
   for (const auto& l : run.links) cross |= l.cross_layer, prot |= l.is_protected;
   for (std::size_t i = 0; i < run.steps.size(); ++i)
     if (run_legend || i == step_index)
-      cut |= !run.steps[i].follower_cut.empty(), jam |= !run.steps[i].jammed.empty();
+      cut |= !run.steps[i].follower_cut.empty() || !run.steps[i].follower_robots.empty(),
+          jam |= !run.steps[i].jammed.empty();
   auto key = [&](const std::string& style, const std::string& title) {
     b.Element("keyentry with lines " + style + " title " + GpString(title), "key " + title);
   };
@@ -72,7 +79,8 @@ void AddTopView(const RunData& run, std::size_t step_index, const std::string& t
     if (Contains(step.jammed, run, static_cast<int>(k))) {
       style = "lc rgb '" + std::string(kAttackColour) + "' dt 1 lw " + Num(std::max(lw, 3.0));
       
-    } else if (Contains(step.follower_cut, run, static_cast<int>(k))) {
+    } else if (Contains(step.follower_cut, run, static_cast<int>(k)) ||
+               RemovedWith(step.follower_robots, link)) {
       style = cut_style + " lw " + Num(std::max(lw, 2.0));
       
     } else if (link.is_protected) {
@@ -123,6 +131,24 @@ void AddTopView(const RunData& run, std::size_t step_index, const std::string& t
   };
   ring(step.spoofed, "spoofed", 6);
   ring(step.failed, "failed", 2);
+  // The robots the follower's action removes (its links go with them, drawn
+  // as its cut): a square of their own in the legend, for this step or, with
+  // `run_legend`, whenever the run has one.
+  bool attacked = false;
+  for (std::size_t i = 0; i < run.steps.size(); ++i)
+    if (run_legend || i == step_index) attacked |= !run.steps[i].follower_robots.empty();
+  if (attacked) {
+    std::vector<std::string> rows;
+    for (int r : step.follower_robots) rows.push_back(Num(x[r].x) + " " + Num(x[r].y));
+    if (rows.empty()) rows.push_back("NaN NaN");  // a frame without one keeps the legend
+    data += b.Block("attacked" + tag, rows);
+    b.Element("$attacked" + tag + " using 1:2 with points pt " + std::to_string(kAttackedRobotPoint) +
+                  " ps 2.8*psc lw 2 lc rgb '" + std::string(kAttackColour) + "' notitle",
+              "attacked robots");
+    b.Element("keyentry with points pt " + std::to_string(kAttackedRobotPoint) + " ps 2.8*psc lw 2 lc rgb '" +
+                  std::string(kAttackColour) + "' title " + GpString("removed robots"),
+              "key attacked robots");
+  }
 }
 
 std::string TopViewAxes(const Bounds& bounds, const FigureOptions& opt) {

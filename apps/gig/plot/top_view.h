@@ -1,7 +1,8 @@
 // The network at one step seen from above: links (width ∝ weight, cross-layer
 // dotted, protected marked, the follower's cut (the worst anticipated attack) dashed red, links
 // jammed by an event solid red), robots by layer, spoofed and failed robots
-// ringed. Shared by the `network` figure and the animation's frames.
+// ringed, the robots the follower's action removes squared in red (their
+// links drawn as its cut). Shared by the `network` figure and the animation's frames.
 #pragma once
 
 #include <string>
@@ -9,6 +10,11 @@
 #include "figure.h"
 
 namespace gig::plot {
+
+// The marker of a robot the follower's action removes: an open square around
+// it, apart from the layers' markers and the rings of spoofed (circle) and
+// failed (cross) robots (also in the configuration figure).
+inline constexpr int kAttackedRobotPoint = 4;
 
 struct Bounds {
   double x0, x1, y0, y1;
