@@ -8,6 +8,7 @@
 #include <optional>
 
 #include "gig/error.h"
+#include "gig/mas/network.h"
 #include "link_indices.h"
 #include "returned_items.h"
 #include "model_dict.h"
@@ -105,6 +106,26 @@ AttackResponse PythonAttacker::Answer(const mas::CutGraph& graph, const mas::Mas
   if (static_cast<int>(local.size()) < std::min<int>(budget(), graph.candidates.size()))
     r.details["cut_below_budget"] = true;
   if (!details.is_null()) r.details["python"] = details;
+  // A cut that takes every link of a robot leaves it an isolated vertex (λ₂
+  // 0): said, since a class that means to remove robots declares them.
+  if (ms) {
+    const mas::NetworkOf net = mas::StateNetwork(model(), *ms);
+    std::vector<bool> gone = net.removed;
+    for (int k : cut) gone[static_cast<std::size_t>(k)] = true;
+    Json isolated = Json::array();
+    for (int robot : net.alive) {
+      bool linked = false;
+      for (std::size_t k = 0; k < model().links().size() && !linked; ++k)
+        linked = !gone[k] && net.weights(static_cast<Eigen::Index>(k)) > 0 &&
+                 (model().links()[k].i == robot || model().links()[k].j == robot);
+      if (!linked) isolated.push_back(model().robot_ids()[robot]);
+    }
+    if (!isolated.empty() && net.alive.size() > 1) {
+      r.details["isolated_robots"] = isolated;
+      r.details["note"] = "the cut leaves these robots without a link, as isolated vertices (λ₂ 0); "
+                          "to remove robots, declare action_items = [\"robots\"] (docs/python.md)";
+    }
+  }
   return r;
 }
 

@@ -241,3 +241,13 @@ class BadItems(WorstRobot):
     """declares an item the MAS game does not know"""
 
     action_items = ["nodes"]
+
+
+class IsolatesARobot:
+    """a link attacker (no declaration) that cuts every link of uav.1"""
+
+    def __init__(self, params, model):
+        self.links = [k for k, (i, j) in enumerate(model["links"]) if 0 in (i, j)]
+
+    def best_response(self, state):
+        return [k for k in self.links if k in state["candidates"]]

@@ -86,3 +86,19 @@ def test_the_run_reader_reads_a_link_cut_as_links():
     for step in run.steps:
         assert step.follower_links == [tuple(l) for l in step.follower_action]
         assert step.follower_robots == []
+
+
+def test_a_link_cut_that_isolates_a_robot_says_so(tmp_path):
+    # Its value is λ₂ with the robot as an isolated vertex, by the links rule
+    # it declares (by default); the record says which robots it isolated.
+    budget = len([l for l in gig.run(str(CASE1), STEPS).result["model"]["links"]
+                  if "uav.1" in l["robots"]])
+    config = tmp_path / "isolating.yaml"
+    config.write_text(CASE1.read_text() + f"\nassess: {{plugin: python:python_plugins.IsolatesARobot, "
+                      f"budget: {budget}}}\n")
+    run = gig.run(config, STEPS)
+    for step in run.steps:
+        assert step.follower_robots == []
+        assert abs(step.follower_value) < 1e-9
+        assert step.record["follower_details"]["isolated_robots"] == ["uav.1"]
+        assert "declare action_items" in step.record["follower_details"]["note"]
