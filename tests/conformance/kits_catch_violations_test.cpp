@@ -132,6 +132,13 @@ TEST(ConformanceKits, RobotAttackerRemovingAProtectedRobotFails) {
       "one of its protected_robots");
 }
 
+// Its own rule (""): the kit checks its items, not its value (0.125 for
+// every removal), and compares nothing with greedy.
+TEST(ConformanceKits, RobotAttackerWithItsOwnRuleIsNotRevalued) {
+  EXPECT_TRUE(CheckRobotAttacker("test-own-rule-robot-attacker", "{budget: 1}").empty())
+      << All(CheckRobotAttacker("test-own-rule-robot-attacker", "{budget: 1}"));
+}
+
 // Greedy over robots: removing, one at a time, the robot whose loss lowers
 // λ₂ most. An attacker keeping the least harmful removal is worse than that.
 TEST(ConformanceKits, RobotAttackerWorseThanGreedyOverRobotsFailsOnlyWhenItClaimsBestResponse) {

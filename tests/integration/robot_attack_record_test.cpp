@@ -154,5 +154,22 @@ TEST(RobotAttackRecord, VerifyRefusesAProgramThatValuesTheFollowerOtherwise) {
   EXPECT_GT(p1["value_best"].get<double>(), 1e-3);
 }
 
+// A follower whose value rule is its own is never revalued: its 0.125 stands
+// (the certificate says nothing of a rule), and it is exact as it declares.
+TEST(RobotAttackRecord, VerifyNeverRevaluesAFollowersOwnRule) {
+  Document doc = Case1With("", true);
+  doc.root["game"]["players"][0] = YAML::Load(
+      "{name: P1, plugin: test-isolating-operator, period: 2, anticipates: {concept: stackelberg, "
+      "follower: {plugin: test-own-rule-robot-attacker, budget: 1}}}");
+  RunOptions options;
+  const Json run = RunDocument(WithRobotAttackers(), doc, options).result;
+  const Json& p1 = run["certificate"]["players"][0];
+  EXPECT_THAT(p1.value("reason", ""), ::testing::Not(HasSubstr("the rule it declares")));
+  ASSERT_TRUE(p1.contains("follower")) << p1.dump();
+  EXPECT_EQ(p1["follower"]["value"], 0.125);
+  EXPECT_FALSE(p1["follower"].contains("value_reported"));
+  EXPECT_EQ(p1["value_now"], 0.125);
+}
+
 }  // namespace
 }  // namespace gig::testing

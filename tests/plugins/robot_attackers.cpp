@@ -21,6 +21,9 @@
 //                              test-robot-exact that ignores protected_robots;
 //   test-poor-robot-attacker   valued rightly, but removes the robots whose
 //                              loss leaves the most λ₂ (worse than greedy);
+//   test-own-rule-robot-attacker
+//                              declares robots valued by its own rule (""),
+//                              and reports 0.125 for every removal;
 // and a player (for `gig verify`):
 //   test-isolating-operator    stays, and its program values every attack it
 //                              anticipates at 0, as if a removed robot were
@@ -42,7 +45,7 @@ namespace {
 
 using namespace gig;
 
-enum class Fault { kNone, kZero, kIsolating, kLinksInstead, kUndeclared, kUnprotecting, kPoor };
+enum class Fault { kNone, kZero, kIsolating, kLinksInstead, kUndeclared, kUnprotecting, kPoor, kOwnRule };
 
 // Every `size`-subset of `items`, in lexicographic order.
 std::vector<std::vector<int>> Subsets(const std::vector<int>& items, int size) {
@@ -72,6 +75,7 @@ class RobotAttacker : public Attacker, public ActionEvaluation {
   FollowerProperties Properties() const override {
     FollowerProperties p = Attacker::Properties();
     if (fault_ != Fault::kUndeclared) p.action = mas::AttackDeclaration(false, true);
+    if (fault_ == Fault::kOwnRule) p.action.value_rule.clear();
     return p;
   }
 
@@ -100,6 +104,8 @@ class RobotAttacker : public Attacker, public ActionEvaluation {
     switch (fault_) {
       case Fault::kZero:
         return 0.0;
+      case Fault::kOwnRule:
+        return 0.125;
       case Fault::kIsolating:
       case Fault::kLinksInstead: {
         // The robots' links cut, the robots kept: isolated vertices.
@@ -218,6 +224,7 @@ Manifest BuildManifest() {
   m.plugins.push_back(Spec("test-undeclared-robot-attacker", Fault::kUndeclared));
   m.plugins.push_back(Spec("test-unprotecting-robot-attacker", Fault::kUnprotecting));
   m.plugins.push_back(Spec("test-poor-robot-attacker", Fault::kPoor));
+  m.plugins.push_back(Spec("test-own-rule-robot-attacker", Fault::kOwnRule));
   PluginSpec player;
   player.name = "test-isolating-operator";
   player.kind = kind::kPlayer;
