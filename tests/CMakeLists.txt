@@ -57,6 +57,7 @@ if(TARGET gig_mas)
     gig_coalition)
   add_dependencies(gig_integration_tests gig_events gig_mas_generator)
   add_dependencies(gig_integration_tests gig_random_failures)
+  add_dependencies(gig_integration_tests gig_node_attack)  # node-exact, anticipated by operators
   if(TARGET gig_python)  # the python: plugin provider, built with the Python module
     add_dependencies(gig_integration_tests gig_python)
     target_compile_definitions(gig_integration_tests PRIVATE GIG_TEST_HAVE_PYTHON_PROVIDER=1)
