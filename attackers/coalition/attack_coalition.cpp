@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "gig/error.h"
+#include "gig/mas/attack.h"
 #include "nash_rule.h"
 #include "team_rule.h"
 
@@ -24,7 +25,14 @@ AttackCoalition::AttackCoalition(std::shared_ptr<const Model> model, CoalitionRu
 FollowerProperties AttackCoalition::Properties() const {
   FollowerProperties p = Attacker::Properties();
   p.exact = rule_ == CoalitionRule::kTeam;
-  for (const CoalitionMember& m : members_) p.exact = p.exact && m.properties.exact;
+  bool links = false, robots = false;
+  for (const CoalitionMember& m : members_) {
+    p.exact = p.exact && m.properties.exact;
+    links = links || DeclaresItem(m.properties.action, kLinksItem);
+    robots = robots || DeclaresItem(m.properties.action, kRobotsItem);
+  }
+  // Its joint actions hold what its members' hold, valued as theirs are.
+  p.action = AttackDeclaration(links, robots);
   return p;
 }
 
@@ -33,7 +41,7 @@ AttackResponse AttackCoalition::BestResponse(const State& state) const {
   const JointOutcome nash = BestResponseDynamics(*model_, members_, state, max_rounds_);
   const JointOutcome& chosen = rule_ == CoalitionRule::kTeam ? team : nash;
   AttackResponse r;
-  r.action = MakeLinkCut(*model_, chosen.links);
+  r.action = MakeAction(*model_, chosen.joint);
   r.value = chosen.value;
   r.details = Details(state, team, nash);
   r.evaluations = r.details["eigen_solves"].get<long>();
@@ -49,13 +57,13 @@ Json AttackCoalition::Details(const State& state, const JointOutcome& team,
   d["nash_value"] = nash.value;
   Json members = Json::array(), team_actions = Json::array(), nash_actions = Json::array();
   for (std::size_t i = 0; i < members_.size(); ++i) {
-    const Cut& part = chosen.parts[i];
-    const double alone = members_[i].evaluation->ValueAfter(state, *MakeLinkCut(*model_, part));
+    const Attack& part = chosen.parts[i];
+    const double alone = members_[i].evaluation->ValueAfter(state, *MakeAction(*model_, part));
     members.push_back(Json{{"plugin", members_[i].plugin},
-                           {"action", DescribeCut(*model_, part)},
+                           {"action", DescribeAttack(*model_, part)},
                            {"value", alone}});
-    team_actions.push_back(DescribeCut(*model_, team.parts[i]));
-    nash_actions.push_back(DescribeCut(*model_, nash.parts[i]));
+    team_actions.push_back(DescribeAttack(*model_, team.parts[i]));
+    nash_actions.push_back(DescribeAttack(*model_, nash.parts[i]));
   }
   d["members"] = members;
   d["team_actions"] = team_actions;
@@ -73,14 +81,13 @@ Json AttackCoalition::Details(const State& state, const JointOutcome& team,
 
 std::vector<std::shared_ptr<const Action>> AttackCoalition::Actions(const State& state) const {
   std::vector<std::shared_ptr<const Action>> out;
-  for (const Cut& links : DistinctJointCuts(members_, state)) out.push_back(MakeLinkCut(*model_, links));
+  for (const Attack& joint : DistinctJointAttacks(members_, state))
+    out.push_back(MakeAction(*model_, joint));
   return out;
 }
 
 double AttackCoalition::ValueAfter(const State& state, const Action& action) const {
-  if (!dynamic_cast<const LinkCut*>(&action))
-    throw Error("attack-coalition can evaluate only link cuts");
-  return members_.front().evaluation->ValueAfter(state, action);
+  return ValueOf(*model_, state, AttackOf(&action, "attack-coalition"));
 }
 
 MemoryPlan AttackCoalition::PlannedMemory() const {
@@ -125,11 +132,11 @@ std::unique_ptr<PluginObject> AttackCoalition::Create(const CreateContext& ctx) 
   auto made = std::make_unique<AttackCoalition>(game.shared_model(), rule, std::move(members),
                                                 ctx.params.GetInt("max_rounds"));
   const std::unique_ptr<State> start = game.InitialState();
-  const std::vector<std::vector<Cut>> sets = MemberActionCuts(made->members_, *start);
+  const std::vector<std::vector<Attack>> sets = MemberActionAttacks(made->members_, *start);
   made->start_joint_actions_ = JointActionCount(sets);
-  for (const auto& cuts : sets) {
+  for (const auto& attacks : sets) {
     std::size_t longest = 0;
-    for (const Cut& c : cuts) longest = std::max(longest, c.size());
+    for (const Attack& a : attacks) longest = std::max(longest, a.links.size() + a.robots.size());
     made->start_joint_links_ += static_cast<double>(longest);
   }
   if (made->start_joint_actions_ > kMaxJointActions)

@@ -1,7 +1,8 @@
 // A coalition of attackers as one follower (plugin "attack-coalition"):
 // several attackers of the MAS game (`attackers:`, each a follower slot of
-// its own: jamming-exact, jamming-greedy, ...) cut links together, and the
-// leader's value is λ₂ of the network without the union of their cuts.
+// its own: jamming-exact, jamming-greedy, a robot attacker, ...) attack
+// together, and the leader's value is λ₂ of the network that remains after
+// the union of their attacks (links cut and robots removed, gig/mas/attack.h).
 //
 //   rule: team  its best response is the joint worst case for the leader,
 //               over the product of the members' action sets (team_rule.h);
@@ -34,12 +35,13 @@ class AttackCoalition : public Attacker, public ActionEvaluation, public MemoryE
                   std::vector<CoalitionMember> members, int max_rounds);
 
   // Finite actions, zero-sum; exact only under the team rule with every
-  // member exact (a Nash outcome is no joint optimum).
+  // member exact (a Nash outcome is no joint optimum); its actions hold the
+  // items its members declare, valued by the remaining network.
   FollowerProperties Properties() const override;
   AttackResponse BestResponse(const State& state) const override;
   // The distinct unions of one action per member, in product order.
   std::vector<std::shared_ptr<const Action>> Actions(const State& state) const override;
-  // λ₂ without the links of `action` (a LinkCut), as the members value it.
+  // λ₂ of the network that remains after `action` (a NetworkAttack).
   double ValueAfter(const State& state, const Action& action) const override;
   // The members' plans, and the joint actions at the start.
   MemoryPlan PlannedMemory() const override;

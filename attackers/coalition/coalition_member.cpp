@@ -2,6 +2,7 @@
 
 #include "gig/attacker.h"
 #include "gig/error.h"
+#include "gig/mas/attack.h"
 #include "gig/slot.h"
 
 namespace gig::mas {
@@ -24,11 +25,18 @@ std::vector<CoalitionMember> MakeMembers(const CreateContext& ctx, const std::st
     if (!std::dynamic_pointer_cast<Attacker>(follower) || !node.properties.minimises_leader_value)
       throw p.ErrorAt(sub, list[i],
                       who + " is a follower but not an attacker (one that minimises its leader's "
-                            "value and cuts links); name an attacker, e.g. jamming-exact");
+                            "value and attacks the network); name an attacker, e.g. jamming-exact");
+    const ActionDeclaration& declared = node.properties.action;
+    if (!IsMasAttackDeclaration(declared) || declared.value_rule != kRemainingNetworkRule)
+      throw p.ErrorAt(sub, list[i],
+                      who + " does not declare attacks on the network valued by the network "
+                            "that remains (FollowerProperties::action: items \"links\" and/or "
+                            "\"robots\", value rule \"remaining-network\"), which the coalition "
+                            "needs to join and value its members' attacks");
     if (!node.evaluation)
       throw p.ErrorAt(sub, list[i],
-                      who + " cannot value a given cut (gig::ActionEvaluation), which the "
-                            "coalition needs to value the union of its members' cuts");
+                      who + " cannot value a given attack (gig::ActionEvaluation), which the "
+                            "coalition needs to compare a member's attacks under the Nash rule");
     members.push_back(CoalitionMember{slot.spec->name, follower, node.properties, node.action_set,
                                       node.evaluation});
   }

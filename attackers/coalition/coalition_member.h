@@ -21,8 +21,9 @@ struct CoalitionMember {
 
 // Validates and makes every member of the list at `key` of ctx.params: at
 // least two, each a follower slot validated against its own plugin's schema
-// (errors at `key[i]...`), and each an attacker that lists its actions and
-// values a given cut (jamming-exact, jamming-greedy, ...).
+// (errors at `key[i]...`), and each an attacker of the network (links and/or
+// robots, valued by the network that remains) that lists its actions and
+// values a given attack (jamming-exact, jamming-greedy, a robot attacker).
 std::vector<CoalitionMember> MakeMembers(const CreateContext& ctx, const std::string& key);
 
 }  // namespace gig::mas

@@ -5,13 +5,17 @@
 namespace gig::mas {
 namespace {
 
-// `state` with every member's cut but member `skip`'s already jammed.
-std::unique_ptr<State> WithOthersJammed(const State& state, const std::vector<Cut>& parts,
-                                        std::size_t skip) {
+// `state` with every member's attack but member `skip`'s already done: its
+// links jammed, its robots lost.
+std::unique_ptr<State> WithOthersDone(const State& state, const std::vector<Attack>& parts,
+                                      std::size_t skip) {
   std::unique_ptr<State> s = state.Clone();
   MasState& ms = AsMas(*s);
   for (std::size_t j = 0; j < parts.size(); ++j)
-    if (j != skip) ms.jammed().insert(parts[j].begin(), parts[j].end());
+    if (j != skip) {
+      ms.jammed().insert(parts[j].links.begin(), parts[j].links.end());
+      ms.failed().insert(parts[j].robots.begin(), parts[j].robots.end());
+    }
   return s;
 }
 
@@ -21,7 +25,7 @@ JointOutcome BestResponseDynamics(const Model& model, const std::vector<Coalitio
                                   const State& state, int max_rounds) {
   const std::size_t n = members.size();
   JointOutcome out;
-  out.parts.assign(n, Cut{});
+  out.parts.assign(n, Attack{});
   std::vector<bool> acted(n, false);
   bool changed = true;
   while (changed && out.rounds < max_rounds) {
@@ -29,10 +33,10 @@ JointOutcome BestResponseDynamics(const Model& model, const std::vector<Coalitio
     changed = false;
     for (std::size_t i = 0; i < n; ++i) {
       const CoalitionMember& m = members[i];
-      const std::unique_ptr<State> there = WithOthersJammed(state, out.parts, i);
+      const std::unique_ptr<State> there = WithOthersDone(state, out.parts, i);
       const FollowerResponse reply = m.follower->BestResponse(*there);
       out.evaluations += reply.evaluations;
-      Cut answer = CutOf(reply.action.get(), m.plugin);
+      Attack answer = AttackOf(reply.action.get(), m.plugin);
       if (!acted[i]) {  // its first answer: nothing to compare with
         acted[i] = true;
         out.parts[i] = std::move(answer);
@@ -40,7 +44,7 @@ JointOutcome BestResponseDynamics(const Model& model, const std::vector<Coalitio
         continue;
       }
       if (answer == out.parts[i]) continue;
-      const double now = m.evaluation->ValueAfter(*there, *MakeLinkCut(model, out.parts[i]));
+      const double now = m.evaluation->ValueAfter(*there, *MakeAction(model, out.parts[i]));
       ++out.evaluations;
       if (reply.value < now - kNashImprovement * std::max(1.0, std::abs(now))) {
         out.parts[i] = std::move(answer);
@@ -49,8 +53,8 @@ JointOutcome BestResponseDynamics(const Model& model, const std::vector<Coalitio
     }
   }
   out.converged = !changed;
-  out.links = UnionOf(out.parts);
-  out.value = members.front().evaluation->ValueAfter(state, *MakeLinkCut(model, out.links));
+  out.joint = JointAttackOf(out.parts);
+  out.value = ValueOf(model, state, out.joint);
   ++out.evaluations;
   return out;
 }

@@ -9,41 +9,39 @@ namespace gig::mas {
 
 JointOutcome TeamWorstCase(const Model& model, const std::vector<CoalitionMember>& members,
                            const State& state) {
-  const ActionEvaluation& evaluation = *members.front().evaluation;
-  std::map<Cut, double> valued;  // union -> λ₂ without it
+  std::map<Attack, double> valued;  // union -> λ₂ after it
   JointOutcome best;
   best.value = std::numeric_limits<double>::infinity();
   bool found = false;
-  ForEachJointAction(MemberActionCuts(members, state), [&](const std::vector<Cut>& parts) {
-    Cut links = UnionOf(parts);
-    auto it = valued.find(links);
-    if (it == valued.end())
-      it = valued.emplace(links, evaluation.ValueAfter(state, *MakeLinkCut(model, links))).first;
+  ForEachJointAction(MemberActionAttacks(members, state), [&](const std::vector<Attack>& parts) {
+    Attack joint = JointAttackOf(parts);
+    auto it = valued.find(joint);
+    if (it == valued.end()) it = valued.emplace(joint, ValueOf(model, state, joint)).first;
     const double v = it->second;
     if (!found || v < best.value - 1e-12 * std::max(1.0, std::abs(best.value))) {
       found = true;
       best.parts = parts;
-      best.links = std::move(links);
+      best.joint = std::move(joint);
       best.value = v;
     }
   });
-  if (!found) {  // some member has no action: the coalition cuts nothing
-    best.parts.assign(members.size(), Cut{});
-    best.value = evaluation.ValueAfter(state, *MakeLinkCut(model, {}));
-    valued.emplace(Cut{}, best.value);
+  if (!found) {  // some member has no action: the coalition does nothing
+    best.parts.assign(members.size(), Attack{});
+    best.value = ValueOf(model, state, Attack{});
+    valued.emplace(Attack{}, best.value);
   }
   best.joint_actions = static_cast<long>(valued.size());
   best.evaluations = best.joint_actions;
   return best;
 }
 
-std::vector<Cut> DistinctJointCuts(const std::vector<CoalitionMember>& members,
-                                   const State& state) {
-  std::set<Cut> seen;
-  std::vector<Cut> out;
-  ForEachJointAction(MemberActionCuts(members, state), [&](const std::vector<Cut>& parts) {
-    Cut links = UnionOf(parts);
-    if (seen.insert(links).second) out.push_back(std::move(links));
+std::vector<Attack> DistinctJointAttacks(const std::vector<CoalitionMember>& members,
+                                         const State& state) {
+  std::set<Attack> seen;
+  std::vector<Attack> out;
+  ForEachJointAction(MemberActionAttacks(members, state), [&](const std::vector<Attack>& parts) {
+    Attack joint = JointAttackOf(parts);
+    if (seen.insert(joint).second) out.push_back(std::move(joint));
   });
   return out;
 }
