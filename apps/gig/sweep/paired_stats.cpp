@@ -187,8 +187,11 @@ std::string PairedSummaryCsv(const SweepFile& file, const std::vector<Statistic>
                            std::to_string(file.pairing.seed);
   for (const auto& s : paired) {
     std::vector<std::string> cells;
-    for (const auto& axis : file.group_by)
-      cells.push_back(std::find(strata.begin(), strata.end(), axis) != strata.end() ? CellText(s.group[axis]) : "");
+    for (const auto& axis : file.group_by) {
+      const bool stratum = std::find(strata.begin(), strata.end(), axis) != strata.end();
+      cells.push_back(stratum ? CellText(s.group[axis]) : "");
+      if (HasLabels(file, axis)) cells.push_back(stratum ? LabelOf(file, axis, s.group[axis]) : "");
+    }
     cells.push_back(s.metric);
     cells.push_back(std::to_string(s.n));
     for (const auto& v : {s.mean, s.median, s.stddev, s.low, s.high}) cells.push_back(Opt(v));

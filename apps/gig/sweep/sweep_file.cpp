@@ -1,5 +1,6 @@
 #include "sweep_file.h"
 
+#include <algorithm>
 #include <filesystem>
 #include <set>
 
@@ -16,6 +17,36 @@ std::string Joined(const std::vector<std::string>& names) {
   return out;
 }
 
+// labels: {axis name: ["text", ...]}: one non-empty, distinct label per value.
+template <typename Error>
+void ReadLabels(const YAML::Node& labels, const std::vector<std::string>& names, std::vector<Axis>& axes,
+                const Error& error) {
+  if (!labels.IsDefined() || labels.IsNull()) return;
+  if (!labels.IsMap()) throw error("labels", labels, "expected a map of axis names to lists of labels (axis: [\"a\", \"b\"])");
+  for (const auto& kv : labels) {
+    const std::string name = kv.first.IsScalar() ? kv.first.Scalar() : "";
+    const std::string where = "labels." + name;
+    auto axis = std::find_if(axes.begin(), axes.end(), [&](const Axis& a) { return a.name == name; });
+    if (axis == axes.end())
+      throw error(where, kv.first, "'" + name + "' is not an axis; the axes are " + (names.empty() ? "none" : Joined(names)));
+    if (!axis->labels.empty()) throw error(where, kv.first, "the axis is given twice");
+    const std::string count = std::to_string(axis->values.size());
+    if (!kv.second.IsSequence() || kv.second.size() != axis->values.size())
+      throw error(where, kv.second.IsDefined() ? kv.second : kv.first,
+                  "expected a list of " + count + " labels, one per value of " + axis->where + ", got " +
+                      (kv.second.IsSequence() ? std::to_string(kv.second.size()) + " labels" : std::string("no list")));
+    std::set<std::string> seen;
+    for (std::size_t i = 0; i < kv.second.size(); ++i) {
+      const YAML::Node item = kv.second[i];
+      const std::string at = where + "[" + std::to_string(i) + "]";
+      if (!item.IsScalar() || item.Scalar().find_first_not_of(" \t") == std::string::npos)
+        throw error(at, item, "expected a non-empty label (text), got " + std::string(item.IsScalar() ? "an empty one" : "a list or map"));
+      if (!seen.insert(item.Scalar()).second) throw error(at, item, "the label '" + item.Scalar() + "' is given twice");
+      axis->labels.push_back(item.Scalar());
+    }
+  }
+}
+
 }  // namespace
 
 const std::vector<std::string>& RowMetrics() {
@@ -28,7 +59,9 @@ Schema SweepSchema() {
   Schema s;
   s.String("config", "the base config file, relative to the sweep file's folder (or `generator`)");
   s.Any("generator", "a generator plugin section {plugin: NAME, ...} whose seeded documents are the points");
-  s.Any("set", "grids over config paths: `key.path: [value, ...]`, each value applied as `--set key.path=value`");
+  s.Any("set", "grids over config paths: `key.path: [value, ...]`, each value applied as `--set key.path=value`; "
+               "`generator.KEY: [value, ...]` replaces a key of the generator section");
+  s.Any("labels", "a label per value of an axis: `axis.name: [\"text\", ...]`, one per value in its order");
   auto seeds = std::make_shared<Schema>();
   seeds->Int("from", "the first seed").Required().Min(0);
   seeds->Int("to", "the last seed (inclusive)").Required().Min(0);
@@ -96,6 +129,21 @@ SweepFile LoadSweepFile(const std::string& path) {
       axis.name = axis.path = key;
       axis.where = where;
       axis.line = LineOf(kv.first);
+      const std::string kGeneratorPrefix = "generator.";
+      if (key.compare(0, kGeneratorPrefix.size(), kGeneratorPrefix) == 0) {
+        // A generator parameter: no config path; PointMaker checks the key
+        // against the generator's schema and makes a generator per value.
+        if (!has_generator)
+          throw error(where, kv.first,
+                      "a `generator.*` axis varies the sweep file's `generator:` section, and this sweep has none "
+                      "(its points start from `config:`; give the config's own key path instead)");
+        const std::string gkey = key.substr(kGeneratorPrefix.size());
+        if (gkey.empty() || gkey.find_first_of(".[") != std::string::npos)
+          throw error(where, kv.first, "expected `generator.KEY`, one top-level key of the generator section, got '" + key + "'");
+        if (gkey == "plugin") throw error(where, kv.first, "the generator's plugin cannot be an axis (one generator per sweep)");
+        axis.path.clear();
+        axis.generator_key = gkey;
+      }
       for (const auto& v : kv.second) {
         axis.values.push_back(v);
         axis.lines.push_back(LineOf(v));
@@ -168,6 +216,7 @@ SweepFile LoadSweepFile(const std::string& path) {
 
   std::vector<std::string> names;
   for (const auto& a : sweep.axes) names.push_back(a.name);
+  ReadLabels(doc.root["labels"], names, sweep.axes, error);
   if (doc.root["group_by"].IsDefined() && !doc.root["group_by"].IsNull()) {
     std::set<std::string> seen;
     for (std::size_t i = 0; i < doc.root["group_by"].size(); ++i) {

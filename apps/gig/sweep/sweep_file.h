@@ -22,11 +22,17 @@ struct Axis {
   enum class Kind { kSet, kSeed, kRepeat };
   Kind kind = Kind::kSet;
   std::string name;   // its column: the config path, "seed" or "repeat"
-  std::string path;   // the config path it sets ("" for a generator's seed and for repeat)
+  std::string path;   // the config path it sets ("" for a generator's seed, a generator key and repeat)
+  // A key of the sweep file's generator section (`set: {generator.robots: ...}`):
+  // each value replaces that key before the point's instance is generated.
+  std::string generator_key;
   std::vector<YAML::Node> values;  // as written (seeds and repeats: integers)
   std::vector<int> lines;          // the line of each value in the sweep file (-1: none)
   std::string where;               // its key path in the sweep file
   int line = -1;
+  // One label per value, in the values' order (the sweep file's `labels:`),
+  // or none: what the progress line and the tables show for a value.
+  std::vector<std::string> labels;
 };
 
 // A paired comparison: two values of the compare axis, sides a and b; its

@@ -73,25 +73,75 @@ PointMaker::PointMaker(const SweepPlan& plan, const Registry& registry) : plan_(
   const SweepFile& f = plan.file;
   if (!f.config.empty()) {
     base_ = LoadDocumentFile(f.config);
-  } else {
-    const SlotSection slot = ValidateSlot(registry, Generator::kKind, f.generator, "generator", SourceInfo{f.file});
-    generator_ = CreateFromSlot<Generator>(registry, Generator::kKind, slot, nullptr);
+    return;
   }
+  const SourceInfo source{f.file};
+  const SlotSection slot = ValidateSlot(registry, Generator::kKind, f.generator, "generator", source);
+  const std::string plugin = f.generator["plugin"].Scalar();
+  std::vector<std::size_t> axes;  // the generator axes
+  for (std::size_t a = 0; a < f.axes.size(); ++a) {
+    const Axis& axis = f.axes[a];
+    if (axis.generator_key.empty()) continue;
+    axes.push_back(a);
+    if (slot.spec->schema.Find(axis.generator_key)) continue;
+    std::string keys;
+    for (const auto& spec : slot.spec->schema.specs()) keys += (keys.empty() ? "" : ", ") + spec.key;
+    throw ConfigError(axis.where, "'" + axis.generator_key + "' is not a key of generator '" + plugin +
+                                      "'; its keys: " + (keys.empty() ? "none" : keys),
+                      axis.line, f.file);
+  }
+  if (axes.empty()) {
+    generators_[{}] = CreateFromSlot<Generator>(registry, Generator::kKind, slot, nullptr);
+    return;
+  }
+  for (const Point& p : plan.points) {
+    const std::vector<std::size_t> key = GeneratorValues(p);
+    if (generators_.count(key)) continue;
+    YAML::Node section = YAML::Clone(f.generator);
+    for (std::size_t i = 0; i < axes.size(); ++i) {
+      const Axis& axis = f.axes[axes[i]];
+      section[axis.generator_key] = YAML::Clone(axis.values[key[i]]);
+    }
+    try {
+      const SlotSection s = ValidateSlot(registry, Generator::kKind, section, "generator", source);
+      generators_[key] = CreateFromSlot<Generator>(registry, Generator::kKind, s, nullptr);
+    } catch (const ConfigError& e) {
+      for (std::size_t i = 0; i < axes.size(); ++i) {
+        const Axis& axis = f.axes[axes[i]];
+        if (!Related(e.path(), "generator." + axis.generator_key)) continue;
+        throw ConfigError(axis.where + "[" + std::to_string(key[i]) + "]",
+                          "value " + FlowText(axis.values[key[i]]) + ": " + e.path() + ": " + e.message(),
+                          axis.lines[key[i]], f.file);
+      }
+      throw;
+    }
+  }
+}
+
+std::vector<std::size_t> PointMaker::GeneratorValues(const Point& point) const {
+  std::vector<std::size_t> key;
+  for (std::size_t a = 0; a < plan_.file.axes.size(); ++a)
+    if (!plan_.file.axes[a].generator_key.empty()) key.push_back(point.value[a]);
+  return key;
 }
 
 Document PointMaker::Make(const Point& point) const {
   const SweepFile& f = plan_.file;
   Document doc;
-  if (generator_) {
+  if (!generators_.empty()) {
     std::uint64_t seed = 0;
-    for (std::size_t a = 0; a < f.axes.size(); ++a)
+    std::string values;  // the generator axes' values, for messages
+    for (std::size_t a = 0; a < f.axes.size(); ++a) {
       if (f.axes[a].kind == Axis::Kind::kSeed) seed = f.axes[a].values[point.value[a]].as<std::uint64_t>();
-    const std::string name = "<generator " + f.generator["plugin"].Scalar() + ", seed " + std::to_string(seed) + ">";
+      if (!f.axes[a].generator_key.empty())
+        values += ", " + f.axes[a].generator_key + " " + FlowText(f.axes[a].values[point.value[a]]);
+    }
+    const std::string name = "<generator " + f.generator["plugin"].Scalar() + ", seed " + std::to_string(seed) + values + ">";
     Json generated;
     try {
-      generated = generator_->Generate(seed);
+      generated = generators_.at(GeneratorValues(point))->Generate(seed);
     } catch (const ConfigError& e) {
-      throw ConfigError("generator", "seed " + std::to_string(seed) + ": " + e.what(), f.generator_line, f.file);
+      throw ConfigError("generator", "seed " + std::to_string(seed) + values + ": " + e.what(), f.generator_line, f.file);
     }
     doc = LoadDocumentString(generated.dump(), name);
   } else {

@@ -3,6 +3,7 @@
 // document for its seed), and the check of every point before any runs.
 #pragma once
 
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -35,7 +36,9 @@ SweepPlan MakePlan(SweepFile file);
 class PointMaker {
  public:
   // Throws ConfigError for a base config that cannot be read or a generator
-  // section that is bad, PluginError for a generator that cannot be made.
+  // section that is bad (a generator axis's value: located at that value;
+  // a generator axis naming no key of the generator: at the axis), PluginError
+  // for a generator that cannot be made.
   PointMaker(const SweepPlan& plan, const Registry& registry);
   // The point's config document. Throws ConfigError located at the axis
   // value (sweep file, line, `set.PATH[k]`) when a value cannot be set.
@@ -44,7 +47,10 @@ class PointMaker {
  private:
   const SweepPlan& plan_;
   Document base_;
-  std::shared_ptr<Generator> generator_;
+  // One generator per combination of the generator axes' values (their value
+  // indices, in axis order; {} without generator axes).
+  std::map<std::vector<std::size_t>, std::shared_ptr<Generator>> generators_;
+  std::vector<std::size_t> GeneratorValues(const Point& point) const;
 };
 
 // The point's config as run (every default filled in) and its hash: FNV-1a

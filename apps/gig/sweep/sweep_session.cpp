@@ -36,7 +36,7 @@ void SweepSession::Record(const Json& row) {
   ++done_;
   if (!options_.quiet) {
     out_ << "[" << done_ << "/" << pending_.size() << "] " << row.value("id", "?") << " "
-         << row.value("axes", Json::object()).dump() << ": " << row.value("status", "?");
+         << AxesText(plan_.file, row.value("axes", Json::object())) << ": " << row.value("status", "?");
     if (row["value"].is_number()) out_ << ", value " << row["value"].get<double>();
     if (row["follower_value"].is_number()) out_ << ", follower " << row["follower_value"].get<double>();
     if (row["wall_seconds"].is_number()) out_ << " (" << row["wall_seconds"].get<double>() << " s)";

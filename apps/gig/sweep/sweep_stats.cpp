@@ -88,14 +88,21 @@ std::vector<Statistic> Aggregate(const SweepFile& file, const std::vector<Json>&
 }
 
 std::vector<std::string> SummaryColumns(const SweepFile& file) {
-  std::vector<std::string> header = file.group_by;
+  std::vector<std::string> header;
+  for (const auto& axis : file.group_by) {
+    header.push_back(axis);
+    if (HasLabels(file, axis)) header.push_back(axis + " label");
+  }
   for (const char* c : {"metric", "n", "mean", "median", "std", "ci95_low", "ci95_high", "interval"}) header.push_back(c);
   return header;
 }
 
 std::vector<std::string> SummaryCells(const SweepFile& file, const Statistic& s) {
   std::vector<std::string> cells;
-  for (const auto& axis : file.group_by) cells.push_back(CellText(s.group[axis]));
+  for (const auto& axis : file.group_by) {
+    cells.push_back(CellText(s.group[axis]));
+    if (HasLabels(file, axis)) cells.push_back(LabelOf(file, axis, s.group[axis]));
+  }
   cells.push_back(s.metric);
   cells.push_back(std::to_string(s.n));
   for (const auto& v : {s.mean, s.median, s.stddev, s.low, s.high}) cells.push_back(Opt(v));
@@ -128,7 +135,8 @@ std::string SummaryTable(const SweepFile& file, const std::vector<Statistic>& st
   lines.push_back(header);
   for (const auto& s : stats) {
     std::vector<std::string> cells;
-    for (const auto& axis : file.group_by) cells.push_back(CellText(s.group[axis]));
+    // A long value is never printed whole: its label, or its text cut short.
+    for (const auto& axis : file.group_by) cells.push_back(ShortValueText(file, axis, s.group[axis]));
     cells.push_back(s.metric);
     cells.push_back(std::to_string(s.n));
     cells.push_back(s.mean ? Shortest(*s.mean) : "-");

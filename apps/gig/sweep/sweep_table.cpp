@@ -34,9 +34,59 @@ std::string CellText(const Json& value) {
   return value.dump();
 }
 
+namespace {
+
+const Axis* AxisNamed(const SweepFile& file, const std::string& name) {
+  for (const auto& a : file.axes)
+    if (a.name == name) return &a;
+  return nullptr;
+}
+
+// `text` cut to `max_chars` code points, the last one an ellipsis.
+std::string Cut(const std::string& text, std::size_t max_chars) {
+  std::size_t chars = 0, keep = 0;  // keep: bytes of the first max_chars - 1 code points
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    if ((static_cast<unsigned char>(text[i]) & 0xC0) == 0x80) continue;  // a continuation byte
+    if (chars == max_chars - 1) keep = i;
+    if (++chars > max_chars) return text.substr(0, keep) + "…";
+  }
+  return text;
+}
+
+}  // namespace
+
+std::string LabelOf(const SweepFile& file, const std::string& axis, const Json& value) {
+  const Axis* a = AxisNamed(file, axis);
+  if (!a || a->labels.empty()) return "";
+  for (std::size_t i = 0; i < a->values.size() && i < a->labels.size(); ++i)
+    if (ToJson(a->values[i]) == value) return a->labels[i];
+  return "";
+}
+
+bool HasLabels(const SweepFile& file, const std::string& axis) {
+  const Axis* a = AxisNamed(file, axis);
+  return a && !a->labels.empty();
+}
+
+std::string ShortValueText(const SweepFile& file, const std::string& axis, const Json& value, std::size_t max_chars) {
+  const std::string label = LabelOf(file, axis, value);
+  return Cut(label.empty() ? CellText(value) : label, max_chars);
+}
+
+std::string AxesText(const SweepFile& file, const Json& axes) {
+  std::string out;
+  for (const auto& a : file.axes)
+    if (axes.is_object() && axes.contains(a.name))
+      out += (out.empty() ? "" : ", ") + a.name + "=" + ShortValueText(file, a.name, axes[a.name]);
+  return Cut(out, kMaxAxesChars);
+}
+
 std::vector<std::string> SweepColumns(const SweepFile& file) {
   std::vector<std::string> columns{"index", "id"};
-  for (const auto& a : file.axes) columns.push_back(a.name);
+  for (const auto& a : file.axes) {
+    columns.push_back(a.name);
+    if (!a.labels.empty()) columns.push_back(a.name + " label");
+  }
   columns.push_back("status");
   for (const auto& m : RowMetrics()) columns.push_back(m);
   columns.push_back("error");
@@ -47,7 +97,10 @@ std::string SweepCsv(const SweepFile& file, const std::vector<Json>& rows) {
   std::string out = CsvLine(SweepColumns(file));
   for (const Json& row : rows) {
     std::vector<std::string> cells{CellText(row["index"]), CellText(row["id"])};
-    for (const auto& a : file.axes) cells.push_back(CellText(row["axes"][a.name]));
+    for (const auto& a : file.axes) {
+      cells.push_back(CellText(row["axes"][a.name]));
+      if (!a.labels.empty()) cells.push_back(LabelOf(file, a.name, row["axes"][a.name]));
+    }
     cells.push_back(CellText(row["status"]));
     for (const auto& m : RowMetrics()) cells.push_back(CellText(row[m]));
     cells.push_back(CellText(row["error"]));
@@ -117,10 +170,14 @@ SweepLedger::Summary SweepLedger::WriteAll() const {
   for (const auto& a : plan_.file.axes) {
     Json values = Json::array();
     for (const auto& v : a.values) values.push_back(ToJson(v));
-    axes.push_back({{"name", a.name},
-                    {"kind", a.kind == Axis::Kind::kSet ? "set" : a.kind == Axis::Kind::kSeed ? "seed" : "repeat"},
-                    {"path", a.path},
-                    {"values", values}});
+    Json axis = {{"name", a.name},
+                 {"kind", a.kind == Axis::Kind::kSet ? "set" : a.kind == Axis::Kind::kSeed ? "seed" : "repeat"},
+                 {"path", a.path},
+                 {"values", values}};
+    // Only when given, so that a sweep without them writes what it wrote before.
+    if (!a.generator_key.empty()) axis["generator_key"] = a.generator_key;
+    if (!a.labels.empty()) axis["labels"] = a.labels;
+    axes.push_back(std::move(axis));
   }
   doc["axes"] = axes;
   doc["group_by"] = plan_.file.group_by;

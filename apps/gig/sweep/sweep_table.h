@@ -22,7 +22,22 @@ std::string CsvLine(const std::vector<std::string>& cells);
 // A JSON value as a cell: "" for null, a string as it is, anything else as JSON.
 std::string CellText(const Json& value);
 
-// The columns of sweep.csv: index, id, the axes, status, the row metrics, error.
+// Labels (the sweep file's `labels:`): the label of `value` on the axis
+// named `axis`, or "" when the axis has no labels or no such value.
+std::string LabelOf(const SweepFile& file, const std::string& axis, const Json& value);
+bool HasLabels(const SweepFile& file, const std::string& axis);
+// A value as a line of text shows it: its label, else its text cut to
+// `max_chars` characters (UTF-8 code points) with an ellipsis.
+inline constexpr std::size_t kMaxValueChars = 40;
+std::string ShortValueText(const SweepFile& file, const std::string& axis, const Json& value,
+                           std::size_t max_chars = kMaxValueChars);
+// A point's axes for its progress line, `name=value, ...`, at most
+// kMaxAxesChars characters so that the line stays under 200.
+inline constexpr std::size_t kMaxAxesChars = 90;
+std::string AxesText(const SweepFile& file, const Json& axes);
+
+// The columns of sweep.csv: index, id, the axes (a labelled axis: its
+// column, then `<axis> label`), status, the row metrics, error.
 std::vector<std::string> SweepColumns(const SweepFile& file);
 std::string SweepCsv(const SweepFile& file, const std::vector<Json>& rows);
 
