@@ -231,7 +231,7 @@ std::string PairedTable(const SweepFile& file, const std::vector<PairedStatistic
       if (s.comparison != ci) continue;
       if (!first) first = &s;
       std::vector<std::string> cells;
-      for (const auto& axis : strata) cells.push_back(ValueText(s.group[axis]));
+      for (const auto& axis : strata) cells.push_back(ShortValueText(file, axis, s.group[axis]));
       cells.push_back(s.metric);
       cells.push_back(std::to_string(s.n) + (s.incomplete.empty() ? "" : " (+" + std::to_string(s.incomplete.size()) + " left out)"));
       auto interval = [&](const std::optional<double>& low, const std::optional<double>& high, const std::string& name) {
