@@ -124,6 +124,42 @@ TEST(SweepGeneratorAxes, LongValuesWithoutLabelsAreCutShort) {
             "follower_value,steps,solves,solver_failures,wall_seconds,epsilon,error");
 }
 
+TEST(SweepGeneratorAxes, PairedSummaryHasALabelCellUnderEveryLabelColumn) {
+  const std::string dir = TempDir("generator-axes-paired");
+  const std::string file = SweepFile(dir,
+                                     "seeds: {from: 1, to: 2}\n"
+                                     "set:\n  generator.robots: [[3], [4]]\n"
+                                     "  game.players[0].anticipates: [none, {concept: stackelberg, follower: "
+                                     "{plugin: jamming-exact, budget: 1}}]\n"
+                                     "  assess: [{plugin: jamming-exact, budget: 1}]\n"
+                                     "labels:\n  generator.robots: [three, four]\n"
+                                     "  game.players[0].anticipates: [naive design, secure design]\n"
+                                     "group_by: [generator.robots, \"game.players[0].anticipates\"]\n"
+                                     "pair_by: seed\ncompare: {axis: \"game.players[0].anticipates\", names: [naive, secure], pairs: [[secure, naive]]}\n");
+  const CommandResult r = Sweep(file, dir + "/out");
+  ASSERT_EQ(r.status, 0) << r.output;
+  const auto lines = Lines(ReadText(dir + "/out/summary.csv"));
+  const auto header = Cells(lines[0]);
+  ASSERT_GE(header.size(), 4u);
+  EXPECT_EQ(std::vector<std::string>(header.begin(), header.begin() + 4),
+            (std::vector<std::string>{"generator.robots", "generator.robots label", "game.players[0].anticipates",
+                                      "game.players[0].anticipates label"}));
+  std::size_t paired_rows = 0;
+  for (std::size_t i = 1; i < lines.size(); ++i) {
+    const auto cells = Cells(lines[i]);
+    ASSERT_EQ(cells.size(), header.size()) << lines[i];
+    EXPECT_EQ(cells[1], cells[0] == "[3]" ? "three" : "four") << lines[i];
+    // A paired row is split by robots only: the compare axis's cells are empty.
+    if (cells[2].empty()) {
+      ++paired_rows;
+      EXPECT_EQ(cells[3], "") << lines[i];
+    } else {
+      EXPECT_EQ(cells[3], cells[2] == "none" ? "naive design" : "secure design") << lines[i];
+    }
+  }
+  EXPECT_EQ(paired_rows, 2u * 4u);  // two robots values × the four default metrics
+}
+
 TEST(SweepGeneratorAxes, AxesTextCutsEveryValueAndTheWhole) {
   sweep::SweepFile file;
   sweep::Axis a;
