@@ -11,7 +11,9 @@ void AddCostParams(Schema& schema) {
   costs->Double("per_length", "cost per unit of a link's length, added to its cost").Default(0.0).Min(0.0);
   costs->Double("per_robot", "cost of removing a robot").Default(1.0).Min(0.0);
   schema.Object("costs", costs, "what each attacked item costs (the budget is their total)")
-      .DefaultNode(YAML::Load("{}"));
+      // Every cost with a default, written out: the snippet and the echo
+      // show the costs the attacker uses (cross_layer: per_link's).
+      .DefaultNode(YAML::Load("{per_link: 1, per_length: 0, per_robot: 1}"));
 }
 
 AttackCosts ParseCosts(const Params& params, bool links, bool robots) {
