@@ -67,6 +67,16 @@ for config in "$root"/examples/paper/*.yaml; do
     check "$case_name-$jammer" run "$config" "${sets[@]}"
   done
 done
+# Attacks beyond link cuts (examples/attacks: robots removed, cost budgets,
+# random failures), and operators anticipating a robot attacker (the robot
+# blocks of their programs).
+for config in "$root"/examples/attacks/*.yaml; do
+  check "attacks-$(basename "$config" .yaml)" run "$config" --set "game.schedule.max_steps=$steps"
+done
+check "attacks-node_case3-anticipating-node-exact" run "$root/examples/attacks/node_case3.yaml" \
+  --set "game.schedule.max_steps=$steps" \
+  --set "game.players[0].anticipates.follower={plugin: node-exact, budget: 1, protected_robots: [ugv.3, ugv.4]}" \
+  --set "game.players[1].anticipates.follower={plugin: node-exact, budget: 1, protected_robots: [ugv.3, ugv.4]}"
 wait
 failures=0
 for name in "${names[@]}"; do
