@@ -1,10 +1,12 @@
 // The examples of examples/attacks/, run, and checked from run.json against
 // this test's own brute force: own weights from the recorded positions (the
 // example's weight written out), own network of what remains, own λ₂.
-//   node_case3(_naive).yaml  the worst loss of one robot recorded at every
-//                            step is the least over every robot it may
-//                            remove; the secure design keeps more under it
-//                            and pays for it without attack.
+//   node_case3(_naive, _anticipating).yaml  the worst loss of one robot
+//                            recorded at every step is the least over every
+//                            robot it may remove; the secure design keeps
+//                            more under it and pays for it without attack;
+//                            operators anticipating the loss itself keep more
+//                            than the naive design under it.
 //   cost_budget.yaml         the recorded attack is the least over every
 //                            affordable set, fits the budget, and is not the
 //                            heaviest links that fit, which leave more.
@@ -64,9 +66,10 @@ AttackGraph NetworkAt(const Recorded& r, const Json& step, const std::function<d
 TEST(AttackExamples, NodeCase3SecureKeepsMoreThanNaiveUnderTheWorstLossOfOneRobot) {
   // f(d) = δ^((c₁ − d)/(c₁ − c₂)), d the distance, δ = 0.1, c₁ = 1, c₂ = 1.2.
   const auto f = [](double d) { return std::pow(0.1, (1.0 - d) / (1.0 - 1.2)); };
-  double worst[2] = {0, 0}, intact[2] = {0, 0};
-  const char* files[2] = {"attacks/node_case3.yaml", "attacks/node_case3_naive.yaml"};
-  for (int e = 0; e < 2; ++e) {
+  double worst[3] = {0, 0, 0}, intact[3] = {0, 0, 0};
+  const char* files[3] = {"attacks/node_case3.yaml", "attacks/node_case3_naive.yaml",
+                          "attacks/node_case3_anticipating.yaml"};
+  for (int e = 0; e < 3; ++e) {
     SCOPED_TRACE(files[e]);
     const Recorded r = RunAndRead(files[e]);
     ASSERT_EQ(r.steps.size(), 71u);
@@ -89,6 +92,7 @@ TEST(AttackExamples, NodeCase3SecureKeepsMoreThanNaiveUnderTheWorstLossOfOneRobo
   }
   EXPECT_GT(worst[0], 3.0 * worst[1]);  // secure keeps more under the attack
   EXPECT_GT(intact[1], intact[0]);      // and pays for it without one
+  EXPECT_GT(worst[2], 3.0 * worst[1]);  // anticipating the loss keeps more than naive
 }
 
 TEST(AttackExamples, CostBudgetTheCheapestAttackIsNotTheHeaviestLinksThatFit) {
