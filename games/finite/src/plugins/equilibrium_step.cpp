@@ -12,12 +12,8 @@ Json EquilibriumJson(const NamedGame& g, const BimatrixEquilibrium& e) {
               {"payoffs", {{g.players[0], e.row_payoff}, {g.players[1], e.column_payoff}}}};
 }
 
-RunOutcome EquilibriumStep(const FiniteGame& game, const char* plugin,
-                           std::vector<PlayerNode>& players, State& state,
-                           const EventSchedule& events, RunObserver& observer,
-                           const std::function<EquilibriumFinding()>& find) {
-  const NamedGame& g = game.named();
-  // The game player each player controls (StateControl of a finite-player).
+std::vector<int> ControlledGamePlayers(const NamedGame& g, const std::vector<PlayerNode>& players,
+                                       const char* plugin) {
   std::vector<int> controlled;
   for (const PlayerNode& p : players) {
     const int index = p.control && p.control->Controls().size() == 1
@@ -28,6 +24,15 @@ RunOutcome EquilibriumStep(const FiniteGame& game, const char* plugin,
                   "' does not control one player of the game (use finite-player)");
     controlled.push_back(index);
   }
+  return controlled;
+}
+
+RunOutcome EquilibriumStep(const FiniteGame& game, const char* plugin,
+                           std::vector<PlayerNode>& players, State& state,
+                           const EventSchedule& events, RunObserver& observer,
+                           const std::function<EquilibriumFinding()>& find) {
+  const NamedGame& g = game.named();
+  const std::vector<int> controlled = ControlledGamePlayers(g, players, plugin);
   RunOutcome outcome;
   observer.OnStep(0, state, {});
   events.Apply(1, EventPhase::kBeforeUpdates, state);

@@ -29,6 +29,11 @@ struct EquilibriumFinding {
 // {profile: {<player>: {<action>: p}}, payoffs: {<player>: u}} of e.
 Json EquilibriumJson(const NamedGame& g, const BimatrixEquilibrium& e);
 
+// The game player each of `players` controls (a finite-player controls one);
+// throws gig::Error naming `plugin` otherwise.
+std::vector<int> ControlledGamePlayers(const NamedGame& game, const std::vector<PlayerNode>& players,
+                                       const char* plugin);
+
 // Step 0 recorded, the events before step 1 applied, find() called, every
 // player moved to its strategy in finding.chosen, the events after step 1
 // applied and step 1 recorded. Throws gig::Error naming `plugin` when a

@@ -4,6 +4,7 @@
 #include "gig/finite/followers_commitment.h"
 #include "gig/finite/mixed_profile.h"
 #include "gig/text.h"
+#include "finite_player.h"  // GamePlayerOf
 #include "pure_nash_concept.h"
 
 namespace gig::finite {
@@ -146,13 +147,7 @@ Schema FiniteLeader::ParamSchema() {
 std::unique_ptr<PluginObject> FiniteLeader::Create(const CreateContext& ctx) {
   const FiniteGame& game = RequireFinite(ctx, "finite-leader");
   const NamedGame& g = game.named();
-  const std::string given = ctx.params.GetString("player");
-  const std::string key = given.empty() ? "name" : "player";
-  const std::string name = given.empty() ? ctx.params.GetString("name") : given;
-  const int player = g.PlayerIndex(name);
-  if (player < 0)
-    throw ctx.params.Error(key, "no player '" + Printable(name) + "' in the game (players: " +
-                                    g.PlayerList() + ")");
+  const int player = GamePlayerOf(ctx, g);
   game.NoteController(player, ctx.params.path());
   return std::make_unique<FiniteLeader>(std::static_pointer_cast<const FiniteGame>(ctx.game), player);
 }

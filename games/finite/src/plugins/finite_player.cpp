@@ -143,9 +143,7 @@ Schema FinitePlayer::ParamSchema() {
   return s;
 }
 
-std::unique_ptr<PluginObject> FinitePlayer::Create(const CreateContext& ctx) {
-  const FiniteGame& game = RequireFinite(ctx, "finite-player");
-  const NamedGame& g = game.named();
+int GamePlayerOf(const CreateContext& ctx, const NamedGame& g) {
   const std::string given = ctx.params.GetString("player");
   const std::string key = given.empty() ? "name" : "player";
   const std::string name = given.empty() ? ctx.params.GetString("name") : given;
@@ -153,6 +151,13 @@ std::unique_ptr<PluginObject> FinitePlayer::Create(const CreateContext& ctx) {
   if (player < 0)
     throw ctx.params.Error(key, "no player '" + Printable(name) + "' in the game (players: " +
                                     g.PlayerList() + ")");
+  return player;
+}
+
+std::unique_ptr<PluginObject> FinitePlayer::Create(const CreateContext& ctx) {
+  const FiniteGame& game = RequireFinite(ctx, "finite-player");
+  const NamedGame& g = game.named();
+  const int player = GamePlayerOf(ctx, g);
   int favour = -1;
   if (const std::string f = ctx.params.GetString("favour"); !f.empty()) {
     favour = g.PlayerIndex(f);

@@ -62,4 +62,8 @@ class FinitePlayer : public Player, public StateControl, public MemoryEstimate, 
   bool leads_;  // it anticipates a follower: it solves commitment LPs
 };
 
+// The game player a finite player plugin controls: its `player` key, or the
+// game player named like it; a ConfigError at that key when there is none.
+int GamePlayerOf(const CreateContext& ctx, const NamedGame& g);
+
 }  // namespace gig::finite

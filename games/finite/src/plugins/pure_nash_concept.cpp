@@ -4,21 +4,6 @@
 
 namespace gig::finite {
 
-std::vector<int> ControlledGamePlayers(const NamedGame& g, const std::vector<PlayerNode>& players,
-                                       const char* plugin) {
-  std::vector<int> controlled;
-  for (const PlayerNode& p : players) {
-    const int index = p.control && p.control->Controls().size() == 1
-                          ? g.PlayerIndex(p.control->Controls().front())
-                          : -1;
-    if (index < 0)
-      throw Error(std::string(plugin) + ": player '" + p.name +
-                  "' does not control one player of the game (use finite-player)");
-    controlled.push_back(index);
-  }
-  return controlled;
-}
-
 std::string PureNashConcept::RuleName() const {
   if (favour_ < 0) return "the first (no favour)";
   return std::string(ToString(rule_)) + " for " + game_->named().players[favour_];

@@ -27,6 +27,7 @@
 #include "gig/finite/finite_game.h"
 #include "gig/finite/pure_equilibria.h"
 #include "gig/plugin.h"
+#include "equilibrium_step.h"  // ControlledGamePlayers
 
 namespace gig::finite {
 
@@ -51,10 +52,5 @@ class PureNashConcept : public DynamicsConcept {
   int favour_;
   EquilibriumRule rule_;
 };
-
-// The game player each of `players` controls (a finite-player controls one);
-// throws gig::Error naming `plugin` otherwise.
-std::vector<int> ControlledGamePlayers(const NamedGame& game, const std::vector<PlayerNode>& players,
-                                       const char* plugin);
 
 }  // namespace gig::finite
