@@ -143,15 +143,20 @@ Schema FinitePlayer::ParamSchema() {
   return s;
 }
 
+int GamePlayerNamed(const Params& params, const std::string& key, const std::string& name,
+                    const NamedGame& g) {
+  const int player = g.PlayerIndex(name);
+  if (player < 0)
+    throw params.Error(key, "no player '" + Printable(name) + "' in the game (players: " +
+                                g.PlayerList() + ")");
+  return player;
+}
+
 int GamePlayerOf(const CreateContext& ctx, const NamedGame& g) {
   const std::string given = ctx.params.GetString("player");
   const std::string key = given.empty() ? "name" : "player";
   const std::string name = given.empty() ? ctx.params.GetString("name") : given;
-  const int player = g.PlayerIndex(name);
-  if (player < 0)
-    throw ctx.params.Error(key, "no player '" + Printable(name) + "' in the game (players: " +
-                                    g.PlayerList() + ")");
-  return player;
+  return GamePlayerNamed(ctx.params, key, name, g);
 }
 
 std::unique_ptr<PluginObject> FinitePlayer::Create(const CreateContext& ctx) {
@@ -160,10 +165,7 @@ std::unique_ptr<PluginObject> FinitePlayer::Create(const CreateContext& ctx) {
   const int player = GamePlayerOf(ctx, g);
   int favour = -1;
   if (const std::string f = ctx.params.GetString("favour"); !f.empty()) {
-    favour = g.PlayerIndex(f);
-    if (favour < 0)
-      throw ctx.params.Error("favour", "no player '" + Printable(f) + "' in the game (players: " +
-                                           g.PlayerList() + ")");
+    favour = GamePlayerNamed(ctx.params, "favour", f, g);
     if (favour == player)
       throw ctx.params.Error("favour", "a player breaks its ties in another player's favour");
   }

@@ -62,6 +62,10 @@ class FinitePlayer : public Player, public StateControl, public MemoryEstimate, 
   bool leads_;  // it anticipates a follower: it solves commitment LPs
 };
 
+// The index of game player `name`; a ConfigError at `key` of `params` naming
+// the game's players when there is none.
+int GamePlayerNamed(const Params& params, const std::string& key, const std::string& name,
+                    const NamedGame& g);
 // The game player a finite player plugin controls: its `player` key, or the
 // game player named like it; a ConfigError at that key when there is none.
 int GamePlayerOf(const CreateContext& ctx, const NamedGame& g);

@@ -1,5 +1,7 @@
 #include "pure_nash_concept.h"
 
+#include "finite_player.h"  // GamePlayerNamed
+
 #include "gig/text.h"
 
 namespace gig::finite {
@@ -87,10 +89,7 @@ std::unique_ptr<PluginObject> PureNashConcept::Create(const CreateContext& ctx) 
   const NamedGame& g = game.named();
   int favour = -1;
   if (const std::string f = ctx.params.GetString("favour"); !f.empty()) {
-    favour = g.PlayerIndex(f);
-    if (favour < 0)
-      throw ctx.params.Error("favour", "no player '" + Printable(f) + "' in the game (players: " +
-                                           g.PlayerList() + ")");
+    favour = GamePlayerNamed(ctx.params, "favour", f, g);
   } else if (ctx.params.Has("select")) {
     throw ctx.params.Error("select", "select applies with favour: <player> (whose best or worst "
                                      "equilibrium is selected)");
