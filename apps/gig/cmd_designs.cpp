@@ -22,7 +22,7 @@ namespace gig::app {
 
 namespace {
 
-std::string Cell(const Json& j) {
+std::string DesignsCell(const Json& j) {
   if (!j.is_number()) return "-";
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.6f", j.get<double>());
@@ -34,13 +34,13 @@ void PrintDesigns(const Json& result) {
   std::printf("%-8s %-14s %-14s %6s %7s %9s  %s\n", "design", value.c_str(),
               (value + " attacked").c_str(), "steps", "solves", "failures", "status");
   for (const auto& [name, v] : result["variants"].items())
-    std::printf("%-8s %-14s %-14s %6d %7d %9d  %s\n", name.c_str(), Cell(v["value"]).c_str(),
-                Cell(v["value_under_attack"]).c_str(), v["steps"].get<int>(),
+    std::printf("%-8s %-14s %-14s %6d %7d %9d  %s\n", name.c_str(), DesignsCell(v["value"]).c_str(),
+                DesignsCell(v["value_under_attack"]).c_str(), v["steps"].get<int>(),
                 v["solves"].get<int>(), v["solver_failures"].get<int>(),
                 v["status"].get<std::string>().c_str());
   const Json& m = result["measures"];
   for (const char* key : {"price_of_anarchy", "price_of_security", "value_of_security"}) {
-    std::cout << key << ": " << Cell(m[key]);
+    std::cout << key << ": " << DesignsCell(m[key]);
     if (m.contains(std::string(key) + "_undefined"))
       std::cout << " (" << m[std::string(key) + "_undefined"].get<std::string>() << ")";
     std::cout << "\n";

@@ -27,7 +27,7 @@ namespace gig::app {
 
 namespace {
 
-std::string Cell(const Json& j) {
+std::string ExploreCell(const Json& j) {
   if (!j.is_number()) return "-";
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.6f", j.get<double>());
@@ -48,7 +48,7 @@ void PrintEquilibria(const Json& result) {
   for (const Json& e : equilibria)
     std::printf("%4d %6d %6.1f%% %10d %-14s %-16s start %d\n", e["id"].get<int>(),
                 e["basin"].get<int>(), 100 * e["share"].get<double>(), e["converged"].get<int>(),
-                Cell(e["value"]).c_str(), Cell(e["value_under_attack"]).c_str(),
+                ExploreCell(e["value"]).c_str(), ExploreCell(e["value_under_attack"]).c_str(),
                 e["representative"].get<int>());
 }
 

@@ -36,7 +36,7 @@ std::string Usage() {
          "  -h, --help  show this help\n";
 }
 
-int Fail(const std::string& message) {
+int BadInput(const std::string& message) {
   std::cerr << "gig new: error: " << message << "\n";
   return kExitBadInput;
 }
@@ -93,10 +93,10 @@ int NewCommand(const std::vector<std::string>& args) {
   if (std::find(kinds.begin(), kinds.end(), kind) == kinds.end()) {
     std::string known;
     for (const std::string& k : kinds) known += (known.empty() ? "" : ", ") + k;
-    return Fail("no template of kind '" + kind + "'; kinds: " + known);
+    return BadInput("no template of kind '" + kind + "'; kinds: " + known);
   }
   if (const std::string problem = ProjectNameProblem(name); !problem.empty())
-    return Fail("NAME '" + name + "': " + problem);
+    return BadInput("NAME '" + name + "': " + problem);
   const std::string folder = positional.size() == 3 ? positional[2] : name;
   try {
     // A name gig already knows would be ambiguous: refused before writing.
@@ -105,7 +105,7 @@ int NewCommand(const std::vector<std::string>& args) {
     for (const std::string& plugin : PluginNames(kind, name))
       for (const PluginInfo& info : registry.List())
         if (info.name == plugin)
-          return Fail("a plugin named '" + plugin + "' exists already (" + info.library_path +
+          return BadInput("a plugin named '" + plugin + "' exists already (" + info.library_path +
                       "): choose another NAME");
     const std::vector<ProjectFile> files = RenderProject(kind, name);
     WriteProjectFolder(folder, files);

@@ -9,7 +9,7 @@
 
 namespace {
 
-const char* kUsage = R"(gig — games-in-games: Nash and Stackelberg subgames composed from plugins
+const char* kMainUsage = R"(gig — games-in-games: Nash and Stackelberg subgames composed from plugins
 
 Usage: gig <command> [options]
 
@@ -46,7 +46,7 @@ int main(int argc, char** argv) {
   }
   std::vector<std::string> args(argv + 1, argv + argc);
   if (args.empty() || args[0] == "--help" || args[0] == "-h" || args[0] == "help") {
-    std::cout << kUsage;
+    std::cout << kMainUsage;
     return args.empty() ? gig::app::kExitBadInput : gig::app::kExitOk;
   }
   if (args[0] == "--version") {
@@ -66,6 +66,6 @@ int main(int argc, char** argv) {
   if (command == "explore") return gig::app::ExploreCommand(args);
   if (command == "verify") return gig::app::VerifyCommand(args);
   if (command == "new") return gig::app::NewCommand(args);
-  std::cerr << "gig: unknown command '" << command << "'\n\n" << kUsage;
+  std::cerr << "gig: unknown command '" << command << "'\n\n" << kMainUsage;
   return gig::app::kExitBadInput;
 }

@@ -16,7 +16,7 @@ namespace gig::mas {
 
 namespace {
 
-constexpr const char* kWho = "mixed attacker";
+constexpr const char* kMixedWho = "mixed attacker";
 constexpr double kNoBound = -1e300;
 
 // The items in search order: candidate links, then candidate robots.
@@ -72,7 +72,7 @@ class Search {
       Offer(none, r);
       Enumerate(none, 0, r);
     }
-    const auto& [keys, value] = keep_.Winner(kWho);
+    const auto& [keys, value] = keep_.Winner(kMixedWho);
     const int links = static_cast<int>(g_.graph.links->size());
     for (int key : keys) (key < links ? r.attack.links : r.attack.robots).push_back(key < links ? key : key - links);
     // The cost of the winner, added in item order as the search did.

@@ -33,7 +33,7 @@ struct CheckedReply {
   std::string why;    // when not
 };
 
-std::string Number(double v);
+std::string SixDigits(double v);
 
 CheckedReply Reply(const Game& game, const FollowerNode& follower, const State& state,
                    const CertificateOptions& o) {
@@ -50,8 +50,8 @@ CheckedReply Reply(const Game& game, const FollowerNode& follower, const State& 
     c.record["exact"] = follower.properties.exact;
     c.record["enumerated"] = false;
     c.exact = false;
-    c.why = "the follower reports " + Number(c.reply.value) + " for its reply, but the rule it declares (" +
-            declared.value_rule + ") gives " + Number(*ruled) + " for that action";
+    c.why = "the follower reports " + SixDigits(c.reply.value) + " for its reply, but the rule it declares (" +
+            declared.value_rule + ") gives " + SixDigits(*ruled) + " for that action";
     c.reply.value = *ruled;
     return c;
   }
@@ -262,8 +262,8 @@ Json CertifyPlayer(const Game& game, PlayerNode& node, const State& state, Solve
     // vertex), and it bounds nothing.
     if (node.follower && -open > std::max(Slack(o.tolerance, own_best.value),
                                           o.epsilon * std::abs(own_best.value)))
-      why.push_back("the best response's program values the follower's reply at " + Number(r->value) +
-                    ", the follower at " + Number(own_best.value) +
+      why.push_back("the best response's program values the follower's reply at " + SixDigits(r->value) +
+                    ", the follower at " + SixDigits(own_best.value) +
                     ": the program does not anticipate the follower's actions as the follower values "
                     "them (its declared value rule)");
     if (node.follower) {
@@ -282,7 +282,7 @@ Json CertifyPlayer(const Game& game, PlayerNode& node, const State& state, Solve
   return j;
 }
 
-std::string Number(double v) {
+std::string SixDigits(double v) {
   char text[32];
   std::snprintf(text, sizeof text, "%.6g", v);
   return text;
@@ -295,7 +295,7 @@ std::string MoveBound(const Json& config, const std::string& player) {
                            : Json::array();
   for (const auto& p : players)
     if (p.is_object() && p.value("name", Json()) == player && p.contains("max_move") && p["max_move"].is_number())
-      return "by a move of at most " + Number(p["max_move"].get<double>());
+      return "by a move of at most " + SixDigits(p["max_move"].get<double>());
   return "by deviating";
 }
 
@@ -347,8 +347,8 @@ Json Certify(Composition& composition, const State& state, const CertificateOpti
       relative = std::max(relative, rel);
       p["within_threshold"] = rel <= options.epsilon;
       if (rel > options.epsilon)
-        above += (above.empty() ? "" : "; ") + node.name + " gains up to " + Number(p["gain_bound"].get<double>()) +
-                 " (" + Percent(rel) + " of its value " + Number(p["value_now"].get<double>()) + ") " +
+        above += (above.empty() ? "" : "; ") + node.name + " gains up to " + SixDigits(p["gain_bound"].get<double>()) +
+                 " (" + Percent(rel) + " of its value " + SixDigits(p["value_now"].get<double>()) + ") " +
                  MoveBound(composition.config, node.name);
     }
     if (!p["certified"].get<bool>()) {
@@ -373,16 +373,16 @@ Json Certify(Composition& composition, const State& state, const CertificateOpti
   if (!exact) {
     verdict = "not certified: " + inexact;
     if (computed_any)
-      verdict += "; the gains as computed give ε = " + Number(epsilon) + ", not certified";
+      verdict += "; the gains as computed give ε = " + SixDigits(epsilon) + ", not certified";
   } else if (!within) {
-    verdict = "not an equilibrium: " + above + "; more than the threshold " + Number(options.epsilon) +
+    verdict = "not an equilibrium: " + above + "; more than the threshold " + SixDigits(options.epsilon) +
               " (--epsilon) of its value";
   } else {
-    verdict = "an ε-meta-equilibrium of " + game + " with ε = " + Number(epsilon) + " (at most " +
-              Percent(std::max(relative, 0.0)) + " of a player's value; threshold " + Number(options.epsilon) + ")";
+    verdict = "an ε-meta-equilibrium of " + game + " with ε = " + SixDigits(epsilon) + " (at most " +
+              Percent(std::max(relative, 0.0)) + " of a player's value; threshold " + SixDigits(options.epsilon) + ")";
     if (epsilon <= options.tolerance) verdict += " (a meta-equilibrium to tolerance)";
     if (approximate)
-      verdict += "; with exact weights these deviations gain at most " + Number(true_epsilon);
+      verdict += "; with exact weights these deviations gain at most " + SixDigits(true_epsilon);
   }
   c["verdict"] = verdict;
   c["players"] = players;

@@ -31,7 +31,7 @@ Json AssessedFollower(const Json& config, const std::string& file) {
                     -1, file);
 }
 
-double Number(const Json& summary, const std::string& key) {
+double TenDigits(const Json& summary, const std::string& key) {
   const auto it = summary.find(key);
   return it != summary.end() && it->is_number() ? it->get<double>()
                                                 : std::numeric_limits<double>::quiet_NaN();
@@ -139,7 +139,7 @@ DesignsReport RunDesigns(const Registry& registry, const Document& document,
 
   const Json& variants = result["variants"];
   auto get = [&](const char* variant, const char* key) {
-    return variants.contains(variant) ? Number(variants[variant], key)
+    return variants.contains(variant) ? TenDigits(variants[variant], key)
                                       : std::numeric_limits<double>::quiet_NaN();
   };
   Json measures = Json::object();

@@ -21,7 +21,7 @@ MemoryEstimate::~MemoryEstimate() = default;
 
 namespace {
 
-constexpr double kInfinity = std::numeric_limits<double>::infinity();
+constexpr double kNoLimit = std::numeric_limits<double>::infinity();
 
 std::mutex& LimitMutex() {
   static std::mutex m;
@@ -56,7 +56,7 @@ MemoryLimit DefaultLimit() {
   }
   const long pages = sysconf(_SC_PHYS_PAGES);
   const long page = sysconf(_SC_PAGE_SIZE);
-  MemoryLimit limit{kInfinity, "no known limit"};
+  MemoryLimit limit{kNoLimit, "no known limit"};
   if (pages > 0 && page > 0)
     limit = {static_cast<double>(pages) * static_cast<double>(page), "the machine's memory"};
   if (const auto group = ControlGroupLimit(); group && *group < limit.bytes)
@@ -83,7 +83,7 @@ double ParseByteSize(const std::string& text) {
   const std::string expected =
       "expected a size such as 8G, 512M, 1.5T or a number of bytes (units are powers of "
       "1024), or none for no limit; got '" + text + "'";
-  if (text == "none") return kInfinity;
+  if (text == "none") return kNoLimit;
   // Digits, an optional fraction and a unit: no sign, exponent, hex or space.
   static const std::regex size_text("([0-9]+(\\.[0-9]+)?)([A-Za-z]*)");
   std::smatch parts;

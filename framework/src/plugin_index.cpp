@@ -13,19 +13,19 @@ namespace gig {
 
 namespace {
 
-using Json = nlohmann::json;
+using IndexJson = nlohmann::json;  // an index keeps no key order
 
 // An index is a few hundred bytes per plugin; a larger file is not one.
 constexpr std::streamoff kMaxIndexBytes = 1 << 20;
 
-std::string Field(const Json& object, const char* key, const std::string& where,
+std::string Field(const IndexJson& object, const char* key, const std::string& where,
                   const std::string& file) {
   if (!object.contains(key) || !object[key].is_string() || object[key].get<std::string>().empty())
     throw PluginError(file + ": " + where + key + ": expected a non-empty string");
   return object[key].get<std::string>();
 }
 
-int IntField(const Json& object, const char* key, const std::string& where,
+int IntField(const IndexJson& object, const char* key, const std::string& where,
              const std::string& file) {
   if (!object.contains(key) || !object[key].is_number_integer())
     throw PluginError(file + ": " + where + key + ": expected an integer");
@@ -69,10 +69,10 @@ PluginIndex ReadPluginIndex(const std::string& path) {
   in.seekg(0);
   std::stringstream text;
   text << in.rdbuf();
-  Json json;
+  IndexJson json;
   try {
-    json = Json::parse(text.str());
-  } catch (const Json::exception& e) {
+    json = IndexJson::parse(text.str());
+  } catch (const IndexJson::exception& e) {
     throw PluginError(path + ": not a valid plugin index (invalid JSON: " + e.what() + ")");
   }
   if (!json.is_object()) throw PluginError(path + ": a plugin index is a JSON object");
@@ -88,7 +88,7 @@ PluginIndex ReadPluginIndex(const std::string& path) {
   if (!json.contains("plugins") || !json["plugins"].is_array())
     throw PluginError(path + ": plugins: expected a list of plugin objects");
   for (std::size_t i = 0; i < json["plugins"].size(); ++i) {
-    const Json& item = json["plugins"][i];
+    const IndexJson& item = json["plugins"][i];
     const std::string where = "plugins[" + std::to_string(i) + "].";
     if (!item.is_object())
       throw PluginError(path + ": plugins[" + std::to_string(i) + "]: expected an object");

@@ -20,7 +20,7 @@ namespace gig {
 
 namespace {
 
-std::string Number(double v) {
+std::string CsvNumber(double v) {
   if (!std::isfinite(v)) return "";
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.10g", v);
@@ -28,8 +28,8 @@ std::string Number(double v) {
 }
 
 // A recorded number as the table writes it ("" when absent, null or not finite).
-std::string Number(const Json& obj, const std::string& key) {
-  return obj.contains(key) && obj[key].is_number() ? Number(obj[key].get<double>()) : "";
+std::string CsvNumber(const Json& obj, const std::string& key) {
+  return obj.contains(key) && obj[key].is_number() ? CsvNumber(obj[key].get<double>()) : "";
 }
 
 Json OrNull(const std::optional<double>& v) { return v ? Json(*v) : Json(nullptr); }
@@ -158,8 +158,8 @@ void RunRecorder::AddTableRow(const Json& s, const State& state) {
   std::string moved;
   for (const auto& m : s["moves"])
     if (!m.value("skipped", false)) moved += (moved.empty() ? "" : "+") + m["player"].get<std::string>();
-  std::vector<std::string> row{std::to_string(s["step"].get<int>()), Number(s, value_name),
-                               Number(s, "follower_value"),
+  std::vector<std::string> row{std::to_string(s["step"].get<int>()), CsvNumber(s, value_name),
+                               CsvNumber(s, "follower_value"),
                                s.contains("follower_action") ? s["follower_action"].dump() : "",
                                moved};
   if (!composition_.events.empty()) {
@@ -175,15 +175,15 @@ void RunRecorder::AddTableRow(const Json& s, const State& state) {
     for (const auto& m : s["moves"])
       if (m["player"] == p.name && !m.value("skipped", false)) mine = &m;
     if (mine) {
-      row.insert(row.end(), {Number(*mine, "value"), (*mine)["status"].get<std::string>(),
-                             std::to_string((*mine)["iterations"].get<int>()), Number(*mine, "seconds")});
+      row.insert(row.end(), {CsvNumber(*mine, "value"), (*mine)["status"].get<std::string>(),
+                             std::to_string((*mine)["iterations"].get<int>()), CsvNumber(*mine, "seconds")});
     } else {
       row.insert(row.end(), {"", "", "", ""});
     }
   }
   for (const auto& [name, v] : game.Columns(state)) {
     header.push_back(name);
-    row.push_back(Number(v));
+    row.push_back(CsvNumber(v));
   }
   if (csv_header_.empty()) csv_header_ = header;
   csv_rows_.push_back(row);

@@ -14,7 +14,7 @@ struct OpenBlasControl {
   int (*get_num_threads)() = nullptr;
 };
 
-OpenBlasControl Lookup(void* handle) {
+OpenBlasControl FindOpenBlasControl(void* handle) {
   OpenBlasControl c;
   c.set_num_threads = reinterpret_cast<void (*)(int)>(dlsym(handle, "openblas_set_num_threads"));
   c.get_num_threads = reinterpret_cast<int (*)()>(dlsym(handle, "openblas_get_num_threads"));
@@ -58,14 +58,14 @@ const OpenBlasControl& FindOpenBlas() {
   dl_iterate_phdr(CountAdds, &adds);
   if (adds == searched_at) return found;
   searched_at = adds;
-  found = Lookup(RTLD_DEFAULT);
+  found = FindOpenBlasControl(RTLD_DEFAULT);
   if (found.set_num_threads != nullptr) return found;
   std::vector<std::string> names;
   dl_iterate_phdr(CollectName, &names);
   for (const std::string& name : names) {
     void* handle = dlopen(name.c_str(), RTLD_LAZY | RTLD_NOLOAD);
     if (handle == nullptr) continue;
-    found = Lookup(handle);
+    found = FindOpenBlasControl(handle);
     if (found.set_num_threads != nullptr) Pin(reinterpret_cast<void*>(found.set_num_threads));
     dlclose(handle);
     if (found.set_num_threads != nullptr) break;

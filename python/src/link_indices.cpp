@@ -6,7 +6,7 @@ namespace gig::python {
 
 namespace {
 
-bool IsNumpy(py::handle value, const char* type) {
+bool IsNumpyInstance(py::handle value, const char* type) {
   return py::isinstance(value, py::module_::import("numpy").attr(type));
 }
 
@@ -16,11 +16,11 @@ std::string Range(long links) { return "[0, " + std::to_string(links) + ")"; }
 
 }  // namespace
 
-bool IsBool(py::handle value) { return py::isinstance<py::bool_>(value) || IsNumpy(value, "bool_"); }
+bool IsBool(py::handle value) { return py::isinstance<py::bool_>(value) || IsNumpyInstance(value, "bool_"); }
 
 std::optional<long long> IntegerOf(py::handle value) {
   if (IsBool(value)) return std::nullopt;
-  if (!py::isinstance<py::int_>(value) && !IsNumpy(value, "integer")) return std::nullopt;
+  if (!py::isinstance<py::int_>(value) && !IsNumpyInstance(value, "integer")) return std::nullopt;
   const py::int_ number(py::reinterpret_borrow<py::object>(value));
   int overflow = 0;
   const long long x = PyLong_AsLongLongAndOverflow(number.ptr(), &overflow);
@@ -36,7 +36,7 @@ std::string ShortRepr(py::handle value) {
 
 std::optional<std::vector<bool>> MaskOf(py::handle value, const std::string& what, long links) {
   std::vector<bool> flags;
-  if (IsNumpy(value, "ndarray")) {
+  if (IsNumpyInstance(value, "ndarray")) {
     if (py::str(value.attr("dtype").attr("kind")).cast<std::string>() != "b") return std::nullopt;
     if (py::len(value.attr("shape")) != 1)
       Refuse(what + ": a mask is a 1-D array of " + std::to_string(links) + " bools, one per link");
@@ -66,7 +66,7 @@ std::vector<int> LinkIndices(py::handle value, const std::string& what, long lin
   if (IsBool(value) || py::isinstance<py::str>(value) || !py::isinstance<py::iterable>(value))
     Refuse(what + ": expected link indices (integers in " + Range(links) + ") or a mask of " +
            std::to_string(links) + " bools, got " + ShortRepr(value));
-  if (IsNumpy(value, "ndarray") && py::len(value.attr("shape")) != 1 && py::int_(value.attr("size")).cast<long>() != 0)
+  if (IsNumpyInstance(value, "ndarray") && py::len(value.attr("shape")) != 1 && py::int_(value.attr("size")).cast<long>() != 0)
     Refuse(what + ": expected a 1-D list of link indices");
   long k = 0;
   for (auto item : value) {

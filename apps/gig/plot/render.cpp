@@ -86,7 +86,7 @@ void RemoveStaleStaging(const fs::path& parent, const std::string& prefix) {
   }
 }
 
-std::string Joined(const std::vector<std::string>& names) {
+std::string JoinedNames(const std::vector<std::string>& names) {
   std::string out;
   for (const auto& n : names) out += (out.empty() ? "" : ", ") + n;
   return out;
@@ -122,7 +122,7 @@ std::vector<FigureScript> BuildFigures(const RunData& run, const std::vector<std
   for (const auto& n : names) {
     bool known = n == "connectivity";
     for (const auto& k : FigureNames()) known |= n == k;
-    if (!known) throw FigureNameError("unknown figure '" + n + "'; the figures are " + Joined(FigureNames()));
+    if (!known) throw FigureNameError("unknown figure '" + n + "'; the figures are " + JoinedNames(FigureNames()));
   }
   auto wanted = [&](const std::string& n) {
     if (names.empty()) return true;

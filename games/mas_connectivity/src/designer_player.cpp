@@ -13,7 +13,7 @@ namespace gig::mas {
 namespace {
 
 // C(n, k) as a double (exact while it is below 2^53, far above the cap).
-double Binomial(int n, int k) {
+double BinomialAsDouble(int n, int k) {
   double c = 1.0;
   for (int i = 1; i <= k; ++i) c = c * (n - k + i) / i;
   return std::round(c);
@@ -135,7 +135,7 @@ std::unique_ptr<PluginObject> DesignerPlayer::Create(const CreateContext& ctx) {
   if (protect > m)
     throw p.Error("protect", "expected an integer ≤ " + std::to_string(m) +
                                  " (its candidate links, key links), got " + std::to_string(protect));
-  if (Binomial(m, protect) > kMaxDesignerDecisions)
+  if (BinomialAsDouble(m, protect) > kMaxDesignerDecisions)
     throw p.Error("protect", "C(" + std::to_string(m) + ", " + std::to_string(protect) +
                                  ") decisions are more than the 1000000 it may list: protect fewer "
                                  "links or list fewer candidates in 'links'");

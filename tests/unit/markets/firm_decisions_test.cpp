@@ -9,18 +9,12 @@
 #include "gig/markets/firm_player.h"
 #include "gig/markets/firm_program.h"
 #include "ipopt_solver.h"
+#include "market_test_games.h"
 
 namespace gig::markets {
 namespace {
 
-std::shared_ptr<const MarketGame> Game(double a, double b, std::vector<double> costs) {
-  MarketModel m;
-  m.a = a;
-  m.b = b;
-  for (std::size_t i = 0; i < costs.size(); ++i)
-    m.firms.push_back({"F" + std::to_string(i), costs[i], 0.0});
-  return std::make_shared<MarketGame>(std::move(m));
-}
+using testing::Game;
 
 // (a − bQ − cᵢ − t) qᵢ, written out.
 double Profit(double a, double b, double c, double t, const std::vector<double>& q, int i) {
