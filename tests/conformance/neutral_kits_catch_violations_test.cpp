@@ -13,7 +13,7 @@
 #include "test_plugins.h"
 
 namespace gig::testing {
-namespace {
+namespace GIG_TEST_LOCAL {
 
 using ::testing::HasSubstr;
 

@@ -7,7 +7,7 @@
 #include "gig/testing/mas_gtest.h"
 
 namespace gig::testing {
-namespace {
+namespace GIG_TEST_LOCAL {
 
 TEST(AttackerConformance, PythonRobotAttacker) {
   if (!DefaultRegistry().Find("python")) GTEST_SKIP() << "gig was built without the python: provider";

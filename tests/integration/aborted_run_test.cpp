@@ -8,7 +8,7 @@
 #include "run_helpers.h"
 
 namespace gig::testing {
-namespace {
+namespace GIG_TEST_LOCAL {
 
 TEST(AbortedRun, KeepsEveryStepRecordedBeforeThePlayerThrew) {
   Registry registry;

@@ -19,7 +19,7 @@
 #include "run_helpers.h"
 
 namespace gig::testing {
-namespace {
+namespace GIG_TEST_LOCAL {
 
 using ::testing::HasSubstr;
 namespace fs = std::filesystem;
@@ -175,7 +175,7 @@ TEST(AttackRecording, GreedyWithReportGapRecordsTheGapToTheBruteForceOptimum) {
 }  // namespace gig::testing
 
 namespace gig::testing {
-namespace {
+namespace GIG_TEST_LOCAL {
 
 // `compare` records further attackers at every step: the greedy heuristic's
 // λ₂ can never be below the exact worst attack's (the exact one is the

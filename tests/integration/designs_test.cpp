@@ -12,7 +12,7 @@
 #include "run_helpers.h"
 
 namespace gig::testing {
-namespace {
+namespace GIG_TEST_LOCAL {
 
 Json ReadJson(const std::string& path) {
   std::ifstream in(path);

@@ -10,7 +10,7 @@
 #include "run_helpers.h"
 
 namespace gig::testing {
-namespace {
+namespace GIG_TEST_LOCAL {
 
 std::string ConfigDoc() {
   std::ifstream in(std::string(GIG_SOURCE_DIR) + "/docs/config.md");

@@ -11,7 +11,7 @@
 #include "run_helpers.h"
 
 namespace gig::testing {
-namespace {
+namespace GIG_TEST_LOCAL {
 
 RunReport RunWith(const std::string& example, const std::vector<std::string>& overrides) {
   Document doc = LoadDocumentFile(ExamplePath(example));

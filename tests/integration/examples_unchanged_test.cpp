@@ -21,7 +21,7 @@
 #include "gig/fnv1a.h"
 
 namespace gig::testing {
-namespace {
+namespace GIG_TEST_LOCAL {
 
 std::string BaselinePath() {
   return std::string(GIG_SOURCE_DIR) + "/tests/baselines/examples_run_json.txt";

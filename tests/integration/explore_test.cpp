@@ -14,7 +14,7 @@
 #include "run_helpers.h"
 
 namespace gig::testing {
-namespace {
+namespace GIG_TEST_LOCAL {
 
 Composition Case1(const std::vector<std::string>& overrides = {}) {
   Document doc = LoadDocumentFile(ExamplePath("paper/case1.yaml"));

@@ -30,7 +30,7 @@
 #include "run_helpers.h"
 
 namespace gig::testing {
-namespace {
+namespace GIG_TEST_LOCAL {
 
 using finite::NormalFormGame;
 using finite::testing::ThreeTables;

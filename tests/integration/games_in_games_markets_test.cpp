@@ -12,7 +12,7 @@
 #include "run_helpers.h"
 
 namespace gig::testing {
-namespace {
+namespace GIG_TEST_LOCAL {
 
 constexpr double kTolerance = 1e-6;
 constexpr double kA = 20, kB = 2, kC = 3;  // the examples' demand and cost

@@ -14,7 +14,7 @@
 #include "example_runs.h"
 
 namespace gig::testing {
-namespace {
+namespace GIG_TEST_LOCAL {
 
 namespace fs = std::filesystem;
 

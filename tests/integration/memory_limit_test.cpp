@@ -10,7 +10,7 @@
 #include "run_helpers.h"
 
 namespace gig::testing {
-namespace {
+namespace GIG_TEST_LOCAL {
 
 bool Has(const std::string& text, const std::string& part) {
   return text.find(part) != std::string::npos;

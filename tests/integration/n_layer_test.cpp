@@ -19,7 +19,7 @@
 #include "run_helpers.h"
 
 namespace gig::testing {
-namespace {
+namespace GIG_TEST_LOCAL {
 
 const std::vector<std::string> kExamples = {"n_layer/three_layers.yaml",
                                             "n_layer/four_layers_split.yaml"};

@@ -13,7 +13,7 @@
 #include "run_helpers.h"
 
 namespace gig::testing {
-namespace {
+namespace GIG_TEST_LOCAL {
 
 namespace fs = std::filesystem;
 using ::testing::HasSubstr;

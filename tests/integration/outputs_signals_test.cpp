@@ -23,7 +23,7 @@
 #include "run_process.h"
 
 namespace gig::testing {
-namespace {
+namespace GIG_TEST_LOCAL {
 
 namespace fs = std::filesystem;
 using ::testing::HasSubstr;

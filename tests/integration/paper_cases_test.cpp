@@ -10,7 +10,7 @@
 #include "run_helpers.h"
 
 namespace gig::testing {
-namespace {
+namespace GIG_TEST_LOCAL {
 
 using Positions = std::map<std::string, Eigen::Vector2d>;
 

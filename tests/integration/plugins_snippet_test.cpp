@@ -12,7 +12,7 @@
 #include "run_helpers.h"
 
 namespace gig::testing {
-namespace {
+namespace GIG_TEST_LOCAL {
 
 // The example's YAML: the indented lines after the "Example" heading.
 YAML::Node Snippet(const std::string& output) {

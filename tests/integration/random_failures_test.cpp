@@ -19,7 +19,7 @@
 #include "run_helpers.h"
 
 namespace gig::testing {
-namespace {
+namespace GIG_TEST_LOCAL {
 
 using ::testing::HasSubstr;
 

@@ -38,7 +38,7 @@
 #include "run_helpers.h"
 
 namespace gig::testing {
-namespace {
+namespace GIG_TEST_LOCAL {
 
 using mas::AsMas;
 using mas::Model;

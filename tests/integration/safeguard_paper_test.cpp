@@ -7,7 +7,7 @@
 #include "run_helpers.h"
 
 namespace gig::testing {
-namespace {
+namespace GIG_TEST_LOCAL {
 
 Json RunCase1(bool safeguard) {
   Document doc = LoadDocumentFile(ExamplePath("paper/case1.yaml"));

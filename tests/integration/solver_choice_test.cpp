@@ -15,7 +15,7 @@
 #include "run_helpers.h"
 
 namespace gig::testing {
-namespace {
+namespace GIG_TEST_LOCAL {
 
 RunReport RunCase1With(const std::string& solver) {
   Document doc = LoadDocumentFile(ExamplePath("paper/case1.yaml"));

@@ -9,7 +9,7 @@
 #include "run_helpers.h"
 
 namespace gig::testing {
-namespace {
+namespace GIG_TEST_LOCAL {
 
 TEST(ConfigCommand, PrintsTheConfigAsRunWhichComposesToItself) {
   const std::string dir = TempDir("gig-config");

@@ -14,7 +14,7 @@
 #include "sweep_stats.h"
 
 namespace gig::testing {
-namespace {
+namespace GIG_TEST_LOCAL {
 
 using sweep::BootstrapMedianInterval;
 using sweep::Median;

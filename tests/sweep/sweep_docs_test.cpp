@@ -8,7 +8,7 @@
 #include "sweep_test_helpers.h"
 
 namespace gig::testing {
-namespace {
+namespace GIG_TEST_LOCAL {
 
 TEST(SweepDoc, DocumentsEveryKeyOfTheSweepFile) {
   const std::string doc = ReadText(std::string(GIG_SOURCE_DIR) + "/docs/config.md");

@@ -8,7 +8,7 @@
 #include "sweep_test_helpers.h"
 
 namespace gig::testing {
-namespace {
+namespace GIG_TEST_LOCAL {
 
 TEST(SweepExample, AnticipationComparesNaiveAndSecureOverSeededNetworks) {
   const std::string dir = TempDir("sweep-example");

@@ -17,7 +17,7 @@
 #include "sweep_test_helpers.h"
 
 namespace gig::testing {
-namespace {
+namespace GIG_TEST_LOCAL {
 
 // λ₂ of the weighted Laplacian of the links of `run` among the robots other
 // than `lost`, the weights those of its last step.

@@ -17,7 +17,7 @@
 #include "sweep_test_helpers.h"
 
 namespace gig::testing {
-namespace {
+namespace GIG_TEST_LOCAL {
 
 TEST(SweepPairedExample, NaiveAgainstSecureRecomputedFromTheRows) {
   const std::string dir = TempDir("sweep-paired-example");

@@ -9,7 +9,7 @@
 #include "sweep_test_helpers.h"
 
 namespace gig::testing {
-namespace {
+namespace GIG_TEST_LOCAL {
 
 using sweep::Aggregate;
 using sweep::StudentT975;

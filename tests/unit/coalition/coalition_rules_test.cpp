@@ -20,7 +20,7 @@
 #include "team_rule.h"
 
 namespace gig::mas {
-namespace {
+namespace GIG_TEST_LOCAL {
 
 using testing::RefLambda2;
 using testing::RefLaplacian;

@@ -21,7 +21,7 @@
 #include "sdp_solvers.h"
 
 namespace gig::finite {
-namespace {
+namespace GIG_TEST_LOCAL {
 
 using testing::ThreeTables;
 using testing_solvers::MakeSdpSolver;

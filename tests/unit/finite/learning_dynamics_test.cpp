@@ -10,7 +10,7 @@
 #include "gig/finite/textbook_games.h"
 
 namespace gig::finite {
-namespace {
+namespace GIG_TEST_LOCAL {
 
 // (H,H): the row player (who wants to match) stays; the column player
 // switches to T, the row to T, the column to H, the row to H, and the state

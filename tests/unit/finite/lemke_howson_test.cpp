@@ -11,7 +11,7 @@
 #include "gig/finite/normal_form.h"
 
 namespace gig::finite {
-namespace {
+namespace GIG_TEST_LOCAL {
 
 TEST(FiniteLemkeHowsonTest, RejectsBadLabelsAndPayoffs) {
   Eigen::MatrixXd a = Eigen::MatrixXd::Ones(2, 3), b = Eigen::MatrixXd::Ones(2, 3);

@@ -4,7 +4,7 @@
 #include "gig/finite/lp_polish.h"
 
 namespace gig::finite {
-namespace {
+namespace GIG_TEST_LOCAL {
 
 // max x₀ + x₁ on the simplex {x ≥ 0, x₀ + x₁ + x₂ = 1}: the optimal face is
 // the edge x₂ = 0, value 1. A point 1e-6 inside (as an interior-point

@@ -15,7 +15,7 @@
 #include "lrsnash_runner.h"
 
 namespace gig::finite {
-namespace {
+namespace GIG_TEST_LOCAL {
 
 using testing::LrsnashPath;
 using testing::Nearest;

@@ -9,7 +9,7 @@
 #include "lrsnash_runner.h"
 
 namespace gig::finite::testing {
-namespace {
+namespace GIG_TEST_LOCAL {
 
 TEST(FiniteLrsnashRunnerTest, ParsesRationals) {
   EXPECT_EQ(ParseRational("3/5"), 0.6);

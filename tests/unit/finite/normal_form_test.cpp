@@ -11,7 +11,7 @@
 #include "gig/finite/seeded_random.h"
 
 namespace gig::finite {
-namespace {
+namespace GIG_TEST_LOCAL {
 
 TEST(FiniteNormalFormTest, FlatIndexIsRowMajorAndInvertible) {
   const NormalFormGame game = RandomIntegerGame({2, 3, 4}, 0, 9, 1);

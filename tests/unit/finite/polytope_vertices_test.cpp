@@ -6,7 +6,7 @@
 #include "gig/finite/polytope_vertices.h"
 
 namespace gig::finite {
-namespace {
+namespace GIG_TEST_LOCAL {
 
 // The square pyramid with base [−1, 1]² at z = 0 and apex (0, 0, 1): four
 // faces meet at the apex (a degenerate vertex, found from C(4, 3) = 4

@@ -15,7 +15,7 @@
 #include "gig/finite/textbook_games.h"
 
 namespace gig::finite {
-namespace {
+namespace GIG_TEST_LOCAL {
 
 Eigen::VectorXd Vec(std::initializer_list<double> v) {
   Eigen::VectorXd x(v.size());

@@ -13,7 +13,7 @@
 #include "gig/text.h"
 
 namespace gig {
-namespace {
+namespace GIG_TEST_LOCAL {
 
 using ::testing::HasSubstr;
 using gig::testing::Catch;

@@ -16,7 +16,7 @@
 #include "gig/params.h"
 
 namespace gig {
-namespace {
+namespace GIG_TEST_LOCAL {
 
 using ::testing::HasSubstr;
 using ::testing::StartsWith;

@@ -18,7 +18,7 @@
 #include "temp_files.h"
 
 namespace gig {
-namespace {
+namespace GIG_TEST_LOCAL {
 
 namespace fs = std::filesystem;
 

@@ -7,7 +7,7 @@
 #include "gig/follower.h"
 
 namespace gig {
-namespace {
+namespace GIG_TEST_LOCAL {
 
 class Jammer : public Attacker {
  public:

@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-namespace {
+namespace GIG_TEST_LOCAL {
 
 namespace fs = std::filesystem;
 

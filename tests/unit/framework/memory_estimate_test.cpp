@@ -12,7 +12,7 @@
 #include "gig/error.h"
 
 namespace gig {
-namespace {
+namespace GIG_TEST_LOCAL {
 
 constexpr double kGiB = 1024.0 * 1024.0 * 1024.0;
 

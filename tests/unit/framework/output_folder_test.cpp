@@ -17,7 +17,7 @@
 #include "gig/result_pair.h"
 
 namespace gig {
-namespace {
+namespace GIG_TEST_LOCAL {
 
 namespace fs = std::filesystem;
 

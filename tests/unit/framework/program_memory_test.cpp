@@ -9,7 +9,7 @@
 #include <Eigen/SparseCore>
 
 namespace gig {
-namespace {
+namespace GIG_TEST_LOCAL {
 
 // max y0 s.t. a 4×4 LMI with 2 entries in y0 and 3 in y1, a 1×1 LMI, a cone
 // of 2 rows, 3 inequalities with 4 entries, 1 equality with 2.

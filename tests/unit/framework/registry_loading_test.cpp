@@ -18,7 +18,7 @@
 #include "registry_test_helpers.h"
 
 namespace gig {
-namespace {
+namespace GIG_TEST_LOCAL {
 
 const std::string kPluginDir = fs::canonical(GIG_TEST_PLUGIN_DIR).string();
 const std::string kTrapDir = fs::canonical(GIG_TEST_TRAP_PLUGIN_DIR).string();

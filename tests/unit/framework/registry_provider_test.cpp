@@ -11,7 +11,7 @@
 #include "gig/registry.h"
 
 namespace gig {
-namespace {
+namespace GIG_TEST_LOCAL {
 
 struct Counted : PluginObject {
   std::string made_as;

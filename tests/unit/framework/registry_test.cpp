@@ -22,7 +22,7 @@
 #include "registry_test_helpers.h"
 
 namespace gig {
-namespace {
+namespace GIG_TEST_LOCAL {
 
 namespace fs = boost::filesystem;
 

@@ -4,7 +4,7 @@
 #include "gig/resilience.h"
 
 namespace gig {
-namespace {
+namespace GIG_TEST_LOCAL {
 
 TEST(Resilience, WindowedEventOnAHandSeries) {
   // steps:               0    1    2    3    4    5    6    7

@@ -16,7 +16,7 @@
 #include "line_game.h"
 
 namespace gig {
-namespace {
+namespace GIG_TEST_LOCAL {
 
 using testing::Line;
 using testing::Shift;

@@ -11,7 +11,7 @@
 #include <string>
 
 namespace gig {
-namespace {
+namespace GIG_TEST_LOCAL {
 
 TEST(SingleThreadedBlas, HoldsTheOpenBlasOfALocallyLoadedPluginToOneThread) {
   const std::string plugin = std::string(GIG_BINARY_DIR) + "/lib/gig/plugins/libgig-csdp.so";

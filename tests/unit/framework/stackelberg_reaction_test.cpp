@@ -12,7 +12,7 @@
 #include "gig/slot.h"
 
 namespace gig {
-namespace {
+namespace GIG_TEST_LOCAL {
 
 struct Tag : Action {
   explicit Tag(int id) : id(id) {}

@@ -16,7 +16,7 @@
 #include "gig/slot.h"
 
 namespace gig {
-namespace {
+namespace GIG_TEST_LOCAL {
 
 struct Token : Action {
   explicit Token(int id) : id(id) {}

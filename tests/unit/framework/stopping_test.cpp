@@ -6,7 +6,7 @@
 #include "gig/stopping.h"
 
 namespace gig {
-namespace {
+namespace GIG_TEST_LOCAL {
 
 class CountingSolver : public ConicSolver {
  public:

@@ -11,7 +11,7 @@
 #include "ipopt_solver.h"
 
 namespace gig {
-namespace {
+namespace GIG_TEST_LOCAL {
 
 // f(x) = (1 − x₀)² + 100 (x₁ − x₀²)², exact derivatives by hand.
 SmoothFunction Rosenbrock() {

@@ -12,7 +12,7 @@
 #include "market_test_games.h"
 
 namespace gig::markets {
-namespace {
+namespace GIG_TEST_LOCAL {
 
 using testing::Game;
 

@@ -7,7 +7,7 @@
 #include "ipopt_solver.h"
 
 namespace gig::markets {
-namespace {
+namespace GIG_TEST_LOCAL {
 
 MarketModel Model() {
   MarketModel m;

@@ -7,7 +7,7 @@
 #include "market_generator.h"
 
 namespace gig::markets::gen {
-namespace {
+namespace GIG_TEST_LOCAL {
 
 Json Generate(const std::string& yaml, std::uint64_t seed) {
   const YAML::Node node = Validate(YAML::Load(yaml), MarketGenerator::ParamSchema(), "", SourceInfo{});

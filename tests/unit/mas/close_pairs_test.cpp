@@ -8,7 +8,7 @@
 #include <random>
 
 namespace gig::mas {
-namespace {
+namespace GIG_TEST_LOCAL {
 
 std::optional<std::pair<int, int>> DoubleLoop(const Eigen::MatrixXd& x,
                                               const std::function<double(int, int)>& rho) {

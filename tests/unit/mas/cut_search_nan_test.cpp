@@ -11,7 +11,7 @@
 #include "gig/error.h"
 
 namespace gig::mas {
-namespace {
+namespace GIG_TEST_LOCAL {
 
 // A 4-cycle with a chord; every link a candidate.
 struct Graph {

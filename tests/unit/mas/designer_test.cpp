@@ -23,7 +23,7 @@
 #include "test_models.h"
 
 namespace gig::mas {
-namespace {
+namespace GIG_TEST_LOCAL {
 
 using testing::Binomial;
 using testing::MakeCase1Model;

@@ -12,7 +12,7 @@
 #include "test_models.h"
 
 namespace gig::mas {
-namespace {
+namespace GIG_TEST_LOCAL {
 
 using testing::MinEigenvalue;
 

@@ -9,7 +9,7 @@
 #include "test_models.h"
 
 namespace gig::mas {
-namespace {
+namespace GIG_TEST_LOCAL {
 
 TEST(ExponentialDecay, IsOneAtC1AndDeltaAtC2) {
   for (auto [delta, c1, c2] : {std::tuple{0.1, 2.0, 6.0}, std::tuple{0.1, 1.0, 1.2},
@@ -87,7 +87,7 @@ TEST(ExponentialDecay, CapHoldsOneBelowC1AndCutoffZeroBeyondC2) {
 }  // namespace gig::mas
 
 namespace gig::mas {
-namespace {
+namespace GIG_TEST_LOCAL {
 
 // The variant `of: distance`: f applied to ‖xᵢ − xⱼ‖, the game still passing
 // squared distances z, so Value(z) = f(√z) and Derivative(z) = f′(√z)/(2√z).

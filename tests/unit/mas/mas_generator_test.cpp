@@ -17,7 +17,7 @@
 #include "mas_generator.h"
 
 namespace gig::mas::gen {
-namespace {
+namespace GIG_TEST_LOCAL {
 
 std::unique_ptr<MasGenerator> Make(const std::string& yaml) {
   const YAML::Node node = Validate(YAML::Load(yaml), MasGenerator::ParamSchema(), "", SourceInfo{});

@@ -12,7 +12,7 @@
 #include "test_models.h"
 
 namespace gig::mas {
-namespace {
+namespace GIG_TEST_LOCAL {
 
 const Json kOperator = Json{{"max_move", 0.2}};
 const std::vector<std::string> kUgvs = {"ugv.1", "ugv.2", "ugv.3", "ugv.4", "ugv.5", "ugv.6"};

@@ -21,7 +21,7 @@
 #include "test_models.h"
 
 namespace gig::mas {
-namespace {
+namespace GIG_TEST_LOCAL {
 
 using testing_instances::Instance;
 using testing_instances::RandomInstance;

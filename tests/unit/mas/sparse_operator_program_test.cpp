@@ -18,7 +18,7 @@
 #include "sdp_solvers.h"
 
 namespace gig::mas {
-namespace {
+namespace GIG_TEST_LOCAL {
 
 using testing_instances::Instance;
 using testing_instances::RandomInstance;

@@ -14,7 +14,7 @@
 #include "test_models.h"
 
 namespace gig::mas {
-namespace {
+namespace GIG_TEST_LOCAL {
 
 struct Net {
   int n;
@@ -191,7 +191,7 @@ TEST(SymmetricEigen, TheStrictUpperTriangleIsNeverRead) {
 }  // namespace gig::mas
 
 namespace gig::mas {
-namespace {
+namespace GIG_TEST_LOCAL {
 
 // Lambda2 of a state takes Lanczos for a large sparse network; it must give
 // the dense λ₂ (of the robots still there when some are lost).

@@ -18,7 +18,7 @@
 #include "subspace_solver.h"
 
 namespace gig::mas {
-namespace {
+namespace GIG_TEST_LOCAL {
 
 using testing_instances::Instance;
 using testing_instances::RandomInstance;

@@ -31,7 +31,7 @@
 #include "test_programs.h"
 
 namespace gig {
-namespace {
+namespace GIG_TEST_LOCAL {
 
 using testing_solvers::Plugins;
 

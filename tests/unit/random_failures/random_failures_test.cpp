@@ -15,7 +15,7 @@
 #include "random_failures.h"
 
 namespace gig::mas {
-namespace {
+namespace GIG_TEST_LOCAL {
 
 using testing::MakeCase1Model;
 using testing::MakeRandomModel;

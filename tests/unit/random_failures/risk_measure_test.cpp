@@ -11,7 +11,7 @@
 #include "risk_measure.h"
 
 namespace gig::mas {
-namespace {
+namespace GIG_TEST_LOCAL {
 
 TEST(RiskMeasure, QuantileAndCvarOfRandomWeightedOutcomesMatchTheirDefinitions) {
   std::mt19937 rng(3);

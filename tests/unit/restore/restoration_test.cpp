@@ -12,7 +12,7 @@
 #include "ipopt_solver.h"
 
 namespace gig::mas {
-namespace {
+namespace GIG_TEST_LOCAL {
 
 // Restoration does not look at weights; the model needs one.
 struct ConstantWeight : WeightFunction {

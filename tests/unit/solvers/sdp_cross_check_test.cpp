@@ -16,7 +16,7 @@
 #include "test_programs.h"
 
 namespace gig {
-namespace {
+namespace GIG_TEST_LOCAL {
 
 ConvexProgram RandomProgram(unsigned seed) {
   std::mt19937 rng(seed);

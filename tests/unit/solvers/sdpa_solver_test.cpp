@@ -14,7 +14,7 @@
 #include "test_programs.h"
 
 namespace gig {
-namespace {
+namespace GIG_TEST_LOCAL {
 
 constexpr double kTol = 1e-6;
 

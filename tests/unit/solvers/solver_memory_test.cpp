@@ -22,7 +22,7 @@
 #include "test_programs.h"
 
 namespace gig {
-namespace {
+namespace GIG_TEST_LOCAL {
 
 constexpr double kMiB = 1024.0 * 1024.0;
 

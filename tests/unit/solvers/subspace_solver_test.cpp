@@ -25,7 +25,7 @@
 #include "test_programs.h"
 
 namespace gig {
-namespace {
+namespace GIG_TEST_LOCAL {
 
 using testing_solvers::Plugins;
 using testing_solvers::SolverFromYaml;

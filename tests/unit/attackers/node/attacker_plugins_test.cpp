@@ -19,7 +19,7 @@
 #include "robot_attackers.h"
 
 namespace gig::mas {
-namespace {
+namespace GIG_TEST_LOCAL {
 
 using ::testing::HasSubstr;
 

@@ -20,7 +20,7 @@
 #include "random_networks.h"
 
 namespace gig::testing {
-namespace {
+namespace GIG_TEST_LOCAL {
 
 using mas::AttackGraph;
 using mas::Link;

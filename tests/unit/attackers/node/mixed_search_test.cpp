@@ -14,7 +14,7 @@
 #include "random_networks.h"
 
 namespace gig::mas {
-namespace {
+namespace GIG_TEST_LOCAL {
 
 struct BruteForce {
   const CostedGraph& g;

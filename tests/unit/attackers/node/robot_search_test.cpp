@@ -16,7 +16,7 @@
 #include "random_networks.h"
 
 namespace gig::mas {
-namespace {
+namespace GIG_TEST_LOCAL {
 
 double ReferenceBest(const AttackGraph& g, int k) {
   double best = std::numeric_limits<double>::infinity();
@@ -86,7 +86,7 @@ TEST(RobotSearch, BranchAndBoundAndEnumerationFindTheBruteForceOptimumOnRandomNe
 }  // namespace gig::mas
 
 namespace gig::mas {
-namespace {
+namespace GIG_TEST_LOCAL {
 
 // Tiny networks, up to removing every robot: fewer than two robots left
 // have λ₂ = 0 by convention, and the searches agree with brute force there.
@@ -111,7 +111,7 @@ TEST(RobotSearch, TinyNetworksUpToRemovingEveryRobot) {
 }  // namespace gig::mas
 
 namespace gig::mas {
-namespace {
+namespace GIG_TEST_LOCAL {
 
 // A network with one robot or none left (the others lost before): every
 // search returns λ₂ = 0 and removes what it can.
