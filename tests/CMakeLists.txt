@@ -18,6 +18,15 @@ function(gig_add_test_suite name folder)
     GIG_TEST_TRAP_PLUGIN_DIR="${CMAKE_BINARY_DIR}/tests/trap-plugins"
     GIG_TEST_STALE_PLUGIN_DIR="${CMAKE_BINARY_DIR}/tests/stale-plugins"
     GIG_BINARY_DIR="${CMAKE_BINARY_DIR}")
+  # A unity build (make run, make test) compiles a target's sources together. Each test file
+  # keeps its own names in `namespace GIG_TEST_LOCAL {`: there CMake makes that name unique per
+  # file; in other builds it is empty, the anonymous namespace.
+  get_target_property(unity ${name} UNITY_BUILD)
+  if(unity)
+    set_target_properties(${name} PROPERTIES UNITY_BUILD_UNIQUE_ID GIG_TEST_LOCAL)
+  else()
+    target_compile_definitions(${name} PRIVATE GIG_TEST_LOCAL=)
+  endif()
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60
     PROPERTIES ENVIRONMENT "GIG_PLUGIN_PATH=")
 endfunction()
