@@ -6,6 +6,7 @@
 add_library(gig_finite SHARED
   src/normal_form.cpp src/game_generators.cpp src/textbook_games.cpp
   src/mixed_profile.cpp src/polytope_vertices.cpp src/best_response_polytope.cpp
+  src/bitset_table.cpp src/pivoting_vertices.cpp
   src/equilibrium_enumeration.cpp src/lemke_howson.cpp src/lp_polish.cpp src/stackelberg_commitment.cpp
   src/security_game.cpp src/learning_dynamics.cpp src/memory_plan.cpp
   # A leader over a game of followers: their pure equilibria, its commitment.

@@ -5,6 +5,7 @@
 #include <limits>
 #include <string>
 
+#include "gig/finite/bitset_table.h"
 #include "gig/finite/polytope_vertices.h"
 
 namespace gig::finite {
@@ -15,8 +16,8 @@ constexpr double kDouble = 8.0;
 constexpr double kTriplet = 16.0;
 // One recorded probability as JSON: a map node keyed by the action's name.
 constexpr double kJsonEntry = 120.0;
-// A vertex's bookkeeping beyond its coordinates and labels: the vector
-// headers, the node of the set of tight sets, allocation overhead.
+// A solved vertex's bookkeeping beyond its coordinates and labels: the vector
+// headers, the node of the map of solved vertices, allocation overhead.
 constexpr double kVertexOverhead = 200.0;
 
 std::string Count(double x) {
@@ -60,14 +61,24 @@ MemoryPlan LemkeHowsonMemory(int m, int n) {
 
 MemoryPlan EnumerationMemory(int m, int n) {
   const int k = m + n;
+  // The bases a polytope's search visits are the vertices of the perturbed,
+  // simple polytope (gig/finite/pivoting_vertices.h), d-dimensional with
+  // m + n facets: at most the upper bound theorem's count and C(m+n, d); its
+  // vertices are at most as many.
   const double p = std::min(Saturated(BinomialSaturating(k, m)), Saturated(MostVertices(m, k)));
   const double q = std::min(Saturated(BinomialSaturating(k, n)), Saturated(MostVertices(n, k)));
-  const double per_label = kDouble + 4.0;  // a coordinate and a tight constraint
-  const double vertices = p * (per_label * m + 4.0 * n + kVertexOverhead) +
-                          q * (per_label * n + 4.0 * m + kVertexOverhead);
-  const double equilibria = std::min(p, q) * (k * (2.0 * kDouble + kJsonEntry) + kVertexOverhead);
+  const int words = (k + 63) / 64;  // a basis and a label set alike: one bit per label
+  // Per basis: its key in the visited set, a label set (at most one per
+  // basis), its place on the search's stack (a vector: up to twice its size).
+  const double per_basis = 2.0 * BitsetTable::BytesPerString(words) + 2.0 * sizeof(std::size_t);
+  const double vertices = (p + q) * per_basis;
+  // Per equilibrium: its pair of indices, the two vertices solved (point,
+  // tight set and subset), the two strategies and their JSON record.
+  const double equilibria = std::min(p, q) * (k * (2.0 * kDouble + kJsonEntry) +
+                                              2.0 * (kDouble * std::max(m, n) + 8.0 * k) +
+                                              kVertexOverhead);
   return {{vertices, "for the vertices of the best-response polytopes (at most " + Count(p) +
-                         " and " + Count(q) + ")"},
+                         " and " + Count(q) + " bases visited)"},
           {equilibria, "for up to " + Count(std::min(p, q)) + " equilibria and their record"}};
 }
 

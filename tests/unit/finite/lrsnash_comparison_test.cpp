@@ -1,10 +1,12 @@
 // gig's enumeration of extreme equilibria against lrsnash (exact rational
-// arithmetic) on random integer bimatrix games up to 8×8, many of them
+// arithmetic) on random integer bimatrix games up to 12×12, many of them
 // degenerate (payoffs from ranges of 2 to 5 integers), both directions of set
 // equality to 1e-9; and every Lemke–Howson end point is in lrsnash's set.
 #include <gtest/gtest.h>
 
+#include <bit>
 #include <cstdio>
+#include <numeric>
 #include <string>
 
 #include "equilibrium_test_support.h"
@@ -12,6 +14,7 @@
 #include "gig/finite/equilibrium_enumeration.h"
 #include "gig/finite/game_generators.h"
 #include "gig/finite/lemke_howson.h"
+#include "gig/finite/pivoting_vertices.h"
 #include "lrsnash_runner.h"
 
 namespace gig::finite {
@@ -45,13 +48,22 @@ std::vector<RandomCase> Cases() {
 }
 
 // A game is degenerate when some vertex of P or Q has more tight
-// constraints (labels) than its dimension.
+// constraints (labels) than its dimension (the vertices by pivoting: the
+// brute force takes seconds at 12×12; this only classifies the sample).
 bool IsDegenerate(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) {
   const BestResponsePolytopes bp = MakeBestResponsePolytopes(a, b);
-  for (const PolytopeVertex& v : EnumerateVertices(bp.p_matrix, bp.p_rhs))
-    if (static_cast<int>(v.tight.size()) > a.rows()) return true;
-  for (const PolytopeVertex& v : EnumerateVertices(bp.q_matrix, bp.q_rhs))
-    if (static_cast<int>(v.tight.size()) > a.cols()) return true;
+  const int m = static_cast<int>(a.rows()), n = static_cast<int>(a.cols());
+  std::vector<int> labels(m + n);
+  std::iota(labels.begin(), labels.end(), 0);
+  for (const auto& [matrix, d] : {std::pair{Eigen::MatrixXd(bp.p_matrix.bottomRows(n)), m},
+                                  std::pair{Eigen::MatrixXd(bp.q_matrix.topRows(m)), n}}) {
+    const PivotedVertices v = EnumerateVerticesByPivoting(matrix, labels, m + n);
+    for (std::size_t k = 0; k < v.labels.size(); ++k) {
+      int count = 0;
+      for (int w = 0; w < v.labels.words(); ++w) count += std::popcount(v.labels[k][w]);
+      if (count > d) return true;
+    }
+  }
   return false;
 }
 
@@ -143,6 +155,25 @@ TEST(FiniteLrsnashTest, StructuredDegenerateGamesEqualLrsnash) {
   Eigen::MatrixXd rps(3, 3);
   rps << 0, -1, 1, 1, 0, -1, -1, 1, 0;
   EXPECT_EQ(ExpectEqualsLrsnash(rps, -rps).equilibria, 1);
+}
+
+// The sizes the pivoting enumeration was made for (docs/performance.md,
+// "Finite games: all equilibria against lrsnash"): 10×10 and 12×12 games,
+// payoffs from [1, 9] (gig's generator's default range: degenerate) and
+// [−1000, 1000], equal lrsnash's.
+TEST(FiniteLrsnashTest, TenAndTwelveActionsEqualLrsnash) {
+  ASSERT_FALSE(LrsnashPath().empty()) << "lrsnash not found: apt-get install lrslib";
+  int degenerate = 0;
+  for (const RandomCase& c : std::vector<RandomCase>{{10, 10, 1, 9, 11},
+                                                     {10, 10, -1000, 1000, 12},
+                                                     {12, 12, 1, 9, 13},
+                                                     {12, 10, -1000, 1000, 14}}) {
+    SCOPED_TRACE(std::to_string(c.m) + "×" + std::to_string(c.n) + " seed " + std::to_string(c.seed));
+    const NormalFormGame game = RandomIntegerGame({c.m, c.n}, c.lo, c.hi, c.seed);
+    EXPECT_GT(ExpectEqualsLrsnash(game.RowPayoffs(), game.ColumnPayoffs()).equilibria, 0);
+    degenerate += IsDegenerate(game.RowPayoffs(), game.ColumnPayoffs());
+  }
+  EXPECT_GE(degenerate, 1) << "the sample must hold a degenerate game";
 }
 
 // More than 64 actions in all (labels are no longer one 64-bit word): 2 × 70

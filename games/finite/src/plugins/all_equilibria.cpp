@@ -3,7 +3,6 @@
 #include "equilibrium_step.h"
 #include "gig/finite/equilibrium_enumeration.h"
 #include "gig/finite/memory_plan.h"
-#include "gig/finite/polytope_vertices.h"
 
 namespace gig::finite {
 
@@ -35,12 +34,6 @@ std::unique_ptr<PluginObject> AllEquilibria::Create(const CreateContext& ctx) {
     throw error("all-equilibria enumerates the equilibria of two-player games; this game has " +
                 std::to_string(g.players.size()) + " players");
   const int m = g.game.num_actions(0), n = g.game.num_actions(1);
-  const std::size_t subsets = std::max(BinomialSaturating(m + n, m), BinomialSaturating(m + n, n));
-  if (subsets > VertexOptions{}.max_subsets)
-    throw error("a " + std::to_string(m) + "×" + std::to_string(n) +
-                " game is too large to enumerate (" + std::to_string(subsets) +
-                " constraint subsets per polytope, at most " +
-                std::to_string(VertexOptions{}.max_subsets) + ")");
   RequireConceptMemory(ctx, EnumerationMemory(m, n));
   return std::make_unique<AllEquilibria>(std::static_pointer_cast<const FiniteGame>(ctx.game));
 }

@@ -26,10 +26,11 @@ MemoryPlan TableMemory(const std::vector<int>& action_counts);
 MemoryPlan LemkeHowsonMemory(int m, int n);
 
 // Every extreme equilibrium of an m × n game (gig/finite/equilibrium_enumeration.h):
-// the vertices of P and Q, at most min(C(m+n, d) subsets, the upper bound
-// theorem's count for a d-polytope with m + n facets) each, with their tight
-// sets; and one equilibrium per vertex of the smaller polytope (exact for a
-// nondegenerate game), as vectors and as recorded JSON.
+// for each of P and Q, the bases its search visits and the label sets of its
+// vertices, at most min(C(m+n, d), the upper bound theorem's count for a
+// d-polytope with m + n facets) each; and one equilibrium per vertex of the
+// smaller polytope (exact for a nondegenerate game), its two vertices solved,
+// as vectors and as recorded JSON.
 MemoryPlan EnumerationMemory(int m, int n);
 
 // One strong Stackelberg commitment LP with m leader and n follower actions

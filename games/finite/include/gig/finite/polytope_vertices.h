@@ -10,6 +10,7 @@
 
 #include <Eigen/Dense>
 #include <cstddef>
+#include <optional>
 #include <vector>
 
 namespace gig::finite {
@@ -34,6 +35,21 @@ struct VertexOptions {
 // detected (they have no vertices to report).
 std::vector<PolytopeVertex> EnumerateVertices(const Eigen::MatrixXd& g, const Eigen::VectorXd& h,
                                               const VertexOptions& options = {});
+
+// The vertex whose tight constraints are `tight` (increasing), computed as
+// EnumerateVertices computes it: from the first d-subset of `tight` in
+// lexicographic order whose rows are independent (the same rank check), so
+// the same point to the last bit and the same tight set, recomputed from the
+// point. `subset` is that d-subset: EnumerateVertices lists vertices in the
+// lexicographic order of their subsets. nullopt when `tight` holds no
+// independent d-subset or its point is not a feasible vertex.
+struct SolvedVertex {
+  PolytopeVertex vertex;
+  std::vector<int> subset;
+};
+std::optional<SolvedVertex> SolveVertex(const Eigen::MatrixXd& g, const Eigen::VectorXd& h,
+                                        const std::vector<int>& tight,
+                                        const VertexOptions& options = {});
 
 // C(n, k), saturating at SIZE_MAX.
 std::size_t BinomialSaturating(int n, int k);
