@@ -533,10 +533,12 @@ TEST(FiniteBadInput, AFollowerOfAManyPlayerGameFollowsTheLeaderThatAnticipatesIt
 }
 
 // Refused at composition, at game.concept: a game of three players, and a
-// 13×13 game (C(26, 13) = 10400600 constraint subsets per polytope, more
-// than the 3000000 the enumeration allows; 12×12 has 2704156).
+// 40×40 game, whose polytopes' searches could visit up to 5.6·10¹⁵ bases
+// each (the upper bound theorem's count for a 40-polytope with 80 facets):
+// more memory than any machine has. (13×13, refused while the enumeration
+// tried every constraint subset, now runs.)
 TEST(FiniteBadInput, AllEquilibriaNeedsAnEnumerableTwoPlayerGame) {
-  for (const std::string actions : {"[2, 2, 2]", "[13, 13]"}) {
+  for (const std::string actions : {"[2, 2, 2]", "[40, 40]"}) {
     SCOPED_TRACE(actions);
     const Document doc = LoadDocumentString(
         "model: {game: finite, generate: {kind: random, actions: " + actions +
