@@ -550,8 +550,9 @@ TEST(FiniteBadInput, AllEquilibriaNeedsAnEnumerableTwoPlayerGame) {
     } catch (const ConfigError& e) {
       EXPECT_EQ(e.path(), "game.concept") << e.what();
       EXPECT_EQ(e.line(), 3) << e.what();
-      EXPECT_THAT(e.message(), HasSubstr(actions == "[13, 13]" ? "10400600 constraint subsets"
-                                                               : "this game has 3 players"));
+      EXPECT_THAT(e.message(), HasSubstr(actions == "[40, 40]"
+                                             ? "for the vertices of the best-response polytopes"
+                                             : "this game has 3 players"));
     }
   }
 }
