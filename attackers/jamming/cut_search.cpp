@@ -3,7 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <numeric>
+#include <optional>
 #include <queue>
 #include <utility>
 
@@ -11,6 +13,7 @@
 #include "gig/error.h"
 #include "gig/mas/network.h"
 #include "gig/stopping.h"
+#include "cut_resolvent.h"
 #include "spectral_bounds.h"
 
 namespace gig::mas {
@@ -117,15 +120,20 @@ std::vector<double> SmallestSumsBeyond(const std::vector<double>& v, int first, 
 //                matrix bounds its largest eigenvalue), also a sort.
 class BranchAndBound {
  public:
-  BranchAndBound(const CutGraph& g, int k)
-      : g_(g), k_(k), full_(FullLaplacian(g)), weights_finite_(g.weights.allFinite()) {
+  BranchAndBound(const CutGraph& g, int k, const BranchAndBoundOptions& options)
+      : g_(g),
+        k_(k),
+        full_(FullLaplacian(g)),
+        weights_finite_(g.weights.allFinite()),
+        use_resolvent_(g.num_robots >= options.resolvent_min_robots) {
     const double scale = std::max(1.0, 2.0 * full_.diagonal().maxCoeff());  // ≥ λ_max
     margin_ = 1e-9 * scale;
     resolution_ = 1e-10 * scale;
   }
 
   CutResult Run(CutResult r) {
-    const ProjectedSpectrum root = Checked(SpectrumOnOnesComplement(full_));
+    root_ = Checked(SpectrumOnOnesComplement(full_));
+    const ProjectedSpectrum& root = root_;
     ++r.eigen_solves;
     ++r.nodes;
     // Incumbents evaluated first: the greedy cut, the iterative greedy cut
@@ -233,6 +241,7 @@ class BranchAndBound {
       }
       return;
     }
+    if (rem == 2 && LastTwoByResolvent(partial, first, r)) return;
     // h[p] = λ_min(L_P − rem·w bbᵀ) for the candidate at position p, and
     // phi[p] = φ_p(θ) = w bᵀ(L_P − θ)⁺b, its secular function at the threshold.
     const double theta = Threshold();
@@ -268,6 +277,10 @@ class BranchAndBound {
         continue;
       }
       partial.push_back(g_.candidates[p]);
+      if (rem == 3 && LastTwoByResolvent(partial, p + 1, r)) {  // no spectrum of the child
+        partial.pop_back();
+        continue;
+      }
       std::vector<int> sorted = partial;
       std::sort(sorted.begin(), sorted.end());
       const ProjectedSpectrum child = SpectrumOf(sorted, r);
@@ -277,15 +290,143 @@ class BranchAndBound {
     }
   }
 
+  // The root's resolvent at a threshold no lower than the current one (it
+  // only has to be ≥ to prune validly), formed again once the threshold has
+  // fallen by 1 % of the root's λ₂; false when the threshold is not below
+  // the root's λ₂ by the margin (no resolvent: the caller falls back).
+  bool FreshResolvent() {
+    if (!use_resolvent_) return false;
+    const double theta = Threshold();
+    const double mu1 = root_.lambda2();
+    if (!(theta < mu1 - margin_)) return false;
+    if (!resolvent_ || theta < resolvent_->theta - 0.01 * mu1) {
+      resolvent_ = ResolventAt(root_, theta);
+      if (!resolvent_->z.allFinite()) {
+        resolvent_.reset();
+        return false;
+      }
+    }
+    return true;
+  }
+
+  struct Pair {
+    double score;  // λ_max(M) at the resolvent's θ: the larger, the further below θ
+    int p, q;      // candidate positions, p < q
+  };
+
+  // The pairs of candidate positions ≥ first that Z_P cannot exclude: the
+  // trace test φ_p + φ_q < 1 first (candidates by decreasing φ, so a row
+  // stops at its first failure), then the exact 2 × 2 test.
+  std::vector<Pair> PairsNotExcluded(const CutResolvent& zp, int first, CutResult& r) {
+    const int m = static_cast<int>(g_.candidates.size());
+    std::vector<std::pair<double, int>> by_phi;  // (−φ, position)
+    for (int p = first; p < m; ++p) {
+      const int f = g_.candidates[p];
+      const Link& l = (*g_.links)[f];
+      const double phi = g_.weights(f) * zp.Quadratic(l.i, l.j);
+      ++r.bound_evaluations;
+      by_phi.emplace_back(std::isfinite(phi) ? -phi : -kNoBound, p);
+    }
+    std::sort(by_phi.begin(), by_phi.end());
+    std::vector<Pair> out;
+    const int count = static_cast<int>(by_phi.size());
+    for (int i = 0; i + 1 < count; ++i) {
+      const double phi_i = -by_phi[i].first;
+      if (phi_i - by_phi[i + 1].first < 1.0) break;  // and every later row
+      ThrowIfStopRequested();
+      const int f = g_.candidates[by_phi[i].second];
+      const Link& lf = (*g_.links)[f];
+      zp.Column(lf.i, lf.j, column_);
+      const double wf = g_.weights(f);
+      for (int j = i + 1; j < count; ++j) {
+        const double phi_j = -by_phi[j].first;
+        if (phi_i + phi_j < 1.0) break;
+        const int h = g_.candidates[by_phi[j].second];
+        const Link& lh = (*g_.links)[h];
+        const double cross = std::sqrt(wf * g_.weights(h)) * (column_(lh.i) - column_(lh.j));
+        ++r.bound_evaluations;
+        if (std::isfinite(cross) && PairStaysAbove(phi_i, phi_j, cross)) continue;
+        const int p = std::min(by_phi[i].second, by_phi[j].second);
+        const int q = std::max(by_phi[i].second, by_phi[j].second);
+        const double score = PairLargestEigenvalue(phi_i, phi_j, cross);
+        out.push_back({std::isfinite(score) ? score : kNoBound, p, q});
+      }
+    }
+    return out;
+  }
+
+  // The last two links below `partial` (bound 5 of docs/model.md §1a): every
+  // pair is decided exactly against the threshold by the resolvent, and only
+  // the pairs it cannot exclude are evaluated, most promising first; once the
+  // threshold has fallen enough, the rest are tested again against it.
+  // Returns false (nothing done) when the resolvent does not apply.
+  bool LastTwoByResolvent(const std::vector<int>& partial, int first, CutResult& r) {
+    if (!FreshResolvent()) return false;
+    auto zp = std::make_unique<CutResolvent>(*resolvent_, *g_.links, g_.weights, partial);
+    if (!zp->valid()) return false;
+    std::vector<Pair> pairs = PairsNotExcluded(*zp, first, r);
+    const long left = static_cast<long>(g_.candidates.size()) - first;
+    r.subsets_pruned += Binomial(left, 2) - static_cast<long>(pairs.size());
+    std::sort(pairs.begin(), pairs.end(), [](const Pair& x, const Pair& y) {
+      return x.score > y.score || (x.score == y.score && std::pair(x.p, x.q) < std::pair(y.p, y.q));
+    });
+    double tested_at = zp->theta();
+    for (size_t next = 0; next < pairs.size();) {
+      ThrowIfStopRequested();
+      if (pairs.size() - next > 2 && Threshold() < tested_at - 0.01 * root_.lambda2() &&
+          FreshResolvent()) {
+        zp = std::make_unique<CutResolvent>(*resolvent_, *g_.links, g_.weights, partial);
+        tested_at = zp->theta();
+        if (zp->valid()) {
+          const auto excluded = std::stable_partition(
+              pairs.begin() + static_cast<long>(next), pairs.end(),
+              [&](const Pair& x) { return !PairExcluded(*zp, x, r); });
+          r.subsets_pruned += pairs.end() - excluded;
+          pairs.erase(excluded, pairs.end());
+          continue;
+        }
+      }
+      EvaluateLeaf(partial, pairs[next++], r);
+    }
+    return true;
+  }
+
+  // The trace and the exact test of one pair again, against zp.
+  bool PairExcluded(const CutResolvent& zp, const Pair& x, CutResult& r) {
+    ++r.bound_evaluations;
+    const int f = g_.candidates[x.p], h = g_.candidates[x.q];
+    const Link& lf = (*g_.links)[f];
+    const Link& lh = (*g_.links)[h];
+    const double pf = g_.weights(f) * zp.Quadratic(lf.i, lf.j);
+    const double ph = g_.weights(h) * zp.Quadratic(lh.i, lh.j);
+    zp.Column(lf.i, lf.j, column_);
+    const double cross = std::sqrt(g_.weights(f) * g_.weights(h)) * (column_(lh.i) - column_(lh.j));
+    if (!std::isfinite(pf) || !std::isfinite(ph) || !std::isfinite(cross)) return false;
+    return pf + ph < 1.0 || PairStaysAbove(pf, ph, cross);
+  }
+
+  void EvaluateLeaf(const std::vector<int>& partial, const Pair& x, CutResult& r) {
+    std::vector<int> sorted = partial;
+    sorted.push_back(g_.candidates[x.p]);
+    sorted.push_back(g_.candidates[x.q]);
+    std::sort(sorted.begin(), sorted.end());
+    ++r.subsets_evaluated;
+    if (std::find(warm_.begin(), warm_.end(), sorted) == warm_.end()) Evaluate(sorted, r);
+  }
+
   const CutGraph& g_;
   const int k_;
   const Eigen::MatrixXd full_;
   const bool weights_finite_;  // else every λ₂ is NaN, and the search says so at the end
+  const bool use_resolvent_;   // for the last two links (kResolventMinRobots)
   double margin_ = 0.0;      // numerical safety of every pruning test
   double resolution_ = 0.0;  // of the bisection for the multi-link bound
   TieKeeper keep_;
   std::vector<std::vector<int>> warm_;  // the warm starts, evaluated first, ascending each
   Eigen::VectorXd c2_;                  // secular weights of the link at hand
+  ProjectedSpectrum root_;              // the intact graph's spectrum on 1⊥
+  std::optional<Resolvent> resolvent_;  // the root's, at some threshold
+  Eigen::VectorXd column_;              // Z_P b of the link at hand
 };
 
 CutResult Start(const CutGraph& g, int budget) {
@@ -314,7 +455,8 @@ double Lambda2After(const CutGraph& g, const std::vector<int>& cut) {
   return AlgebraicConnectivity(Without(g, FullLaplacian(g), cut));
 }
 
-CutResult ExactCut(const CutGraph& g, int budget, CutSearch search) {
+CutResult ExactCut(const CutGraph& g, int budget, CutSearch search,
+                   const BranchAndBoundOptions& options) {
   CutResult r = Start(g, budget);
   if (r.cut_size <= 0) {
     r.value = Lambda2After(g, {});
@@ -322,7 +464,7 @@ CutResult ExactCut(const CutGraph& g, int budget, CutSearch search) {
     r.subsets_evaluated = 1;  // the empty cut
     return r;
   }
-  if (search == CutSearch::kBranchAndBound) return BranchAndBound(g, r.cut_size).Run(r);
+  if (search == CutSearch::kBranchAndBound) return BranchAndBound(g, r.cut_size, options).Run(r);
   const Eigen::MatrixXd full = FullLaplacian(g);
   TieKeeper keep;
   ForEachSubset(g.candidates, r.cut_size, [&](const std::vector<int>& s) {

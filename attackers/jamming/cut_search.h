@@ -43,6 +43,18 @@ struct CutGraph {
 
 enum class CutSearch { kBranchAndBound, kEnumerate };
 
+// From this many robots on, the branch and bound decides its last two links
+// by the root's resolvent (bound 5 of docs/model.md §1a) instead of one
+// spectrum per node: the same cut and value with far fewer eigen-solves (at
+// 1,000 robots ψ = 2 about 1 s instead of minutes). Below it the search, and
+// so the counts that runs record (subsets pruned, bound evaluations,
+// eigen-solves), is the one of the paper cases and examples.
+inline constexpr int kResolventMinRobots = 100;
+
+struct BranchAndBoundOptions {
+  int resolvent_min_robots = kResolventMinRobots;  // 0: always (tests)
+};
+
 struct CutResult {
   std::vector<int> links;      // the cut, ascending link indices
   double value = 0.0;          // λ₂ after the cut
@@ -57,7 +69,8 @@ struct CutResult {
   long subsets_pruned = 0;     // never evaluated: a bound excluded them
 };
 
-CutResult ExactCut(const CutGraph& g, int budget, CutSearch search = CutSearch::kBranchAndBound);
+CutResult ExactCut(const CutGraph& g, int budget, CutSearch search = CutSearch::kBranchAndBound,
+                   const BranchAndBoundOptions& options = {});
 CutResult GreedyCut(const CutGraph& g, int budget);
 CutResult IterativeGreedyCut(const CutGraph& g, int budget);
 

@@ -8,6 +8,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <random>
 
 #include "test_models.h"
@@ -99,12 +100,16 @@ TEST(CutSearch, BranchAndBoundIsEnumerationOnRandomWeightedGraphsWithTiesAndRepe
       hinted.hint.assign(pool.begin(), pool.begin() + budget);
       CutGraph bad = g;
       bad.hint = {-1, 1000};
-      for (const CutGraph* search : {&g, &hinted, &bad}) {
-        const CutResult bb = ExactCut(*search, budget, CutSearch::kBranchAndBound);
-        EXPECT_EQ(bb.links, enumerated.links);
-        EXPECT_EQ(bb.value, enumerated.value);
-        EXPECT_EQ(bb.subsets_evaluated + bb.subsets_pruned, bb.subsets);
-      }
+      // Both ways of deciding the last two links: by each node's spectrum
+      // (the default at this size) and by the root's resolvent.
+      for (const int resolvent_from : {kResolventMinRobots, 0})
+        for (const CutGraph* search : {&g, &hinted, &bad}) {
+          const CutResult bb =
+              ExactCut(*search, budget, CutSearch::kBranchAndBound, {resolvent_from});
+          EXPECT_EQ(bb.links, enumerated.links);
+          EXPECT_EQ(bb.value, enumerated.value);
+          EXPECT_EQ(bb.subsets_evaluated + bb.subsets_pruned, bb.subsets);
+        }
       const double reference = ReferenceOptimum(g, budget);
       EXPECT_NEAR(enumerated.value, reference, 1e-9);
       deviation = std::max(deviation, std::abs(enumerated.value - reference));
@@ -113,6 +118,86 @@ TEST(CutSearch, BranchAndBoundIsEnumerationOnRandomWeightedGraphsWithTiesAndRepe
   }
   EXPECT_GT(instances, 500);
   EXPECT_LT(deviation, 1e-9);
+}
+
+
+// Larger graphs, the last two links decided by the resolvent (docs/model.md
+// §1a, bound 5; forced below kResolventMinRobots), where most pairs never
+// reach an eigen-solve:
+// random geometric graphs with continuous weights, weights from {1, 2}
+// (ties), circulant graphs of unit weights (repeated λ₂, many equal cuts) and
+// graphs with a robot of degree 1 or 2 (the optimum disconnects: every
+// disconnecting cut ties at λ₂ ≈ 0). Still enumeration's cut, bit for bit.
+Instance LargerInstance(std::mt19937& rng, int kind, int n) {
+  Instance g{n, {}, {}};
+  std::vector<double> w;
+  auto add = [&](int i, int j, double x) {
+    g.links.push_back({std::min(i, j), std::max(i, j), LinkKind::kInLayer, false});
+    w.push_back(x);
+  };
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  std::vector<std::pair<double, double>> at(n);
+  for (auto& p : at) p = {u(rng), u(rng)};
+  auto near = [&](int i, int j) { return std::hypot(at[i].first - at[j].first, at[i].second - at[j].second); };
+  switch (kind % 4) {
+    case 0:  // geometric, weight decaying with distance
+    case 1:  // geometric, weights 1 or 2
+      for (int i = 0; i < n; ++i)
+        for (int j = i + 1; j < n; ++j)
+          if (j == i + 1 || near(i, j) < 0.45)
+            add(i, j, kind % 4 == 0 ? std::exp(-2.0 * near(i, j)) : 1.0 + static_cast<double>(rng() % 2));
+      break;
+    case 2:  // circulant: i ~ i ± 1, i ± 2, i ± 3
+      for (int i = 0; i < n; ++i)
+        for (int d = 1; d <= 3; ++d) add(i, (i + d) % n, 1.0);
+      break;
+    default:  // geometric, with robot n − 1 hanging on one or two links
+      for (int i = 0; i + 1 < n; ++i)
+        for (int j = i + 1; j + 1 < n; ++j)
+          if (j == i + 1 || near(i, j) < 0.45) add(i, j, std::exp(-2.0 * near(i, j)));
+      add(0, n - 1, 0.7);
+      if (rng() % 2 == 0) add(n / 2, n - 1, 0.9);
+      break;
+  }
+  g.weights = Eigen::Map<Eigen::VectorXd>(w.data(), static_cast<Eigen::Index>(w.size()));
+  return g;
+}
+
+TEST(CutSearch, ResolventPairTestIsEnumerationOnLargerGraphsWithTiesAndRepeatedLambda2) {
+  std::mt19937 rng(2626);
+  long solves = 0, subsets = 0;
+  int compared = 0;
+  for (int trial = 0; trial < 16; ++trial) {
+    for (int budget = 2; budget <= 3; ++budget) {
+      const int n = budget == 2 ? 12 + static_cast<int>(rng() % 7) : 9 + static_cast<int>(rng() % 3);
+      const Instance inst = LargerInstance(rng, trial, n);
+      CutGraph g;
+      g.num_robots = inst.n;
+      g.links = &inst.links;
+      g.weights = inst.weights;
+      for (int k = 0; k < static_cast<int>(inst.links.size()); ++k)
+        if (trial % 5 != 4 || rng() % 4 != 0) g.candidates.push_back(k);
+      if (static_cast<int>(g.candidates.size()) < budget) continue;
+      SCOPED_TRACE("trial " + std::to_string(trial) + " budget " + std::to_string(budget));
+      const CutResult enumerated = ExactCut(g, budget, CutSearch::kEnumerate);
+      CutGraph hinted = g;
+      std::vector<int> pool = g.candidates;
+      std::shuffle(pool.begin(), pool.end(), rng);
+      hinted.hint.assign(pool.begin(), pool.begin() + budget);
+      for (const CutGraph* search : {&g, &hinted}) {
+        const CutResult bb = ExactCut(*search, budget, CutSearch::kBranchAndBound, {0});
+        EXPECT_EQ(bb.links, enumerated.links);
+        EXPECT_EQ(bb.value, enumerated.value);
+        EXPECT_EQ(bb.subsets_evaluated + bb.subsets_pruned, bb.subsets);
+        solves += bb.eigen_solves;
+        subsets += bb.subsets;
+      }
+      EXPECT_NEAR(enumerated.value, ReferenceOptimum(g, budget), 1e-9);
+      ++compared;
+    }
+  }
+  EXPECT_EQ(compared, 32);
+  EXPECT_LT(solves * 10, subsets);  // the pair test decides almost every pair
 }
 
 }  // namespace
