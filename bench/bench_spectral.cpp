@@ -7,8 +7,11 @@
 //                                 (every eigenpair) of a complete n-robot Laplacian
 //   BM_Lambda2Dense/n/disk        λ₂ and a Fiedler vector, dense solver
 //   BM_Lambda2Lanczos/n/disk      the same by Lanczos (Spectra, shift-invert)
-//   BM_ExactAttack/N/ψ/disk       one exact attack (branch and bound) at the
+//   BM_ExactAttack/N/ψ/disk/r     one exact attack (branch and bound) at the
 //                                 start positions
+//   BM_ExactAttackScale/N/L/ψ/r   the same on gig_scale_config N L disk ψ all 0.3
+//                                 (last argument of both: 1 with the resolvent
+//                                 of docs/model.md §1a bound 5, 0 without)
 //   BM_RobustResponse/N/ψ/disk    one robust best response of the first
 //                                 layer's player (linearized, scenario
 //                                 generation, CSDP, jamming-exact follower),
@@ -16,6 +19,7 @@
 #include <benchmark/benchmark.h>
 
 #include <ctime>
+#include <limits>
 #include <random>
 #include <sstream>
 
@@ -26,6 +30,7 @@
 #include "gig/engine.h"
 #include "gig/mas/mas_game.h"
 #include "gig/mas/network.h"
+#include "scale_instances.h"
 #include "spectral_bounds.h"
 #if __has_include("gig/mas/sparse_spectrum.h")
 #include "gig/mas/sparse_spectrum.h"
@@ -204,14 +209,51 @@ mas::CutGraph StartGraph(const mas::MasGame& game) {
   return g;
 }
 
+// range(arg) 0: without the resolvent (the search as it was before bound 5
+// of docs/model.md §1a), for before/after rows; 1: the default.
+mas::BranchAndBoundOptions OptionsOf(const benchmark::State& st, int arg) {
+  mas::BranchAndBoundOptions o;
+  if (st.range(arg) == 0) o.resolvent_min_robots = std::numeric_limits<int>::max();
+  return o;
+}
+
 void BM_ExactAttack(benchmark::State& st) {
   const int n = static_cast<int>(st.range(0)), psi = static_cast<int>(st.range(1));
   Composition c = ComposeInstance(n, st.range(2) == 1, psi);
   auto game = std::dynamic_pointer_cast<mas::MasGame>(c.game);
   const mas::CutGraph g = StartGraph(*game);
+  const mas::BranchAndBoundOptions options = OptionsOf(st, 3);
   mas::CutResult r;
   for (auto _ : st) {
-    r = mas::ExactCut(g, psi);
+    r = mas::ExactCut(g, psi, mas::CutSearch::kBranchAndBound, options);
+    benchmark::DoNotOptimize(r.value);
+  }
+  st.counters["links"] = static_cast<double>(g.links->size());
+  st.counters["nodes"] = static_cast<double>(r.nodes);
+  st.counters["eigen_solves"] = static_cast<double>(r.eigen_solves);
+  st.counters["bound_evals"] = static_cast<double>(r.bound_evaluations);
+  std::ostringstream label;
+  label.precision(13);
+  label << "value " << r.value;
+  st.SetLabel(label.str());
+}
+
+// The same on the disk instances of scale_instances.h (gig_scale_config N
+// LAYERS disk ψ all DENSITY: sparser, about 12–19 neighbours at density 0.3).
+void BM_ExactAttackScale(benchmark::State& st) {
+  bench::ScaleInstance in;
+  in.robots = static_cast<int>(st.range(0));
+  in.layers = static_cast<int>(st.range(1));
+  in.budget = static_cast<int>(st.range(2));
+  in.disk = true;
+  in.disk_density = 0.3;
+  Composition c = Compose(Plugins(), LoadDocumentString(bench::ScaleConfig(in), "<scale>"));
+  auto game = std::dynamic_pointer_cast<mas::MasGame>(c.game);
+  const mas::CutGraph g = StartGraph(*game);
+  const mas::BranchAndBoundOptions options = OptionsOf(st, 3);
+  mas::CutResult r;
+  for (auto _ : st) {
+    r = mas::ExactCut(g, in.budget, mas::CutSearch::kBranchAndBound, options);
     benchmark::DoNotOptimize(r.value);
   }
   st.counters["links"] = static_cast<double>(g.links->size());
@@ -285,8 +327,37 @@ BENCHMARK(BM_Lambda2Lanczos)
 BENCHMARK(BM_NodeSpectrum)->Arg(30)->Arg(60)->Arg(90)->Arg(120)->Arg(200)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Lambda2Dense)->ArgsProduct({{60, 120, 240, 480, 960}, {1}})->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ExactAttack)
-    ->ArgsProduct({{30, 60}, {1, 2, 3}, {0, 1}})
+    ->ArgsProduct({{30, 60}, {1, 2, 3}, {0, 1}, {1}})
     ->Unit(benchmark::kMillisecond);
+// Swarm scale (issue 26): disk networks, ψ = 2 up to 1,000 robots, ψ = 3 at
+// 200; the last argument 1 with the resolvent (the default), 0 without (the
+// search before it: minutes at 1,000 robots, run by name only).
+BENCHMARK(BM_ExactAttack)
+    ->Args({200, 2, 1, 1})
+    ->Args({400, 2, 1, 1})
+    ->Args({600, 2, 1, 1})
+    ->Args({1000, 2, 1, 1})
+    ->Args({1000, 1, 1, 1})
+    ->Args({200, 3, 1, 1})
+    ->Args({200, 2, 1, 0})
+    ->Args({400, 2, 1, 0})
+    ->Args({600, 2, 1, 0})
+    ->Args({200, 3, 1, 0})
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1);
+// gig_scale_config N 5 disk ψ all 0.3 (N/5 robots per layer).
+BENCHMARK(BM_ExactAttackScale)
+    ->Args({200, 5, 2, 1})
+    ->Args({400, 5, 2, 1})
+    ->Args({600, 5, 2, 1})
+    ->Args({1000, 5, 2, 1})
+    ->Args({1000, 5, 1, 1})
+    ->Args({200, 5, 3, 1})
+    ->Args({200, 5, 2, 0})
+    ->Args({400, 5, 2, 0})
+    ->Args({200, 5, 3, 0})
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1);
 BENCHMARK(BM_RobustResponse)
     ->Args({30, 3, 0})
     ->Args({60, 2, 0})
