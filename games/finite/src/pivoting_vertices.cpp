@@ -189,7 +189,7 @@ PivotedVertices EnumerateVerticesByPivoting(const Eigen::MatrixXd& m,
 
   Tableau t(m);
   std::vector<char> is_basic(vars);
-  std::vector<double> z(d), ratio(k);
+  std::vector<double> z(d);
   std::vector<int> candidate(k);
   while (!pending.empty()) {
     if ((result.bases & 1023) == 0) ThrowIfStopRequested();
@@ -227,24 +227,23 @@ PivotedVertices EnumerateVerticesByPivoting(const Eigen::MatrixXd& m,
       double size = 0.0;
       for (int i = 0; i < k; ++i) size = std::max(size, std::abs(col[i]));
       const double threshold = kPivot * size;
-      // The least ratio, then the lexicographic rule among the rows tied with it.
+      // The least ratio value/column (compared without dividing: the
+      // candidates' column entries are positive), then the lexicographic
+      // rule among the rows tied with it.
       int leave = -1, rows = 0;
-      double least = 0.0;
       for (int i = 0; i < k; ++i)
         if (col[i] > threshold) {
-          const double r = t.value(i) / col[i];
-          candidate[rows] = i;
-          ratio[rows++] = r;
-          if (leave < 0 || r < least) {
-            least = r;
-            leave = i;
-          }
+          candidate[rows++] = i;
+          if (leave < 0 || t.value(i) * col[leave] < t.value(leave) * col[i]) leave = i;
         }
       if (leave < 0) continue;  // an unbounded edge: none when M > 0
+      const double least = t.value(leave) / col[leave];
+      const double tied = least + kTie * std::max(1.0, std::abs(least));
       const int first = leave;
-      for (int c = 0; c < rows; ++c)
-        if (candidate[c] != first && !Less(least, ratio[c]) && LexBefore(t, e, candidate[c], leave))
-          leave = candidate[c];
+      for (int c = 0; c < rows; ++c) {
+        const int i = candidate[c];
+        if (i != first && t.value(i) <= tied * col[i] && LexBefore(t, e, i, leave)) leave = i;
+      }
       next = key;
       ClearBit(next, t.basic(leave));
       SetBit(next, e);
