@@ -15,9 +15,9 @@
 //   BM_CompletePsi2/n       complete graph, 3 layers, ψ = 2 (goal: n = 60 ≤ 0.5 s)
 //   BM_Step1000Disk         1,000 robots, 5 layers, disk (about 12 neighbours),
 //                           ψ = 1: every player once plus the recorded attack
-//                           (goal ≤ 60 s); /csdp with the default solver,
-//                           /auto with `solver: auto` (the subspace solver
-//                           for its 1000-row blocks)
+//                           (goal ≤ 60 s); /csdp with `solver: csdp`,
+//                           /auto with `solver: auto` (the default: the
+//                           subspace solver for its 1000-row blocks)
 #include <benchmark/benchmark.h>
 
 #include <random>
@@ -151,7 +151,7 @@ void BM_Step1000Disk(benchmark::State& st, const char* solver) {
   st.counters["links"] = links;
   st.counters["lambda2_attacked"] = worst;
 }
-void BM_Step1000Disk_csdp(benchmark::State& st) { BM_Step1000Disk(st, ""); }
+void BM_Step1000Disk_csdp(benchmark::State& st) { BM_Step1000Disk(st, "csdp"); }
 void BM_Step1000Disk_auto(benchmark::State& st) { BM_Step1000Disk(st, "auto"); }
 
 BENCHMARK(BM_DiskPsi1)->Arg(60)->Arg(100)->Arg(200)->Arg(400)->Unit(benchmark::kMillisecond)->Iterations(1);

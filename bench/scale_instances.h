@@ -26,7 +26,7 @@ struct ScaleInstance {
   // neighbours each); complete graphs use a fixed 4 × 3 box per 10 robots.
   double disk_density = 0.45;
   unsigned seed = 2026;
-  std::string solver;       // the `solver:` section, e.g. "auto"; empty: the default (csdp)
+  std::string solver;       // the `solver:` section, e.g. "csdp"; empty: the default (auto)
 };
 
 struct Point {

@@ -283,7 +283,8 @@ TEST(Cli, PluginsListsEveryBuiltInPluginFromItsManifest) {
                            "exponential-decay", "jamming-exact"})
     EXPECT_THAT(r.output, HasSubstr(name));
   // Solvers are listed with their family, the family's default marked.
-  EXPECT_THAT(r.output, ::testing::ContainsRegex("csdp +solver +[0-9.]+ +\\[conic, default\\] "));
+  EXPECT_THAT(r.output, ::testing::ContainsRegex("auto +solver +[0-9.]+ +\\[conic, default\\] "));
+  EXPECT_THAT(r.output, ::testing::ContainsRegex("csdp +solver +[0-9.]+ +\\[conic\\] "));
   EXPECT_THAT(r.output, ::testing::ContainsRegex("sdpa +solver +[0-9.]+ +\\[conic\\] "));
   EXPECT_THAT(r.output, ::testing::ContainsRegex("ipopt +solver +[0-9.]+ +\\[nonlinear, default\\] "));
   EXPECT_THAT(RunGig("plugins ipopt").output, HasSubstr("ipopt (solver, nonlinear family, its default"));

@@ -139,7 +139,7 @@ TEST(FiniteExamples, CommitmentBeatsNash) {
         RunWith("finite/commitment.yaml", {"game.players[0].anticipates.anticipation=" + mode});
     EXPECT_EQ(r.result["status"], "converged");
     ExpectNoFailures(r);
-    EXPECT_EQ(r.result["config"]["solver"]["plugin"], "csdp");
+    EXPECT_EQ(r.result["config"]["solver"]["plugin"], "auto");  // the conic family's default
     const Json& leader = r.result["steps"][1]["moves"][0];
     EXPECT_NEAR(leader["value"].get<double>(), 3.5, 1e-9);
     EXPECT_EQ(leader["details"]["follower_reply"], "R");

@@ -243,7 +243,7 @@ TEST(SolverFamilies, WithoutASolverTheGameGetsItsFamilysDefault) {
   mas.root.remove("solver");
   ApplyOverride(mas, "game.schedule.max_steps=2");
   const RunReport m = RunDocument(BuiltRegistry(), mas, RunOptions{});
-  EXPECT_EQ(m.result["config"]["solver"]["plugin"], "csdp");
+  EXPECT_EQ(m.result["config"]["solver"]["plugin"], "auto");
   EXPECT_EQ(m.result["language"]["value_symbol"], "λ₂");
   EXPECT_EQ(r.result["language"]["value_symbol"], "P");
 }

@@ -28,7 +28,7 @@ TEST(ConfigCommand, PrintsTheConfigAsRunWhichComposesToItself) {
   const Json printed = Compose(BuiltRegistry(), LoadDocumentFile(dir + "/as_run.yaml")).config;
   EXPECT_EQ(printed, expected);
   EXPECT_EQ(printed["game"]["schedule"]["max_steps"], 9);
-  EXPECT_EQ(printed["solver"]["plugin"], "csdp");  // the conic family's default
+  EXPECT_EQ(printed["solver"]["plugin"], "auto");  // the conic family's default
   std::filesystem::remove_all(dir);
 }
 

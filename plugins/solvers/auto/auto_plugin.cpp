@@ -48,6 +48,9 @@ gig::Manifest BuildManifest() {
   spec.summary = "picks a solver per program by block size (CSDP below 14, SDPA from it, subspace from 400)";
   spec.schema = AutoSchema();
   spec.family = "conic";
+  // The conic family's default: CSDP for the small programs (the paper's
+  // cases), SDPA and the subspace solver where they are faster.
+  spec.family_default = true;
   spec.factory = [](const gig::CreateContext& ctx) -> std::unique_ptr<gig::PluginObject> {
     const int threshold = ctx.params.GetInt("threshold");
     const int subspace_from = ctx.params.GetInt("subspace_from");

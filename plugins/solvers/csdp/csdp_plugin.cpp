@@ -19,8 +19,7 @@ gig::Manifest BuildManifest() {
   spec.version = "1.0.0";
   spec.summary = "CSDP 6.2 interior-point SDP solver";
   spec.schema = gig::CsdpOptionBinding().MakeSchema();
-  spec.family = "conic";
-  spec.family_default = true;
+  spec.family = "conic";  // not its default: auto, which hands small programs to CSDP
   spec.factory = [](const gig::CreateContext& ctx) -> std::unique_ptr<gig::PluginObject> {
     return std::make_unique<gig::CsdpSolver>(gig::CsdpOptionBinding().Read(ctx.params));
   };
