@@ -18,7 +18,7 @@
 extern char** environ;
 
 namespace gig::finite::testing {
-namespace GIG_TEST_LOCAL {
+namespace {
 
 // A private directory (mode 0700 from mkdtemp) removed with its files on scope exit.
 class TempDir {

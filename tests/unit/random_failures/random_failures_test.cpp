@@ -213,8 +213,8 @@ struct CoverageCase {
   std::shared_ptr<const Model> model = MakeCase1Model();
   std::vector<int> items = {8, 9, 10, 11, 12, 13};
   std::vector<Outcome> truth = RefOutcomes(*model, model->initial_positions(), items, 0.3, true);
-  RandomFailuresOptions Options(RiskMeasure measure, double alpha) const {
-    RandomFailuresOptions o = gig::mas::Options(0.3, measure, alpha);
+  RandomFailuresOptions MonteCarloOptions(RiskMeasure measure, double alpha) const {
+    RandomFailuresOptions o = Options(0.3, measure, alpha);
     o.targets.links = TargetSpec::List(items);
     o.exact_up_to = 0;
     o.samples = 400;
@@ -227,7 +227,7 @@ struct CoverageCase {
 // misses it with probability < 0.2 %).
 TEST(RandomFailures, MonteCarloIntervalOfTheExpectationCoversTheExactValueIn93PercentOfSeeds) {
   const CoverageCase c;
-  const int covered = Covered(c.model, c.Options(RiskMeasure::kExpected, 0.05),
+  const int covered = Covered(c.model, c.MonteCarloOptions(RiskMeasure::kExpected, 0.05),
                               RefExpectation(c.truth), 1000);
   EXPECT_GE(covered, 930);
   std::cout << "expectation: covered in " << covered << " of 1000 seeds\n";
@@ -235,7 +235,7 @@ TEST(RandomFailures, MonteCarloIntervalOfTheExpectationCoversTheExactValueIn93Pe
 
 TEST(RandomFailures, MonteCarloIntervalOfTheQuantileCoversTheExactValueIn93PercentOfSeeds) {
   const CoverageCase c;
-  const int covered = Covered(c.model, c.Options(RiskMeasure::kQuantile, 0.1),
+  const int covered = Covered(c.model, c.MonteCarloOptions(RiskMeasure::kQuantile, 0.1),
                               RefQuantile(c.truth, 0.1), 1000);
   EXPECT_GE(covered, 930);
   std::cout << "quantile: covered in " << covered << " of 1000 seeds\n";
@@ -246,7 +246,7 @@ TEST(RandomFailures, MonteCarloIntervalOfTheQuantileCoversTheExactValueIn93Perce
 TEST(RandomFailures, MonteCarloIntervalOfTheCvarCoversTheExactValueIn93PercentOfSeeds) {
   const CoverageCase c;
   const int covered =
-      Covered(c.model, c.Options(RiskMeasure::kCvar, 0.1), RefLowerCvar(c.truth, 0.1), 1000);
+      Covered(c.model, c.MonteCarloOptions(RiskMeasure::kCvar, 0.1), RefLowerCvar(c.truth, 0.1), 1000);
   EXPECT_GE(covered, 930);
   std::cout << "cvar: covered in " << covered << " of 1000 seeds\n";
 }
