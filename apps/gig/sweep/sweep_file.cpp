@@ -6,16 +6,11 @@
 
 #include "gig/config.h"
 #include "sweep_pairing.h"
+#include "comma_list.h"
 
 namespace gig::sweep {
 
 namespace {
-
-std::string Joined(const std::vector<std::string>& names) {
-  std::string out;
-  for (const auto& n : names) out += (out.empty() ? "" : ", ") + n;
-  return out;
-}
 
 // labels: {axis name: ["text", ...]}: one non-empty, distinct label per value.
 template <typename Error>
@@ -28,7 +23,7 @@ void ReadLabels(const YAML::Node& labels, const std::vector<std::string>& names,
     const std::string where = "labels." + name;
     auto axis = std::find_if(axes.begin(), axes.end(), [&](const Axis& a) { return a.name == name; });
     if (axis == axes.end())
-      throw error(where, kv.first, "'" + name + "' is not an axis; the axes are " + (names.empty() ? "none" : Joined(names)));
+      throw error(where, kv.first, "'" + name + "' is not an axis; the axes are " + (names.empty() ? "none" : CommaList(names)));
     if (!axis->labels.empty()) throw error(where, kv.first, "the axis is given twice");
     const std::string count = std::to_string(axis->values.size());
     if (!kv.second.IsSequence() || kv.second.size() != axis->values.size())
@@ -224,7 +219,7 @@ SweepFile LoadSweepFile(const std::string& path) {
       const std::string name = item.Scalar();
       const std::string where = "group_by[" + std::to_string(i) + "]";
       if (std::find(names.begin(), names.end(), name) == names.end())
-        throw error(where, item, "'" + name + "' is not an axis; the axes are " + (names.empty() ? "none" : Joined(names)));
+        throw error(where, item, "'" + name + "' is not an axis; the axes are " + (names.empty() ? "none" : CommaList(names)));
       if (!seen.insert(name).second) throw error(where, item, "'" + name + "' is given twice");
       sweep.group_by.push_back(name);
     }
@@ -239,7 +234,7 @@ SweepFile LoadSweepFile(const std::string& path) {
       const auto& known = RowMetrics();
       if (std::find(known.begin(), known.end(), name) == known.end())
         throw error("metrics[" + std::to_string(i) + "]", item,
-                    "unknown metric '" + name + "'; the metrics are " + Joined(known));
+                    "unknown metric '" + name + "'; the metrics are " + CommaList(known));
       if (std::find(sweep.metrics.begin(), sweep.metrics.end(), name) == sweep.metrics.end())
         sweep.metrics.push_back(name);
     }

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <map>
 
+#include "comma_list.h"
 #include "gig/error.h"
 
 namespace gig::sweep {
@@ -33,12 +34,6 @@ std::size_t ValueIndex(const Axis& axis, const YAML::Node& side) {
   for (std::size_t v = 0; v < axis.values.size(); ++v)
     if (Plain(ToJson(axis.values[v])) == want) return v;
   return kNoPoint;
-}
-
-std::string Joined(const std::vector<std::string>& names) {
-  std::string out;
-  for (const auto& n : names) out += (out.empty() ? "" : ", ") + n;
-  return out;
 }
 
 const Axis* FindAxis(const std::vector<Axis>& axes, const std::string& name) {
@@ -188,7 +183,7 @@ Pairing ReadPairing(const YAML::Node& root, const std::vector<Axis>& axes, const
       if (sides[j] == kNoPoint)
         throw error(side_where(k, j), pairs[k][j],
                     Quoted(ToJson(pairs[k][j])) + " is not a value of axis '" + axis->name + "'; its values are " +
-                        AxisValues(*axis) + (pairing.names.empty() ? "" : ", named " + Joined(pairing.names)));
+                        AxisValues(*axis) + (pairing.names.empty() ? "" : ", named " + CommaList(pairing.names)));
     }
     c.a = sides[0];
     c.b = sides[1];
