@@ -41,7 +41,7 @@ bool CoversAll(const std::uint64_t* x, const std::uint64_t* y, const LabelSet& a
 
 bool Same(const std::uint64_t* x, const LabelSet& y) { return std::equal(y.begin(), y.end(), x); }
 
-int Count(const std::uint64_t* x, int words) {
+int SetBits(const std::uint64_t* x, int words) {
   int c = 0;
   for (int w = 0; w < words; ++w) c += std::popcount(x[w]);
   return c;
@@ -77,7 +77,7 @@ std::vector<std::pair<std::size_t, std::size_t>> Matches(const BitsetTable& p,
   const LabelSet p_zero = Labels(Range(0, m), m + n), q_zero = Labels(Range(m, m + n), m + n);
   std::vector<std::size_t> q_degenerate;
   for (std::size_t k = 0; k < q.size(); ++k)
-    if (Count(q[k], words) > n) q_degenerate.push_back(k);
+    if (SetBits(q[k], words) > n) q_degenerate.push_back(k);
   std::vector<std::pair<std::size_t, std::size_t>> pairs;
   LabelSet complement(words);
   for (std::size_t i = 0; i < p.size(); ++i) {
@@ -87,7 +87,7 @@ std::vector<std::pair<std::size_t, std::size_t>> Matches(const BitsetTable& p,
     const auto add = [&](std::size_t k) {
       if (!Same(q[k], q_zero)) pairs.emplace_back(i, k);
     };
-    if (Count(x, words) > m) {
+    if (SetBits(x, words) > m) {
       for (std::size_t k = 0; k < q.size(); ++k)
         if (CoversAll(x, q[k], all)) add(k);
       continue;

@@ -15,7 +15,7 @@ namespace {
 // columns the m + n variables (variable id = its label) and the rhs last.
 // The initial basis is the slack variables, whose columns therefore hold the
 // current basis inverse: the lexicographic ratio test reads them.
-struct Tableau {
+struct LemkeTableau {
   Eigen::MatrixXd t;
   std::vector<int> basis;       // basis[row] = variable id
   std::vector<int> slack_ids;   // the initial basis, in row order
@@ -74,7 +74,7 @@ struct Tableau {
 };
 
 // P's tableau  B⁺ᵀx + r = 1 (n rows) and Q's  s + A⁺y = 1 (m rows).
-void InitialTableaux(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b, Tableau& p, Tableau& q) {
+void InitialTableaux(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b, LemkeTableau& p, LemkeTableau& q) {
   const int m = static_cast<int>(a.rows()), n = static_cast<int>(a.cols());
   p.t = Eigen::MatrixXd::Zero(n, m + n + 1);
   p.t.leftCols(m) = PositiveUnitPayoffs(b).transpose();
@@ -111,13 +111,13 @@ LemkeHowsonResult LemkeHowson(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b
   if (label < 0 || label >= m + n)
     throw Error("Lemke–Howson: label " + std::to_string(label) + " is not in 0.." +
                 std::to_string(m + n - 1));
-  Tableau p, q;
+  LemkeTableau p, q;
   InitialTableaux(a, b, p, q);
   LemkeHowsonResult result;
   result.dropped_label = label;
   // Label k < m is x_k's (nonbasic in P at x = 0), k ≥ m is y's (nonbasic in Q).
-  Tableau* current = label < m ? &p : &q;
-  Tableau* other = label < m ? &q : &p;
+  LemkeTableau* current = label < m ? &p : &q;
+  LemkeTableau* other = label < m ? &q : &p;
   int entering = label;
   for (;;) {
     ThrowIfStopRequested();  // a path can be exponentially long

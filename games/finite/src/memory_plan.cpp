@@ -20,13 +20,13 @@ constexpr double kJsonEntry = 120.0;
 // headers, the node of the map of solved vertices, allocation overhead.
 constexpr double kVertexOverhead = 200.0;
 
-std::string Count(double x) {
+std::string CountText(double x) {
   char out[32];
   std::snprintf(out, sizeof out, x < 1e7 ? "%.0f" : "%.3g", x);
   return out;
 }
 
-std::string Shape(int m, int n) { return Count(m) + "×" + Count(n); }
+std::string Shape(int m, int n) { return CountText(m) + "×" + CountText(n); }
 
 double Saturated(std::size_t x) {
   return x == std::numeric_limits<std::size_t>::max() ? std::numeric_limits<double>::infinity()
@@ -49,14 +49,14 @@ MemoryPlan TableMemory(const std::vector<int>& action_counts) {
   for (int k : action_counts) profiles *= k;
   const double players = static_cast<double>(action_counts.size());
   return {{kDouble * players * profiles,
-           "for the payoff tables (" + Count(players) + " of " + Count(profiles) + " profiles)"}};
+           "for the payoff tables (" + CountText(players) + " of " + CountText(profiles) + " profiles)"}};
 }
 
 MemoryPlan LemkeHowsonMemory(int m, int n) {
   const double mn = static_cast<double>(m) * n, labels = static_cast<double>(m) + n;
   return {{kDouble * 3.0 * mn, "for Lemke–Howson's copies of the " + Shape(m, n) + " payoffs"},
           {kDouble * labels * (labels + 1.0),
-           "for its two tableaux of " + Count(labels + 1.0) + " columns"}};
+           "for its two tableaux of " + CountText(labels + 1.0) + " columns"}};
 }
 
 MemoryPlan EnumerationMemory(int m, int n) {
@@ -77,9 +77,9 @@ MemoryPlan EnumerationMemory(int m, int n) {
   const double equilibria = std::min(p, q) * (k * (2.0 * kDouble + kJsonEntry) +
                                               2.0 * (kDouble * std::max(m, n) + 8.0 * k) +
                                               kVertexOverhead);
-  return {{vertices, "for the vertices of the best-response polytopes (at most " + Count(p) +
-                         " and " + Count(q) + " bases visited)"},
-          {equilibria, "for up to " + Count(std::min(p, q)) + " equilibria and their record"}};
+  return {{vertices, "for the vertices of the best-response polytopes (at most " + CountText(p) +
+                         " and " + CountText(q) + " bases visited)"},
+          {equilibria, "for up to " + CountText(std::min(p, q)) + " equilibria and their record"}};
 }
 
 MemoryPlan CommitmentMemory(int m, int n) {
@@ -89,7 +89,7 @@ MemoryPlan CommitmentMemory(int m, int n) {
   constexpr double kSolverCopies = 2.0;
   return {{kSolverCopies * (kDouble * 4.0 * mn + kTriplet * rows * md + kDouble * md * md * 3.0 +
                             kDouble * 4.0 * rows * md),
-           "for a commitment LP of " + Count(md) + " variables and " + Count(rows) +
+           "for a commitment LP of " + CountText(md) + " variables and " + CountText(rows) +
                " inequalities (the pair game, the LP's rows, the solver's Schur complement, "
                "the polishing's dense rows and SVD)",
            /*transient=*/true}};

@@ -48,9 +48,9 @@ void Validate(const Eigen::MatrixXd& m, const std::vector<int>& label_of, int la
 // major: the ratio test reads columns): column v < d + k is variable v's, the
 // last the basic values; the columns d..d+k−1 are B⁻¹, the lexicographic
 // rule's perturbation terms.
-class Tableau {
+class VertexTableau {
  public:
-  explicit Tableau(const Eigen::MatrixXd& m)
+  explicit VertexTableau(const Eigen::MatrixXd& m)
       : m_(m), k_(static_cast<int>(m.rows())), d_(static_cast<int>(m.cols())),
         cols_(d_ + k_ + 1), t_(static_cast<std::size_t>(k_) * cols_), basic_(k_), column_(k_) {}
 
@@ -153,7 +153,7 @@ class Tableau {
 };
 
 // Row i before row l in the lexicographic order of (B⁻¹1, B⁻¹) / column.
-bool LexBefore(const Tableau& t, int e, int i, int l) {
+bool LexBefore(const VertexTableau& t, int e, int i, int l) {
   const double ci = t.at(i, e), cl = t.at(l, e);
   const int d = t.d(), k = t.k();
   // The values first, then B⁻¹'s columns.
@@ -187,7 +187,7 @@ PivotedVertices EnumerateVerticesByPivoting(const Eigen::MatrixXd& m,
   for (int r = 0; r < k; ++r) SetBit(key, d + r);  // all slacks basic: z = 0
   std::vector<std::size_t> pending{bases.Insert(key.data()).first};
 
-  Tableau t(m);
+  VertexTableau t(m);
   std::vector<char> is_basic(vars);
   std::vector<double> z(d);
   std::vector<int> candidate(k);
