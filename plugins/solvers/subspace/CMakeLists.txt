@@ -2,6 +2,7 @@
 # through the registry; links LAPACK for dsyevr (lowest_eigenpairs.h).
 find_package(LAPACK REQUIRED)
 add_library(gig_subspace_impl STATIC subspace_solver.cpp restricted_program.cpp lowest_eigenpairs.cpp
+            small_block_ipm.cpp
             feasible_value.cpp
             basis_memory.cpp subspace_memory.cpp)
 target_include_directories(gig_subspace_impl PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

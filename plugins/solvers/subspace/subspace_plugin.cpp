@@ -31,6 +31,9 @@ gig::Schema SubspaceSchema() {
       .Default(d.remember);
   s.Int("remembered_vectors", "at most this many remembered vectors per block (the lowest Ritz vectors)")
       .Default(d.remembered_vectors).Min(1);
+  s.Bool("small_blocks", "solve the restricted programs by the small-block interior-point method "
+                         "first (the inner solver when it does not reach its tolerances)")
+      .Default(d.small_blocks);
   return s;
 }
 
@@ -56,6 +59,7 @@ gig::Manifest BuildManifest() {
     o.max_fraction = p.GetDouble("max_fraction");
     o.remember = p.GetBool("remember");
     o.remembered_vectors = p.GetInt("remembered_vectors");
+    o.small_blocks = p.GetBool("small_blocks");
     std::string inner_name;
     auto inner = gig::CreateNestedConicSolver(ctx, "inner", "subspace",
                                               "the restricted programs are SDPs: name csdp or sdpa",

@@ -12,6 +12,7 @@
 #include "feasible_value.h"
 #include "lowest_eigenpairs.h"
 #include "restricted_program.h"
+#include "small_block_ipm.h"
 
 namespace gig {
 
@@ -87,6 +88,22 @@ std::vector<Eigen::MatrixXd> SubspaceSolver::Compressed(const ConvexProgram& pro
   return kept;
 }
 
+SolveResult SubspaceSolver::SolveRestricted(const ConvexProgram& restricted) {
+  if (options_.small_blocks) {
+    SolveResult r = sdp::SolveSmallBlocks(restricted);
+    if (IsUsable(r.status)) return r;
+    // Not solved to its tolerances (it decides neither infeasibility nor
+    // unboundedness): the inner solver decides.
+    SolveResult inner = inner_->Solve(restricted);
+    inner.iterations += r.iterations;
+    inner.solver_message = r.solver_message + "; " + inner_name_ + ": " + inner.solver_message;
+    return inner;
+  }
+  SolveResult r = inner_->Solve(restricted);
+  r.solver_message = inner_name_ + ": " + r.solver_message;
+  return r;
+}
+
 SolveResult SubspaceSolver::SolveWhole(const ConvexProgram& program, const std::string& why,
                                        int rounds, int iterations, Clock::time_point start) {
   SolveResult r = inner_->Solve(program);
@@ -160,13 +177,13 @@ SolveResult SubspaceSolver::SolveByRounds(const ConvexProgram& program, Clock::t
   double check_seconds = 0.0;  // the eigenvalue checks, for the message
   for (int round = 1; round <= options_.max_rounds; ++round) {
     ThrowIfStopRequested();  // rounds of inner solves: a stop request ends them here
-    SolveResult r = inner_->Solve(sdp::RestrictedProgram(program, bases));
+    SolveResult r = SolveRestricted(sdp::RestrictedProgram(program, bases));
     iterations += r.iterations;
     if (r.status == SolveStatus::kInfeasible) {
       // A relaxation of the program has no feasible point: neither has it.
       r.iterations = iterations;
       r.solver_message = "subspace: the restricted program of round " + std::to_string(round) +
-                         " is infeasible, " + inner_name_ + ": " + r.solver_message;
+                         " is infeasible, " + r.solver_message;
       return r;
     }
     if (!IsUsable(r.status))
@@ -205,7 +222,7 @@ SolveResult SubspaceSolver::SolveByRounds(const ConvexProgram& program, Clock::t
       r.solver_message = "subspace: " + std::to_string(round) + " rounds, bases " + sizes +
                          ", largest LMI violation " + Number(std::max(0.0, worst)) +
                          " (relative), " + value + ", checks " + Number(check_seconds) + " s, " +
-                         inner_name_ + ": " + r.solver_message;
+                         r.solver_message;
       return r;
     }
     // Violated directions already in the subspace: the restricted solve is

@@ -2,7 +2,8 @@
 // LMI blocks and few variables (a robot network's eigenvalue program at
 // hundreds of robots). Each LMI block of side at least `min_block` is replaced
 // by its restriction PᵀF(y)P to a subspace (restricted_program.h), a small
-// program the `inner` solver solves; the lowest eigenvectors of F(y) at that
+// program solved by the small-block interior-point method (small_block_ipm.h;
+// the `inner` solver when that is switched off or does not converge); the lowest eigenvectors of F(y) at that
 // solution that F(y) ⪰ 0 violates are added to P, and so on until every block
 // holds at y to the tolerance. Each restriction is a relaxation, so its dual
 // bound (the inner solver's dual objective, to the inner solver's dual
@@ -38,6 +39,7 @@ struct SubspaceOptions {
   double max_fraction = 0.5;   // a basis past this share of its block: the whole program
   bool remember = true;        // start from the last solve's subspaces of the same family
   int remembered_vectors = 48; // at most this many of them per block (the lowest Ritz vectors)
+  bool small_blocks = true;    // restricted programs by the small-block method first (small_block_ipm.h)
 };
 
 class SubspaceSolver : public ConicSolver, public WorkingMemoryEstimate {
@@ -56,6 +58,9 @@ class SubspaceSolver : public ConicSolver, public WorkingMemoryEstimate {
   // The inner solver on the whole program, saying why.
   using Clock = std::chrono::steady_clock;
   SolveResult SolveByRounds(const ConvexProgram& program, Clock::time_point start);
+  // A restricted program: by the small-block method, or the inner solver
+  // when that is off or does not reach its tolerances.
+  SolveResult SolveRestricted(const ConvexProgram& restricted);
   SolveResult SolveWhole(const ConvexProgram& program, const std::string& why, int rounds,
                          int iterations, Clock::time_point start);
 

@@ -41,7 +41,10 @@ TEST_P(SubspaceOperatorProgram, SameAlphaAsTheWholeProgram) {
   SubspaceOptions options;
   options.min_block = 20;
   options.remember = false;
-  SubspaceSolver subspace(testing_solvers::MakeSdpSolver(GetParam()), GetParam(), options);
+  // "small_blocks": the restricted programs by the small-block method, CSDP behind it.
+  options.small_blocks = GetParam() == "small_blocks";
+  const std::string inner = options.small_blocks ? "csdp" : GetParam();
+  SubspaceSolver subspace(testing_solvers::MakeSdpSolver(inner), inner, options);
   double largest_gap = 0.0;
   for (const Instance& in : Instances()) {
     SCOPED_TRACE(in.name);
@@ -60,7 +63,7 @@ TEST_P(SubspaceOperatorProgram, SameAlphaAsTheWholeProgram) {
 }
 
 INSTANTIATE_TEST_SUITE_P(InnerSolvers, SubspaceOperatorProgram,
-                         ::testing::ValuesIn(testing_solvers::SdpSolverNames()),
+                         ::testing::Values("csdp", "sdpa", "small_blocks"),
                          testing_solvers::SolverName());
 
 // Scenario generation's pattern: the program of one state and player solved,

@@ -95,8 +95,19 @@ ConvexProgram RandomConnectivityProgram(unsigned seed, int n, int p, double dens
   return program;
 }
 
+// "csdp", "sdpa": the restricted programs by that solver; "small_blocks": by
+// the small-block method, CSDP behind it.
 SubspaceSolver MakeSubspace(SubspaceOptions options, const std::string& inner = "csdp") {
-  return SubspaceSolver(testing_solvers::MakeSdpSolver(inner), inner, options);
+  options.small_blocks = inner == "small_blocks";
+  const std::string solver = options.small_blocks ? "csdp" : inner;
+  return SubspaceSolver(testing_solvers::MakeSdpSolver(solver), solver, options);
+}
+
+// The inner solvers, and the small-block method.
+std::vector<std::string> RestrictedSolvers() {
+  std::vector<std::string> names = testing_solvers::SdpSolverNames();
+  names.push_back("small_blocks");
+  return names;
 }
 
 TEST(LowestEigenpairs, AreEigensLowestOnRandomMatrices) {
@@ -219,7 +230,7 @@ TEST(FeasibleValue, FindsTheEigenvalueFormOnlyWhereLoweringKeepsEveryRow) {
 }
 
 INSTANTIATE_TEST_SUITE_P(InnerSolvers, SubspaceSolverRandom,
-                         ::testing::ValuesIn(testing_solvers::SdpSolverNames()),
+                         ::testing::ValuesIn(RestrictedSolvers()),
                          testing_solvers::SolverName());
 
 TEST(SubspaceSolver, StartsFromOneVectorAndRemembersTheSubspace) {
@@ -287,12 +298,19 @@ TEST(SubspaceSolver, HandsSmallProgramsToTheInnerSolver) {
 }
 
 TEST(SubspacePlugin, TakesItsOptionsAndRefusesBadOnes) {
-  auto solver = SolverFromYaml("solver: {plugin: subspace, min_block: 20, inner: {plugin: csdp}}");
   const ConvexProgram program = RandomConnectivityProgram(24, 40, 5, 0.1, 1);
-  const SolveResult r = AsConic(*solver).Solve(program);
-  ASSERT_TRUE(IsUsable(r.status)) << r.solver_message;
-  EXPECT_NE(r.solver_message.find(", csdp: "), std::string::npos) << r.solver_message;
-  EXPECT_NEAR(r.objective, CsdpSolver().Solve(program).objective, 1e-6);
+  const double truth = CsdpSolver().Solve(program).objective;
+  // The restricted programs by the small-block method (the default), or by
+  // the inner solver.
+  for (const char* small_blocks : {"true", "false"}) {
+    auto solver = SolverFromYaml(std::string("solver: {plugin: subspace, min_block: 20, small_blocks: ") +
+                                 small_blocks + ", inner: {plugin: csdp}}");
+    const SolveResult r = AsConic(*solver).Solve(program);
+    ASSERT_TRUE(IsUsable(r.status)) << r.solver_message;
+    const char* said = std::string(small_blocks) == "true" ? ", small-block method: " : ", csdp: ";
+    EXPECT_NE(r.solver_message.find(said), std::string::npos) << r.solver_message;
+    EXPECT_NEAR(r.objective, truth, 1e-6);
+  }
   EXPECT_THROW(SolverFromYaml("solver: {plugin: subspace, inner: {plugin: subspace}}"), ConfigError);
   EXPECT_THROW(SolverFromYaml("solver: {plugin: subspace, tolerance: 0}"), ConfigError);
   EXPECT_THROW(SolverFromYaml("solver: {plugin: subspace, min_block: 1}"), ConfigError);

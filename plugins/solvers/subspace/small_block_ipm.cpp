@@ -1,0 +1,437 @@
+// The interior-point method of small_block_ipm.h. Notation: the program's
+// slack S(z) = F0 + Σⱼ zⱼFⱼ per block, the dual matrix X, the residuals
+//   p = −c − 𝒜(X)            (𝒜(X)ⱼ = Σ_b ⟨F_bⱼ, X_b⟩; primal of X)
+//   R = F0 + Σⱼ zⱼFⱼ − S      (dual of X: S a slack of z)
+// and the HKM Newton step for XS = μI:
+//   ΔS = R + Σᵢ Δzᵢ Fᵢ,  ΔX = sym(μS⁻¹ − X − (X ΔS + K) S⁻¹),
+//   M Δz = 𝒜(μS⁻¹ − X − (X R + K) S⁻¹) − p,  Mⱼᵢ = tr(Fⱼ X Fᵢ S⁻¹),
+// K = 0 in the predictor and ΔX_aff ΔS_aff in the corrector.
+#include "small_block_ipm.h"
+
+#include <Eigen/Cholesky>
+#include <Eigen/Eigenvalues>
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <string>
+#include <tuple>
+#include <utility>
+#include <vector>
+
+#include "block_form.h"
+#include "gig/native_lock.h"
+#include "gig/single_threaded_blas.h"
+
+// The two dense kernels that dominate a solve, from the system's BLAS and
+// LAPACK (vectorised for the machine, unlike code built for any x86-64).
+extern "C" void dsyrk_(const char* uplo, const char* trans, const int* n, const int* k,
+                       const double* alpha, const double* a, const int* lda, const double* beta,
+                       double* c, const int* ldc);
+extern "C" void dpotrf_(const char* uplo, const int* n, double* a, const int* lda, int* info);
+extern "C" void dpotrs_(const char* uplo, const int* n, const int* nrhs, const double* a,
+                        const int* lda, double* b, const int* ldb, int* info);
+
+namespace gig::sdp {
+namespace {
+
+// A matrix block with the variables that enter it (dense coefficients: the
+// blocks are small).
+struct MatrixBlock {
+  int side = 0;
+  Eigen::MatrixXd constant;
+  std::vector<int> variables;
+  std::vector<Eigen::MatrixXd> coefficients;  // one per entry of `variables`
+};
+
+// A diagonal block: entries constant + G z ≥ 0.
+struct DiagonalBlock {
+  Eigen::VectorXd constant;
+  SparseMatrix g;  // entries × variables
+};
+
+struct Problem {
+  int m = 0;  // variables
+  Eigen::VectorXd c;
+  std::vector<MatrixBlock> matrices;
+  std::vector<DiagonalBlock> diagonals;
+  int dimension = 0;  // Σ block sides: the μ of XS = μI averages over it
+};
+
+Problem FromBlockForm(const BlockForm& form) {
+  Problem p;
+  p.m = static_cast<int>(form.objective.size());
+  p.c = form.objective;
+  for (const Block& block : form.blocks) {
+    p.dimension += block.size();
+    if (block.diagonal) {
+      DiagonalBlock d;
+      d.constant = block.constant.col(0);
+      std::vector<Eigen::Triplet<double>> entries;
+      for (int j = 0; j < p.m; ++j)
+        for (SparseMatrix::InnerIterator it(block.coefficients[j], 0); it; ++it)
+          entries.emplace_back(static_cast<int>(it.row()), j, it.value());
+      d.g.resize(block.size(), p.m);
+      d.g.setFromTriplets(entries.begin(), entries.end());
+      p.diagonals.push_back(std::move(d));
+      continue;
+    }
+    MatrixBlock b;
+    b.side = block.size();
+    b.constant = block.constant;
+    for (int j = 0; j < p.m; ++j) {
+      if (block.coefficients[j].nonZeros() == 0) continue;
+      b.variables.push_back(j);
+      b.coefficients.emplace_back(Eigen::MatrixXd(block.coefficients[j]));
+    }
+    p.matrices.push_back(std::move(b));
+  }
+  return p;
+}
+
+// Iterates and steps: one dense matrix per matrix block, one vector per
+// diagonal block.
+struct Point {
+  std::vector<Eigen::MatrixXd> mat;
+  std::vector<Eigen::VectorXd> diag;
+};
+
+Point Zero(const Problem& p) {
+  Point out;
+  for (const auto& b : p.matrices) out.mat.push_back(Eigen::MatrixXd::Zero(b.side, b.side));
+  for (const auto& d : p.diagonals) out.diag.push_back(Eigen::VectorXd::Zero(d.constant.size()));
+  return out;
+}
+
+double Inner(const Point& a, const Point& b) {
+  double s = 0.0;
+  for (size_t k = 0; k < a.mat.size(); ++k) s += a.mat[k].cwiseProduct(b.mat[k]).sum();
+  for (size_t k = 0; k < a.diag.size(); ++k) s += a.diag[k].dot(b.diag[k]);
+  return s;
+}
+
+// F0 + Σ zⱼFⱼ (with_constant) or Σ zⱼFⱼ.
+Point Slack(const Problem& p, const Eigen::VectorXd& z, bool with_constant) {
+  Point out;
+  for (const auto& b : p.matrices) {
+    Eigen::MatrixXd s = with_constant ? b.constant : Eigen::MatrixXd::Zero(b.side, b.side);
+    for (size_t t = 0; t < b.variables.size(); ++t) s += z(b.variables[t]) * b.coefficients[t];
+    out.mat.push_back(std::move(s));
+  }
+  for (const auto& d : p.diagonals) {
+    Eigen::VectorXd s = d.g * z;
+    if (with_constant) s += d.constant;
+    out.diag.push_back(std::move(s));
+  }
+  return out;
+}
+
+// 𝒜(X)ⱼ = Σ_b ⟨F_bⱼ, X_b⟩.
+Eigen::VectorXd Apply(const Problem& p, const Point& x) {
+  Eigen::VectorXd out = Eigen::VectorXd::Zero(p.m);
+  for (size_t k = 0; k < p.matrices.size(); ++k) {
+    const auto& b = p.matrices[k];
+    for (size_t t = 0; t < b.variables.size(); ++t)
+      out(b.variables[t]) += b.coefficients[t].cwiseProduct(x.mat[k]).sum();
+  }
+  for (size_t k = 0; k < p.diagonals.size(); ++k) out += p.diagonals[k].g.transpose() * x.diag[k];
+  return out;
+}
+
+// The largest step a ≤ 1/0 (∞ as a large number) keeping v + a·dv ⪰ 0,
+// from the lower Cholesky factor of v (matrix blocks).
+double MaxStep(const Eigen::MatrixXd& chol_lower, const Eigen::MatrixXd& dv) {
+  const auto l = chol_lower.triangularView<Eigen::Lower>();
+  Eigen::MatrixXd w = l.solve(dv);
+  w = l.solve(w.transpose()).eval();  // L⁻¹ dv L⁻ᵀ
+  w = 0.5 * (w + w.transpose());
+  const double lowest = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(w, Eigen::EigenvaluesOnly)
+                            .eigenvalues()(0);
+  return lowest < 0.0 ? -1.0 / lowest : std::numeric_limits<double>::infinity();
+}
+
+double MaxStep(const Eigen::VectorXd& v, const Eigen::VectorXd& dv) {
+  double a = std::numeric_limits<double>::infinity();
+  for (Eigen::Index e = 0; e < v.size(); ++e)
+    if (dv(e) < 0.0) a = std::min(a, -v(e) / dv(e));
+  return a;
+}
+
+struct Factors {
+  std::vector<Eigen::MatrixXd> chol_x, chol_s, s_inverse;
+  bool ok = true;
+};
+
+Factors Factor(const Point& x, const Point& s) {
+  Factors f;
+  for (size_t k = 0; k < x.mat.size(); ++k) {
+    Eigen::LLT<Eigen::MatrixXd> lx(x.mat[k]), ls(s.mat[k]);
+    if (lx.info() != Eigen::Success || ls.info() != Eigen::Success) {
+      f.ok = false;
+      return f;
+    }
+    f.chol_x.push_back(lx.matrixL());
+    f.chol_s.push_back(ls.matrixL());
+    f.s_inverse.push_back(ls.solve(Eigen::MatrixXd::Identity(x.mat[k].rows(), x.mat[k].cols())));
+  }
+  for (size_t k = 0; k < x.diag.size(); ++k)
+    if ((x.diag[k].array() <= 0.0).any() || (s.diag[k].array() <= 0.0).any()) f.ok = false;
+  return f;
+}
+
+// Mⱼᵢ = Σ_b tr(Fⱼ X Fᵢ S⁻¹) = Σ_b ⟨L_S⁻¹ Fⱼ L_X, L_S⁻¹ Fᵢ L_X⟩.
+Eigen::MatrixXd Schur(const Problem& p, const Point& x, const Point& s, const Factors& f) {
+  Eigen::MatrixXd m = Eigen::MatrixXd::Zero(p.m, p.m);
+  for (size_t k = 0; k < p.matrices.size(); ++k) {
+    const auto& b = p.matrices[k];
+    const int n = b.side, q = static_cast<int>(b.variables.size());
+    if (q == 0) continue;
+    Eigen::MatrixXd columns(static_cast<Eigen::Index>(n) * n, q);
+    const auto ls = f.chol_s[k].triangularView<Eigen::Lower>();
+    for (int t = 0; t < q; ++t) {
+      Eigen::MatrixXd a = ls.solve(b.coefficients[t] * f.chol_x[k].triangularView<Eigen::Lower>());
+      columns.col(t) = Eigen::Map<const Eigen::VectorXd>(a.data(), a.size());
+    }
+    // The lower triangle of columnsᵀ · columns.
+    Eigen::MatrixXd block(q, q);
+    const int rows = n * n;
+    const double one = 1.0, zero = 0.0;
+    dsyrk_("L", "T", &q, &rows, &one, columns.data(), &rows, &zero, block.data(), &q);
+    for (int u = 0; u < q; ++u)
+      for (int t = u; t < q; ++t) {
+        m(b.variables[t], b.variables[u]) += block(t, u);
+        if (t != u) m(b.variables[u], b.variables[t]) += block(t, u);
+      }
+  }
+  for (size_t k = 0; k < p.diagonals.size(); ++k) {
+    const auto& d = p.diagonals[k];
+    const Eigen::VectorXd w = x.diag[k].cwiseQuotient(s.diag[k]);
+    const SparseMatrix weighted = w.asDiagonal() * d.g;
+    m += Eigen::MatrixXd(SparseMatrix(d.g.transpose() * weighted));
+  }
+  return m;
+}
+
+// The Cholesky factor of the Schur complement (LAPACK).
+class SchurFactor {
+ public:
+  explicit SchurFactor(Eigen::MatrixXd m) : l_(std::move(m)) {
+    const int n = static_cast<int>(l_.rows());
+    int info = 0;
+    dpotrf_("L", &n, l_.data(), &n, &info);
+    ok_ = info == 0;
+  }
+  bool ok() const { return ok_; }
+  Eigen::VectorXd solve(Eigen::VectorXd b) const {
+    const int n = static_cast<int>(l_.rows()), one = 1;
+    int info = 0;
+    dpotrs_("L", &n, &one, l_.data(), &n, b.data(), &n, &info);
+    return b;
+  }
+
+ private:
+  Eigen::MatrixXd l_;
+  bool ok_ = false;
+};
+
+struct Step {
+  Eigen::VectorXd dz;
+  Point dx, ds;
+};
+
+// The Newton step for target μ with the second-order term K (null: none).
+bool Direction(const Problem& p, const Point& x, const Point& s, const Point& r,
+               const Eigen::VectorXd& primal_residual, const Factors& f,
+               const SchurFactor& schur, double mu, const Point* k, Step& st) {
+  Point h = Zero(p);  // μS⁻¹ − X − (X R + K) S⁻¹
+  for (size_t b = 0; b < p.matrices.size(); ++b) {
+    Eigen::MatrixXd t = x.mat[b] * r.mat[b];
+    if (k) t += k->mat[b];
+    h.mat[b] = mu * f.s_inverse[b] - x.mat[b] - t * f.s_inverse[b];
+  }
+  for (size_t b = 0; b < p.diagonals.size(); ++b) {
+    Eigen::VectorXd t = x.diag[b].cwiseProduct(r.diag[b]);
+    if (k) t += k->diag[b];
+    h.diag[b] = (mu - t.array()).matrix().cwiseQuotient(s.diag[b]) - x.diag[b];
+  }
+  st.dz = schur.solve(Apply(p, h) - primal_residual);
+  if (!st.dz.allFinite()) return false;
+  st.ds = Slack(p, st.dz, /*with_constant=*/false);
+  st.dx = Zero(p);
+  for (size_t b = 0; b < p.matrices.size(); ++b) {
+    st.ds.mat[b] += r.mat[b];
+    Eigen::MatrixXd t = x.mat[b] * st.ds.mat[b];
+    if (k) t += k->mat[b];
+    Eigen::MatrixXd dx = mu * f.s_inverse[b] - x.mat[b] - t * f.s_inverse[b];
+    st.dx.mat[b] = 0.5 * (dx + dx.transpose());
+  }
+  for (size_t b = 0; b < p.diagonals.size(); ++b) {
+    st.ds.diag[b] += r.diag[b];
+    Eigen::VectorXd t = x.diag[b].cwiseProduct(st.ds.diag[b]);
+    if (k) t += k->diag[b];
+    st.dx.diag[b] = (mu - t.array()).matrix().cwiseQuotient(s.diag[b]) - x.diag[b];
+  }
+  return true;
+}
+
+// The largest steps (primal: X, dual: z and S) to the boundary.
+std::pair<double, double> StepsToBoundary(const Point& x, const Point& s, const Step& st,
+                                          const Factors& f) {
+  double ap = std::numeric_limits<double>::infinity(), ad = ap;
+  for (size_t b = 0; b < x.mat.size(); ++b) {
+    ap = std::min(ap, MaxStep(f.chol_x[b], st.dx.mat[b]));
+    ad = std::min(ad, MaxStep(f.chol_s[b], st.ds.mat[b]));
+  }
+  for (size_t b = 0; b < x.diag.size(); ++b) {
+    ap = std::min(ap, MaxStep(x.diag[b], st.dx.diag[b]));
+    ad = std::min(ad, MaxStep(s.diag[b], st.ds.diag[b]));
+  }
+  return {ap, ad};
+}
+
+void Axpy(Point& v, double a, const Point& dv) {
+  for (size_t b = 0; b < v.mat.size(); ++b) v.mat[b] += a * dv.mat[b];
+  for (size_t b = 0; b < v.diag.size(); ++b) v.diag[b] += a * dv.diag[b];
+}
+
+double Norm(const Point& v) { return std::sqrt(Inner(v, v)); }
+
+std::string Text(double v) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.2g", v);
+  return text;
+}
+
+SolveResult Failed(const std::string& why, int iterations) {
+  SolveResult r;
+  r.status = SolveStatus::kFailed;
+  r.iterations = iterations;
+  r.solver_message = "small-block method: " + why;
+  return r;
+}
+
+SolveResult Solve(const ConvexProgram& program, const SmallBlockOptions& options) {
+  const BlockForm form = ReduceToBlocks(program);
+  if (auto decided = DecidedWithoutSolver(form, program, "the small-block method")) return *decided;
+  if (form.free_direction) return Failed("a variable in no block has a nonzero objective", 0);
+  const Problem p = FromBlockForm(form);
+  if (p.dimension == 0) return Failed("no block", 0);
+
+  // CSDP's starting point: X = 10a·I, S = 10b·I, z = 0.
+  double a = 0.0, b = 0.0, f0_norm = 0.0;
+  {
+    std::vector<double> coefficient_norm(p.m, 0.0);
+    for (const auto& blk : p.matrices) {
+      f0_norm += blk.constant.squaredNorm();
+      for (size_t t = 0; t < blk.variables.size(); ++t)
+        coefficient_norm[blk.variables[t]] += blk.coefficients[t].squaredNorm();
+    }
+    for (const auto& d : p.diagonals) {
+      f0_norm += d.constant.squaredNorm();
+      for (int j = 0; j < p.m; ++j) coefficient_norm[j] += d.g.col(j).squaredNorm();
+    }
+    f0_norm = std::sqrt(f0_norm);
+    double largest = f0_norm;
+    for (int j = 0; j < p.m; ++j) {
+      const double nj = std::sqrt(coefficient_norm[j]);
+      a = std::max(a, (1.0 + std::abs(p.c(j))) / (1.0 + nj));
+      largest = std::max(largest, nj);
+    }
+    a *= p.dimension;
+    b = (1.0 + largest) / std::sqrt(static_cast<double>(p.dimension));
+  }
+  Point x = Zero(p), s = Zero(p);
+  for (size_t k = 0; k < p.matrices.size(); ++k) {
+    x.mat[k].diagonal().setConstant(10.0 * a);
+    s.mat[k].diagonal().setConstant(10.0 * b);
+  }
+  for (size_t k = 0; k < p.diagonals.size(); ++k) {
+    x.diag[k].setConstant(10.0 * a);
+    s.diag[k].setConstant(10.0 * b);
+  }
+  Eigen::VectorXd z = Eigen::VectorXd::Zero(p.m);
+  const double c_norm = p.c.norm();
+
+  for (int iteration = 0; iteration <= options.max_iterations; ++iteration) {
+    // Residuals and the stopping test.
+    const Eigen::VectorXd primal_residual = -p.c - Apply(p, x);
+    Point r = Slack(p, z, /*with_constant=*/true);
+    Axpy(r, -1.0, s);
+    const double primal = p.c.dot(z);
+    Point f0 = Slack(p, Eigen::VectorXd::Zero(p.m), /*with_constant=*/true);
+    const double dual = Inner(f0, x);
+    const double pinf = primal_residual.norm() / (1.0 + c_norm);
+    const double dinf = Norm(r) / (1.0 + f0_norm);
+    const double gap = std::abs(dual - primal) / (1.0 + std::abs(primal) + std::abs(dual));
+    if (!std::isfinite(primal) || !std::isfinite(dual))
+      return Failed("a non-finite iterate", iteration);
+    if (pinf <= options.tolerance && dinf <= options.tolerance && gap <= options.tolerance) {
+      SolveResult out;
+      out.status = SolveStatus::kOptimal;
+      out.solver_code = 0;
+      out.iterations = iteration;
+      out.y = form.ToY(z);
+      out.objective = program.objective().dot(out.y);
+      out.dual_objective = form.objective_offset + dual;
+      out.solver_message = "small-block method: optimal in " + std::to_string(iteration) +
+                           " iterations (relative gap " + Text(gap) + ", infeasibilities " +
+                           Text(pinf) + ", " + Text(dinf) + ")";
+      return out;
+    }
+    if (iteration == options.max_iterations) break;
+
+    const Factors factors = Factor(x, s);
+    if (!factors.ok) return Failed("an iterate left the cone (Cholesky failed)", iteration);
+    const SchurFactor schur(Schur(p, x, s, factors));
+    if (!schur.ok()) return Failed("the Schur complement is singular", iteration);
+    const double mu = Inner(x, s) / p.dimension;
+
+    // Predictor (μ → 0), then Mehrotra's corrector.
+    Step affine;
+    if (!Direction(p, x, s, r, primal_residual, factors, schur, 0.0, nullptr, affine))
+      return Failed("a non-finite direction", iteration);
+    auto [ap, ad] = StepsToBoundary(x, s, affine, factors);
+    ap = std::min(1.0, ap);
+    ad = std::min(1.0, ad);
+    Point xa = x, sa = s;
+    Axpy(xa, ap, affine.dx);
+    Axpy(sa, ad, affine.ds);
+    const double mu_affine = std::max(0.0, Inner(xa, sa)) / p.dimension;
+    const double sigma = std::clamp(std::pow(mu_affine / mu, 3.0), 0.0, 1.0);
+    Point second = Zero(p);
+    for (size_t k = 0; k < p.matrices.size(); ++k) second.mat[k] = affine.dx.mat[k] * affine.ds.mat[k];
+    for (size_t k = 0; k < p.diagonals.size(); ++k)
+      second.diag[k] = affine.dx.diag[k].cwiseProduct(affine.ds.diag[k]);
+    Step step;
+    if (!Direction(p, x, s, r, primal_residual, factors, schur, sigma * mu, &second, step))
+      return Failed("a non-finite direction", iteration);
+    std::tie(ap, ad) = StepsToBoundary(x, s, step, factors);
+    ap = std::min(1.0, 0.95 * ap);
+    ad = std::min(1.0, 0.95 * ad);
+    if (ap < 1e-12 && ad < 1e-12) return Failed("the steps vanished", iteration);
+    Axpy(x, ap, step.dx);
+    Axpy(s, ad, step.ds);
+    z += ad * step.dz;
+  }
+  return Failed("no convergence in " + std::to_string(options.max_iterations) + " iterations",
+                options.max_iterations);
+}
+
+}  // namespace
+
+SolveResult SolveSmallBlocks(const ConvexProgram& program, const SmallBlockOptions& options) {
+  const auto start = std::chrono::steady_clock::now();
+  SolveResult r;
+  {
+    // One BLAS thread for the small products, under the native lock (as
+    // the other dense solves: gig/single_threaded_blas.h).
+    const NativeNumericsLock lock;
+    const SingleThreadedBlas one_thread(lock);
+    r = Solve(program, options);
+  }
+  r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return r;
+}
+
+}  // namespace gig::sdp
