@@ -136,7 +136,8 @@ std::string Header(const PluginInfo& info, const Json& params, std::uint64_t see
                     info.version + ", seed " + std::to_string(seed) + ".\n" +
                     "# This command, with every parameter (defaults included), makes this file again:\n#   " +
                     command + "\n";
-  for (const auto& note : notes) out += "# note: " + note + "\n";
+  // A note that starts "warning: " (the generator's kWarningPrefix) is a warning.
+  for (const auto& note : notes) out += (note.rfind("warning: ", 0) == 0 ? "# " : "# note: ") + note + "\n";
   return out;
 }
 
@@ -221,7 +222,8 @@ int GenerateCommand(const std::vector<std::string>& args) {
     } else {
       WriteFileAtomically(a.output, text);
     }
-    for (const auto& note : notes) std::cerr << "gig generate: note: " << note << "\n";
+    for (const auto& note : notes)
+      std::cerr << (note.rfind("warning: ", 0) == 0 ? "gig generate: " : "gig generate: note: ") << note << "\n";
     return kExitOk;
   } catch (const ConfigError& e) {
     return Fail(Located(e));

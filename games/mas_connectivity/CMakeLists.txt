@@ -28,7 +28,7 @@ gig_add_plugin(NAME gig_mas_connectivity KIND game player weight
 # complete configs (`gig generate mas`). Its own library, loaded only to generate.
 add_library(gig_mas_generator_impl STATIC
   src/generator/point_grid.cpp src/generator/placement.cpp src/generator/link_rule.cpp
-  src/generator/mas_generator.cpp)
+  src/generator/mas_generator.cpp src/generator/expected_degree.cpp src/generator/generation_warnings.cpp)
 target_include_directories(gig_mas_generator_impl PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src/generator)
 target_link_libraries(gig_mas_generator_impl PUBLIC gig_mas)
 gig_add_plugin(NAME gig_mas_generator KIND generator SOURCES src/generator/plugin_manifest.cpp

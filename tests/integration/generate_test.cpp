@@ -40,7 +40,7 @@ std::string WithoutNotes(const std::string& output) {
   std::istringstream in(output);
   std::string out;
   for (std::string line; std::getline(in, line);)
-    if (line.rfind("gig generate: note: ", 0) != 0) out += line + "\n";
+    if (line.rfind("gig generate: note: ", 0) != 0 && line.rfind("gig generate: warning: ", 0) != 0) out += line + "\n";
   return out;
 }
 
@@ -115,7 +115,7 @@ TEST(GenerateCli, WritesTheSameFileTwiceAndGigRunAcceptsIt) {
   // Every parameter, in the schema's order whatever the order given.
   EXPECT_THAT(text, HasSubstr("gig generate mas --seed 11 --layers 2 --robots '[3, 3]' --altitudes '[]' "
                               "--box '[0, 0, 3, 3]' --min_distance '[0.8]' --cross_min_distance 1 "
-                              "--links knn:2 --protected_links 0"));
+                              "--links knn:2 --kconn 1 --protected_links 0"));
   EXPECT_EQ(WithoutNotes(RunGig("generate mas --seed 11 --max_steps 1 --links knn:2 --cross_min_distance 1.0 "
                                 "--min_distance 0.8 --box [0,0,3,3] --robots [3,3] --layers 2").output),
             text);
@@ -174,6 +174,22 @@ TEST(GenerateCli, AParamsFileGivesFileAndLineInErrors) {
   const CommandResult good = RunGig("generate mas --params " + dir + "/gen.yaml --links knn:2");
   EXPECT_EQ(good.status, 0) << good.output;
   EXPECT_THAT(good.output, HasSubstr("--links knn:2"));
+}
+
+TEST(GenerateCli, WarnsOfFrozenPlayersAndDegenerateSolvesOnStderrAndInTheHeader) {
+  const std::string dir = TempDir("generate-warnings");
+  const std::string args = "generate mas --layers 3 --robots 3 --box [0,0,4,4] --links disk:2 --seed 1 -o " + dir + "/n.yaml";
+  const CommandResult paper = RunGig(args + " --formulation paper");
+  ASSERT_EQ(paper.status, 0) << paper.output;
+  EXPECT_THAT(paper.output, HasSubstr("gig generate: warning: players P1, P2, P3 are frozen"));
+  EXPECT_THAT(paper.output, HasSubstr("gig generate: warning: every solve will be degenerate"));
+  EXPECT_THAT(ReadFile(dir + "/n.yaml"), HasSubstr("\n# warning: players P1, P2, P3 are frozen"));
+  // The operator's default formulation and no bridge: nothing to warn of.
+  const CommandResult quiet = RunGig(args + " --kconn 2");
+  ASSERT_EQ(quiet.status, 0) << quiet.output;
+  EXPECT_THAT(quiet.output, ::testing::Not(HasSubstr("warning")));
+  EXPECT_THAT(ReadFile(dir + "/n.yaml"), HasSubstr("formulation: linearized"));
+  std::filesystem::remove_all(dir);
 }
 
 }  // namespace

@@ -178,7 +178,7 @@ TEST(MasGenerator, DiskLinksAreEveryPairWithinRPlusTheFewestLinksThatConnect) {
     SCOPED_TRACE(seed);
     const double r = 1.6;
     std::vector<std::string> notes;
-    const Json doc = Make("{layers: 2, robots: [25, 15], box: [0, 0, 12, 12], links: 'disk:1.6'}")
+    const Json doc = Make("{layers: 2, robots: [25, 15], box: [0, 0, 12, 12], links: 'disk:1.6', budget: 0}")
                          ->GenerateWithNotes(seed, notes);
     const Network net = Read(doc);
     const int n = static_cast<int>(net.x.size());

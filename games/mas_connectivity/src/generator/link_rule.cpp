@@ -103,7 +103,8 @@ std::vector<Pair> KnnLinks(int k, const std::vector<Point>& points) {
 }  // namespace
 
 std::optional<LinkRule> ParseLinkRule(const std::string& text, std::string& why) {
-  why = "expected complete, disk:R (a distance 0 < R ≤ 1e6) or knn:K (an integer 1 ≤ K ≤ " +
+  why = "expected complete, disk:R (a distance 0 < R ≤ 1e6), knn:K (an integer 1 ≤ K ≤ " +
+        std::to_string(kMaxK) + ") or degree:K (an expected number of neighbours 0 < K ≤ " +
         std::to_string(kMaxK) + "), got '" + text + "'";
   LinkRule rule;
   if (text == "complete") return rule;
@@ -119,6 +120,15 @@ std::optional<LinkRule> ParseLinkRule(const std::string& text, std::string& why)
     if (!std::isfinite(radius) || radius <= 0 || radius > kMaxRadius) return std::nullopt;
     rule.kind = LinkRule::Kind::kDisk;
     rule.radius = radius;
+    return rule;
+  }
+  if (auto r = tail("degree:")) {
+    double k = 0;
+    const auto [end, ec] = std::from_chars(r->data(), r->data() + r->size(), k);
+    if (ec != std::errc() || end != r->data() + r->size() || r->empty()) return std::nullopt;
+    if (!std::isfinite(k) || k <= 0 || k > kMaxK) return std::nullopt;
+    rule.kind = LinkRule::Kind::kDegree;
+    rule.degree = k;
     return rule;
   }
   if (auto r = tail("knn:")) {
@@ -144,7 +154,8 @@ std::optional<std::vector<Pair>> RuleLinks(const LinkRule& rule, const std::vect
         for (int j = i + 1; j < n; ++j) out.emplace_back(i, j);
       return out;
     }
-    case LinkRule::Kind::kDisk: out = DiskLinks(rule.radius, points, max_links); break;
+    case LinkRule::Kind::kDisk:
+    case LinkRule::Kind::kDegree: out = DiskLinks(rule.radius, points, max_links); break;
     case LinkRule::Kind::kKnn:
       // At least n · K / 2 pairs: refuse before drawing them.
       if (static_cast<std::size_t>(n) * rule.k / 2 > max_links) return std::nullopt;
@@ -155,6 +166,101 @@ std::optional<std::vector<Pair>> RuleLinks(const LinkRule& rule, const std::vect
   out.erase(std::unique(out.begin(), out.end()), out.end());
   if (out.size() > max_links) return std::nullopt;
   return out;
+}
+
+namespace {
+
+// Tarjan's bridge search, iterative (networks of 10⁵ robots would overflow
+// a recursive one): the 2-edge-connected component of every point, and the
+// bridges.
+struct BridgeSearch {
+  std::vector<int> component;
+  std::vector<Pair> bridges;
+};
+
+BridgeSearch SearchBridges(int n, const std::vector<Pair>& links) {
+  std::vector<std::vector<std::pair<int, int>>> adjacent(n);  // (neighbour, link)
+  for (int k = 0; k < static_cast<int>(links.size()); ++k) {
+    adjacent[links[k].first].emplace_back(links[k].second, k);
+    adjacent[links[k].second].emplace_back(links[k].first, k);
+  }
+  std::vector<int> order(n, -1), low(n, 0);
+  std::vector<bool> is_bridge(links.size(), false);
+  int next = 0;
+  struct Frame {
+    int point, via, edge;  // via: the link it was reached by; edge: next adjacency to scan
+  };
+  for (int root = 0; root < n; ++root) {
+    if (order[root] >= 0) continue;
+    std::vector<Frame> stack{{root, -1, 0}};
+    order[root] = low[root] = next++;
+    while (!stack.empty()) {
+      Frame& f = stack.back();
+      if (f.edge < static_cast<int>(adjacent[f.point].size())) {
+        const auto [v, k] = adjacent[f.point][f.edge++];
+        if (k == f.via) continue;
+        if (order[v] < 0) {
+          order[v] = low[v] = next++;
+          stack.push_back({v, k, 0});
+        } else {
+          low[f.point] = std::min(low[f.point], order[v]);
+        }
+        continue;
+      }
+      const Frame done = f;
+      stack.pop_back();
+      if (!stack.empty()) {
+        low[stack.back().point] = std::min(low[stack.back().point], low[done.point]);
+        if (low[done.point] > order[stack.back().point]) is_bridge[done.via] = true;
+      }
+    }
+  }
+  BridgeSearch out;
+  UnionFind uf(n);
+  for (std::size_t k = 0; k < links.size(); ++k) {
+    if (is_bridge[k]) out.bridges.push_back(links[k]);
+    else uf.Join(links[k].first, links[k].second);
+  }
+  out.component.resize(n);
+  for (int i = 0; i < n; ++i) out.component[i] = uf.Find(i);
+  return out;
+}
+
+}  // namespace
+
+std::vector<Pair> Bridges(int num_points, const std::vector<Pair>& links) {
+  std::vector<Pair> bridges = SearchBridges(num_points, links).bridges;
+  std::sort(bridges.begin(), bridges.end());
+  return bridges;
+}
+
+std::vector<Pair> TwoEdgeConnect(const std::vector<Point>& points, std::vector<Pair>& links) {
+  const int n = static_cast<int>(points.size());
+  BridgeSearch search = SearchBridges(n, links);
+  std::vector<Pair> added;
+  if (search.bridges.empty()) return added;
+  std::vector<Pair> sorted = links;
+  std::sort(sorted.begin(), sorted.end());
+  struct Candidate {
+    double d;
+    Pair pair;
+    bool operator<(const Candidate& o) const { return d < o.d || (d == o.d && pair < o.pair); }
+  };
+  std::vector<Candidate> candidates;
+  for (int i = 0; i < n; ++i)
+    for (int j = i + 1; j < n; ++j)
+      if (!std::binary_search(sorted.begin(), sorted.end(), Pair{i, j}))
+        candidates.push_back({Distance(points[i], points[j]), Pair{i, j}});
+  std::sort(candidates.begin(), candidates.end());
+  for (const Candidate& c : candidates) {
+    if (search.component[c.pair.first] == search.component[c.pair.second]) continue;
+    links.push_back(c.pair);
+    added.push_back(c.pair);
+    search = SearchBridges(n, links);
+    if (search.bridges.empty()) break;
+  }
+  std::sort(links.begin(), links.end());
+  return added;
 }
 
 int Components(int num_points, const std::vector<Pair>& links) {

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <sstream>
 
+#include "expected_degree.h"
+#include "generation_warnings.h"
 #include "gig/config.h"
 #include "gig/mas/model.h"
 #include "gig/seeded_random.h"
@@ -77,6 +79,19 @@ MasPlan ReadPlan(const Params& p) {
   if (plan.rule.kind == LinkRule::Kind::kKnn && plan.rule.k >= total)
     throw p.Error("links", "knn:" + std::to_string(plan.rule.k) + " needs more than " +
                                std::to_string(plan.rule.k) + " robots, there are " + std::to_string(total));
+  if (plan.rule.kind == LinkRule::Kind::kDegree) {
+    if (plan.rule.degree >= static_cast<double>(total - 1))
+      throw p.Error("links", plan.rule_text + ": a robot has at most " + std::to_string(total - 1) +
+                                 " neighbours (" + std::to_string(total) +
+                                 " robots); expected a degree below that, or links: complete");
+    plan.rule.radius = RadiusForDegree(plan.rule.degree, plan.layers, plan.box);
+  }
+  plan.kconn = p.GetInt("kconn");
+  if (plan.kconn == 2 && total < 3)
+    throw p.Error("kconn", "a network of 2 robots has one link, always a bridge; kconn: 2 needs 3 robots at least");
+  if (plan.kconn == 2 && total > kMaxTwoEdgeRobots)
+    throw p.Error("kconn", "kconn: 2 sorts every pair of robots: at most " + std::to_string(kMaxTwoEdgeRobots) +
+                               " robots, got " + std::to_string(total));
 
   plan.protected_links = p.GetInt("protected_links");
   plan.team = p.GetString("players") == "team";
@@ -99,6 +114,7 @@ MasPlan ReadPlan(const Params& p) {
   plan.at_links = Where(p, "links");
   plan.at_budget = Where(p, "budget");
   plan.at_protected = Where(p, "protected_links");
+  plan.at_kconn = Where(p, "kconn");
   return plan;
 }
 
@@ -154,16 +170,24 @@ Schema MasGenerator::ParamSchema() {
       .Default(0.0)
       .Min(0.0)
       .Max(kMaxCoordinate);
-  s.String("links", "which pairs are linked, by 3-D distance: complete, disk:R or knn:K; "
-                    "then the shortest extra links that connect the network")
+  s.String("links", "which pairs are linked, by 3-D distance: complete, disk:R, knn:K or degree:K "
+                    "(disk:R with R giving K neighbours on average); then the shortest extra links "
+                    "that connect the network")
       .Default("disk:2.5");
+  s.Int("kconn", "1: connected; 2: then links added, shortest first, until no link is a bridge "
+                 "(2-edge-connected, so no single cut disconnects)")
+      .Default(1)
+      .Min(1)
+      .Max(2);
   s.Int("protected_links", "how many links, drawn at random, no attacker may cut").Default(0).Min(0);
   s.Enum("players", {"per-layer", "team"},
          "per-layer: one player P<l> per layer; team: one player, team, moving every robot")
       .Default("per-layer");
   s.Int("period", "c_γ: every player updates at steps that are multiples of this").Default(1).Min(1).Max(1e6);
   s.Double("max_move", "d_γ: the farthest a robot moves in one update").Default(0.2).Min(0.0, true).Max(kMaxCoordinate);
-  s.Enum("formulation", {"paper", "linearized"}, "the players' SDP formulation").Default("paper");
+  s.Enum("formulation", {"paper", "linearized"},
+         "the players' SDP formulation (mas-operator's default; paper can freeze players, docs/model.md §3)")
+      .Default("linearized");
   s.Int("budget", "ψ: links the anticipated attacker cuts; 0: the players anticipate no attacker")
       .Default(1)
       .Min(0);
@@ -222,6 +246,11 @@ Json MasGenerator::GenerateWithNotes(std::uint64_t seed, std::vector<std::string
                               " robots: the config would be larger than gig run reads (" +
                               std::to_string(kMaxConfigNodes) + " YAML nodes); choose a sparser rule");
   std::vector<Pair> links = std::move(*ruled);
+  if (plan.rule.kind == LinkRule::Kind::kDegree)
+    notes.push_back("links " + plan.rule_text + ": disk radius " + Number(plan.rule.radius) +
+                    " (expected degree " + Number(plan.rule.degree) + " for robots placed uniformly in the box); " +
+                    std::to_string(links.size()) + " pairs within it, a mean degree of " +
+                    Number(2.0 * static_cast<double>(links.size()) / n));
   const int components = Components(n, links);
   const std::vector<Pair> added = Connect(x, links);
 
@@ -248,6 +277,21 @@ Json MasGenerator::GenerateWithNotes(std::uint64_t seed, std::vector<std::string
                     Number(longest) + "): " + list);
   }
 
+  if (plan.kconn == 2) {
+    const std::size_t bridges = Bridges(n, links).size();
+    const std::vector<Pair> closing = TwoEdgeConnect(x, links);
+    if (links.size() > max_links)
+      throw plan.at_kconn.Error("kconn: 2 made " + std::to_string(links.size()) + " links, more than gig run reads");
+    if (!closing.empty()) {
+      double longest = 0;
+      for (const Pair& a : closing) longest = std::max(longest, Distance(x[a.first], x[a.second]));
+      notes.push_back("kconn: 2: the network had " + std::to_string(bridges) + " bridges; " +
+                      std::to_string(closing.size()) +
+                      " shortest links across them were added, so that no link is a bridge (the longest " +
+                      Number(longest) + ")");
+    }
+  }
+
   // Protected links, drawn among all links.
   if (plan.protected_links > static_cast<int>(links.size()))
     throw plan.at_protected.Error("expected at most the " + std::to_string(links.size()) +
@@ -258,6 +302,7 @@ Json MasGenerator::GenerateWithNotes(std::uint64_t seed, std::vector<std::string
   for (int k : protected_index) is_protected[k] = true;
 
   // The attacker's candidates must cover its budget (jamming-* check this at the start).
+  std::vector<bool> cuttable(links.size(), false);
   if (plan.budget > 0) {
     int candidates = 0;
     for (std::size_t k = 0; k < links.size(); ++k) {
@@ -266,13 +311,50 @@ Json MasGenerator::GenerateWithNotes(std::uint64_t seed, std::vector<std::string
           (plan.targets == "in-layer" && cross))
         continue;
       const double d = Distance(x[links[k].first], x[links[k].second]);
-      if (Weight(plan, d * d) > 0) ++candidates;
+      if (Weight(plan, d * d) > 0) {
+        ++candidates;
+        cuttable[k] = true;
+      }
     }
     if (plan.budget > candidates)
       throw plan.at_budget.Error("expected at most " + std::to_string(candidates) +
                                  " (the network's links of targets '" + plan.targets +
                                  "' that are not protected and have weight > 0), got " +
                                  std::to_string(plan.budget));
+  }
+
+  // What the network does to its players, said before any of it runs.
+  if (const auto cut = DisconnectingCut(n, links, cuttable, plan.budget)) {
+    std::string list;
+    for (std::size_t c = 0; c < cut->size() && c < 5; ++c)
+      list += (c ? ", " : "") + id(links[(*cut)[c]].first) + "–" + id(links[(*cut)[c]].second);
+    notes.push_back(std::string(kWarningPrefix) + "every solve will be degenerate: the anticipated " + plan.attacker +
+                    " (budget " + std::to_string(plan.budget) + ", targets " + plan.targets +
+                    ") disconnects the network by cutting " + list +
+                    " whatever the robots do, so every robust λ₂ is 0 and each move is the solver's "
+                    "arbitrary choice; use kconn: 2, a denser links rule, protected_links or a lower budget");
+  }
+  if (plan.formulation == "paper") {
+    auto robots_of = [&](int first_layer, int last_layer) {
+      std::vector<int> out;
+      for (int r = 0; r < n; ++r)
+        if (layer_of[r] >= first_layer && layer_of[r] <= last_layer) out.push_back(r);
+      return out;
+    };
+    const int layer_count = static_cast<int>(plan.layers.size());
+    std::vector<std::string> frozen;
+    if (!plan.team)
+      for (int l = 0; l < layer_count; ++l)
+        if (FrozenUnderPaper(x, robots_of(l, l))) frozen.push_back("P" + std::to_string(l + 1));
+    if (!frozen.empty()) {
+      std::string names;
+      for (std::size_t f = 0; f < frozen.size(); ++f) names += (f ? ", " : "") + frozen[f];
+      notes.push_back(std::string(kWarningPrefix) + (frozen.size() == 1 ? "player " : "players ") + names +
+                      (frozen.size() == 1 ? " is" : " are") +
+                      " frozen: under formulation paper the robots a player does not move span 3-D, so the "
+                      "EDM constraint leaves it no move (docs/model.md §3) and it never moves; use "
+                      "formulation: linearized");
+    }
   }
 
   // The model.

@@ -19,6 +19,8 @@ namespace gig::mas::gen {
 // what `gig run` reads: docs/config.md, Limits).
 inline constexpr int kMaxRobots = 100000;
 inline constexpr int kMaxLayers = 100;
+// kconn: 2 sorts every pair of robots: at most this many robots.
+inline constexpr int kMaxTwoEdgeRobots = 2000;
 
 // Where a parameter was given, for errors raised while generating.
 struct Location {
@@ -35,6 +37,7 @@ struct MasPlan {
   Box box;
   std::string rule_text;
   LinkRule rule;
+  int kconn = 1;  // 2: links added until no link is a bridge
   int protected_links = 0;
   bool team = false;
   int period = 1;
@@ -47,7 +50,7 @@ struct MasPlan {
   std::string order;
   bool safeguard = false;
   std::string solver;
-  Location at_box, at_links, at_budget, at_protected;
+  Location at_box, at_links, at_budget, at_protected, at_kconn;
 };
 
 class MasGenerator : public Generator, public GenerationNotes {
