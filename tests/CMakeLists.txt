@@ -100,7 +100,7 @@ if(TARGET gig_mas AND TARGET gig_finite_plugins)
   # gig sweep: the library (gig_sweep) and the program; the points are case 1
   # and random finite games of the test generator plugin.
   gig_add_test_suite(gig_sweep_tests sweep LIBS gig_sweep)
-  add_dependencies(gig_sweep_tests gig gig_node_attack gig_finite_plugins gig_test_finite_generator_plugin gig_test_failing_player_plugin)
+  add_dependencies(gig_sweep_tests gig gig_node_attack gig_random_failures gig_jamming gig_finite_plugins gig_test_finite_generator_plugin gig_test_failing_player_plugin)
   if(GIG_MPI_FOUND)
     target_compile_definitions(gig_sweep_tests PRIVATE GIG_TEST_HAVE_MPI=1)
   endif()

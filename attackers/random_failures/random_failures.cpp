@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <sstream>
 
 #include "gig/mas/attack.h"
 #include "gig/mas/network.h"
@@ -21,6 +22,24 @@ FollowerProperties RandomFailures::Properties() const {
                                options_.targets.of == FailingItems::kRobots);
   p.action.value_rule = "";  // a risk measure over patterns: its own value
   return p;
+}
+
+std::string RandomFailures::OutcomeWords() const {
+  auto number = [](double v) {
+    std::ostringstream o;
+    o << v;
+    return o.str();
+  };
+  const std::string under = std::string("under random ") +
+                            (options_.targets.of == FailingItems::kLinks ? "link" : "robot") +
+                            " failures (p = " + number(options_.p) + ")";
+  const std::string percent = number(100 * options_.alpha) + " %";
+  switch (options_.measure) {
+    case RiskMeasure::kQuantile: return "at its lower " + percent + " quantile " + under;
+    case RiskMeasure::kCvar: return "as the mean of its worst " + percent + " (CVaR) " + under;
+    case RiskMeasure::kExpected: break;
+  }
+  return "expected " + under;
 }
 
 std::shared_ptr<const NetworkAttack> RandomFailures::ActionOf(const std::vector<int>& failed) const {

@@ -37,6 +37,7 @@
 #include "failure_patterns.h"
 #include "failure_targets.h"
 #include "gig/follower.h"
+#include "gig/follower_words.h"
 #include "gig/mas/mas_game.h"
 #include "gig/mas/state.h"
 #include "gig/plugin.h"
@@ -62,11 +63,14 @@ struct FailureDistribution {
   FailurePatterns patterns;
 };
 
-class RandomFailures : public Follower {
+class RandomFailures : public Follower, public FollowerOutcomeWords {
  public:
   RandomFailures(std::shared_ptr<const Model> model, RandomFailuresOptions options);
 
   FollowerProperties Properties() const override;
+  // "expected under random link failures (p = 0.05)", "at the lower 5 %
+  // quantile under ...", "CVaR 5 % under ...": what its value is.
+  std::string OutcomeWords() const override;
   FollowerResponse BestResponse(const State& state) const override;
 
   // The failure patterns at `state` (enumerated or drawn) with λ₂ of each

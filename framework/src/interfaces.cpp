@@ -8,6 +8,7 @@
 #include "gig/exploration.h"
 #include "gig/follower.h"
 #include "gig/follower_check.h"
+#include "gig/follower_words.h"
 #include "gig/game.h"
 #include "gig/generator.h"
 #include "gig/interface_version.h"
@@ -141,6 +142,7 @@ TeamComposition::~TeamComposition() = default;
 Exploration::~Exploration() = default;
 Generator::~Generator() = default;
 GenerationNotes::~GenerationNotes() = default;
+FollowerOutcomeWords::~FollowerOutcomeWords() = default;
 PluginProvider::~PluginProvider() = default;
 FiniteDecisions::~FiniteDecisions() = default;
 ContinuousDecisions::~ContinuousDecisions() = default;

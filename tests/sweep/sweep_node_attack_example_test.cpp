@@ -84,6 +84,8 @@ TEST(SweepNodeAttackExample, NaiveAgainstSecureUnderTheLossOfOneRobotRecomputedF
   }
   EXPECT_EQ(points, 20u);
   EXPECT_EQ(secure, 10u);
+  // The robot attacker's words: ψ robots lost, not links cut.
+  EXPECT_EQ(Json::parse(ReadText(dir + "/out/sweep.json"))["follower_words"], "after the worst loss of 1 robot");
   std::filesystem::remove_all(dir);
 }
 

@@ -32,18 +32,20 @@ TEST(SweepPairedExample, NaiveAgainstSecureRecomputedFromTheRows) {
 
   ExpectPairedStatisticsOfTheRows(dir + "/out", {"value", "follower_value", "steps", "wall_seconds"}, 10, 5);
 
-  // The figures speak the MAS game's language as its run.json states it:
-  // follower_value is "λ₂ under the worst anticipated attack", never the raw key.
+  // The figures speak the assessed follower's words (ψ from its config):
+  // follower_value is "λ₂ under the worst 1-link attack", never the raw key
+  // nor the game's general "worst anticipated attack".
   const char* kFont = "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf";
   if (std::system("command -v gnuplot > /dev/null 2>&1") == 0 && std::filesystem::exists(kFont)) {
     const CommandResult plot = RunGig("plot " + dir + "/out/sweep.json --metric follower_value -o " + dir + "/fig");
     ASSERT_EQ(plot.status, 0) << plot.output;
     const auto point = *std::filesystem::directory_iterator(dir + "/out/points");
     const Json run = Json::parse(ReadText(point.path().string() + "/run.json"));
-    const std::string key = run["value_name"], symbol = run["language"]["value_symbol"];
-    std::string outcome = run["language"]["follower_outcome"];
-    ASSERT_EQ(outcome.rfind(key + " ", 0), 0u) << outcome;
-    outcome = symbol + outcome.substr(key.size());
+    const std::string symbol = run["language"]["value_symbol"];
+    ASSERT_EQ(run["config"]["assess"]["plugin"], "jamming-exact");
+    const std::string outcome =
+        symbol + " under the worst " + std::to_string(run["config"]["assess"]["budget"].get<int>()) + "-link attack";
+    EXPECT_EQ(Json::parse(ReadText(dir + "/out/sweep.json"))["follower_words"], outcome.substr(symbol.size() + 1));
     const FontMetrics font(kFont);
     for (const char* figure : {"follower_value-vs-axis", "follower_value-per-group", "follower_value-slope-secure-vs-naive"}) {
       const SvgLayout l = ReadSvgLayout(ReadText(dir + "/fig/" + figure + ".svg"), font);

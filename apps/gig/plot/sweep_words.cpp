@@ -147,8 +147,11 @@ SweepLanguage ReadSweepLanguage(const SweepData& s) {
       const Json run = ParseBoundedJson(text, kMaxRunJsonDepth);
       const Json language = run.value("language", Json());
       SweepLanguage l{Word(run, "value_name"), Word(language, "value_symbol"), Word(language, "value_name"),
-                      Word(language, "follower_action"), Word(language, "follower_outcome")};
-      if (!l.value_symbol.empty()) return l;
+                      Word(language, "follower_action"), Word(language, "follower_outcome"), ""};
+      if (!l.value_symbol.empty()) {
+        l.follower_words = Word(s.doc, "follower_words");
+        return l;
+      }
     } catch (const std::exception&) {
       // unreadable, not JSON: try the next point
     }
@@ -163,6 +166,8 @@ std::string MetricWords(const std::string& metric, const SweepLanguage& l, bool 
     return l.value_symbol + " (" + l.value_name + ")";
   }
   if (metric == "follower_value") {
+    // The assessed follower's words before the game's general ones.
+    if (!l.follower_words.empty() && !l.value_symbol.empty()) return l.value_symbol + " " + l.follower_words;
     std::string outcome = l.follower_outcome;
     // "lambda2 under ...": the value's key spoken as its symbol.
     if (!l.value_key.empty() && !l.value_symbol.empty() && outcome.rfind(l.value_key + " ", 0) == 0)

@@ -41,6 +41,8 @@ std::string DropCommonLead(std::vector<std::string>& texts);
 struct SweepLanguage {
   std::string value_key;  // run.json's value_name: "lambda2"
   std::string value_symbol, value_name, follower_action, follower_outcome;
+  // sweep.json's follower_words, the assessed follower's own: "under the worst 1-link attack".
+  std::string follower_words;
 };
 SweepLanguage ReadSweepLanguage(const SweepData& sweep);
 

@@ -65,20 +65,6 @@ void Clip(std::optional<double>& low, std::optional<double>& high, const Range& 
 
 }  // namespace
 
-Range MetricRange(const std::string& metric, const Json& config) {
-  if (metric == "steps") {
-    double most = kInf;
-    if (config.is_object() && config.contains("game") && config["game"].is_object() &&
-        config["game"].contains("schedule") && config["game"]["schedule"].is_object() &&
-        config["game"]["schedule"].contains("max_steps") && config["game"]["schedule"]["max_steps"].is_number())
-      most = config["game"]["schedule"]["max_steps"].get<double>();
-    return {0, most};
-  }
-  if (metric == "solves" || metric == "solver_failures" || metric == "wall_seconds" || metric == "epsilon")
-    return {0, kInf};
-  return {-kInf, kInf};
-}
-
 bool HigherIsBetter(const std::string& metric) { return metric == "value" || metric == "follower_value"; }
 
 std::vector<PairedStatistic> AggregatePaired(const SweepPlan& plan, const std::vector<Json>& rows,
@@ -178,6 +164,7 @@ std::string PairedSummaryCsv(const SweepFile& file, const std::vector<Statistic>
   for (const auto& s : stats) {
     std::vector<std::string> cells = SummaryCells(file, s);
     cells.resize(header.size() - 1);
+    cells[header.size() - 2] = Joined(s.clipped, " ");  // the `clipped` column
     const auto warning = ZeroWidthWarnings({s});
     cells.push_back(warning.empty() ? "" : warning.front());
     out += CsvLine(cells);

@@ -18,14 +18,6 @@ namespace gig::sweep {
 
 inline constexpr const char* kPairedIntervalMethod = "paired student-t 95%";
 
-// The values a metric can take at a point whose config as run is `config`:
-// steps in [0, game.schedule.max_steps]; solves, solver_failures,
-// wall_seconds, epsilon ≥ 0; value and follower_value unbounded (±inf: open).
-struct Range {
-  double low, high;
-};
-Range MetricRange(const std::string& metric, const Json& config);
-
 // value and follower_value: higher is better (the games maximise them); the others: lower.
 bool HigherIsBetter(const std::string& metric);
 

@@ -4,6 +4,7 @@
 
 #include "gig/engine.h"
 #include "gig/fnv1a.h"
+#include "follower_words.h"
 #include "gig/slot.h"
 #include "sweep_pairing.h"
 
@@ -125,7 +126,18 @@ std::vector<std::size_t> PointMaker::GeneratorValues(const Point& point) const {
   return key;
 }
 
-Document PointMaker::Make(const Point& point) const {
+namespace {
+
+// Whether some `set` axis of the sweep file sets a path with this key.
+bool AnAxisSets(const SweepFile& f, const std::string& key) {
+  for (const Axis& axis : f.axes)
+    if (!axis.path.empty() && axis.path.find(key) != std::string::npos) return true;
+  return false;
+}
+
+}  // namespace
+
+Document PointMaker::Make(const Point& point, std::vector<std::string>* warnings) const {
   const SweepFile& f = plan_.file;
   Document doc;
   if (!generators_.empty()) {
@@ -139,7 +151,22 @@ Document PointMaker::Make(const Point& point) const {
     const std::string name = "<generator " + f.generator["plugin"].Scalar() + ", seed " + std::to_string(seed) + values + ">";
     Json generated;
     try {
-      generated = generators_.at(GeneratorValues(point))->Generate(seed);
+      const Generator& generator = *generators_.at(GeneratorValues(point));
+      const auto* noted = dynamic_cast<const GenerationNotes*>(&generator);
+      if (warnings && noted) {
+        std::vector<std::string> notes;
+        generated = noted->GenerateWithNotes(seed, notes);
+        const std::string kWarning = "warning: ";
+        for (const std::string& note : notes) {
+          if (note.rfind(kWarning, 0) != 0) continue;
+          if (note.find("degenerate") != std::string::npos && AnAxisSets(f, ".anticipates")) continue;
+          if (note.find("frozen") != std::string::npos && AnAxisSets(f, ".formulation")) continue;
+          warnings->push_back("point " + point.id + " (seed " + std::to_string(seed) + values +
+                              "): generator: " + note.substr(kWarning.size()));
+        }
+      } else {
+        generated = generator.Generate(seed);
+      }
     } catch (const ConfigError& e) {
       throw ConfigError("generator", "seed " + std::to_string(seed) + values + ": " + e.what(), f.generator_line, f.file);
     }
@@ -168,10 +195,12 @@ std::vector<CheckedPoint> CheckPoints(const SweepPlan& plan, const PointMaker& m
   out.reserve(plan.points.size());
   const auto& axes = plan.file.axes;
   for (const Point& p : plan.points) {
-    const Document doc = maker.Make(p);
+    std::vector<std::string> warnings;
+    const Document doc = maker.Make(p, &warnings);
     try {
       Composition c = Compose(registry, doc);
-      out.push_back({ConfigHash(c.config), std::move(c.config), std::move(c.plugins)});
+      std::string words = FollowerWords(c);
+      out.push_back({ConfigHash(c.config), std::move(c.config), std::move(c.plugins), std::move(warnings), std::move(words)});
     } catch (const ConfigError& e) {
       for (std::size_t a = 0; a < axes.size(); ++a) {
         if (!Related(e.path(), axes[a].path)) continue;

@@ -42,7 +42,12 @@ class PointMaker {
   PointMaker(const SweepPlan& plan, const Registry& registry);
   // The point's config document. Throws ConfigError located at the axis
   // value (sweep file, line, `set.PATH[k]`) when a value cannot be set.
-  Document Make(const Point& point) const;
+  // `warnings` (when given) gets the generator's warnings about the network
+  // it made (GenerationNotes starting "warning: ": frozen players, every
+  // solve degenerate), but not those a `set` axis overrides: a degenerate
+  // one when an axis sets a player's `anticipates`, a frozen one when an
+  // axis sets a `formulation`.
+  Document Make(const Point& point, std::vector<std::string>* warnings = nullptr) const;
 
  private:
   const SweepPlan& plan_;
@@ -59,6 +64,8 @@ struct CheckedPoint {
   std::string config_hash;
   Json config;
   Json plugins;
+  std::vector<std::string> warnings;  // the generator's, about this point's network
+  std::string follower_words;         // follower_value in the assessor's words (follower_words.h)
 };
 std::string ConfigHash(const Json& config_as_run);
 

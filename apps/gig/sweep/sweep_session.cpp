@@ -16,6 +16,11 @@ SweepSession::SweepSession(const SweepOptions& options, std::ostream& out)
   maker_ = std::make_unique<PointMaker>(plan_, *registry_);
   std::vector<CheckedPoint> checked = CheckPoints(plan_, *maker_, *registry_);
   for (const auto& c : checked) checked_hashes_.push_back(c.config_hash);
+  // What the generated networks do to their players, said before they run
+  // (sweep.json lists every one under warnings).
+  std::vector<std::string> generated;
+  for (const auto& c : checked) generated.insert(generated.end(), c.warnings.begin(), c.warnings.end());
+  PrintWarnings(generated);
   lock_.emplace(options_.dir);
   std::vector<Json> rows;
   for (const Point& p : plan_.points) {
@@ -31,6 +36,15 @@ SweepSession::SweepSession(const SweepOptions& options, std::ostream& out)
 }
 
 SweepSession::~SweepSession() = default;
+
+void SweepSession::PrintWarnings(const std::vector<std::string>& warnings) {
+  // At most kShownWarnings lines here; sweep.json has them all.
+  constexpr std::size_t kShownWarnings = 10;
+  for (std::size_t i = 0; i < warnings.size() && i < kShownWarnings; ++i)
+    std::cerr << "gig sweep: warning: " << warnings[i] << "\n";
+  if (warnings.size() > kShownWarnings)
+    std::cerr << "gig sweep: warning: and " << warnings.size() - kShownWarnings << " more (sweep.json, warnings)\n";
+}
 
 void SweepSession::Record(const Json& row) {
   ++done_;
@@ -56,13 +70,8 @@ int SweepSession::Finish(int stopped_by) {
   const std::size_t pending = rows.size() - failed - finished;
   out_ << "\n" << SummaryTable(plan_.file, summary.stats);
   if (plan_.file.pairing.enabled()) out_ << PairedTable(plan_.file, summary.paired);
-  // At most kShownWarnings lines here; sweep.json has them all.
-  constexpr std::size_t kShownWarnings = 10;
-  for (std::size_t i = 0; i < summary.warnings.size() && i < kShownWarnings; ++i)
-    std::cerr << "gig sweep: warning: " << summary.warnings[i] << "\n";
-  if (summary.warnings.size() > kShownWarnings)
-    std::cerr << "gig sweep: warning: and " << summary.warnings.size() - kShownWarnings
-              << " more (sweep.json, warnings)\n";
+  // The generator's warnings were said before the points ran.
+  PrintWarnings({summary.warnings.begin() + static_cast<std::ptrdiff_t>(summary.generator_warnings), summary.warnings.end()});
   out_ << "points: " << rows.size() << ", finished " << finished << " (" << with_failures
        << " with solver failures), failed " << failed << ", not run " << pending << "\n"
        << "results: " << options_.dir << "/sweep.csv, " << options_.dir << "/summary.csv, " << options_.dir

@@ -53,6 +53,8 @@ class SweepSession {
   int Finish(int stopped_by);
 
  private:
+  // On stderr as "gig sweep: warning: ...", at most 10 lines.
+  static void PrintWarnings(const std::vector<std::string>& warnings);
   SweepOptions options_;
   std::ostream& out_;
   SweepPlan plan_;

@@ -4,6 +4,7 @@
 #include <boost/math/distributions/students_t.hpp>
 #include <charconv>
 #include <cmath>
+#include <limits>
 #include <map>
 
 #include "point_run.h"
@@ -18,6 +19,25 @@ std::string Shortest(double v) {
 }
 
 std::string Opt(const std::optional<double>& v) { return v ? Shortest(*v) : ""; }
+
+namespace {
+constexpr double kInf = std::numeric_limits<double>::infinity();
+}  // namespace
+
+Range MetricRange(const std::string& metric, const Json& config) {
+  if (metric == "steps") {
+    double most = kInf;
+    if (config.is_object() && config.contains("game") && config["game"].is_object() &&
+        config["game"].contains("schedule") && config["game"]["schedule"].is_object() &&
+        config["game"]["schedule"].contains("max_steps") && config["game"]["schedule"]["max_steps"].is_number())
+      most = config["game"]["schedule"]["max_steps"].get<double>();
+    return {0, most};
+  }
+  if (metric == "solves" || metric == "solver_failures" || metric == "wall_seconds" || metric == "epsilon")
+    return {0, kInf};
+  return {-kInf, kInf};
+}
+
 
 std::string AlignedTable(const std::vector<std::vector<std::string>>& lines) {
   std::vector<std::size_t> width;
@@ -39,10 +59,12 @@ double StudentT975(int df) {
   return boost::math::quantile(boost::math::complement(t, 0.025));
 }
 
-std::vector<Statistic> Aggregate(const SweepFile& file, const std::vector<Json>& rows) {
+std::vector<Statistic> Aggregate(const SweepFile& file, const std::vector<Json>& rows,
+                                 const std::vector<Json>& configs) {
   std::vector<Json> groups;
   std::map<std::string, std::size_t> group_of;
   std::vector<std::vector<const Json*>> members;
+  const bool ranged = !configs.empty() && configs.size() == rows.size();
   for (const Json& row : rows) {
     Json g = Json::object();
     for (const auto& axis : file.group_by) g[axis] = row["axes"][axis];
@@ -81,6 +103,24 @@ std::vector<Statistic> Aggregate(const SweepFile& file, const std::vector<Json>&
           s.high = mean + half;
         }
       }
+      if (ranged && s.low) {
+        // The group's values, hence their mean, lie within its points' ranges.
+        Range range{kInf, -kInf};
+        for (const Json* row : members[g]) {
+          if (!(*row)[metric].is_number()) continue;
+          const Range r = MetricRange(metric, configs[static_cast<std::size_t>(row - rows.data())]);
+          range = {std::min(range.low, r.low), std::max(range.high, r.high)};
+        }
+        if (std::isfinite(range.low) && *s.low < range.low) {
+          s.low = range.low;
+          s.clipped.push_back("ci95_low");
+        }
+        if (std::isfinite(range.high) && *s.high > range.high) {
+          s.high = range.high;
+          s.clipped.push_back("ci95_high");
+        }
+        if (!s.clipped.empty()) s.range = range;
+      }
       out.push_back(std::move(s));
     }
   }
@@ -106,9 +146,19 @@ std::vector<std::string> SummaryCells(const SweepFile& file, const Statistic& s)
   cells.push_back(s.metric);
   cells.push_back(std::to_string(s.n));
   for (const auto& v : {s.mean, s.median, s.stddev, s.low, s.high}) cells.push_back(Opt(v));
-  // The method and its sample size, only where there is an interval.
-  cells.push_back(s.low ? std::string(kIntervalMethod) + ", n=" + std::to_string(s.n) : "");
+  cells.push_back(IntervalText(s));
   return cells;
+}
+
+std::string IntervalText(const Statistic& s) {
+  // The method and its sample size, only where there is an interval.
+  if (!s.low) return "";
+  std::string text = std::string(kIntervalMethod) + ", n=" + std::to_string(s.n);
+  if (s.range) {
+    auto end = [](double v) { return std::isfinite(v) ? Shortest(v) : std::string(v > 0 ? "inf" : "-inf"); };
+    text += ", clipped to the metric's range [" + end(s.range->low) + ", " + end(s.range->high) + "]";
+  }
+  return text;
 }
 
 std::string SummaryCsv(const SweepFile& file, const std::vector<Statistic>& stats) {
@@ -142,7 +192,8 @@ std::string SummaryTable(const SweepFile& file, const std::vector<Statistic>& st
     cells.push_back(s.mean ? Shortest(*s.mean) : "-");
     cells.push_back(s.median ? Shortest(*s.median) : "-");
     cells.push_back(s.stddev ? Shortest(*s.stddev) : "-");
-    cells.push_back(s.low ? "[" + Shortest(*s.low) + ", " + Shortest(*s.high) + "]" : s.n == 1 ? "- (n=1)" : "-");
+    cells.push_back(s.low ? "[" + Shortest(*s.low) + ", " + Shortest(*s.high) + "]" + (s.clipped.empty() ? "" : " clipped")
+                          : s.n == 1 ? "- (n=1)" : "-");
     lines.push_back(cells);
   }
   return AlignedTable(lines);
@@ -155,6 +206,12 @@ Json StatisticsJson(const std::vector<Statistic>& stats) {
     Json j = {{"group", s.group}, {"metric", s.metric}, {"n", s.n}, {"mean", opt(s.mean)},
               {"median", opt(s.median)}, {"std", opt(s.stddev)}, {"ci95_low", opt(s.low)}, {"ci95_high", opt(s.high)}};
     j["interval"] = s.low ? Json(std::string(kIntervalMethod)) : Json();
+    // Only where an end was clipped, so that other sweeps' files are as before.
+    if (s.range) {
+      auto end = [](double v) { return std::isfinite(v) ? Json(v) : Json(); };
+      j["range"] = Json::array({end(s.range->low), end(s.range->high)});
+      j["clipped"] = s.clipped;
+    }
     out.push_back(std::move(j));
   }
   return out;

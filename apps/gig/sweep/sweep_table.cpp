@@ -141,11 +141,13 @@ std::size_t SweepLedger::CountStatus(const std::string& status) const {
 
 SweepLedger::Summary SweepLedger::Summarise() const {
   Summary s;
-  s.stats = Aggregate(plan_.file, rows_);
-  s.warnings = ZeroWidthWarnings(s.stats);
+  std::vector<Json> configs;
+  for (const auto& c : checked_) configs.push_back(c.config);
+  s.stats = Aggregate(plan_.file, rows_, configs);
+  for (const auto& c : checked_) s.warnings.insert(s.warnings.end(), c.warnings.begin(), c.warnings.end());
+  s.generator_warnings = s.warnings.size();
+  for (auto& w : ZeroWidthWarnings(s.stats)) s.warnings.push_back(std::move(w));
   if (plan_.file.pairing.enabled()) {
-    std::vector<Json> configs;
-    for (const auto& c : checked_) configs.push_back(c.config);
     s.paired = AggregatePaired(plan_, rows_, configs);
     for (auto& w : PairedWarnings(plan_.file, s.paired)) s.warnings.push_back(std::move(w));
   }
@@ -203,6 +205,15 @@ SweepLedger::Summary SweepLedger::WriteAll() const {
   }
   // Only when there is something to warn about (zero-width intervals, pairs left out).
   if (!summary.warnings.empty()) doc["warnings"] = summary.warnings;
+  // follower_value in the assessor's words, when every point says the same.
+  std::string words;
+  bool one = true;
+  for (const auto& c : checked_) {
+    if (c.follower_words.empty()) continue;
+    if (!words.empty() && words != c.follower_words) one = false;
+    words = c.follower_words;
+  }
+  if (one && !words.empty()) doc["follower_words"] = words;
   Json points = Json::array();
   for (std::size_t i = 0; i < rows_.size(); ++i) {
     Json p = rows_[i];

@@ -53,7 +53,8 @@ class SweepLedger {
   struct Summary {
     std::vector<Statistic> stats;
     std::vector<PairedStatistic> paired;  // none without pairing
-    std::vector<std::string> warnings;
+    std::vector<std::string> warnings;  // the points' generator warnings first
+    std::size_t generator_warnings = 0;  // how many of them (said before the points run)
   };
   Summary Summarise() const;
   // sweep.csv, summary.csv and sweep.json; returns the statistics written.
