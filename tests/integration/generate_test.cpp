@@ -176,6 +176,28 @@ TEST(GenerateCli, AParamsFileGivesFileAndLineInErrors) {
   EXPECT_THAT(good.output, HasSubstr("--links knn:2"));
 }
 
+// The generator writes δ, c₁, c₂, max_move, formulation and max_steps into
+// every document; its defaults must be the defaults of the plugins that read
+// them (exponential-decay, mas-operator, nash's schedule), so that a network
+// generated without them is the one those plugins would give.
+TEST(Generate, TheMasGeneratorsDefaultsAreThoseOfThePluginsItWritesFor) {
+  const Registry& r = BuiltRegistry();
+  auto node = [](const Schema& schema, const std::string& key) {
+    const ParamSpec* spec = schema.Find(key);
+    EXPECT_NE(spec, nullptr) << key;
+    return spec && spec->default_value ? YAML::Dump(*spec->default_value) : std::string("(none)");
+  };
+  const Schema& generator = r.Require("mas", kind::kGenerator, "").schema;
+  const Schema& weight = r.Require("exponential-decay", "weight", "").schema;
+  const Schema& player = r.Require("mas-operator", kind::kPlayer, "").schema;
+  for (const char* key : {"delta", "c1", "c2"}) EXPECT_EQ(node(generator, key), node(weight, key)) << key;
+  for (const char* key : {"max_move", "formulation"}) EXPECT_EQ(node(generator, key), node(player, key)) << key;
+  const ParamSpec* schedule = r.Require("nash", kind::kConcept, "").schema.Find("schedule");
+  ASSERT_TRUE(schedule && schedule->element);
+  EXPECT_EQ(node(generator, "max_steps"), node(*schedule->element, "max_steps"));
+  EXPECT_EQ(node(generator, "order"), node(*schedule->element, "order"));
+}
+
 TEST(GenerateCli, WarnsOfFrozenPlayersAndDegenerateSolvesOnStderrAndInTheHeader) {
   const std::string dir = TempDir("generate-warnings");
   const std::string args = "generate mas --layers 3 --robots 3 --box [0,0,4,4] --links disk:2 --seed 1 -o " + dir + "/n.yaml";
