@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "gig/error.h"
+#include "gig/mas/attack.h"
 #include "gig/mas/network.h"
 #include "gig/mas/state.h"
 #include "model_dict.h"
@@ -59,11 +60,15 @@ Response PythonPlayer::BestResponse(const State& state,
       movable.push_back(controlled_[q]);
       ids.push_back(ids_[q]);
     }
-  std::vector<std::vector<int>> cuts;
+  // Each anticipated attack's links (cut) and robots (removed), model indices.
+  std::vector<std::vector<int>> cuts, lost;
   for (const auto& action : anticipated) {
-    auto* cut = dynamic_cast<const mas::LinkCut*>(action.get());
-    if (!cut) throw Error(name_ + " can anticipate only link cuts (jamming attackers)");
-    cuts.push_back(cut->links());
+    auto* attack = dynamic_cast<const mas::NetworkAttack*>(action.get());
+    if (!attack)
+      throw Error(name_ + " can anticipate only attacks on the network (links cut, robots removed: "
+                          "gig::mas::NetworkAttack)");
+    cuts.push_back(attack->links());
+    lost.push_back(attack->robots());
   }
   Eigen::MatrixXd deltas;
   Json details;
@@ -74,6 +79,7 @@ Response PythonPlayer::BestResponse(const State& state,
       py::dict d = StateDict(*model_, ms);
       d["controls"] = movable;
       d["anticipated"] = cuts;
+      d["anticipated_robots"] = lost;
       PythonCall call;
       answer = instance_->get().attr("update")(d);
     } catch (const py::error_already_set& e) {
@@ -94,14 +100,20 @@ Response PythonPlayer::BestResponse(const State& state,
   }
   Response response;
   response.move = std::make_shared<mas::Displacement>(movable, deltas, ids);
-  // Its value, computed here: λ₂ after the move under the worst anticipated cut.
+  // Its value, computed here: λ₂ after the move under the worst anticipated
+  // attack, of the network that remains (a removed robot gone with its links,
+  // the attack kit's remaining-network rule).
   mas::MasState next = ms;
   response.move->ApplyTo(next);
   const mas::NetworkOf net = mas::StateNetwork(*model_, next);
   double value = mas::Lambda2(*model_, net);
-  for (const auto& cut : cuts) {
+  for (std::size_t a = 0; a < cuts.size(); ++a) {
+    if (!lost[a].empty()) {
+      value = std::min(value, mas::Lambda2AfterAttack(*model_, net, cuts[a], lost[a]));
+      continue;
+    }
     std::vector<bool> removed = net.removed;
-    for (int k : cut) removed[k] = true;
+    for (int k : cuts[a]) removed[k] = true;
     value = std::min(value, mas::AlgebraicConnectivity(
                                 mas::Laplacian(model_->num_robots(), model_->links(), net.weights, removed),
                                 net.alive));

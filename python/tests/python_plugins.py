@@ -251,3 +251,19 @@ class IsolatesARobot:
 
     def best_response(self, state):
         return [k for k in self.links if k in state["candidates"]]
+
+
+class SeesRobotAttacks:
+    """moves its robots a fixed step along y and says which attacks it anticipates"""
+
+    parameters = {"step": 0.05}
+
+    def __init__(self, params, model):
+        self.step = params["step"]
+
+    def update(self, state):
+        move = np.zeros((len(state["controls"]), 2))
+        move[:, 1] = self.step
+        robots = sorted({r for removed in state["anticipated_robots"] for r in removed})
+        return {"move": move, "details": {"attacks": len(state["anticipated"]), "robots": robots,
+                                          "cuts": sum(len(c) for c in state["anticipated"])}}

@@ -112,6 +112,49 @@ def test_python_player(tmp_path):
     assert 0 < value <= step.value + 1e-12
 
 
+def test_python_player_anticipating_a_robot_attacker(tmp_path):
+    """P2 (Python) anticipates node-exact (ψ = 1) by enumeration: it sees every
+    robot removal, no link cut, and its value is the least λ₂ over every
+    removal of the network after its move, computed here with numpy."""
+    config = case1_with_p2(tmp_path, "python:python_plugins.SeesRobotAttacks")
+    text = config.read_text()
+    jammer = "follower: {plugin: jamming-exact, budget: 1, targets: all}\n\nsolver"
+    assert text.count(jammer) == 1
+    config.write_text(text.replace(jammer, "anticipation: enumerate\n        follower: {plugin: node-exact, budget: 1}\n\nsolver"))
+    run = gig.run(config, {"game.schedule.max_steps": 4})
+    ids = run.robots
+    links = [tuple(l["robots"]) for l in run.result["model"]["links"]]
+    ends = np.array([[ids.index(a), ids.index(b)] for a, b in links])
+    checked = 0
+    for step in run.steps:
+        moved = [m for m in step.moves if m["player"] == "P2"]
+        if not moved:
+            continue
+        details = moved[0]["details"]["python"]
+        assert details["attacks"] == len(ids) and details["cuts"] == 0
+        assert details["robots"] == list(range(len(ids)))
+        # P2 moves last in its step: the step's positions and weights are after its move.
+        assert step.moves[-1]["player"] == "P2"
+        weights = np.array(step.record["weights"])
+        least = np.inf
+        for lost in range(len(ids)):
+            keep = [r for r in range(len(ids)) if r != lost]
+            at = {r: k for k, r in enumerate(keep)}
+            lap = np.zeros((len(keep), len(keep)))
+            for (a, b), w in zip(ends, weights):
+                if a == lost or b == lost:
+                    continue
+                i, j = at[a], at[b]
+                lap[i, i] += w
+                lap[j, j] += w
+                lap[i, j] -= w
+                lap[j, i] -= w
+            least = min(least, np.linalg.eigvalsh(lap)[1])
+        assert abs(moved[0]["value"] - least) < 1e-9, (step.record["step"], moved[0]["value"], least)
+        checked += 1
+    assert checked >= 1
+
+
 def follower_error(tmp_path, follower, **extra):
     config = tmp_path / "bad.yaml"
     config.write_text(case1_with(follower, **extra))
