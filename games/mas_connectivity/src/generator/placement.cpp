@@ -12,7 +12,7 @@ namespace {
 // k / 10⁴ is the double nearest the decimal, which prints as that decimal.
 double Rounded(double v) { return std::round(v * kPositionScale) / kPositionScale; }
 
-std::string Number(double v) {
+std::string PlainNumber(double v) {
   std::ostringstream o;
   o << v;
   return o.str();
@@ -29,10 +29,10 @@ std::string CannotFit(const std::vector<LayerPlan>& layers, const Box& box) {
     const double room = (box.Width() + rho) * (box.Height() + rho);
     if (discs > density * room)
       return "layer " + std::to_string(l + 1) + "'s " + std::to_string(layers[l].robots) +
-             " robots at least " + Number(rho) + " apart need discs of area " +
-             std::to_string(layers[l].robots) + " × π·(" + Number(rho) + "/2)² = " + Number(discs) +
-             ", more than the densest packing fills of the box grown by " + Number(rho / 2) +
-             " (" + Number(density) + " × " + Number(room) + " = " + Number(density * room) + ")";
+             " robots at least " + PlainNumber(rho) + " apart need discs of area " +
+             std::to_string(layers[l].robots) + " × π·(" + PlainNumber(rho) + "/2)² = " + PlainNumber(discs) +
+             ", more than the densest packing fills of the box grown by " + PlainNumber(rho / 2) +
+             " (" + PlainNumber(density) + " × " + PlainNumber(room) + " = " + PlainNumber(density * room) + ")";
   }
   return "";
 }
