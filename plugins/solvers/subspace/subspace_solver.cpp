@@ -91,9 +91,12 @@ std::vector<Eigen::MatrixXd> SubspaceSolver::Compressed(const ConvexProgram& pro
 SolveResult SubspaceSolver::SolveRestricted(const ConvexProgram& restricted) {
   if (options_.small_blocks) {
     SolveResult r = sdp::SolveSmallBlocks(restricted);
-    if (IsUsable(r.status)) return r;
+    // Infeasible or unbounded only where the block form decided it.
+    if (IsUsable(r.status) || r.status == SolveStatus::kInfeasible ||
+        r.status == SolveStatus::kUnbounded)
+      return r;
     // Not solved to its tolerances (it decides neither infeasibility nor
-    // unboundedness): the inner solver decides.
+    // unboundedness itself): the inner solver decides.
     SolveResult inner = inner_->Solve(restricted);
     inner.iterations += r.iterations;
     inner.solver_message = r.solver_message + "; " + inner_name_ + ": " + inner.solver_message;

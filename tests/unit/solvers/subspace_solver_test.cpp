@@ -265,10 +265,31 @@ TEST(SubspaceSolver, AnInfeasibleRestrictionMeansAnInfeasibleProgram) {
   program.AddInequality(ConvexProgram::Terms{{0, 1.0}}, 1.0);
   SubspaceOptions options;
   options.min_block = 20;
-  SubspaceSolver subspace = MakeSubspace(options);
+  for (const char* restricted_by : {"csdp", "small_blocks"}) {
+    SubspaceSolver subspace = MakeSubspace(options, restricted_by);
+    const SolveResult r = subspace.Solve(program);
+    EXPECT_EQ(r.status, SolveStatus::kInfeasible) << r.solver_message;
+    EXPECT_NE(r.solver_message.find("infeasible"), std::string::npos) << r.solver_message;
+  }
+}
+
+// A restriction the small-block method cannot solve (F(y) = (y − 1)I ⪰ 0
+// with y ≤ 0.5: infeasible, which it does not decide) goes to the inner
+// solver, which finds it infeasible.
+TEST(SubspaceSolver, TheInnerSolverDecidesWhatTheSmallBlockMethodDoesNotSolve) {
+  ConvexProgram program(1);
+  program.objective()(0) = 1.0;
+  SparseMatrix identity(30, 30);
+  identity.setIdentity();
+  program.AddLmi({-Eigen::MatrixXd::Identity(30, 30), {identity}, "shifted"});
+  program.AddInequality(ConvexProgram::Terms{{0, 1.0}}, 0.5);
+  SubspaceOptions options;
+  options.min_block = 20;
+  SubspaceSolver subspace = MakeSubspace(options, "small_blocks");
   const SolveResult r = subspace.Solve(program);
   EXPECT_EQ(r.status, SolveStatus::kInfeasible) << r.solver_message;
-  EXPECT_NE(r.solver_message.find("infeasible"), std::string::npos) << r.solver_message;
+  EXPECT_NE(r.solver_message.find("small-block method: "), std::string::npos) << r.solver_message;
+  EXPECT_NE(r.solver_message.find("; csdp: "), std::string::npos) << r.solver_message;
 }
 
 TEST(SubspaceSolver, SolvesTheWholeProgramWhenTheRoundsRunOut) {
