@@ -13,7 +13,7 @@
 #include "sweep_test_helpers.h"
 
 namespace gig::testing {
-namespace {
+namespace GIG_TEST_LOCAL {
 
 Json Row(std::size_t index, double steps, double wall, double value) {
   Json row = Json::object();
@@ -93,5 +93,5 @@ TEST(SweepClippedStats, IntervalsBeyondTheDeclaredRangeAreClippedAndNamed) {
   EXPECT_NEAR(*wider[0].high, std::min(steps_high, 80.0), 1e-9);
 }
 
-}  // namespace
+}  // namespace GIG_TEST_LOCAL
 }  // namespace gig::testing

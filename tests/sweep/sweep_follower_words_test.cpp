@@ -9,7 +9,7 @@
 #include "sweep_test_helpers.h"
 
 namespace gig::testing {
-namespace {
+namespace GIG_TEST_LOCAL {
 
 std::string WordsOf(const std::string& assess, const std::string& name) {
   const std::string dir = TempDir("sweep-follower-words-" + name);
@@ -37,5 +37,5 @@ TEST(SweepFollowerWords, TheAssessedFollowersWordsWithPsiFromItsConfig) {
   EXPECT_EQ(WordsOf("[{plugin: jamming-exact, budget: 1}, {plugin: jamming-exact, budget: 2}]", "two"), "(none)");
 }
 
-}  // namespace
+}  // namespace GIG_TEST_LOCAL
 }  // namespace gig::testing

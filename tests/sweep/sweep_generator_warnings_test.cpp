@@ -10,7 +10,7 @@
 #include "sweep_test_helpers.h"
 
 namespace gig::testing {
-namespace {
+namespace GIG_TEST_LOCAL {
 
 namespace fs = std::filesystem;
 
@@ -63,5 +63,5 @@ TEST(SweepGeneratorWarnings, DegenerateAndFrozenNetworksAreSaidAndAgreeWithTheRu
   fs::remove_all(dir);
 }
 
-}  // namespace
+}  // namespace GIG_TEST_LOCAL
 }  // namespace gig::testing

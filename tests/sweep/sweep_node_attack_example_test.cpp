@@ -89,5 +89,5 @@ TEST(SweepNodeAttackExample, NaiveAgainstSecureUnderTheLossOfOneRobotRecomputedF
   std::filesystem::remove_all(dir);
 }
 
-}  // namespace
+}  // namespace GIG_TEST_LOCAL
 }  // namespace gig::testing

@@ -23,7 +23,7 @@ Json AssessorSection(const Json& config) {
   return Json();
 }
 
-std::string Number(double v) {
+std::string BudgetText(double v) {
   if (v == std::floor(v) && std::abs(v) < 1e15) return std::to_string(static_cast<long long>(v));
   std::string s = std::to_string(v);
   s.erase(s.find_last_not_of('0') + 1);
@@ -45,13 +45,13 @@ std::string FollowerWords(const Composition& composition) {
   const std::string plugin = section.value("plugin", "");
   const std::string by = p.exact ? "the worst " : "the ";
   const std::string of = p.exact ? "" : " of " + plugin;
-  if (links && robots) return "under " + by + "attack of cost at most " + Number(budget) + of;
+  if (links && robots) return "under " + by + "attack of cost at most " + BudgetText(budget) + of;
   if (links) {
     const std::string targets = section.value("targets", "all");
     const std::string kind = targets == "cross-layer" || targets == "in-layer" ? " " + targets : "";
-    return "under " + by + Number(budget) + "-link" + kind + " attack" + of;
+    return "under " + by + BudgetText(budget) + "-link" + kind + " attack" + of;
   }
-  if (robots) return "after " + by + "loss of " + Number(budget) + (budget == 1 ? " robot" : " robots") + of;
+  if (robots) return "after " + by + "loss of " + BudgetText(budget) + (budget == 1 ? " robot" : " robots") + of;
   return "";
 }
 

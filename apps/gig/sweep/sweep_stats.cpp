@@ -20,13 +20,12 @@ std::string Shortest(double v) {
 
 std::string Opt(const std::optional<double>& v) { return v ? Shortest(*v) : ""; }
 
-namespace {
-constexpr double kInf = std::numeric_limits<double>::infinity();
-}  // namespace
+// An open end of a metric's range.
+constexpr double kOpenEnd = std::numeric_limits<double>::infinity();
 
 Range MetricRange(const std::string& metric, const Json& config) {
   if (metric == "steps") {
-    double most = kInf;
+    double most = kOpenEnd;
     if (config.is_object() && config.contains("game") && config["game"].is_object() &&
         config["game"].contains("schedule") && config["game"]["schedule"].is_object() &&
         config["game"]["schedule"].contains("max_steps") && config["game"]["schedule"]["max_steps"].is_number())
@@ -34,8 +33,8 @@ Range MetricRange(const std::string& metric, const Json& config) {
     return {0, most};
   }
   if (metric == "solves" || metric == "solver_failures" || metric == "wall_seconds" || metric == "epsilon")
-    return {0, kInf};
-  return {-kInf, kInf};
+    return {0, kOpenEnd};
+  return {-kOpenEnd, kOpenEnd};
 }
 
 
@@ -105,7 +104,7 @@ std::vector<Statistic> Aggregate(const SweepFile& file, const std::vector<Json>&
       }
       if (ranged && s.low) {
         // The group's values, hence their mean, lie within its points' ranges.
-        Range range{kInf, -kInf};
+        Range range{kOpenEnd, -kOpenEnd};
         for (const Json* row : members[g]) {
           if (!(*row)[metric].is_number()) continue;
           const Range r = MetricRange(metric, configs[static_cast<std::size_t>(row - rows.data())]);

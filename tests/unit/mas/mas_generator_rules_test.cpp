@@ -20,7 +20,7 @@
 #include "mas_generator.h"
 
 namespace gig::mas::gen {
-namespace {
+namespace GIG_TEST_LOCAL {
 
 std::unique_ptr<MasGenerator> Make(const std::string& yaml) {
   const YAML::Node node = Validate(YAML::Load(yaml), MasGenerator::ParamSchema(), "", SourceInfo{});
@@ -322,5 +322,5 @@ TEST(MasGeneratorRules, BadDegreeAndKconnAreErrorsNamingTheirKey) {
   EXPECT_EQ(path_of("{layers: 1, robots: [2001], box: [0, 0, 100, 100], kconn: 2}"), "kconn");
 }
 
-}  // namespace
+}  // namespace GIG_TEST_LOCAL
 }  // namespace gig::mas::gen
