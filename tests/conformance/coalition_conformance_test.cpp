@@ -6,7 +6,7 @@
 // to cross-layer links, or under the Nash rule, no such comparison holds.
 #include "gig/testing/mas_gtest.h"
 
-namespace GIG_TEST_LOCAL {
+namespace {
 
 std::string OneOrTwoLinks(const gig::mas::Model&, const gig::mas::LinkCut& cut) {
   const std::size_t n = cut.links().size();
