@@ -331,7 +331,7 @@ BENCHMARK(BM_ExactAttack)
     ->Unit(benchmark::kMillisecond);
 // Swarm scale (issue 26): disk networks, ψ = 2 up to 1,000 robots, ψ = 3 at
 // 200; the last argument 1 with the resolvent (the default), 0 without (the
-// search before it: minutes at 1,000 robots, run by name only).
+// search before it: minutes at 1,000 robots; run the 0 rows by name).
 BENCHMARK(BM_ExactAttack)
     ->Args({200, 2, 1, 1})
     ->Args({400, 2, 1, 1})
@@ -342,6 +342,7 @@ BENCHMARK(BM_ExactAttack)
     ->Args({200, 2, 1, 0})
     ->Args({400, 2, 1, 0})
     ->Args({600, 2, 1, 0})
+    ->Args({1000, 2, 1, 0})
     ->Args({200, 3, 1, 0})
     ->Unit(benchmark::kMillisecond)
     ->Iterations(1);
@@ -355,6 +356,8 @@ BENCHMARK(BM_ExactAttackScale)
     ->Args({200, 5, 3, 1})
     ->Args({200, 5, 2, 0})
     ->Args({400, 5, 2, 0})
+    ->Args({600, 5, 2, 0})
+    ->Args({1000, 5, 2, 0})
     ->Args({200, 5, 3, 0})
     ->Unit(benchmark::kMillisecond)
     ->Iterations(1);
