@@ -234,7 +234,8 @@ void BM_ExactAttack(benchmark::State& st) {
   st.counters["bound_evals"] = static_cast<double>(r.bound_evaluations);
   std::ostringstream label;
   label.precision(13);
-  label << "value " << r.value;
+  label << "value " << r.value << " cut";
+  for (int k : r.links) label << " " << k;
   st.SetLabel(label.str());
 }
 
@@ -262,7 +263,8 @@ void BM_ExactAttackScale(benchmark::State& st) {
   st.counters["bound_evals"] = static_cast<double>(r.bound_evaluations);
   std::ostringstream label;
   label.precision(13);
-  label << "value " << r.value;
+  label << "value " << r.value << " cut";
+  for (int k : r.links) label << " " << k;
   st.SetLabel(label.str());
 }
 
