@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <optional>
 #include <utility>
 #include <vector>
 
@@ -13,6 +14,7 @@
 #include "lowest_eigenpairs.h"
 #include "restricted_program.h"
 #include "small_block_ipm.h"
+#include "sparse_block_check.h"
 
 namespace gig {
 
@@ -33,6 +35,49 @@ double SecondsSince(std::chrono::steady_clock::time_point start) {
 
 double Scale(const LmiBlock& block) {
   return std::max(1.0, block.constant.cwiseAbs().maxCoeff());
+}
+
+// A large block's check at y: its lowest eigenpairs (the violated ones are
+// the cuts) and its deficit, an upper bound on −λ_min when positive.
+struct BlockCheck {
+  sdp::Eigenpairs lowest;
+  double deficit = 0.0;
+};
+
+// The densest sparse part a sparse check is tried on (share of n²).
+constexpr double kSparseDensity = 0.05;
+
+// By Lanczos and inertia (sparse_block_check.h); none when undecided. A
+// block Lanczos sees no violation in is certified by inertia, at the
+// deficit Lanczos suggests or else at the tolerance.
+std::optional<BlockCheck> SparseCheck(const sdp::SparseRankOneBlock& split, const LmiBlock& block,
+                                      const Eigen::VectorXd& y, int q, double tol, double scale) {
+  const SparseMatrix s = sdp::SparsePartAt(split, block, y);
+  auto pairs = sdp::LowestSparseEigenpairs(s, split.gamma, q);
+  if (!pairs) return std::nullopt;
+  BlockCheck check;
+  const double lambda = pairs->values(0);
+  check.lowest = std::move(*pairs);
+  if (lambda < -tol) {
+    check.deficit = -lambda;
+    return check;
+  }
+  const double suggested = std::min(tol, std::max(0.0, -lambda) * (1.0 + 1e-6) + 1e-12 * scale);
+  for (double d : {suggested, tol}) {
+    const auto holds = sdp::HoldsAbove(s, split.gamma, d);
+    if (!holds || !*holds) continue;
+    check.deficit = d;
+    return check;
+  }
+  return std::nullopt;  // a violation Lanczos missed, or undecided: the dense check
+}
+
+BlockCheck DenseCheck(const LmiBlock& block, const Eigen::VectorXd& y, int q) {
+  Eigen::MatrixXd m = sdp::BlockAt(block, y);
+  BlockCheck check;
+  check.lowest = sdp::LowestEigenpairs(m, q);
+  check.deficit = std::max(0.0, -check.lowest.values(0));
+  return check;
 }
 
 }  // namespace
@@ -175,9 +220,14 @@ SolveResult SubspaceSolver::SolveByRounds(const ConvexProgram& program, Clock::t
   for (size_t b : large) scale[b] = Scale(lmis[b]);
   const std::uint64_t family = sdp::FamilyOf(lmis[large.front()]);
   std::vector<Eigen::MatrixXd> bases = StartingBases(program, large, family);
+  std::vector<std::optional<sdp::SparseRankOneBlock>> splits(lmis.size());
+  for (size_t b : large)
+    if (lmis[b].constant.rows() >= options_.sparse_checks_from)
+      splits[b] = sdp::SplitSparseRankOne(lmis[b], kSparseDensity);
 
   int iterations = 0;
   double check_seconds = 0.0;  // the eigenvalue checks, for the message
+  int sparse_checks = 0, dense_checks = 0;
   for (int round = 1; round <= options_.max_rounds; ++round) {
     ThrowIfStopRequested();  // rounds of inner solves: a stop request ends them here
     SolveResult r = SolveRestricted(sdp::RestrictedProgram(program, bases));
@@ -198,11 +248,17 @@ SolveResult SubspaceSolver::SolveByRounds(const ConvexProgram& program, Clock::t
     bool too_large = false, grew = false;
     std::vector<double> deficit(lmis.size(), 0.0);  // −λ_min of each large block at y, when > 0
     for (size_t b : large) {
-      Eigen::MatrixXd m = sdp::BlockAt(lmis[b], r.y);
-      const sdp::Eigenpairs lowest = sdp::LowestEigenpairs(m, options_.added_vectors);
       const double tol = options_.tolerance * scale[b];
-      deficit[b] = std::max(0.0, -lowest.values(0));
-      worst = std::max(worst, -lowest.values(0) / scale[b]);
+      std::optional<BlockCheck> check;
+      if (splits[b])
+        check = SparseCheck(*splits[b], lmis[b], r.y, options_.added_vectors, tol, scale[b]);
+      if (check)
+        ++sparse_checks;
+      else
+        check = DenseCheck(lmis[b], r.y, options_.added_vectors), ++dense_checks;
+      const sdp::Eigenpairs& lowest = check->lowest;
+      deficit[b] = check->deficit;
+      worst = std::max(worst, std::max(check->deficit, -lowest.values(0)) / scale[b]);
       int violated = 0;
       while (violated < lowest.values.size() && lowest.values(violated) < -tol) ++violated;
       if (violated == 0) continue;
@@ -224,7 +280,9 @@ SolveResult SubspaceSolver::SolveByRounds(const ConvexProgram& program, Clock::t
       r.seconds = SecondsSince(start);
       r.solver_message = "subspace: " + std::to_string(round) + " rounds, bases " + sizes +
                          ", largest LMI violation " + Number(std::max(0.0, worst)) +
-                         " (relative), " + value + ", checks " + Number(check_seconds) + " s, " +
+                         " (relative), " + value + ", checks " + Number(check_seconds) + " s (" +
+                         std::to_string(sparse_checks) + " sparse, " + std::to_string(dense_checks) +
+                         " dense), " +
                          r.solver_message;
       return r;
     }

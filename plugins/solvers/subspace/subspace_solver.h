@@ -40,6 +40,7 @@ struct SubspaceOptions {
   bool remember = true;        // start from the last solve's subspaces of the same family
   int remembered_vectors = 48; // at most this many of them per block (the lowest Ritz vectors)
   bool small_blocks = true;    // restricted programs by the small-block method first (small_block_ipm.h)
+  int sparse_checks_from = 500; // blocks of this side or more, sparse plus γ11ᵀ: checked by Lanczos and inertia
 };
 
 class SubspaceSolver : public ConicSolver, public WorkingMemoryEstimate {

@@ -21,6 +21,7 @@
 #include "sdp_solvers.h"
 #include "feasible_value.h"
 #include "subspace_solver.h"
+#include "sparse_block_check.h"
 #include "solver_from_yaml.h"
 #include "test_programs.h"
 
@@ -227,6 +228,82 @@ TEST(FeasibleValue, FindsTheEigenvalueFormOnlyWhereLoweringKeepsEveryRow) {
   ConvexProgram two_objectives = program;
   two_objectives.objective()(1) = 1.0;
   EXPECT_FALSE(sdp::FindEigenvalueForm(two_objectives).has_value());
+}
+
+// The sparse checks (sparse_block_check.h) against Eigen's dense solver on
+// random sparse blocks L(w) + γ11ᵀ − αI: the split recovers F0, the lowest
+// eigenvalues agree, and the inertia certificate says λ_min ≥ −ε exactly
+// when the dense λ_min does, with λ_min placed just above and just below −ε.
+TEST(SparseBlockCheck, AgreesWithTheDenseSolverOnRandomSparseBlocks) {
+  for (unsigned seed = 1; seed <= 4; ++seed) {
+    const int n = seed % 2 ? 120 : 260;
+    const ConvexProgram program = RandomConnectivityProgram(seed, n, 3, 0.02, 1);
+    const LmiBlock& block = program.lmis()[0];
+    SCOPED_TRACE("seed " + std::to_string(seed));
+    const auto split = sdp::SplitSparseRankOne(block, 0.05);
+    ASSERT_TRUE(split.has_value());
+    const Eigen::MatrixXd rebuilt =
+        Eigen::MatrixXd(split->base) + Eigen::MatrixXd::Constant(n, n, split->gamma);
+    EXPECT_LT((rebuilt - block.constant).cwiseAbs().maxCoeff(), 1e-15);
+    EXPECT_FALSE(sdp::SplitSparseRankOne(block, 0.001).has_value());  // too dense for that limit
+
+    Eigen::VectorXd y = Eigen::VectorXd::Zero(4);
+    y(1) = 0.3, y(2) = -0.2, y(3) = 0.1;
+    const Eigen::MatrixXd f_no_alpha = sdp::BlockAt(block, y);
+    const double lowest_no_alpha = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(
+                                       f_no_alpha, Eigen::EigenvaluesOnly).eigenvalues()(0);
+    const double eps = 1e-6;
+    // α places λ_min at −ε ± δ (the block's coefficient of α is −I).
+    for (double offset : {-1e-4, 1e-4, -1e-8, 1e-8, 0.3}) {
+      y(0) = lowest_no_alpha + eps + offset;
+      const Eigen::MatrixXd f = sdp::BlockAt(block, y);
+      const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> want(f);
+      const SparseMatrix s = sdp::SparsePartAt(*split, block, y);
+      EXPECT_LT((Eigen::MatrixXd(s) + Eigen::MatrixXd::Constant(n, n, split->gamma) - f).cwiseAbs().maxCoeff(),
+                1e-13);
+      const auto holds = sdp::HoldsAbove(s, split->gamma, eps);
+      ASSERT_TRUE(holds.has_value()) << "offset " << offset;
+      EXPECT_EQ(*holds, want.eigenvalues()(0) >= -eps) << "offset " << offset;
+      EXPECT_EQ(*holds, offset <= 0.0) << "offset " << offset;
+      const auto got = sdp::LowestSparseEigenpairs(s, split->gamma, 6);
+      ASSERT_TRUE(got.has_value());
+      for (int k = 0; k < 6; ++k) {
+        EXPECT_NEAR(got->values(k), want.eigenvalues()(k), 1e-9) << "k " << k;
+        EXPECT_LT((f * got->vectors.col(k) - got->values(k) * got->vectors.col(k)).norm(), 1e-7);
+      }
+    }
+  }
+}
+
+// The solver with its checks sparse gives CSDP's optimum at a feasible
+// point, as with dense checks, and the sparse checks were used.
+TEST(SubspaceSolver, SparseChecksGiveTheSameOptimumAtAFeasiblePoint) {
+  CsdpSolver csdp;
+  SubspaceOptions options;
+  options.min_block = 20;
+  options.remember = false;
+  options.sparse_checks_from = 20;
+  SubspaceSolver subspace = MakeSubspace(options, "small_blocks");
+  for (unsigned seed = 1; seed <= 4; ++seed) {
+    const int n = seed % 2 ? 80 : 150;
+    const ConvexProgram program = RandomConnectivityProgram(seed, n, 2 + 3 * static_cast<int>(seed), 0.02,
+                                                            1 + static_cast<int>(seed % 3));
+    SCOPED_TRACE("seed " + std::to_string(seed));
+    const SolveResult want = csdp.Solve(program);
+    const SolveResult got = subspace.Solve(program);
+    ASSERT_EQ(want.status, SolveStatus::kOptimal) << want.solver_message;
+    ASSERT_TRUE(IsUsable(got.status)) << got.solver_message;
+    EXPECT_NEAR(got.objective, want.objective, 1e-6) << got.solver_message;
+    EXPECT_LT(program.MaxViolation(got.y), 1e-6) << got.solver_message;
+    for (const LmiBlock& block : program.lmis()) {
+      const Eigen::MatrixXd f = sdp::BlockAt(block, got.y);
+      Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(f, Eigen::EigenvaluesOnly);
+      EXPECT_GE(eig.eigenvalues()(0), -1e-12 * std::max(1.0, block.constant.cwiseAbs().maxCoeff()))
+          << block.label << ": " << got.solver_message;
+    }
+    EXPECT_EQ(got.solver_message.find(" 0 sparse"), std::string::npos) << got.solver_message;
+    EXPECT_EQ(got.solver_message.find("whole program"), std::string::npos) << got.solver_message;
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(InnerSolvers, SubspaceSolverRandom,
