@@ -15,7 +15,7 @@
 #include "test_models.h"
 
 namespace gig::mas {
-namespace {
+namespace GIG_TEST_LOCAL {
 
 struct Graph {
   int n;
@@ -157,5 +157,5 @@ TEST(CutResolvent, PairTestIsWhetherLambda2StaysAboveTheThreshold) {
   EXPECT_GT(below, 50);
 }
 
-}  // namespace
+}  // namespace GIG_TEST_LOCAL
 }  // namespace gig::mas

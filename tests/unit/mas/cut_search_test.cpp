@@ -200,5 +200,5 @@ TEST(CutSearch, ResolventPairTestIsEnumerationOnLargerGraphsWithTiesAndRepeatedL
   EXPECT_LT(solves * 10, subsets);  // the pair test decides almost every pair
 }
 
-}  // namespace
+}  // namespace GIG_TEST_LOCAL
 }  // namespace gig::mas
