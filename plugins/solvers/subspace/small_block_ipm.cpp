@@ -163,7 +163,7 @@ struct Factors {
   bool ok = true;
 };
 
-Factors Factor(const Point& x, const Point& s) {
+Factors FactorsAt(const Point& x, const Point& s) {
   Factors f;
   for (size_t k = 0; k < x.mat.size(); ++k) {
     Eigen::LLT<Eigen::MatrixXd> lx(x.mat[k]), ls(s.mat[k]);
@@ -381,7 +381,7 @@ SolveResult Solve(const ConvexProgram& program, const SmallBlockOptions& options
     }
     if (iteration == options.max_iterations) break;
 
-    const Factors factors = Factor(x, s);
+    const Factors factors = FactorsAt(x, s);
     if (!factors.ok) return Failed("an iterate left the cone (Cholesky failed)", iteration);
     const SchurFactor schur(Schur(p, x, s, factors));
     if (!schur.ok()) return Failed("the Schur complement is singular", iteration);
