@@ -52,7 +52,8 @@ void CopyRows(const SparseRowMatrix& rows, const Eigen::Map<const Eigen::VectorX
 }  // namespace
 
 ConvexProgram RestrictedProgram(const ConvexProgram& program,
-                                const std::vector<Eigen::MatrixXd>& bases) {
+                                const std::vector<Eigen::MatrixXd>& bases,
+                                const std::vector<std::optional<SparseRankOneBlock>>& splits) {
   ConvexProgram out(program.num_variables());
   out.objective() = program.objective();
   for (size_t b = 0; b < program.lmis().size(); ++b) {
@@ -65,7 +66,13 @@ ConvexProgram RestrictedProgram(const ConvexProgram& program,
     LmiBlock restricted;
     restricted.label = block.label + " (restricted to " + std::to_string(p.cols()) + " of " +
                        std::to_string(block.constant.rows()) + ")";
-    Eigen::MatrixXd constant = p.transpose() * block.constant * p;
+    Eigen::MatrixXd constant;
+    if (b < splits.size() && splits[b]) {
+      const Eigen::VectorXd ones_p = p.transpose() * Eigen::VectorXd::Ones(p.rows());
+      constant = p.transpose() * (splits[b]->base * p) + splits[b]->gamma * ones_p * ones_p.transpose();
+    } else {
+      constant = p.transpose() * block.constant * p;
+    }
     restricted.constant = 0.5 * (constant + constant.transpose());
     restricted.coefficients.reserve(block.coefficients.size());
     for (const SparseMatrix& f : block.coefficients) restricted.coefficients.push_back(Restrict(f, p));

@@ -6,16 +6,21 @@
 #pragma once
 
 #include <Eigen/Dense>
+#include <optional>
 #include <vector>
 
 #include "gig/convex_program.h"
+#include "sparse_block_check.h"
 
 namespace gig::sdp {
 
 // `bases[k]` restricts block k; an empty basis (0 columns) keeps it whole.
-// bases.size() equals program.lmis().size().
+// bases.size() equals program.lmis().size(). A block with a split
+// (`splits[k]`, when splits is not empty) has its PᵀF0P from the split,
+// PᵀS0P + γ(Pᵀ1)(Pᵀ1)ᵀ, without the dense n × n product.
 ConvexProgram RestrictedProgram(const ConvexProgram& program,
-                                const std::vector<Eigen::MatrixXd>& bases);
+                                const std::vector<Eigen::MatrixXd>& bases,
+                                const std::vector<std::optional<SparseRankOneBlock>>& splits = {});
 
 // F0 + Σᵢ yᵢFᵢ as a dense matrix.
 Eigen::MatrixXd BlockAt(const LmiBlock& block, const Eigen::VectorXd& y);

@@ -89,17 +89,28 @@ SubspaceSolver::SubspaceSolver(std::shared_ptr<ConicSolver> inner, std::string i
       options_(options),
       memory_(std::make_unique<sdp::BasisMemory>(kRememberedFamilies)) {}
 
-std::vector<Eigen::MatrixXd> SubspaceSolver::StartingBases(const ConvexProgram& program,
-                                                           const std::vector<size_t>& large,
-                                                           std::uint64_t family) const {
+std::vector<Eigen::MatrixXd> SubspaceSolver::StartingBases(
+    const ConvexProgram& program, const std::vector<size_t>& large,
+    const std::vector<std::optional<sdp::SparseRankOneBlock>>& splits, std::uint64_t family) const {
   const auto& lmis = program.lmis();
   std::vector<Eigen::MatrixXd> remembered;
   if (options_.remember) remembered = memory_->Recall(family);
   std::vector<Eigen::MatrixXd> bases(lmis.size());
   for (size_t j = 0; j < large.size(); ++j) {
     const LmiBlock& block = lmis[large[j]];
-    Eigen::MatrixXd m = block.constant;  // F(0)
-    const Eigen::MatrixXd lowest = sdp::LowestEigenpairs(m, options_.initial_vectors).vectors;
+    // F(0)'s lowest eigenvectors: sparse when the block is split (a start
+    // needs no certificate), else dense.
+    std::optional<sdp::Eigenpairs> sparse;
+    if (splits[large[j]])
+      sparse = sdp::LowestSparseEigenpairs(splits[large[j]]->base, splits[large[j]]->gamma,
+                                           options_.initial_vectors);
+    Eigen::MatrixXd lowest;
+    if (sparse) {
+      lowest = sparse->vectors;
+    } else {
+      Eigen::MatrixXd m = block.constant;
+      lowest = sdp::LowestEigenpairs(m, options_.initial_vectors).vectors;
+    }
     // A block the last solve did not have (a new attack) starts from the
     // subspace of the last block it had: they differ by a cut link or two.
     const Eigen::MatrixXd* before =
@@ -219,18 +230,18 @@ SolveResult SubspaceSolver::SolveByRounds(const ConvexProgram& program, Clock::t
   std::vector<double> scale(lmis.size(), 1.0);
   for (size_t b : large) scale[b] = Scale(lmis[b]);
   const std::uint64_t family = sdp::FamilyOf(lmis[large.front()]);
-  std::vector<Eigen::MatrixXd> bases = StartingBases(program, large, family);
   std::vector<std::optional<sdp::SparseRankOneBlock>> splits(lmis.size());
   for (size_t b : large)
     if (lmis[b].constant.rows() >= options_.sparse_checks_from)
       splits[b] = sdp::SplitSparseRankOne(lmis[b], kSparseDensity);
+  std::vector<Eigen::MatrixXd> bases = StartingBases(program, large, splits, family);
 
   int iterations = 0;
   double check_seconds = 0.0;  // the eigenvalue checks, for the message
   int sparse_checks = 0, dense_checks = 0;
   for (int round = 1; round <= options_.max_rounds; ++round) {
     ThrowIfStopRequested();  // rounds of inner solves: a stop request ends them here
-    SolveResult r = SolveRestricted(sdp::RestrictedProgram(program, bases));
+    SolveResult r = SolveRestricted(sdp::RestrictedProgram(program, bases, splits));
     iterations += r.iterations;
     if (r.status == SolveStatus::kInfeasible) {
       // A relaxation of the program has no feasible point: neither has it.

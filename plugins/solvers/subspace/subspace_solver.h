@@ -22,9 +22,11 @@
 #include <chrono>
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "basis_memory.h"
+#include "sparse_block_check.h"
 #include "gig/program_memory.h"
 #include "gig/solver.h"
 
@@ -40,7 +42,7 @@ struct SubspaceOptions {
   bool remember = true;        // start from the last solve's subspaces of the same family
   int remembered_vectors = 48; // at most this many of them per block (the lowest Ritz vectors)
   bool small_blocks = true;    // restricted programs by the small-block method first (small_block_ipm.h)
-  int sparse_checks_from = 500; // blocks of this side or more, sparse plus γ11ᵀ: checked by Lanczos and inertia
+  int sparse_checks_from = 600; // blocks of this side or more, sparse plus γ11ᵀ: checked by Lanczos and inertia
 };
 
 class SubspaceSolver : public ConicSolver, public WorkingMemoryEstimate {
@@ -75,6 +77,7 @@ class SubspaceSolver : public ConicSolver, public WorkingMemoryEstimate {
   // what the memory holds for the program's family.
   std::vector<Eigen::MatrixXd> StartingBases(const ConvexProgram& program,
                                              const std::vector<size_t>& large,
+                                             const std::vector<std::optional<sdp::SparseRankOneBlock>>& splits,
                                              std::uint64_t family) const;
   // What to remember of the final bases at y: the lowest Ritz vectors.
   std::vector<Eigen::MatrixXd> Compressed(const ConvexProgram& program, const std::vector<size_t>& large,

@@ -233,7 +233,8 @@ TEST(FeasibleValue, FindsTheEigenvalueFormOnlyWhereLoweringKeepsEveryRow) {
 // The sparse checks (sparse_block_check.h) against Eigen's dense solver on
 // random sparse blocks L(w) + γ11ᵀ − αI: the split recovers F0, the lowest
 // eigenvalues agree, and the inertia certificate says λ_min ≥ −ε exactly
-// when the dense λ_min does, with λ_min placed just above and just below −ε.
+// when the dense λ_min does, with λ_min placed just above and just below −ε;
+// the restriction built from the split is the one from the dense F0.
 TEST(SparseBlockCheck, AgreesWithTheDenseSolverOnRandomSparseBlocks) {
   for (unsigned seed = 1; seed <= 4; ++seed) {
     const int n = seed % 2 ? 120 : 260;
@@ -246,6 +247,14 @@ TEST(SparseBlockCheck, AgreesWithTheDenseSolverOnRandomSparseBlocks) {
         Eigen::MatrixXd(split->base) + Eigen::MatrixXd::Constant(n, n, split->gamma);
     EXPECT_LT((rebuilt - block.constant).cwiseAbs().maxCoeff(), 1e-15);
     EXPECT_FALSE(sdp::SplitSparseRankOne(block, 0.001).has_value());  // too dense for that limit
+    // The restriction from the split equals the one from the dense F0.
+    std::mt19937 rng(seed);
+    const Eigen::MatrixXd basis =
+        Eigen::HouseholderQR<Eigen::MatrixXd>(RandomSymmetric(n, rng)).householderQ() *
+        Eigen::MatrixXd::Identity(n, 7);
+    const ConvexProgram from_dense = sdp::RestrictedProgram(program, {basis});
+    const ConvexProgram from_split = sdp::RestrictedProgram(program, {basis}, {split});
+    EXPECT_LT((from_split.lmis()[0].constant - from_dense.lmis()[0].constant).cwiseAbs().maxCoeff(), 1e-12);
 
     Eigen::VectorXd y = Eigen::VectorXd::Zero(4);
     y(1) = 0.3, y(2) = -0.2, y(3) = 0.1;
