@@ -3,7 +3,8 @@
 // 1e-6 on random instances of 60 to 150 robots (sparse and complete, both
 // formulations, several attack blocks, jammed links and lost robots), and
 // the returned move meets every constraint of the whole program to 1e-6.
-// The blocks are restricted from 20 robots on, so every attack block is.
+// The blocks are restricted from 20 robots on, so every attack block is; with
+// sparse checks too.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -41,11 +42,16 @@ TEST_P(SubspaceOperatorProgram, SameAlphaAsTheWholeProgram) {
   SubspaceOptions options;
   options.min_block = 20;
   options.remember = false;
-  // "small_blocks": the restricted programs by the small-block method, CSDP behind it.
-  options.small_blocks = GetParam() == "small_blocks";
+  // "small_blocks": the restricted programs by the small-block method, CSDP
+  // behind it; "sparse_checks": the same with every block's eigenvalue checks
+  // sparse where it splits into sparse plus γ11ᵀ (the complete instance's
+  // blocks do not: they stay dense).
+  options.small_blocks = GetParam() == "small_blocks" || GetParam() == "sparse_checks";
+  if (GetParam() == "sparse_checks") options.sparse_checks_from = 20;
   const std::string inner = options.small_blocks ? "csdp" : GetParam();
   SubspaceSolver subspace(testing_solvers::MakeSdpSolver(inner), inner, options);
   double largest_gap = 0.0;
+  int sparse_solves = 0;  // those with a sparse check in their final round
   for (const Instance& in : Instances()) {
     SCOPED_TRACE(in.name);
     const OperatorProgram built = BuildOperatorProgram(in.problem);
@@ -58,12 +64,15 @@ TEST_P(SubspaceOperatorProgram, SameAlphaAsTheWholeProgram) {
     EXPECT_NEAR(got.y(0), want.y(0), 1e-6) << got.solver_message;
     EXPECT_LT(built.program.MaxViolation(got.y), 1e-6) << got.solver_message;
     largest_gap = std::max(largest_gap, std::abs(got.y(0) - want.y(0)));
+    if (got.solver_message.find(" 0 sparse") == std::string::npos) ++sparse_solves;
   }
+  // The three sparse linearised instances were checked sparse.
+  if (GetParam() == "sparse_checks") EXPECT_GE(sparse_solves, 3);
   std::printf("max |Δα| subspace (%s) against csdp: %.3g\n", GetParam().c_str(), largest_gap);
 }
 
 INSTANTIATE_TEST_SUITE_P(InnerSolvers, SubspaceOperatorProgram,
-                         ::testing::Values("csdp", "sdpa", "small_blocks"),
+                         ::testing::Values("csdp", "sdpa", "small_blocks", "sparse_checks"),
                          testing_solvers::SolverName());
 
 // Scenario generation's pattern: the program of one state and player solved,
