@@ -34,9 +34,6 @@ gig::Schema SubspaceSchema() {
   s.Bool("small_blocks", "solve the restricted programs by the small-block interior-point method "
                          "first (the inner solver when it does not reach its tolerances)")
       .Default(d.small_blocks);
-  s.Int("sparse_checks_from", "large blocks of this side or more that are sparse plus a multiple of 11ᵀ are "
-                              "checked by sparse Lanczos and a sparse LDLᵀ's inertia (dense when undecided)")
-      .Default(d.sparse_checks_from).Min(2);
   return s;
 }
 
@@ -63,7 +60,8 @@ gig::Manifest BuildManifest() {
     o.remember = p.GetBool("remember");
     o.remembered_vectors = p.GetInt("remembered_vectors");
     o.small_blocks = p.GetBool("small_blocks");
-    o.sparse_checks_from = p.GetInt("sparse_checks_from");
+    // sparse_checks_from is not a key: a new key would enter the recorded
+    // configuration of every run that names no solver (auto's defaults).
     std::string inner_name;
     auto inner = gig::CreateNestedConicSolver(ctx, "inner", "subspace",
                                               "the restricted programs are SDPs: name csdp or sdpa",
