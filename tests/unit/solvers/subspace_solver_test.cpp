@@ -274,6 +274,17 @@ TEST(SparseBlockCheck, AgreesWithTheDenseSolverOnRandomSparseBlocks) {
       ASSERT_TRUE(holds.has_value()) << "offset " << offset;
       EXPECT_EQ(*holds, want.eigenvalues()(0) >= -eps) << "offset " << offset;
       EXPECT_EQ(*holds, offset <= 0.0) << "offset " << offset;
+      // The rank one decides too: with γ' = α/(2n) F's eigenvalue along 1 is
+      // −α/2 (violated), with γ' = 0 S alone; against the dense λ_min of S + γ'11ᵀ.
+      for (double other_gamma : {0.5 * y(0) / n, 0.0}) {
+        const Eigen::MatrixXd g = Eigen::MatrixXd(s) + Eigen::MatrixXd::Constant(n, n, other_gamma);
+        const double lowest = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(g, Eigen::EigenvaluesOnly)
+                                  .eigenvalues()(0);
+        const auto other = sdp::HoldsAbove(s, other_gamma, eps);
+        ASSERT_TRUE(other.has_value()) << "γ " << other_gamma << ", offset " << offset;
+        EXPECT_EQ(*other, lowest >= -eps) << "γ " << other_gamma << ", offset " << offset;
+        EXPECT_FALSE(*other);  // α > ε here: the eigenvalue along 1 is below −ε
+      }
       const auto got = sdp::LowestSparseEigenpairs(s, split->gamma, 6);
       ASSERT_TRUE(got.has_value());
       for (int k = 0; k < 6; ++k) {
