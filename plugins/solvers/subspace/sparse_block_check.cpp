@@ -104,11 +104,23 @@ std::optional<SparseRankOneBlock> SplitSparseRankOne(const LmiBlock& block, doub
 
 SparseMatrix SparsePartAt(const SparseRankOneBlock& split, const LmiBlock& block,
                           const Eigen::VectorXd& y) {
-  SparseMatrix s = split.base;
+  // One pass over every term's entries: adding the few-entry Fᵢ one by one
+  // would rebuild the whole matrix per variable.
+  std::vector<Eigen::Triplet<double>> entries;
+  entries.reserve(static_cast<size_t>(split.base.nonZeros()));
+  for (Eigen::Index k = 0; k < split.base.outerSize(); ++k)
+    for (SparseMatrix::InnerIterator it(split.base, k); it; ++it)
+      entries.emplace_back(it.row(), it.col(), it.value());
   for (size_t i = 0; i < block.coefficients.size(); ++i) {
     const double yi = y(static_cast<Eigen::Index>(i));
-    if (yi != 0.0) s += yi * block.coefficients[i];
+    if (yi == 0.0) continue;
+    const SparseMatrix& f = block.coefficients[i];
+    for (Eigen::Index k = 0; k < f.outerSize(); ++k)
+      for (SparseMatrix::InnerIterator it(f, k); it; ++it)
+        entries.emplace_back(it.row(), it.col(), yi * it.value());
   }
+  SparseMatrix s(split.base.rows(), split.base.cols());
+  s.setFromTriplets(entries.begin(), entries.end());
   s.prune(0.0);
   return s;
 }
