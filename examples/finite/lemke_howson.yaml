@@ -1,6 +1,6 @@
 # Lemke–Howson from every label (40 runs) on a random 20×20 game: too large
-# for all-equilibria (C(40, 20) ≈ 1.4·10¹¹ constraint subsets per polytope),
-# a few milliseconds for the pivoting. Each run's label, pivots and the
+# for all-equilibria (its memory plan, a worst case of 4·10⁷ equilibria, asks
+# for about 255 GiB and is refused), a few milliseconds for the pivoting. Each run's label, pivots and the
 # equilibrium it reached are in step 1 (moves[0].details.runs), the distinct
 # equilibria in moves[0].details.equilibria; the players end at the first
 # run's. Lemke–Howson finds some equilibria, not necessarily all.
