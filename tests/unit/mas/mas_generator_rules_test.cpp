@@ -17,31 +17,18 @@
 #include "expected_degree.h"
 #include "gig/error.h"
 #include "gig/params.h"
+#include "generated_network.h"
 #include "mas_generator.h"
 
 namespace gig::mas::gen {
 namespace GIG_TEST_LOCAL {
 
-std::unique_ptr<MasGenerator> Make(const std::string& yaml) {
-  const YAML::Node node = Validate(YAML::Load(yaml), MasGenerator::ParamSchema(), "", SourceInfo{});
-  auto object = MasGenerator::Create(CreateContext{Params(node, "", SourceInfo{}), nullptr, nullptr});
-  return std::unique_ptr<MasGenerator>(static_cast<MasGenerator*>(object.release()));
-}
+using testing::Make;
 
-struct Generated {
+// A generated document, its notes, and the network it describes.
+struct Generated : testing::Network {
   Json doc;
   std::vector<std::string> notes;
-  std::vector<std::array<double, 3>> x;
-  std::vector<int> layer;
-  std::vector<std::string> ids;
-  std::set<std::pair<int, int>> links;
-  std::set<std::pair<int, int>> protected_links;
-  double Dist(int a, int b) const {
-    double s = 0;
-    for (int c = 0; c < 3; ++c) s += (x[a][c] - x[b][c]) * (x[a][c] - x[b][c]);
-    return std::sqrt(s);
-  }
-  int Id(const std::string& id) const { return static_cast<int>(std::find(ids.begin(), ids.end(), id) - ids.begin()); }
   bool Warns(const std::string& text) const {
     for (const auto& n : notes)
       if (n.rfind("warning: ", 0) == 0 && n.find(text) != std::string::npos) return true;
@@ -52,41 +39,7 @@ struct Generated {
 Generated Generate(const std::string& params, std::uint64_t seed) {
   Generated g;
   g.doc = Make(params)->GenerateWithNotes(seed, g.notes);
-  const Json& layers = g.doc["model"]["layers"];
-  std::vector<int> first;
-  for (std::size_t l = 0; l < layers.size(); ++l) {
-    first.push_back(static_cast<int>(g.x.size()));
-    int k = 0;
-    for (const Json& r : layers[l]["robots"]) {
-      g.x.push_back({r[0].get<double>(), r[1].get<double>(), layers[l]["altitude"].get<double>()});
-      g.layer.push_back(static_cast<int>(l));
-      g.ids.push_back(layers[l]["name"].get<std::string>() + "." + std::to_string(++k));
-    }
-  }
-  const int n = static_cast<int>(g.x.size());
-  auto add = [&](int a, int b) { g.links.insert({std::min(a, b), std::max(a, b)}); };
-  for (std::size_t l = 0; l < layers.size(); ++l) {
-    const Json& links = layers[l]["links"];
-    const int size = static_cast<int>(layers[l]["robots"].size());
-    if (links == "complete") {
-      for (int a = 0; a < size; ++a)
-        for (int b = a + 1; b < size; ++b) add(first[l] + a, first[l] + b);
-    } else if (links != "none") {
-      for (const Json& p : links) add(first[l] + p[0].get<int>() - 1, first[l] + p[1].get<int>() - 1);
-    }
-  }
-  const Json& cross = g.doc["model"]["cross_layer"]["links"];
-  if (cross == "complete") {
-    for (int a = 0; a < n; ++a)
-      for (int b = a + 1; b < n; ++b)
-        if (g.layer[a] != g.layer[b]) add(a, b);
-  } else if (cross != "none") {
-    for (const Json& p : cross) add(g.Id(p[0]), g.Id(p[1]));
-  }
-  for (const Json& p : g.doc["model"]["protected_links"]) {
-    const int a = g.Id(p[0]), b = g.Id(p[1]);
-    g.protected_links.insert({std::min(a, b), std::max(a, b)});
-  }
+  static_cast<testing::Network&>(g) = testing::ReadNetwork(g.doc);
   return g;
 }
 
