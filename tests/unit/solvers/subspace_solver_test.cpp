@@ -105,6 +105,22 @@ SubspaceSolver MakeSubspace(SubspaceOptions options, const std::string& inner = 
 }
 
 // The inner solvers, and the small-block method.
+// `got` has CSDP's optimum `want` to 1e-6, at a point that keeps every row
+// and every block positive semidefinite (its least eigenvalue, by Eigen).
+void ExpectCsdpsOptimumAtAFeasiblePoint(const ConvexProgram& program, const SolveResult& want,
+                                        const SolveResult& got) {
+  ASSERT_EQ(want.status, SolveStatus::kOptimal) << want.solver_message;
+  ASSERT_TRUE(IsUsable(got.status)) << got.solver_message;
+  EXPECT_NEAR(got.objective, want.objective, 1e-6) << got.solver_message;
+  EXPECT_LT(program.MaxViolation(got.y), 1e-6) << got.solver_message;
+  for (const LmiBlock& block : program.lmis()) {
+    const Eigen::MatrixXd f = sdp::BlockAt(block, got.y);
+    const double scale = std::max(1.0, block.constant.cwiseAbs().maxCoeff());
+    Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(f, Eigen::EigenvaluesOnly);
+    EXPECT_GE(eig.eigenvalues()(0), -1e-12 * scale) << block.label << ": " << got.solver_message;
+  }
+}
+
 std::vector<std::string> RestrictedSolvers() {
   std::vector<std::string> names = testing_solvers::SdpSolverNames();
   names.push_back("small_blocks");
@@ -193,16 +209,8 @@ TEST_P(SubspaceSolverRandom, SameOptimumAsTheWholeProgramAtAFeasiblePoint) {
     SCOPED_TRACE("seed " + std::to_string(seed));
     const SolveResult want = csdp.Solve(program);
     const SolveResult got = subspace.Solve(program);
-    ASSERT_EQ(want.status, SolveStatus::kOptimal) << want.solver_message;
-    ASSERT_TRUE(IsUsable(got.status)) << got.solver_message;
-    EXPECT_NEAR(got.objective, want.objective, 1e-6) << got.solver_message;
-    EXPECT_LT(program.MaxViolation(got.y), 1e-6) << got.solver_message;
-    for (const LmiBlock& block : program.lmis()) {
-      const Eigen::MatrixXd f = sdp::BlockAt(block, got.y);
-      const double scale = std::max(1.0, block.constant.cwiseAbs().maxCoeff());
-      Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(f, Eigen::EigenvaluesOnly);
-      EXPECT_GE(eig.eigenvalues()(0), -1e-12 * scale) << block.label << ": " << got.solver_message;
-    }
+    ExpectCsdpsOptimumAtAFeasiblePoint(program, want, got);
+    if (HasFatalFailure()) return;
     EXPECT_NEAR(got.objective, program.objective().dot(got.y), 1e-15);
     EXPECT_LE(got.objective, got.dual_objective + 1e-12) << got.solver_message;
     EXPECT_LE(want.objective, got.dual_objective + 1e-7) << got.solver_message;
@@ -311,16 +319,8 @@ TEST(SubspaceSolver, SparseChecksGiveTheSameOptimumAtAFeasiblePoint) {
     SCOPED_TRACE("seed " + std::to_string(seed));
     const SolveResult want = csdp.Solve(program);
     const SolveResult got = subspace.Solve(program);
-    ASSERT_EQ(want.status, SolveStatus::kOptimal) << want.solver_message;
-    ASSERT_TRUE(IsUsable(got.status)) << got.solver_message;
-    EXPECT_NEAR(got.objective, want.objective, 1e-6) << got.solver_message;
-    EXPECT_LT(program.MaxViolation(got.y), 1e-6) << got.solver_message;
-    for (const LmiBlock& block : program.lmis()) {
-      const Eigen::MatrixXd f = sdp::BlockAt(block, got.y);
-      Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(f, Eigen::EigenvaluesOnly);
-      EXPECT_GE(eig.eigenvalues()(0), -1e-12 * std::max(1.0, block.constant.cwiseAbs().maxCoeff()))
-          << block.label << ": " << got.solver_message;
-    }
+    ExpectCsdpsOptimumAtAFeasiblePoint(program, want, got);
+    if (HasFatalFailure()) return;
     EXPECT_EQ(got.solver_message.find(" 0 sparse"), std::string::npos) << got.solver_message;
     EXPECT_EQ(got.solver_message.find("whole program"), std::string::npos) << got.solver_message;
   }
