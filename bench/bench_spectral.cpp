@@ -217,11 +217,9 @@ mas::BranchAndBoundOptions OptionsOf(const benchmark::State& st, int arg) {
   return o;
 }
 
-void BM_ExactAttack(benchmark::State& st) {
-  const int n = static_cast<int>(st.range(0)), psi = static_cast<int>(st.range(1));
-  Composition c = ComposeInstance(n, st.range(2) == 1, psi);
-  auto game = std::dynamic_pointer_cast<mas::MasGame>(c.game);
-  const mas::CutGraph g = StartGraph(*game);
+// The exact attack by branch and bound on `g` with budget ψ, timed; its search
+// counts as counters and its value and cut (link indices) as the label.
+void TimeExactAttack(benchmark::State& st, const mas::CutGraph& g, int psi) {
   const mas::BranchAndBoundOptions options = OptionsOf(st, 3);
   mas::CutResult r;
   for (auto _ : st) {
@@ -239,6 +237,13 @@ void BM_ExactAttack(benchmark::State& st) {
   st.SetLabel(label.str());
 }
 
+void BM_ExactAttack(benchmark::State& st) {
+  const int n = static_cast<int>(st.range(0)), psi = static_cast<int>(st.range(1));
+  Composition c = ComposeInstance(n, st.range(2) == 1, psi);
+  auto game = std::dynamic_pointer_cast<mas::MasGame>(c.game);
+  TimeExactAttack(st, StartGraph(*game), psi);
+}
+
 // The same on the disk instances of scale_instances.h (gig_scale_config N
 // LAYERS disk ψ all DENSITY: sparser, about 12–19 neighbours at density 0.3).
 void BM_ExactAttackScale(benchmark::State& st) {
@@ -250,22 +255,7 @@ void BM_ExactAttackScale(benchmark::State& st) {
   in.disk_density = 0.3;
   Composition c = Compose(Plugins(), LoadDocumentString(bench::ScaleConfig(in), "<scale>"));
   auto game = std::dynamic_pointer_cast<mas::MasGame>(c.game);
-  const mas::CutGraph g = StartGraph(*game);
-  const mas::BranchAndBoundOptions options = OptionsOf(st, 3);
-  mas::CutResult r;
-  for (auto _ : st) {
-    r = mas::ExactCut(g, in.budget, mas::CutSearch::kBranchAndBound, options);
-    benchmark::DoNotOptimize(r.value);
-  }
-  st.counters["links"] = static_cast<double>(g.links->size());
-  st.counters["nodes"] = static_cast<double>(r.nodes);
-  st.counters["eigen_solves"] = static_cast<double>(r.eigen_solves);
-  st.counters["bound_evals"] = static_cast<double>(r.bound_evaluations);
-  std::ostringstream label;
-  label.precision(13);
-  label << "value " << r.value << " cut";
-  for (int k : r.links) label << " " << k;
-  st.SetLabel(label.str());
+  TimeExactAttack(st, StartGraph(*game), in.budget);
 }
 
 Eigen::MatrixXd CompleteLaplacian(int n) {
