@@ -113,22 +113,26 @@ std::optional<LinkRule> ParseLinkRule(const std::string& text, std::string& why)
     if (text.rfind(p, 0) != 0) return std::nullopt;
     return text.substr(p.size());
   };
+  // The whole tail as a finite number in (0, most], or nothing.
+  auto positive = [](const std::string& t, double most) -> std::optional<double> {
+    double v = 0;
+    const auto [end, ec] = std::from_chars(t.data(), t.data() + t.size(), v);
+    if (ec != std::errc() || end != t.data() + t.size() || t.empty()) return std::nullopt;
+    if (!std::isfinite(v) || v <= 0 || v > most) return std::nullopt;
+    return v;
+  };
   if (auto r = tail("disk:")) {
-    double radius = 0;
-    const auto [end, ec] = std::from_chars(r->data(), r->data() + r->size(), radius);
-    if (ec != std::errc() || end != r->data() + r->size() || r->empty()) return std::nullopt;
-    if (!std::isfinite(radius) || radius <= 0 || radius > kMaxRadius) return std::nullopt;
+    const auto radius = positive(*r, kMaxRadius);
+    if (!radius) return std::nullopt;
     rule.kind = LinkRule::Kind::kDisk;
-    rule.radius = radius;
+    rule.radius = *radius;
     return rule;
   }
   if (auto r = tail("degree:")) {
-    double k = 0;
-    const auto [end, ec] = std::from_chars(r->data(), r->data() + r->size(), k);
-    if (ec != std::errc() || end != r->data() + r->size() || r->empty()) return std::nullopt;
-    if (!std::isfinite(k) || k <= 0 || k > kMaxK) return std::nullopt;
+    const auto k = positive(*r, kMaxK);
+    if (!k) return std::nullopt;
     rule.kind = LinkRule::Kind::kDegree;
-    rule.degree = k;
+    rule.degree = *k;
     return rule;
   }
   if (auto r = tail("knn:")) {
