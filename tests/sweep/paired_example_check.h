@@ -20,6 +20,20 @@
 
 namespace gig::testing {
 
+// Runs examples/sweep/<file> with its 15 steps cut to 5 (the statistics,
+// not the designs' convergence, are under test) into <dir>/out, and checks
+// that it pairs secure against naive by seed.
+inline void RunPairedExampleInFiveSteps(const std::string& file, const std::string& dir) {
+  std::string text = ReadText(ExamplePath("sweep/" + file));
+  const std::size_t at = text.find("max_steps: 15");
+  ASSERT_NE(at, std::string::npos) << "the example's max_steps changed; derive the test's sweep anew";
+  text.replace(at, 13, "max_steps: 5");
+  WriteText(dir + "/" + file, text);
+  const CommandResult r = RunGig("sweep " + dir + "/" + file + " -o " + dir + "/out -q");
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("paired by seed: a = secure, b = naive"), std::string::npos) << r.output;
+}
+
 inline bool NearRelative(double got, double want, double rel) {
   return std::fabs(got - want) <= rel * std::max(1.0, std::fabs(want));
 }

@@ -47,14 +47,8 @@ double Lambda2Without(const Json& run, int lost) {
 
 TEST(SweepNodeAttackExample, NaiveAgainstSecureUnderTheLossOfOneRobotRecomputedFromTheRows) {
   const std::string dir = TempDir("sweep-node-attack-example");
-  std::string text = ReadText(ExamplePath("sweep/node_attack.yaml"));
-  const std::size_t at = text.find("max_steps: 15");
-  ASSERT_NE(at, std::string::npos) << "the example's max_steps changed; derive the test's sweep anew";
-  text.replace(at, 13, "max_steps: 5");
-  WriteText(dir + "/node_attack.yaml", text);
-  const CommandResult r = RunGig("sweep " + dir + "/node_attack.yaml -o " + dir + "/out -q");
-  ASSERT_EQ(r.status, 0) << r.output;
-  EXPECT_NE(r.output.find("paired by seed: a = secure, b = naive"), std::string::npos) << r.output;
+  RunPairedExampleInFiveSteps("node_attack.yaml", dir);
+  if (HasFatalFailure()) return;
 
   ExpectPairedStatisticsOfTheRows(dir + "/out", {"value", "follower_value", "steps", "wall_seconds"}, 10, 5);
 

@@ -21,14 +21,8 @@ namespace GIG_TEST_LOCAL {
 
 TEST(SweepPairedExample, NaiveAgainstSecureRecomputedFromTheRows) {
   const std::string dir = TempDir("sweep-paired-example");
-  std::string text = ReadText(ExamplePath("sweep/paired.yaml"));
-  const std::size_t at = text.find("max_steps: 15");
-  ASSERT_NE(at, std::string::npos) << "the example's max_steps changed; derive the test's sweep anew";
-  text.replace(at, 13, "max_steps: 5");
-  WriteText(dir + "/paired.yaml", text);
-  const CommandResult r = RunGig("sweep " + dir + "/paired.yaml -o " + dir + "/out -q");
-  ASSERT_EQ(r.status, 0) << r.output;
-  EXPECT_NE(r.output.find("paired by seed: a = secure, b = naive"), std::string::npos) << r.output;
+  RunPairedExampleInFiveSteps("paired.yaml", dir);
+  if (HasFatalFailure()) return;
 
   ExpectPairedStatisticsOfTheRows(dir + "/out", {"value", "follower_value", "steps", "wall_seconds"}, 10, 5);
 
