@@ -57,6 +57,10 @@ if(TARGET gig_mas)
   add_dependencies(gig_node_attack_tests gig_node_attack gig_mas_connectivity gig_csdp gig_concepts gig_jamming)
   # Random failures (attackers/random_failures) against an own enumeration.
   gig_add_test_suite(gig_random_failures_tests unit/random_failures LIBS gig_random_failures_impl)
+  # The operator anticipating random failures (the sample-average program)
+  # against an own enumeration of the patterns at the returned move.
+  gig_add_test_suite(gig_scenario_program_tests unit/scenario_program LIBS gig_random_failures_impl
+    gig_csdp_impl)
   gig_add_test_suite(gig_integration_tests integration LIBS gig_mas)
   # The unchanged-examples test compares with a release build's results.
   set_source_files_properties(integration/examples_unchanged_test.cpp PROPERTIES

@@ -4,8 +4,8 @@
 
 namespace gig::mas {
 
-WeightedScenarios FailureScenarioSet::Weighted(const State& state) const {
-  const FailureDistribution d = failures_->Distribution(state);
+WeightedScenarios WeightedFailureScenarios(const RandomFailures& failures, const State& state) {
+  const FailureDistribution d = failures.Distribution(state);
   // Patterns in first-seen order, a repeated draw adding to its weight.
   std::map<std::vector<int>, std::size_t> index;
   std::vector<const FailurePattern*> kept;
@@ -24,7 +24,7 @@ WeightedScenarios FailureScenarioSet::Weighted(const State& state) const {
   WeightedScenarios out;
   Json weights = Json::array();
   for (std::size_t s = 0; s < kept.size(); ++s) {
-    out.actions.push_back(failures_->ActionOf(kept[s]->failed));
+    out.actions.push_back(failures.ActionOf(kept[s]->failed));
     out.weights.push_back(weight[s] / total);
     out.lambda2.push_back(kept[s]->value);
     weights.push_back(out.weights.back());
@@ -35,8 +35,37 @@ WeightedScenarios FailureScenarioSet::Weighted(const State& state) const {
   return out;
 }
 
+WeightedScenarios FailureScenarioSet::Weighted(const State& state) const {
+  return WeightedFailureScenarios(*failures_, state);
+}
+
 std::vector<std::shared_ptr<const Action>> FailureScenarioSet::Actions(const State& state) const {
   return Weighted(state).actions;
+}
+
+FollowerProperties RandomFailuresWithScenarios::Properties() const {
+  FollowerProperties p = RandomFailures::Properties();
+  p.reaction = true;
+  return p;
+}
+
+std::shared_ptr<const Action> RandomFailuresWithScenarios::Reaction(const State& state) const {
+  WeightedScenarios w = WeightedFailureScenarios(*this, state);
+  std::vector<std::shared_ptr<const NetworkAttack>> attacks;
+  attacks.reserve(w.actions.size());
+  std::vector<double> weights;
+  for (std::size_t s = 0; s < w.actions.size(); ++s)
+    if (w.weights[s] > 0.0) {  // a weight lost to underflow bounds nothing
+      attacks.push_back(std::dynamic_pointer_cast<const NetworkAttack>(w.actions[s]));
+      weights.push_back(w.weights[s]);
+    }
+  const bool cvar = options().measure == RiskMeasure::kCvar;
+  Json description = w.details;
+  description.erase("weights");  // up to 2^m of them: the count says enough
+  description["measure"] = ToString(options().measure);
+  if (cvar) description["alpha"] = options().alpha;
+  return std::make_shared<AttackScenarioSet>(std::move(attacks), std::move(weights),
+                                             cvar ? options().alpha : 1.0, std::move(description));
 }
 
 }  // namespace gig::mas

@@ -10,13 +10,15 @@
 // Weighted's. It is deliberately NOT the follower's own action set: a leader
 // that anticipates a set by its least value (the stackelberg concept with
 // the MAS operator) would take the worst pattern, not the average, so
-// `random-failures` offers none and composition refuses that anticipation.
+// `random-failures` offers none: its patterns are anticipated as its reaction
+// instead, an AttackScenarioSet (RandomFailuresWithScenarios, below).
 #pragma once
 
 #include <memory>
 #include <vector>
 
 #include "gig/follower.h"
+#include "gig/mas/attack_scenarios.h"
 #include "random_failures.h"
 
 namespace gig::mas {
@@ -28,6 +30,10 @@ struct WeightedScenarios {
   Json details;                 // {"method", "scenarios", "weights": [...]}
 };
 
+// The weighted patterns of `failures` at `state`: a pattern drawn n times is
+// one scenario of weight n/N.
+WeightedScenarios WeightedFailureScenarios(const RandomFailures& failures, const State& state);
+
 class FailureScenarioSet : public FiniteActionSet {
  public:
   explicit FailureScenarioSet(std::shared_ptr<const RandomFailures> failures)
@@ -38,6 +44,19 @@ class FailureScenarioSet : public FiniteActionSet {
 
  private:
   std::shared_ptr<const RandomFailures> failures_;
+};
+
+// `random-failures` with measure expected or cvar, which a leader can
+// anticipate (anticipation: reaction): its reaction to any move is the
+// scenario set of its patterns at the state, with the measure's tail (1 for
+// the expectation, α for CVaR_α). The MAS operator solves the sample-average
+// program over it (docs/model.md §21). Not for measure: quantile, whose value
+// is not concave in the move (Create refuses it under `anticipates`).
+class RandomFailuresWithScenarios final : public RandomFailures, public ReactionFunction {
+ public:
+  using RandomFailures::RandomFailures;
+  FollowerProperties Properties() const override;
+  std::shared_ptr<const Action> Reaction(const State& state) const override;
 };
 
 }  // namespace gig::mas

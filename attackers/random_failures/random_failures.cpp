@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "gig/mas/attack.h"
+#include "failure_scenarios.h"
 #include "gig/mas/network.h"
 #include "monte_carlo_interval.h"
 
@@ -201,7 +202,18 @@ std::unique_ptr<PluginObject> RandomFailures::Create(const CreateContext& ctx) {
   o.samples = params.GetInt("samples");
   o.seed = static_cast<std::uint64_t>(params.GetInt("seed"));
   o.confidence = params.GetDouble("confidence");
-  return std::make_unique<RandomFailures>(game.shared_model(), std::move(o));
+  // A leader anticipates the expectation or CVaR by the sample-average
+  // program (failure_scenarios.h); the quantile is refused where it is asked.
+  const bool anticipated = params.path().find("anticipates") != std::string::npos;
+  if (anticipated && o.measure == RiskMeasure::kQuantile)
+    throw params.Error(
+        "measure", "measure: quantile cannot be anticipated: the α-quantile of λ₂ over the "
+                   "failure patterns is not concave in the operator's move (its program would "
+                   "not be convex); anticipate measure: expected or cvar (the mean of the worst "
+                   "α, concave: docs/model.md §21), and keep the quantile for assess or compare");
+  if (o.measure == RiskMeasure::kQuantile)
+    return std::make_unique<RandomFailures>(game.shared_model(), std::move(o));
+  return std::make_unique<RandomFailuresWithScenarios>(game.shared_model(), std::move(o));
 }
 
 }  // namespace gig::mas

@@ -8,7 +8,7 @@ add_library(gig_mas SHARED
   src/model.cpp src/network.cpp src/attack.cpp src/topology.cpp src/state.cpp
   src/mas_game.cpp src/state_record.cpp src/operator_program.cpp src/restoration.cpp
   src/symmetric_eigen.cpp src/sparse_spectrum.cpp src/team_player.cpp src/exploration.cpp src/memory_plan.cpp src/close_pairs.cpp
-  src/move_rules.cpp)
+  src/move_rules.cpp src/attack_scenarios.cpp)
 target_include_directories(gig_mas PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:include>)

@@ -5,6 +5,7 @@
 #include "gig/error.h"
 #include "gig/memory_estimate.h"
 #include "gig/mas/attack.h"
+#include "gig/mas/attack_scenarios.h"
 #include "gig/mas/network.h"
 #include "gig/mas/operator_program.h"
 #include "gig/slot.h"
@@ -60,13 +61,23 @@ Response OperatorPlayer::BestResponse(const State& state,
   problem.alive = net.alive;
   problem.max_move = max_move_;
   problem.formulation = formulation_;
+  // A scenario set (a follower's reaction, e.g. random failures): the
+  // sample-average program, one α_s per scenario (operator_program.h).
+  if (anticipated.size() == 1)
+    if (auto* set = dynamic_cast<const AttackScenarioSet*>(anticipated.front().get())) {
+      for (const auto& scenario : set->scenarios())
+        problem.attacks.emplace_back(scenario->links(), scenario->robots());
+      problem.scenarios = {set->weights(), set->tail()};
+    }
   // A cut of a link protected in this state cannot happen (a designer may
   // have hardened it since the attack was anticipated, e.g. in a warm start).
   for (const auto& action : anticipated) {
+    if (!problem.scenarios.weights.empty()) break;
     auto* attack = dynamic_cast<const NetworkAttack*>(action.get());
     if (!attack)
       throw Error("mas-operator can anticipate only attacks on the network (links cut, robots "
-                  "removed: gig::mas::NetworkAttack)");
+                  "removed: gig::mas::NetworkAttack), or one weighted set of them "
+                  "(gig::mas::AttackScenarioSet)");
     if (std::none_of(attack->links().begin(), attack->links().end(),
                      [&](int k) { return net.is_protected[static_cast<std::size_t>(k)]; }))
       problem.attacks.emplace_back(attack->links(), attack->robots());
@@ -78,10 +89,13 @@ Response OperatorPlayer::BestResponse(const State& state,
   response.details["formulation"] = formulation_ == Formulation::kPaper ? "paper" : "linearized";
   response.details["free_dimensions"] = built.basis.cols();
   response.details["attack_blocks"] = built.attack_blocks;
+  const bool scenario_set = !problem.scenarios.weights.empty();
+  if (scenario_set)
+    response.details["objective"] = problem.scenarios.tail < 1.0 ? "cvar" : "expected";
   if (movable.size() < controlled_.size()) response.details["held"] = controlled_.size() - movable.size();
   Eigen::MatrixXd deltas = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(movable.size()), 3);
   if (IsUsable(response.solve.status)) {
-    response.value = response.solve.y(0);
+    response.value = scenario_set ? built.ValueAt(response.solve.y) : response.solve.y(0);
     // Robust λ₂ at 0 (to the solver's tolerance): the anticipated attacks
     // disconnect the network whatever the move, so all moves are equally bad
     // and the one returned is the solver's arbitrary choice. Said per solve;
@@ -106,6 +120,8 @@ namespace {
 
 // Same state, same player: the program's state part can be kept.
 bool SameStatePart(const OperatorProblem& a, const OperatorProblem& b) {
+  // A scenario objective fixes its number of attacks: never extended.
+  if (!a.scenarios.weights.empty() || !b.scenarios.weights.empty()) return false;
   return a.positions.rows() == b.positions.rows() && a.positions == b.positions &&
          a.controlled == b.controlled && a.max_move == b.max_move &&
          a.formulation == b.formulation && a.removed_links == b.removed_links && a.alive == b.alive;
@@ -151,14 +167,22 @@ std::optional<std::string> OperatorPlayer::CannotAnticipate(
     const FollowerProperties& follower) const {
   const ActionDeclaration& d = follower.action;
   if (IsMasAttackDeclaration(d) && d.value_rule == kRemainingNetworkRule) return std::nullopt;
+  // A follower of its own value (a risk measure over attacks, e.g. random
+  // failures) is anticipated through its reaction, a weighted scenario set
+  // (gig/mas/attack_scenarios.h); BestResponse refuses any other reaction.
+  if (IsMasAttackDeclaration(d) && d.value_rule.empty() && follower.reaction) return std::nullopt;
   std::string items;
   for (const std::string& item : d.items) items += (items.empty() ? "\"" : ", \"") + item + "\"";
   return "mas-operator anticipates attacks on the network, whose actions are links and/or "
          "robots (items \"links\", \"robots\") valued by λ₂ of the network that remains (value "
          "rule \"remaining-network\", gig/mas/attack.h); this follower declares items [" +
          items + "] and value rule \"" + d.value_rule +
-         "\" (FollowerProperties::action): declare what its actions are, or anticipate it "
-         "another way";
+         "\" (FollowerProperties::action)" +
+         (IsMasAttackDeclaration(d) && d.value_rule.empty()
+              ? std::string(" and offers no reaction: a follower of its own value is anticipated "
+                            "through its reaction, a weighted set of attack scenarios "
+                            "(gig/mas/attack_scenarios.h)")
+              : std::string(": declare what its actions are, or anticipate it another way"));
 }
 
 std::unique_ptr<State> OperatorPlayer::AnticipatedState(const State& state,

@@ -4,6 +4,9 @@
 //
 // It anticipates any attack on the network (NetworkAttack, state.h): links
 // cut and robots removed, each attack one LMI over the robots that remain.
+// A follower's reaction that is a weighted set of such attacks (random
+// failures: AttackScenarioSet) it anticipates by its expectation or CVaR,
+// one LMI and one α_s per scenario (docs/model.md §21).
 //
 // Parameters: controls (layers or robot ids), max_move (dᵧ), formulation
 // (paper: with the EDM constraint, facially reduced; linearized: without),
@@ -34,6 +37,14 @@ class OperatorPlayer : public Player,
   OperatorPlayer(std::shared_ptr<const Model> model, std::vector<int> controlled, double max_move,
                  Formulation formulation,
                  std::shared_ptr<NonlinearSolver> restore_solver = nullptr);
+  // Action sets (attacks, by the robust program) and reactions (one weighted
+  // set of attack scenarios, gig/mas/attack_scenarios.h, by the sample-average
+  // program).
+  PlayerProperties Properties() const override {
+    PlayerProperties p;
+    p.anticipates_reactions = true;
+    return p;
+  }
   Response BestResponse(const State& state,
                         const std::vector<std::shared_ptr<const Action>>& anticipated,
                         Solver& solver) override;

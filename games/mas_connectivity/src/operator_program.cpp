@@ -177,10 +177,15 @@ OperatorProgramBuilder::OperatorProgramBuilder(const OperatorProblem& pb) {
     out_.basis = Eigen::MatrixXd::Identity(2 * m, 2 * m);
   }
   const int p = static_cast<int>(out_.basis.cols());
-  num_variables_ = 1 + p;  // y = [α, t]
+  moves_ = p;
+  // y = [α, t], and a scenario objective's variables after t.
+  scenarios_ = static_cast<int>(pb.scenarios.weights.size());
+  const bool cvar = scenarios_ > 0 && pb.scenarios.tail < 1.0;
+  num_variables_ = 1 + p + std::max(scenarios_ - 1, 0) + (cvar ? 1 + scenarios_ : 0);
   block_size_ = na;
   out_.program = ConvexProgram(num_variables_);
   out_.program.objective()(0) = 1.0;
+  if (scenarios_ > 0) SetScenarioObjective(pb.scenarios);
 
   // ∂δᵢ/∂t (2×p) and the move limit dᵢ of every robot the player moves.
   std::vector<int> controlled_index(n, -1);
@@ -274,12 +279,55 @@ OperatorProgramBuilder::OperatorProgramBuilder(const OperatorProblem& pb) {
     if (dm.cwiseAbs().maxCoeff() < 1e-14) continue;
     SecondOrderCone cone;
     cone.a = Eigen::MatrixXd::Zero(2, num_variables_);
-    cone.a.rightCols(p) = dm;
+    cone.a.middleCols(1, p) = dm;
     cone.b = Eigen::VectorXd::Zero(2);
     cone.g = Eigen::VectorXd::Zero(num_variables_);
     cone.h = pb.max_move;
     cone.label = "move limit";
     out_.program.AddCone(std::move(cone));
+  }
+}
+
+namespace {
+
+// The other scenarios' variables do not enter a block: zero coefficients of
+// its size (the robust program sets every coefficient, and this does nothing).
+void SizeUnusedCoefficients(LmiBlock& block) {
+  const auto size = block.constant.rows();
+  for (SparseMatrix& c : block.coefficients)
+    if (c.rows() == 0) c.resize(size, size);
+}
+
+}  // namespace
+
+int OperatorProgramBuilder::NextAlpha() const {
+  const int s = out_.attack_blocks;
+  if (scenarios_ == 0) return 0;
+  if (s >= scenarios_)
+    throw SolverError("the scenario objective has " + std::to_string(scenarios_) +
+                      " weights, and an attack more was added");
+  return s == 0 ? 0 : moves_ + s;  // α₀ = y(0); α_s after t
+}
+
+void OperatorProgramBuilder::SetScenarioObjective(const ScenarioObjective& objective) {
+  const std::vector<double>& w = objective.weights;
+  const int n = scenarios_;
+  auto alpha = [&](int s) { return s == 0 ? 0 : moves_ + s; };
+  Eigen::VectorXd& c = out_.program.objective();
+  c.setZero();
+  if (objective.tail >= 1.0) {
+    for (int s = 0; s < n; ++s) c(alpha(s)) = w[static_cast<std::size_t>(s)];
+    return;
+  }
+  // CVaR_a = max over η of η − (1/a) Σ_s w_s (η − α_s)₊ (Rockafellar and
+  // Uryasev): z_s ≥ η − α_s and z_s ≥ 0 are the positive parts.
+  const int eta = moves_ + n;
+  c(eta) = 1.0;
+  for (int s = 0; s < n; ++s) {
+    const int z = eta + 1 + s;
+    c(z) = -w[static_cast<std::size_t>(s)] / objective.tail;
+    out_.program.AddInequality(ConvexProgram::Terms{{eta, 1.0}, {alpha(s), -1.0}, {z, -1.0}}, 0.0);
+    out_.program.AddInequality(ConvexProgram::Terms{{z, -1.0}}, 0.0);
   }
 }
 
@@ -321,10 +369,11 @@ void OperatorProgramBuilder::AddAttack(const AnticipatedAttack& attack) {
     std::vector<bool> cut(terms_.size(), false);
     for (int k : cut_links)
       if (link_term_of_[k] >= 0) cut[static_cast<std::size_t>(link_term_of_[k])] = true;
-    return AddRobotAttack(cut, gone);
+    return AddRobotAttack(cut, gone, NextAlpha());
   }
 
-  const int p = num_variables_ - 1;
+  const int p = moves_;
+  const int alpha = NextAlpha();
   LmiBlock block;
   block.constant = full_constant_;
   // The full terms minus the cut links' (`cut` collects the negated terms).
@@ -334,7 +383,7 @@ void OperatorProgramBuilder::AddAttack(const AnticipatedAttack& attack) {
   block.coefficients.resize(num_variables_);
   SparseMatrix identity(block_size_, block_size_);
   identity.setIdentity();
-  block.coefficients[0] = -identity;
+  block.coefficients[static_cast<std::size_t>(alpha)] = -identity;
   for (int t = 0; t < p; ++t) {
     if (cut[t].empty()) {
       block.coefficients[1 + t] = full_coefficients_[t];
@@ -346,13 +395,14 @@ void OperatorProgramBuilder::AddAttack(const AnticipatedAttack& attack) {
     block.coefficients[1 + t].prune(0.0, 0.0);  // entries the cut leaves at exactly 0
   }
   block.label = "attack";
+  SizeUnusedCoefficients(block);
   out_.program.AddLmi(std::move(block));
   ++out_.attack_blocks;
 }
 
 void OperatorProgramBuilder::AddRobotAttack(const std::vector<bool>& cut,
-                                            const std::vector<bool>& gone) {
-  const int p = num_variables_ - 1;
+                                            const std::vector<bool>& gone, int alpha) {
+  const int p = moves_;
   // Rows of the robots that remain, renumbered.
   std::vector<int> row(gone.size(), -1);
   int size = 0;
@@ -361,7 +411,7 @@ void OperatorProgramBuilder::AddRobotAttack(const std::vector<bool>& cut,
   if (size < 2) {
     // No network is left: λ₂ = 0 by convention (network.h), i.e. α ≤ 0, a
     // row rather than a 1×1 block.
-    out_.program.AddInequality(ConvexProgram::Terms{{0, 1.0}}, 0.0);
+    out_.program.AddInequality(ConvexProgram::Terms{{alpha, 1.0}}, 0.0);
     ++out_.attack_blocks;
     return;
   }
@@ -389,16 +439,21 @@ void OperatorProgramBuilder::AddRobotAttack(const std::vector<bool>& cut,
   for (const LinkTerm& term : kept) AddLinkTerm(term, 1.0, block.constant, entries);
   SparseMatrix identity(size, size);
   identity.setIdentity();
-  block.coefficients[0] = -identity;
+  block.coefficients[static_cast<std::size_t>(alpha)] = -identity;
   for (int t = 0; t < p; ++t) {
     block.coefficients[1 + t].resize(size, size);
     block.coefficients[1 + t].setFromTriplets(entries[t].begin(), entries[t].end());
   }
+  SizeUnusedCoefficients(block);
   out_.program.AddLmi(std::move(block));
   ++out_.attack_blocks;
 }
 
 OperatorProgram BuildOperatorProgram(const OperatorProblem& pb) {
+  if (!pb.scenarios.weights.empty() && pb.scenarios.weights.size() != pb.attacks.size())
+    throw SolverError("a scenario objective needs one weight per attack (" +
+                      std::to_string(pb.scenarios.weights.size()) + " weights, " +
+                      std::to_string(pb.attacks.size()) + " attacks)");
   OperatorProgramBuilder builder(pb);
   if (pb.attacks.empty()) builder.AddAttack({});
   for (const auto& attack : pb.attacks) builder.AddAttack(attack);
@@ -410,7 +465,7 @@ Eigen::MatrixXd DisplacementFromSolution(const OperatorProgram& built, const Eig
   const int m = static_cast<int>(built.basis.rows()) / 2;
   Eigen::MatrixXd d = Eigen::MatrixXd::Zero(m, 3);
   if (p == 0) return d;
-  const Eigen::VectorXd delta = built.basis * y.tail(p);
+  const Eigen::VectorXd delta = built.basis * y.segment(1, p);
   for (int q = 0; q < m; ++q) d.row(q).head<2>() = delta.segment<2>(2 * q).transpose();
   return d;
 }

@@ -1,7 +1,8 @@
 // The layer operator's robust best response as a neutral convex program: the
 // paper's problem Q̄ᵧᵏ (eq. ap2), linearised around the current positions.
 //
-// Variables y = [α, t]: the robots the player controls move in (x, y) by
+// Variables y = [α, t] (with a scenario objective, more after t: see
+// ScenarioObjective): the robots the player controls move in (x, y) by
 // δ = N t, where N is a basis of the moves the formulation allows:
 //   - "linearized": every (x, y) move (N = I);
 //   - "paper": the moves that keep the EDM constraint −C Z′ C ⪰ 0 feasible.
@@ -60,6 +61,21 @@ struct AnticipatedAttack {
   bool operator==(const AnticipatedAttack&) const = default;
 };
 
+// What the program maximises over its attacks. Without weights (the default)
+// the robust program: one α, a lower bound on λ₂ under every attack. With
+// weights (one per attack, positive, summing to 1) the sample-average program
+// of a scenario set (docs/model.md §21): one α_s per attack s, each bounded by
+// its own attack LMI, and the objective
+//   tail = 1:  Σ_s w_s α_s                            (the expectation);
+//   tail < 1:  η − (1/tail) Σ_s w_s z_s, z_s ≥ η − α_s, z_s ≥ 0   (CVaR_tail).
+// Variables: y = [α₀, t, α₁ … α_{S−1}, then for CVaR η, z₀ … z_{S−1}]; with
+// one scenario of weight 1 the program is the robust program of that attack.
+struct ScenarioObjective {
+  std::vector<double> weights;
+  double tail = 1.0;
+  bool operator==(const ScenarioObjective&) const = default;
+};
+
 struct OperatorProblem {
   const Model* model = nullptr;
   Eigen::MatrixXd positions;               // n×3, current
@@ -69,6 +85,7 @@ struct OperatorProblem {
   std::vector<AnticipatedAttack> attacks;  // attacks anticipated; {} = none
   std::vector<bool> removed_links;         // per model link; empty = none removed
   std::vector<int> alive;                  // robots in the network; empty = all
+  ScenarioObjective scenarios;             // empty weights: the robust program
 };
 
 // The feasible move space of the paper formulation and its reduced EDM LMI.
@@ -89,6 +106,8 @@ struct OperatorProgram {
   ConvexProgram program{1};
   Eigen::MatrixXd basis;  // 2m × p; δ (x, y per controlled robot) = basis · t
   int attack_blocks = 0;  // anticipated attacks: one LMI block each (a row α ≤ 0 for one that leaves no network)
+  // The program's value at solver variables y: α, or the scenario objective.
+  double ValueAt(const Eigen::VectorXd& y) const { return program.objective().dot(y); }
 };
 
 // Networks up to this many robots keep every minimum-distance row, implied or
@@ -100,7 +119,7 @@ struct OperatorProgram {
 inline constexpr int kKeepEveryRowUpTo = 30;
 
 // The program for `problem` with every attack of problem.attacks ({} = one
-// block for no attack).
+// block for no attack); with a scenario objective, one weight per attack.
 OperatorProgram BuildOperatorProgram(const OperatorProblem& problem);
 
 // The minimum-distance rows the program keeps for `controlled` robots at
@@ -116,9 +135,11 @@ double CountDistanceRows(const Model& model, const Eigen::MatrixXd& positions,
 // computed once; AddAttack appends one attack LMI.
 class OperatorProgramBuilder {
  public:
-  // problem.attacks is ignored here: no attack block yet.
+  // problem.attacks is ignored here: no attack block yet (with a scenario
+  // objective, its weights fix how many attacks will be added).
   explicit OperatorProgramBuilder(const OperatorProblem& problem);
 
+  // The next attack's block, bounding α (or the next scenario's α_s).
   void AddAttack(const AnticipatedAttack& attack);
   void AddAttack(const std::vector<int>& cut_links, const std::vector<int>& removed_robots) {
     AddAttack(AnticipatedAttack(cut_links, removed_robots));
@@ -138,7 +159,11 @@ class OperatorProgramBuilder {
   };
   // The block of an attack that removes robots (`gone`: per row of the full
   // block): the attack LMI over the robots that remain, with its own γ.
-  void AddRobotAttack(const std::vector<bool>& cut, const std::vector<bool>& gone);
+  void AddRobotAttack(const std::vector<bool>& cut, const std::vector<bool>& gone, int alpha);
+  // The variable the next attack block bounds: α, or α_s of scenario s.
+  int NextAlpha() const;
+  // The objective and rows of a scenario objective (its α_s come with the attacks).
+  void SetScenarioObjective(const ScenarioObjective& objective);
   // Adds sign · (the link's rank-one Laplacian term) to the matrices.
   static void AddLinkTerm(const LinkTerm& term, double sign, Eigen::MatrixXd& constant,
                           std::vector<std::vector<Eigen::Triplet<double>>>& coefficient_entries);
@@ -146,6 +171,8 @@ class OperatorProgramBuilder {
   OperatorProgram out_;
   int block_size_ = 0;
   int num_variables_ = 0;
+  int moves_ = 0;      // p: the move variables t, y(1) … y(p)
+  int scenarios_ = 0;  // S of a scenario objective, 0 for the robust program
   double gamma_ = 0.0;
   std::vector<int> link_term_of_;  // per model link: index into terms_, -1 if it is not in the network
   std::vector<int> row_of_robot_;  // per model robot: its row in the full block, -1 if lost
