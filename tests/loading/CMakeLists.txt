@@ -19,6 +19,7 @@ endforeach()
 add_test(NAME Loading.BuildTreeRunpathHasNoEmptyOrRelativeEntry
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_runpath.sh
     --expect libgig.so --expect gig --expect gig-plugin-index --expect libgig-csdp.so
+    --expect libgig-csdp-engine.so
     --expect libgig-test-good.so
     ${CMAKE_BINARY_DIR}/bin ${CMAKE_BINARY_DIR}/lib ${CMAKE_BINARY_DIR}/tests)
 add_test(NAME Loading.InstallTreeRunpathHasNoEmptyOrRelativeEntry

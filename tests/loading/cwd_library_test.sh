@@ -2,7 +2,8 @@
 # No library is loaded from the working directory. A fake library, whose
 # constructor writes a marker file, is copied into an otherwise empty working
 # directory under the name of every library that gig, libgig and the plugins
-# need (libyaml-cpp.so.0.7, libsdp.so.0, libgig.so, ...); then gig lists,
+# and their solver engines need (libyaml-cpp.so.0.7, libsdp.so.0, libgig.so,
+# ...); then gig lists,
 # describes, checks and runs from there. The marker must never appear, and the
 # dynamic loader (LD_DEBUG=libs) must never try a file by a relative path: a
 # fake it maps may fail the run before its constructor could write anything.
@@ -21,7 +22,7 @@ GIG_TEST_CWD_MARKER=$marker LD_PRELOAD=$fake /bin/true
 rm -f "$marker"
 
 # Every library needed, but the C and C++ runtime (a fake libc would only crash).
-needed=$(for f in "$gig" "$build"/lib/*.so "$build"/lib/gig/plugins/*.so; do
+needed=$(for f in "$gig" "$build"/lib/*.so "$build"/lib/gig/plugins/*.so "$build"/lib/gig/engines/*.so; do
            readelf -d "$f" | sed -n 's/.*(NEEDED).*\[\(.*\)\]$/\1/p'
          done | sort -u | grep -vE '^(libc|libm|libstdc\+\+|libgcc_s|ld-linux.*|libpthread|libdl|librt)\.so')
 for name in libyaml-cpp.so.0.7 libgig.so; do

@@ -8,5 +8,5 @@ prefix=$build/tests/loading/install-prefix
 rm -rf "$prefix"
 cmake --install "$build" --prefix "$prefix" > /dev/null
 bash "$check" --expect libgig.so --expect gig --expect gig-plugin-index \
-  --expect libgig-csdp.so --expect libgig-mas.so --expect libgig-finite.so --expect libgig-markets-family.so "$prefix"
+  --expect libgig-csdp.so --expect libgig-csdp-engine.so --expect libgig-mas.so --expect libgig-finite.so --expect libgig-markets-family.so "$prefix"
 rm -rf "$prefix"

@@ -1,5 +1,7 @@
 # CSDP solver plugin: gig_csdp_impl (the solver class, a static library that the
-# tests link directly) and the plugin module libgig-csdp.so (the manifest).
+# tests link directly), the plugin module libgig-csdp.so (the manifest and the
+# option checks, no CSDP) and its engine libgig-csdp-engine.so (the solver with
+# CSDP, BLAS and LAPACK, opened at the first solve: gig/deferred_solver.h).
 # CSDP (Debian: libsdp-dev) ships no CMake or pkg-config file.
 find_path(CSDP_INCLUDE_DIR csdp/declarations.h)
 find_library(CSDP_LIBRARY NAMES sdp)
@@ -32,4 +34,6 @@ set_target_properties(gig_csdp_impl PROPERTIES
   CXX_VISIBILITY_PRESET hidden
   VISIBILITY_INLINES_HIDDEN ON)
 
-gig_add_plugin(NAME gig_csdp KIND solver SOURCES csdp_plugin.cpp LIBS gig_csdp_impl)
+gig_add_plugin(NAME gig_csdp KIND solver SOURCES csdp_plugin.cpp csdp_options.cpp)
+target_include_directories(gig_csdp PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+gig_add_solver_engine(PLUGIN gig_csdp SOURCES csdp_engine.cpp LIBS gig_csdp_impl)

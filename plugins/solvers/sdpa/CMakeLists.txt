@@ -1,5 +1,8 @@
 # SDPA solver plugin: gig_sdpa_impl (the solver class, a static library that
-# the tests link directly) and the plugin module libgig-sdpa.so (the manifest).
+# the tests link directly), the plugin module libgig-sdpa.so (the manifest and
+# the option checks, no SDPA) and its engine libgig-sdpa-engine.so (the solver
+# with SDPA, MUMPS, BLAS and LAPACK, opened at the first solve:
+# gig/deferred_solver.h).
 # SDPA 7.3 (Debian: libsdpa-dev) is a static library, libsdpa.a, with no CMake
 # or pkg-config file; it needs sequential MUMPS, LAPACK, BLAS and pthreads.
 find_path(SDPA_INCLUDE_DIR sdpa_call.h)
@@ -32,4 +35,6 @@ set_target_properties(gig_sdpa_impl PROPERTIES
   CXX_VISIBILITY_PRESET hidden
   VISIBILITY_INLINES_HIDDEN ON)
 
-gig_add_plugin(NAME gig_sdpa KIND solver SOURCES sdpa_plugin.cpp LIBS gig_sdpa_impl)
+gig_add_plugin(NAME gig_sdpa KIND solver SOURCES sdpa_plugin.cpp sdpa_options.cpp)
+target_include_directories(gig_sdpa PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+gig_add_solver_engine(PLUGIN gig_sdpa SOURCES sdpa_engine.cpp LIBS gig_sdpa_impl)

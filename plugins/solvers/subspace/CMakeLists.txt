@@ -1,6 +1,7 @@
 # The "subspace" solver plugin (libgig-subspace.so): creates its inner solver
-# through the registry; links LAPACK for dsyevr (lowest_eigenpairs.h), and
-# Spectra for the sparse checks.
+# through the registry; its engine libgig-subspace-engine.so (opened at the
+# first solve: gig/deferred_solver.h) links LAPACK for dsyevr
+# (lowest_eigenpairs.h), and Spectra for the sparse checks.
 find_package(LAPACK REQUIRED)
 add_library(gig_subspace_impl STATIC subspace_solver.cpp restricted_program.cpp lowest_eigenpairs.cpp
             small_block_ipm.cpp sparse_block_check.cpp
@@ -16,4 +17,7 @@ set_target_properties(gig_subspace_impl PROPERTIES
   CXX_VISIBILITY_PRESET hidden
   VISIBILITY_INLINES_HIDDEN ON)
 
-gig_add_plugin(NAME gig_subspace KIND solver SOURCES subspace_plugin.cpp LIBS gig_subspace_impl)
+gig_add_plugin(NAME gig_subspace KIND solver SOURCES subspace_plugin.cpp)
+target_include_directories(gig_subspace PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(gig_subspace SYSTEM PRIVATE ${SPECTRA_INCLUDE_DIR})
+gig_add_solver_engine(PLUGIN gig_subspace SOURCES subspace_engine.cpp LIBS gig_subspace_impl)

@@ -2,14 +2,26 @@
 // conic solver, "subspace", which solves programs with large LMI blocks by
 // restricting them to growing subspaces (subspace_solver.h).
 // Example:  solver: {plugin: subspace, inner: {plugin: sdpa}, min_block: 300}
+// The solver itself is in the engine (subspace_engine.h), opened at the first solve.
 #include <memory>
 #include <string>
 
+#include "gig/deferred_solver.h"
 #include "gig/nested_solver.h"
 #include "gig/plugin.h"
-#include "subspace_solver.h"
+#include "subspace_engine.h"
 
 namespace {
+
+std::shared_ptr<gig::ConicSolver> MakeSubspaceSolver(std::shared_ptr<gig::ConicSolver> inner,
+                                                     const std::string& inner_name,
+                                                     const gig::SubspaceOptions& options) {
+  const gig::EngineEntry engine = gig::OpenEngineEntry(reinterpret_cast<const void*>(&MakeSubspaceSolver),
+                                                       gig::kSubspaceEngineFile, gig::kSubspaceEngineEntry);
+  return gig::HoldingEngine(
+      reinterpret_cast<gig::SubspaceEngineMake>(engine.function)(std::move(inner), inner_name, options),
+      engine.library);
+}
 
 gig::Schema SubspaceSchema() {
   const gig::SubspaceOptions d;
@@ -66,7 +78,9 @@ gig::Manifest BuildManifest() {
     auto inner = gig::CreateNestedConicSolver(ctx, "inner", "subspace",
                                               "the restricted programs are SDPs: name csdp or sdpa",
                                               &inner_name);
-    return std::make_unique<gig::SubspaceSolver>(std::move(inner), inner_name, o);
+    // The inner solver is made (and checked) now, the subspace solver at its first use.
+    return std::make_unique<gig::DeferredConicSolver>(
+        [inner, inner_name, o] { return MakeSubspaceSolver(inner, inner_name, o); });
   };
   manifest.plugins.push_back(std::move(spec));
   return manifest;

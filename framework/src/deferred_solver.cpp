@@ -1,0 +1,69 @@
+#include "gig/deferred_solver.h"
+
+#include <dlfcn.h>
+
+#include <utility>
+
+#include "gig/error.h"
+
+namespace gig {
+
+DeferredConicSolver::DeferredConicSolver(Make make) : make_(std::move(make)) {}
+
+DeferredConicSolver::~DeferredConicSolver() = default;
+
+ConicSolver& DeferredConicSolver::Made() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (!solver_) {
+    std::shared_ptr<ConicSolver> made = make_();
+    if (!made) throw PluginError("a solver engine made no solver");
+    solver_ = std::move(made);
+  }
+  return *solver_;
+}
+
+bool DeferredConicSolver::made() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return solver_ != nullptr;
+}
+
+SolveResult DeferredConicSolver::Solve(const ConvexProgram& program) { return Made().Solve(program); }
+
+MemoryPlan DeferredConicSolver::WorkingMemory(const ProgramShape& shape) const {
+  return SolverWorkingMemory(Made(), shape);
+}
+
+std::string EngineFolderFor(const std::string& plugin_path) {
+  const std::string::size_type slash = plugin_path.rfind('/');
+  const std::string folder = slash == std::string::npos ? "." : plugin_path.substr(0, slash);
+  return folder + "/../engines";
+}
+
+EngineEntry OpenEngineEntry(const void* anchor, const std::string& file, const std::string& entry) {
+  Dl_info info{};
+  if (dladdr(anchor, &info) == 0 || info.dli_fname == nullptr)
+    throw PluginError("cannot tell which library asks for the solver engine " + file);
+  const std::string path = EngineFolderFor(info.dli_fname) + "/" + file;
+  // RTLD_LOCAL as for plugins: the engine's symbols (CSDP's, SDPA's) stay
+  // out of the global namespace.
+  void* handle = dlopen(path.c_str(), RTLD_LAZY | RTLD_LOCAL);
+  if (handle == nullptr) {
+    const char* why = dlerror();
+    throw PluginError("cannot load the solver engine " + path + ": " + (why ? why : "unknown error"));
+  }
+  EngineEntry e;
+  e.library = std::shared_ptr<void>(handle, [](void* h) { dlclose(h); });
+  e.function = dlsym(handle, entry.c_str());
+  if (e.function == nullptr)
+    throw PluginError("the solver engine " + path + " has no function " + entry);
+  return e;
+}
+
+std::shared_ptr<ConicSolver> HoldingEngine(ConicSolver* made, std::shared_ptr<void> library) {
+  if (made == nullptr) return nullptr;
+  // The deleter's code is the engine's (a virtual destructor), so the engine
+  // is closed only after it ran: the captured handle goes last.
+  return std::shared_ptr<ConicSolver>(made, [library = std::move(library)](ConicSolver* s) { delete s; });
+}
+
+}  // namespace gig

@@ -1,0 +1,67 @@
+// What a run loads of the conic solvers' numeric code. Their plugins' factories
+// run at composition (auto makes all three tiers), but the solvers with
+// CSDP, SDPA, MUMPS and OpenBLAS are in engines opened at the first solve
+// (gig/deferred_solver.h): a finite game, which solves no conic program,
+// must load none of them; a game that solves with CSDP loads CSDP's engine
+// (the check sees a load when there is one). What the process loads is read
+// from the dynamic loader's own log (LD_DEBUG=files).
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+
+#include "run_helpers.h"
+
+namespace gig::testing {
+namespace GIG_TEST_LOCAL {
+
+namespace fs = std::filesystem;
+using ::testing::HasSubstr;
+using ::testing::Not;
+
+// Runs `gig <args>` and returns the files the dynamic loader opened, one a
+// line (from its log's "file=<path> [...]; generating link map" lines).
+std::string LoadedFiles(const std::string& name, const std::string& args) {
+  const std::string dir = TempDir(name);
+  const CommandResult r = RunGig(args + " -o " + dir + "/out -q",
+                                 "LD_DEBUG=files LD_DEBUG_OUTPUT=" + dir + "/loader");
+  EXPECT_EQ(r.status, 0) << r.output;
+  std::string files;
+  for (const auto& entry : fs::directory_iterator(dir)) {
+    if (entry.path().filename().string().rfind("loader", 0) != 0) continue;
+    std::ifstream in(entry.path());
+    for (std::string line; std::getline(in, line);) {
+      const auto at = line.find("file=");
+      if (at == std::string::npos || line.find("generating link map") == std::string::npos) continue;
+      files += line.substr(at + 5, line.find(' ', at) - at - 5) + "\n";
+    }
+  }
+  EXPECT_THAT(files, HasSubstr("libgig.so")) << "the loader logged nothing";
+  return files;
+}
+
+const char* const kConicLibraries[] = {"libgig-csdp-engine.so", "libgig-sdpa-engine.so",
+                                       "libgig-subspace-engine.so", "libsdp.so", "libdmumps",
+                                       "libopenblas", "liblapack"};
+
+TEST(SolverEngineLoading, FiniteGameUnderTheDefaultSolverLoadsNoConicLibrary) {
+  const std::string files = LoadedFiles("engine-finite", "run " + ExamplePath("finite/equilibria.yaml"));
+  // Its plugins are loaded (auto's tiers are made and checked) ...
+  EXPECT_THAT(files, HasSubstr("/libgig-auto.so"));
+  EXPECT_THAT(files, HasSubstr("/libgig-sdpa.so"));
+  // ... but none of their numeric code.
+  for (const char* library : kConicLibraries) EXPECT_THAT(files, Not(HasSubstr(library)));
+}
+
+TEST(SolverEngineLoading, ConicGameLoadsTheEngineOfTheSolverThatSolves) {
+  const std::string files =
+      LoadedFiles("engine-case1", "run " + ExamplePath("paper/case1.yaml") + " --set game.schedule.max_steps=1");
+  EXPECT_THAT(files, HasSubstr("/libgig-csdp-engine.so"));  // auto's small tier
+  EXPECT_THAT(files, HasSubstr("libsdp.so"));
+  EXPECT_THAT(files, Not(HasSubstr("libgig-sdpa-engine.so")));  // no block as large as 14
+}
+
+}  // namespace GIG_TEST_LOCAL
+}  // namespace gig::testing
