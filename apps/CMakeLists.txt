@@ -13,7 +13,7 @@ gig_embed_templates(${CMAKE_CURRENT_SOURCE_DIR}/gig/templates ${CMAKE_CURRENT_BI
 add_library(gig_sweep STATIC
   gig/sweep/sweep_file.cpp gig/sweep/sweep_plan.cpp gig/sweep/point_run.cpp gig/sweep/sweep_stats.cpp
   gig/sweep/sweep_table.cpp gig/sweep/sweep_session.cpp gig/sweep/launch.cpp
-  gig/sweep/sweep_pairing.cpp gig/sweep/paired_math.cpp gig/sweep/paired_stats.cpp gig/sweep/follower_words.cpp)
+  gig/sweep/sweep_pairing.cpp gig/sweep/sweep_check_share.cpp gig/sweep/paired_math.cpp gig/sweep/paired_stats.cpp gig/sweep/follower_words.cpp)
 target_include_directories(gig_sweep PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/gig/sweep)
 target_link_libraries(gig_sweep PUBLIC gig::framework nlohmann_json::nlohmann_json Boost::headers)
 target_compile_definitions(gig_sweep PRIVATE GIG_APP_VERSION="${PROJECT_VERSION}")

@@ -67,5 +67,26 @@ TEST(SweepMpi, ABadAxisStopsEveryRankWithStatus2) {
   EXPECT_FALSE(std::filesystem::exists(dir + "/out"));
 }
 
+// The ranks share the check of the points: a bad point that a worker checks
+// stops the sweep as the serial check does, with the same message.
+TEST(SweepMpi, ABadPointCheckedByAWorkerGivesTheSerialError) {
+#ifndef GIG_TEST_HAVE_MPI
+  GTEST_SKIP() << "gig was built without MPI (Boost.MPI)";
+#endif
+  if (!HaveMpirun()) GTEST_SKIP() << "no mpirun on PATH";
+  const std::string dir = TempDir("mpi-bad-worker");
+  WriteText(dir + "/s.yaml", "config: " + ExamplePath("paper/case1.yaml") + "\nset:\n  game.schedule.max_steps: [5, 0, 6]\n");
+  const CommandResult serial = RunGig("sweep " + dir + "/s.yaml -o " + dir + "/serial", kTestPlugins);
+  ASSERT_EQ(serial.status, 2) << serial.output;
+  const auto error = serial.output.find("gig sweep: error: ");
+  ASSERT_NE(error, std::string::npos) << serial.output;
+  const std::string message = serial.output.substr(error, serial.output.find('\n', error) - error);
+  EXPECT_NE(message.find("max_steps[1]"), std::string::npos) << message;
+  const CommandResult r = Mpirun(2, "sweep " + dir + "/s.yaml -o " + dir + "/out");
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_NE(r.output.find(message), std::string::npos) << r.output;
+  EXPECT_FALSE(std::filesystem::exists(dir + "/out"));
+}
+
 }  // namespace
 }  // namespace gig::testing

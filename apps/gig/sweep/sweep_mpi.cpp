@@ -13,6 +13,7 @@
 #include "gig/error.h"
 #include "gig/output_folder.h"
 #include "point_run.h"
+#include "sweep_check_share.h"
 
 namespace gig::sweep {
 
@@ -20,10 +21,12 @@ namespace mpi = boost::mpi;
 
 namespace {
 
-// Messages: rank 0 says go (0) or the exit status; a worker says it is ready,
-// with the row of the point it ran ("" at first); rank 0 answers with the
-// next point ("index config_hash") or "" (no more work: stop).
-enum Tag : int { kGo = 1, kReady = 2, kAssign = 3 };
+// Messages: each worker sends its share of the check of every point (once,
+// always, even when it could not read the sweep); rank 0 says go (0) or the
+// exit status; a worker says it is ready, with the row of the point it ran
+// ("" at first); rank 0 answers with the next point ("index config_hash") or
+// "" (no more work: stop).
+enum Tag : int { kGo = 1, kReady = 2, kAssign = 3, kChecked = 4 };
 
 // Waits for a message without spinning: OpenMPI's blocking receive polls a
 // core at 100 %, which on a machine with as many ranks as cores takes the
@@ -54,12 +57,30 @@ int SetupFailure(const std::exception_ptr& error) {
 }
 
 int Coordinate(const mpi::communicator& world, const SweepOptions& options, std::ostream& out) {
+  // Rank 0 checks its share while the workers check theirs, then merges.
+  int shares_received = 0;
+  const PointsCheck shared_check = [&](const SweepPlan& plan, const PointMaker& maker, const Registry& registry) {
+    std::vector<CheckShare> shares{CheckShareOf(plan, maker, registry, 0, world.size())};
+    for (int r = 1; r < world.size(); ++r) {
+      std::string text;
+      world.recv(Await(world, mpi::any_source, kChecked).source(), kChecked, text);
+      ++shares_received;
+      shares.push_back(ShareFromText(text));
+    }
+    return MergeShares(std::move(shares), plan.points.size());
+  };
   std::unique_ptr<SweepSession> session;
   int status = 0;
   try {
-    session = std::make_unique<SweepSession>(options, out);
+    session = std::make_unique<SweepSession>(options, out, shared_check);
   } catch (...) {
     status = SetupFailure(std::current_exception());
+  }
+  // Every worker sends its share once; take it even when the set-up failed
+  // before the check, so that no worker blocks on its send.
+  for (; shares_received < world.size() - 1; ++shares_received) {
+    std::string text;
+    world.recv(Await(world, mpi::any_source, kChecked).source(), kChecked, text);
   }
   for (int r = 1; r < world.size(); ++r) world.send(r, kGo, status);
   if (status != 0) return status;
@@ -119,7 +140,8 @@ int Coordinate(const mpi::communicator& world, const SweepOptions& options, std:
 }
 
 int Work(const mpi::communicator& world, const SweepOptions& options) {
-  // Made before rank 0's go, while it checks the points: the same plan from the same file.
+  // Made while rank 0 reads the sweep: the same plan from the same file, and
+  // this rank's share of the check of every point.
   std::optional<SweepPlan> plan;
   std::unique_ptr<Registry> registry;
   std::unique_ptr<PointMaker> maker;
@@ -132,6 +154,8 @@ int Work(const mpi::communicator& world, const SweepOptions& options) {
   } catch (const std::exception& e) {
     setup_error = std::string("rank ") + std::to_string(world.rank()) + " could not read the sweep: " + e.what();
   }
+  world.send(0, kChecked, ShareText(setup_error.empty() ? CheckShareOf(*plan, *maker, *registry, world.rank(), world.size())
+                                                        : FailedShare(world.rank(), setup_error)));
   int status = 0;
   world.recv(Await(world, 0, kGo).source(), kGo, status);
   if (status != 0) return status;
@@ -165,6 +189,7 @@ int RunSweepMpi(const SweepOptions& options, std::ostream& out) {
   // Each rank runs one point at a time and waits without spinning (Await),
   // but OpenMPI's own progress loops should yield on a shared machine too.
   ::setenv("OMPI_MCA_mpi_yield_when_idle", "1", 0);
+  PreferSharedMemoryOnOneNode();
   // Only the main thread calls MPI; rank 0's own points run on another thread.
   mpi::environment env(mpi::threading::funneled);
   mpi::communicator world;

@@ -16,6 +16,12 @@ namespace gig::sweep {
 // PMIx environment variables), 1 when it was not; and its rank.
 int LaunchedRanks();
 int LaunchedRank();
+// The rank the launcher's environment names, -1 when it names none.
+int LaunchedRankIfNamed();
+
+// Chooses OpenMPI's shared-memory messaging (pml ob1) when every rank runs
+// on this node and the user chose none: it starts faster than UCX.
+void PreferSharedMemoryOnOneNode();
 
 // Runs the sweep as one of the ranks; returns this rank's exit status (rank
 // 0's is the sweep's). Only in a build with MPI.

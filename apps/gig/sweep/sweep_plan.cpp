@@ -190,29 +190,31 @@ Document PointMaker::Make(const Point& point, std::vector<std::string>* warnings
 
 std::string ConfigHash(const Json& config_as_run) { return Fnv1a64Hex(config_as_run.dump()); }
 
+CheckedPoint CheckPoint(const SweepPlan& plan, const PointMaker& maker, const Registry& registry, const Point& p) {
+  const auto& axes = plan.file.axes;
+  std::vector<std::string> warnings;
+  const Document doc = maker.Make(p, &warnings);
+  try {
+    Composition c = Compose(registry, doc);
+    std::string words = FollowerWords(c);
+    return {ConfigHash(c.config), std::move(c.config), std::move(c.plugins), std::move(warnings), std::move(words)};
+  } catch (const ConfigError& e) {
+    for (std::size_t a = 0; a < axes.size(); ++a) {
+      if (!Related(e.path(), axes[a].path)) continue;
+      const std::size_t k = p.value[a];
+      throw ConfigError(axes[a].where + "[" + std::to_string(k) + "]",
+                        "value " + FlowText(axes[a].values[k]) + ": " + e.path() + ": " + e.message(),
+                        axes[a].lines[k], plan.file.file);
+    }
+    throw ConfigError(e.path(), "point " + p.id + " " + p.axes.dump() + ": " + e.message(), e.line(),
+                      e.file().empty() ? plan.file.file : e.file());
+  }
+}
+
 std::vector<CheckedPoint> CheckPoints(const SweepPlan& plan, const PointMaker& maker, const Registry& registry) {
   std::vector<CheckedPoint> out;
   out.reserve(plan.points.size());
-  const auto& axes = plan.file.axes;
-  for (const Point& p : plan.points) {
-    std::vector<std::string> warnings;
-    const Document doc = maker.Make(p, &warnings);
-    try {
-      Composition c = Compose(registry, doc);
-      std::string words = FollowerWords(c);
-      out.push_back({ConfigHash(c.config), std::move(c.config), std::move(c.plugins), std::move(warnings), std::move(words)});
-    } catch (const ConfigError& e) {
-      for (std::size_t a = 0; a < axes.size(); ++a) {
-        if (!Related(e.path(), axes[a].path)) continue;
-        const std::size_t k = p.value[a];
-        throw ConfigError(axes[a].where + "[" + std::to_string(k) + "]",
-                          "value " + FlowText(axes[a].values[k]) + ": " + e.path() + ": " + e.message(),
-                          axes[a].lines[k], plan.file.file);
-      }
-      throw ConfigError(e.path(), "point " + p.id + " " + p.axes.dump() + ": " + e.message(), e.line(),
-                        e.file().empty() ? plan.file.file : e.file());
-    }
-  }
+  for (const Point& p : plan.points) out.push_back(CheckPoint(plan, maker, registry, p));
   return out;
 }
 

@@ -73,5 +73,7 @@ std::string ConfigHash(const Json& config_as_run);
 // any point runs. A ConfigError about a key an axis sets is reported at that
 // axis's value in the sweep file. Throws ConfigError or PluginError.
 std::vector<CheckedPoint> CheckPoints(const SweepPlan& plan, const PointMaker& maker, const Registry& registry);
+// The same check of one point.
+CheckedPoint CheckPoint(const SweepPlan& plan, const PointMaker& maker, const Registry& registry, const Point& p);
 
 }  // namespace gig::sweep

@@ -8,13 +8,13 @@
 
 namespace gig::sweep {
 
-SweepSession::SweepSession(const SweepOptions& options, std::ostream& out)
+SweepSession::SweepSession(const SweepOptions& options, std::ostream& out, const PointsCheck& check)
     : options_(options), out_(out), plan_(MakePlan(LoadSweepFile(options.sweep_file))) {
   if (options_.dir.empty()) throw OutputError("-o: expected a folder name, got an empty one");
   registry_ = std::make_unique<Registry>();
   registry_->Discover();
   maker_ = std::make_unique<PointMaker>(plan_, *registry_);
-  std::vector<CheckedPoint> checked = CheckPoints(plan_, *maker_, *registry_);
+  std::vector<CheckedPoint> checked = check(plan_, *maker_, *registry_);
   for (const auto& c : checked) checked_hashes_.push_back(c.config_hash);
   // What the generated networks do to their players, said before they run
   // (sweep.json lists every one under warnings).

@@ -4,6 +4,7 @@
 // as they arrive, write the tables, say how it went.
 #pragma once
 
+#include <functional>
 #include <iosfwd>
 #include <memory>
 #include <optional>
@@ -30,12 +31,16 @@ struct SweepOptions {
   const StopFlag* stop = nullptr;
 };
 
+// The check of every point before any runs: CheckPoints in one process; an
+// MPI sweep's ranks share it (sweep_check_share.h).
+using PointsCheck = std::function<std::vector<CheckedPoint>(const SweepPlan&, const PointMaker&, const Registry&)>;
+
 class SweepSession {
  public:
   // Everything before the first point runs. Throws ConfigError, PluginError
   // (bad sweep file, bad axis, bad point config) or OutputError (DIR cannot
   // be used, another sweep holds it): exit status 2, no point folder made.
-  SweepSession(const SweepOptions& options, std::ostream& out);
+  SweepSession(const SweepOptions& options, std::ostream& out, const PointsCheck& check = CheckPoints);
   ~SweepSession();
 
   const SweepPlan& plan() const { return plan_; }
