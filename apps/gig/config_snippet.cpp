@@ -126,7 +126,11 @@ std::string ConfigSnippet(const Registry& registry, const PluginInfo& info) {
     WriteKeys(out, registry, schema, "      ", "      ", open);
   } else if (info.kind == kind::kFollower) {
     out << "game:\n  players:\n    - name: P1\n      # ... the player's own keys\n"
-        << "      anticipates:\n        concept: stackelberg\n        follower:\n"
+        << "      anticipates:\n        concept: stackelberg\n"
+        << "        anticipation: scenarios  # framework key: scenarios or enumerate (the follower's "
+           "actions), reaction (a follower anticipated through its reaction, e.g. random-failures); "
+           "composition names the one that fits\n"
+        << "        follower:\n"
         << "          plugin: " << info.name << "\n";
     WriteKeys(out, registry, schema, "          ", "          ", open);
   } else if (info.kind == kind::kSolver) {

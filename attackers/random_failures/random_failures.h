@@ -20,8 +20,11 @@
 //     actions, so a leader cannot anticipate it by its action set (min over
 //     the patterns would be the worst case, not the measure): composition
 //     refuses `anticipation: scenarios | enumerate`. The patterns are
-//     offered as a weighted scenario set instead (failure_scenarios.h), for
-//     a sample-average program (docs/model.md, "Random failures");
+//     offered as a weighted scenario set instead (failure_scenarios.h): with
+//     measure expected or cvar, Create makes a RandomFailuresWithScenarios,
+//     whose reaction (anticipation: reaction) is that set, for the MAS
+//     operator's sample-average program (docs/model.md §21); under
+//     `anticipates`, measure: quantile is a config error (not concave);
 //   - exact = true when every state is enumerated (the most items that may
 //     fail ≤ exact_up_to), false when its value may be a Monte Carlo estimate;
 //   - action: items "links" or "robots", value rule "" (its own value, a

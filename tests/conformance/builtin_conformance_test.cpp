@@ -11,6 +11,12 @@ GIG_ATTACKER_CONFORMANCE(JammingExactBudget2, "jamming-exact", "{budget: 2}")
 GIG_PLAYER_CONFORMANCE(MasOperatorPaper, "mas-operator", "{controls: [ugv]}")
 GIG_PLAYER_CONFORMANCE(MasOperatorLinearized, "mas-operator",
                        "{controls: [uav, ugv.1], formulation: linearized, max_move: 0.3}")
+// Anticipating random failures: its reaction, a weighted scenario set (Monte
+// Carlo here, at most 30 patterns), by the sample-average program.
+GIG_PLAYER_CONFORMANCE(MasOperatorAnticipatingRandomFailures, "mas-operator",
+                       "{controls: [ugv], formulation: linearized}",
+                       {.attacker = "random-failures",
+                        .attacker_params = "{p: 0.2, targets: cross-layer, exact_up_to: 0, samples: 30}"})
 GIG_SOLVER_CONFORMANCE(Csdp, "csdp", "{}")
 GIG_ATTACKER_CONFORMANCE(JammingExactCrossLayer, "jamming-exact",
                          "{budget: 2, targets: cross-layer}", {.greedy_over_actions = true})

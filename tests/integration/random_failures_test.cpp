@@ -2,8 +2,10 @@
 // expected λ₂, CVaR and quantile recorded at every step equal an own
 // enumeration of the 64 failure patterns of the six UAV–UGV links over the
 // recorded link weights (own Laplacian and λ₂, the measures by their
-// definitions); the quantile's action leaves its value; no operator may
-// anticipate random failures; its keys' errors name their path.
+// definitions); the quantile's action leaves its value; its keys' errors
+// name their path. Anticipated (examples/attacks/random_failures_anticipated
+// .yaml): through its reaction only, one attack block per pattern, the same
+// enumeration recorded; measure: quantile refused at its key.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
@@ -146,14 +148,52 @@ std::string ComposeError(const std::string& text) {
   return "";
 }
 
-TEST(RandomFailuresRun, NoOperatorAnticipatesRandomFailures) {
+TEST(RandomFailuresRun, OperatorsAnticipateRandomFailuresThroughTheirReactionOnly) {
   // Anticipating by the least value over its patterns would be the worst
-  // case (every link failed), not the measure: refused at composition.
+  // case (every link failed), not the measure: it offers no action set, and
+  // the default anticipation (scenarios) is refused with the way that fits.
   const std::string anticipated = "follower: {plugin: jamming-exact, budget: 2, targets: cross-layer}";
   const std::string error = ComposeError(
       Case3With(anticipated, "follower: {plugin: random-failures, p: 0.1, targets: cross-layer}"));
   EXPECT_THAT(error, HasSubstr("game.players[0].anticipates"));
   EXPECT_THAT(error, HasSubstr("random-failures"));
+  EXPECT_THAT(error, HasSubstr("anticipation: reaction"));
+  EXPECT_EQ(ComposeError(Case3With(anticipated,
+                                   "anticipation: reaction\n        follower: {plugin: "
+                                   "random-failures, p: 0.1, targets: cross-layer}")),
+            "");
+}
+
+TEST(RandomFailuresRun, TheQuantileCannotBeAnticipated) {
+  const std::string anticipated = "follower: {plugin: jamming-exact, budget: 2, targets: cross-layer}";
+  const std::string error = ComposeError(Case3With(
+      anticipated, "anticipation: reaction\n        follower: {plugin: random-failures, p: 0.1, "
+                   "targets: cross-layer, measure: quantile, alpha: 0.1}"));
+  EXPECT_THAT(error, HasSubstr("game.players[0].anticipates.follower.measure"));
+  EXPECT_THAT(error, HasSubstr("quantile cannot be anticipated"));
+  EXPECT_THAT(error, HasSubstr("not concave"));
+}
+
+TEST(RandomFailuresRun, AnticipatedExampleHasOneBlockPerPatternAndRecordsTheEnumeration) {
+  const RunReport report = RunExample("attacks/random_failures_anticipated.yaml");
+  const Json& run = report.result;
+  ASSERT_GT(run["steps"].size(), 1u);
+  int moves = 0;
+  for (const Json& step : run["steps"]) {
+    const std::vector<Pattern> patterns = Patterns(run, step, 0.1);
+    const std::string at = "step " + std::to_string(step["step"].get<int>());
+    EXPECT_NEAR(step["follower_value"].get<double>(), Expected(patterns), 1e-12) << at;
+    EXPECT_NEAR(step["compared"]["cvar"]["value"].get<double>(), Cvar(patterns, 0.1), 1e-12) << at;
+    if (!step.contains("moves")) continue;
+    for (const Json& move : step["moves"]) {
+      EXPECT_EQ(move["status"], "optimal") << at;
+      EXPECT_EQ(move["details"]["attack_blocks"], 64) << at << ": one block per pattern";
+      EXPECT_EQ(move["details"]["objective"], "expected") << at;
+      EXPECT_EQ(move["details"]["anticipated_actions"], 1) << at << ": one scenario set";
+      ++moves;
+    }
+  }
+  EXPECT_GT(moves, 10);
 }
 
 TEST(RandomFailuresRun, BadKeysAreErrorsAtTheirPath) {

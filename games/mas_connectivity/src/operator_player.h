@@ -66,7 +66,8 @@ class OperatorPlayer : public Player,
   ProgramShape LargestProgram() const override;
   // Its program anticipates attacks on the network (gig/mas/attack.h): a
   // follower must declare links and/or robots, valued by the network that
-  // remains; anything else would be read as a cut it is not.
+  // remains, or of its own value and offering a reaction (a scenario set);
+  // anything else would be read as a cut it is not.
   std::optional<std::string> CannotAnticipate(const FollowerProperties& follower) const override;
 
   static Schema ParamSchema();
