@@ -129,6 +129,7 @@ class BranchAndBound {
     const double scale = std::max(1.0, 2.0 * full_.diagonal().maxCoeff());  // ≥ λ_max
     margin_ = 1e-9 * scale;
     resolution_ = 1e-10 * scale;
+    leaf_resolution_ = 1e-15 * scale;
   }
 
   CutResult Run(CutResult r) {
@@ -146,7 +147,14 @@ class BranchAndBound {
     if (ValidHint()) Warm(g_.hint, r);
     std::vector<int> partial;
     Expand(root, partial, 0, r);
-    return Finish(r, keep_);
+    CutResult out = Finish(r, keep_);
+    // The winner's value as enumeration gives it (a dense solve of its
+    // Laplacian), whichever way its leaf was valued.
+    if (secular_values_) {
+      out.value = AlgebraicConnectivity(Without(g_, full_, out.links));
+      ++out.eigen_solves;
+    }
+    return out;
   }
 
  private:
@@ -159,8 +167,23 @@ class BranchAndBound {
   void Warm(std::vector<int> subset, CutResult& r) {
     std::sort(subset.begin(), subset.end());
     if (std::find(warm_.begin(), warm_.end(), subset) != warm_.end()) return;
-    Evaluate(subset, r);
+    if (use_resolvent_ && k_ == 1) {
+      const Link& l = (*g_.links)[subset[0]];
+      SecularWeights(root_, l.i, l.j, c2_);
+      keep_.Offer(subset, LeafValue(root_, subset[0]));
+    } else {
+      Evaluate(subset, r);
+    }
     warm_.push_back(subset);
+  }
+
+  // λ₂ after the node's cut and link f, exactly from the node's spectrum s:
+  // the lowest root of its secular equation (c2_ holds f's weights on s),
+  // solved to the dense eigen-solver's accuracy (docs/model.md §1a, from
+  // kResolventMinRobots robots on, where a dense solve per leaf dominates).
+  double LeafValue(const ProjectedSpectrum& s, int f) {
+    secular_values_ = true;
+    return DowndatedMinEigenvalue(s.values, c2_, g_.weights(f), leaf_resolution_);
   }
 
   // The iterative greedy cut (IterativeGreedyCut), starting from the root's spectrum.
@@ -235,8 +258,12 @@ class BranchAndBound {
         ++r.subsets_evaluated;
         std::vector<int> sorted = partial;
         std::sort(sorted.begin(), sorted.end());
-        if (std::find(warm_.begin(), warm_.end(), sorted) == warm_.end())
-          Evaluate(sorted, r);  // the warm starts are known
+        if (std::find(warm_.begin(), warm_.end(), sorted) == warm_.end()) {  // the warm starts are known
+          if (use_resolvent_)
+            keep_.Offer(sorted, LeafValue(s, f));  // c2_ is f's, from the test above
+          else
+            Evaluate(sorted, r);
+        }
         partial.pop_back();
       }
       return;
@@ -421,6 +448,8 @@ class BranchAndBound {
   const bool use_resolvent_;   // for the last two links (kResolventMinRobots)
   double margin_ = 0.0;      // numerical safety of every pruning test
   double resolution_ = 0.0;  // of the bisection for the multi-link bound
+  double leaf_resolution_ = 0.0;  // of a leaf's value from the secular equation
+  bool secular_values_ = false;   // some leaf was valued so (LeafValue)
   TieKeeper keep_;
   std::vector<std::vector<int>> warm_;  // the warm starts, evaluated first, ascending each
   Eigen::VectorXd c2_;                  // secular weights of the link at hand
