@@ -50,9 +50,26 @@ add_executable(gig gig/main.cpp gig/cmd_run.cpp gig/cmd_sweep.cpp gig/stop_signa
 target_include_directories(gig PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/gig)
 target_link_libraries(gig PRIVATE gig::framework gig_plot gig_sweep Boost::program_options)
 if(GIG_MPI_FOUND)
-  target_sources(gig PRIVATE gig/sweep/sweep_mpi.cpp)
-  target_link_libraries(gig PRIVATE Boost::mpi Boost::serialization MPI::MPI_CXX)
+  # The MPI ranks (sweep/sweep_mpi.cpp) are a library of their own,
+  # libgig-sweep-mpi.so beside libgig.so, opened by `gig sweep` only under
+  # mpirun (gig/sweep_mpi_loader.h): no other command loads OpenMPI.
+  add_library(gig_sweep_mpi MODULE gig/sweep/sweep_mpi.cpp gig/sweep_mpi_entry.cpp)
+  target_link_libraries(gig_sweep_mpi PRIVATE gig::framework gig_sweep Boost::mpi Boost::serialization MPI::MPI_CXX)
+  target_include_directories(gig_sweep_mpi PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/gig)
+  target_link_options(gig_sweep_mpi PRIVATE "LINKER:-z,defs")
+  set_target_properties(gig_sweep_mpi PROPERTIES
+    PREFIX "lib"
+    OUTPUT_NAME "gig-sweep-mpi"
+    CXX_VISIBILITY_PRESET hidden
+    VISIBILITY_INLINES_HIDDEN ON
+    INSTALL_RPATH "$ORIGIN"
+    INSTALL_RPATH_USE_LINK_PATH ON
+    BUILD_WITH_INSTALL_RPATH ON)
+  install(TARGETS gig_sweep_mpi LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+  target_sources(gig PRIVATE gig/sweep_mpi_loader.cpp)
+  target_link_libraries(gig PRIVATE ${CMAKE_DL_LIBS})
   target_compile_definitions(gig PRIVATE GIG_HAVE_MPI=1)
+  add_dependencies(gig gig_sweep_mpi)
 endif()
 target_compile_definitions(gig PRIVATE GIG_APP_VERSION="${PROJECT_VERSION}")
 # The plugins are loaded at run time, but `gig run` needs them built.

@@ -1,6 +1,6 @@
 // `gig sweep SWEEP.yaml -o DIR [--retry-failed] [--quiet]`: runs every point
 // of a sweep file in-process as `gig run` would; under `mpirun -np K`, over
-// K ranks (sweep/sweep_mpi.cpp).
+// K ranks (sweep/sweep_mpi.cpp, opened then: sweep_mpi_loader.h).
 #include <boost/program_options.hpp>
 #include <iostream>
 
@@ -11,6 +11,7 @@
 #include "stop_signals.h"
 #include "sweep/sweep_mpi.h"
 #include "sweep/sweep_session.h"
+#include "sweep_mpi_loader.h"
 
 namespace po = boost::program_options;
 
@@ -56,7 +57,7 @@ int SweepCommand(const std::vector<std::string>& args) {
   const int ranks = sweep::LaunchedRanks();
   if (ranks > 1) {
 #ifdef GIG_HAVE_MPI
-    return sweep::RunSweepMpi(options, std::cout);
+    return RunSweepOverMpi(options, std::cout);
 #else
     // Every rank would run the whole sweep into one folder: rank 0 runs it alone.
     if (sweep::LaunchedRank() != 0) return kExitOk;

@@ -1,10 +1,11 @@
-// What a run loads of the conic solvers' numeric code. Their plugins' factories
-// run at composition (auto makes all three tiers), but the solvers with
-// CSDP, SDPA, MUMPS and OpenBLAS are in engines opened at the first solve
+// What a run loads at start. The conic solvers' plugins' factories run at
+// composition (auto makes all three tiers), but the solvers with CSDP, SDPA,
+// MUMPS and OpenBLAS are in engines opened at the first solve
 // (gig/deferred_solver.h): a finite game, which solves no conic program,
 // must load none of them; a game that solves with CSDP loads CSDP's engine
-// (the check sees a load when there is one). What the process loads is read
-// from the dynamic loader's own log (LD_DEBUG=files).
+// (the check sees a load when there is one). OpenMPI is opened by `gig
+// sweep` under mpirun only (sweep_mpi_loader.h), never by `gig run`. What the
+// process loads is read from the dynamic loader's own log (LD_DEBUG=files).
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
@@ -53,6 +54,12 @@ TEST(SolverEngineLoading, FiniteGameUnderTheDefaultSolverLoadsNoConicLibrary) {
   EXPECT_THAT(files, HasSubstr("/libgig-sdpa.so"));
   // ... but none of their numeric code.
   for (const char* library : kConicLibraries) EXPECT_THAT(files, Not(HasSubstr(library)));
+}
+
+TEST(MpiLoading, RunLoadsNoMpiLibrary) {
+  const std::string files = LoadedFiles("mpi-run", "run " + ExamplePath("finite/equilibria.yaml"));
+  for (const char* library : {"libmpi", "libboost_mpi", "libopen-pal", "libgig-sweep-mpi"})
+    EXPECT_THAT(files, Not(HasSubstr(library)));
 }
 
 TEST(SolverEngineLoading, ConicGameLoadsTheEngineOfTheSolverThatSolves) {
