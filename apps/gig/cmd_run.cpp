@@ -97,12 +97,16 @@ void PrintDegenerate(const MovesSeen& seen) {
                 << "; its moves are the solver's arbitrary choice among equally bad ones\n";
 }
 
-void PrintSummary(const Json& result, const std::string& dir) {
+// `follower_words`: the assessed follower's own (RunReport), said instead
+// of the game's general words ("under the worst anticipated attack").
+void PrintSummary(const Json& result, const std::string& dir, const std::string& follower_words) {
   const Json& s = result["summary"];
   const std::string value = result.value("value_name", "value");
   const Json language = result.value("language", Json::object());
   const std::string outcome =
-      language.value("follower_outcome", value + " after the follower's response");
+      !follower_words.empty()
+          ? value + " " + follower_words
+          : language.value("follower_outcome", value + " after the follower's response");
   const std::string action = language.value("follower_action", "action");
   auto num = [&](const std::string& key) {
     return s.contains(key) && s[key].is_number() ? std::to_string(s[key].get<double>()) : "-";
@@ -123,7 +127,12 @@ void PrintSummary(const Json& result, const std::string& dir) {
   // Only when a follower was assessed (a player anticipates one, or `assess`).
   if (s.contains("follower_value")) {
     std::cout << "final " << outcome << ": " << num("follower_value");
-    if (s.contains("follower_action")) std::cout << "  " << action << " " << s["follower_action"].dump();
+    // A follower of its own words may have no action of its value (an
+    // expectation over failure patterns): nothing to show then.
+    const bool no_action = !follower_words.empty() && s.contains("follower_action") &&
+                           s["follower_action"].empty();
+    if (s.contains("follower_action") && !no_action)
+      std::cout << "  " << action << " " << s["follower_action"].dump();
     std::cout << "\n";
   }
   std::cout << "solves: " << s["solves"].get<int>() << " in " << num("solve_seconds") << " s"
@@ -245,7 +254,7 @@ int RunCommand(const std::vector<std::string>& args) {
     if (level >= LogLevel::kInfo)
       for (const auto& library : registry.LoadedLibraries())
         std::cerr << "gig run: loaded plugin library " << library << "\n";
-    PrintSummary(report.result, output);
+    PrintSummary(report.result, output, report.follower_words);
     if (report.result.contains("certificate")) PrintCertificate(report.result["certificate"], std::cout);
     if (report.stopped_by != 0) {
       std::cerr << "gig run: stopped by " << SignalName(report.stopped_by) << "; the steps so far are in "

@@ -10,11 +10,17 @@
 #include "gig/certificate.h"
 #include "gig/engine.h"
 #include "gig/error.h"
+#include "gig/follower_words.h"
 #include "gig/resume.h"
 
 namespace gig {
 
 namespace {
+
+std::string FollowerWordsOf(const Composition& composition) {
+  const auto* own = dynamic_cast<const FollowerOutcomeWords*>(composition.assessor.get());
+  return own ? own->OutcomeWords() : "";
+}
 
 // The recorder, then a look at the stop flag: a run asked to stop stops
 // after the step under way (or before its next solve, see StoppableSolver).
@@ -163,7 +169,9 @@ RunReport RunDocument(const Registry& registry, const Document& document,
   Composition composition = Compose(registry, document);
   std::optional<OutputFolder> folder;
   if (!options.output_dir.empty()) folder.emplace(options.output_dir);
-  return Execute(registry, composition, folder ? &*folder : nullptr, options, nullptr);
+  RunReport report = Execute(registry, composition, folder ? &*folder : nullptr, options, nullptr);
+  report.follower_words = FollowerWordsOf(composition);
+  return report;
 }
 
 RunReport ResumeRun(const Registry& registry, const std::vector<std::string>& overrides,
@@ -177,7 +185,9 @@ RunReport ResumeRun(const Registry& registry, const std::vector<std::string>& ov
   Composition composition = Compose(registry, recorded.document);
   CheckSamePlugins(recorded.run.value("plugins", Json()), composition.plugins);
   CheckStepLimit(recorded.run, composition.dynamics->StepLimit());
-  return Execute(registry, composition, &folder, options, &recorded.run["steps"]);
+  RunReport report = Execute(registry, composition, &folder, options, &recorded.run["steps"]);
+  report.follower_words = FollowerWordsOf(composition);
+  return report;
 }
 
 }  // namespace gig

@@ -196,6 +196,17 @@ TEST(RandomFailuresRun, AnticipatedExampleHasOneBlockPerPatternAndRecordsTheEnum
   EXPECT_GT(moves, 10);
 }
 
+TEST(RandomFailuresRun, TheRunSummarySaysTheFollowersOwnWords) {
+  const std::string dir = TempDir("random-failures-words");
+  const CommandResult r =
+      RunGig("run " + ExamplePath("attacks/random_failures.yaml") + " -o " + dir + "/out --quiet");
+  std::filesystem::remove_all(dir);
+  ASSERT_TRUE(r.status == 0 || r.status == 3) << r.output;
+  EXPECT_THAT(r.output, HasSubstr("final lambda2 expected under random link failures (p = 0.1): "));
+  EXPECT_THAT(r.output, ::testing::Not(HasSubstr("worst anticipated attack")));
+  EXPECT_THAT(r.output, ::testing::Not(HasSubstr("cut []"))) << "the expectation has no action";
+}
+
 TEST(RandomFailuresRun, BadKeysAreErrorsAtTheirPath) {
   const std::string assess = "assess: {plugin: random-failures, p: 0.1, targets: cross-layer}";
   const std::vector<std::pair<std::string, std::string>> cases = {

@@ -33,6 +33,10 @@ struct RunReport {
   Json result;  // the run.json document
   RunOutcome outcome;
   int stopped_by = 0;  // the signal number when the run was interrupted
+  // The assessed follower's own words for its value (gig/follower_words.h),
+  // e.g. "expected under random link failures (p = 0.1)"; "" when it has
+  // none. Not in run.json: `gig run` says them in its summary.
+  std::string follower_words;
 };
 
 // Throws ConfigError/PluginError before anything is written when the
