@@ -15,8 +15,11 @@
 //   - with measure cvar, the value equals CVaR_α of those per-pattern λ₂ by
 //     Rockafellar and Uryasev's max over t (brute_force_failures.h), and is
 //     ≥ that CVaR at the naive move.
+//   - under Monte Carlo, each distinct pattern drawn is one scenario whose
+//     weight is its share of the draws, and the value is their weighted λ₂.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdio>
 
 #include "../random_failures/brute_force_failures.h"
@@ -229,6 +232,39 @@ TEST(ScenarioProgram, ValueIsTheMeasureOfEveryPatternsLambda2AtTheMoveAndBeatsTh
     std::printf("%s: value %.9f, own measure at its move %.9f (|Δ| %.2g), at the naive move %.9f\n",
                 s.name, r.value, at_move, std::abs(r.value - at_move), at_naive);
   }
+}
+
+TEST(ScenarioProgram, MonteCarloScenariosAreWeightedByTheirShareOfTheDraws) {
+  // Above exact_up_to the scenarios are the distinct patterns drawn, each
+  // weighted by how often it was drawn: the value is Σ_s (n_s/N) λ₂(L_s(x*)).
+  const auto model = MakeCase1Model();
+  const MasState state(model->initial_positions());
+  CsdpSolver solver;
+  RandomFailuresOptions o;
+  o.p = 0.3;
+  o.targets.links = TargetSpec::List(kFailingLinks);
+  o.exact_up_to = 0;
+  o.samples = 40;
+  o.seed = 3;
+  const auto failures = std::make_shared<RandomFailuresWithScenarios>(model, o);
+  const auto reaction = failures->Reaction(state);
+  auto* set = dynamic_cast<const AttackScenarioSet*>(reaction.get());
+  ASSERT_NE(set, nullptr);
+  ASSERT_LT(set->scenarios().size(), 40u) << "repeated draws are one scenario";
+  OperatorPlayer player(model, kUgvs, 0.2, Formulation::kLinearized);
+  const Response r = player.BestResponse(state, {reaction}, solver);
+  ASSERT_EQ(r.solve.status, SolveStatus::kOptimal) << r.solve.solver_message;
+  const std::vector<double> w =
+      RefLinearisedWeights(*model, model->initial_positions(), FullMove(*model, r));
+  double expected = 0.0, total = 0.0;
+  for (std::size_t s = 0; s < set->scenarios().size(); ++s) {
+    const double draws = set->weights()[s] * 40.0;
+    EXPECT_NEAR(draws, std::round(draws), 1e-9) << "a share of 40 draws";
+    total += set->weights()[s];
+    expected += set->weights()[s] * RefRemainingLambda2(*model, w, set->scenarios()[s]->links(), {});
+  }
+  EXPECT_NEAR(total, 1.0, 1e-12);
+  EXPECT_NEAR(r.value, expected, 1e-6);
 }
 
 TEST(ScenarioProgram, WeightsThatDoNotMatchTheAttacksAreRefused) {
