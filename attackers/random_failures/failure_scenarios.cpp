@@ -1,6 +1,8 @@
 #include "failure_scenarios.h"
 
+#include <cmath>
 #include <map>
+#include <string>
 
 namespace gig::mas {
 
@@ -66,6 +68,38 @@ std::shared_ptr<const Action> RandomFailuresWithScenarios::Reaction(const State&
   if (cvar) description["alpha"] = options().alpha;
   return std::make_shared<AttackScenarioSet>(std::move(attacks), std::move(weights),
                                              cvar ? options().alpha : 1.0, std::move(description));
+}
+
+namespace {
+
+// Bytes per (block, variable) pair of the scenario program: the coefficient
+// object (most are empty) and its column index, with what the solver makes of
+// it. Measured: case 1 (8 robots) anticipating 10 failing links, 1,024
+// blocks and 1,037 variables, peaked 391,600 KiB (401 MB) above the same
+// run without anticipation (maximum resident set, gig run, 2 steps), 378
+// bytes a pair; taken as 345 + 4 (n + 1), 381 at n = 8.
+constexpr double kBytesPerPair = 345.0;
+
+}  // namespace
+
+MemoryPlan RandomFailuresWithScenarios::PlannedMemory() const {
+  if (!anticipated_) return {};
+  const int most = options().targets.MostCandidates(model());
+  const double scenarios =
+      most <= options().exact_up_to ? std::ldexp(1.0, most) : static_cast<double>(options().samples);
+  const double n = static_cast<double>(model().num_robots());
+  const bool cvar = options().measure == RiskMeasure::kCvar;
+  // α_s per scenario (CVaR: z_s and η too) and at most two moves per robot.
+  const double variables = (cvar ? 2.0 : 1.0) * scenarios + 1.0 + 2.0 * n;
+  const auto count = [](double x) {
+    return x < 1e15 ? std::to_string(static_cast<long long>(x)) : std::to_string(x);
+  };
+  return {{scenarios * variables * (kBytesPerPair + 4.0 * (n + 1.0)),
+           "for the anticipating operator's program: " + count(scenarios) +
+               " attack blocks, one per failure pattern, each with a coefficient for each of " +
+               count(variables) + " variables (lower exact_up_to or samples)"},
+          {8.0 * variables * variables, "for the solver's Schur complement over those variables",
+           /*transient=*/true}};
 }
 
 }  // namespace gig::mas

@@ -19,6 +19,7 @@
 
 #include "gig/follower.h"
 #include "gig/mas/attack_scenarios.h"
+#include "gig/memory_estimate.h"
 #include "random_failures.h"
 
 namespace gig::mas {
@@ -52,11 +53,26 @@ class FailureScenarioSet : public FiniteActionSet {
 // the expectation, α for CVaR_α). The MAS operator solves the sample-average
 // program over it (docs/model.md §21). Not for measure: quantile, whose value
 // is not concave in the move (Create refuses it under `anticipates`).
-class RandomFailuresWithScenarios final : public RandomFailures, public ReactionFunction {
+//
+// Anticipated, it plans the memory of the leader's program (MemoryEstimate):
+// S blocks, each with a coefficient per variable (gig::LmiBlock), and S
+// variables or more, so about S² entries, most of them empty; composition
+// refuses a pattern count that would not fit (e.g. 2^16 patterns).
+class RandomFailuresWithScenarios final : public RandomFailures,
+                                          public ReactionFunction,
+                                          public MemoryEstimate {
  public:
-  using RandomFailures::RandomFailures;
+  // `anticipated`: under `anticipates` (a leader builds its program from the
+  // reaction), not under `assess` or `compare`.
+  RandomFailuresWithScenarios(std::shared_ptr<const Model> model, RandomFailuresOptions options,
+                              bool anticipated = false)
+      : RandomFailures(std::move(model), std::move(options)), anticipated_(anticipated) {}
   FollowerProperties Properties() const override;
   std::shared_ptr<const Action> Reaction(const State& state) const override;
+  MemoryPlan PlannedMemory() const override;
+
+ private:
+  bool anticipated_;
 };
 
 }  // namespace gig::mas

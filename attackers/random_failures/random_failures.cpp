@@ -213,7 +213,7 @@ std::unique_ptr<PluginObject> RandomFailures::Create(const CreateContext& ctx) {
                    "α, concave: docs/model.md §21), and keep the quantile for assess or compare");
   if (o.measure == RiskMeasure::kQuantile)
     return std::make_unique<RandomFailures>(game.shared_model(), std::move(o));
-  return std::make_unique<RandomFailuresWithScenarios>(game.shared_model(), std::move(o));
+  return std::make_unique<RandomFailuresWithScenarios>(game.shared_model(), std::move(o), anticipated);
 }
 
 }  // namespace gig::mas

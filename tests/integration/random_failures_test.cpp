@@ -18,6 +18,7 @@
 
 #include "gig/engine.h"
 #include "gig/error.h"
+#include "gig/memory_estimate.h"
 #include "run_helpers.h"
 
 namespace gig::testing {
@@ -194,6 +195,29 @@ TEST(RandomFailuresRun, AnticipatedExampleHasOneBlockPerPatternAndRecordsTheEnum
     }
   }
   EXPECT_GT(moves, 10);
+}
+
+TEST(RandomFailuresRun, AnticipatingTooManyPatternsIsRefusedBeforeAnyStep) {
+  // Case 3's 12 unprotected links: 4,096 patterns, one block and one α_s
+  // each, in each operator's program; the same follower under assess plans
+  // nothing of it.
+  const std::string anticipated = "follower: {plugin: jamming-exact, budget: 2, targets: cross-layer}";
+  const std::string many = "follower: {plugin: random-failures, p: 0.1, targets: all}";
+  SetMemoryLimit(MemoryLimit{4.0 * 1024 * 1024 * 1024, "the test's limit"});
+  std::string error;
+  try {
+    Compose(BuiltRegistry(), LoadDocumentString(Case3With(anticipated, "anticipation: reaction\n        " + many),
+                                                "random_failures.yaml"));
+  } catch (const std::exception& e) {
+    error = e.what();
+  }
+  const std::string assessed =
+      ComposeError(Case3With("assess: {plugin: random-failures, p: 0.1, targets: cross-layer}",
+                             "assess: {plugin: random-failures, p: 0.1, targets: all}"));
+  SetMemoryLimit(std::nullopt);
+  EXPECT_THAT(error, HasSubstr("4096 attack blocks, one per failure pattern"));
+  EXPECT_THAT(error, HasSubstr("the test's limit"));
+  EXPECT_EQ(assessed, "");
 }
 
 TEST(RandomFailuresRun, TheRunSummarySaysTheFollowersOwnWords) {
