@@ -102,8 +102,13 @@ Response OperatorPlayer::BestResponse(const State& state,
     // `gig run` warns when it holds at every solve (details.degenerate).
     if (!problem.attacks.empty() && response.value <= kDegenerateRobustValue)
       response.details["degenerate"] =
-          "the anticipated attacks disconnect the network whatever its robots do (robust λ₂ ≤ " +
-          std::string("1e-7); lower the attacker's budget or protect links");
+          scenario_set
+              ? std::string("the anticipated failure patterns disconnect the network whatever its "
+                            "robots do (the anticipated ") +
+                    (problem.scenarios.tail < 1.0 ? "CVaR" : "expectation") +
+                    " of λ₂ ≤ 1e-7); lower the probability of failure or protect links"
+              : "the anticipated attacks disconnect the network whatever its robots do (robust "
+                "λ₂ ≤ 1e-7); lower the attacker's budget or protect links";
     deltas = DisplacementFromSolution(built, response.solve.y);
     // The solver keeps ‖δᵢ‖ ≤ dᵧ only to its tolerance (about 1e-7 over);
     // scaling such a row back onto the ball makes the move limit exact.
