@@ -4,6 +4,7 @@
 
 #include <utility>
 
+#include "elf_image_check.h"
 #include "gig/error.h"
 
 namespace gig {
@@ -44,6 +45,9 @@ EngineEntry OpenEngineEntry(const void* anchor, const std::string& file, const s
   if (dladdr(anchor, &info) == 0 || info.dli_fname == nullptr)
     throw PluginError("cannot tell which library asks for the solver engine " + file);
   const std::string path = EngineFolderFor(info.dli_fname) + "/" + file;
+  // As for plugins: a file cut short is refused, not mapped into a SIGBUS.
+  if (const std::string problem = ElfImageProblem(path); !problem.empty())
+    throw PluginError("cannot load the solver engine " + path + ": " + problem);
   // RTLD_LOCAL as for plugins: the engine's symbols (CSDP's, SDPA's) stay
   // out of the global namespace.
   void* handle = dlopen(path.c_str(), RTLD_LAZY | RTLD_LOCAL);
