@@ -1,8 +1,9 @@
 // `gig plugins [NAME] [--check]`: what the registry finds. The listing comes
 // from the plugin index files and loads no library; NAME loads the library
 // of that plugin (and of the plugins its example config shows) to describe
-// it from its manifest; --check loads every library and reports each one
-// that fails or disagrees with its index.
+// it from its manifest; --check loads every library (and the solver
+// engines beside them) and reports each one that fails or disagrees with
+// its index.
 #include <boost/program_options.hpp>
 #include <algorithm>
 #include <cmath>
@@ -15,6 +16,7 @@
 #include "commands.h"
 #include "config_snippet.h"
 #include "gig/config.h"
+#include "gig/deferred_solver.h"
 #include "gig/error.h"
 #include "gig/registry.h"
 
@@ -79,6 +81,10 @@ int CheckAll(Registry& registry) {
   std::vector<std::string> problems = registry.problems();
   const std::vector<std::string> failures = registry.LoadAll();
   problems.insert(problems.end(), failures.begin(), failures.end());
+  // The solver plugins' engines (their numeric libraries) are opened only at
+  // a first solve; the check opens them now.
+  const std::vector<std::string> engines = SolverEngineProblems(registry.LoadedLibraries());
+  problems.insert(problems.end(), engines.begin(), engines.end());
   for (const auto& problem : problems) std::cerr << "gig plugins: " << problem << "\n";
   const std::size_t loaded = registry.LoadedLibraries().size();
   std::cout << loaded << " plugin " << (loaded == 1 ? "library" : "libraries") << " loaded and "

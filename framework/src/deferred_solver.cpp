@@ -2,6 +2,9 @@
 
 #include <dlfcn.h>
 
+#include <algorithm>
+#include <filesystem>
+#include <set>
 #include <utility>
 
 #include "elf_image_check.h"
@@ -61,6 +64,39 @@ EngineEntry OpenEngineEntry(const void* anchor, const std::string& file, const s
   if (e.function == nullptr)
     throw PluginError("the solver engine " + path + " has no function " + entry);
   return e;
+}
+
+std::vector<std::string> SolverEngineProblems(const std::vector<std::string>& plugin_libraries) {
+  std::set<std::string> folders;
+  for (const std::string& library : plugin_libraries) {
+    std::error_code ec;
+    const std::filesystem::path folder = std::filesystem::weakly_canonical(EngineFolderFor(library), ec);
+    if (!ec && std::filesystem::is_directory(folder, ec)) folders.insert(folder.string());
+  }
+  std::vector<std::string> problems;
+  for (const std::string& folder : folders) {
+    std::vector<std::string> engines;
+    std::error_code ec;
+    for (const auto& entry : std::filesystem::directory_iterator(folder, ec))
+      if (entry.path().extension() == ".so") engines.push_back(entry.path().string());
+    std::sort(engines.begin(), engines.end());
+    for (const std::string& path : engines) {
+      if (const std::string problem = ElfImageProblem(path); !problem.empty()) {
+        problems.push_back("cannot load the solver engine " + path + ": " + problem);
+        continue;
+      }
+      // RTLD_NOW: every symbol resolved now, so a numeric library that is
+      // missing or too old shows here, not at the first solve.
+      void* handle = dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
+      if (handle == nullptr) {
+        const char* why = dlerror();
+        problems.push_back("cannot load the solver engine " + path + ": " + (why ? why : "unknown error"));
+        continue;
+      }
+      dlclose(handle);
+    }
+  }
+  return problems;
 }
 
 std::shared_ptr<ConicSolver> HoldingEngine(ConicSolver* made, std::shared_ptr<void> library) {

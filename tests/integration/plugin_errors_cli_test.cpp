@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <fstream>
 
 #include "gig/plugin.h"
 #include "run_helpers.h"
@@ -69,6 +70,32 @@ TEST(PluginErrorsCli, FactoryThatThrowsIsReportedWithThePluginFileAndItsMessage)
                                   ") failed to create: boom (its factory threw; `gig plugins "
                                   "test-throwing` shows the parameters it takes)"));
   EXPECT_FALSE(fs::exists(out));
+}
+
+// `gig plugins --check` opens the solver engines too (a solve opens them
+// only when it first needs one): an engine file cut short beside a plugin
+// folder is a problem naming the file; the build's own engines load.
+TEST(PluginErrorsCli, CheckOpensTheSolverEnginesAndNamesABrokenOne) {
+  const fs::path root = TempDir("plugin-errors-engines");
+  fs::create_directories(root / "plugins");
+  fs::create_directories(root / "engines");
+  for (const char* file : {"libgig-test-good.so", "libgig-test-good.index.json"})
+    fs::copy_file(kTestPlugins + "/" + file, root / "plugins" / file, fs::copy_options::overwrite_existing);
+  const std::string env = "GIG_PLUGIN_PATH=" + (root / "plugins").string();
+  const CommandResult fine = RunGig("plugins --check", env);
+  EXPECT_EQ(fine.status, 0) << fine.output;
+  EXPECT_THAT(fine.output, ::testing::Not(HasSubstr("solver engine")));
+
+  // The first 200 bytes of a real library: an ELF header whose sections end past the file.
+  std::ifstream in(Lib("test-good"), std::ios::binary);
+  std::string head(200, '\0');
+  in.read(head.data(), static_cast<std::streamsize>(head.size()));
+  std::ofstream((root / "engines" / "libgig-cut-short-engine.so").string(), std::ios::binary) << head;
+  const CommandResult broken = RunGig("plugins --check", env);
+  EXPECT_EQ(broken.status, 1) << broken.output;
+  EXPECT_THAT(broken.output, HasSubstr("cannot load the solver engine " +
+                                       fs::weakly_canonical(root / "engines").string() +
+                                       "/libgig-cut-short-engine.so"));
 }
 
 }  // namespace

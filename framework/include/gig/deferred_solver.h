@@ -19,6 +19,7 @@
 #include <memory>
 #include <mutex>
 #include <string>
+#include <vector>
 
 #include "gig/program_memory.h"
 #include "gig/solver.h"
@@ -66,5 +67,12 @@ GIG_API std::shared_ptr<ConicSolver> HoldingEngine(ConicSolver* made, std::share
 
 // The engine folder for a plugin at `plugin_path`: <its folder>/../engines.
 GIG_API std::string EngineFolderFor(const std::string& plugin_path);
+
+// What `gig plugins --check` says of the engines beside the given plugin
+// libraries (each EngineFolderFor theirs that exists): one problem per
+// engine file that is cut short or cannot be loaded with every symbol
+// resolved (a numeric library missing), naming the file; empty when all
+// load. Each engine is closed again.
+GIG_API std::vector<std::string> SolverEngineProblems(const std::vector<std::string>& plugin_libraries);
 
 }  // namespace gig
