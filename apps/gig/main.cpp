@@ -20,7 +20,9 @@ namespace {
 // so every dense n × n matrix of a large network (8 MB at 1,000 robots) is
 // faulted in page by page again: 180,000 page faults and 0.9 s of system
 // time in a 1,000-robot step (docs/performance.md). Keeping blocks up to
-// 256 MiB in the heap, and up to 512 MiB of its free top, reuses them. The
+// 32 MiB (glibc's own largest threshold: matrices of up to 2,048 robots) in
+// the heap, and up to 128 MiB of its free top, reuses them; larger blocks
+// are mapped as before, so the largest networks keep no more memory. The
 // user's own choice (GLIBC_TUNABLES glibc.malloc.*, MALLOC_*_ variables)
 // is left alone.
 void KeepLargeBlocksInTheHeap() {
@@ -30,8 +32,8 @@ void KeepLargeBlocksInTheHeap() {
   if (std::getenv("MALLOC_MMAP_THRESHOLD_") || std::getenv("MALLOC_TRIM_THRESHOLD_") ||
       std::getenv("MALLOC_TOP_PAD_") || std::getenv("MALLOC_MMAP_MAX_"))
     return;
-  mallopt(M_MMAP_THRESHOLD, 256 << 20);
-  mallopt(M_TRIM_THRESHOLD, 512 << 20);
+  mallopt(M_MMAP_THRESHOLD, 32 << 20);
+  mallopt(M_TRIM_THRESHOLD, 128 << 20);
 #endif
 }
 
