@@ -231,6 +231,8 @@ TEST(RandomFailures, MonteCarloIntervalOfTheExpectationCoversTheExactValueIn93Pe
                               RefExpectation(c.truth), 1000);
   EXPECT_GE(covered, 930);
   std::cout << "expectation: covered in " << covered << " of 1000 seeds\n";
+  // And the count as written: seeds 1 to 100 alone.
+  EXPECT_GE(Covered(c.model, c.MonteCarloOptions(RiskMeasure::kExpected, 0.05), RefExpectation(c.truth), 100), 93);
 }
 
 TEST(RandomFailures, MonteCarloIntervalOfTheQuantileCoversTheExactValueIn93PercentOfSeeds) {
