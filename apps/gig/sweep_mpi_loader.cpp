@@ -3,20 +3,32 @@
 #include <dlfcn.h>
 
 #include <iostream>
+#include <string>
 
 #include "commands.h"
+#include "gig/deferred_solver.h"  // EngineFolderFor: an address in libgig.so
 
 namespace gig::app {
 
 int RunSweepOverMpi(const sweep::SweepOptions& options, std::ostream& out) {
-  // Found through gig's RUNPATH (its lib folder, as libgig.so is).
-  // RTLD_GLOBAL: OpenMPI's components, opened by OpenMPI itself, resolve
-  // their symbols in libmpi and libopen-pal through the global scope.
+  // Beside libgig.so (both go to the lib folder, in the build and the
+  // install tree), by its full path: a bare name would be searched with the
+  // RUNPATH of whoever calls dlopen, which under AddressSanitizer is its
+  // runtime's interceptor, not gig. RTLD_GLOBAL: OpenMPI's components,
+  // opened by OpenMPI itself, resolve their symbols in libmpi and
+  // libopen-pal through the global scope.
   constexpr const char* kLibrary = "libgig-sweep-mpi.so";
-  void* handle = dlopen(kLibrary, RTLD_NOW | RTLD_GLOBAL);
+  Dl_info info{};
+  std::string path = kLibrary;
+  if (dladdr(reinterpret_cast<const void*>(&EngineFolderFor), &info) != 0 && info.dli_fname != nullptr) {
+    const std::string libgig = info.dli_fname;
+    const auto slash = libgig.rfind('/');
+    if (slash != std::string::npos) path = libgig.substr(0, slash + 1) + kLibrary;
+  }
+  void* handle = dlopen(path.c_str(), RTLD_NOW | RTLD_GLOBAL);
   if (handle == nullptr) {
     const char* why = dlerror();
-    std::cerr << "gig sweep: error: cannot load " << kLibrary << " (the MPI ranks): " << (why ? why : "unknown error")
+    std::cerr << "gig sweep: error: cannot load " << path << " (the MPI ranks): " << (why ? why : "unknown error")
               << "\n";
     return kExitError;
   }

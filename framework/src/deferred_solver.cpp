@@ -59,7 +59,11 @@ EngineEntry OpenEngineEntry(const void* anchor, const std::string& file, const s
     throw PluginError("cannot load the solver engine " + path + ": " + (why ? why : "unknown error"));
   }
   EngineEntry e;
-  e.library = std::shared_ptr<void>(handle, [](void* h) { dlclose(h); });
+  // Never closed (the handle is kept for the process): an engine's numeric
+  // libraries (OpenBLAS) keep threads and thread-local state that must not
+  // be unmapped under them; LeakSanitizer's scan at exit crashed on a
+  // closed one.
+  e.library = std::shared_ptr<void>(handle, [](void*) {});
   e.function = dlsym(handle, entry.c_str());
   if (e.function == nullptr)
     throw PluginError("the solver engine " + path + " has no function " + entry);
