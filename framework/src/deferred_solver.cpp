@@ -105,8 +105,8 @@ std::vector<std::string> SolverEngineProblems(const std::vector<std::string>& pl
 
 std::shared_ptr<ConicSolver> HoldingEngine(ConicSolver* made, std::shared_ptr<void> library) {
   if (made == nullptr) return nullptr;
-  // The deleter's code is the engine's (a virtual destructor), so the engine
-  // is closed only after it ran: the captured handle goes last.
+  // The deleter's code is the engine's (a virtual destructor); the captured
+  // handle goes last.
   return std::shared_ptr<ConicSolver>(made, [library = std::move(library)](ConicSolver* s) { delete s; });
 }
 

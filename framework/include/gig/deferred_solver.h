@@ -51,9 +51,10 @@ class GIG_API DeferredConicSolver : public ConicSolver, public WorkingMemoryEsti
 // The function `entry` of the engine library `file` (e.g.
 // "libgig-csdp-engine.so") in the engines folder beside the folder of the
 // library that holds `anchor` (an address in the calling plugin:
-// <dir>/../engines/<file>). The library stays open while the returned
-// handle, or anything it is copied to, lives. Throws PluginError naming the
-// file when it cannot be opened or lacks `entry`.
+// <dir>/../engines/<file>). The library is never closed: an engine's
+// numeric libraries (OpenBLAS) keep threads and thread-local state until the
+// process exits. Throws PluginError naming the file when it cannot be
+// opened or lacks `entry`.
 struct EngineEntry {
   std::shared_ptr<void> library;
   void* function = nullptr;
@@ -61,8 +62,8 @@ struct EngineEntry {
 GIG_API EngineEntry OpenEngineEntry(const void* anchor, const std::string& file,
                                     const std::string& entry);
 
-// A solver made by an engine's entry: deleted by the engine's code, the
-// engine closed after it.
+// A solver made by an engine's entry, deleted by the engine's code (its
+// virtual destructor); it holds `library` as it lives.
 GIG_API std::shared_ptr<ConicSolver> HoldingEngine(ConicSolver* made, std::shared_ptr<void> library);
 
 // The engine folder for a plugin at `plugin_path`: <its folder>/../engines.
