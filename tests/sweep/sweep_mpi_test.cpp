@@ -28,11 +28,15 @@ CommandResult Mpirun(int ranks, const std::string& args) {
   return r;
 }
 
-TEST(SweepMpi, ThreeRanksGiveTheSerialSweepsTables) {
-#ifndef GIG_TEST_HAVE_MPI
-  GTEST_SKIP() << "gig was built without MPI (Boost.MPI)";
+#ifdef GIG_TEST_HAVE_MPI
+#define GIG_SKIP_WITHOUT_MPI() \
+  if (!HaveMpirun()) GTEST_SKIP() << "no mpirun on PATH"
+#else
+#define GIG_SKIP_WITHOUT_MPI() GTEST_SKIP() << "gig was built without MPI (Boost.MPI)"
 #endif
-  if (!HaveMpirun()) GTEST_SKIP() << "no mpirun on PATH";
+
+TEST(SweepMpi, ThreeRanksGiveTheSerialSweepsTables) {
+  GIG_SKIP_WITHOUT_MPI();
   const std::string dir = TempDir("mpi");
   const std::string file = GeneratorSweep(dir, 12);
   const CommandResult serial = RunGig("sweep " + file + " -o " + dir + "/serial", kTestPlugins);
@@ -55,10 +59,7 @@ TEST(SweepMpi, ThreeRanksGiveTheSerialSweepsTables) {
 }
 
 TEST(SweepMpi, ABadAxisStopsEveryRankWithStatus2) {
-#ifndef GIG_TEST_HAVE_MPI
-  GTEST_SKIP() << "gig was built without MPI (Boost.MPI)";
-#endif
-  if (!HaveMpirun()) GTEST_SKIP() << "no mpirun on PATH";
+  GIG_SKIP_WITHOUT_MPI();
   const std::string dir = TempDir("mpi-bad");
   WriteText(dir + "/s.yaml", "config: " + ExamplePath("paper/case1.yaml") + "\nset:\n  game.schedule.max_steps: [0]\n");
   const CommandResult r = Mpirun(2, "sweep " + dir + "/s.yaml -o " + dir + "/out");
@@ -70,10 +71,7 @@ TEST(SweepMpi, ABadAxisStopsEveryRankWithStatus2) {
 // The ranks share the check of the points: a bad point that a worker checks
 // stops the sweep as the serial check does, with the same message.
 TEST(SweepMpi, ABadPointCheckedByAWorkerGivesTheSerialError) {
-#ifndef GIG_TEST_HAVE_MPI
-  GTEST_SKIP() << "gig was built without MPI (Boost.MPI)";
-#endif
-  if (!HaveMpirun()) GTEST_SKIP() << "no mpirun on PATH";
+  GIG_SKIP_WITHOUT_MPI();
   const std::string dir = TempDir("mpi-bad-worker");
   WriteText(dir + "/s.yaml", "config: " + ExamplePath("paper/case1.yaml") + "\nset:\n  game.schedule.max_steps: [5, 0, 6]\n");
   const CommandResult serial = RunGig("sweep " + dir + "/s.yaml -o " + dir + "/serial", kTestPlugins);

@@ -168,16 +168,11 @@ int Work(const mpi::communicator& world, const SweepOptions& options) {
     const auto space = assignment.find(' ');
     const std::size_t index = std::stoul(assignment.substr(0, space));
     const std::string hash = assignment.substr(space + 1);
-    if (!plan || index >= plan->points.size() || !maker) {
-      Json failed = plan && index < plan->points.size() ? EmptyRow(plan->points[index], "failed", hash) : Json();
-      if (failed.is_null()) {
-        failed = Json::object();
-        failed["index"] = index;
-      }
-      failed["error"] = setup_error;
-      row = failed.dump();
-      continue;
-    }
+    // Past the go, this rank read the sweep (a rank that could not failed
+    // the shared check, and the go was an error status).
+    if (index >= plan->points.size())
+      throw Error("gig sweep: rank 0 assigned point " + std::to_string(index) + " of " +
+                  std::to_string(plan->points.size()));
     int signal = 0;
     row = RunPoint(*registry, *maker, plan->points[index], hash, options.dir, options.stop, signal).dump();
   }
