@@ -9,6 +9,7 @@
 #include <memory>
 #include <string>
 
+#include "temp_dir_cleanup.h"
 #include "gig/config.h"
 #include "gig/registry.h"
 #include "gig/runner.h"
@@ -61,11 +62,12 @@ inline CommandResult RunGig(const std::string& args, const std::string& env = ""
   return r;
 }
 
-// A fresh empty folder under the system temp dir.
+// A fresh empty folder under the system temp dir, removed at exit.
 inline std::string TempDir(const std::string& name) {
   auto dir = std::filesystem::temp_directory_path() / ("gig-test-" + name + "-" + std::to_string(::getpid()));
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
+  RemoveAtExit(dir);
   return dir.string();
 }
 
