@@ -14,6 +14,8 @@
 #include "gig/mas/network.h"
 #include "gig/stopping.h"
 #include "cut_resolvent.h"
+#include "disconnecting_cut.h"
+#include "gig/mas/sparse_spectrum.h"
 #include "spectral_bounds.h"
 
 namespace gig::mas {
@@ -36,6 +38,54 @@ Eigen::MatrixXd Without(const CutGraph& g, Eigen::MatrixXd l, const std::vector<
   }
   return l;
 }
+
+// The largest weighted degree, summed in L's order, so that it equals
+// FullLaplacian(g).diagonal().maxCoeff() bit for bit without forming L.
+double MaxDegree(const CutGraph& g) {
+  Eigen::VectorXd degree = Eigen::VectorXd::Zero(g.num_robots);
+  for (size_t k = 0; k < g.links->size(); ++k) {
+    const double w = g.weights(static_cast<Eigen::Index>(k));
+    degree((*g.links)[k].i) += w;
+    degree((*g.links)[k].j) += w;
+  }
+  return g.num_robots > 0 ? degree.maxCoeff() : 0.0;
+}
+
+// λ₂ after a cut, as every routine values it (Lambda2After): 0 for a cut
+// that disconnects (from disconnect_min_robots robots on), Lanczos from
+// sparse_min_robots on (dense when it fails), else the dense solve of the
+// full Laplacian less the cut's links. Both rules need a graph Laplacian
+// (weights finite and ≥ 0); otherwise the dense solve, NaN and all.
+class CutValuer {
+ public:
+  CutValuer(const CutGraph& g, const BranchAndBoundOptions& options)
+      : g_(g),
+        laplacian_(IsGraphLaplacian(g)),
+        disconnect_rule_(laplacian_ && g.num_robots >= options.disconnect_min_robots),
+        sparse_(laplacian_ && g.num_robots >= options.sparse_min_robots) {}
+
+  bool disconnect_rule() const { return disconnect_rule_; }
+  bool dense() const { return !sparse_; }
+
+  // `full` is FullLaplacian(g) when the caller holds it (dense values only).
+  double operator()(const std::vector<int>& cut, const Eigen::MatrixXd* full = nullptr) const {
+    if (disconnect_rule_ && Disconnects(g_, cut)) return 0.0;
+    if (sparse_) {
+      std::vector<bool> removed(g_.links->size(), false);
+      for (int k : cut) removed[static_cast<size_t>(k)] = true;
+      try {
+        return LanczosFiedlerSpectrum(g_.num_robots, *g_.links, g_.weights, removed).lambda2;
+      } catch (const Error&) {
+        // Lanczos did not converge: the dense solve below.
+      }
+    }
+    return AlgebraicConnectivity(Without(g_, full ? *full : FullLaplacian(g_), cut));
+  }
+
+ private:
+  const CutGraph& g_;
+  const bool laplacian_, disconnect_rule_, sparse_;
+};
 
 // Keeps every evaluated subset that ties with the least value so far; the
 // winner is the lexicographically first of those tying with the final least.
@@ -123,16 +173,29 @@ class BranchAndBound {
   BranchAndBound(const CutGraph& g, int k, const BranchAndBoundOptions& options)
       : g_(g),
         k_(k),
-        full_(FullLaplacian(g)),
+        value_(g, options),
         weights_finite_(g.weights.allFinite()),
         use_resolvent_(g.num_robots >= options.resolvent_min_robots) {
-    const double scale = std::max(1.0, 2.0 * full_.diagonal().maxCoeff());  // ≥ λ_max
+    const double scale = std::max(1.0, 2.0 * MaxDegree(g));  // ≥ λ_max
     margin_ = 1e-9 * scale;
     resolution_ = 1e-10 * scale;
     leaf_resolution_ = 1e-15 * scale;
   }
 
   CutResult Run(CutResult r) {
+    // A cut that disconnects, with nothing before it within tolerance of 0:
+    // the answer without a spectrum (docs/model.md §1b).
+    if (value_.disconnect_rule())
+      if (const auto cut = FirstDisconnectingCut(g_, k_, 1e-12 + margin_)) {
+        r.links = cut->links;
+        r.value = 0.0;
+        r.disconnects = true;
+        r.subsets_evaluated = 1;
+        r.subsets_pruned = r.subsets - 1;
+        r.bound_evaluations = cut->subsets_bounded;
+        return r;
+      }
+    full_ = FullLaplacian(g_);
     root_ = Checked(SpectrumOnOnesComplement(full_));
     const ProjectedSpectrum& root = root_;
     ++r.eigen_solves;
@@ -151,9 +214,10 @@ class BranchAndBound {
     // The winner's value as enumeration gives it (a dense solve of its
     // Laplacian), whichever way its leaf was valued.
     if (secular_values_) {
-      out.value = AlgebraicConnectivity(Without(g_, full_, out.links));
+      out.value = value_(out.links, value_.dense() ? &full_ : nullptr);
       ++out.eigen_solves;
     }
+    out.disconnects = value_.disconnect_rule() && out.value == 0.0 && Disconnects(g_, out.links);
     return out;
   }
 
@@ -226,7 +290,7 @@ class BranchAndBound {
   void Evaluate(const std::vector<int>& subset, CutResult& r) {
     std::vector<int> sorted = subset;
     std::sort(sorted.begin(), sorted.end());
-    keep_.Offer(sorted, AlgebraicConnectivity(Without(g_, full_, sorted)));
+    keep_.Offer(sorted, value_(sorted, value_.dense() ? &full_ : nullptr));
     ++r.eigen_solves;
   }
 
@@ -443,7 +507,8 @@ class BranchAndBound {
 
   const CutGraph& g_;
   const int k_;
-  const Eigen::MatrixXd full_;
+  const CutValuer value_;
+  Eigen::MatrixXd full_;  // L, formed once the disconnection rule has not decided
   const bool weights_finite_;  // else every λ₂ is NaN, and the search says so at the end
   const bool use_resolvent_;   // for the last two links (kResolventMinRobots)
   double margin_ = 0.0;      // numerical safety of every pruning test
@@ -480,29 +545,34 @@ long Binomial(long n, long k) {
   return static_cast<long>(c);
 }
 
-double Lambda2After(const CutGraph& g, const std::vector<int>& cut) {
-  return AlgebraicConnectivity(Without(g, FullLaplacian(g), cut));
+double Lambda2After(const CutGraph& g, const std::vector<int>& cut,
+                    const BranchAndBoundOptions& options) {
+  return CutValuer(g, options)(cut);  // the cut's links subtracted in the order given, as before
 }
 
 CutResult ExactCut(const CutGraph& g, int budget, CutSearch search,
                    const BranchAndBoundOptions& options) {
   CutResult r = Start(g, budget);
+  const CutValuer value(g, options);
   if (r.cut_size <= 0) {
-    r.value = Lambda2After(g, {});
+    r.value = value({});
     r.eigen_solves = 1;
     r.subsets_evaluated = 1;  // the empty cut
+    r.disconnects = value.disconnect_rule() && r.value == 0.0 && Disconnects(g, {});
     return r;
   }
   if (search == CutSearch::kBranchAndBound) return BranchAndBound(g, r.cut_size, options).Run(r);
-  const Eigen::MatrixXd full = FullLaplacian(g);
+  const Eigen::MatrixXd full = value.dense() ? FullLaplacian(g) : Eigen::MatrixXd();
   TieKeeper keep;
   ForEachSubset(g.candidates, r.cut_size, [&](const std::vector<int>& s) {
     ThrowIfStopRequested();
-    keep.Offer(s, AlgebraicConnectivity(Without(g, full, s)));
+    keep.Offer(s, value(s, value.dense() ? &full : nullptr));
     ++r.eigen_solves;
     ++r.subsets_evaluated;
   });
-  return Finish(r, keep);
+  CutResult out = Finish(r, keep);
+  out.disconnects = value.disconnect_rule() && out.value == 0.0 && Disconnects(g, out.links);
+  return out;
 }
 
 CutResult GreedyCut(const CutGraph& g, int budget) {
@@ -534,7 +604,8 @@ CutResult IterativeGreedyCut(const CutGraph& g, int budget) {
   }
   std::sort(cut.begin(), cut.end());
   r.links = cut;
-  r.value = AlgebraicConnectivity(Without(g, full, cut));
+  const CutValuer value(g, {});
+  r.value = value(cut, value.dense() ? &full : nullptr);
   ++r.eigen_solves;
   return r;
 }

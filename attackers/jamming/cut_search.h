@@ -51,8 +51,25 @@ enum class CutSearch { kBranchAndBound, kEnumerate };
 // eigen-solves), is the one of the paper cases and examples.
 inline constexpr int kResolventMinRobots = 100;
 
+// From this many robots on, both searches value a cut that disconnects the
+// network at λ₂ = 0 exactly (not the dense solver's ±1e-14), and the branch
+// and bound first tries the disconnection rule (disconnecting_cut.h,
+// docs/model.md §1b): when it applies, no spectrum at all. Below it every
+// value is as before (the paper cases and examples).
+inline constexpr int kDisconnectMinRobots = 100;
+
+// From this many robots on, λ₂ of a cut network (a value the searches
+// report, Lambda2After) comes from sparse Lanczos (gig/mas/sparse_spectrum.h)
+// instead of a dense solve (docs/performance.md, "5,000 robots"): the same
+// value to about 1e-15 of the Laplacian's scale, and both searches use it, so
+// they still agree bit for bit.
+inline constexpr int kSparseLambda2MinRobots = 1500;
+
+// Options of both searches (the names say which part each one moves; 0: always, for tests).
 struct BranchAndBoundOptions {
-  int resolvent_min_robots = kResolventMinRobots;  // 0: always (tests)
+  int resolvent_min_robots = kResolventMinRobots;
+  int disconnect_min_robots = kDisconnectMinRobots;
+  int sparse_min_robots = kSparseLambda2MinRobots;
 };
 
 struct CutResult {
@@ -67,6 +84,7 @@ struct CutResult {
   long subsets = 0;            // C(candidates, cut_size)
   long subsets_evaluated = 0;  // whose λ₂ was computed (each once)
   long subsets_pruned = 0;     // never evaluated: a bound excluded them
+  bool disconnects = false;    // the cut disconnects the network: value 0 exactly (kDisconnectMinRobots)
 };
 
 CutResult ExactCut(const CutGraph& g, int budget, CutSearch search = CutSearch::kBranchAndBound,
@@ -75,8 +93,11 @@ CutResult GreedyCut(const CutGraph& g, int budget);
 CutResult IterativeGreedyCut(const CutGraph& g, int budget);
 
 // λ₂ of the graph without the links in `cut`; the one evaluation every
-// routine above uses, so equal subsets give bit-equal values.
-double Lambda2After(const CutGraph& g, const std::vector<int>& cut);
+// routine above uses, so equal subsets give bit-equal values: 0 when the cut
+// disconnects (from options.disconnect_min_robots robots on, links of weight
+// ≥ 0), by Lanczos from options.sparse_min_robots on, else a dense solve.
+double Lambda2After(const CutGraph& g, const std::vector<int>& cut,
+                    const BranchAndBoundOptions& options = {});
 
 // Whether value a is a tie with (or better than) b under the tie rule.
 inline bool WithinTieTolerance(double a, double best) {

@@ -1,5 +1,8 @@
 #include "jamming_attacker.h"
 
+#include <algorithm>
+
+#include "disconnecting_cut.h"
 #include "gig/error.h"
 #include "gig/mas/memory_plan.h"
 #include "gig/mas/network.h"
@@ -101,6 +104,24 @@ std::vector<int> JammingAttacker::ModelLinks(const CutGraph& g, const std::vecto
 double JammingAttacker::ValueAfter(const State& state, const Action& action) const {
   auto* cut = dynamic_cast<const LinkCut*>(&action);
   if (!cut) throw Error("a jamming attacker can evaluate only link cuts");
+  // Where the searches value cuts by other rules than one dense solve (a cut
+  // that disconnects: 0; Lanczos at scale), the action is valued as they
+  // value it, so that a response's value and its action's agree.
+  if (model_->num_robots() >= kDisconnectMinRobots) {
+    const CutGraph g = GraphOf(AsMas(state));
+    std::vector<int> local;
+    for (int k : cut->links()) {
+      if (g.model_link.empty()) {
+        local.push_back(k);
+        continue;
+      }
+      const auto it = std::find(g.model_link.begin(), g.model_link.end(), k);
+      if (it != g.model_link.end()) local.push_back(static_cast<int>(it - g.model_link.begin()));
+    }
+    if (g.num_robots >= kSparseLambda2MinRobots ||
+        (g.num_robots >= kDisconnectMinRobots && IsGraphLaplacian(g) && Disconnects(g, local)))
+      return Lambda2After(g, local);
+  }
   const NetworkOf net = StateNetwork(*model_, AsMas(state));
   std::vector<bool> removed = net.removed;
   for (int k : cut->links()) removed[k] = true;
@@ -120,6 +141,7 @@ AttackResponse JammingAttacker::Respond(const CutGraph& graph, const CutResult& 
   r.details["cut"] = cut.cut_size;
   r.details["candidates"] = cut.candidates;
   if (cut.cut_size < cut.budget) r.details["budget_lowered"] = true;
+  if (cut.disconnects) r.details["disconnects"] = true;
   r.details["eigen_solves"] = cut.eigen_solves;
   return r;
 }
