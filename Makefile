@@ -17,13 +17,17 @@ UNITY_CMAKE = -DCMAKE_UNITY_BUILD=$(UNITY)
 # Two sources of one target must not keep the same file-local name in a unity
 # build (a compile error, or a silent overload): cmake/unity_clashes.py names them.
 UNITY_CHECK = if [ "$(UNITY)" = ON ]; then python3 cmake/unity_clashes.py $(1); fi
+# A new build folder is configured for Ninja, which keeps both cores busy to
+# the end of a build (with Makefiles, a target's sources wait until the
+# targets it links are built); a folder configured before keeps its generator.
+GENERATOR = $(if $(wildcard $(1)/CMakeCache.txt),,-G Ninja)
 
 .PHONY: run test deps deps-run build bench clean test-sanitize test-tsan test-memcheck fuzz
 
 # Only what the run needs: gig_runtime is the gig program and every plugin
 # (with what they link), not the tests, benchmarks or the Python module.
 run: deps-run
-	cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release $(UNITY_CMAKE)
+	cmake -S . -B $(BUILD) $(call GENERATOR,$(BUILD)) -DCMAKE_BUILD_TYPE=Release $(UNITY_CMAKE)
 	cmake --build $(BUILD) -j $(JOBS) --target gig_runtime
 	$(BUILD)/bin/gig run -o $(OUT)
 
@@ -38,7 +42,7 @@ deps:
 	bash .ci/install-deps test
 
 build: deps
-	cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release $(UNITY_CMAKE)
+	cmake -S . -B $(BUILD) $(call GENERATOR,$(BUILD)) -DCMAKE_BUILD_TYPE=Release $(UNITY_CMAKE)
 	$(call UNITY_CHECK,$(BUILD))
 	cmake --build $(BUILD) -j $(JOBS)
 
@@ -52,7 +56,7 @@ TSAN_BUILD ?= build-tsan
 SANITIZER_CMAKE = -DCMAKE_BUILD_TYPE=None -DGIG_BUILD_BENCH=OFF
 
 test-sanitize: deps
-	cmake -S . -B $(ASAN_BUILD) $(SANITIZER_CMAKE) $(UNITY_CMAKE) -DGIG_SANITIZE=address,undefined
+	cmake -S . -B $(ASAN_BUILD) $(call GENERATOR,$(ASAN_BUILD)) $(SANITIZER_CMAKE) $(UNITY_CMAKE) -DGIG_SANITIZE=address,undefined
 	$(call UNITY_CHECK,$(ASAN_BUILD))
 	cmake --build $(ASAN_BUILD) -j $(JOBS)
 	ASAN_OPTIONS=detect_leaks=1:abort_on_error=0 UBSAN_OPTIONS=print_stacktrace=1 \
