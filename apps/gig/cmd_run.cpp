@@ -67,20 +67,30 @@ struct MovesSeen {
   std::map<std::string, Player> players;
 };
 
+// The array at `key` of `object`, by reference (Json::value would copy it,
+// and the steps hold every move's details); an empty one if there is none.
+const Json& ArrayAt(const Json& object, const char* key) {
+  static const Json kNone = Json::array();
+  const auto found = object.find(key);
+  return found != object.end() && found->is_array() ? *found : kNone;
+}
+
 MovesSeen SeeMoves(const Json& result) {
   MovesSeen seen;
-  for (const Json& step : result.value("steps", Json::array()))
-    for (const Json& m : step.value("moves", Json::array())) {
+  for (const Json& step : ArrayAt(result, "steps"))
+    for (const Json& m : ArrayAt(step, "moves")) {
       if (!m.is_object()) continue;
       seen.moved = seen.moved || (m.contains("move_size") && m["move_size"].is_number() &&
                                   m["move_size"].get<double>() > 0);
       if (m.value("skipped", false) || !m.contains("status")) continue;
       MovesSeen::Player& player = seen.players[m.value("player", "")];
       ++player.solves;
-      const Json details = m.value("details", Json::object());
-      if (details.is_object() && details.value("degenerate", Json()).is_string()) {
+      const auto details = m.find("details");
+      if (details == m.end() || !details->is_object()) continue;
+      const auto degenerate = details->find("degenerate");
+      if (degenerate != details->end() && degenerate->is_string()) {
         ++player.degenerate;
-        player.reason = details["degenerate"].get<std::string>();
+        player.reason = degenerate->get<std::string>();
       }
     }
   return seen;

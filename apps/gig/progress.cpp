@@ -78,7 +78,10 @@ void Progress::Message(LogLevel level, const std::string& text) {
 
 void Progress::OnStep(const Json& step) {
   const int k = step.value("step", 0);
-  for (const auto& m : step.value("moves", Json::array())) {
+  // By reference: the moves hold their details (Json::value would copy them).
+  static const Json kNoMoves = Json::array();
+  const auto moves = step.find("moves");
+  for (const auto& m : moves != step.end() && moves->is_array() ? *moves : kNoMoves) {
     const std::string player = m.value("player", "?");
     if (m.value("skipped", false)) {
       Message(LogLevel::kDebug, "step " + std::to_string(k) + ": " + player + " skipped (" + m.value("reason", "") + ")");

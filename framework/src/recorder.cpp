@@ -84,7 +84,7 @@ void RunRecorder::OnStep(int step, const State& state, const std::vector<MoveRec
     s["compared"] = compared;
   }
   for (auto it = described.begin(); it != described.end(); ++it)
-    if (it.key() != value_name) s[it.key()] = it.value();
+    if (it.key() != value_name) s[it.key()] = std::move(it.value());
   if (!composition_.events.empty()) {
     Json active = Json::array();
     for (const auto& e : composition_.events)
@@ -114,13 +114,16 @@ void RunRecorder::OnStep(int step, const State& state, const std::vector<MoveRec
       if (!m.safeguard.is_null()) j["safeguard"] = m.safeguard;
       if (!IsUsable(r.solve.status)) ++solver_failures_;
     }
-    move_list.push_back(j);
+    move_list.push_back(std::move(j));
   }
-  s["moves"] = move_list;
+  // Moved, not copied: a move's details may be large (every equilibrium of
+  // a finite game), and each copy is as many allocations again.
+  s["moves"] = std::move(move_list);
   if (static_cast<std::size_t>(step) < expected_.size()) s = Replayed(step, s);
-  steps_.push_back(s);
-  AddTableRow(s, state);
-  if (on_step) on_step(s);
+  steps_.push_back(std::move(s));
+  const Json& recorded = steps_.back();
+  AddTableRow(recorded, state);
+  if (on_step) on_step(recorded);
 }
 
 void RunRecorder::ExpectSteps(Json recorded) { expected_ = std::move(recorded); }

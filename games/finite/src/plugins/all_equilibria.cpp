@@ -15,7 +15,7 @@ RunOutcome AllEquilibria::Run(std::vector<PlayerNode>& players, State& state, So
     EquilibriumFinding f;
     Json list = Json::array();
     for (const BimatrixEquilibrium& e : found) list.push_back(EquilibriumJson(g, e));
-    f.first_details["equilibria"] = list;
+    f.first_details["equilibria"] = std::move(list);
     f.every_details["equilibria_found"] = found.size();
     if (!found.empty()) f.chosen = found.front();
     f.method = "vertex enumeration (no solver)";

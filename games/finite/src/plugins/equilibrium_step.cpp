@@ -36,7 +36,7 @@ RunOutcome EquilibriumStep(const FiniteGame& game, const char* plugin,
   RunOutcome outcome;
   observer.OnStep(0, state, {});
   events.Apply(1, EventPhase::kBeforeUpdates, state);
-  const EquilibriumFinding found = find();
+  EquilibriumFinding found = find();
 
   const MixedProfile& now = AsFinite(state, plugin).profile();
   std::vector<MoveRecord> moves;
@@ -48,7 +48,8 @@ RunOutcome EquilibriumStep(const FiniteGame& game, const char* plugin,
     r.solve.status = SolveStatus::kOptimal;
     r.solve.solver_code = 0;
     r.solve.solver_message = found.method;
-    if (i == 0) r.details.update(found.first_details);
+    // Moved into the (empty) details: they may hold every equilibrium found.
+    if (i == 0) r.details = std::move(found.first_details);
     r.details.update(found.every_details);
     if (found.chosen) {
       const BimatrixEquilibrium& e = *found.chosen;
