@@ -233,9 +233,32 @@ void OutputFolder::RemoveStaleTemporaries() const {
   }
 }
 
-void OutputFolder::Publish(Json result, const std::string& csv) const {
-  result["steps_csv"] = StepsTableRecord(csv);
-  const std::string text = result.dump(1) + "\n";
+namespace {
+
+// The text of `result` with `record` added as its last key "steps_csv", as
+// dump(1) writes the pair, made without a copy of `result` (a finite game's
+// run holds every equilibrium in it): the record's lines, one level deeper,
+// go before the closing brace.
+std::string RunJsonText(const Json& result, const Json& record) {
+  if (!result.is_object() || result.empty() || result.contains("steps_csv")) {
+    Json copy = result;
+    copy["steps_csv"] = record;
+    return copy.dump(1) + "\n";
+  }
+  std::string text = result.dump(1);  // "{\n ...\n}"
+  std::string nested;
+  for (const char c : record.dump(1)) {
+    nested += c;
+    if (c == '\n') nested += ' ';
+  }
+  text.insert(text.size() - 2, ",\n \"steps_csv\": " + nested);
+  return text + "\n";
+}
+
+}  // namespace
+
+void OutputFolder::Publish(const Json& result, const std::string& csv) const {
+  const std::string text = RunJsonText(result, StepsTableRecord(csv));
   TemporaryFile steps(dir_, dir_ + "/" + kStepsTableName);
   steps.Write(csv);
   TemporaryFile run(dir_, dir_ + "/run.json");

@@ -40,7 +40,7 @@ class GIG_API OutputFolder {
   // Adds result["steps_csv"] (StepsTableRecord of `csv`) and publishes the
   // pair. Throws Error (with the system's reason, e.g. "No space left on
   // device") when it cannot; the folder then holds what it held before.
-  void Publish(Json result, const std::string& csv) const;
+  void Publish(const Json& result, const std::string& csv) const;
 
  private:
   void RemoveStaleTemporaries() const;

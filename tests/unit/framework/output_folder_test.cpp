@@ -98,6 +98,22 @@ TEST(OutputFolder, PublishesAPairThatMatchesAndNoTemporaryFile) {
   EXPECT_EQ(ResultPairProblem(dir + "/run.json", Read(dir + "/run.json")), std::nullopt);
 }
 
+TEST(OutputFolder, RunJsonIsTheResultWithItsTableRecordLastAsDumpWritesIt) {
+  // Written without a copy of the result: the text must be what dump(1)
+  // makes of the result with steps_csv added, nested values and all.
+  const std::string csv = "step,x\n0,1\n";
+  Json nested = Json::parse(R"({"a": [1, {"b": "two\nlines"}, [], {}], "c": {"d": null}, "e": 1.5})");
+  for (Json result : {Result(1), nested, Json::object(),
+                      Json{{"steps_csv", "replaced"}, {"f", 1}}}) {
+    const std::string dir = FreshDir("text");
+    OutputFolder folder(dir);
+    folder.Publish(result, csv);
+    Json expected = result;
+    expected["steps_csv"] = StepsTableRecord(csv);
+    EXPECT_EQ(Read(dir + "/run.json"), expected.dump(1) + "\n") << result.dump();
+  }
+}
+
 TEST(ResultPair, ATableOfAnotherRunIsRefusedNamingBothFiles) {
   const std::string dir = FreshDir("mismatch");
   OutputFolder folder(dir);
