@@ -1,6 +1,8 @@
 // Plugin index files (see gig/plugin_index.h).
 #include "gig/plugin_index.h"
 
+#include <sys/stat.h>
+
 #include <algorithm>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -8,6 +10,8 @@
 #include <tuple>
 
 #include "gig/error.h"
+#include "gig/file_kind.h"
+#include "gig/slot.h"
 
 namespace gig {
 
@@ -43,7 +47,8 @@ std::string IndexPathFor(const std::string& library_path) {
   return stem + ".index.json";
 }
 
-PluginIndex IndexOf(const Manifest& manifest, const std::string& library_file) {
+PluginIndex IndexOf(const Manifest& manifest, const std::string& library_file,
+                    bool with_defaults) {
   PluginIndex index;
   index.library = library_file;
   index.abi = manifest.abi_version;
@@ -51,8 +56,15 @@ PluginIndex IndexOf(const Manifest& manifest, const std::string& library_file) {
     if (spec.name.empty() || spec.kind.empty() || !spec.factory) continue;
     const int version =
         spec.interface_version != 0 ? spec.interface_version : interface_version::Of(spec.kind);
-    index.plugins.push_back({spec.name, spec.kind, spec.version, spec.summary, version,
-                             spec.family, spec.family_default});
+    IndexedPlugin plugin{spec.name, spec.kind, spec.version, spec.summary, version,
+                         spec.family, spec.family_default};
+    if (with_defaults) {
+      plugin.defaults = DefaultSectionText(spec);
+      if (!plugin.defaults.empty())
+        for (const ParamSpec& p : spec.schema.specs())
+          if (!p.slot_kind.empty()) plugin.slots.emplace_back(p.key, p.slot_kind);
+    }
+    index.plugins.push_back(std::move(plugin));
   }
   std::sort(index.plugins.begin(), index.plugins.end(),
             [](const IndexedPlugin& a, const IndexedPlugin& b) { return a.name < b.name; });
@@ -60,18 +72,23 @@ PluginIndex IndexOf(const Manifest& manifest, const std::string& library_file) {
 }
 
 PluginIndex ReadPluginIndex(const std::string& path) {
-  std::ifstream in(path, std::ios::binary | std::ios::ate);
-  if (!in) throw PluginError(path + ": cannot read the plugin index");
-  const std::streamoff size = in.tellg();
-  if (size > kMaxIndexBytes)
+  // Read with the system's calls, not a stream: discovery reads some twenty
+  // indexes at every start, and a stream's set-up was half of each read.
+  std::string text;
+  try {
+    text = ReadRegularFile(path, static_cast<std::size_t>(kMaxIndexBytes));
+  } catch (const InputFileError&) {
+    throw PluginError(path + ": cannot read the plugin index");
+  }
+  if (text.size() > static_cast<std::size_t>(kMaxIndexBytes)) {
+    struct stat st {};
+    const long long size = ::stat(path.c_str(), &st) == 0 ? st.st_size : static_cast<long long>(text.size());
     throw PluginError(path + ": " + std::to_string(size) +
                       " bytes is too large for a plugin index");
-  in.seekg(0);
-  std::stringstream text;
-  text << in.rdbuf();
+  }
   IndexJson json;
   try {
-    json = IndexJson::parse(text.str());
+    json = IndexJson::parse(text);
   } catch (const IndexJson::exception& e) {
     throw PluginError(path + ": not a valid plugin index (invalid JSON: " + e.what() + ")");
   }
@@ -102,6 +119,23 @@ PluginIndex ReadPluginIndex(const std::string& path) {
     if (item.contains("family") && item["family"].is_string()) plugin.family = item["family"];
     if (item.contains("family_default") && item["family_default"].is_boolean())
       plugin.family_default = item["family_default"];
+    // Optional (older indexes have neither): then the library says.
+    if (item.contains("defaults")) {
+      if (!item["defaults"].is_string())
+        throw PluginError(path + ": " + where + "defaults: expected a string (YAML)");
+      plugin.defaults = item["defaults"];
+      if (item.contains("slots")) {
+        if (!item["slots"].is_array())
+          throw PluginError(path + ": " + where + "slots: expected a list of {key, kind} objects");
+        for (std::size_t k = 0; k < item["slots"].size(); ++k) {
+          const IndexJson& slot = item["slots"][k];
+          const std::string at = where + "slots[" + std::to_string(k) + "].";
+          if (!slot.is_object())
+            throw PluginError(path + ": " + where + "slots[" + std::to_string(k) + "]: expected an object");
+          plugin.slots.emplace_back(Field(slot, "key", at, path), Field(slot, "kind", at, path));
+        }
+      }
+    }
     index.plugins.push_back(std::move(plugin));
   }
   return index;
@@ -109,10 +143,18 @@ PluginIndex ReadPluginIndex(const std::string& path) {
 
 void WritePluginIndex(const PluginIndex& index, const std::string& path) {
   nlohmann::ordered_json plugins = nlohmann::ordered_json::array();
-  for (const IndexedPlugin& p : index.plugins)
-    plugins.push_back(nlohmann::ordered_json{{"name", p.name}, {"kind", p.kind}, {"version", p.version},
-                       {"interface", p.interface_version}, {"family", p.family},
-                       {"family_default", p.family_default}, {"summary", p.summary}});
+  for (const IndexedPlugin& p : index.plugins) {
+    nlohmann::ordered_json plugin{{"name", p.name}, {"kind", p.kind}, {"version", p.version},
+                                  {"interface", p.interface_version}, {"family", p.family},
+                                  {"family_default", p.family_default}, {"summary", p.summary}};
+    if (!p.defaults.empty()) {
+      plugin["defaults"] = p.defaults;
+      nlohmann::ordered_json slots = nlohmann::ordered_json::array();
+      for (const auto& [key, kind] : p.slots) slots.push_back({{"key", key}, {"kind", kind}});
+      plugin["slots"] = slots;
+    }
+    plugins.push_back(std::move(plugin));
+  }
   const nlohmann::ordered_json json = {{"gig_plugin_index", index.format},
                      {"library", index.library},
                      {"abi", index.abi},
@@ -153,6 +195,12 @@ std::string IndexDifference(const PluginIndex& index, const PluginIndex& library
              "', the library's is in '" + actual->family + "'";
     if (listed.summary != actual->summary)
       return "the index lists plugin '" + listed.name + "' with another summary than the library's";
+    // Compared where both say (an older index has none; a load's check skips them).
+    if (!listed.defaults.empty() && !actual->defaults.empty() &&
+        (listed.defaults != actual->defaults || listed.slots != actual->slots))
+      return "the index lists plugin '" + listed.name +
+             "' with other defaults than the library's (its section {plugin: " + listed.name +
+             "} as validation fills it in)";
   }
   for (const IndexedPlugin& actual : library.plugins)
     if (!find(index, actual.name))

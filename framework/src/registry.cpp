@@ -105,6 +105,22 @@ std::string Canonical(const std::string& path) {
   return (ec ? absolute.lexically_normal() : canonical).string();
 }
 
+// The canonical spelling of `path` when it names a file directly in one of
+// `canonical_folders` that is no symbolic link: the path itself, known from
+// one lstat, where Canonical looks at every component (discovery meets some
+// twenty files per folder). "" when that does not hold.
+std::string CanonicalInFolder(const std::string& path,
+                              const std::vector<std::string>& canonical_folders) {
+  const fs::path file(path);
+  const std::string name = file.filename().string();
+  if (name.empty() || name == "." || name == ".." ||
+      std::find(canonical_folders.begin(), canonical_folders.end(),
+                file.parent_path().string()) == canonical_folders.end())
+    return "";
+  boost::system::error_code ec;
+  return fs::symlink_status(file, ec).type() == fs::regular_file ? path : "";
+}
+
 std::string Join(const std::vector<std::string>& items) {
   std::string out;
   for (const std::string& item : items) {
@@ -123,13 +139,18 @@ std::string WithArticle(const std::string& word) {
 
 // The file of the library this code is in (libgig.so), "" if unknown. A
 // function of this file, not an inline one, so that the address is ours.
+// Found once: it is asked again for every plugin loaded, and each asking
+// looks at every component of the path.
 std::string ThisLibraryPath() {
-  Dl_info info;
-  if (dladdr(reinterpret_cast<void*>(&ThisLibraryPath), &info) == 0 ||
-      info.dli_fname == nullptr) {
-    return "";
-  }
-  return Canonical(info.dli_fname);
+  static const std::string path = [] {
+    Dl_info info;
+    if (dladdr(reinterpret_cast<void*>(&ThisLibraryPath), &info) == 0 ||
+        info.dli_fname == nullptr) {
+      return std::string();
+    }
+    return Canonical(info.dli_fname);
+  }();
+  return path;
 }
 
 // A library built with gig_add_plugin(KIND ...) says which kinds it makes
@@ -257,10 +278,13 @@ OpenedLibrary OpenPluginLibrary(const std::string& canonical) {
 
 // A loaded library's manifest must say what its index said: the index chose
 // this library for the plugins a config names.
+// `with_defaults`: also the plugins' default sections (gig plugins --check);
+// a load leaves them out, for the time validating every plugin's takes.
 void CheckAgainstIndex(const std::string& index_path, const PluginIndex& index,
-                       const Manifest& manifest, const std::string& canonical) {
-  const std::string difference =
-      IndexDifference(index, IndexOf(manifest, fs::path(canonical).filename().string()));
+                       const Manifest& manifest, const std::string& canonical,
+                       bool with_defaults = false) {
+  const std::string difference = IndexDifference(
+      index, IndexOf(manifest, fs::path(canonical).filename().string(), with_defaults));
   if (!difference.empty())
     throw PluginError(index_path + " does not match the manifest of " + canonical + ": " +
                       difference + "; rebuild the plugin (gig_add_plugin writes its index)");
@@ -281,8 +305,12 @@ bool SplitProvidedName(const std::string& name, std::string* prefix, std::string
 Registry::Registry() = default;
 Registry::~Registry() = default;
 
-std::vector<std::string> Registry::DefaultSearchPath(std::vector<std::string>* notes) {
-  std::vector<std::string> candidates = OwnPluginFolders();
+namespace {
+
+// DefaultSearchPath with gig's own folders given (already canonical).
+std::vector<std::string> SearchPathFrom(const std::vector<std::string>& own,
+                                        std::vector<std::string>* notes) {
+  std::vector<std::string> candidates;
   // Empty entries are ignored (never read as the working directory); a
   // relative one is resolved against the working directory, with a note.
   if (const char* env = std::getenv("GIG_PLUGIN_PATH")) {
@@ -304,11 +332,19 @@ std::vector<std::string> Registry::DefaultSearchPath(std::vector<std::string>* n
 
   std::vector<std::string> folders;
   std::set<std::string> seen;
+  for (const std::string& folder : own)
+    if (seen.insert(folder).second) folders.push_back(folder);
   for (const std::string& candidate : candidates) {
     std::string canonical = Canonical(candidate);
     if (seen.insert(canonical).second) folders.push_back(canonical);
   }
   return folders;
+}
+
+}  // namespace
+
+std::vector<std::string> Registry::DefaultSearchPath(std::vector<std::string>* notes) {
+  return SearchPathFrom(OwnPluginFolders(), notes);
 }
 
 std::vector<std::string> Registry::OwnPluginFolders() {
@@ -361,12 +397,15 @@ void Registry::Discover(const std::vector<std::string>& folders) {
     for (fs::directory_iterator it(canonical, ec), end; !ec && it != end;
          it.increment(ec)) {
       std::string name = it->path().filename().string();
+      if (name.size() <= 10 || name.compare(0, 7, "libgig-") != 0 ||
+          name.compare(name.size() - 3, 3, ".so") != 0)
+        continue;
+      // The type the folder listing gave (no stat), unless it is a link.
       boost::system::error_code type_ec;
-      if (name.size() > 10 && name.compare(0, 7, "libgig-") == 0 &&
-          name.compare(name.size() - 3, 3, ".so") == 0 &&
-          fs::is_regular_file(it->path(), type_ec)) {
+      const fs::file_type type = it->symlink_status(type_ec).type();
+      if (type == fs::regular_file ||
+          (type != fs::directory_file && fs::is_regular_file(it->path(), type_ec)))
         files.push_back(it->path());
-      }
     }
     if (ec) {
       problems_.push_back("cannot read plugin folder " + canonical + ": " +
@@ -383,7 +422,7 @@ void Registry::Discover(const std::vector<std::string>& folders) {
 void Registry::Discover() {
   own_folders_ = OwnPluginFolders();
   std::vector<std::string> notes;
-  std::vector<std::string> folders = DefaultSearchPath(&notes);
+  std::vector<std::string> folders = SearchPathFrom(own_folders_, &notes);
   problems_.insert(problems_.end(), notes.begin(), notes.end());
   Discover(folders);
 }
@@ -415,7 +454,8 @@ void Registry::LoadLibrary(const std::string& path) {
 }
 
 void Registry::DiscoverLibrary(const std::string& path) {
-  const std::string canonical = Canonical(path);
+  const std::string in_folder = CanonicalInFolder(path, searched_);
+  const std::string canonical = in_folder.empty() ? Canonical(path) : in_folder;
   if (files_.count(canonical)) return;  // already registered
   const std::string index_path = IndexPathFor(canonical);
   boost::system::error_code ec;
@@ -533,6 +573,10 @@ std::vector<std::string> Registry::LoadAll() {
   for (const auto& [path, library] : files_) {
     try {
       LoadIndexed(*library);
+      // What composition reads from the index without loading must agree too.
+      if (!library->index_path.empty())
+        CheckAgainstIndex(library->index_path, library->index, *library->manifest, library->path,
+                          /*with_defaults=*/true);
     } catch (const PluginError& e) {
       failures.push_back(e.what());
     }
@@ -552,6 +596,17 @@ PluginIndex Registry::IndexOfLoaded(const std::string& path) const {
   if (found == files_.end() || !found->second->manifest)
     throw PluginError(canonical + " is not loaded");
   return IndexOf(*found->second->manifest, fs::path(canonical).filename().string());
+}
+
+const IndexedPlugin* Registry::IndexedDefaults(const std::string& name,
+                                               const std::string& kind) const {
+  const auto found = entries_.find(name);
+  if (found == entries_.end() || found->second->library == nullptr ||
+      found->second->info.kind != kind)
+    return nullptr;
+  for (const IndexedPlugin& plugin : found->second->library->index.plugins)
+    if (plugin.name == name) return plugin.defaults.empty() ? nullptr : &plugin;
+  return nullptr;
 }
 
 void Registry::AddStatic(const Manifest& manifest, const std::string& origin) {

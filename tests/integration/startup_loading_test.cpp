@@ -1,9 +1,10 @@
-// What a run loads at start. The conic solvers' plugins' factories run at
-// composition (auto makes all three tiers), but the solvers with CSDP, SDPA,
-// MUMPS and OpenBLAS are in engines opened at the first solve
-// (gig/deferred_solver.h): a finite game, which solves no conic program,
-// must load none of them; a game that solves with CSDP loads CSDP's engine
-// (the check sees a load when there is one). OpenMPI is opened by `gig
+// What a run loads at start. The solvers with CSDP, SDPA, MUMPS and OpenBLAS
+// are in engines opened at the first solve (gig/deferred_solver.h), and
+// auto's tiers that keep their defaults are checked from the plugin indexes
+// and made at their first solve too (gig/slot.h, IndexedDefaultSection): a
+// finite game, which solves no conic program, loads none of the tiers'
+// plugins or engines; a game that solves with CSDP loads CSDP's plugin and
+// engine (the check sees a load when there is one). OpenMPI is opened by `gig
 // sweep` under mpirun only (sweep_mpi_loader.h), never by `gig run`. What the
 // process loads is read from the dynamic loader's own log (LD_DEBUG=files).
 #include <gmock/gmock.h>
@@ -49,10 +50,11 @@ const char* const kConicLibraries[] = {"libgig-csdp-engine.so", "libgig-sdpa-eng
 
 TEST(SolverEngineLoading, FiniteGameUnderTheDefaultSolverLoadsNoConicLibrary) {
   const std::string files = LoadedFiles("engine-finite", "run " + ExamplePath("finite/equilibria.yaml"));
-  // Its plugins are loaded (auto's tiers are made and checked) ...
+  // The default solver's plugin is loaded (composition makes it) ...
   EXPECT_THAT(files, HasSubstr("/libgig-auto.so"));
-  EXPECT_THAT(files, HasSubstr("/libgig-sdpa.so"));
-  // ... but none of their numeric code.
+  // ... but not its tiers' plugins, nor any numeric code.
+  for (const char* tier : {"/libgig-csdp.so", "/libgig-sdpa.so", "/libgig-subspace.so"})
+    EXPECT_THAT(files, Not(HasSubstr(tier)));
   for (const char* library : kConicLibraries) EXPECT_THAT(files, Not(HasSubstr(library)));
 }
 
@@ -65,7 +67,8 @@ TEST(MpiLoading, RunLoadsNoMpiLibrary) {
 TEST(SolverEngineLoading, ConicGameLoadsTheEngineOfTheSolverThatSolves) {
   const std::string files =
       LoadedFiles("engine-case1", "run " + ExamplePath("paper/case1.yaml") + " --set game.schedule.max_steps=1");
-  EXPECT_THAT(files, HasSubstr("/libgig-csdp-engine.so"));  // auto's small tier
+  EXPECT_THAT(files, HasSubstr("/libgig-csdp.so"));  // auto's small tier, made at its first solve
+  EXPECT_THAT(files, HasSubstr("/libgig-csdp-engine.so"));
   EXPECT_THAT(files, HasSubstr("libsdp.so"));
   EXPECT_THAT(files, Not(HasSubstr("libgig-sdpa-engine.so")));  // no block as large as 14
 }

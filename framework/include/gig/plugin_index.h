@@ -11,12 +11,19 @@
 //    "builtin": true,                built with gig itself (absent: false)
 //    "plugins": [{"name": "csdp", "kind": "solver", "version": "1.0.0",
 //                 "interface": 3,    its kind's interface version (interface_version.h)
-//                 "family": "conic", "family_default": true, "summary": "..."}]}
+//                 "family": "conic", "family_default": true, "summary": "...",
+//                 "defaults": "plugin: csdp\naxtol: 1e-08\n...",
+//                 "slots": [{"key": "inner", "kind": "solver"}]}]}
 // Each plugin is an object so that fields can be added; readers ignore keys
-// they do not know.
+// they do not know. "defaults" (YAML) is the plugin's section {plugin: <name>}
+// as validation fills it in, its nested plugin sections ("slots") as their
+// defaults name them: a section that names the plugin and nothing else is
+// then known without loading the library (slot.h). An index without it (an
+// older one, or a plugin with a required key) leaves that to the library.
 #pragma once
 
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "gig/plugin.h"
@@ -33,6 +40,8 @@ struct IndexedPlugin {
   int interface_version = 0;
   std::string family;
   bool family_default = false;
+  std::string defaults;  // "" when the index does not say
+  std::vector<std::pair<std::string, std::string>> slots;  // (key, kind) of nested plugin sections
 };
 
 struct PluginIndex {
@@ -51,7 +60,10 @@ GIG_API std::string IndexPathFor(const std::string& library_path);
 
 // What the index of a library with `manifest`, file `library_file`, says:
 // its usable plugins (those with a name, a kind and a factory), sorted by name.
-GIG_API PluginIndex IndexOf(const Manifest& manifest, const std::string& library_file);
+// Without `with_defaults` their defaults are left empty (validating every
+// plugin's section costs time a library's load-time check need not spend).
+GIG_API PluginIndex IndexOf(const Manifest& manifest, const std::string& library_file,
+                            bool with_defaults = true);
 
 // Reads and checks the shape of an index file. Throws PluginError naming the
 // file for an unreadable file, invalid JSON or a missing or mistyped field.
@@ -62,6 +74,7 @@ GIG_API void WritePluginIndex(const PluginIndex& index, const std::string& path)
 
 // "" when both say the same; otherwise the first difference, e.g.
 // "the index lists plugin 'csdp' version 1.0.0, the library's is 1.1.0".
+// Defaults are compared where both have them.
 GIG_API std::string IndexDifference(const PluginIndex& index, const PluginIndex& library);
 
 }  // namespace gig

@@ -104,6 +104,12 @@ class Registry {
   // if no plugin has that name (a provided name: none made yet by Require).
   const PluginInfo* Find(const std::string& name) const;
 
+  // The index entry of plugin `name` when it is of `kind` and its index
+  // records its default section (plugin_index.h), its library not loaded;
+  // null otherwise (unknown, of another kind, a static manifest, a provided
+  // name, an index without defaults). See IndexedDefaultSection (slot.h).
+  const IndexedPlugin* IndexedDefaults(const std::string& name, const std::string& kind) const;
+
   // The spec of `name`, which must be of `kind`, its library loaded. Throws
   // ConfigError at `path` (and `line`) listing the available plugins of that
   // kind, PluginError if the library fails to load or disagrees with its index.

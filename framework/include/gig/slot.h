@@ -26,6 +26,21 @@ SlotSection ValidateSlot(const Registry& registry, const std::string& kind, cons
                          const std::string& path, const SourceInfo& source,
                          const std::string& selector = "plugin", const Schema* extra = nullptr);
 
+// The section {plugin: <name>} of `spec` with the plugin's defaults filled
+// in, as ValidateSlot makes it before it looks into nested sections, as YAML
+// text (what a plugin index records, plugin_index.h); "" when the plugin
+// has a required key, or when its defaults would not read back the same.
+std::string DefaultSectionText(const PluginSpec& spec);
+
+// The section `node` of a slot of `kind` as ValidateSlot would make it, when
+// `node` names an indexed plugin and nothing else ({plugin: csdp}), from the
+// indexes alone (nested default sections too): no library is loaded. An
+// undefined node (false) when that is not known so (other keys, a static or
+// unknown plugin, an index without defaults): then ValidateSlot, which loads
+// the library, says.
+YAML::Node IndexedDefaultSection(const Registry& registry, const std::string& kind,
+                                 const YAML::Node& node);
+
 template <typename T>
 std::shared_ptr<T> CreateFromSlot(const Registry& registry, const std::string& kind,
                                   const SlotSection& slot, std::shared_ptr<const Game> game) {
