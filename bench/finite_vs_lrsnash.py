@@ -14,6 +14,7 @@ A game is n:low:high:seed (an n×n game with integer payoffs in [low, high]).
 import argparse
 import json
 import os
+import shutil
 import statistics
 import subprocess
 import sys
@@ -114,6 +115,7 @@ def main():
         print(f"| {n}×{n} [{low}, {high}] seed {seed} | {gm:.1f} ms | {lm:.1f} ms | {gm / lm:.2f} | {len(ours)} |",
               flush=True)
     print(f"load average at the end: {os.getloadavg()[0]:.2f}")
+    shutil.rmtree(work, ignore_errors=True)
 
 
 if __name__ == "__main__":
