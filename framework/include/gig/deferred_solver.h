@@ -2,10 +2,11 @@
 // solver plugin's engine (CSDP with OpenBLAS and LAPACK, SDPA with MUMPS,
 // ...), opened when the solver is first used, not when its plugin is.
 //
-// Why: a plugin's factory runs at composition, and `auto` makes all three of
-// its tiers there, so a plugin that linked its numeric libraries would load
-// them all (and OpenBLAS's threads) into every run, a finite game's too,
-// which solves no conic program. With the engine apart, the plugin's factory
+// Why: a plugin's factory runs at composition (`auto` makes a tier given
+// options there too; a tier that keeps its plugin's defaults waits for the
+// first solve), so a plugin that linked its numeric libraries would load
+// them (and OpenBLAS's threads) into runs that solve no conic program, a
+// finite game's. With the engine apart, the plugin's factory
 // still reads and checks every option (the same errors at the same key
 // paths, at composition); only the making of the solver itself waits for the
 // first Solve or WorkingMemory.
