@@ -12,7 +12,9 @@
 //
 // Ties: among subsets whose λ₂ is within 1e-12 relative (to max(1, |λ₂*|)) of
 // the least λ₂* found, the lexicographically first subset of link indices
-// (ascending within a subset) wins, whatever the search order.
+// (ascending within a subset) wins, whatever the search order. From
+// kDisconnectMinRobots robots on, a subset that disconnects the network has
+// λ₂ = 0 exactly in both searches (docs/model.md §1b).
 #pragma once
 
 #include <Eigen/Dense>
