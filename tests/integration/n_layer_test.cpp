@@ -467,8 +467,8 @@ TEST(NLayerCli, AFrozenRunIsNotReportedAsConverged) {
   EXPECT_THAT(r.output, ::testing::HasSubstr("(no player moved from the start: not a sign of an equilibrium"));
   EXPECT_THAT(r.output, ::testing::Not(::testing::HasSubstr("(converged)")));
   EXPECT_THAT(r.output, ::testing::HasSubstr("warning: cannot move"));
-  const CommandResult moving =
-      RunGig("run " + ExamplePath("n_layer/three_layers.yaml") + " -o " + dir + "-moving --set game.schedule.max_steps=2");
+  const CommandResult moving = RunGig("run " + ExamplePath("n_layer/three_layers.yaml") + " -o " +
+                                      TempDir("n-layer-moving") + " --set game.schedule.max_steps=2");
   ASSERT_EQ(moving.status, 0) << moving.output;
   EXPECT_THAT(moving.output, ::testing::Not(::testing::HasSubstr("no player moved")));
 }
