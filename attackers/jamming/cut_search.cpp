@@ -66,8 +66,13 @@ class CutValuer {
 
   bool disconnect_rule() const { return disconnect_rule_; }
   bool dense() const { return !sparse_; }
+  // Whether `cut`, valued `value`, is a cut that disconnects (CutResult::disconnects).
+  bool Disconnected(const std::vector<int>& cut, double value) const {
+    return disconnect_rule_ && value == 0.0 && Disconnects(g_, cut);
+  }
 
-  // `full` is FullLaplacian(g) when the caller holds it (dense values only).
+  // `full` is FullLaplacian(g) when the caller holds it (an empty matrix or
+  // none: formed here if a dense solve is needed).
   double operator()(const std::vector<int>& cut, const Eigen::MatrixXd* full = nullptr) const {
     if (disconnect_rule_ && Disconnects(g_, cut)) return 0.0;
     if (sparse_) {
@@ -79,7 +84,7 @@ class CutValuer {
         // Lanczos did not converge: the dense solve below.
       }
     }
-    return AlgebraicConnectivity(Without(g_, full ? *full : FullLaplacian(g_), cut));
+    return AlgebraicConnectivity(Without(g_, full && full->size() > 0 ? *full : FullLaplacian(g_), cut));
   }
 
  private:
@@ -214,10 +219,10 @@ class BranchAndBound {
     // The winner's value as enumeration gives it (a dense solve of its
     // Laplacian), whichever way its leaf was valued.
     if (secular_values_) {
-      out.value = value_(out.links, value_.dense() ? &full_ : nullptr);
+      out.value = value_(out.links, &full_);
       ++out.eigen_solves;
     }
-    out.disconnects = value_.disconnect_rule() && out.value == 0.0 && Disconnects(g_, out.links);
+    out.disconnects = value_.Disconnected(out.links, out.value);
     return out;
   }
 
@@ -290,7 +295,7 @@ class BranchAndBound {
   void Evaluate(const std::vector<int>& subset, CutResult& r) {
     std::vector<int> sorted = subset;
     std::sort(sorted.begin(), sorted.end());
-    keep_.Offer(sorted, value_(sorted, value_.dense() ? &full_ : nullptr));
+    keep_.Offer(sorted, value_(sorted, &full_));
     ++r.eigen_solves;
   }
 
@@ -558,7 +563,7 @@ CutResult ExactCut(const CutGraph& g, int budget, CutSearch search,
     r.value = value({});
     r.eigen_solves = 1;
     r.subsets_evaluated = 1;  // the empty cut
-    r.disconnects = value.disconnect_rule() && r.value == 0.0 && Disconnects(g, {});
+    r.disconnects = value.Disconnected({}, r.value);
     return r;
   }
   if (search == CutSearch::kBranchAndBound) return BranchAndBound(g, r.cut_size, options).Run(r);
@@ -566,12 +571,12 @@ CutResult ExactCut(const CutGraph& g, int budget, CutSearch search,
   TieKeeper keep;
   ForEachSubset(g.candidates, r.cut_size, [&](const std::vector<int>& s) {
     ThrowIfStopRequested();
-    keep.Offer(s, value(s, value.dense() ? &full : nullptr));
+    keep.Offer(s, value(s, &full));
     ++r.eigen_solves;
     ++r.subsets_evaluated;
   });
   CutResult out = Finish(r, keep);
-  out.disconnects = value.disconnect_rule() && out.value == 0.0 && Disconnects(g, out.links);
+  out.disconnects = value.Disconnected(out.links, out.value);
   return out;
 }
 
@@ -605,7 +610,7 @@ CutResult IterativeGreedyCut(const CutGraph& g, int budget) {
   std::sort(cut.begin(), cut.end());
   r.links = cut;
   const CutValuer value(g, {});
-  r.value = value(cut, value.dense() ? &full : nullptr);
+  r.value = value(cut, &full);
   ++r.eigen_solves;
   return r;
 }
