@@ -51,32 +51,45 @@ void CopyRows(const SparseRowMatrix& rows, const Eigen::Map<const Eigen::VectorX
 
 }  // namespace
 
+LmiBlock RestrictedBlock(const LmiBlock& block, const Eigen::MatrixXd& p,
+                         const std::optional<SparseRankOneBlock>& split) {
+  LmiBlock restricted;
+  restricted.label = block.label + " (restricted to " + std::to_string(p.cols()) + " of " +
+                     std::to_string(block.constant.rows()) + ")";
+  Eigen::MatrixXd constant;
+  if (split) {
+    const Eigen::VectorXd ones_p = p.transpose() * Eigen::VectorXd::Ones(p.rows());
+    constant = p.transpose() * (split->base * p) + split->gamma * ones_p * ones_p.transpose();
+  } else {
+    constant = p.transpose() * block.constant * p;
+  }
+  restricted.constant = 0.5 * (constant + constant.transpose());
+  restricted.coefficients.reserve(block.coefficients.size());
+  for (const SparseMatrix& f : block.coefficients) restricted.coefficients.push_back(Restrict(f, p));
+  return restricted;
+}
+
 ConvexProgram RestrictedProgram(const ConvexProgram& program,
                                 const std::vector<Eigen::MatrixXd>& bases,
                                 const std::vector<std::optional<SparseRankOneBlock>>& splits) {
+  std::vector<LmiBlock> restricted;
+  for (size_t b = 0; b < program.lmis().size(); ++b)
+    if (bases[b].cols() > 0)
+      restricted.push_back(RestrictedBlock(program.lmis()[b], bases[b],
+                                           b < splits.size() ? splits[b] : std::nullopt));
+  return WithRestrictedBlocks(program, bases, std::move(restricted));
+}
+
+ConvexProgram WithRestrictedBlocks(const ConvexProgram& program, const std::vector<Eigen::MatrixXd>& bases,
+                                   std::vector<LmiBlock> restricted) {
   ConvexProgram out(program.num_variables());
   out.objective() = program.objective();
+  size_t next = 0;
   for (size_t b = 0; b < program.lmis().size(); ++b) {
-    const LmiBlock& block = program.lmis()[b];
-    const Eigen::MatrixXd& p = bases[b];
-    if (p.cols() == 0) {
-      out.AddLmi(block);
-      continue;
-    }
-    LmiBlock restricted;
-    restricted.label = block.label + " (restricted to " + std::to_string(p.cols()) + " of " +
-                       std::to_string(block.constant.rows()) + ")";
-    Eigen::MatrixXd constant;
-    if (b < splits.size() && splits[b]) {
-      const Eigen::VectorXd ones_p = p.transpose() * Eigen::VectorXd::Ones(p.rows());
-      constant = p.transpose() * (splits[b]->base * p) + splits[b]->gamma * ones_p * ones_p.transpose();
-    } else {
-      constant = p.transpose() * block.constant * p;
-    }
-    restricted.constant = 0.5 * (constant + constant.transpose());
-    restricted.coefficients.reserve(block.coefficients.size());
-    for (const SparseMatrix& f : block.coefficients) restricted.coefficients.push_back(Restrict(f, p));
-    out.AddLmi(std::move(restricted));
+    if (bases[b].cols() == 0)
+      out.AddLmi(program.lmis()[b]);
+    else
+      out.AddLmi(std::move(restricted.at(next++)));
   }
   for (const SecondOrderCone& cone : program.cones()) out.AddCone(cone);
   CopyRows(program.inequality_matrix(), program.inequality_rhs(), false, out);

@@ -22,6 +22,17 @@ ConvexProgram RestrictedProgram(const ConvexProgram& program,
                                 const std::vector<Eigen::MatrixXd>& bases,
                                 const std::vector<std::optional<SparseRankOneBlock>>& splits = {});
 
+// One block restricted: PᵀF0P (from the split when there is one) and PᵀFᵢP,
+// labelled as restricted.
+LmiBlock RestrictedBlock(const LmiBlock& block, const Eigen::MatrixXd& p,
+                         const std::optional<SparseRankOneBlock>& split);
+
+// The program with each block of a non-empty basis replaced by the next of
+// `restricted` (in the blocks' order): RestrictedProgram with its
+// restrictions made already.
+ConvexProgram WithRestrictedBlocks(const ConvexProgram& program, const std::vector<Eigen::MatrixXd>& bases,
+                                   std::vector<LmiBlock> restricted);
+
 // F0 + Σᵢ yᵢFᵢ as a dense matrix.
 Eigen::MatrixXd BlockAt(const LmiBlock& block, const Eigen::VectorXd& y);
 

@@ -14,7 +14,10 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <functional>
 #include <limits>
+#include <memory>
+#include <optional>
 #include <string>
 #include <tuple>
 #include <utility>
@@ -24,40 +27,67 @@
 #include "gig/native_lock.h"
 #include "gig/single_threaded_blas.h"
 
-// The two dense kernels that dominate a solve, from the system's BLAS and
+// The dense kernels that dominate a solve, from the system's BLAS and
 // LAPACK (vectorised for the machine, unlike code built for any x86-64).
 extern "C" void dsyrk_(const char* uplo, const char* trans, const int* n, const int* k,
                        const double* alpha, const double* a, const int* lda, const double* beta,
                        double* c, const int* ldc);
+extern "C" void dtrmm_(const char* side, const char* uplo, const char* transa, const char* diag,
+                       const int* m, const int* n, const double* alpha, const double* a, const int* lda,
+                       double* b, const int* ldb);
+extern "C" void dtrsm_(const char* side, const char* uplo, const char* transa, const char* diag,
+                       const int* m, const int* n, const double* alpha, const double* a, const int* lda,
+                       double* b, const int* ldb);
 extern "C" void dpotrf_(const char* uplo, const int* n, double* a, const int* lda, int* info);
 extern "C" void dpotrs_(const char* uplo, const int* n, const int* nrhs, const double* a,
                         const int* lda, double* b, const int* ldb, int* info);
 
 namespace gig::sdp {
-namespace {
 
 // A matrix block with the variables that enter it (dense coefficients: the
 // blocks are small).
-struct MatrixBlock {
+struct SmallBlockMatrix {
   int side = 0;
   Eigen::MatrixXd constant;
   std::vector<int> variables;
   std::vector<Eigen::MatrixXd> coefficients;  // one per entry of `variables`
+  // For a block that many variables enter (a restricted block: all of
+  // them), the coefficients stacked, [F₁; F₂; …] (side·q × side), so that
+  // the Schur complement's products are one BLAS call each; empty otherwise.
+  Eigen::MatrixXd stacked;
 };
 
 // A diagonal block: entries constant + G z ≥ 0.
-struct DiagonalBlock {
+struct SmallBlockDiagonal {
   Eigen::VectorXd constant;
   SparseMatrix g;  // entries × variables
 };
 
-struct Problem {
+struct SmallBlockProblem {
   int m = 0;  // variables
   Eigen::VectorXd c;
-  std::vector<MatrixBlock> matrices;
-  std::vector<DiagonalBlock> diagonals;
+  std::vector<SmallBlockMatrix> matrices;
+  std::vector<SmallBlockDiagonal> diagonals;
   int dimension = 0;  // Σ block sides: the μ of XS = μI averages over it
 };
+
+namespace {
+
+using MatrixBlock = SmallBlockMatrix;
+using DiagonalBlock = SmallBlockDiagonal;
+using Problem = SmallBlockProblem;
+
+// Blocks that at least this many variables enter form their part of the
+// Schur complement from the stacked coefficients.
+constexpr size_t kStackedFrom = 8;
+
+void Stack(MatrixBlock& b) {
+  if (b.coefficients.size() < kStackedFrom) return;
+  const Eigen::Index n = b.side;
+  b.stacked.resize(n * static_cast<Eigen::Index>(b.coefficients.size()), n);
+  for (size_t t = 0; t < b.coefficients.size(); ++t)
+    b.stacked.middleRows(static_cast<Eigen::Index>(t) * n, n) = b.coefficients[t];
+}
 
 Problem FromBlockForm(const BlockForm& form) {
   Problem p;
@@ -85,6 +115,7 @@ Problem FromBlockForm(const BlockForm& form) {
       b.variables.push_back(j);
       b.coefficients.emplace_back(Eigen::MatrixXd(block.coefficients[j]));
     }
+    Stack(b);
     p.matrices.push_back(std::move(b));
   }
   return p;
@@ -180,6 +211,34 @@ Factors FactorsAt(const Point& x, const Point& s) {
   return f;
 }
 
+// Column t: vec(L_S⁻¹ F_t L_X), from each coefficient.
+Eigen::MatrixXd Columns(const MatrixBlock& b, const Eigen::MatrixXd& chol_x, const Eigen::MatrixXd& chol_s) {
+  const Eigen::Index n = b.side;
+  Eigen::MatrixXd columns(n * n, static_cast<Eigen::Index>(b.variables.size()));
+  const auto ls = chol_s.triangularView<Eigen::Lower>();
+  for (size_t t = 0; t < b.variables.size(); ++t) {
+    Eigen::MatrixXd a = ls.solve(b.coefficients[t] * chol_x.triangularView<Eigen::Lower>());
+    columns.col(static_cast<Eigen::Index>(t)) = Eigen::Map<const Eigen::VectorXd>(a.data(), a.size());
+  }
+  return columns;
+}
+
+// The same columns from the stacked coefficients: W = [F₁; F₂; …]·L_X in one
+// product, its blocks laid side by side, then L_S⁻¹[F₁L_X, F₂L_X, …] in one
+// triangular solve; the blocks side by side are the columns' memory.
+Eigen::MatrixXd StackedColumns(const MatrixBlock& b, const Eigen::MatrixXd& chol_x,
+                               const Eigen::MatrixXd& chol_s) {
+  const int n = b.side, q = static_cast<int>(b.variables.size()), rows = n * q;
+  const double one = 1.0;
+  Eigen::MatrixXd w = b.stacked;
+  dtrmm_("R", "L", "N", "N", &rows, &n, &one, chol_x.data(), &n, w.data(), &rows);
+  Eigen::MatrixXd columns(static_cast<Eigen::Index>(n) * n, q);
+  Eigen::Map<Eigen::MatrixXd> side_by_side(columns.data(), n, rows);
+  for (int t = 0; t < q; ++t) side_by_side.middleCols(t * n, n) = w.middleRows(t * n, n);
+  dtrsm_("L", "L", "N", "N", &n, &rows, &one, chol_s.data(), &n, columns.data(), &n);
+  return columns;
+}
+
 // Mⱼᵢ = Σ_b tr(Fⱼ X Fᵢ S⁻¹) = Σ_b ⟨L_S⁻¹ Fⱼ L_X, L_S⁻¹ Fᵢ L_X⟩.
 Eigen::MatrixXd Schur(const Problem& p, const Point& x, const Point& s, const Factors& f) {
   Eigen::MatrixXd m = Eigen::MatrixXd::Zero(p.m, p.m);
@@ -187,12 +246,8 @@ Eigen::MatrixXd Schur(const Problem& p, const Point& x, const Point& s, const Fa
     const auto& b = p.matrices[k];
     const int n = b.side, q = static_cast<int>(b.variables.size());
     if (q == 0) continue;
-    Eigen::MatrixXd columns(static_cast<Eigen::Index>(n) * n, q);
-    const auto ls = f.chol_s[k].triangularView<Eigen::Lower>();
-    for (int t = 0; t < q; ++t) {
-      Eigen::MatrixXd a = ls.solve(b.coefficients[t] * f.chol_x[k].triangularView<Eigen::Lower>());
-      columns.col(t) = Eigen::Map<const Eigen::VectorXd>(a.data(), a.size());
-    }
+    const Eigen::MatrixXd columns = b.stacked.size() > 0 ? StackedColumns(b, f.chol_x[k], f.chol_s[k])
+                                                          : Columns(b, f.chol_x[k], f.chol_s[k]);
     // The lower triangle of columnsᵀ · columns.
     Eigen::MatrixXd block(q, q);
     const int rows = n * n;
@@ -311,11 +366,12 @@ SolveResult Failed(const std::string& why, int iterations) {
   return r;
 }
 
-SolveResult Solve(const ConvexProgram& program, const SmallBlockOptions& options) {
-  const BlockForm form = ReduceToBlocks(program);
-  if (auto decided = DecidedWithoutSolver(form, program, "the small-block method")) return *decided;
-  if (form.free_direction) return Failed("a variable in no block has a nonzero objective", 0);
-  const Problem p = FromBlockForm(form);
+// The method on its form of a program: `to_y` maps its variables to the
+// program's, whose objective is `objective`; `dual_offset` is the constant
+// the block form took out of the dual bound.
+SolveResult SolveProblem(const Problem& p, const std::function<Eigen::VectorXd(const Eigen::VectorXd&)>& to_y,
+                         const Eigen::VectorXd& objective, double dual_offset,
+                         const SmallBlockOptions& options) {
   if (p.dimension == 0) return Failed("no block", 0);
 
   // CSDP's starting point: X = 10a·I, S = 10b·I, z = 0.
@@ -371,9 +427,9 @@ SolveResult Solve(const ConvexProgram& program, const SmallBlockOptions& options
       out.status = SolveStatus::kOptimal;
       out.solver_code = 0;
       out.iterations = iteration;
-      out.y = form.ToY(z);
-      out.objective = program.objective().dot(out.y);
-      out.dual_objective = form.objective_offset + dual;
+      out.y = to_y(z);
+      out.objective = objective.dot(out.y);
+      out.dual_objective = dual_offset + dual;
       out.solver_message = "small-block method: optimal in " + std::to_string(iteration) +
                            " iterations (relative gap " + Text(gap) + ", infeasibilities " +
                            Text(pinf) + ", " + Text(dinf) + ")";
@@ -418,20 +474,156 @@ SolveResult Solve(const ConvexProgram& program, const SmallBlockOptions& options
                 options.max_iterations);
 }
 
-}  // namespace
+// A program through its block form (what a changing block's round falls back on).
+SolveResult SolveForm(const ConvexProgram& program, const BlockForm& form, const SmallBlockOptions& options) {
+  if (auto decided = DecidedWithoutSolver(form, program, "the small-block method")) return *decided;
+  if (form.free_direction) return Failed("a variable in no block has a nonzero objective", 0);
+  const Problem p = FromBlockForm(form);
+  return SolveProblem(p, [&form](const Eigen::VectorXd& z) { return form.ToY(z); }, program.objective(),
+                      form.objective_offset, options);
+}
 
-SolveResult SolveSmallBlocks(const ConvexProgram& program, const SmallBlockOptions& options) {
+SolveResult Solve(const ConvexProgram& program, const SmallBlockOptions& options) {
+  return SolveForm(program, ReduceToBlocks(program), options);
+}
+
+// One BLAS thread for the small products, under the native lock (as the
+// other dense solves: gig/single_threaded_blas.h); the time of the solve.
+template <typename Run>
+SolveResult Timed(Run&& run) {
   const auto start = std::chrono::steady_clock::now();
   SolveResult r;
   {
-    // One BLAS thread for the small products, under the native lock (as
-    // the other dense solves: gig/single_threaded_blas.h).
     const NativeNumericsLock lock;
     const SingleThreadedBlas one_thread(lock);
-    r = Solve(program, options);
+    r = run();
   }
   r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return r;
+}
+
+// Whether a coefficient has an entry the block form keeps (prune(0, 0):
+// every entry that is not zero).
+bool Enters(const SparseMatrix& f) {
+  for (Eigen::Index k = 0; k < f.outerSize(); ++k)
+    for (SparseMatrix::InnerIterator it(f, k); it; ++it)
+      if (it.value() != 0.0) return true;
+  return false;
+}
+
+// A changing LMI as FromBlockForm makes it from the block form (its
+// coefficients pruned of zeros, those without entries left out); none
+// where the block form would put it elsewhere or drop it.
+std::optional<MatrixBlock> AsMatrixBlock(const LmiBlock& lmi) {
+  MatrixBlock b;
+  b.side = static_cast<int>(lmi.constant.rows());
+  if (b.side < 2) return std::nullopt;  // a 1 × 1 LMI is a row of the diagonal block
+  b.constant = lmi.constant;
+  for (size_t j = 0; j < lmi.coefficients.size(); ++j) {
+    SparseMatrix f = lmi.coefficients[j];
+    f.prune(0.0, 0.0);
+    if (f.nonZeros() == 0) continue;
+    b.variables.push_back(static_cast<int>(j));
+    b.coefficients.emplace_back(Eigen::MatrixXd(f));
+  }
+  if (b.variables.empty()) return std::nullopt;  // a constant block: checked and dropped
+  Stack(b);
+  return b;
+}
+
+}  // namespace
+
+SolveResult SolveSmallBlocks(const ConvexProgram& program, const SmallBlockOptions& options) {
+  return Timed([&] { return Solve(program, options); });
+}
+
+SmallBlockRounds::SmallBlockRounds(std::vector<size_t> changing, SmallBlockOptions options)
+    : changing_(std::move(changing)), options_(options) {}
+
+SmallBlockRounds::~SmallBlockRounds() = default;
+
+SolveResult SmallBlockRounds::Solve(const std::vector<LmiBlock>& blocks,
+                                    const std::function<ConvexProgram()>& whole) {
+  return Timed([&]() -> SolveResult {
+    if (!built_) {
+      built_ = true;
+      const ConvexProgram program = whole();
+      const BlockForm form = ReduceToBlocks(program);
+      Build(program, form);
+      return SolveForm(program, form, options_);
+    }
+    if (form_ && Update(blocks)) {
+      ++updated_rounds_;
+      return SolveProblem(*form_, [](const Eigen::VectorXd& z) { return z; }, form_->c, 0.0, options_);
+    }
+    return sdp::Solve(whole(), options_);
+  });
+}
+
+void SmallBlockRounds::Build(const ConvexProgram& program, const BlockForm& form) {
+  const int nv = program.num_variables();
+  // In place only where the form's variables are the program's own: no
+  // equalities eliminated, none dropped.
+  if (form.outcome != BlockForm::Outcome::kSolve || !form.identity || form.free_direction ||
+      static_cast<int>(form.active.size()) != nv)
+    return;
+  auto p = std::make_unique<Problem>(FromBlockForm(form));
+  // The matrices are the LMIs of side 2 or more that a variable enters, in
+  // the program's order, then the cones.
+  const auto& lmis = program.lmis();
+  std::vector<int> place(lmis.size(), -1);
+  int next = 0;
+  for (size_t b = 0; b < lmis.size(); ++b) {
+    if (lmis[b].constant.rows() < 2) continue;
+    bool entered = false;
+    for (const SparseMatrix& f : lmis[b].coefficients) entered = entered || Enters(f);
+    if (entered) place[b] = next++;
+  }
+  positions_.clear();
+  int changing_dimension = 0;
+  for (size_t b : changing_) {
+    if (b >= lmis.size() || place[b] < 0) return;
+    const size_t at = static_cast<size_t>(place[b]);
+    if (at >= p->matrices.size() || p->matrices[at].side != lmis[b].constant.rows() ||
+        p->matrices[at].constant != lmis[b].constant)
+      return;  // not where the block form put it: never update in place
+    positions_.push_back(at);
+    changing_dimension += p->matrices[at].side;
+  }
+  kept_entries_.assign(static_cast<size_t>(nv), 0);
+  for (size_t k = 0; k < p->matrices.size(); ++k) {
+    if (std::find(positions_.begin(), positions_.end(), k) != positions_.end()) continue;
+    for (int j : p->matrices[k].variables) ++kept_entries_[static_cast<size_t>(j)];
+  }
+  for (const auto& d : p->diagonals)
+    for (int j = 0; j < d.g.outerSize(); ++j)
+      if (d.g.col(j).nonZeros() > 0) ++kept_entries_[static_cast<size_t>(j)];
+  unchanging_dimension_ = p->dimension - changing_dimension;
+  form_ = std::move(p);
+}
+
+bool SmallBlockRounds::Update(const std::vector<LmiBlock>& blocks) {
+  if (blocks.size() != changing_.size()) return false;
+  std::vector<MatrixBlock> made;
+  std::vector<bool> entered(kept_entries_.size(), false);
+  for (const LmiBlock& lmi : blocks) {
+    if (lmi.coefficients.size() != kept_entries_.size()) return false;
+    auto b = AsMatrixBlock(lmi);
+    if (!b) return false;
+    for (int j : b->variables) entered[static_cast<size_t>(j)] = true;
+    made.push_back(std::move(*b));
+  }
+  // A variable that only the changing blocks entered and none enters now
+  // would be dropped by the block form.
+  for (size_t j = 0; j < entered.size(); ++j)
+    if (kept_entries_[j] == 0 && !entered[j]) return false;
+  int dimension = unchanging_dimension_;
+  for (size_t i = 0; i < made.size(); ++i) {
+    dimension += made[i].side;
+    form_->matrices[positions_[i]] = std::move(made[i]);
+  }
+  form_->dimension = dimension;
+  return true;
 }
 
 }  // namespace gig::sdp

@@ -144,21 +144,22 @@ std::vector<Eigen::MatrixXd> SubspaceSolver::Compressed(const ConvexProgram& pro
   return kept;
 }
 
-SolveResult SubspaceSolver::SolveRestricted(const ConvexProgram& restricted) {
+SolveResult SubspaceSolver::SolveRestricted(sdp::SmallBlockRounds& rounds, const std::vector<LmiBlock>& blocks,
+                                            const std::function<ConvexProgram()>& restricted) {
   if (options_.small_blocks) {
-    SolveResult r = sdp::SolveSmallBlocks(restricted);
+    SolveResult r = rounds.Solve(blocks, restricted);
     // Infeasible or unbounded only where the block form decided it.
     if (IsUsable(r.status) || r.status == SolveStatus::kInfeasible ||
         r.status == SolveStatus::kUnbounded)
       return r;
     // Not solved to its tolerances (it decides neither infeasibility nor
     // unboundedness itself): the inner solver decides.
-    SolveResult inner = inner_->Solve(restricted);
+    SolveResult inner = inner_->Solve(restricted());
     inner.iterations += r.iterations;
     inner.solver_message = r.solver_message + "; " + inner_name_ + ": " + inner.solver_message;
     return inner;
   }
-  SolveResult r = inner_->Solve(restricted);
+  SolveResult r = inner_->Solve(restricted());
   r.solver_message = inner_name_ + ": " + r.solver_message;
   return r;
 }
@@ -239,9 +240,14 @@ SolveResult SubspaceSolver::SolveByRounds(const ConvexProgram& program, Clock::t
   int iterations = 0;
   double check_seconds = 0.0;  // the eigenvalue checks, for the message
   int sparse_checks = 0, dense_checks = 0;
+  // The restricted programs differ from round to round in the large blocks only.
+  sdp::SmallBlockRounds small_blocks(large);
   for (int round = 1; round <= options_.max_rounds; ++round) {
     ThrowIfStopRequested();  // rounds of inner solves: a stop request ends them here
-    SolveResult r = SolveRestricted(sdp::RestrictedProgram(program, bases, splits));
+    std::vector<LmiBlock> restricted;
+    for (size_t b : large) restricted.push_back(sdp::RestrictedBlock(lmis[b], bases[b], splits[b]));
+    SolveResult r = SolveRestricted(small_blocks, restricted,
+                                    [&] { return sdp::WithRestrictedBlocks(program, bases, restricted); });
     iterations += r.iterations;
     if (r.status == SolveStatus::kInfeasible) {
       // A relaxation of the program has no feasible point: neither has it.

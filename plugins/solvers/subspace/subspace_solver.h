@@ -21,11 +21,13 @@
 
 #include <chrono>
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
 
 #include "basis_memory.h"
+#include "small_block_ipm.h"
 #include "sparse_block_check.h"
 #include "gig/program_memory.h"
 #include "gig/solver.h"
@@ -63,7 +65,10 @@ class SubspaceSolver : public ConicSolver, public WorkingMemoryEstimate {
   SolveResult SolveByRounds(const ConvexProgram& program, Clock::time_point start);
   // A restricted program: by the small-block method, or the inner solver
   // when that is off or does not reach its tolerances.
-  SolveResult SolveRestricted(const ConvexProgram& restricted);
+  // `blocks` are the restricted large blocks, `restricted` makes the whole
+  // restricted program (when the small-block method needs it, or the inner solver).
+  SolveResult SolveRestricted(sdp::SmallBlockRounds& rounds, const std::vector<LmiBlock>& blocks,
+                              const std::function<ConvexProgram()>& restricted);
   SolveResult SolveWhole(const ConvexProgram& program, const std::string& why, int rounds,
                          int iterations, Clock::time_point start);
 
