@@ -51,6 +51,22 @@ BENCHMARK(BM_EnumerateExtremeEquilibria)
     ->ArgsProduct({{4, 6, 8, 10, 12, 14}, {9, 1000}})
     ->Unit(benchmark::kMillisecond);
 
+// The most degenerate 10×10 game of bench/finite_vs_lrsnash.py: payoffs in
+// [0, 1], seed 5 (81 equilibria; many bases per vertex).
+void BM_EnumerateExtremeEquilibriaZeroOne(benchmark::State& state) {
+  const gig::finite::NormalFormGame g = gig::finite::RandomIntegerGame({10, 10}, 0, 1, 5);
+  const Eigen::MatrixXd a = g.RowPayoffs(), b = g.ColumnPayoffs();
+  std::size_t found = 0;
+  for (auto _ : state) {
+    const auto e = gig::finite::EnumerateExtremeEquilibria(a, b);
+    found = e.size();
+    benchmark::DoNotOptimize(e.data());
+  }
+  state.counters["equilibria"] = static_cast<double>(found);
+  CountVertices(state, a, b);
+}
+BENCHMARK(BM_EnumerateExtremeEquilibriaZeroOne)->Unit(benchmark::kMillisecond);
+
 void BM_EnumerateExtremeEquilibriaBySubsets(benchmark::State& state) {
   const gig::finite::NormalFormGame g = Game(state);
   const Eigen::MatrixXd a = g.RowPayoffs(), b = g.ColumnPayoffs();

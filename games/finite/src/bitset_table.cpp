@@ -19,7 +19,12 @@ std::uint64_t BitsetTable::Hash(const std::uint64_t* bits) const {
 }
 
 bool BitsetTable::Equal(std::size_t index, const std::uint64_t* bits) const {
-  return std::equal(bits, bits + words_, bits_.begin() + static_cast<std::ptrdiff_t>(index * words_));
+  // A loop, not std::equal: that calls memcmp, costly for the one or two
+  // words a string usually has.
+  const std::uint64_t* stored = &bits_[index * words_];
+  for (int w = 0; w < words_; ++w)
+    if (stored[w] != bits[w]) return false;
+  return true;
 }
 
 void BitsetTable::Rehash(std::size_t slot_count) {

@@ -1,6 +1,7 @@
 #include "gig/finite/memory_plan.h"
 
 #include <algorithm>
+#include <cstdint>
 #include <cstdio>
 #include <limits>
 #include <string>
@@ -69,8 +70,10 @@ MemoryPlan EnumerationMemory(int m, int n) {
   const double q = std::min(Saturated(BinomialSaturating(k, n)), Saturated(MostVertices(n, k)));
   const int words = (k + 63) / 64;  // a basis and a label set alike: one bit per label
   // Per basis: its key in the visited set, a label set (at most one per
-  // basis), its place on the search's stack (a vector: up to twice its size).
-  const double per_basis = 2.0 * BitsetTable::BytesPerString(words) + 2.0 * sizeof(std::size_t);
+  // basis), its place on the search's stack and its set of edges already
+  // known (vectors: up to twice their size).
+  const double per_basis = 2.0 * BitsetTable::BytesPerString(words) + 2.0 * sizeof(std::size_t) +
+                           2.0 * sizeof(std::uint64_t) * words;
   const double vertices = (p + q) * per_basis;
   // Per equilibrium: its pair of indices, the two vertices solved (point,
   // tight set and subset), the two strategies and their JSON record.

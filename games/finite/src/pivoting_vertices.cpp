@@ -130,8 +130,9 @@ class VertexTableau {
     const int k = k_;
     for (int c = 0; c < cols_; ++c) {
       double* __restrict tc = &t_[static_cast<std::size_t>(c) * k_];
+      if (tc[r] == 0.0) continue;  // the other basic variables' unit columns
       const double x = tc[r] / p;
-      if (x == 0.0) continue;  // the other basic variables' unit columns
+      if (x == 0.0) continue;
       for (int i = 0; i < k; ++i) tc[i] -= pivot_column[i] * x;
       tc[r] = x;
     }
@@ -161,6 +162,9 @@ bool LexBefore(const VertexTableau& t, int e, int i, int l) {
   if (Less(ri, rl)) return true;
   if (Less(rl, ri)) return false;
   for (int c = d; c < d + k; ++c) {
+    // Two zeros are two zero ratios, tied: B⁻¹ is mostly zeros (a basic
+    // slack's column of it is a unit vector), so most steps end here.
+    if (t.at(i, c) == 0.0 && t.at(l, c) == 0.0) continue;
     ri = t.at(i, c) / ci;
     rl = t.at(l, c) / cl;
     if (Less(ri, rl)) return true;
@@ -186,6 +190,12 @@ PivotedVertices EnumerateVerticesByPivoting(const Eigen::MatrixXd& m,
       labels(label_words);
   for (int r = 0; r < k; ++r) SetBit(key, d + r);  // all slacks basic: z = 0
   std::vector<std::size_t> pending{bases.Insert(key.data()).first};
+  // Per basis, the entering variables whose neighbour is already known: the
+  // perturbed polytope is simple, so the pivot from B (e enters, l leaves) to
+  // N has the pivot from N with l entering, back to B, as its reverse (l's
+  // entry in N's tableau is 1/p > 0, and the lexicographic ratio test's row
+  // is unique). Each edge is then ratio-tested from one end only.
+  std::vector<std::uint64_t> known(basis_words, 0), skip(basis_words);
 
   VertexTableau t(m);
   std::vector<char> is_basic(vars);
@@ -194,8 +204,11 @@ PivotedVertices EnumerateVerticesByPivoting(const Eigen::MatrixXd& m,
   while (!pending.empty()) {
     if ((result.bases & 1023) == 0) ThrowIfStopRequested();
     ++result.bases;
-    std::copy(bases[pending.back()], bases[pending.back()] + basis_words, key.begin());
+    const std::size_t current = pending.back();
+    std::copy(bases[current], bases[current] + basis_words, key.begin());
     pending.pop_back();
+    std::copy(&known[current * basis_words], &known[current * basis_words] + basis_words,
+              skip.begin());
 
     if (!t.MoveTo(key.data()))
       throw Error("vertex pivoting: a basis reached by pivoting is singular");
@@ -222,7 +235,7 @@ PivotedVertices EnumerateVerticesByPivoting(const Eigen::MatrixXd& m,
     // Its neighbours: one per entering variable, the leaving one by the
     // lexicographic ratio test.
     for (int e = 0; e < vars; ++e) {
-      if (is_basic[e]) continue;
+      if (is_basic[e] || ((skip[e / 64] >> (e % 64)) & 1)) continue;
       const double* col = t.column(e);
       double size = 0.0;
       for (int i = 0; i < k; ++i) size = std::max(size, std::abs(col[i]));
@@ -248,7 +261,12 @@ PivotedVertices EnumerateVerticesByPivoting(const Eigen::MatrixXd& m,
       ClearBit(next, t.basic(leave));
       SetBit(next, e);
       const auto [index, added] = bases.Insert(next.data());
-      if (added) pending.push_back(index);
+      if (added) {
+        pending.push_back(index);
+        known.resize(known.size() + basis_words, 0);
+      }
+      const int back = t.basic(leave);  // entering there leads back here
+      known[index * basis_words + back / 64] |= std::uint64_t{1} << (back % 64);
     }
   }
   return result;

@@ -5,6 +5,8 @@
 // list, in the same order and to the last bit.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <numeric>
 #include <set>
 #include <string>
@@ -124,6 +126,58 @@ TEST(FinitePivotingVerticesTest, EquilibriaAreTheBruteForcesListInItsOrder) {
   ExpectSameList(constant, constant);
   const Eigen::MatrixXd identity = Eigen::MatrixXd::Identity(5, 5);
   ExpectSameList(identity, identity);
+}
+
+// The lexicographically feasible bases of {z ≥ 0, M z ≤ 1}, counted over
+// every choice of k of the d + k variables (z, then the slacks): B nonsingular
+// and every row of [B⁻¹1  B⁻¹] lexicographically positive. They are the
+// vertices of the perturbed polytope, whose graph is connected, so the search
+// must visit each of them once, however it finds their neighbours.
+std::size_t LexicographicallyFeasibleBases(const Eigen::MatrixXd& m) {
+  const int k = static_cast<int>(m.rows()), d = static_cast<int>(m.cols());
+  Eigen::MatrixXd full(k, d + k);
+  full << m, Eigen::MatrixXd::Identity(k, k);
+  std::vector<bool> chosen(d + k, false);
+  std::fill(chosen.end() - k, chosen.end(), true);
+  std::size_t count = 0;
+  do {
+    Eigen::MatrixXd basis(k, k);
+    for (int v = 0, c = 0; v < d + k; ++v)
+      if (chosen[v]) basis.col(c++) = full.col(v);
+    const Eigen::FullPivLU<Eigen::MatrixXd> lu(basis);
+    if (lu.rank() < k) continue;
+    Eigen::MatrixXd rows(k, k + 1);
+    rows << lu.solve(Eigen::VectorXd::Ones(k)), lu.inverse();
+    bool positive = true;
+    for (int i = 0; i < k && positive; ++i) {
+      int j = 0;
+      while (j <= k && std::abs(rows(i, j)) <= 1e-9) ++j;
+      positive = j <= k && rows(i, j) > 0.0;
+    }
+    count += positive;
+  } while (std::next_permutation(chosen.begin(), chosen.end()));
+  return count;
+}
+
+TEST(FinitePivotingVerticesTest, VisitsEveryLexicographicallyFeasibleBasisOnce) {
+  std::uint64_t seed = 301;
+  std::size_t more_bases_than_vertices = 0;
+  for (auto [m, n] : std::vector<std::pair<int, int>>{{2, 3}, {3, 3}, {4, 4}, {5, 4}, {4, 6}, {5, 5}})
+    for (auto [lo, hi] : std::vector<std::pair<int, int>>{{0, 1}, {0, 4}, {1, 9}}) {
+      const NormalFormGame game = RandomIntegerGame({m, n}, lo, hi, seed++);
+      SCOPED_TRACE(std::to_string(m) + "×" + std::to_string(n) + " seed " + std::to_string(seed - 1));
+      const BestResponsePolytopes bp = MakeBestResponsePolytopes(game.RowPayoffs(), game.ColumnPayoffs());
+      // P's rows B⁺ᵀ (labels as in RowPolytope), Q's rows A⁺.
+      for (const Eigen::MatrixXd& matrix : {Eigen::MatrixXd(bp.p_matrix.bottomRows(n)),
+                                            Eigen::MatrixXd(bp.q_matrix.topRows(m))}) {
+        std::vector<int> labels(matrix.rows() + matrix.cols());
+        std::iota(labels.begin(), labels.end(), 0);
+        const PivotedVertices v = EnumerateVerticesByPivoting(matrix, labels, m + n);
+        EXPECT_EQ(v.bases, LexicographicallyFeasibleBases(matrix));
+        more_bases_than_vertices += v.bases > v.labels.size();
+      }
+    }
+  EXPECT_GE(more_bases_than_vertices, 10u) << "the sample must have degenerate vertices";
 }
 
 TEST(FinitePivotingVerticesTest, RefusesWhatIsNotABestResponsePolytope) {

@@ -13,7 +13,9 @@
 // ratio test) and their graph, the graph of S(ε), is connected. A search
 // from the all-slack basis (z = 0) over that graph, remembering the bases
 // seen, reaches every vertex of S (Avis & Fukuda's reverse search walks the
-// same graph without the memory; lrs does so in exact arithmetic). Each
+// same graph without the memory; lrs does so in exact arithmetic). An edge
+// of that graph is ratio-tested from one end only: the basis it reaches
+// remembers that the reverse pivot leads back (S(ε) is simple). Each
 // basis is solved afresh from the original M (an LU of its k × k columns),
 // so rounding does not accumulate along the search.
 #pragma once
