@@ -142,6 +142,14 @@ double Inner(const Point& a, const Point& b) {
   return s;
 }
 
+// ⟨F0, X⟩ over every block.
+double ConstantInner(const Problem& p, const Point& x) {
+  double s = 0.0;
+  for (size_t k = 0; k < p.matrices.size(); ++k) s += p.matrices[k].constant.cwiseProduct(x.mat[k]).sum();
+  for (size_t k = 0; k < p.diagonals.size(); ++k) s += p.diagonals[k].constant.dot(x.diag[k]);
+  return s;
+}
+
 // F0 + Σ zⱼFⱼ (with_constant) or Σ zⱼFⱼ.
 Point Slack(const Problem& p, const Eigen::VectorXd& z, bool with_constant) {
   Point out;
@@ -170,16 +178,37 @@ Eigen::VectorXd Apply(const Problem& p, const Point& x) {
   return out;
 }
 
+// The per-block kernels below take a block's matrices as Eigen matrices of
+// side N: 3 for the 3 × 3 blocks that each cone of two variables is (a
+// network's move limits: hundreds per program), whose fixed-size arithmetic
+// needs no heap, and Eigen::Dynamic for any other side.
+template <int N>
+using Square = Eigen::Matrix<double, N, N>;
+
+template <int N>
+Eigen::Map<const Square<N>> View(const Eigen::MatrixXd& m) {
+  return Eigen::Map<const Square<N>>(m.data(), m.rows(), m.cols());
+}
+
+// Calls kernel.template operator()<N>() with N = 3 for side 3, else Dynamic.
+template <typename Kernel>
+decltype(auto) BySide(Eigen::Index side, Kernel&& kernel) {
+  if (side == 3) return kernel.template operator()<3>();
+  return kernel.template operator()<Eigen::Dynamic>();
+}
+
 // The largest step a ≤ 1/0 (∞ as a large number) keeping v + a·dv ⪰ 0,
 // from the lower Cholesky factor of v (matrix blocks).
 double MaxStep(const Eigen::MatrixXd& chol_lower, const Eigen::MatrixXd& dv) {
-  const auto l = chol_lower.triangularView<Eigen::Lower>();
-  Eigen::MatrixXd w = l.solve(dv);
-  w = l.solve(w.transpose()).eval();  // L⁻¹ dv L⁻ᵀ
-  w = 0.5 * (w + w.transpose());
-  const double lowest = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(w, Eigen::EigenvaluesOnly)
-                            .eigenvalues()(0);
-  return lowest < 0.0 ? -1.0 / lowest : std::numeric_limits<double>::infinity();
+  return BySide(dv.rows(), [&]<int N>() {
+    const auto l = View<N>(chol_lower).template triangularView<Eigen::Lower>();
+    Square<N> w = l.solve(View<N>(dv));
+    w = l.solve(w.transpose()).eval();  // L⁻¹ dv L⁻ᵀ
+    w = 0.5 * (w + w.transpose());
+    const double lowest =
+        Eigen::SelfAdjointEigenSolver<Square<N>>(w, Eigen::EigenvaluesOnly).eigenvalues()(0);
+    return lowest < 0.0 ? -1.0 / lowest : std::numeric_limits<double>::infinity();
+  });
 }
 
 double MaxStep(const Eigen::VectorXd& v, const Eigen::VectorXd& dv) {
@@ -197,14 +226,18 @@ struct Factors {
 Factors FactorsAt(const Point& x, const Point& s) {
   Factors f;
   for (size_t k = 0; k < x.mat.size(); ++k) {
-    Eigen::LLT<Eigen::MatrixXd> lx(x.mat[k]), ls(s.mat[k]);
-    if (lx.info() != Eigen::Success || ls.info() != Eigen::Success) {
+    const bool ok = BySide(x.mat[k].rows(), [&]<int N>() {
+      Eigen::LLT<Square<N>> lx(View<N>(x.mat[k])), ls(View<N>(s.mat[k]));
+      if (lx.info() != Eigen::Success || ls.info() != Eigen::Success) return false;
+      f.chol_x.emplace_back(Square<N>(lx.matrixL()));
+      f.chol_s.emplace_back(Square<N>(ls.matrixL()));
+      f.s_inverse.emplace_back(Square<N>(ls.solve(Square<N>::Identity(x.mat[k].rows(), x.mat[k].cols()))));
+      return true;
+    });
+    if (!ok) {
       f.ok = false;
       return f;
     }
-    f.chol_x.push_back(lx.matrixL());
-    f.chol_s.push_back(ls.matrixL());
-    f.s_inverse.push_back(ls.solve(Eigen::MatrixXd::Identity(x.mat[k].rows(), x.mat[k].cols())));
   }
   for (size_t k = 0; k < x.diag.size(); ++k)
     if ((x.diag[k].array() <= 0.0).any() || (s.diag[k].array() <= 0.0).any()) f.ok = false;
@@ -215,11 +248,14 @@ Factors FactorsAt(const Point& x, const Point& s) {
 Eigen::MatrixXd Columns(const MatrixBlock& b, const Eigen::MatrixXd& chol_x, const Eigen::MatrixXd& chol_s) {
   const Eigen::Index n = b.side;
   Eigen::MatrixXd columns(n * n, static_cast<Eigen::Index>(b.variables.size()));
-  const auto ls = chol_s.triangularView<Eigen::Lower>();
-  for (size_t t = 0; t < b.variables.size(); ++t) {
-    Eigen::MatrixXd a = ls.solve(b.coefficients[t] * chol_x.triangularView<Eigen::Lower>());
-    columns.col(static_cast<Eigen::Index>(t)) = Eigen::Map<const Eigen::VectorXd>(a.data(), a.size());
-  }
+  BySide(n, [&]<int N>() {
+    const auto ls = View<N>(chol_s).template triangularView<Eigen::Lower>();
+    const auto lx = View<N>(chol_x).template triangularView<Eigen::Lower>();
+    for (size_t t = 0; t < b.variables.size(); ++t) {
+      const Square<N> a = ls.solve(View<N>(b.coefficients[t]) * lx);
+      columns.col(static_cast<Eigen::Index>(t)) = Eigen::Map<const Eigen::VectorXd>(a.data(), a.size());
+    }
+  });
   return columns;
 }
 
@@ -248,11 +284,17 @@ Eigen::MatrixXd Schur(const Problem& p, const Point& x, const Point& s, const Fa
     if (q == 0) continue;
     const Eigen::MatrixXd columns = b.stacked.size() > 0 ? StackedColumns(b, f.chol_x[k], f.chol_s[k])
                                                           : Columns(b, f.chol_x[k], f.chol_s[k]);
-    // The lower triangle of columnsᵀ · columns.
+    // The lower triangle of columnsᵀ · columns: by BLAS for a block that
+    // many variables enter; for a few (a cone's two) the call would cost
+    // more than the product.
     Eigen::MatrixXd block(q, q);
-    const int rows = n * n;
-    const double one = 1.0, zero = 0.0;
-    dsyrk_("L", "T", &q, &rows, &one, columns.data(), &rows, &zero, block.data(), &q);
+    if (b.stacked.size() > 0) {
+      const int rows = n * n;
+      const double one = 1.0, zero = 0.0;
+      dsyrk_("L", "T", &q, &rows, &one, columns.data(), &rows, &zero, block.data(), &q);
+    } else {
+      block.noalias() = columns.transpose() * columns;
+    }
     for (int u = 0; u < q; ++u)
       for (int t = u; t < q; ++t) {
         m(b.variables[t], b.variables[u]) += block(t, u);
@@ -295,16 +337,24 @@ struct Step {
   Point dx, ds;
 };
 
+// μS⁻¹ − X − (X D + K) S⁻¹ for one matrix block (K null: none).
+Eigen::MatrixXd Centred(const Eigen::MatrixXd& x, const Eigen::MatrixXd& d, const Eigen::MatrixXd* k,
+                        const Eigen::MatrixXd& s_inverse, double mu) {
+  return BySide(x.rows(), [&]<int N>() {
+    const auto xv = View<N>(x);
+    const auto si = View<N>(s_inverse);
+    Square<N> t = xv * View<N>(d);
+    if (k) t += View<N>(*k);
+    return Eigen::MatrixXd(mu * si - xv - t * si);
+  });
+}
+
 // The Newton step for target μ with the second-order term K (null: none).
 bool Direction(const Problem& p, const Point& x, const Point& s, const Point& r,
                const Eigen::VectorXd& primal_residual, const Factors& f,
                const SchurFactor& schur, double mu, const Point* k, Step& st) {
   Point h = Zero(p);  // μS⁻¹ − X − (X R + K) S⁻¹
-  for (size_t b = 0; b < p.matrices.size(); ++b) {
-    Eigen::MatrixXd t = x.mat[b] * r.mat[b];
-    if (k) t += k->mat[b];
-    h.mat[b] = mu * f.s_inverse[b] - x.mat[b] - t * f.s_inverse[b];
-  }
+  for (size_t b = 0; b < p.matrices.size(); ++b) h.mat[b] = Centred(x.mat[b], r.mat[b], k ? &k->mat[b] : nullptr, f.s_inverse[b], mu);
   for (size_t b = 0; b < p.diagonals.size(); ++b) {
     Eigen::VectorXd t = x.diag[b].cwiseProduct(r.diag[b]);
     if (k) t += k->diag[b];
@@ -316,9 +366,7 @@ bool Direction(const Problem& p, const Point& x, const Point& s, const Point& r,
   st.dx = Zero(p);
   for (size_t b = 0; b < p.matrices.size(); ++b) {
     st.ds.mat[b] += r.mat[b];
-    Eigen::MatrixXd t = x.mat[b] * st.ds.mat[b];
-    if (k) t += k->mat[b];
-    Eigen::MatrixXd dx = mu * f.s_inverse[b] - x.mat[b] - t * f.s_inverse[b];
+    const Eigen::MatrixXd dx = Centred(x.mat[b], st.ds.mat[b], k ? &k->mat[b] : nullptr, f.s_inverse[b], mu);
     st.dx.mat[b] = 0.5 * (dx + dx.transpose());
   }
   for (size_t b = 0; b < p.diagonals.size(); ++b) {
@@ -348,6 +396,30 @@ std::pair<double, double> StepsToBoundary(const Point& x, const Point& s, const 
 void Axpy(Point& v, double a, const Point& dv) {
   for (size_t b = 0; b < v.mat.size(); ++b) v.mat[b] += a * dv.mat[b];
   for (size_t b = 0; b < v.diag.size(); ++b) v.diag[b] += a * dv.diag[b];
+}
+
+// Whether every block of v is positive definite (Cholesky) or positive.
+bool Interior(const Point& v) {
+  for (const auto& m : v.mat)
+    if (!BySide(m.rows(), [&]<int N>() { return Eigen::LLT<Square<N>>(View<N>(m)).info() == Eigen::Success; }))
+      return false;
+  for (const auto& d : v.diag)
+    if ((d.array() <= 0.0).any()) return false;
+  return true;
+}
+
+// The step a, or half of it and so on, until v + a·dv is inside the cone:
+// 0.95 of the way to the boundary as the computed eigenvalues put it can,
+// by their rounding, end outside a nearly singular block. When no halving
+// helps, a: the next iteration's factorisation says so.
+double InsideAfter(const Point& v, const Point& dv, double a) {
+  for (int halvings = 0; halvings < 30; ++halvings) {
+    Point next = v;
+    Axpy(next, a, dv);
+    if (Interior(next)) return a;
+    a *= 0.5;
+  }
+  return a * std::pow(2.0, 30);
 }
 
 double Norm(const Point& v) { return std::sqrt(Inner(v, v)); }
@@ -415,8 +487,7 @@ SolveResult SolveProblem(const Problem& p, const std::function<Eigen::VectorXd(c
     Point r = Slack(p, z, /*with_constant=*/true);
     Axpy(r, -1.0, s);
     const double primal = p.c.dot(z);
-    Point f0 = Slack(p, Eigen::VectorXd::Zero(p.m), /*with_constant=*/true);
-    const double dual = Inner(f0, x);
+    const double dual = ConstantInner(p, x);  // ⟨F0, X⟩
     const double pinf = primal_residual.norm() / (1.0 + c_norm);
     const double dinf = Norm(r) / (1.0 + f0_norm);
     const double gap = std::abs(dual - primal) / (1.0 + std::abs(primal) + std::abs(dual));
@@ -456,7 +527,10 @@ SolveResult SolveProblem(const Problem& p, const std::function<Eigen::VectorXd(c
     const double mu_affine = std::max(0.0, Inner(xa, sa)) / p.dimension;
     const double sigma = std::clamp(std::pow(mu_affine / mu, 3.0), 0.0, 1.0);
     Point second = Zero(p);
-    for (size_t k = 0; k < p.matrices.size(); ++k) second.mat[k] = affine.dx.mat[k] * affine.ds.mat[k];
+    for (size_t k = 0; k < p.matrices.size(); ++k)
+      second.mat[k] = BySide(affine.dx.mat[k].rows(), [&]<int N>() {
+        return Eigen::MatrixXd(View<N>(affine.dx.mat[k]) * View<N>(affine.ds.mat[k]));
+      });
     for (size_t k = 0; k < p.diagonals.size(); ++k)
       second.diag[k] = affine.dx.diag[k].cwiseProduct(affine.ds.diag[k]);
     Step step;
@@ -466,6 +540,8 @@ SolveResult SolveProblem(const Problem& p, const std::function<Eigen::VectorXd(c
     ap = std::min(1.0, 0.95 * ap);
     ad = std::min(1.0, 0.95 * ad);
     if (ap < 1e-12 && ad < 1e-12) return Failed("the steps vanished", iteration);
+    ap = InsideAfter(x, step.dx, ap);
+    ad = InsideAfter(s, step.ds, ad);
     Axpy(x, ap, step.dx);
     Axpy(s, ad, step.ds);
     z += ad * step.dz;
