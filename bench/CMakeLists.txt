@@ -9,7 +9,7 @@ target_compile_definitions(gig_bench PRIVATE GIG_SOURCE_DIR="${PROJECT_SOURCE_DI
 add_dependencies(gig_bench gig_csdp gig_sdpa gig_auto gig_subspace gig_concepts gig_mas_connectivity gig_jamming)
 
 add_executable(gig_bench_scale bench_scale.cpp)
-target_link_libraries(gig_bench_scale PRIVATE gig::framework benchmark::benchmark benchmark::benchmark_main)
+target_link_libraries(gig_bench_scale PRIVATE gig::framework gig_mas benchmark::benchmark benchmark::benchmark_main)
 add_dependencies(gig_bench_scale gig_csdp gig_sdpa gig_auto gig_subspace gig_concepts gig_mas_connectivity gig_jamming)
 
 # Nonlinear programs (Ipopt): markets best responses, MAS restoration.

@@ -18,13 +18,19 @@
 //                           (goal ≤ 60 s); /csdp with `solver: csdp`,
 //                           /auto with `solver: auto` (the default: the
 //                           subspace solver for its 1000-row blocks)
+//   BM_Response1000Disk     each player's response on that instance against one
+//                           dense eigvalsh of its Laplacian (goal ≤ 20×)
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
+#include <chrono>
 #include <random>
 #include <sstream>
 
 #include "gig/config.h"
 #include "gig/engine.h"
+#include "gig/mas/mas_game.h"
+#include "gig/mas/network.h"
 #include "gig/registry.h"
 #include "bench_registry.h"
 #include "scale_instances.h"
@@ -151,6 +157,57 @@ void BM_Step1000Disk(benchmark::State& st, const char* solver) {
   st.counters["links"] = links;
   st.counters["lambda2_attacked"] = worst;
 }
+// Each player's robust best response at 1,000 robots (as BM_Step1000Disk,
+// default solver) against one dense eigvalsh of the start's Laplacian (LAPACK
+// dsyevd, values only: mas::AlgebraicConnectivity), the goal's unit (≤ 20×).
+// Counters, in seconds: the slowest and fastest player's solves (the
+// Response's solve time: its scenario rounds' programs) and whole responses
+// (the follower's exact attacks too), the eigvalsh (the fastest of 5), and
+// the ratios of the slowest to it.
+void BM_Response1000Disk(benchmark::State& st) {
+  bench::ScaleInstance in;
+  in.robots = 1000;
+  in.layers = 5;
+  in.disk = true;
+  in.disk_density = 0.3;
+  const Document doc = LoadDocumentString(bench::ScaleConfig(in, nullptr), "<scaled>");
+  const Composition first = Compose(Plugins(), doc);
+  const std::unique_ptr<State> start = first.game->InitialState();
+  const auto* game = dynamic_cast<const mas::MasGame*>(first.game.get());
+  if (!game) return st.SkipWithError("not a mas-connectivity game");
+  const Eigen::MatrixXd laplacian = mas::Laplacian(
+      game->model().num_robots(), game->model().links(),
+      mas::LinkWeights(game->model(), game->model().initial_positions()));
+  using Clock = std::chrono::steady_clock;
+  double eigvalsh = 1e300;
+  for (int k = 0; k < 5; ++k) {
+    const auto t0 = Clock::now();
+    benchmark::DoNotOptimize(mas::AlgebraicConnectivity(laplacian));
+    eigvalsh = std::min(eigvalsh, std::chrono::duration<double>(Clock::now() - t0).count());
+  }
+  double solve_max = 0.0, solve_min = 1e300, response_max = 0.0, response_min = 1e300;
+  for (auto _ : st) {
+    Composition c = Compose(Plugins(), doc);
+    for (PlayerNode& node : c.players) {
+      const auto t0 = Clock::now();
+      const Response r = node.subgame->Respond(node, *start, *c.solver);
+      const double wall = std::chrono::duration<double>(Clock::now() - t0).count();
+      if (!IsUsable(r.solve.status)) st.SkipWithError(r.solve.solver_message.c_str());
+      solve_max = std::max(solve_max, r.solve.seconds);
+      solve_min = std::min(solve_min, r.solve.seconds);
+      response_max = std::max(response_max, wall);
+      response_min = std::min(response_min, wall);
+    }
+  }
+  st.counters["solve_max_s"] = solve_max;
+  st.counters["solve_min_s"] = solve_min;
+  st.counters["response_max_s"] = response_max;
+  st.counters["response_min_s"] = response_min;
+  st.counters["eigvalsh_s"] = eigvalsh;
+  st.counters["solve_ratio"] = solve_max / eigvalsh;
+  st.counters["response_ratio"] = response_max / eigvalsh;
+}
+
 void BM_Step1000Disk_csdp(benchmark::State& st) { BM_Step1000Disk(st, "csdp"); }
 void BM_Step1000Disk_auto(benchmark::State& st) { BM_Step1000Disk(st, "auto"); }
 
@@ -158,6 +215,7 @@ BENCHMARK(BM_DiskPsi1)->Arg(60)->Arg(100)->Arg(200)->Arg(400)->Unit(benchmark::k
 BENCHMARK(BM_CompletePsi1)->Arg(30)->Arg(60)->Arg(100)->Arg(150)->Unit(benchmark::kMillisecond)->Iterations(1);
 BENCHMARK(BM_CompletePsi2)->Arg(30)->Arg(60)->Unit(benchmark::kMillisecond)->Iterations(1);
 BENCHMARK(BM_Step1000Disk_auto)->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK(BM_Response1000Disk)->Unit(benchmark::kMillisecond)->Iterations(1);
 BENCHMARK(BM_Step1000Disk_csdp)->Unit(benchmark::kMillisecond)->Iterations(1);
 
 BENCHMARK(BM_ScaleScenarios)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->Iterations(2);
