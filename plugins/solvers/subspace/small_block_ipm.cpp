@@ -275,7 +275,8 @@ Eigen::MatrixXd StackedColumns(const MatrixBlock& b, const Eigen::MatrixXd& chol
   return columns;
 }
 
-// Mⱼᵢ = Σ_b tr(Fⱼ X Fᵢ S⁻¹) = Σ_b ⟨L_S⁻¹ Fⱼ L_X, L_S⁻¹ Fᵢ L_X⟩.
+// Mⱼᵢ = Σ_b tr(Fⱼ X Fᵢ S⁻¹) = Σ_b ⟨L_S⁻¹ Fⱼ L_X, L_S⁻¹ Fᵢ L_X⟩: its lower
+// triangle only, all that the Cholesky factorisation (dpotrf "L") reads.
 Eigen::MatrixXd Schur(const Problem& p, const Point& x, const Point& s, const Factors& f) {
   Eigen::MatrixXd m = Eigen::MatrixXd::Zero(p.m, p.m);
   for (size_t k = 0; k < p.matrices.size(); ++k) {
@@ -295,17 +296,18 @@ Eigen::MatrixXd Schur(const Problem& p, const Point& x, const Point& s, const Fa
     } else {
       block.noalias() = columns.transpose() * columns;
     }
+    // The variables ascend, so (t ≥ u) lands in the lower triangle.
     for (int u = 0; u < q; ++u)
-      for (int t = u; t < q; ++t) {
-        m(b.variables[t], b.variables[u]) += block(t, u);
-        if (t != u) m(b.variables[u], b.variables[t]) += block(t, u);
-      }
+      for (int t = u; t < q; ++t) m(b.variables[t], b.variables[u]) += block(t, u);
   }
   for (size_t k = 0; k < p.diagonals.size(); ++k) {
     const auto& d = p.diagonals[k];
     const Eigen::VectorXd w = x.diag[k].cwiseQuotient(s.diag[k]);
     const SparseMatrix weighted = w.asDiagonal() * d.g;
-    m += Eigen::MatrixXd(SparseMatrix(d.g.transpose() * weighted));
+    const SparseMatrix product = d.g.transpose() * weighted;
+    for (Eigen::Index col = 0; col < product.outerSize(); ++col)
+      for (SparseMatrix::InnerIterator it(product, col); it; ++it)
+        if (it.row() >= col) m(it.row(), col) += it.value();
   }
   return m;
 }
