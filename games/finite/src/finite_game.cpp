@@ -52,6 +52,9 @@ std::shared_ptr<const Move> StrategyMove::Scaled(double factor) const {
 
 Json StrategyJson(const std::vector<std::string>& actions, const Eigen::VectorXd& strategy) {
   Json j = Json::object();
+  // Reserved: an ordered object grows as a vector whose pairs have a const
+  // key, so each growth copies every entry so far.
+  j.get_ref<Json::object_t&>().reserve(actions.size());
   for (std::size_t a = 0; a < actions.size(); ++a) j[actions[a]] = strategy[a];
   return j;
 }

@@ -196,6 +196,11 @@ PivotedVertices EnumerateVerticesByPivoting(const Eigen::MatrixXd& m,
   // entry in N's tableau is 1/p > 0, and the lexicographic ratio test's row
   // is unique). Each edge is then ratio-tested from one end only.
   std::vector<std::uint64_t> known(basis_words, 0), skip(basis_words);
+  // Per basis, whether it was found by a pivot whose leaving variable was
+  // exactly 0: a step of length 0, so its vertex is the one it was found
+  // from (the same values; the entering variable basic at 0 and the leaving
+  // one nonbasic carry the same labels), whose labels are in already.
+  std::vector<char> repeats(1, 0);
 
   VertexTableau t(m);
   std::vector<char> is_basic(vars);
@@ -213,24 +218,25 @@ PivotedVertices EnumerateVerticesByPivoting(const Eigen::MatrixXd& m,
     if (!t.MoveTo(key.data()))
       throw Error("vertex pivoting: a basis reached by pivoting is singular");
 
-    // The vertex: its labels are the nonbasic variables and the basic ones at 0.
-    std::fill(z.begin(), z.end(), 0.0);
     std::fill(is_basic.begin(), is_basic.end(), 0);
-    for (int i = 0; i < k; ++i) {
-      is_basic[t.basic(i)] = 1;
-      if (t.basic(i) < d) z[t.basic(i)] = t.value(i);
+    for (int i = 0; i < k; ++i) is_basic[t.basic(i)] = 1;
+    if (!repeats[current]) {
+      // The vertex: its labels are the nonbasic variables and the basic ones at 0.
+      std::fill(z.begin(), z.end(), 0.0);
+      for (int i = 0; i < k; ++i)
+        if (t.basic(i) < d) z[t.basic(i)] = t.value(i);
+      double z_size = 0.0;
+      for (double v : z) z_size = std::max(z_size, std::abs(v));
+      std::fill(labels.begin(), labels.end(), 0);
+      for (int v = 0; v < vars; ++v)
+        if (!is_basic[v]) SetBit(labels, label_of[v]);
+      for (int i = 0; i < k; ++i) {
+        const int v = t.basic(i);
+        const double scale = v < d ? z_size : 1.0 + row_size[v - d] * z_size;
+        if (std::abs(t.value(i)) <= tolerance * scale) SetBit(labels, label_of[v]);
+      }
+      result.labels.Insert(labels.data());
     }
-    double z_size = 0.0;
-    for (double v : z) z_size = std::max(z_size, std::abs(v));
-    std::fill(labels.begin(), labels.end(), 0);
-    for (int v = 0; v < vars; ++v)
-      if (!is_basic[v]) SetBit(labels, label_of[v]);
-    for (int i = 0; i < k; ++i) {
-      const int v = t.basic(i);
-      const double scale = v < d ? z_size : 1.0 + row_size[v - d] * z_size;
-      if (std::abs(t.value(i)) <= tolerance * scale) SetBit(labels, label_of[v]);
-    }
-    result.labels.Insert(labels.data());
 
     // Its neighbours: one per entering variable, the leaving one by the
     // lexicographic ratio test.
@@ -264,6 +270,7 @@ PivotedVertices EnumerateVerticesByPivoting(const Eigen::MatrixXd& m,
       if (added) {
         pending.push_back(index);
         known.resize(known.size() + basis_words, 0);
+        repeats.push_back(t.value(leave) == 0.0);
       }
       const int back = t.basic(leave);  // entering there leads back here
       known[index * basis_words + back / 64] |= std::uint64_t{1} << (back % 64);

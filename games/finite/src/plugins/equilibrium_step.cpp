@@ -50,6 +50,10 @@ RunOutcome EquilibriumStep(const FiniteGame& game, const char* plugin,
     r.solve.solver_message = found.method;
     // Moved into the (empty) details: they may hold every equilibrium found.
     if (i == 0) r.details = std::move(found.first_details);
+    // Room first: the details grow as a vector of (const key, value) pairs,
+    // which growing copies, and the first holds every equilibrium.
+    if (r.details.is_object())
+      r.details.get_ref<Json::object_t&>().reserve(r.details.size() + found.every_details.size());
     r.details.update(found.every_details);
     if (found.chosen) {
       const BimatrixEquilibrium& e = *found.chosen;
