@@ -4,6 +4,7 @@
 #include "gig/move_rules.h"
 #include "gig/program_memory.h"
 #include "compose_tree.h"
+#include "node_marks.h"
 
 #include <algorithm>
 #include <cctype>
@@ -11,6 +12,7 @@
 #include <optional>
 #include <set>
 
+#include "gig/deferred_solver.h"
 #include "gig/error.h"
 #include "gig/slot.h"
 
@@ -36,12 +38,63 @@ Schema EventKeys() {
   return s;
 }
 
+Json PluginRecord(const PluginSpec& spec, const std::string& library) {
+  return Json{{"name", spec.name}, {"kind", spec.kind}, {"version", spec.version}, {"library", library}};
+}
+
 Json PluginRecord(const Registry& registry, const PluginSpec& spec) {
   const PluginInfo* info = registry.Find(spec.name);
-  return Json{{"name", spec.name},
-              {"kind", spec.kind},
-              {"version", spec.version},
-              {"library", info ? info->library_path : ""}};
+  return PluginRecord(spec, info ? info->library_path : "");
+}
+
+// The top solver when it can be made at its first solve instead of now: its
+// section names an indexed conic solver and nothing else ({plugin: auto}, as
+// a run that names no solver gets it), so that the whole section, nested
+// tiers included, is known from the indexes (IndexedDefaultSection) and
+// nothing about it can fail that composition would have to report. A game
+// that solves no conic program (a finite game) then loads no solver plugin.
+struct WaitingSolver {
+  SlotSection slot;     // as ValidateSlot makes it
+  PluginSpec spec;      // name, kind, version and family from the index
+  std::string library;  // the file its plugin is in (run.json's record)
+};
+
+std::unique_ptr<WaitingSolver> SolverThatCanWait(const Registry& registry, const YAML::Node& section,
+                                                 const SourceInfo& src) {
+  if (!section.IsMap() || !section["plugin"] || !section["plugin"].IsScalar()) return nullptr;
+  const std::string name = section["plugin"].Scalar();
+  const IndexedPlugin* indexed = registry.IndexedDefaults(name, kind::kSolver);
+  if (indexed == nullptr || indexed->family != "conic") return nullptr;
+  YAML::Node normalized = IndexedDefaultSection(registry, kind::kSolver, section);
+  if (!normalized) return nullptr;
+  // The section's and its name's lines, for composition's errors about the
+  // solver (a conic solver for a nonlinear game, CheckFits).
+  internal::SetMarkLike(normalized, section);
+  normalized["plugin"] = internal::CopyKeepingMarks(section["plugin"]);
+  auto waiting = std::make_unique<WaitingSolver>();
+  for (const PluginInfo& info : registry.List(kind::kSolver))
+    if (info.name == name) waiting->library = info.library_path;
+  PluginSpec& spec = waiting->spec;
+  spec.name = name;
+  spec.kind = kind::kSolver;
+  spec.version = indexed->version;
+  spec.summary = indexed->summary;
+  spec.interface_version = indexed->interface_version;
+  spec.family = indexed->family;
+  spec.family_default = indexed->family_default;
+  waiting->slot.spec = &spec;
+  waiting->slot.normalized = normalized;
+  waiting->slot.params = Params(normalized, "solver", src);
+  return waiting;
+}
+
+// The waiting solver, made through the registry (which outlives the run's
+// solves: it holds the plugin libraries) at its first Solve or WorkingMemory.
+std::shared_ptr<Solver> MadeAtFirstSolve(const Registry& registry, const WaitingSolver& waiting) {
+  return std::make_shared<DeferredConicSolver>(
+      [registry = &registry, params = waiting.slot.params, name = waiting.spec.name] {
+        return registry->Create<ConicSolver>(name, kind::kSolver, CreateContext{params, nullptr, registry});
+      });
 }
 
 // Makes the events, checks them against the step limit and against each
@@ -198,8 +251,10 @@ Composition Compose(const Registry& registry, const Document& document) {
   if (!solver_given)
     default_solver["plugin"] = registry.DefaultSolver(FamilyName(c.game->Properties().programs),
                                                       "solver", src.file);
-  SlotSection solver = ValidateSlot(registry, kind::kSolver,
-                                    solver_given ? given_solver : default_solver, "solver", src);
+  const YAML::Node solver_section = solver_given ? given_solver : default_solver;
+  const std::unique_ptr<WaitingSolver> waiting = SolverThatCanWait(registry, solver_section, src);
+  SlotSection solver =
+      waiting ? waiting->slot : ValidateSlot(registry, kind::kSolver, solver_section, "solver", src);
   c.dynamics = std::dynamic_pointer_cast<DynamicsConcept>(
       CreateFromSlot<PluginObject>(registry, kind::kConcept, dynamics, c.game));
   if (!c.dynamics)
@@ -210,7 +265,8 @@ Composition Compose(const Registry& registry, const Document& document) {
   plugins.push_back(PluginRecord(registry, *dynamics.spec));
   // The solver is made before the players (a game inside the tree is handed
   // it), and recorded where it always was, after the followers.
-  c.solver = CreateFromSlot<Solver>(registry, kind::kSolver, solver, nullptr);
+  c.solver = waiting ? MadeAtFirstSolve(registry, *waiting)
+                     : CreateFromSlot<Solver>(registry, kind::kSolver, solver, nullptr);
   compose::TreeBuilder builder(registry, src, c.game, plugins);
   c.players = builder.BuildPlayers(tree.players, c.solver, solver);
   c.assessor = builder.first_follower();
@@ -227,7 +283,8 @@ Composition Compose(const Registry& registry, const Document& document) {
          CreateFromSlot<Follower>(registry, kind::kFollower, slot, c.game)});
     plugins.push_back(PluginRecord(registry, *slot.spec));
   }
-  plugins.push_back(PluginRecord(registry, *solver.spec));
+  plugins.push_back(waiting ? PluginRecord(waiting->spec, waiting->library)
+                            : PluginRecord(registry, *solver.spec));
   compose::CheckFits(c.players, tree.players);
   BuildEvents(registry, event_slots, c, plugins);
   RequireMemory(PlannedMemory(c, tree.players), "model", LineOf(top["model"]), src.file);
