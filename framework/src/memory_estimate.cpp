@@ -1,13 +1,14 @@
 #include "gig/memory_estimate.h"
 
+#include <fcntl.h>
 #include <unistd.h>
 
 #include <algorithm>
 #include <cctype>
+#include <cerrno>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <fstream>
 #include <limits>
 #include <mutex>
 #include <regex>
@@ -33,12 +34,33 @@ std::optional<MemoryLimit>& SetLimit() {
   return limit;
 }
 
+// The start of a small kernel file (/proc, /sys), "" when it cannot be
+// read. With read(2), not a stream: a stream's set-up and number parsing
+// cost more than the read, about 0.1 ms at a run's first use.
+std::string ReadKernelFile(const char* path) {
+  const int fd = ::open(path, O_RDONLY | O_CLOEXEC);
+  if (fd < 0) return "";
+  char buffer[256];
+  ssize_t n = 0;
+  do {
+    n = ::read(fd, buffer, sizeof buffer);
+  } while (n < 0 && errno == EINTR);
+  ::close(fd);
+  return n > 0 ? std::string(buffer, static_cast<std::size_t>(n)) : "";
+}
+
+// Its first word (what `stream >> word` reads).
+std::string FirstWord(const std::string& text) {
+  const auto space = [](char c) { return std::isspace(static_cast<unsigned char>(c)) != 0; };
+  const auto begin = std::find_if_not(text.begin(), text.end(), space);
+  return std::string(begin, std::find_if(begin, text.end(), space));
+}
+
 // The control group's memory limit (cgroup v2 memory.max), when it has one:
 // in a container or a batch job it, not the machine, is what runs out.
 std::optional<double> ControlGroupLimit() {
-  std::ifstream in("/sys/fs/cgroup/memory.max");
-  std::string text;
-  if (!(in >> text) || text == "max") return std::nullopt;
+  const std::string text = FirstWord(ReadKernelFile("/sys/fs/cgroup/memory.max"));
+  if (text.empty() || text == "max") return std::nullopt;
   char* end = nullptr;
   const double bytes = std::strtod(text.c_str(), &end);
   if (end == text.c_str() || *end != '\0' || !(bytes > 0.0) || !std::isfinite(bytes))
@@ -147,10 +169,14 @@ double TotalBytes(const MemoryPlan& plan) {
 }
 
 double ResidentBytes() {
-  std::ifstream in("/proc/self/statm");
-  double size = 0.0, resident = 0.0;
+  // "size resident shared ..." in pages.
+  const std::string statm = ReadKernelFile("/proc/self/statm");
+  char* after_size = nullptr;
+  char* after_resident = nullptr;
+  std::strtod(statm.c_str(), &after_size);
+  const double resident = std::strtod(after_size, &after_resident);
   const long page = sysconf(_SC_PAGE_SIZE);
-  if (!(in >> size >> resident) || page <= 0) return 0.0;
+  if (after_size == statm.c_str() || after_resident == after_size || page <= 0) return 0.0;
   return resident * static_cast<double>(page);
 }
 

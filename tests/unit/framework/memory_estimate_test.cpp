@@ -6,6 +6,8 @@
 #include <stdlib.h>
 
 #include <cmath>
+#include <fstream>
+#include <string>
 #include <vector>
 #include <stdexcept>
 
@@ -129,6 +131,13 @@ TEST(ResidentBytes, IsWhatTheKernelSaysThisProcessHolds) {
   std::vector<char> block(64 << 20, 1);  // 64 MiB, touched
   EXPECT_GE(ResidentBytes(), before + 60.0 * 1024 * 1024);
   EXPECT_EQ(block[12345], 1);
+  // The same count as /proc/self/status's VmRSS (kB), read its own way.
+  std::ifstream status("/proc/self/status");
+  double vm_rss_kb = -1.0;
+  for (std::string line; std::getline(status, line);)
+    if (line.rfind("VmRSS:", 0) == 0) vm_rss_kb = std::stod(line.substr(6));
+  ASSERT_GT(vm_rss_kb, 0.0);
+  EXPECT_NEAR(ResidentBytes(), vm_rss_kb * 1024.0, 1024.0 * 1024.0);
 }
 
 }  // namespace
