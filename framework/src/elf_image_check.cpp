@@ -2,12 +2,15 @@
 #include "elf_image_check.h"
 
 #include <elf.h>
+#include <fcntl.h>
 #include <link.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <cstdint>
 #include <cstring>
-#include <fstream>
 #include <vector>
 
 namespace gig {
@@ -34,22 +37,54 @@ std::string Truncated(const std::string& what, std::uint64_t end, std::uint64_t 
          std::to_string(file_size) + " bytes";
 }
 
+// A file read at offsets with pread(2), closed when it goes. Not a stream:
+// a stream's seeks each refill its buffer, and a run checks every plugin
+// library it loads (about 0.1 ms each that way).
+class ElfFile {
+ public:
+  explicit ElfFile(const std::string& path) : fd_(::open(path.c_str(), O_RDONLY | O_CLOEXEC)) {
+    struct stat st {};
+    if (fd_ >= 0 && ::fstat(fd_, &st) == 0 && st.st_size > 0) size_ = static_cast<std::uint64_t>(st.st_size);
+  }
+  ~ElfFile() {
+    if (fd_ >= 0) ::close(fd_);
+  }
+  ElfFile(const ElfFile&) = delete;
+  ElfFile& operator=(const ElfFile&) = delete;
+
+  bool is_open() const { return fd_ >= 0; }
+  std::uint64_t size() const { return size_; }
+  // `bytes` bytes at `offset`; false on a short read.
+  bool Read(std::uint64_t offset, char* out, std::size_t bytes) const {
+    while (bytes > 0) {
+      const ssize_t n = ::pread(fd_, out, bytes, static_cast<off_t>(offset));
+      if (n < 0 && errno == EINTR) continue;
+      if (n <= 0) return false;
+      out += n;
+      offset += static_cast<std::uint64_t>(n);
+      bytes -= static_cast<std::size_t>(n);
+    }
+    return true;
+  }
+
+ private:
+  int fd_;
+  std::uint64_t size_ = 0;
+};
+
 // Reads `count` objects of type T at `offset`; false on a short read.
 template <typename T>
-bool ReadAt(std::ifstream& in, std::uint64_t offset, std::size_t count, std::vector<T>& out) {
+bool ReadAt(const ElfFile& in, std::uint64_t offset, std::size_t count, std::vector<T>& out) {
   out.resize(count);
-  in.clear();
-  in.seekg(static_cast<std::streamoff>(offset));
-  in.read(reinterpret_cast<char*>(out.data()), static_cast<std::streamsize>(count * sizeof(T)));
-  return static_cast<std::size_t>(in.gcount()) == count * sizeof(T);
+  return in.Read(offset, reinterpret_cast<char*>(out.data()), count * sizeof(T));
 }
 
 }  // namespace
 
 std::string ElfImageProblem(const std::string& path) {
-  std::ifstream in(path, std::ios::binary | std::ios::ate);
-  if (!in) return "cannot open the file";
-  const auto file_size = static_cast<std::uint64_t>(in.tellg());
+  const ElfFile in(path);
+  if (!in.is_open()) return "cannot open the file";
+  const std::uint64_t file_size = in.size();
   if (file_size == 0) return "the file is empty";
 
   std::vector<unsigned char> ident;
@@ -111,9 +146,9 @@ std::string ElfImageProblem(const std::string& path) {
 
 std::vector<std::string> ElfNeededLibraries(const std::string& path) {
   std::vector<std::string> needed;
-  std::ifstream in(path, std::ios::binary | std::ios::ate);
-  if (!in) return needed;
-  const auto file_size = static_cast<std::uint64_t>(in.tellg());
+  const ElfFile in(path);
+  if (!in.is_open()) return needed;
+  const std::uint64_t file_size = in.size();
   std::vector<Ehdr> header;
   std::vector<Phdr> segments;
   if (!ReadAt(in, 0, 1, header) || !ReadAt(in, header[0].e_phoff, header[0].e_phnum, segments))
