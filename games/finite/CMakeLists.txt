@@ -19,6 +19,17 @@ target_include_directories(gig_finite PUBLIC
   $<INSTALL_INTERFACE:include>)
 target_link_libraries(gig_finite PUBLIC gig::framework)
 set_target_properties(gig_finite PROPERTIES OUTPUT_NAME gig-finite)
+# Calls inside the library to its own functions (its templates' copies of
+# Eigen, nlohmann and std code included) bound when it is linked, not looked
+# up by the dynamic loader at each one's first call: a finite run, which loads
+# it, took 0.4 ms less (docs/performance.md, "Finite games: all equilibria
+# against lrsnash", third round). Its data, and what other libraries and
+# plugins call, are bound as before.
+include(CheckLinkerFlag)
+check_linker_flag(CXX "-Wl,-Bsymbolic-functions" GIG_LINKER_HAS_BSYMBOLIC_FUNCTIONS)
+if(GIG_LINKER_HAS_BSYMBOLIC_FUNCTIONS)
+  target_link_options(gig_finite PRIVATE "-Wl,-Bsymbolic-functions")
+endif()
 add_library(gig::finite ALIAS gig_finite)  # the name users link, in the tree and installed
 
 # The finite family as plugins (docs/finite.md, "Plugins"): gig_finite_plugins_impl
