@@ -70,10 +70,10 @@ MemoryPlan EnumerationMemory(int m, int n) {
   const double q = std::min(Saturated(BinomialSaturating(k, n)), Saturated(MostVertices(n, k)));
   const int words = (k + 63) / 64;  // a basis and a label set alike: one bit per label
   // Per basis: its key in the visited set, a label set (at most one per
-  // basis), its place on the search's stack and its set of edges already
-  // known (vectors: up to twice their size).
+  // basis), its place on the search's stack, its set of edges already known
+  // and whether it repeats a vertex (vectors: up to twice their size).
   const double per_basis = 2.0 * BitsetTable::BytesPerString(words) + 2.0 * sizeof(std::size_t) +
-                           2.0 * sizeof(std::uint64_t) * words;
+                           2.0 * (sizeof(std::uint64_t) * words + 1.0);
   const double vertices = (p + q) * per_basis;
   // Per equilibrium: its pair of indices, the two vertices solved (point,
   // tight set and subset), the two strategies and their JSON record.
