@@ -7,6 +7,7 @@
 //   M Δz = 𝒜(μS⁻¹ − X − (X R + K) S⁻¹) − p,  Mⱼᵢ = tr(Fⱼ X Fᵢ S⁻¹),
 // K = 0 in the predictor and ΔX_aff ΔS_aff in the corrector.
 #include "small_block_ipm.h"
+#include "small_block_method.h"
 
 #include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
@@ -16,8 +17,6 @@
 #include <cstdio>
 #include <functional>
 #include <limits>
-#include <memory>
-#include <optional>
 #include <string>
 #include <tuple>
 #include <utility>
@@ -44,82 +43,11 @@ extern "C" void dpotrs_(const char* uplo, const int* n, const int* nrhs, const d
 
 namespace gig::sdp {
 
-// A matrix block with the variables that enter it (dense coefficients: the
-// blocks are small).
-struct SmallBlockMatrix {
-  int side = 0;
-  Eigen::MatrixXd constant;
-  std::vector<int> variables;
-  std::vector<Eigen::MatrixXd> coefficients;  // one per entry of `variables`
-  // For a block that many variables enter (a restricted block: all of
-  // them), the coefficients stacked, [F₁; F₂; …] (side·q × side), so that
-  // the Schur complement's products are one BLAS call each; empty otherwise.
-  Eigen::MatrixXd stacked;
-};
-
-// A diagonal block: entries constant + G z ≥ 0.
-struct SmallBlockDiagonal {
-  Eigen::VectorXd constant;
-  SparseMatrix g;  // entries × variables
-};
-
-struct SmallBlockProblem {
-  int m = 0;  // variables
-  Eigen::VectorXd c;
-  std::vector<SmallBlockMatrix> matrices;
-  std::vector<SmallBlockDiagonal> diagonals;
-  int dimension = 0;  // Σ block sides: the μ of XS = μI averages over it
-};
-
 namespace {
 
 using MatrixBlock = SmallBlockMatrix;
 using DiagonalBlock = SmallBlockDiagonal;
 using Problem = SmallBlockProblem;
-
-// Blocks that at least this many variables enter form their part of the
-// Schur complement from the stacked coefficients.
-constexpr size_t kStackedFrom = 8;
-
-void Stack(MatrixBlock& b) {
-  if (b.coefficients.size() < kStackedFrom) return;
-  const Eigen::Index n = b.side;
-  b.stacked.resize(n * static_cast<Eigen::Index>(b.coefficients.size()), n);
-  for (size_t t = 0; t < b.coefficients.size(); ++t)
-    b.stacked.middleRows(static_cast<Eigen::Index>(t) * n, n) = b.coefficients[t];
-}
-
-Problem FromBlockForm(const BlockForm& form) {
-  Problem p;
-  p.m = static_cast<int>(form.objective.size());
-  p.c = form.objective;
-  for (const Block& block : form.blocks) {
-    p.dimension += block.size();
-    if (block.diagonal) {
-      DiagonalBlock d;
-      d.constant = block.constant.col(0);
-      std::vector<Eigen::Triplet<double>> entries;
-      for (int j = 0; j < p.m; ++j)
-        for (SparseMatrix::InnerIterator it(block.coefficients[j], 0); it; ++it)
-          entries.emplace_back(static_cast<int>(it.row()), j, it.value());
-      d.g.resize(block.size(), p.m);
-      d.g.setFromTriplets(entries.begin(), entries.end());
-      p.diagonals.push_back(std::move(d));
-      continue;
-    }
-    MatrixBlock b;
-    b.side = block.size();
-    b.constant = block.constant;
-    for (int j = 0; j < p.m; ++j) {
-      if (block.coefficients[j].nonZeros() == 0) continue;
-      b.variables.push_back(j);
-      b.coefficients.emplace_back(Eigen::MatrixXd(block.coefficients[j]));
-    }
-    Stack(b);
-    p.matrices.push_back(std::move(b));
-  }
-  return p;
-}
 
 // Iterates and steps: one dense matrix per matrix block, one vector per
 // diagonal block.
@@ -440,12 +368,12 @@ SolveResult Failed(const std::string& why, int iterations) {
   return r;
 }
 
-// The method on its form of a program: `to_y` maps its variables to the
-// program's, whose objective is `objective`; `dual_offset` is the constant
-// the block form took out of the dual bound.
-SolveResult SolveProblem(const Problem& p, const std::function<Eigen::VectorXd(const Eigen::VectorXd&)>& to_y,
-                         const Eigen::VectorXd& objective, double dual_offset,
-                         const SmallBlockOptions& options) {
+}  // namespace
+
+SolveResult SolveSmallBlockForm(const SmallBlockProblem& p,
+                                const std::function<Eigen::VectorXd(const Eigen::VectorXd&)>& to_y,
+                                const Eigen::VectorXd& objective, double dual_offset,
+                                const SmallBlockOptions& options) {
   if (p.dimension == 0) return Failed("no block", 0);
 
   // CSDP's starting point: X = 10a·I, S = 10b·I, z = 0.
@@ -552,156 +480,30 @@ SolveResult SolveProblem(const Problem& p, const std::function<Eigen::VectorXd(c
                 options.max_iterations);
 }
 
-// A program through its block form (what a changing block's round falls back on).
-SolveResult SolveForm(const ConvexProgram& program, const BlockForm& form, const SmallBlockOptions& options) {
+SolveResult SolveThroughBlockForm(const ConvexProgram& program, const BlockForm& form,
+                                  const SmallBlockOptions& options) {
   if (auto decided = DecidedWithoutSolver(form, program, "the small-block method")) return *decided;
   if (form.free_direction) return Failed("a variable in no block has a nonzero objective", 0);
-  const Problem p = FromBlockForm(form);
-  return SolveProblem(p, [&form](const Eigen::VectorXd& z) { return form.ToY(z); }, program.objective(),
-                      form.objective_offset, options);
+  const SmallBlockProblem p = SmallBlockFormOf(form);
+  return SolveSmallBlockForm(p, [&form](const Eigen::VectorXd& z) { return form.ToY(z); },
+                             program.objective(), form.objective_offset, options);
 }
 
-SolveResult Solve(const ConvexProgram& program, const SmallBlockOptions& options) {
-  return SolveForm(program, ReduceToBlocks(program), options);
-}
-
-// One BLAS thread for the small products, under the native lock (as the
-// other dense solves: gig/single_threaded_blas.h); the time of the solve.
-template <typename Run>
-SolveResult Timed(Run&& run) {
+SolveResult OnOneBlasThread(const std::function<SolveResult()>& solve) {
   const auto start = std::chrono::steady_clock::now();
   SolveResult r;
   {
     const NativeNumericsLock lock;
     const SingleThreadedBlas one_thread(lock);
-    r = run();
+    r = solve();
   }
   r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return r;
 }
 
-// Whether a coefficient has an entry the block form keeps (prune(0, 0):
-// every entry that is not zero).
-bool Enters(const SparseMatrix& f) {
-  for (Eigen::Index k = 0; k < f.outerSize(); ++k)
-    for (SparseMatrix::InnerIterator it(f, k); it; ++it)
-      if (it.value() != 0.0) return true;
-  return false;
-}
-
-// A changing LMI as FromBlockForm makes it from the block form (its
-// coefficients pruned of zeros, those without entries left out); none
-// where the block form would put it elsewhere or drop it.
-std::optional<MatrixBlock> AsMatrixBlock(const LmiBlock& lmi) {
-  MatrixBlock b;
-  b.side = static_cast<int>(lmi.constant.rows());
-  if (b.side < 2) return std::nullopt;  // a 1 × 1 LMI is a row of the diagonal block
-  b.constant = lmi.constant;
-  for (size_t j = 0; j < lmi.coefficients.size(); ++j) {
-    SparseMatrix f = lmi.coefficients[j];
-    f.prune(0.0, 0.0);
-    if (f.nonZeros() == 0) continue;
-    b.variables.push_back(static_cast<int>(j));
-    b.coefficients.emplace_back(Eigen::MatrixXd(f));
-  }
-  if (b.variables.empty()) return std::nullopt;  // a constant block: checked and dropped
-  Stack(b);
-  return b;
-}
-
-}  // namespace
-
 SolveResult SolveSmallBlocks(const ConvexProgram& program, const SmallBlockOptions& options) {
-  return Timed([&] { return Solve(program, options); });
+  return OnOneBlasThread([&] { return SolveThroughBlockForm(program, ReduceToBlocks(program), options); });
 }
 
-SmallBlockRounds::SmallBlockRounds(std::vector<size_t> changing, SmallBlockOptions options)
-    : changing_(std::move(changing)), options_(options) {}
-
-SmallBlockRounds::~SmallBlockRounds() = default;
-
-SolveResult SmallBlockRounds::Solve(const std::vector<LmiBlock>& blocks,
-                                    const std::function<ConvexProgram()>& whole) {
-  return Timed([&]() -> SolveResult {
-    if (!built_) {
-      built_ = true;
-      const ConvexProgram program = whole();
-      const BlockForm form = ReduceToBlocks(program);
-      Build(program, form);
-      return SolveForm(program, form, options_);
-    }
-    if (form_ && Update(blocks)) {
-      ++updated_rounds_;
-      return SolveProblem(*form_, [](const Eigen::VectorXd& z) { return z; }, form_->c, 0.0, options_);
-    }
-    return sdp::Solve(whole(), options_);
-  });
-}
-
-void SmallBlockRounds::Build(const ConvexProgram& program, const BlockForm& form) {
-  const int nv = program.num_variables();
-  // In place only where the form's variables are the program's own: no
-  // equalities eliminated, none dropped.
-  if (form.outcome != BlockForm::Outcome::kSolve || !form.identity || form.free_direction ||
-      static_cast<int>(form.active.size()) != nv)
-    return;
-  auto p = std::make_unique<Problem>(FromBlockForm(form));
-  // The matrices are the LMIs of side 2 or more that a variable enters, in
-  // the program's order, then the cones.
-  const auto& lmis = program.lmis();
-  std::vector<int> place(lmis.size(), -1);
-  int next = 0;
-  for (size_t b = 0; b < lmis.size(); ++b) {
-    if (lmis[b].constant.rows() < 2) continue;
-    bool entered = false;
-    for (const SparseMatrix& f : lmis[b].coefficients) entered = entered || Enters(f);
-    if (entered) place[b] = next++;
-  }
-  positions_.clear();
-  int changing_dimension = 0;
-  for (size_t b : changing_) {
-    if (b >= lmis.size() || place[b] < 0) return;
-    const size_t at = static_cast<size_t>(place[b]);
-    if (at >= p->matrices.size() || p->matrices[at].side != lmis[b].constant.rows() ||
-        p->matrices[at].constant != lmis[b].constant)
-      return;  // not where the block form put it: never update in place
-    positions_.push_back(at);
-    changing_dimension += p->matrices[at].side;
-  }
-  kept_entries_.assign(static_cast<size_t>(nv), 0);
-  for (size_t k = 0; k < p->matrices.size(); ++k) {
-    if (std::find(positions_.begin(), positions_.end(), k) != positions_.end()) continue;
-    for (int j : p->matrices[k].variables) ++kept_entries_[static_cast<size_t>(j)];
-  }
-  for (const auto& d : p->diagonals)
-    for (int j = 0; j < d.g.outerSize(); ++j)
-      if (d.g.col(j).nonZeros() > 0) ++kept_entries_[static_cast<size_t>(j)];
-  unchanging_dimension_ = p->dimension - changing_dimension;
-  form_ = std::move(p);
-}
-
-bool SmallBlockRounds::Update(const std::vector<LmiBlock>& blocks) {
-  if (blocks.size() != changing_.size()) return false;
-  std::vector<MatrixBlock> made;
-  std::vector<bool> entered(kept_entries_.size(), false);
-  for (const LmiBlock& lmi : blocks) {
-    if (lmi.coefficients.size() != kept_entries_.size()) return false;
-    auto b = AsMatrixBlock(lmi);
-    if (!b) return false;
-    for (int j : b->variables) entered[static_cast<size_t>(j)] = true;
-    made.push_back(std::move(*b));
-  }
-  // A variable that only the changing blocks entered and none enters now
-  // would be dropped by the block form.
-  for (size_t j = 0; j < entered.size(); ++j)
-    if (kept_entries_[j] == 0 && !entered[j]) return false;
-  int dimension = unchanging_dimension_;
-  for (size_t i = 0; i < made.size(); ++i) {
-    dimension += made[i].side;
-    form_->matrices[positions_[i]] = std::move(made[i]);
-  }
-  form_->dimension = dimension;
-  return true;
-}
 
 }  // namespace gig::sdp

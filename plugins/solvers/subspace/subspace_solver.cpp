@@ -13,7 +13,7 @@
 #include "feasible_value.h"
 #include "lowest_eigenpairs.h"
 #include "restricted_program.h"
-#include "small_block_ipm.h"
+#include "small_block_rounds.h"
 #include "sparse_block_check.h"
 
 namespace gig {

@@ -27,7 +27,7 @@
 #include <string>
 
 #include "basis_memory.h"
-#include "small_block_ipm.h"
+#include "small_block_rounds.h"
 #include "sparse_block_check.h"
 #include "gig/program_memory.h"
 #include "gig/solver.h"

@@ -1,4 +1,4 @@
-// The subspace solver's rounds (plugins/solvers/subspace/small_block_ipm.h,
+// The subspace solver's rounds (plugins/solvers/subspace/small_block_rounds.h,
 // SmallBlockRounds): a round whose form is updated in place gives, bit for
 // bit, what the small-block method gives on that round's whole program; and
 // where an update could differ from the block form (a variable that only the
@@ -10,6 +10,7 @@
 
 #include "restricted_program.h"
 #include "small_block_ipm.h"
+#include "small_block_rounds.h"
 #include "test_programs.h"
 
 namespace gig {
