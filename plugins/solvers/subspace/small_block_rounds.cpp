@@ -17,16 +17,20 @@ SmallBlockRounds::~SmallBlockRounds() = default;
 SolveResult SmallBlockRounds::Solve(const std::vector<LmiBlock>& blocks,
                                     const std::function<ConvexProgram()>& whole) {
   return OnOneBlasThread([&]() -> SolveResult {
+    // A kept form's variables are the program's own (Build), so y is z.
+    const auto on_form = [&] {
+      return SolveSmallBlockForm(*form_, [](const Eigen::VectorXd& z) { return z; }, form_->c, 0.0, options_);
+    };
     if (!built_) {
       built_ = true;
       const ConvexProgram program = whole();
       const BlockForm form = ReduceToBlocks(program);
       Build(program, form);
-      return SolveThroughBlockForm(program, form, options_);
+      return form_ ? on_form() : SolveThroughBlockForm(program, form, options_);
     }
     if (form_ && Update(blocks)) {
       ++updated_rounds_;
-      return SolveSmallBlockForm(*form_, [](const Eigen::VectorXd& z) { return z; }, form_->c, 0.0, options_);
+      return on_form();
     }
     const ConvexProgram program = whole();
     return SolveThroughBlockForm(program, ReduceToBlocks(program), options_);
