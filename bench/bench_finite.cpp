@@ -35,8 +35,8 @@ void CountVertices(benchmark::State& state, const Eigen::MatrixXd& a, const Eige
   state.counters["P_bases"] = static_cast<double>(p.bases);
 }
 
-void BM_EnumerateExtremeEquilibria(benchmark::State& state) {
-  const gig::finite::NormalFormGame g = Game(state);
+// Every extreme equilibrium of `g`, timed; counters: how many, and CountVertices'.
+void EnumerateEquilibria(benchmark::State& state, const gig::finite::NormalFormGame& g) {
   const Eigen::MatrixXd a = g.RowPayoffs(), b = g.ColumnPayoffs();
   std::size_t found = 0;
   for (auto _ : state) {
@@ -47,6 +47,8 @@ void BM_EnumerateExtremeEquilibria(benchmark::State& state) {
   state.counters["equilibria"] = static_cast<double>(found);
   CountVertices(state, a, b);
 }
+
+void BM_EnumerateExtremeEquilibria(benchmark::State& state) { EnumerateEquilibria(state, Game(state)); }
 BENCHMARK(BM_EnumerateExtremeEquilibria)
     ->ArgsProduct({{4, 6, 8, 10, 12, 14}, {9, 1000}})
     ->Unit(benchmark::kMillisecond);
@@ -54,16 +56,7 @@ BENCHMARK(BM_EnumerateExtremeEquilibria)
 // The most degenerate 10×10 game of bench/finite_vs_lrsnash.py: payoffs in
 // [0, 1], seed 5 (81 equilibria; many bases per vertex).
 void BM_EnumerateExtremeEquilibriaZeroOne(benchmark::State& state) {
-  const gig::finite::NormalFormGame g = gig::finite::RandomIntegerGame({10, 10}, 0, 1, 5);
-  const Eigen::MatrixXd a = g.RowPayoffs(), b = g.ColumnPayoffs();
-  std::size_t found = 0;
-  for (auto _ : state) {
-    const auto e = gig::finite::EnumerateExtremeEquilibria(a, b);
-    found = e.size();
-    benchmark::DoNotOptimize(e.data());
-  }
-  state.counters["equilibria"] = static_cast<double>(found);
-  CountVertices(state, a, b);
+  EnumerateEquilibria(state, gig::finite::RandomIntegerGame({10, 10}, 0, 1, 5));
 }
 BENCHMARK(BM_EnumerateExtremeEquilibriaZeroOne)->Unit(benchmark::kMillisecond);
 
