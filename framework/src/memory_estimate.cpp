@@ -1,11 +1,9 @@
 #include "gig/memory_estimate.h"
 
-#include <fcntl.h>
 #include <unistd.h>
 
 #include <algorithm>
 #include <cctype>
-#include <cerrno>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -15,6 +13,7 @@
 #include <stdexcept>
 
 #include "gig/error.h"
+#include "gig/file_kind.h"
 
 namespace gig {
 
@@ -35,18 +34,14 @@ std::optional<MemoryLimit>& SetLimit() {
 }
 
 // The start of a small kernel file (/proc, /sys), "" when it cannot be
-// read. With read(2), not a stream: a stream's set-up and number parsing
-// cost more than the read, about 0.1 ms at a run's first use.
+// read. With read(2) (ReadRegularFile), not a stream: a stream's set-up and
+// number parsing cost more than the read, about 0.1 ms at a run's first use.
 std::string ReadKernelFile(const char* path) {
-  const int fd = ::open(path, O_RDONLY | O_CLOEXEC);
-  if (fd < 0) return "";
-  char buffer[256];
-  ssize_t n = 0;
-  do {
-    n = ::read(fd, buffer, sizeof buffer);
-  } while (n < 0 && errno == EINTR);
-  ::close(fd);
-  return n > 0 ? std::string(buffer, static_cast<std::size_t>(n)) : "";
+  try {
+    return ReadRegularFile(path, 255);
+  } catch (const InputFileError&) {
+    return "";
+  }
 }
 
 // Its first word (what `stream >> word` reads).
