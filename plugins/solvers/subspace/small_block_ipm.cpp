@@ -151,25 +151,41 @@ struct Factors {
   bool ok = true;
 };
 
-Factors FactorsAt(const Point& x, const Point& s) {
-  Factors f;
-  for (size_t k = 0; k < x.mat.size(); ++k) {
-    const bool ok = BySide(x.mat[k].rows(), [&]<int N>() {
-      Eigen::LLT<Square<N>> lx(View<N>(x.mat[k])), ls(View<N>(s.mat[k]));
-      if (lx.info() != Eigen::Success || ls.info() != Eigen::Success) return false;
-      f.chol_x.emplace_back(Square<N>(lx.matrixL()));
-      f.chol_s.emplace_back(Square<N>(ls.matrixL()));
-      f.s_inverse.emplace_back(Square<N>(ls.solve(Square<N>::Identity(x.mat[k].rows(), x.mat[k].cols()))));
+// X's lower Cholesky factors (FactorX), or S's and S⁻¹ (FactorS), block by
+// block; false when a matrix block is not positive definite or a diagonal
+// entry not positive.
+bool FactorX(const Point& x, Factors& f) {
+  f.chol_x.clear();
+  for (const auto& m : x.mat) {
+    const bool ok = BySide(m.rows(), [&]<int N>() {
+      Eigen::LLT<Square<N>> l(View<N>(m));
+      if (l.info() != Eigen::Success) return false;
+      f.chol_x.emplace_back(Square<N>(l.matrixL()));
       return true;
     });
-    if (!ok) {
-      f.ok = false;
-      return f;
-    }
+    if (!ok) return false;
   }
-  for (size_t k = 0; k < x.diag.size(); ++k)
-    if ((x.diag[k].array() <= 0.0).any() || (s.diag[k].array() <= 0.0).any()) f.ok = false;
-  return f;
+  for (const auto& d : x.diag)
+    if ((d.array() <= 0.0).any()) return false;
+  return true;
+}
+
+bool FactorS(const Point& s, Factors& f) {
+  f.chol_s.clear();
+  f.s_inverse.clear();
+  for (const auto& m : s.mat) {
+    const bool ok = BySide(m.rows(), [&]<int N>() {
+      Eigen::LLT<Square<N>> l(View<N>(m));
+      if (l.info() != Eigen::Success) return false;
+      f.chol_s.emplace_back(Square<N>(l.matrixL()));
+      f.s_inverse.emplace_back(Square<N>(l.solve(Square<N>::Identity(m.rows(), m.cols()))));
+      return true;
+    });
+    if (!ok) return false;
+  }
+  for (const auto& d : s.diag)
+    if ((d.array() <= 0.0).any()) return false;
+  return true;
 }
 
 // Column t: vec(L_S⁻¹ F_t L_X), from each coefficient.
@@ -328,28 +344,25 @@ void Axpy(Point& v, double a, const Point& dv) {
   for (size_t b = 0; b < v.diag.size(); ++b) v.diag[b] += a * dv.diag[b];
 }
 
-// Whether every block of v is positive definite (Cholesky) or positive.
-bool Interior(const Point& v) {
-  for (const auto& m : v.mat)
-    if (!BySide(m.rows(), [&]<int N>() { return Eigen::LLT<Square<N>>(View<N>(m)).info() == Eigen::Success; }))
-      return false;
-  for (const auto& d : v.diag)
-    if ((d.array() <= 0.0).any()) return false;
-  return true;
-}
-
-// The step a, or half of it and so on, until v + a·dv is inside the cone:
-// 0.95 of the way to the boundary as the computed eigenvalues put it can,
-// by their rounding, end outside a nearly singular block. When no halving
-// helps, a: the next iteration's factorisation says so.
-double InsideAfter(const Point& v, const Point& dv, double a) {
-  for (int halvings = 0; halvings < 30; ++halvings) {
+// v + a·dv into v, with a halved until the new v is inside the cone (its
+// factors, by `factor`, into f): 0.95 of the way to the boundary as the
+// computed eigenvalues put it can, by their rounding, end outside a nearly
+// singular block. When no halving helps, a itself, and f.ok false: the next
+// iteration says so. The factors are those the next iteration works with.
+template <typename Factor>
+double StepInside(Point& v, const Point& dv, double a, Factor&& factor, Factors& f) {
+  for (int halvings = 0; halvings < 30; ++halvings, a *= 0.5) {
     Point next = v;
     Axpy(next, a, dv);
-    if (Interior(next)) return a;
-    a *= 0.5;
+    if (factor(next, f)) {
+      v = std::move(next);
+      return a;
+    }
   }
-  return a * std::pow(2.0, 30);
+  a *= std::pow(2.0, 30);
+  Axpy(v, a, dv);
+  f.ok = false;
+  return a;
 }
 
 double Norm(const Point& v) { return std::sqrt(Inner(v, v)); }
@@ -410,6 +423,10 @@ SolveResult SolveSmallBlockForm(const SmallBlockProblem& p,
   }
   Eigen::VectorXd z = Eigen::VectorXd::Zero(p.m);
   const double c_norm = p.c.norm();
+  // The factors of the current X and S: made when a step is taken (the
+  // check that it stays inside the cone), used by the next iteration.
+  Factors factors;
+  factors.ok = FactorX(x, factors) && FactorS(s, factors);
 
   for (int iteration = 0; iteration <= options.max_iterations; ++iteration) {
     // Residuals and the stopping test.
@@ -438,7 +455,6 @@ SolveResult SolveSmallBlockForm(const SmallBlockProblem& p,
     }
     if (iteration == options.max_iterations) break;
 
-    const Factors factors = FactorsAt(x, s);
     if (!factors.ok) return Failed("an iterate left the cone (Cholesky failed)", iteration);
     const SchurFactor schur(Schur(p, x, s, factors));
     if (!schur.ok()) return Failed("the Schur complement is singular", iteration);
@@ -470,11 +486,11 @@ SolveResult SolveSmallBlockForm(const SmallBlockProblem& p,
     ap = std::min(1.0, 0.95 * ap);
     ad = std::min(1.0, 0.95 * ad);
     if (ap < 1e-12 && ad < 1e-12) return Failed("the steps vanished", iteration);
-    ap = InsideAfter(x, step.dx, ap);
-    ad = InsideAfter(s, step.ds, ad);
-    Axpy(x, ap, step.dx);
-    Axpy(s, ad, step.ds);
+    Factors next;
+    ap = StepInside(x, step.dx, ap, FactorX, next);
+    ad = StepInside(s, step.ds, ad, FactorS, next);
     z += ad * step.dz;
+    factors = std::move(next);
   }
   return Failed("no convergence in " + std::to_string(options.max_iterations) + " iterations",
                 options.max_iterations);
