@@ -23,22 +23,12 @@ ConvexProgram RestrictedShape(unsigned seed, int k, int pairs, int rows) {
   const int n = 1 + 2 * pairs;
   ConvexProgram program(n);
   program.objective()(0) = 1.0;
-  Eigen::MatrixXd b0 = RandomSymmetric(k, rng);
-  b0 += (1.0 - MinEigenvalue(b0)) * Eigen::MatrixXd::Identity(k, k);
+  const Eigen::MatrixXd b0 = RandomPositiveDefinite(k, rng);
   std::vector<Eigen::MatrixXd> coefficients(n);
   coefficients[0] = -Eigen::MatrixXd::Identity(k, k);
   for (int i = 1; i < n; ++i) coefficients[i] = 0.3 * RandomSymmetric(k, rng);
   program.AddLmi(LmiBlock::FromDense(b0, coefficients, "restricted"));
-  for (int j = 0; j < pairs; ++j) {
-    SecondOrderCone cone;
-    cone.a = Eigen::MatrixXd::Zero(2, n);
-    cone.a(0, 1 + 2 * j) = 1.0;
-    cone.a(1, 2 + 2 * j) = 1.0;
-    cone.b = Eigen::VectorXd::Zero(2);
-    cone.g = Eigen::VectorXd::Zero(n);
-    cone.h = 0.2 + 0.3 * (1.0 + unit(rng));
-    program.AddCone(cone);
-  }
+  AddPairCones(program, pairs, rng, unit);
   for (int r = 0; r < rows; ++r) {
     const int a = 1 + static_cast<int>((unit(rng) + 1.0) * pairs) % (n - 1);
     const int b = 1 + (a + 2) % (n - 1);

@@ -26,8 +26,7 @@ ConvexProgram LargeBlockProgram(unsigned seed, int n, int pairs, bool bounded_la
   const int nv = 2 + 2 * pairs;
   ConvexProgram program(nv);
   program.objective()(0) = 1.0;
-  Eigen::MatrixXd b0 = RandomSymmetric(n, rng);
-  b0 += (1.0 - MinEigenvalue(b0)) * Eigen::MatrixXd::Identity(n, n);
+  const Eigen::MatrixXd b0 = RandomPositiveDefinite(n, rng);
   std::vector<Eigen::MatrixXd> coefficients(nv);
   coefficients[0] = -Eigen::MatrixXd::Identity(n, n);
   for (int i = 1; i < nv - 1; ++i) coefficients[i] = 0.3 * RandomSymmetric(n, rng);
@@ -39,16 +38,7 @@ ConvexProgram LargeBlockProgram(unsigned seed, int n, int pairs, bool bounded_la
   small[1] = 0.5 * RandomSymmetric(2, rng);
   small[2] = 0.5 * RandomSymmetric(2, rng);
   program.AddLmi(LmiBlock::FromDense(Eigen::MatrixXd::Identity(2, 2), small, "small"));
-  for (int j = 0; j < pairs; ++j) {
-    SecondOrderCone cone;
-    cone.a = Eigen::MatrixXd::Zero(2, nv);
-    cone.a(0, 1 + 2 * j) = 1.0;
-    cone.a(1, 2 + 2 * j) = 1.0;
-    cone.b = Eigen::VectorXd::Zero(2);
-    cone.g = Eigen::VectorXd::Zero(nv);
-    cone.h = 0.2 + 0.3 * (1.0 + unit(rng));
-    program.AddCone(cone);
-  }
+  AddPairCones(program, pairs, rng, unit);
   if (bounded_last) {
     program.AddInequality(ConvexProgram::Terms{{nv - 1, 1.0}}, 0.5);
     program.AddInequality(ConvexProgram::Terms{{nv - 1, -1.0}}, 0.5);

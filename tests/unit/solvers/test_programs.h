@@ -21,6 +21,31 @@ inline double MinEigenvalue(const Eigen::MatrixXd& m) {
   return Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(m).eigenvalues().minCoeff();
 }
 
+// A random symmetric matrix shifted to λ_min = 1.
+inline Eigen::MatrixXd RandomPositiveDefinite(int n, std::mt19937& rng) {
+  Eigen::MatrixXd m = RandomSymmetric(n, rng);
+  m += (1.0 - MinEigenvalue(m)) * Eigen::MatrixXd::Identity(n, n);
+  return m;
+}
+
+// ‖(x₂ⱼ₋₁, x₂ⱼ)‖ ≤ rⱼ for each pair j = 1, …, `pairs` (variables 1 to 2·pairs),
+// the radii 0.2 + 0.3(1 + u) with u drawn from `unit` (uniform on [−1, 1]):
+// the move-limit cones of a restricted operator program.
+inline void AddPairCones(ConvexProgram& program, int pairs, std::mt19937& rng,
+                         std::uniform_real_distribution<double>& unit) {
+  const int n = program.num_variables();
+  for (int j = 0; j < pairs; ++j) {
+    SecondOrderCone cone;
+    cone.a = Eigen::MatrixXd::Zero(2, n);
+    cone.a(0, 1 + 2 * j) = 1.0;
+    cone.a(1, 2 + 2 * j) = 1.0;
+    cone.b = Eigen::VectorXd::Zero(2);
+    cone.g = Eigen::VectorXd::Zero(n);
+    cone.h = 0.2 + 0.3 * (1.0 + unit(rng));
+    program.AddCone(cone);
+  }
+}
+
 // The LMI block  M − t·I ⪰ 0  in a program whose variable `t_index` is t.
 inline LmiBlock ShiftedBlock(const Eigen::MatrixXd& m, int num_variables, int t_index) {
   LmiBlock block;
