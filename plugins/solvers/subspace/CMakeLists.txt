@@ -4,7 +4,7 @@
 # (lowest_eigenpairs.h), and Spectra for the sparse checks.
 find_package(LAPACK REQUIRED)
 add_library(gig_subspace_impl STATIC subspace_solver.cpp restricted_program.cpp lowest_eigenpairs.cpp
-            small_block_ipm.cpp small_block_form.cpp small_block_rounds.cpp sparse_block_check.cpp
+            small_block_ipm.cpp low_rank_schur.cpp small_block_form.cpp small_block_rounds.cpp sparse_block_check.cpp
             feasible_value.cpp
             basis_memory.cpp subspace_memory.cpp)
 target_include_directories(gig_subspace_impl PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -17,6 +17,8 @@
 #include <cstdio>
 #include <functional>
 #include <limits>
+#include <memory>
+#include <optional>
 #include <string>
 #include <tuple>
 #include <utility>
@@ -24,6 +26,7 @@
 
 #include "block_form.h"
 #include "gig/native_lock.h"
+#include "low_rank_schur.h"
 #include "gig/single_threaded_blas.h"
 
 // The dense kernels that dominate a solve, from the system's BLAS and
@@ -133,8 +136,18 @@ double MaxStep(const Eigen::MatrixXd& chol_lower, const Eigen::MatrixXd& dv) {
     Square<N> w = l.solve(View<N>(dv));
     w = l.solve(w.transpose()).eval();  // L⁻¹ dv L⁻ᵀ
     w = 0.5 * (w + w.transpose());
-    const double lowest =
-        Eigen::SelfAdjointEigenSolver<Square<N>>(w, Eigen::EigenvaluesOnly).eigenvalues()(0);
+    // A 3 × 3 block's least eigenvalue in closed form (the cubic's
+    // trigonometric roots; Eigen's computeDirect): its iterative QR was a
+    // tenth of a solve. Its rounding moves the step a little, and a step
+    // that leaves the cone by it is halved (StepInside).
+    double lowest;
+    if constexpr (N == 3) {
+      Eigen::SelfAdjointEigenSolver<Square<3>> eig;
+      eig.computeDirect(w, Eigen::EigenvaluesOnly);
+      lowest = eig.eigenvalues()(0);
+    } else {
+      lowest = Eigen::SelfAdjointEigenSolver<Square<N>>(w, Eigen::EigenvaluesOnly).eigenvalues()(0);
+    }
     return lowest < 0.0 ? -1.0 / lowest : std::numeric_limits<double>::infinity();
   });
 }
@@ -278,6 +291,103 @@ class SchurFactor {
   bool ok_ = false;
 };
 
+// Rows of the dense part of M: side² per restricted (stacked) block.
+int DenseRows(const Problem& p) {
+  int r = 0;
+  for (const auto& b : p.matrices)
+    if (b.stacked.size() > 0 && !b.variables.empty()) r += b.side * b.side;
+  return r;
+}
+
+// From this many variables on, and with the dense part's rows at most 3/4 of
+// them, M is solved as D + CᵀC (low_rank_schur.h) by default: below, forming
+// it costs little, and the programs of the tests and paper-sized runs keep
+// their arithmetic.
+constexpr int kLowRankMinVariables = 64;
+
+bool UseLowRank(const Problem& p, const SmallBlockOptions& options) {
+  switch (options.schur) {
+    case SchurMethod::kDense: return false;
+    case SchurMethod::kLowRank: return true;
+    case SchurMethod::kAuto: break;
+  }
+  const int r = DenseRows(p);
+  return p.m >= kLowRankMinVariables && r > 0 && 4 * r <= 3 * p.m;
+}
+
+// M as D + CᵀC: C's rows are the restricted blocks' columns Ãⱼ laid over
+// the variables, D (both triangles) the other blocks' parts, summed.
+std::unique_ptr<LowRankSchur> LowRankSchurAt(const Problem& p, const Point& x, const Point& s,
+                                           const Factors& f) {
+  Eigen::MatrixXd c = Eigen::MatrixXd::Zero(DenseRows(p), p.m);
+  std::vector<Eigen::Triplet<double>> entries;
+  int row = 0;
+  for (size_t k = 0; k < p.matrices.size(); ++k) {
+    const auto& b = p.matrices[k];
+    const int n = b.side, q = static_cast<int>(b.variables.size());
+    if (q == 0) continue;
+    if (b.stacked.size() > 0) {
+      const Eigen::MatrixXd columns = StackedColumns(b, f.chol_x[k], f.chol_s[k]);
+      for (int t = 0; t < q; ++t) c.col(b.variables[t]).segment(row, n * n) = columns.col(t);
+      row += n * n;
+      continue;
+    }
+    const Eigen::MatrixXd columns = Columns(b, f.chol_x[k], f.chol_s[k]);
+    const Eigen::MatrixXd block = columns.transpose() * columns;
+    for (int u = 0; u < q; ++u)
+      for (int t = 0; t < q; ++t) entries.emplace_back(b.variables[t], b.variables[u], block(t, u));
+  }
+  for (size_t k = 0; k < p.diagonals.size(); ++k) {
+    const auto& dg = p.diagonals[k];
+    const Eigen::VectorXd w = x.diag[k].cwiseQuotient(s.diag[k]);
+    const SparseMatrix product = dg.g.transpose() * (w.asDiagonal() * dg.g);
+    for (Eigen::Index col = 0; col < product.outerSize(); ++col)
+      for (SparseMatrix::InnerIterator it(product, col); it; ++it)
+        entries.emplace_back(static_cast<int>(it.row()), static_cast<int>(col), it.value());
+  }
+  SparseMatrix d(p.m, p.m);
+  d.setFromTriplets(entries.begin(), entries.end());
+  return LowRankSchur::Factor(d, std::move(c));
+}
+
+// Solves M Δz = h for one iteration: by LowRankSchur where it applies, else
+// by the Cholesky factor of the formed M (also when a low-rank solution is
+// refused: from then on for the rest of the solve, *dense_from_now).
+class SchurSystem {
+ public:
+  SchurSystem(const Problem& p, const Point& x, const Point& s, const Factors& f, bool low_rank,
+              bool* dense_from_now)
+      : p_(p), x_(x), s_(s), f_(f), dense_from_now_(dense_from_now) {
+    if (low_rank && !*dense_from_now_) {
+      low_rank_ = LowRankSchurAt(p, x, s, f);
+      // Refused (K too ill-conditioned, as it becomes near the optimum): the
+      // formed M from here on.
+      if (!low_rank_) *dense_from_now_ = true;
+    }
+    if (!low_rank_) dense_.emplace(Schur(p, x, s, f));
+  }
+  bool ok() const { return low_rank_ || dense_->ok(); }
+  Eigen::VectorXd solve(const Eigen::VectorXd& h) const {
+    if (low_rank_) {
+      if (auto dz = low_rank_->Solve(h)) return *std::move(dz);
+      low_rank_.reset();
+      *dense_from_now_ = true;
+      dense_.emplace(Schur(p_, x_, s_, f_));
+    }
+    if (!dense_->ok()) return Eigen::VectorXd::Constant(h.size(), std::numeric_limits<double>::quiet_NaN());
+    return dense_->solve(h);
+  }
+
+ private:
+  const Problem& p_;
+  const Point& x_;
+  const Point& s_;
+  const Factors& f_;
+  bool* dense_from_now_;
+  mutable std::unique_ptr<LowRankSchur> low_rank_;
+  mutable std::optional<SchurFactor> dense_;
+};
+
 struct Step {
   Eigen::VectorXd dz;
   Point dx, ds;
@@ -298,7 +408,7 @@ Eigen::MatrixXd Centred(const Eigen::MatrixXd& x, const Eigen::MatrixXd& d, cons
 // The Newton step for target μ with the second-order term K (null: none).
 bool Direction(const Problem& p, const Point& x, const Point& s, const Point& r,
                const Eigen::VectorXd& primal_residual, const Factors& f,
-               const SchurFactor& schur, double mu, const Point* k, Step& st) {
+               const SchurSystem& schur, double mu, const Point* k, Step& st) {
   Point h = Zero(p);  // μS⁻¹ − X − (X R + K) S⁻¹
   for (size_t b = 0; b < p.matrices.size(); ++b) h.mat[b] = Centred(x.mat[b], r.mat[b], k ? &k->mat[b] : nullptr, f.s_inverse[b], mu);
   for (size_t b = 0; b < p.diagonals.size(); ++b) {
@@ -427,6 +537,8 @@ SolveResult SolveSmallBlockForm(const SmallBlockProblem& p,
   // check that it stays inside the cone), used by the next iteration.
   Factors factors;
   factors.ok = FactorX(x, factors) && FactorS(s, factors);
+  const bool low_rank = UseLowRank(p, options);
+  bool dense_from_now = false;
 
   for (int iteration = 0; iteration <= options.max_iterations; ++iteration) {
     // Residuals and the stopping test.
@@ -456,7 +568,7 @@ SolveResult SolveSmallBlockForm(const SmallBlockProblem& p,
     if (iteration == options.max_iterations) break;
 
     if (!factors.ok) return Failed("an iterate left the cone (Cholesky failed)", iteration);
-    const SchurFactor schur(Schur(p, x, s, factors));
+    const SchurSystem schur(p, x, s, factors, low_rank, &dense_from_now);
     if (!schur.ok()) return Failed("the Schur complement is singular", iteration);
     const double mu = Inner(x, s) / p.dimension;
 

@@ -25,9 +25,16 @@
 
 namespace gig::sdp {
 
+// How the Schur complement M is solved each iteration: formed and
+// factorised (kDense), as D + CᵀC without forming it (kLowRank,
+// low_rank_schur.h), or by the first where the restricted blocks' rows are
+// few against the variables (kAuto: docs/model.md §2b).
+enum class SchurMethod { kAuto, kDense, kLowRank };
+
 struct SmallBlockOptions {
   double tolerance = 1e-9;   // relative primal and dual infeasibility, relative gap
   int max_iterations = 80;
+  SchurMethod schur = SchurMethod::kAuto;
 };
 
 // The optimum of `program` (y, cᵀy, the dual bound), or kFailed with a reason.

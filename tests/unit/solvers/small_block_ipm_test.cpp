@@ -37,11 +37,11 @@ ConvexProgram RestrictedShape(unsigned seed, int k, int pairs, int rows) {
   return program;
 }
 
-void ExpectSameOptimumAsCsdp(const ConvexProgram& program) {
+void ExpectSameOptimumAsCsdp(const ConvexProgram& program, const sdp::SmallBlockOptions& options = {}) {
   CsdpSolver csdp;
   const SolveResult truth = csdp.Solve(program);
   ASSERT_TRUE(IsUsable(truth.status)) << truth.solver_message;
-  const SolveResult r = sdp::SolveSmallBlocks(program);
+  const SolveResult r = sdp::SolveSmallBlocks(program, options);
   ASSERT_EQ(r.status, SolveStatus::kOptimal) << r.solver_message;
   const double scale = std::max(1.0, std::abs(truth.objective));
   EXPECT_NEAR(r.objective, truth.objective, 1e-6 * scale) << r.solver_message;
@@ -60,6 +60,36 @@ TEST(SmallBlockIpm, SameOptimumAsCsdpOnProgramsOfTheRestrictedShape) {
       SCOPED_TRACE("k " + std::to_string(s.k) + ", pairs " + std::to_string(s.pairs) + ", seed " +
                    std::to_string(seed));
       ExpectSameOptimumAsCsdp(RestrictedShape(seed, s.k, s.pairs, s.rows));
+    }
+}
+
+// The Schur complement solved as D + CᵀC (low_rank_schur.h) where the
+// restricted block has few rows against the variables, as the subspace
+// solver's rounds at a network's scale: the same optimum as CSDP whether it
+// is chosen (kAuto), forced, or not used; and the same iterations as the
+// formed M to within a few.
+TEST(SmallBlockIpm, LowRankSchurGivesTheSameOptimumAsCsdp) {
+  const struct {
+    int k, pairs, rows;
+  } shapes[] = {{3, 40, 0}, {4, 100, 30}, {6, 120, 0}, {9, 130, 40}};
+  unsigned seed = 101;
+  for (const auto& s : shapes)
+    for (int repeat = 0; repeat < 2; ++repeat, ++seed) {
+      SCOPED_TRACE("k " + std::to_string(s.k) + ", pairs " + std::to_string(s.pairs) + ", seed " +
+                   std::to_string(seed));
+      const ConvexProgram program = RestrictedShape(seed, s.k, s.pairs, s.rows);
+      for (const sdp::SchurMethod method :
+           {sdp::SchurMethod::kAuto, sdp::SchurMethod::kLowRank, sdp::SchurMethod::kDense}) {
+        sdp::SmallBlockOptions options;
+        options.schur = method;
+        ExpectSameOptimumAsCsdp(program, options);
+      }
+      sdp::SmallBlockOptions low, dense;
+      low.schur = sdp::SchurMethod::kLowRank;
+      dense.schur = sdp::SchurMethod::kDense;
+      const SolveResult a = sdp::SolveSmallBlocks(program, low), b = sdp::SolveSmallBlocks(program, dense);
+      EXPECT_NEAR(a.iterations, b.iterations, 3);
+      EXPECT_NEAR(a.objective, b.objective, 1e-7 * std::max(1.0, std::abs(b.objective)));
     }
 }
 
