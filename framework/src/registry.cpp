@@ -42,7 +42,8 @@
 
 namespace gig {
 
-namespace fs = boost::filesystem;
+// Not "fs": sources that share its unity batch alias std::filesystem so.
+namespace bfs = boost::filesystem;
 
 // One plugin library file, discovered through its index or loaded by path.
 struct Registry::Library {
@@ -100,8 +101,8 @@ PluginInfo InfoOf(const Described& plugin, const std::string& library_path) {
 // A canonical spelling for a path that may not exist.
 std::string Canonical(const std::string& path) {
   boost::system::error_code ec;
-  fs::path absolute = fs::absolute(fs::path(path));
-  fs::path canonical = fs::weakly_canonical(absolute, ec);
+  bfs::path absolute = bfs::absolute(bfs::path(path));
+  bfs::path canonical = bfs::weakly_canonical(absolute, ec);
   return (ec ? absolute.lexically_normal() : canonical).string();
 }
 
@@ -111,14 +112,14 @@ std::string Canonical(const std::string& path) {
 // twenty files per folder). "" when that does not hold.
 std::string CanonicalInFolder(const std::string& path,
                               const std::vector<std::string>& canonical_folders) {
-  const fs::path file(path);
+  const bfs::path file(path);
   const std::string name = file.filename().string();
   if (name.empty() || name == "." || name == ".." ||
       std::find(canonical_folders.begin(), canonical_folders.end(),
                 file.parent_path().string()) == canonical_folders.end())
     return "";
   boost::system::error_code ec;
-  return fs::symlink_status(file, ec).type() == fs::regular_file ? path : "";
+  return bfs::symlink_status(file, ec).type() == bfs::regular_file ? path : "";
 }
 
 std::string Join(const std::vector<std::string>& items) {
@@ -198,7 +199,7 @@ std::vector<std::shared_ptr<void>> LoadGigLibrariesNeededBy(const std::string& c
   std::vector<std::shared_ptr<void>> handles;
   const std::string own = ThisLibraryPath();
   if (own.empty()) return handles;
-  const fs::path folder = fs::path(own).parent_path();
+  const bfs::path folder = bfs::path(own).parent_path();
   for (const std::string& needed : ElfNeededLibraries(canonical)) {
     if (needed.compare(0, 6, "libgig") != 0 || needed.find('/') != std::string::npos) continue;
     if (void* loaded = dlopen(needed.c_str(), RTLD_LAZY | RTLD_NOLOAD)) {  // already there
@@ -207,7 +208,7 @@ std::vector<std::shared_ptr<void>> LoadGigLibrariesNeededBy(const std::string& c
     }
     const std::string candidate = (folder / needed).string();
     boost::system::error_code ec;
-    if (!fs::is_regular_file(candidate, ec) || !ElfImageProblem(candidate).empty()) continue;
+    if (!bfs::is_regular_file(candidate, ec) || !ElfImageProblem(candidate).empty()) continue;
     if (void* handle = dlopen(candidate.c_str(), RTLD_LAZY | RTLD_LOCAL))
       handles.emplace_back(handle, [](void* h) { dlclose(h); });
   }
@@ -284,7 +285,7 @@ void CheckAgainstIndex(const std::string& index_path, const PluginIndex& index,
                        const Manifest& manifest, const std::string& canonical,
                        bool with_defaults = false) {
   const std::string difference = IndexDifference(
-      index, IndexOf(manifest, fs::path(canonical).filename().string(), with_defaults));
+      index, IndexOf(manifest, bfs::path(canonical).filename().string(), with_defaults));
   if (!difference.empty())
     throw PluginError(index_path + " does not match the manifest of " + canonical + ": " +
                       difference + "; rebuild the plugin (gig_add_plugin writes its index)");
@@ -318,9 +319,9 @@ std::vector<std::string> SearchPathFrom(const std::vector<std::string>& own,
     std::string entry;
     while (std::getline(stream, entry, ':')) {
       if (entry.empty()) continue;
-      if (!fs::path(entry).is_absolute()) {
+      if (!bfs::path(entry).is_absolute()) {
         boost::system::error_code ec;
-        const std::string resolved = (fs::current_path(ec) / entry).lexically_normal().string();
+        const std::string resolved = (bfs::current_path(ec) / entry).lexically_normal().string();
         if (notes)
           notes->push_back("GIG_PLUGIN_PATH entry '" + entry +
                            "' is relative: resolved against the working directory as " + resolved);
@@ -360,15 +361,15 @@ std::vector<std::string> Registry::OwnPluginFolders() {
     const std::string library = ThisLibraryPath();
     if (!library.empty()) {
       candidates.push_back(
-          (fs::path(library).parent_path() / "gig" / "plugins").string());
+          (bfs::path(library).parent_path() / "gig" / "plugins").string());
     }
   }
   // Beside the program: <exe>/../<libdir>/gig/plugins.
   {
     boost::system::error_code ec;
-    fs::path program = boost::dll::program_location(ec);
+    bfs::path program = boost::dll::program_location(ec);
     if (!ec && program.has_parent_path()) {
-      fs::path prefix = program.parent_path().parent_path();
+      bfs::path prefix = program.parent_path().parent_path();
       candidates.push_back((prefix / GIG_INSTALL_PLUGIN_SUBDIR).string());
     }
   }
@@ -378,7 +379,7 @@ std::vector<std::string> Registry::OwnPluginFolders() {
 }
 
 bool Registry::InOwnFolder(const std::string& library) const {
-  const std::string folder = fs::path(library).parent_path().string();
+  const std::string folder = bfs::path(library).parent_path().string();
   return std::find(own_folders_.begin(), own_folders_.end(), folder) != own_folders_.end();
 }
 
@@ -392,9 +393,9 @@ void Registry::Discover(const std::vector<std::string>& folders) {
     searched_.push_back(canonical);
 
     boost::system::error_code ec;
-    if (!fs::is_directory(canonical, ec)) continue;  // missing: skipped
-    std::vector<fs::path> files;
-    for (fs::directory_iterator it(canonical, ec), end; !ec && it != end;
+    if (!bfs::is_directory(canonical, ec)) continue;  // missing: skipped
+    std::vector<bfs::path> files;
+    for (bfs::directory_iterator it(canonical, ec), end; !ec && it != end;
          it.increment(ec)) {
       std::string name = it->path().filename().string();
       if (name.size() <= 10 || name.compare(0, 7, "libgig-") != 0 ||
@@ -402,9 +403,9 @@ void Registry::Discover(const std::vector<std::string>& folders) {
         continue;
       // The type the folder listing gave (no stat), unless it is a link.
       boost::system::error_code type_ec;
-      const fs::file_type type = it->symlink_status(type_ec).type();
-      if (type == fs::regular_file ||
-          (type != fs::directory_file && fs::is_regular_file(it->path(), type_ec)))
+      const bfs::file_type type = it->symlink_status(type_ec).type();
+      if (type == bfs::regular_file ||
+          (type != bfs::directory_file && bfs::is_regular_file(it->path(), type_ec)))
         files.push_back(it->path());
     }
     if (ec) {
@@ -412,10 +413,10 @@ void Registry::Discover(const std::vector<std::string>& folders) {
                           ec.message());
     }
     std::sort(files.begin(), files.end(),
-              [](const fs::path& a, const fs::path& b) {
+              [](const bfs::path& a, const bfs::path& b) {
                 return a.filename().string() < b.filename().string();
               });
-    for (const fs::path& file : files) DiscoverLibrary(file.string());
+    for (const bfs::path& file : files) DiscoverLibrary(file.string());
   }
 }
 
@@ -439,7 +440,7 @@ void Registry::LoadLibrary(const std::string& path) {
   library->path = canonical;
   const std::string index_path = IndexPathFor(canonical);
   boost::system::error_code ec;
-  if (fs::exists(index_path, ec)) {
+  if (bfs::exists(index_path, ec)) {
     library->index_path = index_path;
     library->index = ReadPluginIndex(index_path);
   }
@@ -459,7 +460,7 @@ void Registry::DiscoverLibrary(const std::string& path) {
   if (files_.count(canonical)) return;  // already registered
   const std::string index_path = IndexPathFor(canonical);
   boost::system::error_code ec;
-  if (!fs::exists(index_path, ec)) {
+  if (!bfs::exists(index_path, ec)) {
     problems_.push_back(canonical + " has no index file " + index_path +
                         ": skipped, not loaded (gig_add_plugin writes the index "
                         "when it builds the library)");
@@ -472,7 +473,7 @@ void Registry::DiscoverLibrary(const std::string& path) {
     problems_.push_back(std::string(e.what()) + " (" + canonical + " skipped, not loaded)");
     return;
   }
-  const std::string file_name = fs::path(canonical).filename().string();
+  const std::string file_name = bfs::path(canonical).filename().string();
   if (index.library != file_name) {
     problems_.push_back(index_path + " is the index of '" + index.library + "', not of " +
                         canonical + ": skipped, not loaded");
@@ -595,7 +596,7 @@ PluginIndex Registry::IndexOfLoaded(const std::string& path) const {
   std::lock_guard<std::mutex> lock(load_mutex_);
   if (found == files_.end() || !found->second->manifest)
     throw PluginError(canonical + " is not loaded");
-  return IndexOf(*found->second->manifest, fs::path(canonical).filename().string());
+  return IndexOf(*found->second->manifest, bfs::path(canonical).filename().string());
 }
 
 const IndexedPlugin* Registry::IndexedDefaults(const std::string& name,
