@@ -29,6 +29,7 @@
 
 #include "gig/config.h"
 #include "gig/engine.h"
+#include "gig/heap_policy.h"
 #include "gig/mas/mas_game.h"
 #include "gig/mas/network.h"
 #include "gig/registry.h"
@@ -40,6 +41,9 @@ namespace {
 using namespace gig;
 
 using bench::Plugins;
+
+// gig's heap policy (gig/heap_policy.h), as `gig run` has it.
+const bool kHeapPolicySet = (KeepLargeBlocksInTheHeap(), true);
 
 // Seeded positions in a 4 × 3 box, at least 0.6 apart within a layer.
 std::string LayerRobots(std::mt19937& rng) {

@@ -28,6 +28,7 @@
 #include "gig/attacker.h"
 #include "gig/config.h"
 #include "gig/engine.h"
+#include "gig/heap_policy.h"
 #include "gig/mas/mas_game.h"
 #include "gig/mas/network.h"
 #include "scale_instances.h"
@@ -38,6 +39,10 @@
 #endif
 
 namespace {
+
+// gig's heap policy (gig/heap_policy.h), as `gig run` has it.
+const bool kHeapPolicySet = (gig::KeepLargeBlocksInTheHeap(), true);
+
 
 using namespace gig;
 using bench::Plugins;

@@ -1,41 +1,14 @@
 // gig: compose and solve games-in-games from YAML.
-#include <cstdlib>
-#include <cstring>
 #include <iostream>
 #include <string>
 #include <vector>
 
 #include "commands.h"
+#include "gig/heap_policy.h"
 #include "plot/render.h"
 #include "stop_signals.h"
 
-#if defined(__GLIBC__)
-#include <malloc.h>
-#endif
-
 namespace {
-
-// glibc gives blocks above its mmap threshold their own pages and returns
-// them to the kernel when freed (and trims a heap top past 2× the threshold),
-// so every dense n × n matrix of a large network (8 MB at 1,000 robots) is
-// faulted in page by page again: 180,000 page faults and 0.9 s of system
-// time in a 1,000-robot step (docs/performance.md). Keeping blocks up to
-// 32 MiB (glibc's own largest threshold: matrices of up to 2,048 robots) in
-// the heap, and up to 128 MiB of its free top, reuses them; larger blocks
-// are mapped as before, so the largest networks keep no more memory. The
-// user's own choice (GLIBC_TUNABLES glibc.malloc.*, MALLOC_*_ variables)
-// is left alone.
-void KeepLargeBlocksInTheHeap() {
-#if defined(__GLIBC__)
-  const char* tunables = std::getenv("GLIBC_TUNABLES");
-  if (tunables && std::strstr(tunables, "glibc.malloc.")) return;
-  if (std::getenv("MALLOC_MMAP_THRESHOLD_") || std::getenv("MALLOC_TRIM_THRESHOLD_") ||
-      std::getenv("MALLOC_TOP_PAD_") || std::getenv("MALLOC_MMAP_MAX_"))
-    return;
-  mallopt(M_MMAP_THRESHOLD, 32 << 20);
-  mallopt(M_TRIM_THRESHOLD, 128 << 20);
-#endif
-}
 
 const char* kMainUsage = R"(gig — games-in-games: Nash and Stackelberg subgames composed from plugins
 
@@ -61,7 +34,7 @@ Plugins are searched in the build tree, the install prefix, and GIG_PLUGIN_PATH.
 }  // namespace
 
 int main(int argc, char** argv) {
-  KeepLargeBlocksInTheHeap();
+  gig::KeepLargeBlocksInTheHeap();  // gig/heap_policy.h: dense matrices reused, not faulted in again
   // The signal handlers before anything else (a signal in the first moments
   // must not be lost, nor end a run without its record): the commands that
   // keep what they did stop when asked; plot and report, which have nothing
