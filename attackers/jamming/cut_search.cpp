@@ -15,6 +15,7 @@
 #include "gig/stopping.h"
 #include "cut_resolvent.h"
 #include "disconnecting_cut.h"
+#include "single_link_resolvent.h"
 #include "gig/mas/sparse_spectrum.h"
 #include "spectral_bounds.h"
 
@@ -146,6 +147,11 @@ std::vector<int> RankByRayleighDrop(const CutGraph& g, const ProjectedSpectrum& 
 // them stay finite.
 constexpr double kNoBound = 1e300;
 
+// Bound 6 (SingleLinkByResolvent): the least eigenpairs lifted out of the
+// way, and the slack below 1 of the test φ < 1 that excludes a link.
+constexpr int kLiftedPairs = 3;
+constexpr double kSingleLinkSlack = 1e-6;
+
 // out[p] = the sum of the `count` smallest v[q], q > p, for p ≥ first (∞
 // when there are fewer than `count`).
 std::vector<double> SmallestSumsBeyond(const std::vector<double>& v, int first, int count) {
@@ -180,8 +186,11 @@ class BranchAndBound {
         k_(k),
         value_(g, options),
         weights_finite_(g.weights.allFinite()),
-        use_resolvent_(g.num_robots >= options.resolvent_min_robots) {
+        use_resolvent_(g.num_robots >= options.resolvent_min_robots),
+        single_link_resolvent_(k == 1 && g.num_robots >= options.single_link_resolvent_min_robots &&
+                               weights_finite_) {
     const double scale = std::max(1.0, 2.0 * MaxDegree(g));  // ≥ λ_max
+    scale_ = scale;
     margin_ = 1e-9 * scale;
     resolution_ = 1e-10 * scale;
     leaf_resolution_ = 1e-15 * scale;
@@ -201,6 +210,11 @@ class BranchAndBound {
         return r;
       }
     full_ = FullLaplacian(g_);
+    if (single_link_resolvent_ && SingleLinkByResolvent(r)) {
+      CutResult out = Finish(r, keep_);  // every value is a solve of its own, as enumeration's
+      out.disconnects = value_.Disconnected(out.links, out.value);
+      return out;
+    }
     root_ = Checked(SpectrumOnOnesComplement(full_));
     const ProjectedSpectrum& root = root_;
     ++r.eigen_solves;
@@ -243,6 +257,69 @@ class BranchAndBound {
     } else {
       Evaluate(subset, r);
     }
+    warm_.push_back(subset);
+  }
+
+  // ψ = 1 by the intact graph's resolvent at the threshold (bound 6 of
+  // docs/model.md §1a, single_link_resolvent.h): the greedy link and the
+  // hint valued first, then every other link tested at once; those the test
+  // cannot exclude are valued by their own solve, most promising first, and
+  // the test is formed again at the lowered threshold while more than two
+  // remain. False when the resolvent cannot be formed (the threshold is not
+  // below λ₂ by the margin): the general search goes on from the incumbents,
+  // with the work done so far counted.
+  bool SingleLinkByResolvent(CutResult& r) {
+    const ProjectedSpectrum lowest = LowestOnOnesComplement(full_, kLiftedPairs);
+    ++r.eigen_solves;
+    ++r.nodes;
+    if (lowest.values.size() == 0 || !lowest.values.allFinite()) return false;
+    WarmEvaluated({RankByRayleighDrop(g_, lowest, g_.candidates).front()}, r);
+    if (ValidHint()) WarmEvaluated(g_.hint, r);
+    std::vector<int> left;
+    for (int f : g_.candidates)
+      if (std::find(warm_.begin(), warm_.end(), std::vector<int>{f}) == warm_.end()) left.push_back(f);
+    long pruned = 0, evaluated = 0;
+    while (!left.empty()) {
+      const double theta = Threshold();
+      if (!(theta < lowest.lambda2() - margin_)) return false;
+      const auto resolvent = SingleLinkResolvent::At(full_, lowest, theta, 0.5 * scale_);
+      if (!resolvent) return false;
+      std::vector<std::pair<double, int>> survivors;  // (−φ, link)
+      for (int f : left) {
+        ThrowIfStopRequested();
+        const Link& l = (*g_.links)[f];
+        ++r.bound_evaluations;
+        const double phi = g_.weights(f) * resolvent->Quadratic(l.i, l.j);
+        if (!std::isfinite(phi)) return false;
+        // φ < 1 excludes the link (its λ₂ is above θ); the slack covers the
+        // inverse's rounding, far below it (bound 6).
+        if (phi < 1.0 - kSingleLinkSlack)
+          ++pruned;
+        else
+          survivors.emplace_back(-phi, f);
+      }
+      std::sort(survivors.begin(), survivors.end());
+      left.clear();
+      for (size_t i = 0; i < survivors.size(); ++i) {
+        if (i > 0 && survivors.size() - i > 2 && Threshold() < theta) {
+          for (size_t j = i; j < survivors.size(); ++j) left.push_back(survivors[j].second);
+          break;
+        }
+        ThrowIfStopRequested();
+        Evaluate({survivors[i].second}, r);
+        ++evaluated;
+      }
+    }
+    r.subsets_pruned += pruned;
+    r.subsets_evaluated += evaluated + static_cast<long>(warm_.size());
+    return true;
+  }
+
+  // Evaluates a warm-start subset by its own solve, once, and remembers it.
+  void WarmEvaluated(std::vector<int> subset, CutResult& r) {
+    std::sort(subset.begin(), subset.end());
+    if (std::find(warm_.begin(), warm_.end(), subset) != warm_.end()) return;
+    Evaluate(subset, r);
     warm_.push_back(subset);
   }
 
@@ -516,6 +593,8 @@ class BranchAndBound {
   Eigen::MatrixXd full_;  // L, formed once the disconnection rule has not decided
   const bool weights_finite_;  // else every λ₂ is NaN, and the search says so at the end
   const bool use_resolvent_;   // for the last two links (kResolventMinRobots)
+  const bool single_link_resolvent_;  // ψ = 1 by SingleLinkByResolvent (kSingleLinkResolventMinRobots)
+  double scale_ = 1.0;       // ≥ λ_max: max(1, 2 · the largest weighted degree)
   double margin_ = 0.0;      // numerical safety of every pruning test
   double resolution_ = 0.0;  // of the bisection for the multi-link bound
   double leaf_resolution_ = 0.0;  // of a leaf's value from the secular equation

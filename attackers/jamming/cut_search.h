@@ -67,11 +67,21 @@ inline constexpr int kDisconnectMinRobots = 100;
 // they still agree bit for bit.
 inline constexpr int kSparseLambda2MinRobots = 1500;
 
+// From this many robots on, a single-link attack (ψ = 1) tests every link
+// by the intact graph's resolvent at the threshold, formed from its few least
+// eigenpairs and a Cholesky inverse (single_link_resolvent.h, docs/model.md
+// §1a, bound 6), instead of the spectrum of every eigenpair: a leaf that the
+// test cannot exclude is valued by its own solve, as enumeration values it.
+// The same cut and value; at 1,000 robots about a third of the time. Below
+// it the search, and the counts runs record, are as before.
+inline constexpr int kSingleLinkResolventMinRobots = 500;
+
 // Options of both searches (the names say which part each one moves; 0: always, for tests).
 struct BranchAndBoundOptions {
   int resolvent_min_robots = kResolventMinRobots;
   int disconnect_min_robots = kDisconnectMinRobots;
   int sparse_min_robots = kSparseLambda2MinRobots;
+  int single_link_resolvent_min_robots = kSingleLinkResolventMinRobots;
 };
 
 struct CutResult {

@@ -1,5 +1,6 @@
 #include "spectral_bounds.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "gig/mas/symmetric_eigen.h"
@@ -26,30 +27,62 @@ SecularAt Secular(const Eigen::VectorXd& mu, const Eigen::VectorXd& c2, double s
 
 }  // namespace
 
+namespace {
+
+// H = I − τhhᵀ, h = e₁ − 1/√n, maps e₁ to 1/√n; V = H's last n − 1 columns.
+struct OnesReflection {
+  Eigen::VectorXd h;
+  double tau = 0.0;
+  explicit OnesReflection(int n) : h(Eigen::VectorXd::Constant(n, -1.0 / std::sqrt(double(n)))) {
+    h(0) += 1.0;
+    tau = 2.0 / h.squaredNorm();
+  }
+  // VᵀLV, lower triangle only (all the solvers read): HLH = L − hvᵀ − vhᵀ
+  // with p = Lh, v = τp − (τ²/2)(hᵀp)h, and VᵀLV its trailing block.
+  Eigen::MatrixXd Project(const Eigen::MatrixXd& laplacian) const {
+    const int n = static_cast<int>(laplacian.rows());
+    const Eigen::VectorXd p = laplacian * h;
+    const Eigen::VectorXd v = tau * p - (0.5 * tau * tau * h.dot(p)) * h;
+    Eigen::MatrixXd m(n - 1, n - 1);
+    for (int j = 1; j < n; ++j)
+      for (int i = j; i < n; ++i) m(i - 1, j - 1) = laplacian(i, j) - h(i) * v(j) - v(i) * h(j);
+    return m;
+  }
+  // Q = VY = Ỹ − τh(h₂:ₙᵀY), Ỹ = Y with a zero row on top.
+  Eigen::MatrixXd Lift(const Eigen::MatrixXd& y) const {
+    const Eigen::Index n = h.size();
+    const Eigen::RowVectorXd hy = tau * (h.tail(n - 1).transpose() * y);
+    Eigen::MatrixXd q(n, y.cols());
+    q.row(0) = -h(0) * hy;
+    q.bottomRows(n - 1) = y - h.tail(n - 1) * hy;
+    return q;
+  }
+};
+
+}  // namespace
+
 ProjectedSpectrum SpectrumOnOnesComplement(const Eigen::MatrixXd& laplacian) {
   const int n = static_cast<int>(laplacian.rows());
   ProjectedSpectrum s;
   if (n < 2) return s;
-  // H = I − τhhᵀ, h = e₁ − 1/√n, maps e₁ to 1/√n; V = H's last n − 1 columns.
-  Eigen::VectorXd h = Eigen::VectorXd::Constant(n, -1.0 / std::sqrt(double(n)));
-  h(0) += 1.0;
-  const double tau = 2.0 / h.squaredNorm();
-  // HLH = L − hvᵀ − vhᵀ with p = Lh, v = τp − (τ²/2)(hᵀp)h; VᵀLV is its
-  // trailing block. Only the lower triangle is read by the solver.
-  const Eigen::VectorXd p = laplacian * h;
-  const Eigen::VectorXd v = tau * p - (0.5 * tau * tau * h.dot(p)) * h;
-  Eigen::MatrixXd m(n - 1, n - 1);
-  for (int j = 1; j < n; ++j)
-    for (int i = j; i < n; ++i)
-      m(i - 1, j - 1) = laplacian(i, j) - h(i) * v(j) - v(i) * h(j);
+  const OnesReflection reflection(n);
+  Eigen::MatrixXd m = reflection.Project(laplacian);
   Eigen::VectorXd values;
   SymmetricEigenpairs(m, values);  // m now holds the eigenvectors Y
-  // Q = VY = Ỹ − τh(h₂:ₙᵀY), Ỹ = Y with a zero row on top.
-  const Eigen::RowVectorXd hy = tau * (h.tail(n - 1).transpose() * m);
-  s.vectors.resize(n, n - 1);
-  s.vectors.row(0) = -h(0) * hy;
-  s.vectors.bottomRows(n - 1) = m - h.tail(n - 1) * hy;
+  s.vectors = reflection.Lift(m);
   s.values = std::move(values);
+  s.by_robot = s.vectors.transpose();
+  return s;
+}
+
+ProjectedSpectrum LowestOnOnesComplement(const Eigen::MatrixXd& laplacian, int count) {
+  const int n = static_cast<int>(laplacian.rows());
+  ProjectedSpectrum s;
+  if (n < 2) return s;
+  const OnesReflection reflection(n);
+  Eigen::MatrixXd y;
+  SymmetricLowestEigenpairs(reflection.Project(laplacian), std::min(count, n - 1), s.values, y);
+  s.vectors = reflection.Lift(y);
   s.by_robot = s.vectors.transpose();
   return s;
 }

@@ -29,6 +29,11 @@ struct ProjectedSpectrum {
 // also when L is disconnected and 0 is repeated).
 ProjectedSpectrum SpectrumOnOnesComplement(const Eigen::MatrixXd& laplacian);
 
+// The `count` least eigenpairs on 1⊥ only (values μ₁ … μ_count, vectors
+// n × count; LAPACK dsyevr of the same VᵀLV): the tridiagonalisation and
+// `count` vectors instead of every one, a third of the time at 1,000 robots.
+ProjectedSpectrum LowestOnOnesComplement(const Eigen::MatrixXd& laplacian, int count);
+
 // cᵢ² = (qᵢ(a) − qᵢ(b))² for every i, into c2 (the weights of the secular
 // function of link (a, b), shared by the two routines below).
 void SecularWeights(const ProjectedSpectrum& s, int a, int b, Eigen::VectorXd& c2);

@@ -200,5 +200,47 @@ TEST(CutSearch, ResolventPairTestIsEnumerationOnLargerGraphsWithTiesAndRepeatedL
   EXPECT_LT(solves * 10, subsets);  // the pair test decides almost every pair
 }
 
+// ψ = 1 by the intact graph's resolvent (bound 6, forced below
+// kSingleLinkResolventMinRobots): enumeration's cut and value bit for bit on
+// the small random graphs (ties, repeated λ₂), the larger ones (equal cuts,
+// robots hanging on one or two links) and graphs with some negative weights
+// (finite, so the test applies; no disconnection rule), with and without a
+// hint. The test excludes most links without a solve of their own.
+TEST(CutSearch, SingleLinkResolventIsEnumerationWithTiesRepeatedLambda2AndNegativeWeights) {
+  std::mt19937 rng(5151);
+  long solves = 0, subsets = 0;
+  int compared = 0;
+  const BranchAndBoundOptions forced{kResolventMinRobots, kDisconnectMinRobots, kSparseLambda2MinRobots, 0};
+  for (int trial = 0; trial < 90; ++trial) {
+    Instance inst = trial < 40 ? RandomInstance(rng, trial) : LargerInstance(rng, trial, 14 + trial % 23);
+    if (trial % 5 == 1)  // a few negative weights, off the path i ~ i + 1
+      for (size_t k = 0; k < inst.links.size(); ++k)
+        if (inst.links[k].j != inst.links[k].i + 1 && rng() % 6 == 0) inst.weights(k) *= -0.1;
+    CutGraph g;
+    g.num_robots = inst.n;
+    g.links = &inst.links;
+    g.weights = inst.weights;
+    for (int k = 0; k < static_cast<int>(inst.links.size()); ++k)
+      if (trial % 3 != 0 || rng() % 3 != 0) g.candidates.push_back(k);
+    if (g.candidates.empty()) continue;
+    SCOPED_TRACE("trial " + std::to_string(trial));
+    const CutResult enumerated = ExactCut(g, 1, CutSearch::kEnumerate);
+    CutGraph hinted = g;
+    hinted.hint = {g.candidates[rng() % g.candidates.size()]};
+    for (const CutGraph* search : {&g, &hinted}) {
+      const CutResult bb = ExactCut(*search, 1, CutSearch::kBranchAndBound, forced);
+      EXPECT_EQ(bb.links, enumerated.links);
+      EXPECT_EQ(bb.value, enumerated.value);
+      EXPECT_EQ(bb.subsets_evaluated + bb.subsets_pruned, bb.subsets);
+      solves += bb.eigen_solves;
+      subsets += bb.subsets;
+    }
+    EXPECT_NEAR(enumerated.value, ReferenceOptimum(g, 1), 1e-9);
+    ++compared;
+  }
+  EXPECT_GT(compared, 80);
+  EXPECT_LT(solves * 3, subsets);
+}
+
 }  // namespace GIG_TEST_LOCAL
 }  // namespace gig::mas

@@ -18,4 +18,16 @@ Eigen::VectorXd SymmetricEigenvalues(Eigen::MatrixXd m);
 // read, so its strict upper triangle may be left uninitialised.
 void SymmetricEigenpairs(Eigen::MatrixXd& m, Eigen::VectorXd& values);
 
+// The `count` least eigenpairs (LAPACK dsyevr, MRRR: the tridiagonalisation
+// and `count` vectors, not every one): `values` ascending, `vectors` n × count,
+// orthonormal. Only m's lower triangle is read; a non-finite entry there
+// gives NaN values and vectors.
+void SymmetricLowestEigenpairs(Eigen::MatrixXd m, int count, Eigen::VectorXd& values,
+                               Eigen::MatrixXd& vectors);
+
+// m⁻¹ over m's lower triangle (LAPACK dpotrf, dpotri; the strict upper
+// triangle is left as it was): false, with m undefined, when m is not
+// positive definite as its Cholesky factorisation finds it.
+bool InvertPositiveDefinite(Eigen::MatrixXd& m);
+
 }  // namespace gig::mas
