@@ -5,7 +5,10 @@ A unity build (CMAKE_UNITY_BUILD, as make run and make test configure) compiles
 a target's sources together in batches, so two files' file-local helpers (in
 `namespace {`, or `static`) meet in one translation unit. The same name twice is
 a compile error at best, and at worst a silent overload that calls the other
-file's helper. This check reads the batches CMake wrote and names every such
+file's helper. Namespace aliases count too, in any namespace but a test's
+own: `namespace fs = boost::filesystem;` beside another file's
+`namespace fs = std::filesystem;` is an error once a new source puts the two
+in one batch. This check reads the batches CMake wrote and names every such
 pair, for the whole target (a batch's members shift as files are added).
 
 Usage: unity_clashes.py BUILD_DIR   (exit 1 and a list when there is a clash)
@@ -36,14 +39,29 @@ NOT_NAMES = {'TEST', 'TEST_F', 'TEST_P', 'INSTANTIATE_TEST_SUITE_P', 'TYPED_TEST
 
 def file_local_names(path):
     """(name, how) for each file-local declaration; `how` is the using line for
-    using-declarations (the same one twice is legal), else the file."""
+    using-declarations and the alias for namespace aliases (the same one twice
+    is legal), else the file."""
     found = set()
     try:
         lines = open(path, encoding='utf-8').read().split('\n')
     except OSError:
         return found
     anonymous = 0
+    test_local = False
     for line in lines:
+        if re.match(r'^namespace\s+GIG_TEST_LOCAL\s*\{', line):
+            test_local = True
+        elif re.match(r'^\}\s*//\s*namespace\s+GIG_TEST_LOCAL\b', line):
+            test_local = False
+        # A namespace alias in a source is meant for that file, in whatever
+        # namespace but a test's own: the same alias twice is legal, two
+        # targets are a clash.
+        alias = re.match(r'^namespace\s+(\w+)\s*=\s*([\w:]+)\s*;', line)
+        if alias and not test_local:
+            found.add((alias.group(1), 'namespace %s = %s' % (alias.group(1), alias.group(2))))
+            continue
+        if alias:
+            continue
         if re.match(r'^namespace\s*\{', line):
             anonymous += 1
             continue
