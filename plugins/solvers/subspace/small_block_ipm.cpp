@@ -164,42 +164,30 @@ struct Factors {
   bool ok = true;
 };
 
-// X's lower Cholesky factors (FactorX), or S's and S⁻¹ (FactorS), block by
-// block; false when a matrix block is not positive definite or a diagonal
-// entry not positive.
-bool FactorX(const Point& x, Factors& f) {
-  f.chol_x.clear();
-  for (const auto& m : x.mat) {
+// The lower Cholesky factors of v's matrix blocks into `chol`, and their
+// inverses into `inverse` when given; false when a matrix block is not
+// positive definite or a diagonal entry not positive.
+bool FactorBlocks(const Point& v, std::vector<Eigen::MatrixXd>& chol, std::vector<Eigen::MatrixXd>* inverse) {
+  chol.clear();
+  if (inverse) inverse->clear();
+  for (const auto& m : v.mat) {
     const bool ok = BySide(m.rows(), [&]<int N>() {
       Eigen::LLT<Square<N>> l(View<N>(m));
       if (l.info() != Eigen::Success) return false;
-      f.chol_x.emplace_back(Square<N>(l.matrixL()));
+      chol.emplace_back(Square<N>(l.matrixL()));
+      if (inverse) inverse->emplace_back(Square<N>(l.solve(Square<N>::Identity(m.rows(), m.cols()))));
       return true;
     });
     if (!ok) return false;
   }
-  for (const auto& d : x.diag)
+  for (const auto& d : v.diag)
     if ((d.array() <= 0.0).any()) return false;
   return true;
 }
 
-bool FactorS(const Point& s, Factors& f) {
-  f.chol_s.clear();
-  f.s_inverse.clear();
-  for (const auto& m : s.mat) {
-    const bool ok = BySide(m.rows(), [&]<int N>() {
-      Eigen::LLT<Square<N>> l(View<N>(m));
-      if (l.info() != Eigen::Success) return false;
-      f.chol_s.emplace_back(Square<N>(l.matrixL()));
-      f.s_inverse.emplace_back(Square<N>(l.solve(Square<N>::Identity(m.rows(), m.cols()))));
-      return true;
-    });
-    if (!ok) return false;
-  }
-  for (const auto& d : s.diag)
-    if ((d.array() <= 0.0).any()) return false;
-  return true;
-}
+// X's factors (FactorX), or S's and S⁻¹ (FactorS).
+bool FactorX(const Point& x, Factors& f) { return FactorBlocks(x, f.chol_x, nullptr); }
+bool FactorS(const Point& s, Factors& f) { return FactorBlocks(s, f.chol_s, &f.s_inverse); }
 
 // Column t: vec(L_S⁻¹ F_t L_X), from each coefficient.
 Eigen::MatrixXd Columns(const MatrixBlock& b, const Eigen::MatrixXd& chol_x, const Eigen::MatrixXd& chol_s) {
@@ -232,6 +220,13 @@ Eigen::MatrixXd StackedColumns(const MatrixBlock& b, const Eigen::MatrixXd& chol
   return columns;
 }
 
+// A diagonal block's part of M: Gᵀ diag(x/s) G (both triangles).
+SparseMatrix DiagonalPart(const DiagonalBlock& d, const Eigen::VectorXd& x, const Eigen::VectorXd& s) {
+  const Eigen::VectorXd w = x.cwiseQuotient(s);
+  const SparseMatrix weighted = w.asDiagonal() * d.g;
+  return d.g.transpose() * weighted;
+}
+
 // Mⱼᵢ = Σ_b tr(Fⱼ X Fᵢ S⁻¹) = Σ_b ⟨L_S⁻¹ Fⱼ L_X, L_S⁻¹ Fᵢ L_X⟩: its lower
 // triangle only, all that the Cholesky factorisation (dpotrf "L") reads.
 Eigen::MatrixXd Schur(const Problem& p, const Point& x, const Point& s, const Factors& f) {
@@ -258,10 +253,7 @@ Eigen::MatrixXd Schur(const Problem& p, const Point& x, const Point& s, const Fa
       for (int t = u; t < q; ++t) m(b.variables[t], b.variables[u]) += block(t, u);
   }
   for (size_t k = 0; k < p.diagonals.size(); ++k) {
-    const auto& d = p.diagonals[k];
-    const Eigen::VectorXd w = x.diag[k].cwiseQuotient(s.diag[k]);
-    const SparseMatrix weighted = w.asDiagonal() * d.g;
-    const SparseMatrix product = d.g.transpose() * weighted;
+    const SparseMatrix product = DiagonalPart(p.diagonals[k], x.diag[k], s.diag[k]);
     for (Eigen::Index col = 0; col < product.outerSize(); ++col)
       for (SparseMatrix::InnerIterator it(product, col); it; ++it)
         if (it.row() >= col) m(it.row(), col) += it.value();
@@ -338,9 +330,7 @@ std::unique_ptr<LowRankSchur> LowRankSchurAt(const Problem& p, const Point& x, c
       for (int t = 0; t < q; ++t) entries.emplace_back(b.variables[t], b.variables[u], block(t, u));
   }
   for (size_t k = 0; k < p.diagonals.size(); ++k) {
-    const auto& dg = p.diagonals[k];
-    const Eigen::VectorXd w = x.diag[k].cwiseQuotient(s.diag[k]);
-    const SparseMatrix product = dg.g.transpose() * (w.asDiagonal() * dg.g);
+    const SparseMatrix product = DiagonalPart(p.diagonals[k], x.diag[k], s.diag[k]);
     for (Eigen::Index col = 0; col < product.outerSize(); ++col)
       for (SparseMatrix::InnerIterator it(product, col); it; ++it)
         entries.emplace_back(static_cast<int>(it.row()), static_cast<int>(col), it.value());
@@ -350,19 +340,17 @@ std::unique_ptr<LowRankSchur> LowRankSchurAt(const Problem& p, const Point& x, c
   return LowRankSchur::Factor(d, std::move(c));
 }
 
-// Solves M Δz = h for one iteration: by LowRankSchur where it applies, else
-// by the Cholesky factor of the formed M (also when a low-rank solution is
-// refused: from then on for the rest of the solve, *dense_from_now).
+// Solves M Δz = h for one iteration: by LowRankSchur while *low_rank, else
+// by the Cholesky factor of the formed M. A refused factorisation or
+// solution (K too ill-conditioned, as it becomes near the optimum) clears
+// *low_rank: the formed M for the rest of the solve.
 class SchurSystem {
  public:
-  SchurSystem(const Problem& p, const Point& x, const Point& s, const Factors& f, bool low_rank,
-              bool* dense_from_now)
-      : p_(p), x_(x), s_(s), f_(f), dense_from_now_(dense_from_now) {
-    if (low_rank && !*dense_from_now_) {
+  SchurSystem(const Problem& p, const Point& x, const Point& s, const Factors& f, bool* low_rank)
+      : p_(p), x_(x), s_(s), f_(f), still_low_rank_(low_rank) {
+    if (*still_low_rank_) {
       low_rank_ = LowRankSchurAt(p, x, s, f);
-      // Refused (K too ill-conditioned, as it becomes near the optimum): the
-      // formed M from here on.
-      if (!low_rank_) *dense_from_now_ = true;
+      if (!low_rank_) *still_low_rank_ = false;
     }
     if (!low_rank_) dense_.emplace(Schur(p, x, s, f));
   }
@@ -371,7 +359,7 @@ class SchurSystem {
     if (low_rank_) {
       if (auto dz = low_rank_->Solve(h)) return *std::move(dz);
       low_rank_.reset();
-      *dense_from_now_ = true;
+      *still_low_rank_ = false;
       dense_.emplace(Schur(p_, x_, s_, f_));
     }
     if (!dense_->ok()) return Eigen::VectorXd::Constant(h.size(), std::numeric_limits<double>::quiet_NaN());
@@ -383,7 +371,7 @@ class SchurSystem {
   const Point& x_;
   const Point& s_;
   const Factors& f_;
-  bool* dense_from_now_;
+  bool* still_low_rank_;
   mutable std::unique_ptr<LowRankSchur> low_rank_;
   mutable std::optional<SchurFactor> dense_;
 };
@@ -537,8 +525,7 @@ SolveResult SolveSmallBlockForm(const SmallBlockProblem& p,
   // check that it stays inside the cone), used by the next iteration.
   Factors factors;
   factors.ok = FactorX(x, factors) && FactorS(s, factors);
-  const bool low_rank = UseLowRank(p, options);
-  bool dense_from_now = false;
+  bool low_rank = UseLowRank(p, options);  // cleared once refused (SchurSystem)
 
   for (int iteration = 0; iteration <= options.max_iterations; ++iteration) {
     // Residuals and the stopping test.
@@ -568,7 +555,7 @@ SolveResult SolveSmallBlockForm(const SmallBlockProblem& p,
     if (iteration == options.max_iterations) break;
 
     if (!factors.ok) return Failed("an iterate left the cone (Cholesky failed)", iteration);
-    const SchurSystem schur(p, x, s, factors, low_rank, &dense_from_now);
+    const SchurSystem schur(p, x, s, factors, &low_rank);
     if (!schur.ok()) return Failed("the Schur complement is singular", iteration);
     const double mu = Inner(x, s) / p.dimension;
 
