@@ -189,11 +189,10 @@ class BranchAndBound {
         use_resolvent_(g.num_robots >= options.resolvent_min_robots),
         single_link_resolvent_(k == 1 && g.num_robots >= options.single_link_resolvent_min_robots &&
                                weights_finite_) {
-    const double scale = std::max(1.0, 2.0 * MaxDegree(g));  // ≥ λ_max
-    scale_ = scale;
-    margin_ = 1e-9 * scale;
-    resolution_ = 1e-10 * scale;
-    leaf_resolution_ = 1e-15 * scale;
+    scale_ = std::max(1.0, 2.0 * MaxDegree(g));  // ≥ λ_max
+    margin_ = 1e-9 * scale_;
+    resolution_ = 1e-10 * scale_;
+    leaf_resolution_ = 1e-15 * scale_;
   }
 
   CutResult Run(CutResult r) {
@@ -246,11 +245,13 @@ class BranchAndBound {
     return b + 1e-12 * std::max(1.0, std::abs(b)) + margin_;
   }
 
-  // Evaluates a warm-start subset once and remembers it.
+  // Evaluates a warm-start subset once and remembers it: a single link by
+  // the root's secular equation when the search has the root's spectrum
+  // (not in SingleLinkByResolvent), else by its own solve.
   void Warm(std::vector<int> subset, CutResult& r) {
     std::sort(subset.begin(), subset.end());
     if (std::find(warm_.begin(), warm_.end(), subset) != warm_.end()) return;
-    if (use_resolvent_ && k_ == 1) {
+    if (use_resolvent_ && k_ == 1 && root_.values.size() > 0) {
       const Link& l = (*g_.links)[subset[0]];
       SecularWeights(root_, l.i, l.j, c2_);
       keep_.Offer(subset, LeafValue(root_, subset[0]));
@@ -273,8 +274,8 @@ class BranchAndBound {
     ++r.eigen_solves;
     ++r.nodes;
     if (lowest.values.size() == 0 || !lowest.values.allFinite()) return false;
-    WarmEvaluated({RankByRayleighDrop(g_, lowest, g_.candidates).front()}, r);
-    if (ValidHint()) WarmEvaluated(g_.hint, r);
+    Warm({RankByRayleighDrop(g_, lowest, g_.candidates).front()}, r);
+    if (ValidHint()) Warm(g_.hint, r);
     std::vector<int> left;
     for (int f : g_.candidates)
       if (std::find(warm_.begin(), warm_.end(), std::vector<int>{f}) == warm_.end()) left.push_back(f);
@@ -313,14 +314,6 @@ class BranchAndBound {
     r.subsets_pruned += pruned;
     r.subsets_evaluated += evaluated + static_cast<long>(warm_.size());
     return true;
-  }
-
-  // Evaluates a warm-start subset by its own solve, once, and remembers it.
-  void WarmEvaluated(std::vector<int> subset, CutResult& r) {
-    std::sort(subset.begin(), subset.end());
-    if (std::find(warm_.begin(), warm_.end(), subset) != warm_.end()) return;
-    Evaluate(subset, r);
-    warm_.push_back(subset);
   }
 
   // λ₂ after the node's cut and link f, exactly from the node's spectrum s:
