@@ -77,18 +77,33 @@ double ReferenceOptimum(const CutGraph& g, int budget) {
   return best;
 }
 
+// The graph of an instance, every link a candidate, or (drop_one_in > 0)
+// each dropped with probability 1/drop_one_in.
+CutGraph GraphOf(const Instance& inst, std::mt19937& rng, int drop_one_in) {
+  CutGraph g;
+  g.num_robots = inst.n;
+  g.links = &inst.links;
+  g.weights = inst.weights;
+  for (int k = 0; k < static_cast<int>(inst.links.size()); ++k)
+    if (drop_one_in == 0 || rng() % drop_one_in != 0) g.candidates.push_back(k);
+  return g;
+}
+
+// The branch and bound's result is enumeration's, bit for bit, and its
+// counts add up.
+void ExpectEnumerationsCut(const CutResult& bb, const CutResult& enumerated) {
+  EXPECT_EQ(bb.links, enumerated.links);
+  EXPECT_EQ(bb.value, enumerated.value);
+  EXPECT_EQ(bb.subsets_evaluated + bb.subsets_pruned, bb.subsets);
+}
+
 TEST(CutSearch, BranchAndBoundIsEnumerationOnRandomWeightedGraphsWithTiesAndRepeatedLambda2) {
   std::mt19937 rng(4242);
   int instances = 0;
   double deviation = 0.0;
   for (int trial = 0; trial < 200; ++trial) {
     const Instance inst = RandomInstance(rng, trial);
-    CutGraph g;
-    g.num_robots = inst.n;
-    g.links = &inst.links;
-    g.weights = inst.weights;
-    for (int k = 0; k < static_cast<int>(inst.links.size()); ++k)
-      if (trial % 3 != 0 || rng() % 3 != 0) g.candidates.push_back(k);
+    CutGraph g = GraphOf(inst, rng, trial % 3 == 0 ? 3 : 0);
     for (int budget = 1; budget <= 3; ++budget) {
       if (static_cast<int>(g.candidates.size()) < budget) continue;
       SCOPED_TRACE("trial " + std::to_string(trial) + " budget " + std::to_string(budget));
@@ -104,11 +119,8 @@ TEST(CutSearch, BranchAndBoundIsEnumerationOnRandomWeightedGraphsWithTiesAndRepe
       // (the default at this size) and by the root's resolvent.
       for (const int resolvent_from : {kResolventMinRobots, 0})
         for (const CutGraph* search : {&g, &hinted, &bad}) {
-          const CutResult bb =
-              ExactCut(*search, budget, CutSearch::kBranchAndBound, {resolvent_from});
-          EXPECT_EQ(bb.links, enumerated.links);
-          EXPECT_EQ(bb.value, enumerated.value);
-          EXPECT_EQ(bb.subsets_evaluated + bb.subsets_pruned, bb.subsets);
+          ExpectEnumerationsCut(
+              ExactCut(*search, budget, CutSearch::kBranchAndBound, {resolvent_from}), enumerated);
         }
       const double reference = ReferenceOptimum(g, budget);
       EXPECT_NEAR(enumerated.value, reference, 1e-9);
@@ -171,12 +183,7 @@ TEST(CutSearch, ResolventPairTestIsEnumerationOnLargerGraphsWithTiesAndRepeatedL
     for (int budget = 2; budget <= 3; ++budget) {
       const int n = budget == 2 ? 12 + static_cast<int>(rng() % 7) : 9 + static_cast<int>(rng() % 3);
       const Instance inst = LargerInstance(rng, trial, n);
-      CutGraph g;
-      g.num_robots = inst.n;
-      g.links = &inst.links;
-      g.weights = inst.weights;
-      for (int k = 0; k < static_cast<int>(inst.links.size()); ++k)
-        if (trial % 5 != 4 || rng() % 4 != 0) g.candidates.push_back(k);
+      CutGraph g = GraphOf(inst, rng, trial % 5 == 4 ? 4 : 0);
       if (static_cast<int>(g.candidates.size()) < budget) continue;
       SCOPED_TRACE("trial " + std::to_string(trial) + " budget " + std::to_string(budget));
       const CutResult enumerated = ExactCut(g, budget, CutSearch::kEnumerate);
@@ -186,9 +193,7 @@ TEST(CutSearch, ResolventPairTestIsEnumerationOnLargerGraphsWithTiesAndRepeatedL
       hinted.hint.assign(pool.begin(), pool.begin() + budget);
       for (const CutGraph* search : {&g, &hinted}) {
         const CutResult bb = ExactCut(*search, budget, CutSearch::kBranchAndBound, {0});
-        EXPECT_EQ(bb.links, enumerated.links);
-        EXPECT_EQ(bb.value, enumerated.value);
-        EXPECT_EQ(bb.subsets_evaluated + bb.subsets_pruned, bb.subsets);
+        ExpectEnumerationsCut(bb, enumerated);
         solves += bb.eigen_solves;
         subsets += bb.subsets;
       }
@@ -216,12 +221,7 @@ TEST(CutSearch, SingleLinkResolventIsEnumerationWithTiesRepeatedLambda2AndNegati
     if (trial % 5 == 1)  // a few negative weights, off the path i ~ i + 1
       for (size_t k = 0; k < inst.links.size(); ++k)
         if (inst.links[k].j != inst.links[k].i + 1 && rng() % 6 == 0) inst.weights(k) *= -0.1;
-    CutGraph g;
-    g.num_robots = inst.n;
-    g.links = &inst.links;
-    g.weights = inst.weights;
-    for (int k = 0; k < static_cast<int>(inst.links.size()); ++k)
-      if (trial % 3 != 0 || rng() % 3 != 0) g.candidates.push_back(k);
+    CutGraph g = GraphOf(inst, rng, trial % 3 == 0 ? 3 : 0);
     if (g.candidates.empty()) continue;
     SCOPED_TRACE("trial " + std::to_string(trial));
     const CutResult enumerated = ExactCut(g, 1, CutSearch::kEnumerate);
@@ -229,9 +229,7 @@ TEST(CutSearch, SingleLinkResolventIsEnumerationWithTiesRepeatedLambda2AndNegati
     hinted.hint = {g.candidates[rng() % g.candidates.size()]};
     for (const CutGraph* search : {&g, &hinted}) {
       const CutResult bb = ExactCut(*search, 1, CutSearch::kBranchAndBound, forced);
-      EXPECT_EQ(bb.links, enumerated.links);
-      EXPECT_EQ(bb.value, enumerated.value);
-      EXPECT_EQ(bb.subsets_evaluated + bb.subsets_pruned, bb.subsets);
+      ExpectEnumerationsCut(bb, enumerated);
       solves += bb.eigen_solves;
       subsets += bb.subsets;
     }
