@@ -20,6 +20,10 @@
 //                           subspace solver for its 1000-row blocks)
 //   BM_Response1000Disk     each player's response on that instance against one
 //                           dense eigvalsh of its Laplacian (goal ≤ 20×)
+//   BM_AlphaAgainstCsdp/n   each player's response from the start of the n-robot
+//                           instance (4 layers, disk), by the default solver and
+//                           by CSDP on the whole programs: the largest relative
+//                           difference of α (the contract: ≤ 1e-6 up to 600)
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -212,6 +216,43 @@ void BM_Response1000Disk(benchmark::State& st) {
   st.counters["response_ratio"] = response_max / eigvalsh;
 }
 
+// Each player's response from the same start (so each solves the same
+// programs, unlike a sequential step, where a player sees the moves before
+// it) by the default solver and by CSDP. The scenario rounds could anticipate
+// other cuts if the moves differ; the counter `same_cuts` says whether they
+// ended at the same follower value to 1e-6.
+void BM_AlphaAgainstCsdp(benchmark::State& st) {
+  bench::ScaleInstance in;
+  in.robots = static_cast<int>(st.range(0));
+  in.layers = 4;
+  in.disk = true;
+  in.disk_density = 0.3;
+  const Document ours = LoadDocumentString(bench::ScaleConfig(in, nullptr), "<scaled>");
+  in.solver = "csdp";
+  const Document whole = LoadDocumentString(bench::ScaleConfig(in, nullptr), "<scaled>");
+  const std::unique_ptr<State> start = Compose(Plugins(), ours).game->InitialState();
+  double worst = 0.0, seconds = 0.0, csdp_seconds = 0.0;
+  bool same_cuts = true;
+  for (auto _ : st) {
+    Composition a = Compose(Plugins(), ours), b = Compose(Plugins(), whole);
+    for (size_t p = 0; p < a.players.size(); ++p) {
+      const Response ra = a.players[p].subgame->Respond(a.players[p], *start, *a.solver);
+      const Response rb = b.players[p].subgame->Respond(b.players[p], *start, *b.solver);
+      if (!IsUsable(ra.solve.status)) st.SkipWithError(ra.solve.solver_message.c_str());
+      if (!IsUsable(rb.solve.status)) st.SkipWithError(rb.solve.solver_message.c_str());
+      worst = std::max(worst, std::abs(ra.value - rb.value) / std::abs(rb.value));
+      const double fa = ra.details.value("follower_value", 0.0), fb = rb.details.value("follower_value", 0.0);
+      same_cuts = same_cuts && std::abs(fa - fb) <= 1e-6 * std::abs(fb);
+      seconds += ra.solve.seconds;
+      csdp_seconds += rb.solve.seconds;
+    }
+  }
+  st.counters["alpha_rel_diff_max"] = worst;
+  st.counters["same_cuts"] = same_cuts ? 1 : 0;
+  st.counters["solves_s"] = seconds;
+  st.counters["csdp_solves_s"] = csdp_seconds;
+}
+
 void BM_Step1000Disk_csdp(benchmark::State& st) { BM_Step1000Disk(st, "csdp"); }
 void BM_Step1000Disk_auto(benchmark::State& st) { BM_Step1000Disk(st, "auto"); }
 
@@ -221,6 +262,7 @@ BENCHMARK(BM_CompletePsi2)->Arg(30)->Arg(60)->Unit(benchmark::kMillisecond)->Ite
 BENCHMARK(BM_Step1000Disk_auto)->Unit(benchmark::kMillisecond)->Iterations(1);
 BENCHMARK(BM_Response1000Disk)->Unit(benchmark::kMillisecond)->Iterations(1);
 BENCHMARK(BM_Step1000Disk_csdp)->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK(BM_AlphaAgainstCsdp)->Arg(400)->Arg(600)->Unit(benchmark::kMillisecond)->Iterations(1);
 
 BENCHMARK(BM_ScaleScenarios)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->Iterations(2);
 BENCHMARK(BM_ScaleEnumerate)->Arg(1)->Unit(benchmark::kMillisecond)->Iterations(1);

@@ -72,8 +72,9 @@ gig::Manifest BuildManifest() {
     o.remember = p.GetBool("remember");
     o.remembered_vectors = p.GetInt("remembered_vectors");
     o.small_blocks = p.GetBool("small_blocks");
-    // sparse_checks_from is not a key: a new key would enter the recorded
-    // configuration of every run that names no solver (auto's defaults).
+    // sparse_checks_from and value_tolerance are not keys: a new key would
+    // enter the recorded configuration of every run that names no solver
+    // (auto's defaults).
     std::string inner_name;
     auto inner = gig::CreateNestedConicSolver(ctx, "inner", "subspace",
                                               "the restricted programs are SDPs: name csdp or sdpa",

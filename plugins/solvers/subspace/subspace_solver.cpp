@@ -47,6 +47,30 @@ struct BlockCheck {
 // The densest sparse part a sparse check is tried on (share of n²).
 constexpr double kSparseDensity = 0.05;
 
+// An eigenvalue program's tolerance relative to its value is not taken below
+// this share of the block's own: for t near 0, a share of |t| would ask for
+// more than a check can certify, and relative accuracy means nothing there.
+constexpr double kValueFloor = 1e-2;
+
+// The violation each large block may keep at y. `tolerance` of the block's
+// scale; for an eigenvalue program at most value_tolerance · s · |t| too,
+// because MakeFeasible lowers t by deficit / s: the value returned is then
+// within value_tolerance of the restriction's (docs/model.md §2b).
+std::vector<double> AllowedDeficits(const SubspaceOptions& options, const std::vector<size_t>& large,
+                                    const std::vector<double>& scale,
+                                    const std::optional<sdp::EigenvalueForm>& form,
+                                    const Eigen::VectorXd& y) {
+  std::vector<double> allowed(scale.size(), 0.0);
+  for (size_t b : large) {
+    const double tol = options.tolerance * scale[b];
+    allowed[b] = tol;
+    if (!form || !(form->shift_per_unit[b] > 0.0)) continue;
+    const double by_value = options.value_tolerance * form->shift_per_unit[b] * std::abs(y(form->variable));
+    allowed[b] = std::clamp(by_value, kValueFloor * tol, tol);
+  }
+  return allowed;
+}
+
 // By Lanczos and inertia (sparse_block_check.h); none when undecided. A
 // block Lanczos sees no violation in is certified by inertia, at the
 // deficit Lanczos suggests or else at the tolerance.
@@ -174,9 +198,10 @@ SolveResult SubspaceSolver::SolveWhole(const ConvexProgram& program, const std::
   return r;
 }
 
-std::string SubspaceSolver::MakeFeasible(const ConvexProgram& program, const std::vector<size_t>& large,
-                                         std::vector<double> deficit, SolveResult& r) const {
-  const auto form = sdp::FindEigenvalueForm(program);
+std::string SubspaceSolver::MakeFeasible(const ConvexProgram& program,
+                                         const std::optional<sdp::EigenvalueForm>& form,
+                                         const std::vector<size_t>& large, std::vector<double> deficit,
+                                         SolveResult& r) const {
   const auto bound = [&] {
     return "the restriction's dual bound " + Number(r.dual_objective) + " (an upper bound on the optimum)";
   };
@@ -236,6 +261,7 @@ SolveResult SubspaceSolver::SolveByRounds(const ConvexProgram& program, Clock::t
     if (lmis[b].constant.rows() >= options_.sparse_checks_from)
       splits[b] = sdp::SplitSparseRankOne(lmis[b], kSparseDensity);
   std::vector<Eigen::MatrixXd> bases = StartingBases(program, large, splits, family);
+  const auto form = sdp::FindEigenvalueForm(program);
 
   int iterations = 0;
   double check_seconds = 0.0;  // the eigenvalue checks, for the message
@@ -262,10 +288,12 @@ SolveResult SubspaceSolver::SolveByRounds(const ConvexProgram& program, Clock::t
 
     const auto checks_start = Clock::now();
     double worst = 0.0;  // the largest violation, relative to each block's scale
+    bool holds = true;   // every large block within its allowed deficit
     bool too_large = false, grew = false;
     std::vector<double> deficit(lmis.size(), 0.0);  // −λ_min of each large block at y, when > 0
+    const std::vector<double> allowed = AllowedDeficits(options_, large, scale, form, r.y);
     for (size_t b : large) {
-      const double tol = options_.tolerance * scale[b];
+      const double tol = allowed[b];
       std::optional<BlockCheck> check;
       if (splits[b])
         check = SparseCheck(*splits[b], lmis[b], r.y, options_.added_vectors, tol, scale[b]);
@@ -275,7 +303,9 @@ SolveResult SubspaceSolver::SolveByRounds(const ConvexProgram& program, Clock::t
         check = DenseCheck(lmis[b], r.y, options_.added_vectors), ++dense_checks;
       const sdp::Eigenpairs& lowest = check->lowest;
       deficit[b] = check->deficit;
-      worst = std::max(worst, std::max(check->deficit, -lowest.values(0)) / scale[b]);
+      const double violation = std::max(check->deficit, -lowest.values(0));
+      worst = std::max(worst, violation / scale[b]);
+      holds = holds && violation <= tol;
       int violated = 0;
       while (violated < lowest.values.size() && lowest.values(violated) < -tol) ++violated;
       if (violated == 0) continue;
@@ -285,14 +315,14 @@ SolveResult SubspaceSolver::SolveByRounds(const ConvexProgram& program, Clock::t
       if (bases[b].cols() > options_.max_fraction * lmis[b].constant.rows()) too_large = true;
     }
     check_seconds += SecondsSince(checks_start);
-    if (worst <= options_.tolerance) {
+    if (holds) {
       std::string sizes;
       for (size_t b : large)
         sizes += (sizes.empty() ? "" : ", ") + std::to_string(bases[b].cols()) + "/" +
                  std::to_string(lmis[b].constant.rows());
       if (options_.remember)
         memory_->Remember(family, Compressed(program, large, bases, r.y));
-      const std::string value = MakeFeasible(program, large, deficit, r);
+      const std::string value = MakeFeasible(program, form, large, deficit, r);
       r.iterations = iterations;
       r.seconds = SecondsSince(start);
       r.solver_message = "subspace: " + std::to_string(round) + " rounds, bases " + sizes +

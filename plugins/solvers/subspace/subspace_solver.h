@@ -27,6 +27,7 @@
 #include <string>
 
 #include "basis_memory.h"
+#include "feasible_value.h"
 #include "small_block_rounds.h"
 #include "sparse_block_check.h"
 #include "gig/program_memory.h"
@@ -39,6 +40,10 @@ struct SubspaceOptions {
   int initial_vectors = 4;     // the start: lowest eigenvectors of F(0), per block
   int added_vectors = 12;      // at most this many violated eigenvectors per block and round
   double tolerance = 1e-8;     // λ_min(F(y)) ≥ −tolerance · max(1, max |F0|)
+  // An eigenvalue program's blocks also to value_tolerance · s · |t| (not
+  // below kValueFloor of the above), so that lowering t to a feasible point
+  // costs at most this share of its value (docs/model.md §2b).
+  double value_tolerance = 5e-7;
   int max_rounds = 60;         // then the whole program is solved
   double max_fraction = 0.5;   // a basis past this share of its block: the whole program
   bool remember = true;        // start from the last solve's subspaces of the same family
@@ -75,8 +80,9 @@ class SubspaceSolver : public ConicSolver, public WorkingMemoryEstimate {
   // At the final round's point: lowers the objective's variable of an
   // eigenvalue program (feasible_value.h) until every block holds, so that
   // the value returned is a feasible point's; says what was done.
-  std::string MakeFeasible(const ConvexProgram& program, const std::vector<size_t>& large,
-                           std::vector<double> deficit, SolveResult& r) const;
+  std::string MakeFeasible(const ConvexProgram& program, const std::optional<sdp::EigenvalueForm>& form,
+                           const std::vector<size_t>& large, std::vector<double> deficit,
+                           SolveResult& r) const;
 
   // The start of each large block: the lowest eigenvectors of F(0), after
   // what the memory holds for the program's family.

@@ -37,18 +37,16 @@ using testing_solvers::SolverFromYaml;
 //                ‖t‖₂ ≤ 1,  tᵢ ≤ 0.3.
 // It has the structure of the operator's program (few variables, one large
 // block per attack, a cone).
-ConvexProgram RandomConnectivityProgram(unsigned seed, int n, int p, double density, int blocks) {
-  std::mt19937 rng(seed);
+struct Edge {
+  int a, b;
+  double w;
+  std::vector<std::pair<int, double>> g;  // (variable, its coefficient on w)
+};
+
+// The program of RandomConnectivityProgram on given edges; each block after
+// the first cuts a random edge.
+ConvexProgram ConnectivityProgram(std::vector<Edge> edges, std::mt19937& rng, int n, int p, int blocks) {
   std::uniform_real_distribution<double> unit(0.0, 1.0);
-  struct Edge {
-    int a, b;
-    double w;
-    std::vector<std::pair<int, double>> g;
-  };
-  std::vector<Edge> edges;
-  for (int a = 0; a < n; ++a)
-    for (int b = a + 1; b < n; ++b)
-      if (b == a + 1 || unit(rng) < density) edges.push_back({a, b, 0.2 + unit(rng), {}});
   std::uniform_int_distribution<int> any_edge(0, static_cast<int>(edges.size()) - 1);
   for (int t = 0; t < p; ++t)
     for (int k = 0; k < 3; ++k) edges[any_edge(rng)].g.emplace_back(1 + t, 0.4 * (unit(rng) - 0.5));
@@ -94,6 +92,16 @@ ConvexProgram RandomConnectivityProgram(unsigned seed, int n, int p, double dens
   program.AddCone(cone);
   for (int t = 1; t <= p; ++t) program.AddInequality(ConvexProgram::Terms{{t, 1.0}}, 0.3);
   return program;
+}
+
+ConvexProgram RandomConnectivityProgram(unsigned seed, int n, int p, double density, int blocks) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  std::vector<Edge> edges;
+  for (int a = 0; a < n; ++a)
+    for (int b = a + 1; b < n; ++b)
+      if (b == a + 1 || unit(rng) < density) edges.push_back({a, b, 0.2 + unit(rng), {}});
+  return ConnectivityProgram(std::move(edges), rng, n, p, blocks);
 }
 
 // "csdp", "sdpa": the restricted programs by that solver; "small_blocks": by
@@ -323,6 +331,46 @@ TEST(SubspaceSolver, SparseChecksGiveTheSameOptimumAtAFeasiblePoint) {
     if (HasFatalFailure()) return;
     EXPECT_EQ(got.solver_message.find(" 0 sparse"), std::string::npos) << got.solver_message;
     EXPECT_EQ(got.solver_message.find("whole program"), std::string::npos) << got.solver_message;
+  }
+}
+
+// Sparse, nearly path-like graphs: λ₂ of about 1e-2 against degrees of
+// some units. The tolerance relative to max |F0| alone lets the final point
+// violate a block by up to 1e-8 · max |F0|, and α comes down by that: on
+// seed 3, 2.3e-6 of α. Held to `value_tolerance` of α as well, the
+// certificate brackets the optimum to 1e-6 of it: the value is a feasible
+// point's (checked here with Eigen) and the dual bound is above the optimum.
+// CSDP's own point on these programs violates its blocks by up to 1.4e-6 of
+// α, so against CSDP the value is held to 1e-6 plus that violation.
+TEST(SubspaceSolver, AnEigenvalueProgramsValueIsCertifiedRelativeToItself) {
+  CsdpSolver csdp;
+  for (const int sparse_from : {100000, 20}) {
+    SubspaceOptions options;
+    options.min_block = 20;
+    options.remember = false;
+    options.sparse_checks_from = sparse_from;
+    SubspaceSolver subspace = MakeSubspace(options, "small_blocks");
+    for (unsigned seed = 1; seed <= 10; ++seed) {
+      const int n = seed % 2 ? 120 : 200;
+      const ConvexProgram program = RandomConnectivityProgram(seed, n, 3 + 2 * static_cast<int>(seed), 0.005,
+                                                              1 + static_cast<int>(seed % 2));
+      SCOPED_TRACE("seed " + std::to_string(seed) + ", sparse checks from " + std::to_string(sparse_from));
+      const SolveResult want = csdp.Solve(program);
+      const SolveResult got = subspace.Solve(program);
+      ExpectCsdpsOptimumAtAFeasiblePoint(program, want, got);
+      if (HasFatalFailure()) return;
+      const double alpha = std::abs(got.objective);
+      EXPECT_LE(got.dual_objective - got.objective, 1e-6 * alpha) << got.solver_message;
+      double csdp_violation = 0.0;
+      for (const LmiBlock& block : program.lmis()) {
+        Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(sdp::BlockAt(block, want.y), Eigen::EigenvaluesOnly);
+        csdp_violation = std::max(csdp_violation, -eig.eigenvalues()(0));
+      }
+      EXPECT_NEAR(got.objective, want.objective, 1e-6 * alpha + csdp_violation) << got.solver_message;
+      EXPECT_EQ(got.solver_message.find("whole program"), std::string::npos) << got.solver_message;
+      if (sparse_from == 20)
+        EXPECT_EQ(got.solver_message.find(" 0 sparse"), std::string::npos) << got.solver_message;
+    }
   }
 }
 
