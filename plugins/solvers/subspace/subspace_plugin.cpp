@@ -34,7 +34,8 @@ gig::Schema SubspaceSchema() {
       .Default(d.initial_vectors).Min(1);
   s.Int("added_vectors", "at most this many violated eigenvectors added per block and round")
       .Default(d.added_vectors).Min(1);
-  s.Double("tolerance", "done when λ_min(F(y)) ≥ −tolerance · max(1, max |F0|) for every block")
+  s.Double("tolerance", "done when λ_min(F(y)) ≥ −tolerance · max(1, max |F0|) for every block "
+                        "(for an eigenvalue program also ≥ −5e-7 · |t|, docs/model.md §2b)")
       .Default(d.tolerance).Min(0.0, true).Max(1e-2);
   s.Int("max_rounds", "rounds before the whole program is solved instead").Default(d.max_rounds).Min(1);
   s.Double("max_fraction", "a basis past this share of its block's side: the whole program is solved")
