@@ -37,16 +37,18 @@ using testing_solvers::SolverFromYaml;
 //                ‖t‖₂ ≤ 1,  tᵢ ≤ 0.3.
 // It has the structure of the operator's program (few variables, one large
 // block per attack, a cone).
-struct Edge {
-  int a, b;
-  double w;
-  std::vector<std::pair<int, double>> g;  // (variable, its coefficient on w)
-};
-
-// The program of RandomConnectivityProgram on given edges; each block after
-// the first cuts a random edge.
-ConvexProgram ConnectivityProgram(std::vector<Edge> edges, std::mt19937& rng, int n, int p, int blocks) {
+ConvexProgram RandomConnectivityProgram(unsigned seed, int n, int p, double density, int blocks) {
+  std::mt19937 rng(seed);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
+  struct Edge {
+    int a, b;
+    double w;
+    std::vector<std::pair<int, double>> g;
+  };
+  std::vector<Edge> edges;
+  for (int a = 0; a < n; ++a)
+    for (int b = a + 1; b < n; ++b)
+      if (b == a + 1 || unit(rng) < density) edges.push_back({a, b, 0.2 + unit(rng), {}});
   std::uniform_int_distribution<int> any_edge(0, static_cast<int>(edges.size()) - 1);
   for (int t = 0; t < p; ++t)
     for (int k = 0; k < 3; ++k) edges[any_edge(rng)].g.emplace_back(1 + t, 0.4 * (unit(rng) - 0.5));
@@ -92,16 +94,6 @@ ConvexProgram ConnectivityProgram(std::vector<Edge> edges, std::mt19937& rng, in
   program.AddCone(cone);
   for (int t = 1; t <= p; ++t) program.AddInequality(ConvexProgram::Terms{{t, 1.0}}, 0.3);
   return program;
-}
-
-ConvexProgram RandomConnectivityProgram(unsigned seed, int n, int p, double density, int blocks) {
-  std::mt19937 rng(seed);
-  std::uniform_real_distribution<double> unit(0.0, 1.0);
-  std::vector<Edge> edges;
-  for (int a = 0; a < n; ++a)
-    for (int b = a + 1; b < n; ++b)
-      if (b == a + 1 || unit(rng) < density) edges.push_back({a, b, 0.2 + unit(rng), {}});
-  return ConnectivityProgram(std::move(edges), rng, n, p, blocks);
 }
 
 // "csdp", "sdpa": the restricted programs by that solver; "small_blocks": by
@@ -341,7 +333,7 @@ TEST(SubspaceSolver, SparseChecksGiveTheSameOptimumAtAFeasiblePoint) {
 // certificate brackets the optimum to 1e-6 of it: the value is a feasible
 // point's (checked here with Eigen) and the dual bound is above the optimum.
 // CSDP's own point on these programs violates its blocks by up to 1.4e-6 of
-// α, so against CSDP the value is held to 1e-6 plus that violation.
+// α, so against CSDP the value is held to 1e-6 plus CSDP's largest violation.
 TEST(SubspaceSolver, AnEigenvalueProgramsValueIsCertifiedRelativeToItself) {
   CsdpSolver csdp;
   for (const int sparse_from : {100000, 20}) {
@@ -361,12 +353,8 @@ TEST(SubspaceSolver, AnEigenvalueProgramsValueIsCertifiedRelativeToItself) {
       if (HasFatalFailure()) return;
       const double alpha = std::abs(got.objective);
       EXPECT_LE(got.dual_objective - got.objective, 1e-6 * alpha) << got.solver_message;
-      double csdp_violation = 0.0;
-      for (const LmiBlock& block : program.lmis()) {
-        Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(sdp::BlockAt(block, want.y), Eigen::EigenvaluesOnly);
-        csdp_violation = std::max(csdp_violation, -eig.eigenvalues()(0));
-      }
-      EXPECT_NEAR(got.objective, want.objective, 1e-6 * alpha + csdp_violation) << got.solver_message;
+      EXPECT_NEAR(got.objective, want.objective, 1e-6 * alpha + program.MaxViolation(want.y))
+          << got.solver_message;
       EXPECT_EQ(got.solver_message.find("whole program"), std::string::npos) << got.solver_message;
       if (sparse_from == 20)
         EXPECT_EQ(got.solver_message.find(" 0 sparse"), std::string::npos) << got.solver_message;
